@@ -1,0 +1,341 @@
+//! Axisymmetric 4-node isoparametric quadrilateral (PHYSICS.md 6).
+//!
+//! Dofs per node: (u_r, u_z); element vectors are ordered `[u_r0, u_z0, u_r1, u_z1, ...]`.
+//! Strains `[e_r, e_z, e_theta = u_r / r, g_rz]`. All integrals are per radian (`r dr dz`).
+//! Nodes are counter-clockwise in the (r, z) plane: parametric corners (-1,-1), (1,-1), (1,1), (-1,1).
+
+use crate::error::StructureError;
+use crate::material::Material;
+
+/// Integration of the element stiffness.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Integration {
+    /// 2x2 Gauss for everything (locks for nearly incompressible material).
+    #[default]
+    Full,
+    /// Deviatoric part 2x2 Gauss, volumetric part 1-point at the element centre.
+    SelectiveReduced,
+    /// B-bar (mean dilatation): the volumetric strain is replaced by its `r dA`-weighted element
+    /// mean, everything else 2x2 Gauss. Passes the patch test exactly.
+    BBar,
+}
+
+/// Element stiffness / mass matrix type (8 x 8).
+pub type Mat8 = [[f64; 8]; 8];
+
+const G2: [f64; 2] = [-0.577_350_269_189_625_8, 0.577_350_269_189_625_8];
+const G3: [(f64, f64); 3] = [
+    (-0.774_596_669_241_483_4, 5.0 / 9.0),
+    (0.0, 8.0 / 9.0),
+    (0.774_596_669_241_483_4, 5.0 / 9.0),
+];
+const CORNERS: [(f64, f64); 4] = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
+
+/// Shape functions and parametric derivatives at (xi, eta).
+fn shape(xi: f64, eta: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
+    let mut n = [0.0; 4];
+    let mut dxi = [0.0; 4];
+    let mut deta = [0.0; 4];
+    for (a, &(xa, ea)) in CORNERS.iter().enumerate() {
+        n[a] = 0.25 * (1.0 + xa * xi) * (1.0 + ea * eta);
+        dxi[a] = 0.25 * xa * (1.0 + ea * eta);
+        deta[a] = 0.25 * ea * (1.0 + xa * xi);
+    }
+    (n, dxi, deta)
+}
+
+/// Geometry at a point: N, dN/dr, dN/dz, r, det J.
+struct Point {
+    n: [f64; 4],
+    dr: [f64; 4],
+    dz: [f64; 4],
+    r: f64,
+    det: f64,
+}
+
+fn point(x: &[[f64; 2]; 4], xi: f64, eta: f64) -> Point {
+    let (n, dxi, deta) = shape(xi, eta);
+    let (mut r_xi, mut r_eta, mut z_xi, mut z_eta, mut r) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for a in 0..4 {
+        r_xi += dxi[a] * x[a][0];
+        r_eta += deta[a] * x[a][0];
+        z_xi += dxi[a] * x[a][1];
+        z_eta += deta[a] * x[a][1];
+        r += n[a] * x[a][0];
+    }
+    let det = r_xi * z_eta - z_xi * r_eta;
+    let mut dr = [0.0; 4];
+    let mut dz = [0.0; 4];
+    for a in 0..4 {
+        dr[a] = (z_eta * dxi[a] - z_xi * deta[a]) / det;
+        dz[a] = (-r_eta * dxi[a] + r_xi * deta[a]) / det;
+    }
+    Point { n, dr, dz, r, det }
+}
+
+/// Check that the element is not inverted or degenerate: det J > 0 at the four corners, r >= 0.
+pub fn check_geometry(x: &[[f64; 2]; 4], elem: usize) -> Result<(), StructureError> {
+    let size =
+        (x[2][0] - x[0][0]).hypot(x[2][1] - x[0][1]) + (x[3][0] - x[1][0]).hypot(x[3][1] - x[1][1]);
+    for (c, &(xi, eta)) in CORNERS.iter().enumerate() {
+        let p = point(x, xi, eta);
+        if !(p.det > 1e-12 * size * size) {
+            return Err(StructureError::InvalidMesh(format!(
+                "element {elem} is inverted or degenerate: det J = {:.3e} at its corner {c} (must be > 0; nodes counter-clockwise in (r, z))",
+                p.det
+            )));
+        }
+    }
+    for (a, xa) in x.iter().enumerate() {
+        if !(xa[0] >= 0.0) || !xa[0].is_finite() || !xa[1].is_finite() {
+            return Err(StructureError::InvalidMesh(format!(
+                "element {elem} node {a} at r = {}, z = {}: r must be finite and >= 0",
+                xa[0], xa[1]
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Strain-displacement matrix rows (4 x 8) at a point.
+fn bmat(p: &Point) -> [[f64; 8]; 4] {
+    let mut b = [[0.0; 8]; 4];
+    for a in 0..4 {
+        b[0][2 * a] = p.dr[a];
+        b[1][2 * a + 1] = p.dz[a];
+        b[2][2 * a] = p.n[a] / p.r;
+        b[3][2 * a] = p.dz[a];
+        b[3][2 * a + 1] = p.dr[a];
+    }
+    b
+}
+
+fn dmat(m: &Material) -> [[f64; 4]; 4] {
+    let (l, mu) = (m.lambda(), m.mu());
+    let d = l + 2.0 * mu;
+    [
+        [d, l, l, 0.0],
+        [l, d, l, 0.0],
+        [l, l, d, 0.0],
+        [0.0, 0.0, 0.0, mu],
+    ]
+}
+
+fn add_btdb(k: &mut Mat8, b: &[[f64; 8]; 4], d: &[[f64; 4]; 4], w: f64) {
+    let mut db = [[0.0; 8]; 4];
+    for i in 0..4 {
+        for c in 0..8 {
+            db[i][c] = (0..4).map(|j| d[i][j] * b[j][c]).sum();
+        }
+    }
+    for r in 0..8 {
+        for c in 0..8 {
+            let s: f64 = (0..4).map(|i| b[i][r] * db[i][c]).sum();
+            k[r][c] += w * s;
+        }
+    }
+}
+
+/// Element stiffness (per radian). The geometry is assumed checked by [`check_geometry`].
+pub fn stiffness(x: &[[f64; 2]; 4], mat: &Material, integ: Integration) -> Mat8 {
+    let mut k = [[0.0; 8]; 8];
+    let d = dmat(mat);
+    match integ {
+        Integration::Full => {
+            for &xi in &G2 {
+                for &eta in &G2 {
+                    let p = point(x, xi, eta);
+                    add_btdb(&mut k, &bmat(&p), &d, p.r * p.det);
+                }
+            }
+        }
+        Integration::SelectiveReduced => {
+            let kappa = mat.bulk();
+            let mut dvol = [[0.0; 4]; 4];
+            let mut ddev = d;
+            for i in 0..3 {
+                for j in 0..3 {
+                    dvol[i][j] = kappa;
+                    ddev[i][j] -= kappa;
+                }
+            }
+            for &xi in &G2 {
+                for &eta in &G2 {
+                    let p = point(x, xi, eta);
+                    add_btdb(&mut k, &bmat(&p), &ddev, p.r * p.det);
+                }
+            }
+            let p = point(x, 0.0, 0.0);
+            add_btdb(&mut k, &bmat(&p), &dvol, 4.0 * p.r * p.det);
+        }
+        Integration::BBar => {
+            // mean volumetric row over the element, weight r detJ
+            let mut pts = Vec::with_capacity(4);
+            let mut bvol_mean = [0.0; 8];
+            let mut vol = 0.0;
+            for &xi in &G2 {
+                for &eta in &G2 {
+                    let p = point(x, xi, eta);
+                    let b = bmat(&p);
+                    let w = p.r * p.det;
+                    for c in 0..8 {
+                        bvol_mean[c] += w * (b[0][c] + b[1][c] + b[2][c]);
+                    }
+                    vol += w;
+                    pts.push((b, w));
+                }
+            }
+            bvol_mean.iter_mut().for_each(|v| *v /= vol);
+            for (mut b, w) in pts {
+                for c in 0..8 {
+                    let bv = b[0][c] + b[1][c] + b[2][c];
+                    let corr = (bvol_mean[c] - bv) / 3.0;
+                    b[0][c] += corr;
+                    b[1][c] += corr;
+                    b[2][c] += corr;
+                }
+                add_btdb(&mut k, &b, &d, w);
+            }
+        }
+    }
+    k
+}
+
+/// Consistent element mass (per radian), 3x3 Gauss (exact for the bilinear geometry).
+pub fn mass(x: &[[f64; 2]; 4], rho: f64) -> Mat8 {
+    let mut m = [[0.0; 8]; 8];
+    for &(xi, wx) in &G3 {
+        for &(eta, we) in &G3 {
+            let p = point(x, xi, eta);
+            let w = wx * we * rho * p.r * p.det;
+            for a in 0..4 {
+                for b in 0..4 {
+                    let v = w * p.n[a] * p.n[b];
+                    m[2 * a][2 * b] += v;
+                    m[2 * a + 1][2 * b + 1] += v;
+                }
+            }
+        }
+    }
+    m
+}
+
+/// Per-radian volume `integral r dr dz` of the element.
+pub fn volume_per_radian(x: &[[f64; 2]; 4]) -> f64 {
+    let mut v = 0.0;
+    for &xi in &G2 {
+        for &eta in &G2 {
+            let p = point(x, xi, eta);
+            v += p.r * p.det;
+        }
+    }
+    v
+}
+
+/// Strains `[e_r, e_z, e_theta, g_rz]` at parametric point (xi, eta) for element displacements `u`.
+pub fn strain_at(x: &[[f64; 2]; 4], u: &[f64; 8], xi: f64, eta: f64) -> [f64; 4] {
+    let p = point(x, xi, eta);
+    let b = bmat(&p);
+    let mut e = [0.0; 4];
+    for i in 0..4 {
+        e[i] = (0..8).map(|c| b[i][c] * u[c]).sum();
+    }
+    e
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn distorted() -> [[f64; 2]; 4] {
+        [[0.3, -0.2], [1.4, 0.1], [1.2, 1.3], [0.1, 0.9]]
+    }
+
+    fn mat() -> Material {
+        Material::new(2.0, 3.0, 0.3).unwrap()
+    }
+
+    #[test]
+    fn symmetric_matrices() {
+        let x = distorted();
+        for integ in [
+            Integration::Full,
+            Integration::SelectiveReduced,
+            Integration::BBar,
+        ] {
+            let k = stiffness(&x, &mat(), integ);
+            let m = mass(&x, 2.0);
+            for i in 0..8 {
+                for j in 0..8 {
+                    assert!(
+                        (k[i][j] - k[j][i]).abs() <= 1e-13 * k[i][i].abs().max(1.0),
+                        "{integ:?}"
+                    );
+                    assert!((m[i][j] - m[j][i]).abs() <= 1e-15);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rigid_vertical_translation_has_zero_energy() {
+        let x = distorted();
+        let u = [0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0];
+        for integ in [
+            Integration::Full,
+            Integration::SelectiveReduced,
+            Integration::BBar,
+        ] {
+            let k = stiffness(&x, &mat(), integ);
+            let scale = k[0][0].abs();
+            for row in &k {
+                let f: f64 = (0..8).map(|c| row[c] * u[c]).sum();
+                assert!(f.abs() < 1e-13 * scale, "{integ:?}: {f}");
+            }
+        }
+    }
+
+    #[test]
+    fn linear_field_reproduces_constant_strain_including_hoop() {
+        // u_r = c r, u_z = d z + g r + h  ->  e_r = c, e_z = d, e_theta = c, g_rz = g
+        let x = distorted();
+        let (c, d, g, h) = (0.01, -0.02, 0.005, 0.3);
+        let mut u = [0.0; 8];
+        for a in 0..4 {
+            u[2 * a] = c * x[a][0];
+            u[2 * a + 1] = d * x[a][1] + g * x[a][0] + h;
+        }
+        for &(xi, eta) in &[(0.1, -0.7), (0.9, 0.9), (-0.5, 0.2), (0.0, 0.0)] {
+            let e = strain_at(&x, &u, xi, eta);
+            let want = [c, d, c, g];
+            for i in 0..4 {
+                assert!(
+                    (e[i] - want[i]).abs() < 1e-15,
+                    "{i}: {} vs {}",
+                    e[i],
+                    want[i]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn mass_sums_to_rho_volume() {
+        let x = distorted();
+        let m = mass(&x, 2.5);
+        let tot: f64 = (0..4)
+            .flat_map(|a| (0..4).map(move |b| (a, b)))
+            .map(|(a, b)| m[2 * a][2 * b])
+            .sum();
+        assert!((tot - 2.5 * volume_per_radian(&x)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn inverted_element_is_rejected() {
+        let mut x = distorted();
+        x.swap(1, 3);
+        let e = check_geometry(&x, 7).unwrap_err().to_string();
+        assert!(e.contains("element 7") && e.contains("inverted"), "{e}");
+        assert!(check_geometry(&distorted(), 0).is_ok());
+    }
+}

@@ -1,0 +1,75 @@
+//! Linear isotropic elastic material.
+
+use crate::error::{invalid, StructureError};
+
+/// Linear isotropic elastic material of one element group.
+///
+/// Units are whatever the caller uses consistently (the project works dimensionless, PHYSICS.md 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Material {
+    /// Density, > 0.
+    pub rho: f64,
+    /// Young's modulus, > 0.
+    pub e: f64,
+    /// Poisson's ratio, in (-1, 0.5).
+    pub nu: f64,
+}
+
+impl Material {
+    /// Build and validate a material.
+    pub fn new(rho: f64, e: f64, nu: f64) -> Result<Self, StructureError> {
+        let m = Self { rho, e, nu };
+        m.validate("material")?;
+        Ok(m)
+    }
+
+    /// Check the ranges; `name` prefixes the parameter names in the message.
+    pub fn validate(&self, name: &str) -> Result<(), StructureError> {
+        if !(self.rho.is_finite() && self.rho > 0.0) {
+            return Err(invalid(format!("{name}.rho"), self.rho, "finite and > 0"));
+        }
+        if !(self.e.is_finite() && self.e > 0.0) {
+            return Err(invalid(format!("{name}.e"), self.e, "finite and > 0"));
+        }
+        if !(self.nu.is_finite() && self.nu > -1.0 && self.nu < 0.5) {
+            return Err(invalid(format!("{name}.nu"), self.nu, "in (-1, 0.5)"));
+        }
+        Ok(())
+    }
+
+    /// Lame's first parameter.
+    pub fn lambda(&self) -> f64 {
+        self.e * self.nu / ((1.0 + self.nu) * (1.0 - 2.0 * self.nu))
+    }
+
+    /// Shear modulus.
+    pub fn mu(&self) -> f64 {
+        self.e / (2.0 * (1.0 + self.nu))
+    }
+
+    /// Bulk modulus.
+    pub fn bulk(&self) -> f64 {
+        self.e / (3.0 * (1.0 - 2.0 * self.nu))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rejects_bad_values_with_named_message() {
+        let e = Material::new(1.0, 1.0, 0.5).unwrap_err().to_string();
+        assert!(
+            e.contains("material.nu") && e.contains("0.5") && e.contains("(-1, 0.5)"),
+            "{e}"
+        );
+        let e = Material::new(1.0, -2.0, 0.3).unwrap_err().to_string();
+        assert!(e.contains("material.e") && e.contains("-2"), "{e}");
+        let e = Material::new(0.0, 1.0, 0.3).unwrap_err().to_string();
+        assert!(e.contains("material.rho"), "{e}");
+        assert!(Material::new(1.0, 1.0, -1.0).is_err());
+        assert!(Material::new(1.0, f64::NAN, 0.0).is_err());
+        assert!(Material::new(1.0, 1.0, 0.499).is_ok());
+    }
+}
