@@ -1,0 +1,427 @@
+//! Scene files of the bubble / structure co-simulation: the TOML schema, validation, `--set` overrides,
+//! the effective scene written into an FMU's resources, and a summary for `bubble-cosim check`.
+//!
+//! ```
+//! let text = r#"
+//! [case]
+//! name = "rigid_wall"
+//! [fluid]
+//! rho = 1.0
+//! p_inf = 1.0
+//! [bubble]
+//! r0 = 0.4
+//! z0 = 1.5
+//! r_max = 1.0
+//! start = "energy"
+//! [gas]
+//! model = "polytropic"
+//! p_g0 = 1.5
+//! gamma = 1.25
+//! [boundary]
+//! kind = "rigid_wall"
+//! "#;
+//! let scene = scene::from_str(text, "example.toml").unwrap();
+//! assert_eq!(scene.bubble.panels, 30); // default
+//! let again = scene::from_str(&scene.to_toml_string(), "again").unwrap();
+//! assert_eq!(scene, again);
+//! let err = scene::from_str_with_overrides(text, "example.toml", &["bubble.r0=1.5".into()]).unwrap_err();
+//! assert_eq!(err.key(), Some("bubble.r0"));
+//! ```
+//!
+//! # Current state
+//! - Schema and every check listed in [`validate`](crate#validation) are implemented; every case of
+//!   PHYSICS.md section 7 has a file in `scenes/`.
+//! - Line numbers come from the spans of the original text; a value set by `--set` has no line and the
+//!   message names the override instead.
+//! - Inside the tagged sections (`[gas]`, `[boundary]`, `[structure.fe]`) a wrong *type* is reported at
+//!   the section (serde buffers tagged enums, so the inner key is not tracked); unknown and missing keys
+//!   there are still named exactly.
+//!
+//! # Validation
+//! Beyond serde's unknown key / wrong type / missing key / unknown variant: positive densities,
+//! pressures, radii, thicknesses and moduli; Poisson's ratio in (-1, 0.5); `r0 <= r_max`; the initial
+//! bubble clear of the wall or sphere; panel and element counts >= 1 (bubble >= 4); a real energy-integral
+//! start; `gravity.froude` when gravity is on; `[structure]` present exactly for compliant boundaries,
+//! with the section its `model` names and the mesh that fits the boundary; materials defined; density
+//! or `mass_ratio` (exactly one) for a shell; step sizes, tolerances and iteration limits sane;
+//! acceleration only with an implicit scheme.
+#![forbid(unsafe_code)]
+
+mod error;
+mod overrides;
+mod schema;
+mod summary;
+mod validate;
+
+use std::path::Path;
+
+pub use error::SceneError;
+pub use schema::*;
+
+/// Reads, parses and validates a scene file.
+pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
+    load_with_overrides(path, &[])
+}
+
+/// Parses and validates scene text; `origin` names it in error messages (usually the file path).
+pub fn from_str(text: &str, origin: &str) -> Result<Scene, SceneError> {
+    from_str_with_overrides(text, origin, &[])
+}
+
+/// [`load`], with `--set` overrides applied (in order) to the parsed TOML before typed deserialisation.
+/// Each override is `dotted.key=value`; the value is a TOML value (number, bool, string, array; a bare
+/// word that is not TOML becomes a string). Array elements are addressed as `layers[0]`. A key that the
+/// schema does not have is rejected by name.
+pub fn load_with_overrides(
+    path: impl AsRef<Path>,
+    overrides: &[String],
+) -> Result<Scene, SceneError> {
+    let path = path.as_ref();
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+        origin: origin.clone(),
+        source,
+    })?;
+    from_str_with_overrides(&text, &origin, overrides)
+}
+
+/// [`from_str`] with overrides, as [`load_with_overrides`].
+pub fn from_str_with_overrides(
+    text: &str,
+    origin: &str,
+    overrides: &[String],
+) -> Result<Scene, SceneError> {
+    let doc = toml::de::DeTable::parse(text).map_err(|e| SceneError::Syntax {
+        origin: origin.to_string(),
+        line: e.span().map(|s| line_of_offset(text, s.start)),
+        message: e.message().trim().to_string(),
+    })?;
+    let mut table: toml::Table = toml::from_str(text).map_err(|e| SceneError::Syntax {
+        origin: origin.to_string(),
+        line: e.span().map(|s| line_of_offset(text, s.start)),
+        message: e.message().trim().to_string(),
+    })?;
+    let mut applied = Vec::with_capacity(overrides.len());
+    for spec in overrides {
+        applied.push(overrides::apply(&mut table, spec, origin)?);
+    }
+    let ctx = Ctx {
+        origin,
+        text,
+        doc: doc.get_ref(),
+        overrides: &applied,
+    };
+    let scene: Scene = serde_path_to_error::deserialize(toml::Value::Table(table))
+        .map_err(|e| ctx.serde_error(&e))?;
+    validate::validate(&scene, &ctx)?;
+    Ok(scene)
+}
+
+impl Scene {
+    /// The scene as TOML; [`from_str`] of it gives back an equal `Scene` (defaults are written out, so the
+    /// text is the effective scene, e.g. for an FMU's `resources/`).
+    pub fn to_toml_string(&self) -> String {
+        let body = toml::to_string_pretty(self).expect("a Scene always serialises to TOML");
+        format!(
+            "# Effective scene `{}` (defaults written out), generated by the scene crate.\n{body}",
+            self.case.name
+        )
+    }
+
+    /// What a run would instantiate: participants, panel counts, mesh sizes, coupling, step limits.
+    pub fn summary(&self) -> String {
+        summary::summary(self)
+    }
+
+    /// True when the boundary is compliant (a structure participant exists).
+    pub fn has_structure(&self) -> bool {
+        self.boundary.is_compliant()
+    }
+
+    /// Froude number when gravity is on, `None` when off.
+    pub fn froude(&self) -> Option<f64> {
+        match &self.gravity {
+            Some(Gravity {
+                enabled: true,
+                froude,
+            }) => *froude,
+            _ => None,
+        }
+    }
+
+    /// Gravitational acceleration `g = p_inf / (rho Fr r_max)` (0 when gravity is off).
+    pub fn g(&self) -> f64 {
+        self.froude()
+            .map(|fr| self.fluid.p_inf / (self.fluid.rho * fr * self.bubble.r_max))
+            .unwrap_or(0.0)
+    }
+
+    /// Pressure scale of the collapse: `p_inf - p_v` for vapour, `p_inf` for gas (PHYSICS.md section 1).
+    pub fn pressure_scale(&self) -> f64 {
+        match self.gas {
+            Gas::Vapour { p_v } => self.fluid.p_inf - p_v,
+            Gas::Polytropic { .. } => self.fluid.p_inf,
+        }
+    }
+
+    /// Density of material `name`: its `density`, or for the spherical shell's material with
+    /// `mass_ratio` `M* rho_f r_max^3 / (R_s^3 - R_i^3)`, `R_i = R_s - thickness`. `None` for an unknown
+    /// name (cannot happen for a name the validated scene references).
+    pub fn material_density(&self, name: &str) -> Option<f64> {
+        let s = self.structure.as_ref()?;
+        let m = s.materials.get(name)?;
+        if let Some(d) = m.density {
+            return Some(d);
+        }
+        match (&s.fe, &self.boundary) {
+            (
+                Some(Fe::SphericalShell {
+                    material,
+                    mass_ratio: Some(mr),
+                    thickness,
+                    ..
+                }),
+                Boundary::CompliantSphere { sphere_radius, .. },
+            ) if material == name => {
+                let ri = sphere_radius - thickness;
+                Some(
+                    mr * self.fluid.rho * self.bubble.r_max.powi(3)
+                        / (sphere_radius.powi(3) - ri.powi(3)),
+                )
+            }
+            _ => None,
+        }
+    }
+}
+
+impl Boundary {
+    /// The `kind` string of the section.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Boundary::FreeField {} => "free_field",
+            Boundary::RigidWall { .. } => "rigid_wall",
+            Boundary::RigidSphere { .. } => "rigid_sphere",
+            Boundary::CompliantPatch { .. } => "compliant_patch",
+            Boundary::CompliantSphere { .. } => "compliant_sphere",
+        }
+    }
+
+    /// True for `compliant_patch` and `compliant_sphere`.
+    pub fn is_compliant(&self) -> bool {
+        matches!(
+            self,
+            Boundary::CompliantPatch { .. } | Boundary::CompliantSphere { .. }
+        )
+    }
+
+    /// Fluid panels on the boundary (0 for free field and the image wall).
+    pub fn panels(&self) -> usize {
+        match *self {
+            Boundary::FreeField {} => 0,
+            Boundary::RigidWall {
+                wall_model,
+                wall_panels,
+                ..
+            } => match wall_model {
+                WallModel::Image => 0,
+                WallModel::Panels => wall_panels,
+            },
+            Boundary::RigidSphere { sphere_panels, .. }
+            | Boundary::CompliantSphere { sphere_panels, .. } => sphere_panels,
+            Boundary::CompliantPatch { patch_panels, .. } => patch_panels,
+        }
+    }
+}
+
+impl Fe {
+    /// Integration rule of either mesh.
+    pub fn integration(&self) -> Integration {
+        match self {
+            Fe::LayeredWall { integration, .. } | Fe::SphericalShell { integration, .. } => {
+                *integration
+            }
+        }
+    }
+
+    /// `(elements, nodes)` of the mesh.
+    pub fn size(&self) -> (usize, usize) {
+        let (a, b) = match self {
+            Fe::LayeredWall {
+                radial_elements,
+                layers,
+                ..
+            } => (*radial_elements, layers.iter().map(|l| l.elements).sum()),
+            Fe::SphericalShell {
+                meridional_elements,
+                thickness_elements,
+                ..
+            } => (*meridional_elements, *thickness_elements),
+        };
+        (a * b, (a + 1) * (b + 1))
+    }
+}
+
+/// What error mapping and validation need to know about the source.
+pub(crate) struct Ctx<'a> {
+    origin: &'a str,
+    text: &'a str,
+    doc: &'a toml::de::DeTable<'a>,
+    overrides: &'a [overrides::Applied],
+}
+
+impl Ctx<'_> {
+    /// An [`SceneError::Invalid`] about `key` with the full `message`.
+    pub(crate) fn invalid(&self, key: &str, message: String) -> SceneError {
+        let via = self
+            .overrides
+            .iter()
+            .rev()
+            .find(|o| overrides::related(&o.key, key))
+            .map(|o| o.spec.clone());
+        // A value that came from --set has no line in the file; point at the override instead.
+        let line = if self.overrides.iter().any(|o| o.key == key) {
+            None
+        } else {
+            self.line_of_key(key)
+        };
+        SceneError::Invalid {
+            origin: self.origin.to_string(),
+            line,
+            key: key.to_string(),
+            message,
+            via,
+        }
+    }
+
+    /// Line of `key` in the original text, or of its nearest existing parent.
+    fn line_of_key(&self, key: &str) -> Option<usize> {
+        let segs = overrides::parse_path(key).ok()?;
+        let mut table = Some(self.doc);
+        let mut value: Option<&toml::de::DeValue<'_>> = None;
+        let mut best = None;
+        for seg in &segs {
+            let next = match (seg, value, table) {
+                (overrides::Seg::Key(k), _, Some(t)) => t
+                    .iter()
+                    .find(|(name, _)| name.get_ref().as_ref() == k.as_str())
+                    .map(|(name, v)| (name.span().start, v)),
+                (overrides::Seg::Index(i), Some(toml::de::DeValue::Array(a)), _) => {
+                    a.get(*i).map(|v| (v.span().start, v))
+                }
+                _ => None,
+            };
+            let Some((at, v)) = next else { break };
+            best = Some(at);
+            value = Some(v.get_ref());
+            table = match v.get_ref() {
+                toml::de::DeValue::Table(t) => Some(t),
+                _ => None,
+            };
+        }
+        best.map(|at| line_of_offset(self.text, at))
+    }
+
+    /// Turns a serde error (with its path) into a message that names the full key.
+    fn serde_error(&self, e: &serde_path_to_error::Error<toml::de::Error>) -> SceneError {
+        let path = e.path().to_string();
+        let path = if path == "." { String::new() } else { path };
+        let msg = e.inner().message().trim().to_string();
+        let join = |k: &str| {
+            if path.is_empty() {
+                k.to_string()
+            } else {
+                format!("{path}.{k}")
+            }
+        };
+        let quoted = |s: &str| s.split('`').nth(1).map(str::to_string);
+        if let Some(rest) = msg.strip_prefix("unknown field ") {
+            let field = quoted(rest).unwrap_or_default();
+            let key = if path.ends_with(&field) && !field.is_empty() {
+                path.clone()
+            } else {
+                join(&field)
+            };
+            let parent = key.rsplit_once('.').map(|(p, _)| p).unwrap_or("");
+            let mut valid: Vec<String> = rest
+                .split_once(", expected ")
+                .map(|(_, v)| v.replace('`', "").replace("one of ", ""))
+                .into_iter()
+                .flat_map(|v| {
+                    v.split(", ")
+                        .flat_map(|s| s.split(" or "))
+                        .map(str::to_string)
+                        .collect::<Vec<_>>()
+                })
+                .collect();
+            // Serde leaves the tag of a tagged section out of the list.
+            if let Some(tag) = tag_key(parent) {
+                valid.insert(0, tag.to_string());
+            }
+            let valid = if valid.is_empty() {
+                "none".to_string()
+            } else {
+                valid.join(", ")
+            };
+            let here = if parent.is_empty() {
+                "at the top level".to_string()
+            } else {
+                format!("in [{parent}]")
+            };
+            return self.invalid(
+                &key,
+                format!("{key}: unknown key; valid keys {here}: {valid}"),
+            );
+        }
+        if let Some(rest) = msg.strip_prefix("missing field ") {
+            let key = join(&quoted(rest).unwrap_or_default());
+            return self.invalid(&key, format!("{key}: required key is missing"));
+        }
+        if let Some(rest) = msg.strip_prefix("unknown variant ") {
+            let given = quoted(rest).unwrap_or_default();
+            let key = match tag_key(&path) {
+                Some(tag) => format!("{path}.{tag}"),
+                None => path.clone(),
+            };
+            let valid = rest
+                .split_once(", expected ")
+                .map(|(_, v)| v.replace("one of ", ""))
+                .unwrap_or_default();
+            return self.invalid(
+                &key,
+                format!("{key} = \"{given}\": unknown variant; valid: {valid}"),
+            );
+        }
+        if let Some(rest) = msg.strip_prefix("invalid type: ") {
+            let key = if path.is_empty() {
+                "(top level)".into()
+            } else {
+                path
+            };
+            return self.invalid(&key, format!("{key}: wrong type: {rest}"));
+        }
+        let key = if path.is_empty() {
+            "(top level)".into()
+        } else {
+            path
+        };
+        self.invalid(&key, format!("{key}: {msg}"))
+    }
+}
+
+/// The tag key of the sections that are tagged enums.
+fn tag_key(section: &str) -> Option<&'static str> {
+    match section {
+        "gas" => Some("model"),
+        "boundary" => Some("kind"),
+        "structure.fe" => Some("mesh"),
+        _ => None,
+    }
+}
+
+fn line_of_offset(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
