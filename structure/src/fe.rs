@@ -139,11 +139,12 @@ impl FeModel {
         let nw = mesh.wetted.len();
         let mut load = Vec::new();
         let mut wet_area = vec![0.0; nw];
+        let edge_normals = mesh.edge_normals();
         for kk in 0..nw - 1 {
             let (a, b) = (mesh.wetted[kk], mesh.wetted[kk + 1]);
             let (ra, rb) = (mesh.r[a], mesh.r[b]);
             let len = (rb - ra).hypot(mesh.z[b] - mesh.z[a]);
-            let n = mesh.edge_normal(kk);
+            let n = edge_normals[kk];
             // integral N_a N_j r ds for j = a, b
             let caa = len * (ra / 4.0 + rb / 12.0);
             let cab = len * (ra + rb) / 12.0;

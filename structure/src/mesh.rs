@@ -154,7 +154,7 @@ impl Mesh {
         Ok(())
     }
 
-    /// Element that has (a, b) as one of its edges.
+    /// Element that has (a, b) as one of its edges (linear search; see [`Mesh::wetted_edge_elements`]).
     pub fn edge_element(&self, a: usize, b: usize) -> Option<usize> {
         self.elements.iter().position(|c| {
             (0..4).any(|k| {
@@ -164,13 +164,35 @@ impl Mesh {
         })
     }
 
-    /// Outward unit normal (out of the structure, into the fluid) of wetted edge k (nodes k, k+1).
-    pub fn edge_normal(&self, k: usize) -> [f64; 2] {
+    /// For each wetted edge k (nodes k, k+1), the element it belongs to; None if not an edge.
+    pub fn wetted_edge_elements(&self) -> Vec<Option<usize>> {
+        let mut map = std::collections::HashMap::with_capacity(4 * self.elements.len());
+        for (e, c) in self.elements.iter().enumerate() {
+            for k in 0..4 {
+                let (p, q) = (c[k], c[(k + 1) % 4]);
+                map.entry((p.min(q), p.max(q))).or_insert(e);
+            }
+        }
+        self.wetted
+            .windows(2)
+            .map(|w| map.get(&(w[0].min(w[1]), w[0].max(w[1]))).copied())
+            .collect()
+    }
+
+    /// Outward unit normals (out of the structure, into the fluid) of all wetted edges.
+    pub fn edge_normals(&self) -> Vec<[f64; 2]> {
+        self.wetted_edge_elements()
+            .iter()
+            .enumerate()
+            .map(|(k, e)| self.edge_normal_in(k, e.expect("validated mesh")))
+            .collect()
+    }
+
+    fn edge_normal_in(&self, k: usize, e: usize) -> [f64; 2] {
         let (a, b) = (self.wetted[k], self.wetted[k + 1]);
         let (dr, dz) = (self.r[b] - self.r[a], self.z[b] - self.z[a]);
         let len = dr.hypot(dz);
         let mut nrm = [dz / len, -dr / len];
-        let e = self.edge_element(a, b).expect("validated");
         let c = self.elements[e];
         let cr: f64 = c.iter().map(|&v| self.r[v]).sum::<f64>() / 4.0;
         let cz: f64 = c.iter().map(|&v| self.z[v]).sum::<f64>() / 4.0;
@@ -187,10 +209,11 @@ impl Mesh {
     pub fn node_normals(&self) -> Vec<[f64; 2]> {
         let nw = self.wetted.len();
         let mut acc = vec![[0.0; 2]; nw];
+        let en = self.edge_normals();
         for k in 0..nw - 1 {
             let (a, b) = (self.wetted[k], self.wetted[k + 1]);
             let len = (self.r[b] - self.r[a]).hypot(self.z[b] - self.z[a]);
-            let n = self.edge_normal(k);
+            let n = en[k];
             for j in [k, k + 1] {
                 acc[j][0] += len * n[0];
                 acc[j][1] += len * n[1];
