@@ -33,9 +33,10 @@
 //!   PHYSICS.md section 7 has a file in `scenes/`.
 //! - Line numbers come from the spans of the original text; a value set by `--set` has no line and the
 //!   message names the override instead.
-//! - Inside the tagged sections (`[gas]`, `[boundary]`, `[structure.fe]`) a wrong *type* is reported at
-//!   the section (serde buffers tagged enums, so the inner key is not tracked); unknown and missing keys
-//!   there are still named exactly.
+//! - Inside the tagged sections (`[gas]`, `[boundary]`, `[structure.fe]`) serde buffers the section and
+//!   reports a wrong *type* at the section; the key is then found as the one key holding the offending
+//!   value (if two keys hold the same wrong value, the section is named).
+//! - `scene/schema.toml` is the whole schema as one commented example (loaded by a test).
 //!
 //! # Validation
 //! Beyond serde's unknown key / wrong type / missing key / unknown variant: positive densities,
@@ -111,8 +112,9 @@ pub fn from_str_with_overrides(
         doc: doc.get_ref(),
         overrides: &applied,
     };
-    let scene: Scene = serde_path_to_error::deserialize(toml::Value::Table(table))
-        .map_err(|e| ctx.serde_error(&e))?;
+    let tree = toml::Value::Table(table);
+    let scene: Scene =
+        serde_path_to_error::deserialize(tree.clone()).map_err(|e| ctx.serde_error(&e, &tree))?;
     validate::validate(&scene, &ctx)?;
     Ok(scene)
 }
@@ -322,9 +324,13 @@ impl Ctx<'_> {
     }
 
     /// Turns a serde error (with its path) into a message that names the full key.
-    fn serde_error(&self, e: &serde_path_to_error::Error<toml::de::Error>) -> SceneError {
+    fn serde_error(
+        &self,
+        e: &serde_path_to_error::Error<toml::de::Error>,
+        tree: &toml::Value,
+    ) -> SceneError {
         let path = e.path().to_string();
-        let path = if path == "." { String::new() } else { path };
+        let mut path = if path == "." { String::new() } else { path };
         let msg = e.inner().message().trim().to_string();
         let join = |k: &str| {
             if path.is_empty() {
@@ -392,6 +398,18 @@ impl Ctx<'_> {
             );
         }
         if let Some(rest) = msg.strip_prefix("invalid type: ") {
+            // Inside a tagged section serde reports the section only: find the one key in it that
+            // holds the offending value.
+            if tag_key(&path).is_some() {
+                let found = rest.split_once(", expected ").map_or(rest, |(f, _)| f);
+                let mut hits = Vec::new();
+                if let Some(section) = lookup(tree, &path) {
+                    find_value(section, found, &path, &mut hits);
+                }
+                if let [only] = hits.as_slice() {
+                    path = only.clone();
+                }
+            }
             let key = if path.is_empty() {
                 "(top level)".into()
             } else {
@@ -405,6 +423,40 @@ impl Ctx<'_> {
             path
         };
         self.invalid(&key, format!("{key}: {msg}"))
+    }
+}
+
+/// The value at a dotted path without indices.
+fn lookup<'v>(tree: &'v toml::Value, path: &str) -> Option<&'v toml::Value> {
+    path.split('.').try_fold(tree, |v, k| v.get(k))
+}
+
+/// Paths below `at` whose value serde would describe as `found` (`string "x"`, `integer `5``, ...).
+fn find_value(v: &toml::Value, found: &str, at: &str, hits: &mut Vec<String>) {
+    let described = match v {
+        toml::Value::String(s) => format!("string {s:?}"),
+        toml::Value::Integer(i) => format!("integer `{i}`"),
+        toml::Value::Float(f) if f.is_finite() && f.fract() == 0.0 => {
+            format!("floating point `{f}.0`")
+        }
+        toml::Value::Float(f) => format!("floating point `{f}`"),
+        toml::Value::Boolean(b) => format!("boolean `{b}`"),
+        toml::Value::Datetime(_) => String::new(),
+        toml::Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                find_value(x, found, &format!("{at}[{i}]"), hits);
+            }
+            "sequence".into()
+        }
+        toml::Value::Table(t) => {
+            for (k, x) in t {
+                find_value(x, found, &format!("{at}.{k}"), hits);
+            }
+            "map".into()
+        }
+    };
+    if described == found {
+        hits.push(at.to_string());
     }
 }
 

@@ -130,8 +130,9 @@ fn bubble_and_gas(s: &Scene, ctx: &Ctx<'_>) -> R {
                 "bubble.start",
                 format!(
                     "bubble.start = \"energy\": the energy integral gives R0dot^2 = {} < 0 for r0 = {}, \
-                     r_max = {} and these gas data (the bubble cannot reach r_max); use start = \"rest\" \
-                     or consistent gas data",
+                     r_max = {} and these gas data (the gas alone would drive the bubble past r_max, \
+                     so no initial velocity makes it stop there); use start = \"rest\", a smaller \
+                     gas.p_g0 or a larger bubble.r_max",
                     num(rdot2),
                     num(b.r0),
                     num(b.r_max)

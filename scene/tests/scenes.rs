@@ -436,6 +436,18 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "missing",
         ),
         (
+            "wrong type inside a tagged section",
+            m("p_g0 = 1.5", "p_g0 = \"high\""),
+            "gas.p_g0",
+            "wrong type: string \"high\", expected f64",
+        ),
+        (
+            "wrong type in an array of tables",
+            p("thickness = 0.25", "thickness = true"),
+            "structure.fe.layers[1].thickness",
+            "wrong type",
+        ),
+        (
             "unknown variant",
             m("start = \"energy\"", "start = \"explode\""),
             "bubble.start",
@@ -631,9 +643,9 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
         ),
         (
             "energy start that cannot grow",
-            m("p_g0 = 1.5", "p_g0 = 1.0e-9").replace("r0 = 0.4", "r0 = 0.999"),
-            "",
-            "",
+            m("p_g0 = 1.5", "p_g0 = 100.0"),
+            "bubble.start",
+            "R0dot^2 = -",
         ),
         (
             "descending profile times",
@@ -741,4 +753,29 @@ fn summary_names_participants_and_sizes() {
     assert!(s.contains("gravity on (Fr = 206"), "{s}");
     assert!(s.contains("60 elements, 122 nodes"), "{s}");
     assert!(s.contains("density 63.9697)"), "{s}");
+}
+
+#[test]
+fn the_commented_schema_example_loads() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("schema.toml");
+    let s = scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.case.name, "schema_example");
+    assert_eq!(s.froude(), None);
+    let again = scene::from_str(&s.to_toml_string(), "again").unwrap();
+    assert_eq!(s, again);
+    // The commented-out alternatives are valid too.
+    let text = std::fs::read_to_string(&path).unwrap();
+    let s = scene::from_str_with_overrides(
+        &text,
+        "schema.toml",
+        &["gas={model=\"polytropic\", p_g0=1.5, gamma=1.25}".into()],
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        s.gas,
+        Gas::Polytropic {
+            p_g0: 1.5,
+            gamma: 1.25
+        }
+    );
 }
