@@ -368,10 +368,14 @@ impl Ctx<'_> {
             } else {
                 valid.join(", ")
             };
+            let variant = tag_key(parent).and_then(|tag| {
+                let v = lookup(tree, &format!("{parent}.{tag}"))?.as_str()?;
+                Some(format!(" for {tag} = \"{v}\""))
+            });
             let here = if parent.is_empty() {
                 "at the top level".to_string()
             } else {
-                format!("in [{parent}]")
+                format!("in [{parent}]{}", variant.unwrap_or_default())
             };
             return self.invalid(
                 &key,
@@ -380,6 +384,9 @@ impl Ctx<'_> {
         }
         if let Some(rest) = msg.strip_prefix("missing field ") {
             let key = join(&quoted(rest).unwrap_or_default());
+            if path.is_empty() {
+                return self.invalid(&key, format!("{key}: required section [{key}] is missing"));
+            }
             return self.invalid(&key, format!("{key}: required key is missing"));
         }
         if let Some(rest) = msg.strip_prefix("unknown variant ") {
@@ -415,15 +422,33 @@ impl Ctx<'_> {
             } else {
                 path
             };
-            return self.invalid(&key, format!("{key}: wrong type: {rest}"));
+            return self.invalid(&key, format!("{key}: wrong type: {}", plain(rest)));
         }
         let key = if path.is_empty() {
             "(top level)".into()
         } else {
             path
         };
-        self.invalid(&key, format!("{key}: {msg}"))
+        self.invalid(&key, format!("{key}: {}", plain(&msg)))
     }
+}
+
+/// Serde's Rust type names in words.
+fn plain(msg: &str) -> String {
+    let mut out = msg.to_string();
+    for (rust, words) in [
+        ("expected usize", "expected a non-negative integer"),
+        ("expected u64", "expected a non-negative integer"),
+        ("expected u32", "expected a non-negative integer"),
+        ("expected u8", "expected a small non-negative integer"),
+        ("expected f64", "expected a number"),
+        ("expected a boolean", "expected true or false"),
+    ] {
+        if let Some(head) = out.strip_suffix(rust) {
+            out = format!("{head}{words}");
+        }
+    }
+    out
 }
 
 /// The value at a dotted path without indices.

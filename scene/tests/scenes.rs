@@ -439,7 +439,7 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "wrong type inside a tagged section",
             m("p_g0 = 1.5", "p_g0 = \"high\""),
             "gas.p_g0",
-            "wrong type: string \"high\", expected f64",
+            "wrong type: string \"high\", expected a number",
         ),
         (
             "wrong type in an array of tables",
@@ -584,7 +584,7 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "shell mesh on a patch",
             p("mesh = \"layered_wall\"", "mesh = \"spherical_shell\""),
             "structure.fe",
-            "",
+            "for mesh = \"spherical_shell\"",
         ),
         (
             "shell with density and mass ratio",
@@ -615,7 +615,7 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "gas key under vapour",
             m("model = \"polytropic\"", "model = \"vapour\"\np_v = 0.0"),
             "gas.",
-            "unknown key; valid keys in [gas]: model, p_v",
+            "unknown key; valid keys in [gas] for model = \"vapour\": model, p_v",
         ),
         (
             "gravity on without Froude number",
@@ -657,7 +657,7 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "negative step count",
             format!("{MINIMAL}\n[time]\nmax_steps = -1\n"),
             "time.max_steps",
-            "",
+            "expected a non-negative integer",
         ),
     ];
     assert!(cases.len() >= 12);
@@ -673,6 +673,7 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             Err(e) => e,
         };
         let msg = e.to_string();
+        println!("{what}: {msg}");
         assert_eq!(e.exit_code(), 2);
         assert!(
             e.key().is_some_and(|k| k.starts_with(key)),
