@@ -124,6 +124,18 @@ impl MembraneModel {
         self.integ.stats()
     }
 
+    /// Static deflection `w` (nodes 0..n-1) under absolute pressures `p` at the n + 1 interface
+    /// nodes, relative to the preload: `K w = -(p - p_inf) a`. Needs K > 0 or T > 0.
+    pub fn static_response(&self, p: &[f64]) -> Result<Vec<f64>, StructureError> {
+        check_len("p", p.len(), self.r.len())?;
+        let mut f = vec![0.0; self.params.n];
+        Self::load(&self.area, self.p_inf, p, &mut f);
+        let mut k = self.integ.k().clone();
+        k.factor_ldlt(true, "membrane static stiffness")?;
+        k.solve_in_place(&mut f);
+        Ok(f)
+    }
+
     fn load(area: &[f64], p_inf: f64, p: &[f64], out: &mut [f64]) {
         for i in 0..out.len() {
             out[i] = -(p[i] - p_inf) * area[i];
