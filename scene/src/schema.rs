@@ -115,7 +115,9 @@ pub enum Gas {
     },
 }
 
-/// `[gravity]`: PHYSICS.md section 2, `Fr = p_inf / (rho g r_max)`.
+/// `[gravity]`: PHYSICS.md section 2, `Fr = p_inf / (rho g r_max)`; g acts in -z, so buoyancy lifts the
+/// bubble. Only the bubble's dynamic condition sees gravity: the hydrostatic variation of the pressure
+/// along a structure is not applied (uniform preload `p_inf`, PHYSICS.md section 5).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Gravity {

@@ -780,3 +780,41 @@ fn the_commented_schema_example_loads() {
         }
     );
 }
+
+/// Every key of every scene can be addressed by `--set` (ARCHITECTURE.md section 5): setting each
+/// leaf of the effective scene to its own value gives the same scene back.
+#[test]
+fn every_key_of_every_scene_is_reachable_by_set() {
+    fn leaves(v: &toml::Value, at: &str, out: &mut Vec<String>) {
+        match v {
+            toml::Value::Table(t) => {
+                for (k, x) in t {
+                    let p = if at.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{at}.{k}")
+                    };
+                    leaves(x, &p, out);
+                }
+            }
+            toml::Value::Array(a) if a.iter().all(|x| x.is_table()) && !a.is_empty() => {
+                for (i, x) in a.iter().enumerate() {
+                    leaves(x, &format!("{at}[{i}]"), out);
+                }
+            }
+            scalar_or_array => out.push(format!("{at}={scalar_or_array}")),
+        }
+    }
+    for path in scene_files() {
+        let s = scene::load(&path).unwrap();
+        let tree: toml::Value = toml::from_str(&s.to_toml_string()).unwrap();
+        let mut sets = Vec::new();
+        leaves(&tree, "", &mut sets);
+        assert!(sets.len() > 30, "{}: {sets:?}", path.display());
+        for set in &sets {
+            let again = scene::load_with_overrides(&path, std::slice::from_ref(set))
+                .unwrap_or_else(|e| panic!("--set {set}: {e}"));
+            assert_eq!(again, s, "--set {set}");
+        }
+    }
+}
