@@ -1,0 +1,515 @@
+//! The model side of the export layer: what a model provides, in plain Rust (no C types).
+//!
+//! A model describes its variables once ([`ModelDescription`]), answers get/set by value reference,
+//! initialises, steps, and hands out its state as a cloneable value and as versioned bytes. The
+//! runtime in [`crate::runtime`] does everything FMI-specific around it: the call-sequence table,
+//! null-pointer and value-reference checks, causality rules, logging and panic containment.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// FMI value reference.
+pub type ValueRef = u32;
+
+/// Base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl VarType {
+    /// Element name in modelDescription.xml.
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
+}
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+impl Causality {
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Initial {
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// A start value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    pub fn var_type(&self) -> VarType {
+        match self {
+            Value::Real(_) => VarType::Real,
+            Value::Integer(_) => VarType::Integer,
+            Value::Boolean(_) => VarType::Boolean,
+            Value::String(_) => VarType::String,
+        }
+    }
+}
+
+/// One scalar variable of the model. Arrays are scalars named `name[i]`, 1-based.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: ValueRef,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub start: Option<Value>,
+    pub description: String,
+    pub unit: Option<String>,
+    /// Output dependencies (value references of inputs this output depends on directly);
+    /// `None` means "unknown, depends on everything" and is written without the attribute.
+    pub dependencies: Option<Vec<ValueRef>>,
+}
+
+impl Variable {
+    fn new(name: &str, vr: ValueRef, ty: VarType, causality: Causality, var: Variability) -> Self {
+        Variable {
+            name: name.to_owned(),
+            vr,
+            ty,
+            causality,
+            variability: var,
+            initial: None,
+            start: None,
+            description: String::new(),
+            unit: None,
+            dependencies: None,
+        }
+    }
+
+    /// A tunable or fixed parameter with a start value (`initial="exact"` implied).
+    pub fn parameter(name: &str, vr: ValueRef, start: Value, variability: Variability) -> Self {
+        let mut v = Variable::new(
+            name,
+            vr,
+            start.var_type(),
+            Causality::Parameter,
+            variability,
+        );
+        v.start = Some(start);
+        v
+    }
+
+    /// A calculated parameter (computed at exit of initialisation, e.g. interface node coordinates).
+    pub fn calculated_parameter(name: &str, vr: ValueRef, ty: VarType) -> Self {
+        let mut v = Variable::new(
+            name,
+            vr,
+            ty,
+            Causality::CalculatedParameter,
+            Variability::Fixed,
+        );
+        v.initial = Some(Initial::Calculated);
+        v
+    }
+
+    /// A continuous (Real) or discrete (other types) input with its start value.
+    pub fn input(name: &str, vr: ValueRef, start: Value) -> Self {
+        let var = if start.var_type() == VarType::Real {
+            Variability::Continuous
+        } else {
+            Variability::Discrete
+        };
+        let mut v = Variable::new(name, vr, start.var_type(), Causality::Input, var);
+        v.start = Some(start);
+        v
+    }
+
+    /// An output computed by the model (`initial="calculated"`, no start value).
+    pub fn output(name: &str, vr: ValueRef, ty: VarType) -> Self {
+        let var = if ty == VarType::Real {
+            Variability::Continuous
+        } else {
+            Variability::Discrete
+        };
+        let mut v = Variable::new(name, vr, ty, Causality::Output, var);
+        v.initial = Some(Initial::Calculated);
+        v.dependencies = Some(Vec::new());
+        v
+    }
+
+    pub fn with_description(mut self, d: &str) -> Self {
+        self.description = d.to_owned();
+        self
+    }
+
+    pub fn with_unit(mut self, u: &str) -> Self {
+        self.unit = Some(u.to_owned());
+        self
+    }
+
+    pub fn with_dependencies(mut self, deps: Option<Vec<ValueRef>>) -> Self {
+        self.dependencies = deps;
+        self
+    }
+
+    /// May the host set this variable at all (FMI 2.0 section 2.2.7)?
+    pub fn is_settable(&self) -> bool {
+        matches!(self.causality, Causality::Parameter | Causality::Input)
+            && self.variability != Variability::Constant
+    }
+}
+
+/// A unit declared in `UnitDefinitions` (a name only: our quantities are dimensionless or SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unit {
+    pub name: String,
+}
+
+/// The default experiment of the modelDescription.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+    pub tolerance: Option<f64>,
+}
+
+/// Everything needed to write modelDescription.xml and to run the checks of the runtime.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelDescription {
+    pub model_name: String,
+    pub model_identifier: String,
+    pub description: String,
+    pub generation_tool: String,
+    pub version: String,
+    pub can_interpolate_inputs: bool,
+    /// Model-defined log categories (name, description), in addition to the standard ones.
+    pub log_categories: Vec<(String, String)>,
+    pub default_experiment: DefaultExperiment,
+    pub variables: Vec<Variable>,
+}
+
+impl ModelDescription {
+    /// The standard categories every FMU of the project declares, before the model's own.
+    pub const STANDARD_LOG_CATEGORIES: [(&'static str, &'static str); 5] = [
+        ("logStatusError", "Errors (always reported)"),
+        ("logStatusWarning", "Warnings"),
+        ("logStatusDiscard", "Steps the model could not complete"),
+        ("logStatusFatal", "Fatal errors: the instance is unusable"),
+        ("logAll", "Everything, including per-call tracing"),
+    ];
+
+    /// All declared log categories: standard ones first, then the model's.
+    pub fn all_log_categories(&self) -> Vec<(String, String)> {
+        let mut v: Vec<(String, String)> = Self::STANDARD_LOG_CATEGORIES
+            .iter()
+            .map(|(a, b)| (a.to_string(), b.to_string()))
+            .collect();
+        v.extend(self.log_categories.iter().cloned());
+        v
+    }
+
+    /// Units used by any variable, deduplicated in order of first use.
+    pub fn units(&self) -> Vec<Unit> {
+        let mut out: Vec<Unit> = Vec::new();
+        for v in &self.variables {
+            if let Some(u) = &v.unit {
+                if !out.iter().any(|x| &x.name == u) {
+                    out.push(Unit { name: u.clone() });
+                }
+            }
+        }
+        out
+    }
+
+    /// A deterministic GUID: a 128-bit FNV-1a hash of everything that defines the interface
+    /// (identifier, variables and their attributes), formatted as `{8-4-4-4-12}`. Two builds of the
+    /// same scene give the same GUID; a change of the variable table changes it.
+    pub fn guid(&self) -> String {
+        let mut h = Fnv128::new();
+        h.write(self.model_identifier.as_bytes());
+        h.write(self.version.as_bytes());
+        h.write(&[self.can_interpolate_inputs as u8]);
+        for v in &self.variables {
+            h.write(v.name.as_bytes());
+            h.write(&v.vr.to_le_bytes());
+            h.write(v.ty.xml_name().as_bytes());
+            h.write(v.causality.xml_name().as_bytes());
+            h.write(v.variability.xml_name().as_bytes());
+            if let Some(s) = &v.start {
+                h.write(format!("{s:?}").as_bytes());
+            }
+        }
+        let x = h.finish();
+        let hex = format!("{x:032x}");
+        format!(
+            "{{{}-{}-{}-{}-{}}}",
+            &hex[0..8],
+            &hex[8..12],
+            &hex[12..16],
+            &hex[16..20],
+            &hex[20..32]
+        )
+    }
+
+    pub fn variable(&self, vr: ValueRef, ty: VarType) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.vr == vr && v.ty == ty)
+    }
+
+    /// Check the table for mistakes a host would reject (duplicate names or value references,
+    /// inputs without start values, outputs with start values).
+    pub fn check(&self) -> Result<(), ModelError> {
+        let mut names = std::collections::HashSet::new();
+        let mut vrs = std::collections::HashSet::new();
+        for v in &self.variables {
+            if !names.insert(v.name.as_str()) {
+                return Err(ModelError::new(format!(
+                    "duplicate variable name {}",
+                    v.name
+                )));
+            }
+            if !vrs.insert((v.vr, v.ty)) {
+                return Err(ModelError::new(format!(
+                    "duplicate value reference {} for {:?} ({})",
+                    v.vr, v.ty, v.name
+                )));
+            }
+            let needs_start = matches!(v.causality, Causality::Parameter | Causality::Input);
+            if needs_start != v.start.is_some() {
+                return Err(ModelError::new(format!(
+                    "{}: parameters and inputs need a start value, calculated variables must not have one",
+                    v.name
+                )));
+            }
+            if let Some(s) = &v.start {
+                if s.var_type() != v.ty {
+                    return Err(ModelError::new(format!(
+                        "{}: start value of the wrong type",
+                        v.name
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// 128-bit FNV-1a (no dependency, stable across platforms).
+struct Fnv128(u128);
+
+impl Fnv128 {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    fn new() -> Self {
+        Fnv128(Self::OFFSET)
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 ^= b as u128;
+            self.0 = self.0.wrapping_mul(Self::PRIME);
+        }
+        // Separator so that ("ab","c") and ("a","bc") differ.
+        self.0 ^= 0xff;
+        self.0 = self.0.wrapping_mul(Self::PRIME);
+    }
+    fn finish(&self) -> u128 {
+        self.0
+    }
+}
+
+/// An error a model reports; the runtime logs the message and returns fmi2Error.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelError {
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn new(message: impl Into<String>) -> Self {
+        ModelError {
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// How a step ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// The step reached `t + h`.
+    Complete,
+    /// The model cannot continue (e.g. the bubble collapsed or its surface became invalid). The
+    /// state stays at `last_time`; the runtime returns fmi2Discard and reports terminated.
+    Discard { last_time: f64, reason: String },
+}
+
+/// Severity of a log message sent by a model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LogLevel {
+    Info,
+    Warning,
+    Error,
+}
+
+/// Where a model sends its messages; the runtime implements it on top of the host's callback and
+/// the categories the host enabled. Models never see C types.
+pub trait Log {
+    /// Log `message` in `category` (one of the declared categories).
+    fn log(&self, level: LogLevel, category: &str, message: &str);
+    /// Is the category enabled? (lets a model skip formatting expensive messages)
+    fn enabled(&self, category: &str) -> bool;
+}
+
+/// A logger that drops everything (for in-process use of a model).
+pub struct NullLog;
+
+impl Log for NullLog {
+    fn log(&self, _: LogLevel, _: &str, _: &str) {}
+    fn enabled(&self, _: &str) -> bool {
+        false
+    }
+}
+
+/// What the runtime gives a model at instantiation.
+pub struct InstantiateContext<'a> {
+    pub instance_name: &'a str,
+    /// The FMU's `resources/` folder, decoded from the resource location URI.
+    pub resources: Option<PathBuf>,
+    pub description: &'a ModelDescription,
+}
+
+/// The model trait. Everything is plain Rust; the runtime checks value references, types,
+/// causality and the call sequence before calling in, so a model only sees valid requests
+/// (value references it declared, with the declared type, at a legal moment).
+pub trait Model: Sized + Send + 'static {
+    /// A snapshot of everything that evolves in time (cheap to clone: FMU state and rollback).
+    type State: Clone + Send + 'static;
+    /// Version of the serialised state format; bytes of another version are rejected.
+    const STATE_FORMAT_VERSION: u32;
+
+    /// The variable table for the FMU whose resources are in `resources` (the packed scene).
+    /// Called by the packer (to write modelDescription.xml) and at instantiation (GUID check).
+    fn describe(resources: Option<&Path>) -> Result<ModelDescription, ModelError>;
+
+    fn instantiate(ctx: InstantiateContext<'_>) -> Result<Self, ModelError>;
+
+    fn get_real(&self, vr: ValueRef) -> Result<f64, ModelError>;
+    fn set_real(&mut self, vr: ValueRef, value: f64) -> Result<(), ModelError>;
+    fn get_integer(&self, vr: ValueRef) -> Result<i32, ModelError> {
+        Err(ModelError::new(format!("no Integer variable {vr}")))
+    }
+    fn set_integer(&mut self, vr: ValueRef, _value: i32) -> Result<(), ModelError> {
+        Err(ModelError::new(format!("no Integer variable {vr}")))
+    }
+    fn get_boolean(&self, vr: ValueRef) -> Result<bool, ModelError> {
+        Err(ModelError::new(format!("no Boolean variable {vr}")))
+    }
+    fn set_boolean(&mut self, vr: ValueRef, _value: bool) -> Result<(), ModelError> {
+        Err(ModelError::new(format!("no Boolean variable {vr}")))
+    }
+    fn get_string(&self, vr: ValueRef) -> Result<String, ModelError> {
+        Err(ModelError::new(format!("no String variable {vr}")))
+    }
+    fn set_string(&mut self, vr: ValueRef, _value: &str) -> Result<(), ModelError> {
+        Err(ModelError::new(format!("no String variable {vr}")))
+    }
+    /// Derivative of order `order` (>= 1) of a Real input, valid from the current time on.
+    /// Only called when the description declares `can_interpolate_inputs`.
+    fn set_real_input_derivative(
+        &mut self,
+        vr: ValueRef,
+        order: i32,
+        _value: f64,
+    ) -> Result<(), ModelError> {
+        Err(ModelError::new(format!(
+            "input derivatives of order {order} are not supported (vr {vr})"
+        )))
+    }
+
+    fn setup_experiment(&mut self, _start: f64, _stop: Option<f64>, _tolerance: Option<f64>) {}
+    fn enter_initialization_mode(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
+        Ok(())
+    }
+    /// Compute the initial state from the parameters set so far (FMI.md: parameters may be set
+    /// before or inside Initialization Mode).
+    fn exit_initialization_mode(&mut self, log: &dyn Log) -> Result<(), ModelError>;
+    fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError>;
+    /// Back to the state right after instantiation (parameters at their start values).
+    fn reset(&mut self) -> Result<(), ModelError>;
+    /// The model's current time.
+    fn time(&self) -> f64;
+
+    fn get_state(&self) -> Self::State;
+    fn set_state(&mut self, state: &Self::State);
+    fn serialize_state(state: &Self::State) -> Vec<u8>;
+    fn deserialize_state(bytes: &[u8]) -> Result<Self::State, ModelError>;
+}

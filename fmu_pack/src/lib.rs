@@ -1,0 +1,152 @@
+//! Packing of FMUs: build the `cdylib` of an FMU crate in release mode, then lay out
+//! `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so`, `resources/` and
+//! `documentation/` in a zip (ARCHITECTURE.md section 1). Used by `bubble-cosim pack` and by the
+//! tests that load FMUs.
+#![forbid(unsafe_code)]
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+#[derive(Debug, thiserror::Error)]
+pub enum PackError {
+    #[error("building {krate} failed: {detail}")]
+    Build { krate: String, detail: String },
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("writing the zip {path}: {source}")]
+    Zip {
+        path: PathBuf,
+        #[source]
+        source: zip::result::ZipError,
+    },
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> PackError + '_ {
+    move |source| PackError::Io {
+        path: path.to_owned(),
+        source,
+    }
+}
+
+/// The workspace root (this crate lives one level below it).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("fmu_pack sits inside the workspace")
+        .to_owned()
+}
+
+/// The cargo target directory: `CARGO_TARGET_DIR` or `<workspace>/target`.
+pub fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| workspace_root().join("target"))
+}
+
+/// Build `krate` (a cdylib crate of the workspace) in release mode and return the path of
+/// `lib<krate>.so`. Cargo makes this a no-op when nothing changed.
+pub fn build_cdylib(krate: &str) -> Result<PathBuf, PackError> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let out = Command::new(cargo)
+        .current_dir(workspace_root())
+        .args(["build", "--release", "--quiet", "-p", krate])
+        .env("CARGO_TARGET_DIR", target_dir())
+        .output()
+        .map_err(|e| PackError::Build {
+            krate: krate.into(),
+            detail: e.to_string(),
+        })?;
+    if !out.status.success() {
+        return Err(PackError::Build {
+            krate: krate.into(),
+            detail: String::from_utf8_lossy(&out.stderr).into_owned(),
+        });
+    }
+    let lib = target_dir().join("release").join(format!("lib{krate}.so"));
+    if !lib.exists() {
+        return Err(PackError::Build {
+            krate: krate.into(),
+            detail: format!("{} was not produced", lib.display()),
+        });
+    }
+    Ok(lib)
+}
+
+/// What goes into one FMU.
+pub struct FmuSpec<'a> {
+    pub model_identifier: &'a str,
+    /// The built shared library (renamed to `<modelIdentifier>.so` inside the FMU).
+    pub library: &'a Path,
+    pub model_description_xml: &'a str,
+    /// Files under `resources/`: (relative path, contents).
+    pub resources: Vec<(String, Vec<u8>)>,
+    /// `documentation/index.html`.
+    pub documentation_html: String,
+}
+
+/// Write the FMU to `out` (the parent folder is created).
+pub fn write_fmu(spec: &FmuSpec<'_>, out: &Path) -> Result<(), PackError> {
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+    }
+    let file = std::fs::File::create(out).map_err(io(out))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let zerr = |source| PackError::Zip {
+        path: out.to_owned(),
+        source,
+    };
+    let lib = std::fs::read(spec.library).map_err(io(spec.library))?;
+    let mut entries: Vec<(String, &[u8])> = vec![
+        (
+            "modelDescription.xml".into(),
+            spec.model_description_xml.as_bytes(),
+        ),
+        (
+            format!("binaries/linux64/{}.so", spec.model_identifier),
+            lib.as_slice(),
+        ),
+        (
+            "documentation/index.html".into(),
+            spec.documentation_html.as_bytes(),
+        ),
+    ];
+    for (p, data) in &spec.resources {
+        entries.push((format!("resources/{p}"), data.as_slice()));
+    }
+    for (name, data) in entries {
+        zip.start_file(name, opts).map_err(zerr)?;
+        zip.write_all(data).map_err(io(out))?;
+    }
+    zip.finish().map_err(zerr)?;
+    Ok(())
+}
+
+/// A minimal HTML page around a plain-text description (equations, variables).
+pub fn documentation_page(title: &str, body_text: &str) -> String {
+    let esc = body_text
+        .replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;");
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{title}</title></head>\n<body><h1>{title}</h1>\n<pre>{esc}</pre>\n</body></html>\n"
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn documentation_escapes() {
+        let p = documentation_page("t", "a < b & c");
+        assert!(p.contains("a &lt; b &amp; c"));
+    }
+}

@@ -1,0 +1,323 @@
+//! A deliberately thin FMI 2.0 host over the raw fmi-sys bindings, so tests can make every call a
+//! real host could make, including wrong ones (null pointers, wrong order, unknown value
+//! references), and see the status and the log line. Log messages of all instances are captured
+//! through the `log` crate (fmi-sys's C logger forwards to it).
+
+use fmi_sys::fmi2::*;
+use std::ffi::{CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, Once};
+
+pub use fmi_sys::fmi2;
+
+static LOG: Mutex<Vec<String>> = Mutex::new(Vec::new());
+static INIT: Once = Once::new();
+
+struct Capture;
+
+impl log::Log for Capture {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, r: &log::Record) {
+        LOG.lock()
+            .unwrap()
+            .push(format!("[{}] {}: {}", r.level(), r.target(), r.args()));
+    }
+    fn flush(&self) {}
+}
+
+/// Install the capturing logger (idempotent).
+pub fn init_logging() {
+    INIT.call_once(|| {
+        log::set_logger(&Capture).expect("no other logger in tests");
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+}
+
+/// All captured log lines so far, and clear them.
+pub fn take_log() -> Vec<String> {
+    std::mem::take(&mut *LOG.lock().unwrap())
+}
+
+/// Does any captured line contain `needle`?
+pub fn log_contains(needle: &str) -> bool {
+    LOG.lock().unwrap().iter().any(|l| l.contains(needle))
+}
+
+/// Pack the oscillator test FMU into `dir` and return the unpacked folder of the FMU (the .fmu
+/// is written too, for fmpy).
+pub fn pack_oscillator(dir: &Path) -> PathBuf {
+    let lib = fmu_pack::build_cdylib("oscillator_fmu").expect("build oscillator_fmu");
+    let desc = <oscillator::Oscillator as fmi2_slave::Model>::describe(None).unwrap();
+    let xml = fmi2_slave::description::to_xml(&desc);
+    let fmu = dir.join("oscillator.fmu");
+    fmu_pack::write_fmu(
+        &fmu_pack::FmuSpec {
+            model_identifier: "oscillator",
+            library: &lib,
+            model_description_xml: &xml,
+            resources: vec![("readme.txt".into(), b"test model".to_vec())],
+            documentation_html: fmu_pack::documentation_page(
+                "oscillator",
+                "m x'' + c x' + k x = F",
+            ),
+        },
+        &fmu,
+    )
+    .expect("pack");
+    let unpacked = dir.join("oscillator");
+    unzip(&fmu, &unpacked);
+    unpacked
+}
+
+/// Extract a zip into `dir`.
+pub fn unzip(zip_path: &Path, dir: &Path) {
+    let f = std::fs::File::open(zip_path).unwrap();
+    let mut z = zip::ZipArchive::new(f).unwrap();
+    z.extract(dir).unwrap();
+}
+
+/// A loaded FMU library.
+pub struct Library {
+    pub b: Fmi2Binding,
+    pub guid: String,
+    pub resources_uri: String,
+}
+
+impl Library {
+    /// Load `binaries/linux64/<id>.so` of an unpacked FMU; the GUID is read from its
+    /// modelDescription.xml.
+    pub fn load(unpacked: &Path, id: &str) -> Library {
+        init_logging();
+        let so = unpacked.join("binaries/linux64").join(format!("{id}.so"));
+        // SAFETY: loading our own FMU library; its initialisers are Rust's (none with side effects).
+        let b = unsafe { Fmi2Binding::new(&so) }.expect("load the FMU library");
+        let md = std::fs::read_to_string(unpacked.join("modelDescription.xml")).unwrap();
+        let g = md
+            .split("guid=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .to_owned();
+        Library {
+            b,
+            guid: g,
+            resources_uri: format!("file://{}", unpacked.join("resources").display()),
+        }
+    }
+
+    /// fmi2Instantiate with the capturing logger; null on failure.
+    pub fn instantiate_raw(
+        &self,
+        name: &str,
+        guid: &str,
+        uri: &str,
+        ty: fmi2Type,
+    ) -> fmi2Component {
+        let cbs = Box::leak(Box::new(fmi2CallbackFunctions {
+            logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        }));
+        let n = CString::new(name).unwrap();
+        let g = CString::new(guid).unwrap();
+        let u = CString::new(uri).unwrap();
+        // SAFETY: all pointers valid for the call; the callbacks struct is leaked (lives forever).
+        unsafe {
+            self.b
+                .fmi2Instantiate(n.as_ptr(), ty, g.as_ptr(), u.as_ptr(), cbs, 0, 1)
+        }
+    }
+
+    /// Instantiate with the right GUID and resources; panics on failure.
+    pub fn instance(&self, name: &str) -> Instance<'_> {
+        let c = self.instantiate_raw(
+            name,
+            &self.guid,
+            &self.resources_uri,
+            fmi2Type_fmi2CoSimulation,
+        );
+        assert!(!c.is_null(), "instantiate failed: {:?}", take_log());
+        Instance { lib: self, c }
+    }
+}
+
+/// An FMU state owned by the host (a newtype so that safe methods take it by value).
+#[derive(Debug, Clone, Copy)]
+pub struct FmuState(fmi2FMUstate);
+
+/// One instance; freed on drop.
+pub struct Instance<'a> {
+    pub lib: &'a Library,
+    pub c: fmi2Component,
+}
+
+// SAFETY: FMI instances may be used from any thread, one thread at a time.
+unsafe impl Send for Instance<'_> {}
+
+impl Instance<'_> {
+    fn b(&self) -> &Fmi2Binding {
+        &self.lib.b
+    }
+    pub fn setup(&self, start: f64) -> fmi2Status {
+        // SAFETY: valid instance.
+        unsafe { self.b().fmi2SetupExperiment(self.c, 0, 0.0, start, 0, 0.0) }
+    }
+    pub fn enter_init(&self) -> fmi2Status {
+        // SAFETY: valid instance.
+        unsafe { self.b().fmi2EnterInitializationMode(self.c) }
+    }
+    pub fn exit_init(&self) -> fmi2Status {
+        // SAFETY: valid instance.
+        unsafe { self.b().fmi2ExitInitializationMode(self.c) }
+    }
+    /// setup + enter + exit, asserting OK.
+    pub fn initialise(&self) {
+        assert_eq!(self.setup(0.0), fmi2Status_fmi2OK);
+        assert_eq!(self.enter_init(), fmi2Status_fmi2OK);
+        assert_eq!(self.exit_init(), fmi2Status_fmi2OK);
+    }
+    pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
+        // SAFETY: valid instance.
+        unsafe { self.b().fmi2DoStep(self.c, t, h, 1) }
+    }
+    pub fn get_real(&self, vr: &[u32]) -> Result<Vec<f64>, fmi2Status> {
+        let mut v = vec![0.0; vr.len()];
+        // SAFETY: arrays of matching length.
+        let s = unsafe {
+            self.b()
+                .fmi2GetReal(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr())
+        };
+        if s == fmi2Status_fmi2OK {
+            Ok(v)
+        } else {
+            Err(s)
+        }
+    }
+    pub fn set_real(&self, vr: &[u32], v: &[f64]) -> fmi2Status {
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.b()
+                .fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
+        }
+    }
+    pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> fmi2Status {
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.b()
+                .fmi2SetInteger(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
+        }
+    }
+    pub fn get_string(&self, vr: u32) -> Result<String, fmi2Status> {
+        let mut p: fmi2String = std::ptr::null();
+        // SAFETY: one value reference, one output slot.
+        let s = unsafe { self.b().fmi2GetString(self.c, &vr, 1, &mut p) };
+        if s == fmi2Status_fmi2OK {
+            // SAFETY: the FMU returns a NUL-terminated string valid until the next call.
+            Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+        } else {
+            Err(s)
+        }
+    }
+    pub fn get_state(&self) -> FmuState {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: valid out pointer.
+        assert_eq!(
+            unsafe { self.b().fmi2GetFMUstate(self.c, &mut s) },
+            fmi2Status_fmi2OK
+        );
+        FmuState(s)
+    }
+    pub fn set_state(&self, s: FmuState) -> fmi2Status {
+        // SAFETY: a state from this FMU.
+        unsafe { self.b().fmi2SetFMUstate(self.c, s.0) }
+    }
+    pub fn free_state(&self, s: FmuState) {
+        let mut s = s.0;
+        // SAFETY: a state from this FMU.
+        assert_eq!(
+            unsafe { self.b().fmi2FreeFMUstate(self.c, &mut s) },
+            fmi2Status_fmi2OK
+        );
+    }
+    pub fn serialize(&self, s: FmuState) -> Vec<u8> {
+        let s = s.0;
+        let mut n = 0usize;
+        // SAFETY: valid pointers.
+        assert_eq!(
+            unsafe { self.b().fmi2SerializedFMUstateSize(self.c, s, &mut n) },
+            fmi2Status_fmi2OK
+        );
+        let mut buf = vec![0u8; n];
+        // SAFETY: buffer of the size the FMU asked for.
+        let st = unsafe {
+            self.b()
+                .fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n)
+        };
+        assert_eq!(st, fmi2Status_fmi2OK);
+        buf
+    }
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState, fmi2Status> {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: valid buffer and out pointer.
+        let st = unsafe {
+            self.b().fmi2DeSerializeFMUstate(
+                self.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut s,
+            )
+        };
+        if st == fmi2Status_fmi2OK {
+            Ok(FmuState(s))
+        } else {
+            Err(st)
+        }
+    }
+    pub fn terminated(&self) -> Result<bool, fmi2Status> {
+        let mut v: fmi2Boolean = 0;
+        // SAFETY: valid out pointer.
+        let s = unsafe {
+            self.b()
+                .fmi2GetBooleanStatus(self.c, fmi2StatusKind_fmi2Terminated, &mut v)
+        };
+        if s == fmi2Status_fmi2OK {
+            Ok(v != 0)
+        } else {
+            Err(s)
+        }
+    }
+    pub fn last_successful_time(&self) -> Result<f64, fmi2Status> {
+        let mut v = 0.0;
+        // SAFETY: valid out pointer.
+        let s = unsafe {
+            self.b()
+                .fmi2GetRealStatus(self.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut v)
+        };
+        if s == fmi2Status_fmi2OK {
+            Ok(v)
+        } else {
+            Err(s)
+        }
+    }
+    pub fn reset(&self) -> fmi2Status {
+        // SAFETY: valid instance.
+        unsafe { self.b().fmi2Reset(self.c) }
+    }
+    pub fn terminate(&self) -> fmi2Status {
+        // SAFETY: valid instance.
+        unsafe { self.b().fmi2Terminate(self.c) }
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        // SAFETY: instance from fmi2Instantiate, freed once.
+        unsafe { self.lib.b.fmi2FreeInstance(self.c) }
+    }
+}
