@@ -135,6 +135,18 @@ impl Scene {
         summary::summary(self)
     }
 
+    /// What a run instantiates: the fluid, and the structure model the scene selects (none for rigid
+    /// boundaries).
+    pub fn participants(&self) -> Vec<Participant> {
+        let mut p = vec![Participant::Fluid];
+        match self.structure.as_ref().map(|s| s.model) {
+            Some(StructureModel::Fe) => p.push(Participant::FeStructure),
+            Some(StructureModel::Membrane) => p.push(Participant::Membrane),
+            None => {}
+        }
+        p
+    }
+
     /// True when the boundary is compliant (a structure participant exists).
     pub fn has_structure(&self) -> bool {
         self.boundary.is_compliant()

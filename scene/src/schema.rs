@@ -187,6 +187,28 @@ pub enum Boundary {
     },
 }
 
+/// A participant of the co-simulation (one FMU each, ARCHITECTURE.md section 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Participant {
+    /// The boundary-element bubble model (always present).
+    Fluid,
+    /// The axisymmetric finite-element structure.
+    FeStructure,
+    /// The spring-backed membrane structure.
+    Membrane,
+}
+
+impl Participant {
+    /// Short name, as used in the summary.
+    pub fn name(self) -> &'static str {
+        match self {
+            Participant::Fluid => "fluid",
+            Participant::FeStructure => "structure",
+            Participant::Membrane => "membrane",
+        }
+    }
+}
+
 /// Which structure model a compliant boundary uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -13,6 +13,8 @@ pub(crate) fn summary(s: &Scene) -> String {
     if !s.case.description.is_empty() {
         let _ = writeln!(w, "  {}", s.case.description.trim());
     }
+    let names: Vec<&str> = s.participants().iter().map(|p| p.name()).collect();
+    let _ = writeln!(w, "participants: {}", names.join(" + "));
     let b = &s.bubble;
     let gas = match s.gas {
         Gas::Polytropic { p_g0, gamma } => {

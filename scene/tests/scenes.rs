@@ -737,7 +737,26 @@ fn errors_carry_line_numbers() {
 
 #[test]
 fn summary_names_participants_and_sizes() {
+    use scene::Participant;
+    assert_eq!(load("rigid_wall").participants(), vec![Participant::Fluid]);
+    assert_eq!(
+        load("membrane_dz").participants(),
+        vec![Participant::Fluid, Participant::FeStructure]
+    );
+    let membrane = scene::load_with_overrides(
+        scenes_dir().join("membrane_dz.toml"),
+        &["structure.model=membrane".into()],
+    )
+    .unwrap();
+    assert_eq!(
+        membrane.participants(),
+        vec![Participant::Fluid, Participant::Membrane]
+    );
+    assert!(membrane
+        .summary()
+        .contains("participants: fluid + membrane"));
     let s = load("membrane_dz").summary();
+    assert!(s.contains("participants: fluid + structure"), "{s}");
     assert!(s.contains("bubble: 20 panels"), "{s}");
     assert!(s.contains("compliant patch"), "{s}");
     // 20 radial x (1 + 2) elements, 21 x 4 nodes.
