@@ -1,0 +1,5 @@
+#![forbid(unsafe_code)]
+//! placeholder
+pub mod elliptic;
+pub mod kernel;
+pub mod quadrature;
