@@ -67,7 +67,7 @@ impl IntegratorParams {
                 if !(beta > 0.0 && beta <= 0.5) {
                     return Err(invalid("beta", beta, "in (0, 0.5]"));
                 }
-                if !(gamma >= 0.5 && gamma <= 1.0) {
+                if !(0.5..=1.0).contains(&gamma) {
                     return Err(invalid("gamma", gamma, "in [0.5, 1]"));
                 }
                 Ok((0.0, 0.0, beta, gamma))

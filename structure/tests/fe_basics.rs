@@ -1,6 +1,7 @@
 //! Element and assembly checks on whole models (PHYSICS.md 6).
 //! Run: `cargo test -p structure --test fe_basics -- --nocapture`
 
+#![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
 use structure::*;

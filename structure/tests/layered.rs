@@ -2,6 +2,7 @@
 //! and the Duncan-Zhang FE wall against the finite-difference membrane (static and dynamic).
 //! Run: `cargo test -p structure --test layered -- --nocapture`
 
+#![allow(clippy::needless_range_loop)]
 use structure::*;
 
 #[test]

@@ -2,6 +2,7 @@
 //! P_inf = 1 and the breathing frequency in vacuum (PHYSICS.md 7 compliant_sphere, 8).
 //! Run: `cargo test -p structure --test sphere -- --nocapture`
 
+#![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
 use structure::*;
