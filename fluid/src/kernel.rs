@@ -21,7 +21,6 @@
 
 use crate::elliptic::ellip_ked_m1;
 use crate::quadrature::GaussLegendre;
-use std::f64::consts::PI;
 
 /// Ring integrals of `G` and of `grad_q G` at one source ring.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -207,6 +206,7 @@ impl PanelQuadrature {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     /// Brute-force ring integrals by the periodic trapezoid rule (spectral for smooth integrands).
     fn brute(rp: f64, zp: f64, rq: f64, zq: f64, nr: f64, nz: f64, n: usize) -> (f64, f64) {
