@@ -131,11 +131,8 @@ impl Mesh {
                 "wetted surface needs at least 2 nodes".into(),
             ));
         }
-        for k in 0..self.wetted.len() - 1 {
-            if self
-                .edge_element(self.wetted[k], self.wetted[k + 1])
-                .is_none()
-            {
+        for (k, e) in self.wetted_edge_elements().iter().enumerate() {
+            if e.is_none() {
                 return Err(StructureError::InvalidMesh(format!(
                     "wetted nodes {} and {} (positions {k}, {}) are not an element edge",
                     self.wetted[k],
