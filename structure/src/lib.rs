@@ -13,6 +13,27 @@
 //!   (`K u0 = f(P_inf)`); the FE model then takes the full absolute pressure, so `P = P_inf` keeps
 //!   it at rest. The membrane model is written for `P - P_inf` and its preloaded state is `w = 0`.
 //!
+//! # Example
+//! ```
+//! use structure::*;
+//! // the Duncan-Zhang wall as FE or as the FD membrane, behind one trait
+//! let (mesh, mats) = DzWallParams::default().mesh()?;
+//! let use_fe = true;
+//! let mut model: Box<dyn StructureSolver> = if use_fe {
+//!     Box::new(FeModel::new(mesh, mats, FeParams { integration: Integration::BBar, ..Default::default() })?)
+//! } else {
+//!     Box::new(MembraneModel::new(MembraneParams::default())?)
+//! };
+//! let p_inf = 1.0;
+//! let mut state = model.initial_state(p_inf)?;
+//! let p = vec![p_inf + 0.1; model.n_interface()];
+//! model.step(&mut state, 0.01, &p, &p)?;
+//! let mut vn = vec![0.0; model.n_interface()];
+//! model.normal_velocity(&state, &mut vn);
+//! assert!(vn[0] < 0.0); // overpressure pushes the wall away from the fluid
+//! # Ok::<(), StructureError>(())
+//! ```
+//!
 //! # Current state
 //! Supported: 4-node axisymmetric quadrilaterals (full 2x2, selective reduced, B-bar), consistent
 //! mass, skyline LDL^T with reverse Cuthill-McKee ordering, Newmark-beta and generalised-alpha with
@@ -41,7 +62,8 @@ pub use fe::{FeModel, FeParams};
 pub use material::Material;
 pub use membrane::{MembraneModel, MembraneParams};
 pub use mesh::{
-    layered_wall, shima_wall, spherical_shell, DzWallParams, EdgeCondition, Layer, Mesh,
+    layered_wall, shima_wall, sphere_density_for_m_star, spherical_shell, DzWallParams,
+    EdgeCondition, Layer, Mesh,
 };
 pub use newmark::{IntegratorParams, IntegratorStats, TimeScheme};
 

@@ -405,6 +405,31 @@ pub fn spherical_shell(
     Ok(mesh)
 }
 
+/// Shell density for a dimensionless sphere mass `M* = rho_s (R_s^3 - R_i^3) / (rho_f R_max^3)`
+/// (PHYSICS.md 7, scene `compliant_sphere`), `R_i = R_s - t_s`.
+pub fn sphere_density_for_m_star(
+    m_star: f64,
+    outer_radius: f64,
+    thickness: f64,
+    rho_f: f64,
+    r_max: f64,
+) -> Result<f64, StructureError> {
+    check_pos("m_star", m_star)?;
+    check_pos("outer_radius", outer_radius)?;
+    check_pos("thickness", thickness)?;
+    check_pos("rho_f", rho_f)?;
+    check_pos("r_max", r_max)?;
+    if !(thickness < outer_radius) {
+        return Err(invalid(
+            "thickness",
+            thickness,
+            &format!("< outer_radius = {outer_radius}"),
+        ));
+    }
+    let ri = outer_radius - thickness;
+    Ok(m_star * rho_f * r_max.powi(3) / (outer_radius.powi(3) - ri.powi(3)))
+}
+
 /// Parameters of the Duncan & Zhang spring-backed membrane as a finite-element wall
 /// (PHYSICS.md 7, scene `membrane_dz`; report Eqs. 22-27). Defaults are the report's.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -531,6 +556,14 @@ mod tests {
         .unwrap_err()
         .to_string();
         assert!(e.contains("radius") && e.contains("-1"), "{e}");
+    }
+
+    #[test]
+    fn sphere_density_from_m_star() {
+        let rho = sphere_density_for_m_star(226.0, 4.0, 0.075, 1.0, 1.0).unwrap();
+        let back = rho * (64.0 - 3.925_f64.powi(3));
+        assert!((back - 226.0).abs() < 1e-12);
+        assert!(sphere_density_for_m_star(226.0, 4.0, 5.0, 1.0, 1.0).is_err());
     }
 
     #[test]
