@@ -66,6 +66,12 @@ fn average_acceleration_conserves_energy_with_variable_step() {
 
 /// w(r = 0) at t = 2 of the DZ wall under p - p_inf = sin(3t) exp(-r^2), from rest.
 fn dz_response(scheme: TimeScheme, dt: f64) -> f64 {
+    let steps = (2.0 / dt).round() as usize;
+    dz_response_steps(scheme, &vec![dt; steps])
+}
+
+/// Same with an explicit step sequence.
+fn dz_response_steps(scheme: TimeScheme, dts: &[f64]) -> f64 {
     let (mesh, mats) = DzWallParams::default().mesh().unwrap();
     let mut m = FeModel::new(
         mesh,
@@ -85,11 +91,11 @@ fn dz_response(scheme: TimeScheme, dt: f64) -> f64 {
     let mut st = m.initial_state(1.0).unwrap();
     let mut un0 = vec![0.0; nw];
     m.normal_displacement(&st, &mut un0);
-    let steps = (2.0 / dt).round() as usize;
     let mut p0 = vec![1.0; nw];
     let mut p1 = vec![1.0; nw];
-    for k in 0..steps {
-        let t1 = (k + 1) as f64 * dt;
+    let mut t1 = 0.0;
+    for &dt in dts {
+        t1 += dt;
         for j in 0..nw {
             p1[j] = 1.0 + (3.0 * t1).sin() * shape[j];
         }
@@ -157,6 +163,26 @@ fn spectral_radius(a: [[f64; 3]; 3]) -> f64 {
         log += n.ln();
     }
     (log / k).exp()
+}
+
+#[test]
+fn second_order_convergence_with_variable_steps() {
+    // repeating pattern h * (1, 0.5, 1.5), 3 distinct step sizes (all served from the cache)
+    let scheme = TimeScheme::default();
+    let reference = dz_response(scheme, 0.1 / 128.0);
+    let mut errs = Vec::new();
+    for n in [10usize, 20, 40, 80] {
+        let h = 2.0 / (3.0 * n as f64);
+        let dts: Vec<f64> = (0..3 * n).map(|k| h * [1.0, 0.5, 1.5][k % 3]).collect();
+        errs.push((dz_response_steps(scheme, &dts) - reference).abs());
+    }
+    let orders: Vec<f64> = errs.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    let es: Vec<String> = errs.iter().map(|e| format!("{e:.3e}")).collect();
+    let os: Vec<String> = orders.iter().map(|o| format!("{o:.3}")).collect();
+    println!("FIG convergence Newmark avg, variable steps h (1, 0.5, 1.5), h = 2/(3n), n = 10, 20, 40, 80: errors [{}]; orders [{}]", es.join(", "), os.join(", "));
+    for o in &orders {
+        assert!((o - 2.0).abs() < 0.2, "{o}");
+    }
 }
 
 #[test]
