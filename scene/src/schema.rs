@@ -493,12 +493,12 @@ impl Default for Time {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Scheme {
-    /// Staggered Gauss-Seidel, fluid first (default).
+    /// Staggered Gauss-Seidel, structure first with the pressure lagged one step: the report's
+    /// scheme (ARCHITECTURE.md section 4), the default.
     #[default]
     SerialExplicit,
-    /// Staggered Gauss-Seidel, structure first with the pressure lagged one step (the report's order,
-    /// ARCHITECTURE.md section 4).
-    SerialExplicitStructureFirst,
+    /// Staggered Gauss-Seidel, fluid first with the structure velocity of the last step.
+    SerialExplicitFluidFirst,
     /// Jacobi: both participants step from the same old interface data.
     ParallelExplicit,
     /// Iterated Gauss-Seidel with rollback.

@@ -23,6 +23,29 @@ use fmi2_slave::{
 };
 use std::path::Path;
 
+/// Plain-text documentation packed into the FMU.
+pub fn documentation(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Fe => "\
+Axisymmetric linear-elastic finite elements (bubble-cosim): 4-node isoparametric quadrilaterals,
+strains e_r, e_z, e_theta = u_r/r, g_rz, consistent mass, 2x2 Gauss stiffness (or selective /
+B-bar), M u'' + K u = R(p), Newmark-beta with variable step; statically preloaded by p_inf at
+initialisation.
+
+Inputs p[i]: absolute fluid pressure at wetted node i, acting along the inward normal, applied as
+the load at the end of the step. Outputs vn[i], un[i]: normal velocity and displacement (preload
+included), positive into the fluid. Calculated parameters r_if[i], z_if[i], m_if[i].
+",
+        Kind::Membrane => "\
+Duncan & Zhang spring-backed membrane (bubble-cosim): m w'' + K w - T (1/r)(r w')' = -(p - p_inf) on
+r < R_m, w(R_m) = 0, finite differences in r, Newmark-beta.
+
+Inputs p[i]: absolute fluid pressure at node i (end-of-step load). Outputs vn[i] = w', un[i] = w,
+positive into the fluid. Calculated parameters r_if[i], z_if[i], m_if[i].
+",
+    }
+}
+
 /// Which of the two structure models an FMU carries.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {

@@ -50,6 +50,7 @@
 pub mod element;
 pub mod error;
 pub mod fe;
+pub mod fmu;
 pub mod material;
 pub mod membrane;
 pub mod mesh;
