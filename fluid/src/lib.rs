@@ -1,8 +1,61 @@
 #![forbid(unsafe_code)]
-//! placeholder
+//! Axisymmetric boundary-element model of a gas or vapour bubble near rigid or compliant
+//! boundaries (Duncan & Zhang 1991; Milligan & Ziliacus), a plain numerics library.
+//!
+//! # Conventions (one place; referenced by the modules)
+//! - Cylindrical `(r, z)`, axisymmetric about z; **z points up**, gravity acts in **-z**.
+//! - The bubble surface is a chain of nodes from the **north pole** (on the axis, top) to the
+//!   **south pole**; straight panels between nodes; `phi` and `dphi/dn` linear on each panel.
+//! - The normal `n` points **out of the fluid** everywhere: into the bubble, into a sphere, down
+//!   into a wall. For a chain ordered as above, `n = (dz/ds, -dr/ds)`.
+//! - Structure normal velocity `vn` is **positive into the fluid**, so `dphi/dn = -vn` on the
+//!   structure. Pressures are absolute.
+//! - Elliptic integrals take the **parameter** `m = k^2`.
+//! - Kernel and panel integrals are full ring integrals over `theta in [0, 2 pi)` (not per radian).
+//! - Sphere boundaries are centred at `(0, -R_s)` (north pole at the origin); walls are `z = 0` with
+//!   the fluid in `z > 0`.
+//! - Integral equation: `alpha phi + int dG/dn phi dS = int G dphi/dn dS`, `alpha` from the rigid
+//!   mode (see [`bem`]).
+//! - Dynamic condition (gravity sign corrected): `Dphi/Dt = |grad phi|^2/2 + (P_inf - P_g)/rho - g (z - Z0)`.
+//!   With gravity on, the hydrostatic variation along a structure is **not** applied: the interface
+//!   pressure is `P_inf - rho dphi/dt` (the report's uniform preload assumption).
+//!
+//! # Supported
+//! - Free field; rigid flat wall by image source or by panels to a finite radius (graded panels,
+//!   closed with the analytic solid angle of the missing wall); rigid sphere; compliant patch in a
+//!   rigid wall (image + patch panels); compliant sphere (dphi/dn = -vn from the caller).
+//! - Polytropic gas or constant vapour pressure; energy-integral start or start at rest.
+//! - Heun predictor-corrector with the report's step rule; central-difference or periodic-spline
+//!   tangential derivatives; optional 5-point smoothing and arc-length remeshing (off by default).
+//! - Interface pressure by the corrected finite difference or by a `dphi/dt` solve (same LU).
+//! - Initial interface pressure from the locally reacting condition `m d(phi_t)/dn = -rho phi_t`.
+//! - Collapse detection (poles meet, interpolated `z_c`, `t_c`, jet direction), surface validity
+//!   checks that keep the last valid state.
+//!
+//! # Not yet
+//! - Jet impact / toroidal bubbles (the run ends when the poles meet).
+//! - Energy accounting with gravity (the `energy` diagnostic omits the gravity potential).
+//! - Moving (non-linearised) structure geometry: the structure block is computed once at the
+//!   undisturbed position.
+//! - Parallel assembly.
+
+pub mod bem;
 pub mod elliptic;
+pub mod error;
+pub mod gas;
+pub mod fmu;
 pub mod geometry;
 pub mod kernel;
-pub mod bem;
 pub mod linalg;
+pub mod model;
 pub mod quadrature;
+pub mod rayleigh_plesset;
+pub mod run;
+
+pub use error::{FluidError, SurfaceFailure};
+pub use gas::GasModel;
+pub use model::{
+    Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState, JetDirection, PressureMethod, StartCondition,
+    Status, StepReport, TangentialDerivative, WallModel,
+};
+pub use run::{run_uncoupled, HistoryRow, RunResult};

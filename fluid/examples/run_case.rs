@@ -1,0 +1,49 @@
+//! Run one uncoupled case and print the figures: `cargo run --release -p fluid --example run_case -- CASE [N]`.
+use fluid::*;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let case = args.get(1).map(String::as_str).unwrap_or("free_field");
+    let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(24);
+    let dphi: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(0.01);
+    let mut p = FluidParams { bubble_panels: n, dphi_max: dphi, ..FluidParams::default() };
+    match case {
+        "free_field" => {}
+        "rayleigh" => {
+            p.gas = GasModel::Vapour { p_v: 0.0 };
+            p.r0 = 1.0;
+            p.start = StartCondition::AtRest;
+        }
+        "vapour_growth" => {
+            p.gas = GasModel::Vapour { p_v: 0.0 };
+            p.r0 = 0.1;
+        }
+        "explosion" => {
+            p.gas = GasModel::Polytropic { p_g0: 100.0, gamma: 1.25 };
+            p.r0 = 0.148509;
+            p.start = StartCondition::AtRest;
+        }
+        "wall" => p.boundary = Boundary::RigidWall { model: WallModel::Image },
+        "wall_panels" => p.boundary = Boundary::RigidWall { model: WallModel::Panels { radius: 100.0, panels: 40 } },
+        "sphere" => p.boundary = Boundary::RigidSphere { radius: 4.0, panels: 60 },
+        _ => panic!("unknown case"),
+    }
+    let t0 = std::time::Instant::now();
+    let res = run_uncoupled(p, 5.0, 200000).expect("run");
+    if std::env::var("DUMP").is_ok() { dump(&res); }
+    let d = &res.diagnostics;
+    println!(
+        "{case} N={n} dphi={dphi}: end={} steps={} t={:.5} first_max=({:.5},{:.5}) min_after=({:.5},{:.5}) rmin=({:.5} at {:.5}) collapse={:?} drift={:.2e} at_dt_min={} wall={:.2}s",
+        res.end, res.steps, res.state.t, res.first_max.0, res.first_max.1, res.first_min_after_max.0, res.first_min_after_max.1,
+        d.r_eq_min.0, d.r_eq_min.1, res.collapse, res.energy_drift, res.steps_at_dt_min, t0.elapsed().as_secs_f64()
+    );
+}
+// (history dump helper)
+#[allow(dead_code)]
+fn dump(res: &RunResult) {
+    for (i, h) in res.history.iter().enumerate() {
+        if i % 20 == 0 || i + 40 > res.history.len() {
+            println!("{:.5} dt={:.2e} zn={:.4} zs={:.4} req={:.5} E={:.5} q={:.3}", h.t, h.dt, h.z_north, h.z_south, h.r_eq, h.energy, h.speed_max);
+        }
+    }
+}
