@@ -26,7 +26,8 @@ use std::path::Path;
 /// Plain-text documentation packed into the FMU.
 pub fn documentation(kind: Kind) -> &'static str {
     match kind {
-        Kind::Fe => "\
+        Kind::Fe => {
+            "\
 Axisymmetric linear-elastic finite elements (bubble-cosim): 4-node isoparametric quadrilaterals,
 strains e_r, e_z, e_theta = u_r/r, g_rz, consistent mass, 2x2 Gauss stiffness (or selective /
 B-bar), M u'' + K u = R(p), Newmark-beta with variable step; statically preloaded by p_inf at
@@ -35,14 +36,17 @@ initialisation.
 Inputs p[i]: absolute fluid pressure at wetted node i, acting along the inward normal, applied as
 the load at the end of the step. Outputs vn[i], un[i]: normal velocity and displacement (preload
 included), positive into the fluid. Calculated parameters r_if[i], z_if[i], m_if[i].
-",
-        Kind::Membrane => "\
+"
+        }
+        Kind::Membrane => {
+            "\
 Duncan & Zhang spring-backed membrane (bubble-cosim): m w'' + K w - T (1/r)(r w')' = -(p - p_inf) on
 r < R_m, w(R_m) = 0, finite differences in r, Newmark-beta.
 
 Inputs p[i]: absolute fluid pressure at node i (end-of-step load). Outputs vn[i] = w', un[i] = w,
 positive into the fluid. Calculated parameters r_if[i], z_if[i], m_if[i].
-",
+"
+        }
     }
 }
 
@@ -72,14 +76,42 @@ const VR_SCALAR_OUT: u32 = 1000;
 
 /// Scalar outputs, in value-reference order from `VR_SCALAR_OUT`.
 const SCALAR_OUTPUTS: [(&str, &str, &str); 8] = [
-    ("vn_north", "normal velocity of interface node 1 (axis / north pole), positive into the fluid", "1"),
-    ("un_north", "normal displacement of interface node 1, preload included", "1"),
-    ("vn_south", "normal velocity of the last interface node (south pole / wall edge)", "1"),
-    ("un_south", "normal displacement of the last interface node", "1"),
-    ("strain_energy", "strain energy of the whole body (2 pi x per radian)", "1"),
+    (
+        "vn_north",
+        "normal velocity of interface node 1 (axis / north pole), positive into the fluid",
+        "1",
+    ),
+    (
+        "un_north",
+        "normal displacement of interface node 1, preload included",
+        "1",
+    ),
+    (
+        "vn_south",
+        "normal velocity of the last interface node (south pole / wall edge)",
+        "1",
+    ),
+    (
+        "un_south",
+        "normal displacement of the last interface node",
+        "1",
+    ),
+    (
+        "strain_energy",
+        "strain energy of the whole body (2 pi x per radian)",
+        "1",
+    ),
     ("kinetic_energy", "kinetic energy of the whole body", "1"),
-    ("dt_next", "preferred next step; 0 = no preference (implicit integrator)", "1"),
-    ("un_preload_north", "static preload displacement of node 1 under p_inf", "1"),
+    (
+        "dt_next",
+        "preferred next step; 0 = no preference (implicit integrator)",
+        "1",
+    ),
+    (
+        "un_preload_north",
+        "static preload displacement of node 1 under p_inf",
+        "1",
+    ),
 ];
 
 /// A named scalar parameter and its current value.
@@ -163,9 +195,10 @@ fn initial_params(kind: Kind, sc: &scene::Scene) -> Result<Vec<Param>, ModelErro
     match kind {
         Kind::Fe => {
             for (name, m) in &st.materials {
-                let rho = sc.material_density(name).or(m.density).ok_or_else(|| {
-                    ModelError::new(format!("material {name} has no density"))
-                })?;
+                let rho = sc
+                    .material_density(name)
+                    .or(m.density)
+                    .ok_or_else(|| ModelError::new(format!("material {name} has no density")))?;
                 v.push(Param {
                     name: format!("{name}.density"),
                     value: rho,
@@ -265,7 +298,11 @@ fn build(kind: Kind, sc: &scene::Scene, params: &[Param]) -> Result<Solver, Mode
         Kind::Membrane => {
             let radius = match sc.boundary {
                 scene::Boundary::CompliantPatch { patch_radius, .. } => patch_radius,
-                _ => return Err(ModelError::new("the membrane model needs boundary.kind = compliant_patch")),
+                _ => {
+                    return Err(ModelError::new(
+                        "the membrane model needs boundary.kind = compliant_patch",
+                    ))
+                }
             };
             let n = sc.boundary.panels();
             let m = MembraneModel::new(MembraneParams {
@@ -280,10 +317,9 @@ fn build(kind: Kind, sc: &scene::Scene, params: &[Param]) -> Result<Solver, Mode
             Ok(Solver::Membrane(Box::new(m)))
         }
         Kind::Fe => {
-            let fe = st
-                .fe
-                .as_ref()
-                .ok_or_else(|| ModelError::new("structure.model = fe needs a [structure.fe] section"))?;
+            let fe = st.fe.as_ref().ok_or_else(|| {
+                ModelError::new("structure.model = fe needs a [structure.fe] section")
+            })?;
             let integration = match fe.integration() {
                 scene::Integration::Full => super::Integration::Full,
                 scene::Integration::Selective => super::Integration::SelectiveReduced,
@@ -302,7 +338,11 @@ fn build(kind: Kind, sc: &scene::Scene, params: &[Param]) -> Result<Solver, Mode
                 } => {
                     let radius = match sc.boundary {
                         scene::Boundary::CompliantPatch { patch_radius, .. } => patch_radius,
-                        _ => return Err(ModelError::new("a layered wall needs boundary.kind = compliant_patch")),
+                        _ => {
+                            return Err(ModelError::new(
+                                "a layered wall needs boundary.kind = compliant_patch",
+                            ))
+                        }
                     };
                     let ls = layers
                         .iter()
@@ -330,10 +370,19 @@ fn build(kind: Kind, sc: &scene::Scene, params: &[Param]) -> Result<Solver, Mode
                 } => {
                     let radius = match sc.boundary {
                         scene::Boundary::CompliantSphere { sphere_radius, .. } => sphere_radius,
-                        _ => return Err(ModelError::new("a spherical shell needs boundary.kind = compliant_sphere")),
+                        _ => {
+                            return Err(ModelError::new(
+                                "a spherical shell needs boundary.kind = compliant_sphere",
+                            ))
+                        }
                     };
-                    let mesh = spherical_shell(radius, *thickness, *meridional_elements, *thickness_elements)
-                        .map_err(err)?;
+                    let mesh = spherical_shell(
+                        radius,
+                        *thickness,
+                        *meridional_elements,
+                        *thickness_elements,
+                    )
+                    .map_err(err)?;
                     (mesh, vec![material(mat)?])
                 }
             };
@@ -352,16 +401,27 @@ impl StructureFmu {
         let mut vars = Vec::new();
         for (k, p) in params.iter().enumerate() {
             vars.push(
-                Variable::parameter(&p.name, 1 + k as u32, Value::Real(p.value), Variability::Fixed)
-                    .with_description(p.description)
-                    .with_unit("1"),
+                Variable::parameter(
+                    &p.name,
+                    1 + k as u32,
+                    Value::Real(p.value),
+                    Variability::Fixed,
+                )
+                .with_description(p.description)
+                .with_unit("1"),
             );
         }
         for i in 0..n {
             vars.push(
-                Variable::input(&format!("p[{}]", i + 1), VR_P + i as u32, Value::Real(sc.fluid.p_inf))
-                    .with_description("absolute fluid pressure at the wetted node (load at the end of the step)")
-                    .with_unit("1"),
+                Variable::input(
+                    &format!("p[{}]", i + 1),
+                    VR_P + i as u32,
+                    Value::Real(sc.fluid.p_inf),
+                )
+                .with_description(
+                    "absolute fluid pressure at the wetted node (load at the end of the step)",
+                )
+                .with_unit("1"),
             );
         }
         for i in 0..n {
@@ -374,7 +434,9 @@ impl StructureFmu {
         for i in 0..n {
             vars.push(
                 Variable::output(&format!("un[{}]", i + 1), VR_UN + i as u32, VarType::Real)
-                    .with_description("normal displacement (preload included), positive into the fluid")
+                    .with_description(
+                        "normal displacement (preload included), positive into the fluid",
+                    )
                     .with_unit("1"),
             );
         }
@@ -386,15 +448,27 @@ impl StructureFmu {
             );
         }
         for (base, vr0, d) in [
-            ("r_if", VR_R_IF, "radial coordinate of the wetted node (undisturbed)"),
-            ("z_if", VR_Z_IF, "axial coordinate of the wetted node (undisturbed)"),
+            (
+                "r_if",
+                VR_R_IF,
+                "radial coordinate of the wetted node (undisturbed)",
+            ),
+            (
+                "z_if",
+                VR_Z_IF,
+                "axial coordinate of the wetted node (undisturbed)",
+            ),
             ("m_if", VR_M_IF, "mass per unit area behind the wetted node"),
         ] {
             for i in 0..n {
                 vars.push(
-                    Variable::calculated_parameter(&format!("{base}[{}]", i + 1), vr0 + i as u32, VarType::Real)
-                        .with_description(d)
-                        .with_unit("1"),
+                    Variable::calculated_parameter(
+                        &format!("{base}[{}]", i + 1),
+                        vr0 + i as u32,
+                        VarType::Real,
+                    )
+                    .with_description(d)
+                    .with_unit("1"),
                 );
             }
         }
@@ -467,7 +541,10 @@ impl StructureFmu {
         let energies = || match (&self.solver, &self.state) {
             (Some(s), Some(st)) => {
                 let (e, k) = s.get().energies(st);
-                (2.0 * std::f64::consts::PI * e, 2.0 * std::f64::consts::PI * k)
+                (
+                    2.0 * std::f64::consts::PI * e,
+                    2.0 * std::f64::consts::PI * k,
+                )
             }
             _ => (0.0, 0.0),
         };
@@ -691,7 +768,12 @@ macro_rules! fixed_kind_model {
             fn exit_initialization_mode(&mut self, log: &dyn Log) -> Result<(), ModelError> {
                 self.0.exit_initialization_mode(log)
             }
-            fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
+            fn do_step(
+                &mut self,
+                t: f64,
+                h: f64,
+                log: &dyn Log,
+            ) -> Result<StepOutcome, ModelError> {
                 self.0.do_step(t, h, log)
             }
             fn reset(&mut self) -> Result<(), ModelError> {
@@ -716,5 +798,13 @@ macro_rules! fixed_kind_model {
     };
 }
 
-fixed_kind_model!(FeStructureFmu, Kind::Fe, "The finite-element structure FMU model (`bubble_structure`).");
-fixed_kind_model!(MembraneFmu, Kind::Membrane, "The spring-backed membrane FMU model (`bubble_membrane`).");
+fixed_kind_model!(
+    FeStructureFmu,
+    Kind::Fe,
+    "The finite-element structure FMU model (`bubble_structure`)."
+);
+fixed_kind_model!(
+    MembraneFmu,
+    Kind::Membrane,
+    "The spring-backed membrane FMU model (`bubble_membrane`)."
+);

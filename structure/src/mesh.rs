@@ -142,6 +142,11 @@ impl Mesh {
             }
         }
         if let Some(cols) = &self.columns {
+            if let Some(&v) = cols.iter().flatten().find(|&&v| v >= n) {
+                return Err(StructureError::InvalidMesh(format!(
+                    "columns refer to node {v} of {n}"
+                )));
+            }
             if cols.len() != self.wetted.len() {
                 return Err(StructureError::InvalidMesh(
                     "columns must have one entry per wetted node".into(),
