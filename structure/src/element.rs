@@ -13,10 +13,14 @@ pub enum Integration {
     /// 2x2 Gauss for everything (locks for nearly incompressible material).
     #[default]
     Full,
-    /// Deviatoric part 2x2 Gauss, volumetric part 1-point at the element centre.
+    /// Deviatoric part 2x2 Gauss, volumetric part 1-point at the element centre. In axisymmetry the
+    /// centre rule does not integrate the r-weighted dilatation exactly on distorted elements, so it
+    /// fails the patch test (error 6e-5 on the test patch) and is less accurate than B-bar.
     SelectiveReduced,
     /// B-bar (mean dilatation): the volumetric strain is replaced by its `r dA`-weighted element
-    /// mean, everything else 2x2 Gauss. Passes the patch test exactly.
+    /// mean, everything else 2x2 Gauss. Passes the patch test exactly. Since the deviatoric part of D
+    /// annihilates the correction, this equals selective integration with the volumetric term taken
+    /// from the element-mean dilatation (Nagtegaal) instead of the centre point.
     BBar,
 }
 

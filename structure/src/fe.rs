@@ -376,7 +376,10 @@ impl StructureSolver for FeModel {
         check_finite("p_end", p_end)?;
         let mut f0 = std::mem::take(&mut self.f0);
         let mut f1 = std::mem::take(&mut self.f1);
-        self.load_vector(p_start, &mut f0);
+        // plain Newmark (af = 0) does not use the start load
+        if self.integ.coefficients().1 != 0.0 {
+            self.load_vector(p_start, &mut f0);
+        }
         self.load_vector(p_end, &mut f1);
         let r = self
             .integ
