@@ -334,6 +334,68 @@ mod tests {
         assert!((tot - 2.5 * volume_per_radian(&x)).abs() < 1e-14);
     }
 
+    /// Random convex quadrilaterals (fixed-seed LCG): symmetry, zero heave energy, positive
+    /// semi-definiteness on random vectors, constant-strain reproduction.
+    #[test]
+    fn random_elements_properties() {
+        let mut seed: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut rnd = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut checked = 0;
+        while checked < 300 {
+            let r0 = 2.0 * rnd();
+            let z0 = rnd() - 0.5;
+            let (w, h) = (0.2 + rnd(), 0.2 + rnd());
+            let mut j = |s: f64| 0.3 * s * (rnd() - 0.5);
+            let x = [
+                [r0 + j(w), z0 + j(h)],
+                [r0 + w + j(w), z0 + j(h)],
+                [r0 + w + j(w), z0 + h + j(h)],
+                [r0 + j(w), z0 + h + j(h)],
+            ];
+            if x.iter().any(|p| p[0] < 0.0) || check_geometry(&x, 0).is_err() {
+                continue;
+            }
+            checked += 1;
+            let mat = Material::new(1.0, 1.0 + rnd(), 0.45 * rnd()).unwrap();
+            let (c, d, g) = (rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
+            let mut ul = [0.0; 8];
+            for a in 0..4 {
+                ul[2 * a] = c * x[a][0];
+                ul[2 * a + 1] = d * x[a][1] + g * x[a][0];
+            }
+            let e = strain_at(&x, &ul, 2.0 * rnd() - 1.0, 2.0 * rnd() - 1.0);
+            for (k, want) in [c, d, c, g].iter().enumerate() {
+                assert!((e[k] - want).abs() < 1e-12, "strain {k}");
+            }
+            for integ in [
+                Integration::Full,
+                Integration::SelectiveReduced,
+                Integration::BBar,
+            ] {
+                let k = stiffness(&x, &mat, integ);
+                let scale = (0..8).map(|i| k[i][i]).fold(0.0, f64::max);
+                for i in 0..8 {
+                    for jj in 0..8 {
+                        assert!((k[i][jj] - k[jj][i]).abs() < 1e-12 * scale);
+                    }
+                    let f: f64 = (0..4).map(|a| k[i][2 * a + 1]).sum();
+                    assert!(f.abs() < 1e-12 * scale, "heave");
+                }
+                let v: Vec<f64> = (0..8).map(|_| rnd() - 0.5).collect();
+                let q: f64 = (0..8)
+                    .flat_map(|i| (0..8).map(move |jj| (i, jj)))
+                    .map(|(i, jj)| v[i] * k[i][jj] * v[jj])
+                    .sum();
+                assert!(q > -1e-12 * scale, "{integ:?}: x^T K x = {q}");
+            }
+        }
+    }
+
     #[test]
     fn inverted_element_is_rejected() {
         let mut x = distorted();
