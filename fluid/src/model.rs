@@ -283,6 +283,10 @@ pub struct Collapse {
     pub z_c: f64,
     /// Jet direction.
     pub jet: JetDirection,
+    /// False when the poles met within a step; true when the run ended on an invalid surface
+    /// and `t_c`, `z_c` are projected from the pole velocities of the last valid state
+    /// ("not converged").
+    pub projected: bool,
 }
 
 /// The evolving state; cheap to clone (a few vectors of node values).
@@ -366,6 +370,7 @@ impl FluidState {
                     JetDirection::Up => 1,
                     JetDirection::Down => 2,
                 });
+                b.push(c.projected as u8);
             }
         }
         for v in [self.r_eq_max.0, self.r_eq_max.1, self.r_eq_min.0, self.r_eq_min.1] {
@@ -418,7 +423,8 @@ impl FluidState {
                     2 => JetDirection::Down,
                     k => return Err(FluidError::Deserialize(format!("bad jet tag {k}"))),
                 };
-                Some(Collapse { t_c, z_c, jet })
+                let projected = rd.take(1)?[0] != 0;
+                Some(Collapse { t_c, z_c, jet, projected })
             }
             k => return Err(FluidError::Deserialize(format!("bad collapse tag {k}"))),
         };
@@ -520,7 +526,7 @@ pub struct Diagnostics {
     pub energy: f64,
     /// The poles met.
     pub collapsed: bool,
-    /// Meeting height (NaN before collapse).
+    /// Meeting height (NaN before collapse; projected after a surface failure).
     pub collapse_height: f64,
     /// Meeting time (NaN before collapse).
     pub collapse_time: f64,
@@ -966,6 +972,7 @@ impl FluidModel {
         let fail = |this: &mut Self, state: &mut FluidState, reason: SurfaceFailure| -> Result<StepReport, FluidError> {
             this.restore(state);
             state.status = Status::Failed(reason);
+            state.collapse = project_collapse(state);
             Err(FluidError::InvalidSurface { reason, t: state.t })
         };
         let y = std::mem::take(&mut self.work.y);
@@ -1137,7 +1144,7 @@ impl FluidModel {
         let jet = if dn > ds { JetDirection::Down } else if ds > dn { JetDirection::Up } else { JetDirection::None };
         self.restore(state);
         state.status = Status::Collapsed;
-        state.collapse = Some(Collapse { t_c: state.t + f * dt, z_c: zc, jet });
+        state.collapse = Some(Collapse { t_c: state.t + f * dt, z_c: zc, jet, projected: false });
         StepReport { t: state.t, dt, speed_max: self.speed_max_of(state), solves: 0, collapsed: true }
     }
 
@@ -1204,7 +1211,7 @@ impl FluidModel {
         }
         ke *= 0.5 * p.rho;
         let (collapsed, ch, ct, jet) = match state.collapse {
-            Some(c) => (true, c.z_c, c.t_c, c.jet),
+            Some(c) => (!c.projected, c.z_c, c.t_c, c.jet),
             None => (false, f64::NAN, f64::NAN, JetDirection::None),
         };
         Diagnostics {
@@ -1245,6 +1252,22 @@ impl FluidModel {
     pub fn bubble_profile(&self, state: &FluidState) -> (Vec<f64>, Vec<f64>) {
         (state.r.clone(), state.z.clone())
     }
+}
+
+/// Projected pole meeting from the pole velocities of `st` (`w = -dphi/dn` at the north pole,
+/// `+dphi/dn` at the south pole); `None` when the poles are not closing.
+fn project_collapse(st: &FluidState) -> Option<Collapse> {
+    let n = st.z.len();
+    let (zn, zs) = (st.z[0], st.z[n - 1]);
+    let (wn, ws) = (-st.dphidn[0], st.dphidn[n - 1]);
+    let closing = ws - wn;
+    if !(closing > 0.0) || !(zn > zs) {
+        return None;
+    }
+    let dt = (zn - zs) / closing;
+    let jet = if -wn > ws { JetDirection::Down } else if ws > -wn { JetDirection::Up } else { JetDirection::None };
+    let c = Collapse { t_c: st.t + dt, z_c: zn + wn * dt, jet, projected: true };
+    (c.t_c.is_finite() && c.z_c.is_finite()).then_some(c)
 }
 
 /// Proper crossing of two segments (touching at end points does not count).

@@ -33,7 +33,7 @@ pub struct RunResult {
     pub state: FluidState,
     /// Final diagnostics.
     pub diagnostics: Diagnostics,
-    /// Pole meeting, if it happened.
+    /// Pole meeting, if it happened (or its projection when the surface failed first).
     pub collapse: Option<Collapse>,
     /// Why the run ended: "collapse", "t_end", "max_steps" or a surface failure.
     pub end: String,
