@@ -2,8 +2,8 @@
 //! plus reverse Cuthill-McKee node ordering.
 //!
 //! Why not `faer` sparse: the meshes of this project are long and thin (20-40 elements along, 1-12
-//! through), so after RCM the profile is a narrow band and a skyline LDL^T is as fast as a general
-//! supernodal Cholesky, its "symbolic factorisation" is just the profile computed once, and a numeric
+//! through), so after RCM the profile is a narrow band with little fill for a general sparse
+//! Cholesky to save; its "symbolic factorisation" is just the profile computed once, and a numeric
 //! refactorisation writes into a preallocated buffer with no allocation at all. It also factorises the
 //! indefinite shifted matrices used for eigenvalue estimates. The faer sparse API changed substantially
 //! across versions (0.17 `faer-sparse` -> 0.24), which made a small self-contained solver the
