@@ -12,10 +12,19 @@ fn assembly(c: &mut Criterion) {
     for nodes in [50usize, 100, 200, 400] {
         let n = nodes - 1;
         let r: Vec<f64> = (0..=n).map(|k| (PI * k as f64 / n as f64).sin()).collect();
-        let z: Vec<f64> = (0..=n).map(|k| 1.5 + (PI * k as f64 / n as f64).cos()).collect();
+        let z: Vec<f64> = (0..=n)
+            .map(|k| 1.5 + (PI * k as f64 / n as f64).cos())
+            .collect();
         let phi = vec![1.0; nodes];
         let mut q = vec![0.0; nodes];
-        let mut bem = Bem::new(nodes, &[], &[], false, Closure::FullSpace, PanelQuadrature::default());
+        let mut bem = Bem::new(
+            nodes,
+            &[],
+            &[],
+            false,
+            Closure::FullSpace,
+            PanelQuadrature::default(),
+        );
         group.bench_with_input(BenchmarkId::from_parameter(nodes), &nodes, |b, _| {
             b.iter(|| {
                 bem.assemble(black_box(&r), black_box(&z));

@@ -6,7 +6,11 @@ fn main() {
     let case = args.get(1).map(String::as_str).unwrap_or("free_field");
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(24);
     let dphi: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(0.01);
-    let mut p = FluidParams { bubble_panels: n, dphi_max: dphi, ..FluidParams::default() };
+    let mut p = FluidParams {
+        bubble_panels: n,
+        dphi_max: dphi,
+        ..FluidParams::default()
+    };
     match case {
         "free_field" => {}
         "rayleigh" => {
@@ -19,18 +23,39 @@ fn main() {
             p.r0 = 0.1;
         }
         "explosion" => {
-            p.gas = GasModel::Polytropic { p_g0: 100.0, gamma: 1.25 };
+            p.gas = GasModel::Polytropic {
+                p_g0: 100.0,
+                gamma: 1.25,
+            };
             p.r0 = 0.148509;
             p.start = StartCondition::AtRest;
         }
-        "wall" => p.boundary = Boundary::RigidWall { model: WallModel::Image },
-        "wall_panels" => p.boundary = Boundary::RigidWall { model: WallModel::Panels { radius: 100.0, panels: 40 } },
-        "sphere" => p.boundary = Boundary::RigidSphere { radius: 4.0, panels: 60 },
+        "wall" => {
+            p.boundary = Boundary::RigidWall {
+                model: WallModel::Image,
+            }
+        }
+        "wall_panels" => {
+            p.boundary = Boundary::RigidWall {
+                model: WallModel::Panels {
+                    radius: 100.0,
+                    panels: 40,
+                },
+            }
+        }
+        "sphere" => {
+            p.boundary = Boundary::RigidSphere {
+                radius: 4.0,
+                panels: 60,
+            }
+        }
         _ => panic!("unknown case"),
     }
     let t0 = std::time::Instant::now();
     let res = run_uncoupled(p, 5.0, 200000).expect("run");
-    if std::env::var("DUMP").is_ok() { dump(&res); }
+    if std::env::var("DUMP").is_ok() {
+        dump(&res);
+    }
     let d = &res.diagnostics;
     println!(
         "{case} N={n} dphi={dphi}: end={} steps={} t={:.5} first_max=({:.5},{:.5}) min_after=({:.5},{:.5}) rmin=({:.5} at {:.5}) collapse={:?} drift={:.2e} at_dt_min={} wall={:.2}s",
@@ -43,7 +68,10 @@ fn main() {
 fn dump(res: &RunResult) {
     for (i, h) in res.history.iter().enumerate() {
         if i % 20 == 0 || i + 40 > res.history.len() {
-            println!("{:.5} dt={:.2e} zn={:.4} zs={:.4} req={:.5} E={:.5} q={:.3}", h.t, h.dt, h.z_north, h.z_south, h.r_eq, h.energy, h.speed_max);
+            println!(
+                "{:.5} dt={:.2e} zn={:.4} zs={:.4} req={:.5} E={:.5} q={:.3}",
+                h.t, h.dt, h.z_north, h.z_south, h.r_eq, h.energy, h.speed_max
+            );
         }
     }
 }

@@ -10,10 +10,19 @@ fn main() {
     for nodes in [50usize, 100, 200, 400] {
         let n = nodes - 1;
         let r: Vec<f64> = (0..=n).map(|k| (PI * k as f64 / n as f64).sin()).collect();
-        let z: Vec<f64> = (0..=n).map(|k| 1.5 + (PI * k as f64 / n as f64).cos()).collect();
+        let z: Vec<f64> = (0..=n)
+            .map(|k| 1.5 + (PI * k as f64 / n as f64).cos())
+            .collect();
         let phi = vec![1.0; nodes];
         let mut q = vec![0.0; nodes];
-        let mut bem = Bem::new(nodes, &[], &[], false, Closure::FullSpace, PanelQuadrature::default());
+        let mut bem = Bem::new(
+            nodes,
+            &[],
+            &[],
+            false,
+            Closure::FullSpace,
+            PanelQuadrature::default(),
+        );
         let reps = (4000 / nodes).max(3);
         let (mut ta, mut tf) = (0.0, 0.0);
         for _ in 0..reps {
@@ -27,7 +36,9 @@ fn main() {
         }
         let (ta, tf) = (ta / reps as f64, tf / reps as f64);
         let t = ta + tf;
-        let expo = prev.map_or(f64::NAN, |(n0, t0)| (t / t0).ln() / (nodes as f64 / n0).ln());
+        let expo = prev.map_or(f64::NAN, |(n0, t0)| {
+            (t / t0).ln() / (nodes as f64 / n0).ln()
+        });
         println!("nodes {nodes:4}: assembly {:8.3} ms, factor+solve {:8.3} ms, total {:8.3} ms, exponent vs previous {:.2}", ta * 1e3, tf * 1e3, t * 1e3, expo);
         prev = Some((nodes as f64, t));
     }

@@ -60,7 +60,14 @@ pub struct SingularMatrix(pub usize);
 impl Bem {
     /// `nb` bubble nodes (a chain north to south pole); structure nodes `(rs, zs)` forming one
     /// chain of `rs.len() - 1` panels (empty for none). The structure block is computed here.
-    pub fn new(nb: usize, rs: &[f64], zs: &[f64], image: bool, closure: Closure, quad: PanelQuadrature) -> Self {
+    pub fn new(
+        nb: usize,
+        rs: &[f64],
+        zs: &[f64],
+        image: bool,
+        closure: Closure,
+        quad: PanelQuadrature,
+    ) -> Self {
         let ns = rs.len();
         let nt = nb + ns;
         let mut bem = Bem {
@@ -83,7 +90,9 @@ impl Bem {
         };
         for i in 0..ns {
             for k in 0..ns.saturating_sub(1) {
-                let c = bem.quad.panel(rs[i], zs[i], (rs[k], zs[k]), (rs[k + 1], zs[k + 1]), image);
+                let c = bem
+                    .quad
+                    .panel(rs[i], zs[i], (rs[k], zs[k]), (rs[k + 1], zs[k + 1]), image);
                 bem.g_ss[i * ns + k] += c[0];
                 bem.g_ss[i * ns + k + 1] += c[1];
                 bem.h_ss[i * ns + k] += c[2];
@@ -111,11 +120,17 @@ impl Bem {
         self.h.iter_mut().for_each(|v| *v = 0.0);
         self.factored = false;
         for i in 0..nt {
-            let (rp, zp) = if i < nb { (rb[i], zb[i]) } else { (self.rs[i - nb], self.zs[i - nb]) };
+            let (rp, zp) = if i < nb {
+                (rb[i], zb[i])
+            } else {
+                (self.rs[i - nb], self.zs[i - nb])
+            };
             let grow = &mut self.g[i * nt..(i + 1) * nt];
             let hrow = &mut self.h[i * nt..(i + 1) * nt];
             for k in 0..nb - 1 {
-                let c = self.quad.panel(rp, zp, (rb[k], zb[k]), (rb[k + 1], zb[k + 1]), self.image);
+                let c = self
+                    .quad
+                    .panel(rp, zp, (rb[k], zb[k]), (rb[k + 1], zb[k + 1]), self.image);
                 grow[k] += c[0];
                 grow[k + 1] += c[1];
                 hrow[k] += c[2];
@@ -142,7 +157,9 @@ impl Bem {
             }
             let c = match self.closure {
                 Closure::FullSpace | Closure::ImageHalfSpace => 4.0 * PI,
-                Closure::TruncatedWall { radius } => 2.0 * PI + 2.0 * PI * zp / (zp * zp + radius * radius).sqrt(),
+                Closure::TruncatedWall { radius } => {
+                    2.0 * PI + 2.0 * PI * zp / (zp * zp + radius * radius).sqrt()
+                }
             };
             self.alpha[i] = c - hrow.iter().sum::<f64>();
         }
@@ -196,15 +213,26 @@ mod tests {
     use super::*;
 
     fn sphere(n: usize, r0: f64, z0: f64) -> (Vec<f64>, Vec<f64>) {
-        let r = (0..=n).map(|k| r0 * (PI * k as f64 / n as f64).sin()).collect();
-        let z = (0..=n).map(|k| z0 + r0 * (PI * k as f64 / n as f64).cos()).collect();
+        let r = (0..=n)
+            .map(|k| r0 * (PI * k as f64 / n as f64).sin())
+            .collect();
+        let z = (0..=n)
+            .map(|k| z0 + r0 * (PI * k as f64 / n as f64).cos())
+            .collect();
         (r, z)
     }
 
     /// Max error of dphi/dn on a sphere of radius `rad` for phi = 1 and phi = cos(theta).
     pub(crate) fn sphere_errors(n: usize, rad: f64) -> (f64, f64) {
         let (r, z) = sphere(n, rad, 0.3);
-        let mut bem = Bem::new(n + 1, &[], &[], false, Closure::FullSpace, PanelQuadrature::default());
+        let mut bem = Bem::new(
+            n + 1,
+            &[],
+            &[],
+            false,
+            Closure::FullSpace,
+            PanelQuadrature::default(),
+        );
         bem.assemble(&r, &z);
         bem.factor(None).unwrap();
         let mut q = vec![0.0; n + 1];
@@ -213,7 +241,13 @@ mod tests {
         let e1 = q.iter().map(|v| (v - 1.0 / rad).abs()).fold(0.0, f64::max) * rad;
         let cos: Vec<f64> = (0..=n).map(|k| (PI * k as f64 / n as f64).cos()).collect();
         bem.solve(&cos, &[], &mut q, &mut []);
-        let e2 = q.iter().zip(&cos).map(|(v, c)| (v - 2.0 * c / rad).abs()).fold(0.0, f64::max) * rad / 2.0;
+        let e2 = q
+            .iter()
+            .zip(&cos)
+            .map(|(v, c)| (v - 2.0 * c / rad).abs())
+            .fold(0.0, f64::max)
+            * rad
+            / 2.0;
         (e1, e2)
     }
 
@@ -228,6 +262,23 @@ mod tests {
                 assert!(o1 > 1.8 && o2 > 1.8, "orders {o1} {o2} at n {n}");
             }
             assert!(e1 < 0.02 && e2 < 0.03, "n {n}: {e1} {e2}");
+            prev = Some((e1, e2));
+        }
+    }
+
+    /// Prints the convergence table of docs/validation/fluid.md:
+    /// `cargo test -p fluid --release --lib -- --ignored --nocapture sphere_convergence_table`
+    #[test]
+    #[ignore]
+    fn sphere_convergence_table() {
+        let mut prev: Option<(f64, f64)> = None;
+        println!("| N panels | max rel. error phi=1 | order | max rel. error phi=cos | order |");
+        for n in [16usize, 32, 64, 128] {
+            let (e1, e2) = sphere_errors(n, 0.8);
+            let (o1, o2) = prev.map_or((f64::NAN, f64::NAN), |(p1, p2)| {
+                ((p1 / e1).log2(), (p2 / e2).log2())
+            });
+            println!("| {n} | {e1:.3e} | {o1:.2} | {e2:.3e} | {o2:.2} |");
             prev = Some((e1, e2));
         }
     }
@@ -260,14 +311,25 @@ mod tests {
     }
 
     /// Mixed problem with a known solution: phi on the bubble, dphi/dn on the structure.
-    fn mixed_error(n_b: usize, rs: &[f64], zs: &[f64], image: bool, closure: Closure, cs: &[(f64, f64)]) -> (f64, f64) {
+    fn mixed_error(
+        n_b: usize,
+        rs: &[f64],
+        zs: &[f64],
+        image: bool,
+        closure: Closure,
+        cs: &[(f64, f64)],
+    ) -> (f64, f64) {
         let (rb, zb) = sphere(n_b, 0.5, 1.5);
         let mut bem = Bem::new(n_b + 1, rs, zs, image, closure, PanelQuadrature::default());
         bem.assemble(&rb, &zb);
         bem.factor(None).unwrap();
         let nbv = normals(&rb, &zb);
         let nsv = normals(rs, zs);
-        let phi_b: Vec<f64> = rb.iter().zip(&zb).map(|(&r, &z)| sources(r, z, cs).0).collect();
+        let phi_b: Vec<f64> = rb
+            .iter()
+            .zip(&zb)
+            .map(|(&r, &z)| sources(r, z, cs).0)
+            .collect();
         let q_s: Vec<f64> = (0..rs.len())
             .map(|j| {
                 let f = sources(rs[j], zs[j], cs);
@@ -308,8 +370,12 @@ mod tests {
     fn sphere_structure_known_solution() {
         // bubble at z = 1.5 above a sphere of radius 1 centred at (0, -1); sources inside both
         let ns = 40;
-        let rs: Vec<f64> = (0..=ns).map(|k| (PI * k as f64 / ns as f64).sin()).collect();
-        let zs: Vec<f64> = (0..=ns).map(|k| -1.0 + (PI * k as f64 / ns as f64).cos()).collect();
+        let rs: Vec<f64> = (0..=ns)
+            .map(|k| (PI * k as f64 / ns as f64).sin())
+            .collect();
+        let zs: Vec<f64> = (0..=ns)
+            .map(|k| -1.0 + (PI * k as f64 / ns as f64).cos())
+            .collect();
         let cs = [(1.0, 1.6), (0.5, -0.8)];
         let (eq, ep) = mixed_error(40, &rs, &zs, false, Closure::FullSpace, &cs);
         assert!(eq < 5e-3 && ep < 5e-3, "{eq} {ep}");
@@ -350,7 +416,16 @@ mod tests {
         let _ = nw;
         let zs = vec![0.0; rs.len()];
         let cs = [(1.0, 1.6), (1.0, -1.6)];
-        let (eq, ep) = mixed_error(40, &rs, &zs, false, Closure::TruncatedWall { radius: *rs.last().unwrap() }, &cs);
+        let (eq, ep) = mixed_error(
+            40,
+            &rs,
+            &zs,
+            false,
+            Closure::TruncatedWall {
+                radius: *rs.last().unwrap(),
+            },
+            &cs,
+        );
         assert!(eq < 1e-2 && ep < 1e-2, "{eq} {ep}");
     }
 }

@@ -66,7 +66,15 @@ impl GasModel {
 /// `Dphi/Dt = |grad phi|^2 / 2 + (p_inf - p_g)/rho - g (z - z0)`, gravity term only when `g` is
 /// given (gravity acts in -z, so buoyancy lifts the bubble).
 #[inline]
-pub fn dphi_dt(speed2: f64, p_inf: f64, p_g: f64, rho: f64, gravity: Option<f64>, z: f64, z0: f64) -> f64 {
+pub fn dphi_dt(
+    speed2: f64,
+    p_inf: f64,
+    p_g: f64,
+    rho: f64,
+    gravity: Option<f64>,
+    z: f64,
+    z0: f64,
+) -> f64 {
     let grav = gravity.map_or(0.0, |g| g * (z - z0));
     0.5 * speed2 + (p_inf - p_g) / rho - grav
 }
@@ -78,7 +86,10 @@ mod tests {
     #[test]
     fn energy_start_matches_report_case() {
         // free_field data: R0 = 0.4, P_g0 = 1.5, gamma = 1.25, P_inf = rho = 1
-        let g = GasModel::Polytropic { p_g0: 1.5, gamma: 1.25 };
+        let g = GasModel::Polytropic {
+            p_g0: 1.5,
+            gamma: 1.25,
+        };
         let v = g.energy_start_speed(1.0, 1.0, 0.4, 1.0);
         let a: f64 = 0.4;
         let exact = (2.0 / 3.0 * (1.5 * (1.0 - a.powf(0.75)) / -0.25 - (1.0 - a.powi(-3)))).sqrt();

@@ -52,8 +52,16 @@ pub fn central_derivative(s: &[f64], f: &[f64], parity: Parity, out: &mut [f64])
     let n = f.len();
     let sign = if parity == Parity::Even { 1.0 } else { -1.0 };
     for i in 0..n {
-        let (hm, fm) = if i == 0 { (s[1] - s[0], sign * f[1]) } else { (s[i] - s[i - 1], f[i - 1]) };
-        let (hp, fp) = if i == n - 1 { (s[n - 1] - s[n - 2], sign * f[n - 2]) } else { (s[i + 1] - s[i], f[i + 1]) };
+        let (hm, fm) = if i == 0 {
+            (s[1] - s[0], sign * f[1])
+        } else {
+            (s[i] - s[i - 1], f[i - 1])
+        };
+        let (hp, fp) = if i == n - 1 {
+            (s[n - 1] - s[n - 2], sign * f[n - 2])
+        } else {
+            (s[i + 1] - s[i], f[i + 1])
+        };
         out[i] = (hm * hm * fp - hp * hp * fm + (hp * hp - hm * hm) * f[i]) / (hm * hp * (hm + hp));
     }
 }
@@ -79,7 +87,18 @@ impl SplineWork {
     pub fn new(n_nodes: usize) -> Self {
         let m = 2 * (n_nodes - 1);
         let v = || vec![0.0; m];
-        SplineWork { s: v(), f: v(), lo: v(), di: v(), up: v(), rhs: v(), u: v(), y: v(), z: v(), cp: v() }
+        SplineWork {
+            s: v(),
+            f: v(),
+            lo: v(),
+            di: v(),
+            up: v(),
+            rhs: v(),
+            u: v(),
+            y: v(),
+            z: v(),
+            cp: v(),
+        }
     }
 
     /// d f / ds at the nodes from the periodic cubic spline through the mirrored node set.
@@ -121,7 +140,14 @@ impl SplineWork {
             self.rhs[k] = 3.0 * (hk * dm + hm * dk);
         }
         cyclic_tridiagonal(
-            &self.lo, &self.di, &self.up, &self.rhs, &mut self.u, &mut self.y, &mut self.z, &mut self.cp,
+            &self.lo,
+            &self.di,
+            &self.up,
+            &self.rhs,
+            &mut self.u,
+            &mut self.y,
+            &mut self.z,
+            &mut self.cp,
         );
         out[..=n].copy_from_slice(&self.u[..=n]);
     }
@@ -130,7 +156,16 @@ impl SplineWork {
 /// Solve the cyclic tridiagonal system `lo[k] x[k-1] + di[k] x[k] + up[k] x[k+1] = rhs[k]`
 /// (indices mod n) by Sherman-Morrison; `x` receives the solution.
 #[allow(clippy::too_many_arguments)]
-fn cyclic_tridiagonal(lo: &[f64], di: &[f64], up: &[f64], rhs: &[f64], x: &mut [f64], y: &mut [f64], z: &mut [f64], cp: &mut [f64]) {
+fn cyclic_tridiagonal(
+    lo: &[f64],
+    di: &[f64],
+    up: &[f64],
+    rhs: &[f64],
+    x: &mut [f64],
+    y: &mut [f64],
+    z: &mut [f64],
+    cp: &mut [f64],
+) {
     let n = di.len();
     let alpha = up[n - 1]; // A[n-1][0]
     let beta = lo[0]; // A[0][n-1]
@@ -200,7 +235,7 @@ pub fn smooth5(f: &mut [f64], parity: Parity, tmp: &mut [f64]) {
         let i = j as isize;
         tmp[j] = (-at(i - 2) + 4.0 * at(i - 1) + 10.0 * at(i) + 4.0 * at(i + 1) - at(i + 2)) / 16.0;
     }
-    f.copy_from_slice(tmp);
+    f.copy_from_slice(&tmp[..n]);
     if parity == Parity::Odd {
         f[0] = 0.0;
         f[n - 1] = 0.0;
@@ -213,8 +248,12 @@ mod tests {
     use std::f64::consts::PI;
 
     fn sphere(n: usize, r0: f64, z0: f64) -> (Vec<f64>, Vec<f64>) {
-        let r = (0..=n).map(|k| r0 * (PI * k as f64 / n as f64).sin()).collect();
-        let z = (0..=n).map(|k| z0 + r0 * (PI * k as f64 / n as f64).cos()).collect();
+        let r = (0..=n)
+            .map(|k| r0 * (PI * k as f64 / n as f64).sin())
+            .collect();
+        let z = (0..=n)
+            .map(|k| z0 + r0 * (PI * k as f64 / n as f64).cos())
+            .collect();
         (r, z)
     }
 

@@ -302,6 +302,7 @@ mod tests {
     ) -> [f64; 4] {
         let rule = GaussLegendre::new(10);
         let q = PanelQuadrature::new(8, 8, 2.0);
+        #[allow(clippy::too_many_arguments)]
         fn piece(
             q: &PanelQuadrature,
             rule: &GaussLegendre,
@@ -347,6 +348,42 @@ mod tests {
         let whole = piece(&q, &rule, 0.0, 1.0, rp, zp, pa, pb);
         let scale = whole.iter().fold(0.0f64, |s, v| s.max(v.abs()));
         rec(&q, &rule, 0.0, 1.0, whole, rp, zp, pa, pb, tol * scale, 0)
+    }
+
+    /// Prints the panel table of docs/validation/fluid.md:
+    /// `cargo test -p fluid --release --lib -- --ignored --nocapture panel_table`
+    #[test]
+    #[ignore]
+    fn panel_table() {
+        let q = PanelQuadrature::default();
+        let pa = (0.8, 0.6);
+        let pb = (0.95, 0.31);
+        let cases = [
+            ("singular, first node", pa.0, pa.1),
+            ("singular, second node", pb.0, pb.1),
+            (
+                "near, d = 0.01 (0.03 L)",
+                0.5 * (pa.0 + pb.0) + 0.01,
+                0.5 * (pa.1 + pb.1),
+            ),
+            ("near, beyond the end", pb.0 + 0.05, pb.1 - 0.1),
+            ("one panel length away", 0.9, 0.75),
+        ];
+        println!("| field point | max rel. diff G1,G2,GN1,GN2 vs adaptive |");
+        for &(name, rp, zp) in &cases {
+            let c = q.panel(rp, zp, pa, pb, false);
+            let r = adaptive_reference(rp, zp, pa, pb, 1e-15);
+            let e = (0..4)
+                .map(|k| (c[k] - r[k]).abs() / r[k].abs().max(1e-3))
+                .fold(0.0, f64::max);
+            println!("| {name} ({rp:.3}, {zp:.3}) | {e:.2e} |");
+        }
+        let k = ring(1.0, 0.0, 0.5, 0.3);
+        println!(
+            "ring (1,0)-(0.5,0.3): g = {:.14}, dG/dz = {:.14}",
+            k.g,
+            k.dn(0.0, 1.0)
+        );
     }
 
     #[test]

@@ -1,4 +1,6 @@
 #![forbid(unsafe_code)]
+// Index loops over several parallel node arrays read better than zipped iterators here.
+#![allow(clippy::needless_range_loop)]
 //! Axisymmetric boundary-element model of a gas or vapour bubble near rigid or compliant
 //! boundaries (Duncan & Zhang 1991; Milligan & Ziliacus), a plain numerics library.
 //!
@@ -42,8 +44,8 @@
 pub mod bem;
 pub mod elliptic;
 pub mod error;
-pub mod gas;
 pub mod fmu;
+pub mod gas;
 pub mod geometry;
 pub mod kernel;
 pub mod linalg;
@@ -55,7 +57,7 @@ pub mod run;
 pub use error::{FluidError, SurfaceFailure};
 pub use gas::GasModel;
 pub use model::{
-    Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState, JetDirection, PressureMethod, StartCondition,
-    Status, StepReport, TangentialDerivative, WallModel,
+    Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState, JetDirection,
+    PressureMethod, StartCondition, Status, StepReport, TangentialDerivative, WallModel,
 };
 pub use run::{run_uncoupled, HistoryRow, RunResult};

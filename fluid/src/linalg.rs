@@ -65,12 +65,16 @@ mod tests {
         let n = 37;
         let mut seed = 12345u64;
         let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
         };
         let a0: Vec<f64> = (0..n * n).map(|_| rnd()).collect();
         let x0: Vec<f64> = (0..n).map(|_| rnd()).collect();
-        let mut b: Vec<f64> = (0..n).map(|i| (0..n).map(|j| a0[i * n + j] * x0[j]).sum()).collect();
+        let mut b: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|j| a0[i * n + j] * x0[j]).sum())
+            .collect();
         let mut a = a0.clone();
         let mut piv = vec![0; n];
         lu_factor(&mut a, n, &mut piv).unwrap();

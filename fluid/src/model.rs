@@ -4,7 +4,9 @@
 use crate::bem::{Bem, Closure};
 use crate::error::{FluidError, SurfaceFailure};
 use crate::gas::{dphi_dt, GasModel};
-use crate::geometry::{arc_lengths, central_derivative, centroid_z, smooth5, volume, Parity, SplineWork};
+use crate::geometry::{
+    arc_lengths, central_derivative, centroid_z, smooth5, volume, Parity, SplineWork,
+};
 use crate::kernel::PanelQuadrature;
 use std::f64::consts::PI;
 
@@ -129,7 +131,10 @@ impl Default for FluidParams {
         FluidParams {
             rho: 1.0,
             p_inf: 1.0,
-            gas: GasModel::Polytropic { p_g0: 1.5, gamma: 1.25 },
+            gas: GasModel::Polytropic {
+                p_g0: 1.5,
+                gamma: 1.25,
+            },
             gravity: None,
             r0: 0.4,
             z0: 1.5,
@@ -149,7 +154,11 @@ impl Default for FluidParams {
 }
 
 fn bad(field: &'static str, value: impl std::fmt::Display, valid: &'static str) -> FluidError {
-    FluidError::InvalidParameter { field, value: value.to_string(), valid }
+    FluidError::InvalidParameter {
+        field,
+        value: value.to_string(),
+        valid,
+    }
 }
 
 fn positive(field: &'static str, v: f64) -> Result<(), FluidError> {
@@ -190,11 +199,21 @@ impl FluidParams {
         }
         if self.start == StartCondition::EnergyIntegral {
             if self.r0 > self.r_max {
-                return Err(bad("r0", self.r0, "r0 <= r_max for the energy-integral start"));
+                return Err(bad(
+                    "r0",
+                    self.r0,
+                    "r0 <= r_max for the energy-integral start",
+                ));
             }
-            let v = self.gas.energy_start_speed(self.rho, self.p_inf, self.r0, self.r_max);
+            let v = self
+                .gas
+                .energy_start_speed(self.rho, self.p_inf, self.r0, self.r_max);
             if !v.is_finite() {
-                return Err(bad("r_max", self.r_max, "a value for which the energy integral gives a real start speed"));
+                return Err(bad(
+                    "r_max",
+                    self.r_max,
+                    "a value for which the energy integral gives a real start speed",
+                ));
             }
         }
         if !(4..=2000).contains(&self.bubble_panels) {
@@ -203,7 +222,11 @@ impl FluidParams {
         positive("dphi_max", self.dphi_max)?;
         positive("dt_max", self.dt_max)?;
         if !(self.dt_min_ratio.is_finite() && self.dt_min_ratio >= 1.0) {
-            return Err(bad("dt_min_ratio", self.dt_min_ratio, "a finite number >= 1"));
+            return Err(bad(
+                "dt_min_ratio",
+                self.dt_min_ratio,
+                "a finite number >= 1",
+            ));
         }
         if self.smoothing_interval == Some(0) {
             return Err(bad("smoothing_interval", 0, "None or >= 1"));
@@ -212,7 +235,11 @@ impl FluidParams {
             if c > 0.0 {
                 Ok(())
             } else {
-                Err(bad(field, self.z0, "the initial bubble clear of the boundary"))
+                Err(bad(
+                    field,
+                    self.z0,
+                    "the initial bubble clear of the boundary",
+                ))
             }
         };
         match self.boundary {
@@ -236,7 +263,8 @@ impl FluidParams {
                 }
                 clear("z0", self.z0 - self.r0)?;
             }
-            Boundary::RigidSphere { radius, panels } | Boundary::CompliantSphere { radius, panels } => {
+            Boundary::RigidSphere { radius, panels }
+            | Boundary::CompliantSphere { radius, panels } => {
                 positive("boundary.radius", radius)?;
                 if !(2..=2000).contains(&panels) {
                     return Err(bad("boundary.panels", panels, "2 ..= 2000"));
@@ -335,7 +363,9 @@ const STATE_VERSION: u32 = 1;
 impl FluidState {
     /// Serialize (little endian, magic `FLST` and a version tag).
     pub fn to_bytes(&self) -> Vec<u8> {
-        let mut b = Vec::with_capacity(64 + 8 * (5 * self.r.len() + 4 * self.p_if.len() + self.phi_struct.len()));
+        let mut b = Vec::with_capacity(
+            64 + 8 * (5 * self.r.len() + 4 * self.p_if.len() + self.phi_struct.len()),
+        );
         b.extend_from_slice(STATE_MAGIC);
         b.extend_from_slice(&STATE_VERSION.to_le_bytes());
         let f = |b: &mut Vec<u8>, v: f64| b.extend_from_slice(&v.to_le_bytes());
@@ -346,7 +376,16 @@ impl FluidState {
             }
         };
         f(&mut b, self.t);
-        for a in [&self.r, &self.z, &self.phi, &self.dphidn, &self.phi_struct, &self.phi_if_prev, &self.p_if, &self.vn] {
+        for a in [
+            &self.r,
+            &self.z,
+            &self.phi,
+            &self.dphidn,
+            &self.phi_struct,
+            &self.phi_if_prev,
+            &self.p_if,
+            &self.vn,
+        ] {
             arr(&mut b, a);
         }
         f(&mut b, self.v0);
@@ -373,7 +412,12 @@ impl FluidState {
                 b.push(c.projected as u8);
             }
         }
-        for v in [self.r_eq_max.0, self.r_eq_max.1, self.r_eq_min.0, self.r_eq_min.1] {
+        for v in [
+            self.r_eq_max.0,
+            self.r_eq_max.1,
+            self.r_eq_min.0,
+            self.r_eq_min.1,
+        ] {
             f(&mut b, v);
         }
         b
@@ -383,11 +427,15 @@ impl FluidState {
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, FluidError> {
         let mut rd = Reader { b: bytes, pos: 0 };
         if rd.take(4)? != STATE_MAGIC {
-            return Err(FluidError::Deserialize("bad magic (not a fluid state)".into()));
+            return Err(FluidError::Deserialize(
+                "bad magic (not a fluid state)".into(),
+            ));
         }
         let ver = u32::from_le_bytes(rd.take(4)?.try_into().expect("4 bytes"));
         if ver != STATE_VERSION {
-            return Err(FluidError::Deserialize(format!("version {ver}, expected {STATE_VERSION}")));
+            return Err(FluidError::Deserialize(format!(
+                "version {ver}, expected {STATE_VERSION}"
+            )));
         }
         let t = rd.f64()?;
         let mut arrs: [Vec<f64>; 8] = Default::default();
@@ -424,7 +472,12 @@ impl FluidState {
                     k => return Err(FluidError::Deserialize(format!("bad jet tag {k}"))),
                 };
                 let projected = rd.take(1)?[0] != 0;
-                Some(Collapse { t_c, z_c, jet, projected })
+                Some(Collapse {
+                    t_c,
+                    z_c,
+                    jet,
+                    projected,
+                })
             }
             k => return Err(FluidError::Deserialize(format!("bad collapse tag {k}"))),
         };
@@ -434,7 +487,12 @@ impl FluidState {
         }
         let [r, z, phi, dphidn, phi_struct, phi_if_prev, p_if, vn] = arrs;
         let n = r.len();
-        if z.len() != n || phi.len() != n || dphidn.len() != n || phi_if_prev.len() != p_if.len() || vn.len() != p_if.len() {
+        if z.len() != n
+            || phi.len() != n
+            || dphidn.len() != n
+            || phi_if_prev.len() != p_if.len()
+            || vn.len() != p_if.len()
+        {
             return Err(FluidError::Deserialize("inconsistent array lengths".into()));
         }
         Ok(FluidState {
@@ -473,12 +531,16 @@ impl<'a> Reader<'a> {
         Ok(s)
     }
     fn f64(&mut self) -> Result<f64, FluidError> {
-        Ok(f64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+        Ok(f64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
     fn arr(&mut self) -> Result<Vec<f64>, FluidError> {
         let n = u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")) as usize;
         if n > (self.b.len() - self.pos) / 8 {
-            return Err(FluidError::Deserialize("array length beyond the data".into()));
+            return Err(FluidError::Deserialize(
+                "array length beyond the data".into(),
+            ));
         }
         (0..n).map(|_| self.f64()).collect()
     }
@@ -597,14 +659,28 @@ pub struct FluidModel {
 /// Structure nodes for a boundary: `(r, z, is_interface, image, closure)`.
 fn structure_nodes(b: &Boundary, r_max: f64) -> (Vec<f64>, Vec<f64>, bool, bool, Closure) {
     let sphere = |radius: f64, n: usize| -> (Vec<f64>, Vec<f64>) {
-        let r = (0..=n).map(|k| if k == 0 || k == n { 0.0 } else { radius * (PI * k as f64 / n as f64).sin() }).collect();
-        let z = (0..=n).map(|k| -radius + radius * (PI * k as f64 / n as f64).cos()).collect();
+        let r = (0..=n)
+            .map(|k| {
+                if k == 0 || k == n {
+                    0.0
+                } else {
+                    radius * (PI * k as f64 / n as f64).sin()
+                }
+            })
+            .collect();
+        let z = (0..=n)
+            .map(|k| -radius + radius * (PI * k as f64 / n as f64).cos())
+            .collect();
         (r, z)
     };
     match *b {
         Boundary::FreeField => (vec![], vec![], false, false, Closure::FullSpace),
-        Boundary::RigidWall { model: WallModel::Image } => (vec![], vec![], false, true, Closure::ImageHalfSpace),
-        Boundary::RigidWall { model: WallModel::Panels { radius, panels } } => {
+        Boundary::RigidWall {
+            model: WallModel::Image,
+        } => (vec![], vec![], false, true, Closure::ImageHalfSpace),
+        Boundary::RigidWall {
+            model: WallModel::Panels { radius, panels },
+        } => {
             let r = graded_wall(radius, panels, 0.1 * r_max);
             let z = vec![0.0; r.len()];
             (r, z, false, false, Closure::TruncatedWall { radius })
@@ -618,8 +694,16 @@ fn structure_nodes(b: &Boundary, r_max: f64) -> (Vec<f64>, Vec<f64>, bool, bool,
             (r, z, true, false, Closure::FullSpace)
         }
         Boundary::CompliantPatch { radius, panels } => {
-            let r = (0..=panels).map(|k| radius * k as f64 / panels as f64).collect();
-            (r, vec![0.0; panels + 1], true, true, Closure::ImageHalfSpace)
+            let r = (0..=panels)
+                .map(|k| radius * k as f64 / panels as f64)
+                .collect();
+            (
+                r,
+                vec![0.0; panels + 1],
+                true,
+                true,
+                Closure::ImageHalfSpace,
+            )
         }
     }
 }
@@ -628,7 +712,9 @@ fn structure_nodes(b: &Boundary, r_max: f64) -> (Vec<f64>, Vec<f64>, bool, bool,
 /// geometric progression whose first panel is `h1`.
 pub fn graded_wall(radius: f64, panels: usize, h1: f64) -> Vec<f64> {
     if radius / panels as f64 <= h1 {
-        return (0..=panels).map(|k| radius * k as f64 / panels as f64).collect();
+        return (0..=panels)
+            .map(|k| radius * k as f64 / panels as f64)
+            .collect();
     }
     // h1 (q^n - 1)/(q - 1) = radius, solve for q > 1 by bisection
     let n = panels as i32;
@@ -664,7 +750,15 @@ impl FluidModel {
         let (rs, zs, interface, image, closure) = structure_nodes(&params.boundary, params.r_max);
         let bem = Bem::new(nb, &rs, &zs, image, closure, PanelQuadrature::default());
         let work = Work::new(nb, rs.len());
-        Ok(FluidModel { params, nb, rs, zs, interface, bem, work })
+        Ok(FluidModel {
+            params,
+            nb,
+            rs,
+            zs,
+            interface,
+            bem,
+            work,
+        })
     }
 
     /// The parameters.
@@ -699,7 +793,10 @@ impl FluidModel {
     /// Initial state: spherical bubble, the start potential, the first solve, and the initial
     /// interface pressure from the locally reacting condition `m d(phi_t)/dn = -rho phi_t`
     /// (`interface_mass_per_area[j]` = m at interface node j; `None` = rigid, m -> infinity).
-    pub fn initial_state(&mut self, interface_mass_per_area: Option<&[f64]>) -> Result<FluidState, FluidError> {
+    pub fn initial_state(
+        &mut self,
+        interface_mass_per_area: Option<&[f64]>,
+    ) -> Result<FluidState, FluidError> {
         let p = self.params.clone();
         let n = p.bubble_panels;
         let nif = self.n_interface();
@@ -711,14 +808,28 @@ impl FluidModel {
                 )));
             }
             if let Some(v) = m.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
-                return Err(FluidError::InvalidInput(format!("interface mass per area {v}: must be finite and >= 0")));
+                return Err(FluidError::InvalidInput(format!(
+                    "interface mass per area {v}: must be finite and >= 0"
+                )));
             }
         }
-        let r: Vec<f64> = (0..=n).map(|k| if k == 0 || k == n { 0.0 } else { p.r0 * (PI * k as f64 / n as f64).sin() }).collect();
-        let z: Vec<f64> = (0..=n).map(|k| p.z0 + p.r0 * (PI * k as f64 / n as f64).cos()).collect();
+        let r: Vec<f64> = (0..=n)
+            .map(|k| {
+                if k == 0 || k == n {
+                    0.0
+                } else {
+                    p.r0 * (PI * k as f64 / n as f64).sin()
+                }
+            })
+            .collect();
+        let z: Vec<f64> = (0..=n)
+            .map(|k| p.z0 + p.r0 * (PI * k as f64 / n as f64).cos())
+            .collect();
         let phi0 = match p.start {
             StartCondition::AtRest => 0.0,
-            StartCondition::EnergyIntegral => -p.r0 * p.gas.energy_start_speed(p.rho, p.p_inf, p.r0, p.r_max),
+            StartCondition::EnergyIntegral => {
+                -p.r0 * p.gas.energy_start_speed(p.rho, p.p_inf, p.r0, p.r_max)
+            }
         };
         let phi = vec![phi0; n + 1];
         let v0 = volume(&r, &z);
@@ -744,7 +855,13 @@ impl FluidModel {
             r_eq_min: (f64::INFINITY, f64::NAN),
         };
         self.work.q_s.iter_mut().for_each(|v| *v = 0.0);
-        self.solve_into(&st.r.clone(), &st.z.clone(), &st.phi.clone(), &mut st.dphidn, &mut st.phi_struct)?;
+        self.solve_into(
+            &st.r.clone(),
+            &st.z.clone(),
+            &st.phi.clone(),
+            &mut st.dphidn,
+            &mut st.phi_struct,
+        )?;
         if nif > 0 {
             st.phi_if_prev.copy_from_slice(&st.phi_struct);
             // phi_t on the bubble (Eq. 11 with gravity), Robin data on the interface
@@ -757,26 +874,52 @@ impl FluidModel {
             }
             let beta: Vec<f64> = match interface_mass_per_area {
                 None => vec![0.0; nif],
-                Some(m) => m.iter().map(|&mj| p.rho / mj.max(1e-12 * p.rho * p.r_max)).collect(),
+                Some(m) => m
+                    .iter()
+                    .map(|&mj| p.rho / mj.max(1e-12 * p.rho * p.r_max))
+                    .collect(),
             };
-            self.bem.factor(Some(&beta)).map_err(|_| FluidError::InvalidSurface { reason: SurfaceFailure::SingularMatrix, t: 0.0 })?;
+            self.bem
+                .factor(Some(&beta))
+                .map_err(|_| FluidError::InvalidSurface {
+                    reason: SurfaceFailure::SingularMatrix,
+                    t: 0.0,
+                })?;
             let mut qb = vec![0.0; n + 1];
             let mut phit_s = vec![0.0; ns];
-            self.bem.solve(&phit_b, &vec![0.0; ns], &mut qb, &mut phit_s);
+            self.bem
+                .solve(&phit_b, &vec![0.0; ns], &mut qb, &mut phit_s);
             for j in 0..nif {
                 st.p_if[j] = p.p_inf - p.rho * phit_s[j];
             }
             // restore the Neumann factorisation for later use of the factors
-            self.bem.factor(None).map_err(|_| FluidError::InvalidSurface { reason: SurfaceFailure::SingularMatrix, t: 0.0 })?;
+            self.bem
+                .factor(None)
+                .map_err(|_| FluidError::InvalidSurface {
+                    reason: SurfaceFailure::SingularMatrix,
+                    t: 0.0,
+                })?;
         }
         Ok(st)
     }
 
     /// Assemble, factor and solve at the geometry `(r, z)` with `phi` on the bubble and
     /// `work.q_s` on the structure.
-    fn solve_into(&mut self, r: &[f64], z: &[f64], phi: &[f64], q_b: &mut [f64], phi_s: &mut [f64]) -> Result<(), FluidError> {
+    fn solve_into(
+        &mut self,
+        r: &[f64],
+        z: &[f64],
+        phi: &[f64],
+        q_b: &mut [f64],
+        phi_s: &mut [f64],
+    ) -> Result<(), FluidError> {
         self.bem.assemble(r, z);
-        self.bem.factor(None).map_err(|_| FluidError::InvalidSurface { reason: SurfaceFailure::SingularMatrix, t: f64::NAN })?;
+        self.bem
+            .factor(None)
+            .map_err(|_| FluidError::InvalidSurface {
+                reason: SurfaceFailure::SingularMatrix,
+                t: f64::NAN,
+            })?;
         self.bem.solve(phi, &self.work.q_s, q_b, phi_s);
         Ok(())
     }
@@ -806,7 +949,11 @@ impl FluidModel {
             let l = w.tr[i].hypot(w.tz[i]);
             let (tr, tz) = (w.tr[i] / l, w.tz[i] / l);
             // d phi/ds along the chord arc length, scaled to unit tangent
-            let ps = if i == 0 || i == n - 1 { 0.0 } else { w.phis[i] / l };
+            let ps = if i == 0 || i == n - 1 {
+                0.0
+            } else {
+                w.phis[i] / l
+            };
             let pn = q[i];
             // velocity = ps t + pn n, n = (tz, -tr)
             let mut u = ps * tr + pn * tz;
@@ -862,7 +1009,9 @@ impl FluidModel {
             if i > 0 && i < n - 1 {
                 let hm = (st.r[i] - st.r[i - 1]).hypot(st.z[i] - st.z[i - 1]);
                 let hp = (st.r[i + 1] - st.r[i]).hypot(st.z[i + 1] - st.z[i]);
-                ps = (hm * hm * st.phi[i + 1] - hp * hp * st.phi[i - 1] + (hp * hp - hm * hm) * st.phi[i]) / (hm * hp * (hm + hp));
+                ps = (hm * hm * st.phi[i + 1] - hp * hp * st.phi[i - 1]
+                    + (hp * hp - hm * hm) * st.phi[i])
+                    / (hm * hp * (hm + hp));
             }
             let s2 = ps * ps + pn * pn;
             qmax = qmax.max(s2.sqrt());
@@ -887,7 +1036,10 @@ impl FluidModel {
                 }
             }
             Boundary::RigidSphere { radius, .. } | Boundary::CompliantSphere { radius, .. } => {
-                if r.iter().zip(z).any(|(&a, &b)| a.hypot(b + radius) <= radius) {
+                if r.iter()
+                    .zip(z)
+                    .any(|(&a, &b)| a.hypot(b + radius) <= radius)
+                {
                     return Some(SurfaceFailure::SphereCrossing);
                 }
             }
@@ -913,7 +1065,13 @@ impl FluidModel {
     /// `Err(InvalidSurface)` with `state` left at the last valid state (status `Failed`). When the
     /// poles meet, the state is left at the last pre-collapse state, `collapse` is filled in and
     /// the report says `collapsed`; further steps return `Err(Terminated)`.
-    pub fn step(&mut self, state: &mut FluidState, dt: f64, vn_value: &[f64], vn_slope: &[f64]) -> Result<StepReport, FluidError> {
+    pub fn step(
+        &mut self,
+        state: &mut FluidState,
+        dt: f64,
+        vn_value: &[f64],
+        vn_slope: &[f64],
+    ) -> Result<StepReport, FluidError> {
         match state.status {
             Status::Running => {}
             Status::Collapsed => return Err(FluidError::Terminated("the poles met")),
@@ -928,13 +1086,17 @@ impl FluidModel {
             )));
         }
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(FluidError::InvalidInput(format!("dt = {dt}: must be finite and > 0")));
+            return Err(FluidError::InvalidInput(format!(
+                "dt = {dt}: must be finite and > 0"
+            )));
         }
         if vn_value.iter().chain(vn_slope).any(|v| !v.is_finite()) {
             return Err(FluidError::InvalidInput("non-finite vn".into()));
         }
         if state.r.len() != self.nb || state.phi_struct.len() != self.rs.len() {
-            return Err(FluidError::InvalidInput("state does not belong to this model".into()));
+            return Err(FluidError::InvalidInput(
+                "state does not belong to this model".into(),
+            ));
         }
         let mut solves = 0u32;
         // backup of the last valid state (no allocation: copies into the workspace)
@@ -956,7 +1118,12 @@ impl FluidModel {
             state.vn.copy_from_slice(vn_value);
         }
         // k1
-        let (r, z, phi, q) = (std::mem::take(&mut state.r), std::mem::take(&mut state.z), std::mem::take(&mut state.phi), std::mem::take(&mut state.dphidn));
+        let (r, z, phi, q) = (
+            std::mem::take(&mut state.r),
+            std::mem::take(&mut state.z),
+            std::mem::take(&mut state.phi),
+            std::mem::take(&mut state.dphidn),
+        );
         self.rates(&r, &z, &phi, &q, state.v0);
         std::mem::swap(&mut self.work.k1, &mut self.work.k2);
         // predictor
@@ -969,7 +1136,10 @@ impl FluidModel {
         state.z = z;
         state.phi = phi;
         state.dphidn = q;
-        let fail = |this: &mut Self, state: &mut FluidState, reason: SurfaceFailure| -> Result<StepReport, FluidError> {
+        let fail = |this: &mut Self,
+                    state: &mut FluidState,
+                    reason: SurfaceFailure|
+         -> Result<StepReport, FluidError> {
             this.restore(state);
             state.status = Status::Failed(reason);
             state.collapse = project_collapse(state);
@@ -1014,7 +1184,7 @@ impl FluidModel {
             return Ok(self.record_collapse(state, dt, zn_old, zs_old, zn, zs));
         }
         if let Some(every) = self.params.smoothing_interval {
-            if (state.steps + 1) % every as u64 == 0 {
+            if (state.steps + 1).is_multiple_of(every as u64) {
                 let t = &mut self.work.tmp;
                 smooth5(&mut state.r, Parity::Odd, t);
                 smooth5(&mut state.z, Parity::Even, t);
@@ -1035,7 +1205,9 @@ impl FluidModel {
         if res.is_err() {
             return fail(self, state, SurfaceFailure::SingularMatrix);
         }
-        if state.dphidn.iter().any(|v| !v.is_finite()) || self.work.phi_s_tmp.iter().any(|v| !v.is_finite()) {
+        if state.dphidn.iter().any(|v| !v.is_finite())
+            || self.work.phi_s_tmp.iter().any(|v| !v.is_finite())
+        {
             return fail(self, state, SurfaceFailure::NonFinite);
         }
         let t_new = state.t + dt;
@@ -1051,13 +1223,19 @@ impl FluidModel {
             match self.params.pressure {
                 PressureMethod::FiniteDifference => {
                     for j in 0..nif {
-                        state.p_if[j] = self.params.p_inf - self.params.rho * (state.phi_struct[j] - state.phi_if_prev[j]) / dt;
+                        state.p_if[j] = self.params.p_inf
+                            - self.params.rho * (state.phi_struct[j] - state.phi_if_prev[j]) / dt;
                     }
                 }
                 PressureMethod::DphiDtSolve => {
                     // phi_t harmonic: phi_t = Dphi/Dt - |grad phi|^2 on the bubble,
                     // d(phi_t)/dn = -dvn/dt on the interface; same matrix as the last solve.
-                    let (r, z, phi, q) = (std::mem::take(&mut state.r), std::mem::take(&mut state.z), std::mem::take(&mut state.phi), std::mem::take(&mut state.dphidn));
+                    let (r, z, phi, q) = (
+                        std::mem::take(&mut state.r),
+                        std::mem::take(&mut state.z),
+                        std::mem::take(&mut state.phi),
+                        std::mem::take(&mut state.dphidn),
+                    );
                     self.rates(&r, &z, &phi, &q, state.v0);
                     state.r = r;
                     state.z = z;
@@ -1093,11 +1271,25 @@ impl FluidModel {
         if req < state.r_eq_min.0 {
             state.r_eq_min = (req, t_new);
         }
-        Ok(StepReport { t: t_new, dt, speed_max: self.speed_max_of(state), solves, collapsed: false })
+        Ok(StepReport {
+            t: t_new,
+            dt,
+            speed_max: self.speed_max_of(state),
+            solves,
+            collapsed: false,
+        })
     }
 
-    fn solve_at_state(&mut self, state: &mut FluidState, phi_s: &mut [f64]) -> Result<(), FluidError> {
-        let (r, z, phi) = (std::mem::take(&mut state.r), std::mem::take(&mut state.z), std::mem::take(&mut state.phi));
+    fn solve_at_state(
+        &mut self,
+        state: &mut FluidState,
+        phi_s: &mut [f64],
+    ) -> Result<(), FluidError> {
+        let (r, z, phi) = (
+            std::mem::take(&mut state.r),
+            std::mem::take(&mut state.z),
+            std::mem::take(&mut state.phi),
+        );
         let res = self.solve_into(&r, &z, &phi, &mut state.dphidn, phi_s);
         state.r = r;
         state.z = z;
@@ -1134,18 +1326,43 @@ impl FluidModel {
         fail(self, state, reason)
     }
 
-    fn record_collapse(&mut self, state: &mut FluidState, dt: f64, zn_old: f64, zs_old: f64, zn: f64, zs: f64) -> StepReport {
+    fn record_collapse(
+        &mut self,
+        state: &mut FluidState,
+        dt: f64,
+        zn_old: f64,
+        zs_old: f64,
+        zn: f64,
+        zs: f64,
+    ) -> StepReport {
         let gap_old = zn_old - zs_old;
         let gap_new = zn - zs;
         let f = (gap_old / (gap_old - gap_new)).clamp(0.0, 1.0);
         let zc = zn_old + f * (zn - zn_old);
         let dn = (zn - zn_old).abs();
         let ds = (zs - zs_old).abs();
-        let jet = if dn > ds { JetDirection::Down } else if ds > dn { JetDirection::Up } else { JetDirection::None };
+        let jet = if dn > ds {
+            JetDirection::Down
+        } else if ds > dn {
+            JetDirection::Up
+        } else {
+            JetDirection::None
+        };
         self.restore(state);
         state.status = Status::Collapsed;
-        state.collapse = Some(Collapse { t_c: state.t + f * dt, z_c: zc, jet, projected: false });
-        StepReport { t: state.t, dt, speed_max: self.speed_max_of(state), solves: 0, collapsed: true }
+        state.collapse = Some(Collapse {
+            t_c: state.t + f * dt,
+            z_c: zc,
+            jet,
+            projected: false,
+        });
+        StepReport {
+            t: state.t,
+            dt,
+            speed_max: self.speed_max_of(state),
+            solves: 0,
+            collapsed: true,
+        }
     }
 
     /// Redistribute the nodes to equal chord arc length (cubic Hermite with spline slopes).
@@ -1156,7 +1373,8 @@ impl FluidModel {
         let total = w.s[n - 1];
         w.spline.derivative(&w.s, &state.r, Parity::Odd, &mut w.tr);
         w.spline.derivative(&w.s, &state.z, Parity::Even, &mut w.tz);
-        w.spline.derivative(&w.s, &state.phi, Parity::Even, &mut w.phis);
+        w.spline
+            .derivative(&w.s, &state.phi, Parity::Even, &mut w.phis);
         // new values into y[0..3]
         let mut k = 0;
         for i in 0..n {
@@ -1172,7 +1390,9 @@ impl FluidModel {
                 t * t * (3.0 - 2.0 * t),
                 t * t * (t - 1.0),
             );
-            let herm = |f: &[f64], d: &[f64]| h00 * f[k] + h10 * h * d[k] + h01 * f[k + 1] + h11 * h * d[k + 1];
+            let herm = |f: &[f64], d: &[f64]| {
+                h00 * f[k] + h10 * h * d[k] + h01 * f[k + 1] + h11 * h * d[k + 1]
+            };
             w.y[0][i] = herm(&state.r, &w.tr);
             w.y[1][i] = herm(&state.z, &w.tz);
             w.y[2][i] = herm(&state.phi, &w.phis);
@@ -1192,21 +1412,40 @@ impl FluidModel {
         let pg = p.gas.pressure(v, state.v0);
         let mut ke = 0.0;
         let g = 0.5 / 3f64.sqrt();
-        let mut panel_ke = |ra: f64, za: f64, rb: f64, zb: f64, fa: f64, fb: f64, qa: f64, qb: f64| {
-            let l = (rb - ra).hypot(zb - za);
-            for t in [0.5 - g, 0.5 + g] {
-                let rr = ra + t * (rb - ra);
-                let ff = fa + t * (fb - fa);
-                let qq = qa + t * (qb - qa);
-                ke += 0.5 * l * 2.0 * PI * rr * ff * qq;
-            }
-        };
+        let mut panel_ke =
+            |ra: f64, za: f64, rb: f64, zb: f64, fa: f64, fb: f64, qa: f64, qb: f64| {
+                let l = (rb - ra).hypot(zb - za);
+                for t in [0.5 - g, 0.5 + g] {
+                    let rr = ra + t * (rb - ra);
+                    let ff = fa + t * (fb - fa);
+                    let qq = qa + t * (qb - qa);
+                    ke += 0.5 * l * 2.0 * PI * rr * ff * qq;
+                }
+            };
         for k in 0..n - 1 {
-            panel_ke(state.r[k], state.z[k], state.r[k + 1], state.z[k + 1], state.phi[k], state.phi[k + 1], state.dphidn[k], state.dphidn[k + 1]);
+            panel_ke(
+                state.r[k],
+                state.z[k],
+                state.r[k + 1],
+                state.z[k + 1],
+                state.phi[k],
+                state.phi[k + 1],
+                state.dphidn[k],
+                state.dphidn[k + 1],
+            );
         }
         if self.interface {
             for k in 0..self.rs.len().saturating_sub(1) {
-                panel_ke(self.rs[k], self.zs[k], self.rs[k + 1], self.zs[k + 1], state.phi_struct[k], state.phi_struct[k + 1], -state.vn[k], -state.vn[k + 1]);
+                panel_ke(
+                    self.rs[k],
+                    self.zs[k],
+                    self.rs[k + 1],
+                    self.zs[k + 1],
+                    state.phi_struct[k],
+                    state.phi_struct[k + 1],
+                    -state.vn[k],
+                    -state.vn[k + 1],
+                );
             }
         }
         ke *= 0.5 * p.rho;
@@ -1261,21 +1500,39 @@ fn project_collapse(st: &FluidState) -> Option<Collapse> {
     let (zn, zs) = (st.z[0], st.z[n - 1]);
     let (wn, ws) = (-st.dphidn[0], st.dphidn[n - 1]);
     let closing = ws - wn;
-    if !(closing > 0.0) || !(zn > zs) {
+    if closing.is_nan() || closing <= 0.0 || zn.is_nan() || zn <= zs {
         return None;
     }
     let dt = (zn - zs) / closing;
-    let jet = if -wn > ws { JetDirection::Down } else if ws > -wn { JetDirection::Up } else { JetDirection::None };
-    let c = Collapse { t_c: st.t + dt, z_c: zn + wn * dt, jet, projected: true };
+    let jet = if -wn > ws {
+        JetDirection::Down
+    } else if ws > -wn {
+        JetDirection::Up
+    } else {
+        JetDirection::None
+    };
+    let c = Collapse {
+        t_c: st.t + dt,
+        z_c: zn + wn * dt,
+        jet,
+        projected: true,
+    };
     (c.t_c.is_finite() && c.z_c.is_finite()).then_some(c)
 }
 
 /// Proper crossing of two segments (touching at end points does not count).
 fn segments_cross(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> bool {
-    let orient = |p: (f64, f64), q: (f64, f64), r: (f64, f64)| (q.0 - p.0) * (r.1 - p.1) - (q.1 - p.1) * (r.0 - p.0);
+    let orient = |p: (f64, f64), q: (f64, f64), r: (f64, f64)| {
+        (q.0 - p.0) * (r.1 - p.1) - (q.1 - p.1) * (r.0 - p.0)
+    };
     let d1 = orient(a, b, c);
     let d2 = orient(a, b, d);
     let d3 = orient(c, d, a);
     let d4 = orient(c, d, b);
-    (d1 > 0.0) != (d2 > 0.0) && (d3 > 0.0) != (d4 > 0.0) && d1 != 0.0 && d2 != 0.0 && d3 != 0.0 && d4 != 0.0
+    (d1 > 0.0) != (d2 > 0.0)
+        && (d3 > 0.0) != (d4 > 0.0)
+        && d1 != 0.0
+        && d2 != 0.0
+        && d3 != 0.0
+        && d4 != 0.0
 }

@@ -83,7 +83,13 @@ pub fn integrate(gas: GasModel, rho: f64, p_inf: f64, r0: f64, rdot0: f64, t_end
         v = vn;
         samples.push((t, r, v));
     }
-    RpResult { t_max, r_max, t_min, r_min, samples }
+    RpResult {
+        t_max,
+        r_max,
+        t_min,
+        r_min,
+        samples,
+    }
 }
 
 /// Interpolated radius at time `t` from the samples (linear).
@@ -118,7 +124,10 @@ mod tests {
         assert!((res.t_max - 0.91313).abs() < 2e-4, "t_max {}", res.t_max);
         assert!((res.r_max - 1.0).abs() < 1e-4, "r_max {}", res.r_max);
         // free_field gas
-        let g = GasModel::Polytropic { p_g0: 1.5, gamma: 1.25 };
+        let g = GasModel::Polytropic {
+            p_g0: 1.5,
+            gamma: 1.25,
+        };
         let v0 = g.energy_start_speed(1.0, 1.0, 0.4, 1.0);
         let res = integrate(g, 1.0, 1.0, 0.4, v0, 5.0);
         assert!((res.t_max - 0.8978).abs() < 2e-4, "t_max {}", res.t_max);
@@ -126,7 +135,10 @@ mod tests {
         assert!((res.t_min - 1.8591).abs() < 2e-4, "t_min {}", res.t_min);
         assert!((res.r_min - 0.0883).abs() < 1e-4, "r_min {}", res.r_min);
         // explosion: gas at rest at R0 = 0.148509, P_g0 = 100
-        let g = GasModel::Polytropic { p_g0: 100.0, gamma: 1.25 };
+        let g = GasModel::Polytropic {
+            p_g0: 100.0,
+            gamma: 1.25,
+        };
         let res = integrate(g, 1.0, 1.0, 0.148509, 0.0, 5.0);
         assert!((res.t_min - 1.98865).abs() < 2e-4, "period {}", res.t_min);
         assert!((res.r_max - 1.0).abs() < 1e-3, "r_max {}", res.r_max);

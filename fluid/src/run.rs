@@ -52,7 +52,11 @@ pub struct RunResult {
 
 /// Step until the poles meet, the surface fails, `t_end` or `max_steps`. A surface failure ends
 /// the run with `end` naming the reason and the last valid state (not an `Err`).
-pub fn run_uncoupled(params: FluidParams, t_end: f64, max_steps: usize) -> Result<RunResult, FluidError> {
+pub fn run_uncoupled(
+    params: FluidParams,
+    t_end: f64,
+    max_steps: usize,
+) -> Result<RunResult, FluidError> {
     let dt_min = params.dt_max / params.dt_min_ratio;
     let mut model = FluidModel::new(params)?;
     if model.n_interface() != 0 {
@@ -108,14 +112,21 @@ pub fn run_uncoupled(params: FluidParams, t_end: f64, max_steps: usize) -> Resul
         }
         steps += 1;
     }
-    debug_assert!(matches!(st.status, Status::Running | Status::Collapsed | Status::Failed(_)));
+    debug_assert!(matches!(
+        st.status,
+        Status::Running | Status::Collapsed | Status::Failed(_)
+    ));
     // extrema of the equivalent radius from the history
     let mut first_max = (f64::NAN, f64::NAN);
     let mut first_min = (f64::NAN, f64::NAN);
     for w in history.windows(3) {
         if first_max.0.is_nan() && w[1].r_eq >= w[0].r_eq && w[1].r_eq > w[2].r_eq {
             first_max = parabola_peak(&w[0], &w[1], &w[2]);
-        } else if !first_max.0.is_nan() && first_min.0.is_nan() && w[1].r_eq <= w[0].r_eq && w[1].r_eq < w[2].r_eq {
+        } else if !first_max.0.is_nan()
+            && first_min.0.is_nan()
+            && w[1].r_eq <= w[0].r_eq
+            && w[1].r_eq < w[2].r_eq
+        {
             first_min = parabola_peak(&w[0], &w[1], &w[2]);
         }
     }

@@ -21,29 +21,66 @@ fn rayleigh_params(n: usize) -> FluidParams {
 #[test]
 fn rayleigh_collapse_time() {
     let res = run_uncoupled(rayleigh_params(24), 3.0, 100_000).unwrap();
-    let c = res.collapse.unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let c = res
+        .collapse
+        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
     assert!(rel(c.t_c, 0.914681) < 5e-3, "t_c = {}", c.t_c);
     assert!((c.z_c - 1.5).abs() < 1e-6);
 }
 
 #[test]
 fn vapour_growth_time_to_rmax() {
-    let p = FluidParams { gas: GasModel::Vapour { p_v: 0.0 }, r0: 0.1, bubble_panels: 24, ..FluidParams::default() };
+    let p = FluidParams {
+        gas: GasModel::Vapour { p_v: 0.0 },
+        r0: 0.1,
+        bubble_panels: 24,
+        ..FluidParams::default()
+    };
     let res = run_uncoupled(p, 1.2, 100_000).unwrap();
-    assert!(rel(res.first_max.0, 0.91313) < 5e-3, "t_max = {}", res.first_max.0);
-    assert!(rel(res.first_max.1, 1.0) < 5e-3, "r_max = {}", res.first_max.1);
+    assert!(
+        rel(res.first_max.0, 0.91313) < 5e-3,
+        "t_max = {}",
+        res.first_max.0
+    );
+    assert!(
+        rel(res.first_max.1, 1.0) < 5e-3,
+        "r_max = {}",
+        res.first_max.1
+    );
 }
 
 #[test]
 fn free_field_gas_against_rayleigh_plesset() {
-    let p = FluidParams { bubble_panels: 24, ..FluidParams::default() };
+    let p = FluidParams {
+        bubble_panels: 24,
+        ..FluidParams::default()
+    };
     // the reference from our own Rayleigh-Plesset integration with the same data
     let g = p.gas;
-    let rp = rayleigh_plesset::integrate(g, 1.0, 1.0, 0.4, g.energy_start_speed(1.0, 1.0, 0.4, 1.0), 3.0);
-    assert!(rel(rp.t_max, 0.8978) < 2e-4 && rel(rp.t_min, 1.8591) < 2e-4 && rel(rp.r_min, 0.0883) < 2e-3);
+    let rp = rayleigh_plesset::integrate(
+        g,
+        1.0,
+        1.0,
+        0.4,
+        g.energy_start_speed(1.0, 1.0, 0.4, 1.0),
+        3.0,
+    );
+    assert!(
+        rel(rp.t_max, 0.8978) < 2e-4
+            && rel(rp.t_min, 1.8591) < 2e-4
+            && rel(rp.r_min, 0.0883) < 2e-3
+    );
     let res = run_uncoupled(p, 1.87, 100_000).unwrap();
-    assert!(rel(res.first_max.0, 0.8978) < 5e-3, "t(R = max) = {}", res.first_max.0);
-    assert!(rel(res.first_max.1, 1.0) < 5e-3, "R max = {}", res.first_max.1);
+    assert!(
+        rel(res.first_max.0, 0.8978) < 5e-3,
+        "t(R = max) = {}",
+        res.first_max.0
+    );
+    assert!(
+        rel(res.first_max.1, 1.0) < 5e-3,
+        "R max = {}",
+        res.first_max.1
+    );
     let (tm, rm) = res.first_min_after_max;
     assert!(rel(tm, 1.8591) < 5e-3, "t_min = {tm}");
     assert!(rel(rm, 0.0883) < 5e-3, "R min = {rm}");
@@ -52,29 +89,51 @@ fn free_field_gas_against_rayleigh_plesset() {
 #[test]
 fn explosion_period() {
     let p = FluidParams {
-        gas: GasModel::Polytropic { p_g0: 100.0, gamma: 1.25 },
+        gas: GasModel::Polytropic {
+            p_g0: 100.0,
+            gamma: 1.25,
+        },
         r0: 0.148509,
         start: StartCondition::AtRest,
         bubble_panels: 24,
         ..FluidParams::default()
     };
     let res = run_uncoupled(p, 2.0, 100_000).unwrap();
-    assert!(rel(res.first_min_after_max.0, 1.98865) < 5e-3, "period = {}", res.first_min_after_max.0);
-    assert!(rel(res.first_max.1, 1.0) < 5e-3, "R max = {}", res.first_max.1);
+    assert!(
+        rel(res.first_min_after_max.0, 1.98865) < 5e-3,
+        "period = {}",
+        res.first_min_after_max.0
+    );
+    assert!(
+        rel(res.first_max.1, 1.0) < 5e-3,
+        "R max = {}",
+        res.first_max.1
+    );
 }
 
 #[test]
 fn energy_conserved_until_the_minimum() {
-    let p = FluidParams { bubble_panels: 24, ..FluidParams::default() };
+    let p = FluidParams {
+        bubble_panels: 24,
+        ..FluidParams::default()
+    };
     let res = run_uncoupled(p, 1.85, 100_000).unwrap();
     assert!(res.energy_drift < 5e-3, "drift {}", res.energy_drift);
 }
 
 #[test]
 fn rigid_wall_image_collapse() {
-    let p = FluidParams { bubble_panels: 24, boundary: Boundary::RigidWall { model: WallModel::Image }, ..FluidParams::default() };
+    let p = FluidParams {
+        bubble_panels: 24,
+        boundary: Boundary::RigidWall {
+            model: WallModel::Image,
+        },
+        ..FluidParams::default()
+    };
     let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res.collapse.unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let c = res
+        .collapse
+        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
     assert_eq!(c.jet, JetDirection::Down);
     // report: z_c = 0.85, t_c = 2.024 (a priori tolerance 2% on z_c, 1% on t_c)
     assert!(rel(c.z_c, 0.85) < 0.02, "z_c = {}", c.z_c);
@@ -86,9 +145,18 @@ fn rigid_wall_image_collapse() {
 #[test]
 #[ignore]
 fn rigid_sphere_collapse() {
-    let p = FluidParams { bubble_panels: 24, boundary: Boundary::RigidSphere { radius: 4.0, panels: 60 }, ..FluidParams::default() };
+    let p = FluidParams {
+        bubble_panels: 24,
+        boundary: Boundary::RigidSphere {
+            radius: 4.0,
+            panels: 60,
+        },
+        ..FluidParams::default()
+    };
     let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res.collapse.unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let c = res
+        .collapse
+        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
     assert!(rel(c.z_c, 0.966) < 0.02, "z_c = {}", c.z_c);
     assert!(rel(c.t_c, 1.856) < 0.01, "t_c = {}", c.t_c);
 }
@@ -96,11 +164,15 @@ fn rigid_sphere_collapse() {
 fn vapour_wall(standoff: f64, n: usize) -> (f64, f64) {
     let p = FluidParams {
         z0: standoff,
-        boundary: Boundary::RigidWall { model: WallModel::Image },
+        boundary: Boundary::RigidWall {
+            model: WallModel::Image,
+        },
         ..rayleigh_params(n)
     };
     let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res.collapse.unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let c = res
+        .collapse
+        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
     (c.t_c, 0.914681 * (1.0 + 0.2032 / standoff))
 }
 
@@ -114,9 +186,14 @@ fn vapour_near_wall_standoff_3_and_5() {
 
 #[test]
 fn gravity_lifts_the_bubble_and_jets_up() {
-    let p = FluidParams { gravity: Some(0.2), ..rayleigh_params(24) };
+    let p = FluidParams {
+        gravity: Some(0.2),
+        ..rayleigh_params(24)
+    };
     let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res.collapse.unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let c = res
+        .collapse
+        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
     assert_eq!(c.jet, JetDirection::Up);
     let first = res.history.first().unwrap().centroid_z;
     let last = res.history.last().unwrap().centroid_z;
@@ -125,9 +202,25 @@ fn gravity_lifts_the_bubble_and_jets_up() {
 
 #[test]
 fn compliant_patch_at_rest_matches_rigid_wall() {
-    let base = FluidParams { bubble_panels: 16, ..FluidParams::default() };
-    let mut rigid = FluidModel::new(FluidParams { boundary: Boundary::RigidWall { model: WallModel::Image }, ..base.clone() }).unwrap();
-    let mut patch = FluidModel::new(FluidParams { boundary: Boundary::CompliantPatch { radius: 2.0, panels: 16 }, ..base }).unwrap();
+    let base = FluidParams {
+        bubble_panels: 16,
+        ..FluidParams::default()
+    };
+    let mut rigid = FluidModel::new(FluidParams {
+        boundary: Boundary::RigidWall {
+            model: WallModel::Image,
+        },
+        ..base.clone()
+    })
+    .unwrap();
+    let mut patch = FluidModel::new(FluidParams {
+        boundary: Boundary::CompliantPatch {
+            radius: 2.0,
+            panels: 16,
+        },
+        ..base
+    })
+    .unwrap();
     assert_eq!(patch.n_interface(), 17);
     let (r_if, z_if) = patch.interface_nodes();
     assert_eq!(r_if[0], 0.0);
@@ -149,14 +242,25 @@ fn compliant_patch_at_rest_matches_rigid_wall() {
 
 #[test]
 fn initial_interface_pressure_limits() {
-    let base = FluidParams { bubble_panels: 16, boundary: Boundary::CompliantPatch { radius: 2.0, panels: 16 }, ..FluidParams::default() };
+    let base = FluidParams {
+        bubble_panels: 16,
+        boundary: Boundary::CompliantPatch {
+            radius: 2.0,
+            panels: 16,
+        },
+        ..FluidParams::default()
+    };
     let mut m = FluidModel::new(base).unwrap();
     let rigid = m.initial_state(None).unwrap();
     let heavy = m.initial_state(Some(&[1e12; 17])).unwrap();
     let light = m.initial_state(Some(&[0.0; 17])).unwrap();
     for j in 0..17 {
         assert!((heavy.p_if[j] - rigid.p_if[j]).abs() < 1e-8 * rigid.p_if[j].abs());
-        assert!((light.p_if[j] - 1.0).abs() < 1e-6, "m -> 0 gives P_inf: {}", light.p_if[j]);
+        assert!(
+            (light.p_if[j] - 1.0).abs() < 1e-6,
+            "m -> 0 gives P_inf: {}",
+            light.p_if[j]
+        );
     }
     // the growing bubble pushes on a rigid wall: P > P_inf at the axis
     assert!(rigid.p_if[0] > 1.0);
@@ -166,7 +270,10 @@ fn initial_interface_pressure_limits() {
 fn dphidt_solve_agrees_with_finite_difference() {
     let mk = |pm| FluidParams {
         bubble_panels: 16,
-        boundary: Boundary::CompliantPatch { radius: 2.0, panels: 12 },
+        boundary: Boundary::CompliantPatch {
+            radius: 2.0,
+            panels: 12,
+        },
         pressure: pm,
         dt_max: 0.002,
         dphi_max: 0.002,
@@ -185,13 +292,22 @@ fn dphidt_solve_agrees_with_finite_difference() {
     // FD is the backward difference (first order, lagging half a step); compare loosely
     let (pa, pb) = (fd.interface_pressure(&a), ds.interface_pressure(&b));
     for j in 0..13 {
-        assert!((pa[j] - pb[j]).abs() < 0.02 * (pb[j] - 1.0).abs().max(0.05), "node {j}: {} vs {}", pa[j], pb[j]);
+        assert!(
+            (pa[j] - pb[j]).abs() < 0.02 * (pb[j] - 1.0).abs().max(0.05),
+            "node {j}: {} vs {}",
+            pa[j],
+            pb[j]
+        );
     }
 }
 
 #[test]
 fn state_round_trip_and_errors() {
-    let mut m = FluidModel::new(FluidParams { bubble_panels: 12, ..FluidParams::default() }).unwrap();
+    let mut m = FluidModel::new(FluidParams {
+        bubble_panels: 12,
+        ..FluidParams::default()
+    })
+    .unwrap();
     let mut s = m.initial_state(None).unwrap();
     let dt = m.dt_next(&s);
     m.step(&mut s, dt, &[], &[]).unwrap();
@@ -200,17 +316,30 @@ fn state_round_trip_and_errors() {
     assert_eq!(s, s2);
     assert!(FluidState::from_bytes(&b[..b.len() - 3]).is_err());
     assert!(FluidState::from_bytes(b"nope").is_err());
-    let e = FluidParams { bubble_panels: 2, ..FluidParams::default() }.validate().unwrap_err();
+    let e = FluidParams {
+        bubble_panels: 2,
+        ..FluidParams::default()
+    }
+    .validate()
+    .unwrap_err();
     let msg = e.to_string();
-    assert!(msg.contains("bubble_panels") && msg.contains('2') && msg.contains("4 ..= 2000"), "{msg}");
+    assert!(
+        msg.contains("bubble_panels") && msg.contains('2') && msg.contains("4 ..= 2000"),
+        "{msg}"
+    );
     assert!(m.step(&mut s, -1.0, &[], &[]).is_err());
     assert!(m.step(&mut s, 0.01, &[1.0], &[0.0]).is_err());
 }
 
 #[test]
 fn spline_tangential_derivative_runs() {
-    let p = FluidParams { tangential: TangentialDerivative::Spline, ..rayleigh_params(24) };
+    let p = FluidParams {
+        tangential: TangentialDerivative::Spline,
+        ..rayleigh_params(24)
+    };
     let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res.collapse.unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let c = res
+        .collapse
+        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
     assert!(rel(c.t_c, 0.914681) < 5e-3, "t_c = {}", c.t_c);
 }

@@ -1,0 +1,120 @@
+//! The step loop does not touch the heap: a counting global allocator (test-only; the library
+//! itself forbids unsafe code) counts allocations made by this thread while stepping.
+
+use fluid::*;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn note() {
+    if COUNTING.with(|c| c.get()) {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
+// SAFETY: every call is forwarded unchanged to the system allocator; the wrapper only counts.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        note();
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        note();
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc_zeroed(layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        note();
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn count_steps(params: FluidParams, steps: usize) -> usize {
+    let mut model = FluidModel::new(params).unwrap();
+    let mut st = model.initial_state(None).unwrap();
+    let n = model.n_interface();
+    let vn = vec![0.0; n];
+    let slope = vec![0.0; n];
+    // one warm-up step outside the count
+    let dt = model.dt_next(&st);
+    model.step(&mut st, dt, &vn, &slope).unwrap();
+    ALLOCS.store(0, Ordering::Relaxed);
+    COUNTING.with(|c| c.set(true));
+    for k in 0..steps {
+        let dt = model.dt_next(&st);
+        // a changing input forces the extra start-of-step solve as well
+        let v = if k % 2 == 0 { &vn } else { &slope };
+        model.step(&mut st, dt, v, &slope).unwrap();
+        let d = model.diagnostics(&st);
+        std::hint::black_box(d);
+    }
+    COUNTING.with(|c| c.set(false));
+    ALLOCS.load(Ordering::Relaxed)
+}
+
+#[test]
+fn step_loop_does_not_allocate() {
+    let base = FluidParams {
+        bubble_panels: 16,
+        ..FluidParams::default()
+    };
+    let cases = [
+        base.clone(),
+        FluidParams {
+            boundary: Boundary::RigidWall {
+                model: WallModel::Image,
+            },
+            ..base.clone()
+        },
+        FluidParams {
+            boundary: Boundary::RigidSphere {
+                radius: 4.0,
+                panels: 20,
+            },
+            ..base.clone()
+        },
+        FluidParams {
+            boundary: Boundary::CompliantPatch {
+                radius: 2.0,
+                panels: 10,
+            },
+            ..base.clone()
+        },
+        FluidParams {
+            boundary: Boundary::CompliantSphere {
+                radius: 4.0,
+                panels: 20,
+            },
+            pressure: PressureMethod::DphiDtSolve,
+            tangential: TangentialDerivative::Spline,
+            smoothing_interval: Some(2),
+            remesh: true,
+            ..base
+        },
+    ];
+    for p in cases {
+        let b = p.boundary;
+        assert_eq!(
+            count_steps(p, 10),
+            0,
+            "allocations in the step loop for {b:?}"
+        );
+    }
+}
