@@ -1,4 +1,5 @@
-//! Run one uncoupled case and print the figures: `cargo run --release -p fluid --example run_case -- CASE [N]`.
+//! Run one uncoupled case and print the figures:
+//! `cargo run --release -p fluid --example run_case -- CASE [N] [DPHI_MAX] [T_END]`.
 use fluid::*;
 
 fn main() {
@@ -6,6 +7,7 @@ fn main() {
     let case = args.get(1).map(String::as_str).unwrap_or("free_field");
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(24);
     let dphi: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(0.01);
+    let t_end: f64 = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(5.0);
     let mut p = FluidParams {
         bubble_panels: n,
         dphi_max: dphi,
@@ -49,10 +51,28 @@ fn main() {
                 panels: 60,
             }
         }
+        "sphere120" => {
+            p.boundary = Boundary::RigidSphere {
+                radius: 4.0,
+                panels: 120,
+            };
+        }
+        "vwall3" | "vwall5" => {
+            p.gas = GasModel::Vapour { p_v: 0.0 };
+            p.r0 = 1.0;
+            p.start = StartCondition::AtRest;
+            p.z0 = if case == "vwall3" { 3.0 } else { 5.0 };
+            p.boundary = Boundary::RigidWall {
+                model: WallModel::Image,
+            };
+        }
+        "free_field_smooth" => p.smoothing_interval = Some(5),
+        "free_field_spline" => p.tangential = TangentialDerivative::Spline,
+        "free_field_remesh" => p.remesh = true,
         _ => panic!("unknown case"),
     }
     let t0 = std::time::Instant::now();
-    let res = run_uncoupled(p, 5.0, 200000).expect("run");
+    let res = run_uncoupled(p, t_end, 200000).expect("run");
     if std::env::var("DUMP").is_ok() {
         dump(&res);
     }

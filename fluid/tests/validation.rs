@@ -343,3 +343,85 @@ fn spline_tangential_derivative_runs() {
         .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
     assert!(rel(c.t_c, 0.914681) < 5e-3, "t_c = {}", c.t_c);
 }
+
+#[test]
+fn compliant_sphere_at_rest_matches_rigid_sphere() {
+    let base = FluidParams {
+        bubble_panels: 16,
+        ..FluidParams::default()
+    };
+    let mut rigid = FluidModel::new(FluidParams {
+        boundary: Boundary::RigidSphere {
+            radius: 4.0,
+            panels: 30,
+        },
+        ..base.clone()
+    })
+    .unwrap();
+    let mut comp = FluidModel::new(FluidParams {
+        boundary: Boundary::CompliantSphere {
+            radius: 4.0,
+            panels: 30,
+        },
+        ..base
+    })
+    .unwrap();
+    assert_eq!(rigid.n_interface(), 0);
+    assert_eq!(comp.n_interface(), 31);
+    let (r_if, z_if) = comp.interface_nodes();
+    assert_eq!((r_if[0], z_if[0]), (0.0, 0.0)); // north pole first
+    let mut a = rigid.initial_state(None).unwrap();
+    let mut b = comp.initial_state(None).unwrap();
+    let zeros = vec![0.0; 31];
+    for _ in 0..30 {
+        let dt = rigid.dt_next(&a);
+        rigid.step(&mut a, dt, &[], &[]).unwrap();
+        comp.step(&mut b, dt, &zeros, &zeros).unwrap();
+    }
+    for i in 0..a.r.len() {
+        assert!((a.r[i] - b.r[i]).abs() < 1e-10 && (a.z[i] - b.z[i]).abs() < 1e-10);
+    }
+}
+
+#[test]
+fn accelerating_sphere_added_mass_pressure() {
+    // a sphere of radius R accelerating outward (into the fluid) at a: P - P_inf = rho a R
+    // (bubble far away, so its influence is small)
+    let mk = || FluidParams {
+        bubble_panels: 16,
+        z0: 30.0,
+        boundary: Boundary::CompliantSphere {
+            radius: 4.0,
+            panels: 40,
+        },
+        pressure: PressureMethod::DphiDtSolve,
+        ..FluidParams::default()
+    };
+    let mut m0 = FluidModel::new(mk()).unwrap();
+    let mut m1 = FluidModel::new(mk()).unwrap();
+    let mut s0 = m0.initial_state(None).unwrap();
+    let mut s1 = m1.initial_state(None).unwrap();
+    let z = vec![0.0; 41];
+    let one = vec![1.0; 41];
+    let dt = 1e-4;
+    m0.step(&mut s0, dt, &z, &z).unwrap();
+    m1.step(&mut s1, dt, &z, &one).unwrap();
+    let (p0, p1) = (m0.interface_pressure(&s0), m1.interface_pressure(&s1));
+    for j in 0..41 {
+        let dp = p1[j] - p0[j];
+        assert!((dp - 4.0).abs() < 0.02 * 4.0, "node {j}: dP = {dp}");
+    }
+}
+
+#[test]
+fn smoothing_carries_the_gas_bubble_through_the_rebound() {
+    let p = FluidParams {
+        bubble_panels: 24,
+        smoothing_interval: Some(5),
+        ..FluidParams::default()
+    };
+    let res = run_uncoupled(p, 2.3, 100_000).unwrap();
+    assert_eq!(res.end, "t_end");
+    assert!(res.energy_drift < 1e-2, "drift {}", res.energy_drift);
+    assert!(rel(res.first_min_after_max.1, 0.0883) < 5e-3);
+}
