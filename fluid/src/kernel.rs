@@ -78,12 +78,16 @@ pub type PanelCoefficients = [f64; 4];
 /// Quadrature policy for panel integrals.
 #[derive(Debug, Clone)]
 pub struct PanelQuadrature {
+    very_far: GaussLegendre,
     far: GaussLegendre,
     near: GaussLegendre,
     /// A field point farther than `far_ratio * L` from the panel uses one `far` rule.
     pub far_ratio: f64,
-    /// Smallest graded sub-interval (fraction of the panel) next to a singular end point.
+    /// Smallest graded sub-interval (fraction of the panel) next to a near-singular point; a
+    /// field point closer than `h_min * L` counts as on the panel.
     pub h_min: f64,
+    /// Innermost interval at a singular end point, integrated with the `u^6` substitution.
+    pub h_sing: f64,
 }
 
 impl Default for PanelQuadrature {
@@ -93,14 +97,17 @@ impl Default for PanelQuadrature {
 }
 
 impl PanelQuadrature {
-    /// `n_far` points on regular panels, `n_near` points on each graded sub-interval of near and
-    /// singular panels, which are those within `far_ratio` panel lengths of the field point.
+    /// `n_far` points on regular panels (half of them beyond `3 far_ratio` panel lengths),
+    /// `n_near` points on each graded sub-interval of near and singular panels, which are those
+    /// within `far_ratio` panel lengths of the field point.
     pub fn new(n_far: usize, n_near: usize, far_ratio: f64) -> Self {
         PanelQuadrature {
+            very_far: GaussLegendre::new(n_far.div_ceil(2)),
             far: GaussLegendre::new(n_far),
             near: GaussLegendre::new(n_near),
             far_ratio,
             h_min: 2f64.powi(-38),
+            h_sing: 2f64.powi(-16),
         }
     }
 
@@ -136,11 +143,20 @@ impl PanelQuadrature {
         let cz = pa.1 + ts * dzp - zp;
         let d = (cr * cr + cz * cz).sqrt();
         let mut acc = [0.0; 4];
+        if d > 3.0 * self.far_ratio * len {
+            // nearest singularity >= 12 half-lengths away: half the points suffice (~1e-11)
+            self.accumulate(&self.very_far, 0.0, 1.0, rp, zp, pa, pb, &mut acc);
+            return acc;
+        }
         if d > self.far_ratio * len {
             self.accumulate(&self.far, 0.0, 1.0, rp, zp, pa, pb, &mut acc);
             return acc;
         }
-        let h0 = (0.5 * d / len).max(self.h_min);
+        // a field point on the panel (a panel node) has a logarithmic end-point singularity:
+        // geometric grading down to `h_sing`, then `t = h_sing u^6` on the innermost interval, which
+        // turns `ln t` into the smooth-enough `u^5 ln u`
+        let singular = d <= self.h_min * len;
+        let h0 = if singular { self.h_sing } else { (0.5 * d / len).max(self.h_min) };
         // graded toward ts on both sides: widths h0, h0, 2 h0, 4 h0, ...
         for (side, ell) in [(-1.0, ts), (1.0, 1.0 - ts)] {
             if ell <= 0.0 {
@@ -148,12 +164,16 @@ impl PanelQuadrature {
             }
             let mut u0 = 0.0;
             let mut u1 = h0.min(ell);
+            if singular {
+                self.accumulate_power(u1, side, ts, rp, zp, pa, pb, &mut acc);
+                u0 = u1;
+                u1 = (2.0 * u1).min(ell);
+                if u0 >= ell {
+                    continue;
+                }
+            }
             loop {
-                let (t0, t1) = if side > 0.0 {
-                    (ts + u0, ts + u1)
-                } else {
-                    (ts - u1, ts - u0)
-                };
+                let (t0, t1) = if side > 0.0 { (ts + u0, ts + u1) } else { (ts - u1, ts - u0) };
                 self.accumulate(&self.near, t0, t1, rp, zp, pa, pb, &mut acc);
                 if u1 >= ell {
                     break;
@@ -163,6 +183,35 @@ impl PanelQuadrature {
             }
         }
         acc
+    }
+
+    /// `int` over `t = ts + side * h u^6`, `u in [0, 1]` (the innermost interval at a singular
+    /// end point).
+    #[allow(clippy::too_many_arguments)]
+    fn accumulate_power(&self, h: f64, side: f64, ts: f64, rp: f64, zp: f64, pa: (f64, f64), pb: (f64, f64), acc: &mut [f64; 4]) {
+        let dr = pb.0 - pa.0;
+        let dz = pb.1 - pa.1;
+        let len = (dr * dr + dz * dz).sqrt();
+        let nr = dz / len;
+        let nz = -dr / len;
+        let r0 = rp - pa.0;
+        let z0 = zp - pa.1;
+        let delta = r0 * nr + z0 * nz;
+        for (x, w) in self.near.x.iter().zip(&self.near.w) {
+            let u2 = x * x;
+            let u5 = u2 * u2 * x;
+            let t = ts + side * h * u5 * x;
+            let jac = 6.0 * h * u5; // dt/du
+            let rq = pa.0 + t * dr;
+            let (i1, i3, c) = ring_parts(rp, rq, r0 - t * dr, z0 - t * dz);
+            let wt = w * jac * len * rq;
+            let g = wt * i1;
+            let hv = wt * (delta * i3 - nr * c);
+            acc[0] += (1.0 - t) * g;
+            acc[1] += t * g;
+            acc[2] += (1.0 - t) * hv;
+            acc[3] += t * hv;
+        }
     }
 
     #[allow(clippy::too_many_arguments)]

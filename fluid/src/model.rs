@@ -350,7 +350,7 @@ pub struct FluidState {
     pub collapse: Option<Collapse>,
     /// Largest equivalent radius so far and its time.
     pub r_eq_max: (f64, f64),
-    /// Smallest equivalent radius so far (after the start) and its time.
+    /// Smallest equivalent radius so far (the start included) and its time.
     pub r_eq_min: (f64, f64),
 }
 
@@ -588,10 +588,13 @@ pub struct Diagnostics {
     pub energy: f64,
     /// The poles met.
     pub collapsed: bool,
-    /// Meeting height (NaN before collapse; projected after a surface failure).
+    /// Meeting height (projected after a surface failure; before any collapse the mid-point of
+    /// the poles, so that the output is never NaN).
     pub collapse_height: f64,
-    /// Meeting time (NaN before collapse).
+    /// Meeting time (projected after a surface failure; before any collapse the current time).
     pub collapse_time: f64,
+    /// Smallest volume so far, `4/3 pi r_eq_min^3`.
+    pub volume_min: f64,
     /// Jet direction at collapse.
     pub jet: JetDirection,
     /// Run status.
@@ -833,6 +836,7 @@ impl FluidModel {
         };
         let phi = vec![phi0; n + 1];
         let v0 = volume(&r, &z);
+        let req0 = (3.0 * v0 / (4.0 * PI)).cbrt();
         let ns = self.rs.len();
         let mut st = FluidState {
             t: 0.0,
@@ -851,8 +855,8 @@ impl FluidModel {
             dt_last: p.dt_min(),
             status: Status::Running,
             collapse: None,
-            r_eq_max: (p.r0, 0.0),
-            r_eq_min: (f64::INFINITY, f64::NAN),
+            r_eq_max: (req0, 0.0),
+            r_eq_min: (req0, 0.0),
         };
         self.work.q_s.iter_mut().for_each(|v| *v = 0.0);
         self.solve_into(
@@ -1451,7 +1455,8 @@ impl FluidModel {
         ke *= 0.5 * p.rho;
         let (collapsed, ch, ct, jet) = match state.collapse {
             Some(c) => (!c.projected, c.z_c, c.t_c, c.jet),
-            None => (false, f64::NAN, f64::NAN, JetDirection::None),
+            // no NaN in outputs: before a collapse, the pole mid-point and the current time
+            None => (false, 0.5 * (state.z[0] + state.z[n - 1]), state.t, JetDirection::None),
         };
         Diagnostics {
             z_north: state.z[0],
@@ -1468,6 +1473,7 @@ impl FluidModel {
             collapsed,
             collapse_height: ch,
             collapse_time: ct,
+            volume_min: 4.0 / 3.0 * PI * state.r_eq_min.0.powi(3),
             jet,
             status: state.status,
         }
