@@ -156,7 +156,11 @@ impl PanelQuadrature {
         // geometric grading down to `h_sing`, then `t = h_sing u^6` on the innermost interval, which
         // turns `ln t` into the smooth-enough `u^5 ln u`
         let singular = d <= self.h_min * len;
-        let h0 = if singular { self.h_sing } else { (0.5 * d / len).max(self.h_min) };
+        let h0 = if singular {
+            self.h_sing
+        } else {
+            (0.5 * d / len).max(self.h_min)
+        };
         // graded toward ts on both sides: widths h0, h0, 2 h0, 4 h0, ...
         for (side, ell) in [(-1.0, ts), (1.0, 1.0 - ts)] {
             if ell <= 0.0 {
@@ -173,7 +177,11 @@ impl PanelQuadrature {
                 }
             }
             loop {
-                let (t0, t1) = if side > 0.0 { (ts + u0, ts + u1) } else { (ts - u1, ts - u0) };
+                let (t0, t1) = if side > 0.0 {
+                    (ts + u0, ts + u1)
+                } else {
+                    (ts - u1, ts - u0)
+                };
                 self.accumulate(&self.near, t0, t1, rp, zp, pa, pb, &mut acc);
                 if u1 >= ell {
                     break;
@@ -188,7 +196,17 @@ impl PanelQuadrature {
     /// `int` over `t = ts + side * h u^6`, `u in [0, 1]` (the innermost interval at a singular
     /// end point).
     #[allow(clippy::too_many_arguments)]
-    fn accumulate_power(&self, h: f64, side: f64, ts: f64, rp: f64, zp: f64, pa: (f64, f64), pb: (f64, f64), acc: &mut [f64; 4]) {
+    fn accumulate_power(
+        &self,
+        h: f64,
+        side: f64,
+        ts: f64,
+        rp: f64,
+        zp: f64,
+        pa: (f64, f64),
+        pb: (f64, f64),
+        acc: &mut [f64; 4],
+    ) {
         let dr = pb.0 - pa.0;
         let dz = pb.1 - pa.1;
         let len = (dr * dr + dz * dz).sqrt();

@@ -34,6 +34,19 @@
 //! - Collapse detection (poles meet, interpolated `z_c`, `t_c`, jet direction), surface validity
 //!   checks that keep the last valid state.
 //!
+//! # Stepping contract
+//! - [`FluidModel::step`] takes any `dt > 0`; [`FluidModel::dt_next`] proposes the report's rule
+//!   plus two safeguards (`dt <= dPhi_max / max|Dphi/Dt|`, growth <= [`model::DT_GROWTH`] per
+//!   step), see docs/validation/fluid.md sec. 9.
+//! - Each step solves at the predicted and at the corrected state (plus one solve at the start
+//!   when the interface input `vn` changed since the last solve, and one back-substitution for the
+//!   `dphi/dt` pressure option). The step loop does not allocate (tested with a counting allocator).
+//! - When the poles meet, the state stays at the last pre-collapse state with
+//!   [`Collapse`] (`t_c`, `z_c` interpolated in the step, jet direction); on an invalid surface the
+//!   step returns [`FluidError::InvalidSurface`], the state stays at the last valid one and a
+//!   projected collapse is recorded (`Collapse::projected`). Further steps return
+//!   [`FluidError::Terminated`]. Outputs never contain NaN.
+//!
 //! # Not yet
 //! - Jet impact / toroidal bubbles (the run ends when the poles meet).
 //! - Energy accounting with gravity (the `energy` diagnostic omits the gravity potential).

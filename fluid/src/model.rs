@@ -1456,7 +1456,12 @@ impl FluidModel {
         let (collapsed, ch, ct, jet) = match state.collapse {
             Some(c) => (!c.projected, c.z_c, c.t_c, c.jet),
             // no NaN in outputs: before a collapse, the pole mid-point and the current time
-            None => (false, 0.5 * (state.z[0] + state.z[n - 1]), state.t, JetDirection::None),
+            None => (
+                false,
+                0.5 * (state.z[0] + state.z[n - 1]),
+                state.t,
+                JetDirection::None,
+            ),
         };
         Diagnostics {
             z_north: state.z[0],
