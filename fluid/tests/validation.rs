@@ -425,3 +425,48 @@ fn smoothing_carries_the_gas_bubble_through_the_rebound() {
     assert!(res.energy_drift < 1e-2, "drift {}", res.energy_drift);
     assert!(rel(res.first_min_after_max.1, 0.0883) < 5e-3);
 }
+
+/// Refinement study (long): `cargo test -p fluid --release -- --ignored refinement_free_field`.
+#[test]
+#[ignore]
+fn refinement_free_field() {
+    let mut prev = f64::INFINITY;
+    for n in [16usize, 24, 32, 48] {
+        let p = FluidParams {
+            bubble_panels: n,
+            ..FluidParams::default()
+        };
+        let res = run_uncoupled(p, 1.87, 200_000).unwrap();
+        let e = rel(res.first_min_after_max.1, 0.08829);
+        println!(
+            "N {n}: R_min {:.5} at {:.5}, error {e:.2e}",
+            res.first_min_after_max.1, res.first_min_after_max.0
+        );
+        assert!(e < prev, "no convergence at N = {n}");
+        prev = e;
+    }
+}
+
+/// Image wall vs paneled wall (long): `cargo test -p fluid --release -- --ignored image_vs_paneled_wall`.
+#[test]
+#[ignore]
+fn image_vs_paneled_wall() {
+    let run = |model| {
+        let p = FluidParams {
+            bubble_panels: 24,
+            boundary: Boundary::RigidWall { model },
+            ..FluidParams::default()
+        };
+        run_uncoupled(p, 3.0, 200_000).unwrap().collapse.unwrap()
+    };
+    let a = run(WallModel::Image);
+    let b = run(WallModel::Panels {
+        radius: 100.0,
+        panels: 40,
+    });
+    println!(
+        "image z_c {:.5} t_c {:.5}; panels z_c {:.5} t_c {:.5}",
+        a.z_c, a.t_c, b.z_c, b.t_c
+    );
+    assert!((a.z_c - b.z_c).abs() < 2e-3 && (a.t_c - b.t_c).abs() < 2e-3);
+}
