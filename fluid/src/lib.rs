@@ -49,7 +49,6 @@
 //!
 //! # Not yet
 //! - Jet impact / toroidal bubbles (the run ends when the poles meet).
-//! - Energy accounting with gravity (the `energy` diagnostic omits the gravity potential).
 //! - Moving (non-linearised) structure geometry: the structure block is computed once at the
 //!   undisturbed position.
 //! - Parallel assembly.

@@ -584,7 +584,8 @@ pub struct Diagnostics {
     pub r_eq_min: (f64, f64),
     /// Kinetic energy of the fluid `(rho/2) int phi dphi/dn dS`.
     pub kinetic_energy: f64,
-    /// `KE + p_inf V + gas energy` (gravity not included).
+    /// `KE + p_inf V + gas energy - rho g V (z_centroid - z0)`; the last term (work against the
+    /// hydrostatic ambient pressure `p_inf - rho g (z - z0)`) only with gravity on.
     pub energy: f64,
     /// The poles met.
     pub collapsed: bool,
@@ -1414,6 +1415,7 @@ impl FluidModel {
         let v = volume(&state.r, &state.z);
         let p = &self.params;
         let pg = p.gas.pressure(v, state.v0);
+        let cz = centroid_z(&state.r, &state.z);
         let mut ke = 0.0;
         let g = 0.5 / 3f64.sqrt();
         let mut panel_ke =
@@ -1467,14 +1469,15 @@ impl FluidModel {
             z_north: state.z[0],
             z_south: state.z[n - 1],
             volume: v,
-            centroid_z: centroid_z(&state.r, &state.z),
+            centroid_z: cz,
             p_gas: pg,
             speed_max: self.speed_max_of(state),
             r_eq: (3.0 * v / (4.0 * PI)).cbrt(),
             r_eq_max: state.r_eq_max,
             r_eq_min: state.r_eq_min,
             kinetic_energy: ke,
-            energy: ke + p.p_inf * v + p.gas.energy(v, state.v0),
+            energy: ke + p.p_inf * v + p.gas.energy(v, state.v0)
+                - p.gravity.map_or(0.0, |g| p.rho * g * v * (cz - p.z0)),
             collapsed,
             collapse_height: ch,
             collapse_time: ct,

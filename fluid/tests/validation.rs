@@ -470,3 +470,23 @@ fn image_vs_paneled_wall() {
     );
     assert!((a.z_c - b.z_c).abs() < 2e-3 && (a.t_c - b.t_c).abs() < 2e-3);
 }
+
+#[test]
+fn energy_with_gravity_is_conserved() {
+    // vapour bubble at rest with g = 0.2: KE + dP V - rho g V (z_c - z0) stays constant
+    let p = FluidParams {
+        gravity: Some(0.2),
+        ..rayleigh_params(24)
+    };
+    let res = run_uncoupled(p, 0.85, 100_000).unwrap();
+    println!(
+        "energy drift with gravity (t = 0.85): {:.2e}",
+        res.energy_drift
+    );
+    assert!(res.energy_drift < 1e-2, "drift {}", res.energy_drift);
+    let free = run_uncoupled(rayleigh_params(24), 0.85, 100_000).unwrap();
+    println!(
+        "energy drift without gravity (t = 0.85): {:.2e}",
+        free.energy_drift
+    );
+}
