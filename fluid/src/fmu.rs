@@ -63,7 +63,10 @@ pub const OUTPUTS: [(&str, &str); 11] = [
     ("speed_max", "largest fluid speed on the bubble"),
     ("r_eq", "equivalent radius (3V/(4 pi))^(1/3)"),
     ("dt_next", "the model's next step by its step rule"),
-    ("collapse_height", "height where the poles met (0 before the collapse)"),
+    (
+        "collapse_height",
+        "height where the poles met (0 before the collapse)",
+    ),
     ("collapse_time", "time when the poles met (0 before)"),
     ("z_centroid", "height of the bubble's centroid"),
     ("jet_direction", "+1 jet upward, -1 downward, 0 none yet"),
@@ -82,38 +85,92 @@ fn err(e: impl std::fmt::Display) -> ModelError {
 
 /// Load `resources/scene.toml`.
 pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, ModelError> {
-    let dir = resources.ok_or_else(|| ModelError::new("no resource location: the FMU needs resources/scene.toml"))?;
+    let dir = resources.ok_or_else(|| {
+        ModelError::new("no resource location: the FMU needs resources/scene.toml")
+    })?;
     scene::load(dir.join("scene.toml")).map_err(err)
 }
 
 fn initial_params(sc: &scene::Scene) -> Vec<Param> {
     let mut v = vec![
-        Param { name: "rho", value: sc.fluid.rho, description: "fluid density" },
-        Param { name: "p_inf", value: sc.fluid.p_inf, description: "ambient pressure" },
-        Param { name: "r0", value: sc.bubble.r0, description: "initial bubble radius" },
-        Param { name: "z0", value: sc.bubble.z0, description: "initial height of the bubble centre" },
-        Param { name: "r_max", value: sc.bubble.r_max, description: "maximum radius (energy-integral start)" },
+        Param {
+            name: "rho",
+            value: sc.fluid.rho,
+            description: "fluid density",
+        },
+        Param {
+            name: "p_inf",
+            value: sc.fluid.p_inf,
+            description: "ambient pressure",
+        },
+        Param {
+            name: "r0",
+            value: sc.bubble.r0,
+            description: "initial bubble radius",
+        },
+        Param {
+            name: "z0",
+            value: sc.bubble.z0,
+            description: "initial height of the bubble centre",
+        },
+        Param {
+            name: "r_max",
+            value: sc.bubble.r_max,
+            description: "maximum radius (energy-integral start)",
+        },
     ];
     match sc.gas {
         scene::Gas::Polytropic { p_g0, gamma } => {
-            v.push(Param { name: "p_g0", value: p_g0, description: "initial gas pressure" });
-            v.push(Param { name: "gamma", value: gamma, description: "polytropic exponent" });
+            v.push(Param {
+                name: "p_g0",
+                value: p_g0,
+                description: "initial gas pressure",
+            });
+            v.push(Param {
+                name: "gamma",
+                value: gamma,
+                description: "polytropic exponent",
+            });
         }
         scene::Gas::Vapour { p_v } => {
-            v.push(Param { name: "p_v", value: p_v, description: "vapour pressure" });
+            v.push(Param {
+                name: "p_v",
+                value: p_v,
+                description: "vapour pressure",
+            });
         }
     }
     if let Some(fr) = sc.froude() {
-        v.push(Param { name: "froude", value: fr, description: "Froude number p_inf/(rho g r_max)" });
+        v.push(Param {
+            name: "froude",
+            value: fr,
+            description: "Froude number p_inf/(rho g r_max)",
+        });
     }
-    v.push(Param { name: "dphi_max", value: sc.numerics.dphi_max, description: "step rule constant" });
-    v.push(Param { name: "dt_max", value: sc.numerics.dt_max, description: "largest step" });
-    v.push(Param { name: "dt_min_ratio", value: sc.numerics.dt_min_ratio, description: "dt_min = dt_max / dt_min_ratio" });
+    v.push(Param {
+        name: "dphi_max",
+        value: sc.numerics.dphi_max,
+        description: "step rule constant",
+    });
+    v.push(Param {
+        name: "dt_max",
+        value: sc.numerics.dt_max,
+        description: "largest step",
+    });
+    v.push(Param {
+        name: "dt_min_ratio",
+        value: sc.numerics.dt_min_ratio,
+        description: "dt_min = dt_max / dt_min_ratio",
+    });
     v
 }
 
 fn value(params: &[Param], name: &str) -> f64 {
-    params.iter().find(|p| p.name == name).map(|p| p.value).unwrap_or(f64::NAN)
+    params
+        .iter()
+        .find(|p| p.name == name)
+        .map(|p| p.value)
+        .unwrap_or(f64::NAN)
 }
 
 /// FluidParams of a scene (the FMU's start values).
@@ -125,21 +182,51 @@ pub fn scene_params(sc: &scene::Scene) -> FluidParams {
 fn fluid_params(sc: &scene::Scene, params: &[Param]) -> FluidParams {
     let v = |n: &str| value(params, n);
     let gas = match sc.gas {
-        scene::Gas::Polytropic { .. } => GasModel::Polytropic { p_g0: v("p_g0"), gamma: v("gamma") },
+        scene::Gas::Polytropic { .. } => GasModel::Polytropic {
+            p_g0: v("p_g0"),
+            gamma: v("gamma"),
+        },
         scene::Gas::Vapour { .. } => GasModel::Vapour { p_v: v("p_v") },
     };
-    let gravity = sc.froude().map(|_| v("p_inf") / (v("rho") * v("froude") * v("r_max")));
+    let gravity = sc
+        .froude()
+        .map(|_| v("p_inf") / (v("rho") * v("froude") * v("r_max")));
     let boundary = match sc.boundary {
         scene::Boundary::FreeField {} => Boundary::FreeField,
-        scene::Boundary::RigidWall { wall_model, wall_radius, wall_panels } => Boundary::RigidWall {
+        scene::Boundary::RigidWall {
+            wall_model,
+            wall_radius,
+            wall_panels,
+        } => Boundary::RigidWall {
             model: match wall_model {
                 scene::WallModel::Image => WallModel::Image,
-                scene::WallModel::Panels => WallModel::Panels { radius: wall_radius, panels: wall_panels },
+                scene::WallModel::Panels => WallModel::Panels {
+                    radius: wall_radius,
+                    panels: wall_panels,
+                },
             },
         },
-        scene::Boundary::RigidSphere { sphere_radius, sphere_panels } => Boundary::RigidSphere { radius: sphere_radius, panels: sphere_panels },
-        scene::Boundary::CompliantPatch { patch_radius, patch_panels } => Boundary::CompliantPatch { radius: patch_radius, panels: patch_panels },
-        scene::Boundary::CompliantSphere { sphere_radius, sphere_panels } => Boundary::CompliantSphere { radius: sphere_radius, panels: sphere_panels },
+        scene::Boundary::RigidSphere {
+            sphere_radius,
+            sphere_panels,
+        } => Boundary::RigidSphere {
+            radius: sphere_radius,
+            panels: sphere_panels,
+        },
+        scene::Boundary::CompliantPatch {
+            patch_radius,
+            patch_panels,
+        } => Boundary::CompliantPatch {
+            radius: patch_radius,
+            panels: patch_panels,
+        },
+        scene::Boundary::CompliantSphere {
+            sphere_radius,
+            sphere_panels,
+        } => Boundary::CompliantSphere {
+            radius: sphere_radius,
+            panels: sphere_panels,
+        },
     };
     FluidParams {
         rho: v("rho"),
@@ -162,7 +249,8 @@ fn fluid_params(sc: &scene::Scene, params: &[Param]) -> FluidParams {
             scene::Tangential::Central => TangentialDerivative::CentralDifference,
             scene::Tangential::Spline => TangentialDerivative::Spline,
         },
-        smoothing_interval: (sc.numerics.smoothing_interval > 0).then_some(sc.numerics.smoothing_interval as usize),
+        smoothing_interval: (sc.numerics.smoothing_interval > 0)
+            .then_some(sc.numerics.smoothing_interval as usize),
         remesh: sc.numerics.remesh,
         pressure: match sc.numerics.pressure {
             scene::Pressure::Difference => PressureMethod::FiniteDifference,
@@ -202,14 +290,23 @@ impl FluidFmu {
     /// The variable table for a scene.
     pub fn describe_scene(sc: &scene::Scene) -> Result<ModelDescription, ModelError> {
         let params = initial_params(sc);
-        let n_if = if sc.boundary.is_compliant() { sc.boundary.panels() + 1 } else { 0 };
+        let n_if = if sc.boundary.is_compliant() {
+            sc.boundary.panels() + 1
+        } else {
+            0
+        };
         let n_b = sc.bubble.panels + 1;
         let mut vars = Vec::new();
         for (k, p) in params.iter().enumerate() {
             vars.push(
-                Variable::parameter(p.name, 1 + k as u32, Value::Real(p.value), Variability::Fixed)
-                    .with_description(p.description)
-                    .with_unit("1"),
+                Variable::parameter(
+                    p.name,
+                    1 + k as u32,
+                    Value::Real(p.value),
+                    Variability::Fixed,
+                )
+                .with_description(p.description)
+                .with_unit("1"),
             );
         }
         for i in 0..n_if {
@@ -221,9 +318,15 @@ impl FluidFmu {
         }
         for i in 0..n_if {
             vars.push(
-                Variable::input(&format!("vn[{}]", i + 1), VR_VN + i as u32, Value::Real(0.0))
-                    .with_description("structure normal velocity, positive into the fluid (dphi/dn = -vn)")
-                    .with_unit("1"),
+                Variable::input(
+                    &format!("vn[{}]", i + 1),
+                    VR_VN + i as u32,
+                    Value::Real(0.0),
+                )
+                .with_description(
+                    "structure normal velocity, positive into the fluid (dphi/dn = -vn)",
+                )
+                .with_unit("1"),
             );
         }
         for i in 0..n_if {
@@ -234,9 +337,16 @@ impl FluidFmu {
             );
         }
         for (k, (name, d)) in OUTPUTS.iter().enumerate() {
-            vars.push(Variable::output(name, VR_OUT + k as u32, VarType::Real).with_description(d).with_unit("1"));
+            vars.push(
+                Variable::output(name, VR_OUT + k as u32, VarType::Real)
+                    .with_description(d)
+                    .with_unit("1"),
+            );
         }
-        vars.push(Variable::output("collapsed", VR_COLLAPSED, VarType::Boolean).with_description("the poles have met"));
+        vars.push(
+            Variable::output("collapsed", VR_COLLAPSED, VarType::Boolean)
+                .with_description("the poles have met"),
+        );
         for j in 0..n_b {
             vars.push(
                 Variable::output(&format!("r_b[{}]", j + 1), VR_RB + j as u32, VarType::Real)
@@ -251,23 +361,36 @@ impl FluidFmu {
                     .with_unit("1"),
             );
         }
-        for (base, vr0, d) in [("r_if", VR_R_IF, "radial coordinate of the interface node"), ("z_if", VR_Z_IF, "axial coordinate of the interface node")] {
+        for (base, vr0, d) in [
+            ("r_if", VR_R_IF, "radial coordinate of the interface node"),
+            ("z_if", VR_Z_IF, "axial coordinate of the interface node"),
+        ] {
             for i in 0..n_if {
                 vars.push(
-                    Variable::calculated_parameter(&format!("{base}[{}]", i + 1), vr0 + i as u32, VarType::Real)
-                        .with_description(d)
-                        .with_unit("1"),
+                    Variable::calculated_parameter(
+                        &format!("{base}[{}]", i + 1),
+                        vr0 + i as u32,
+                        VarType::Real,
+                    )
+                    .with_description(d)
+                    .with_unit("1"),
                 );
             }
         }
         let d = ModelDescription {
             model_name: format!("bubble_fluid ({})", sc.case.name),
             model_identifier: "bubble_fluid".into(),
-            description: format!("Axisymmetric boundary-element bubble model; scene {}", sc.case.name),
+            description: format!(
+                "Axisymmetric boundary-element bubble model; scene {}",
+                sc.case.name
+            ),
             generation_tool: format!("bubble-cosim {}", env!("CARGO_PKG_VERSION")),
             version: env!("CARGO_PKG_VERSION").into(),
             can_interpolate_inputs: true,
-            log_categories: vec![("logFluid".into(), "Bubble model messages (sub-steps, collapse)".into())],
+            log_categories: vec![(
+                "logFluid".into(),
+                "Bubble model messages (sub-steps, collapse)".into(),
+            )],
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
                 stop_time: sc.time.t_end,
@@ -283,18 +406,34 @@ impl FluidFmu {
     /// Build from a scene (in-process path and `instantiate`).
     pub fn from_scene(sc: scene::Scene) -> Result<Self, ModelError> {
         let params = initial_params(&sc);
-        let n_if = if sc.boundary.is_compliant() { sc.boundary.panels() + 1 } else { 0 };
+        let n_if = if sc.boundary.is_compliant() {
+            sc.boundary.panels() + 1
+        } else {
+            0
+        };
         let n_b = sc.bubble.panels + 1;
-        fluid_params(&sc, &params).validate().map_err(err)?;
+        let fp = fluid_params(&sc, &params);
+        fp.validate().map_err(err)?;
+        // The interface nodes depend on the geometry only: known from instantiation on, so a
+        // master can read them in Initialization Mode (before it sets m_if[i]).
+        let probe = FluidModel::new(fp).map_err(err)?;
+        let (r, z) = probe.interface_nodes();
+        let (r_if, z_if) = (r.to_vec(), z.to_vec());
         Ok(FluidFmu {
             scene: sc,
             params,
             n_if,
             n_b,
             model: None,
-            st: Snapshot { t: 0.0, state: None, vn_in: vec![0.0; n_if], vn_slope: vec![0.0; n_if], t_set: 0.0 },
-            r_if: vec![0.0; n_if],
-            z_if: vec![0.0; n_if],
+            st: Snapshot {
+                t: 0.0,
+                state: None,
+                vn_in: vec![0.0; n_if],
+                vn_slope: vec![0.0; n_if],
+                t_set: 0.0,
+            },
+            r_if,
+            z_if,
             m_if: vec![RIGID_MASS; n_if],
             diag: None,
             rb: vec![0.0; n_b],
@@ -410,8 +549,11 @@ impl Model for FluidFmu {
             return Ok(());
         }
         if let Some(i) = index(vr, VR_M_IF, self.n_if) {
-            if !(x > 0.0) {
-                return Err(ModelError::new(format!("m_if[{}] = {x}: must be > 0", i + 1)));
+            if x.is_nan() || x <= 0.0 {
+                return Err(ModelError::new(format!(
+                    "m_if[{}] = {x}: must be > 0",
+                    i + 1
+                )));
             }
             self.m_if[i] = x;
             return Ok(());
@@ -427,14 +569,21 @@ impl Model for FluidFmu {
         }
     }
 
-    fn set_real_input_derivative(&mut self, vr: ValueRef, order: i32, x: f64) -> Result<(), ModelError> {
+    fn set_real_input_derivative(
+        &mut self,
+        vr: ValueRef,
+        order: i32,
+        x: f64,
+    ) -> Result<(), ModelError> {
         match (index(vr, VR_VN, self.n_if), order) {
             (Some(i), 1) => {
                 self.st.vn_slope[i] = x;
                 self.st.t_set = self.st.t;
                 Ok(())
             }
-            (Some(_), _) => Err(ModelError::new(format!("only first derivatives of vn are used (order {order})"))),
+            (Some(_), _) => Err(ModelError::new(format!(
+                "only first derivatives of vn are used (order {order})"
+            ))),
             _ => Err(ModelError::new(format!("vr {vr} is not an input"))),
         }
     }
@@ -448,7 +597,8 @@ impl Model for FluidFmu {
         let p = fluid_params(&self.scene, &self.params);
         p.validate().map_err(err)?;
         let mut m = FluidModel::new(p).map_err(err)?;
-        let mass = (self.n_if > 0 && self.m_if.iter().any(|&x| x < 1e100)).then_some(self.m_if.as_slice());
+        let mass =
+            (self.n_if > 0 && self.m_if.iter().any(|&x| x < 1e100)).then_some(self.m_if.as_slice());
         let mut s = m.initial_state(mass).map_err(err)?;
         s.t = self.st.t;
         let (r, z) = m.interface_nodes();
@@ -462,7 +612,10 @@ impl Model for FluidFmu {
 
     fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
         if self.collapsed() {
-            return Ok(StepOutcome::Discard { last_time: self.st.t, reason: "the bubble has collapsed".into() });
+            return Ok(StepOutcome::Discard {
+                last_time: self.st.t,
+                reason: "the bubble has collapsed".into(),
+            });
         }
         let (Some(m), Some(s)) = (self.model.as_mut(), self.st.state.as_mut()) else {
             return Err(ModelError::new("not initialised"));
@@ -475,8 +628,16 @@ impl Model for FluidFmu {
                 break;
             }
             let rule = m.dt_next(s);
-            // Avoid a sliver at the end: split the last two steps evenly.
-            let dt = if remaining <= rule { remaining } else if remaining < 2.0 * rule { 0.5 * remaining } else { rule };
+            // A host that follows dt_next asks for exactly one step (up to the rounding of t + h);
+            // otherwise avoid a sliver at the end by splitting the last two steps evenly.
+            let last_sub = remaining <= rule * (1.0 + 1e-9);
+            let dt = if last_sub {
+                remaining
+            } else if remaining < 2.0 * rule {
+                0.5 * remaining
+            } else {
+                rule
+            };
             for i in 0..self.vn_now.len() {
                 self.vn_now[i] = self.st.vn_in[i] + self.st.vn_slope[i] * (s.t - self.st.t_set);
             }
@@ -484,21 +645,31 @@ impl Model for FluidFmu {
                 let last = s.t;
                 self.st.t = last;
                 self.refresh();
-                return Ok(StepOutcome::Discard { last_time: last, reason: e.to_string() });
+                return Ok(StepOutcome::Discard {
+                    last_time: last,
+                    reason: e.to_string(),
+                });
             }
             sub += 1;
             if m.diagnostics(s).collapsed {
                 let last = s.t;
-                let final_sub = t_end - last <= 1e-12 * t_end.abs().max(1.0);
+                let final_sub = last_sub;
                 self.st.t = if final_sub { t_end } else { last };
                 self.refresh();
                 if log.enabled("logFluid") {
-                    log.log(LogLevel::Info, "logFluid", &format!("poles met at t = {last}"));
+                    log.log(
+                        LogLevel::Info,
+                        "logFluid",
+                        &format!("poles met at t = {last}"),
+                    );
                 }
                 return Ok(if final_sub {
                     StepOutcome::Complete
                 } else {
-                    StepOutcome::Discard { last_time: last, reason: format!("collapsed: the poles met at t = {last}") }
+                    StepOutcome::Discard {
+                        last_time: last,
+                        reason: format!("collapsed: the poles met at t = {last}"),
+                    }
                 });
             }
         }
@@ -506,7 +677,11 @@ impl Model for FluidFmu {
         s.t = t_end;
         self.st.t = t_end;
         if sub > 1 && log.enabled("logFluid") {
-            log.log(LogLevel::Info, "logFluid", &format!("step to t = {t_end} in {sub} sub-steps"));
+            log.log(
+                LogLevel::Info,
+                "logFluid",
+                &format!("step to t = {t_end} in {sub} sub-steps"),
+            );
         }
         self.refresh();
         Ok(StepOutcome::Complete)
@@ -548,7 +723,17 @@ impl Model for FluidFmu {
         let n = r.u64().map_err(err)? as usize;
         let body = r.take(n).map_err(err)?;
         r.finish().map_err(err)?;
-        let state = if n == 0 { None } else { Some(FluidState::from_bytes(body).map_err(err)?) };
-        Ok(Snapshot { t, state, vn_in, vn_slope, t_set })
+        let state = if n == 0 {
+            None
+        } else {
+            Some(FluidState::from_bytes(body).map_err(err)?)
+        };
+        Ok(Snapshot {
+            t,
+            state,
+            vn_in,
+            vn_slope,
+            t_set,
+        })
     }
 }

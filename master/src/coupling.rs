@@ -1,0 +1,389 @@
+//! Coupling of the fluid and the structure (ARCHITECTURE.md sections 3-4).
+//!
+//! Explicit schemes, chosen by `coupling.scheme`:
+//! - `serial_explicit` (the report's, default): structure step with the pressure of the last fluid
+//!   state (lagged one step), then the fluid step with the new normal velocity;
+//! - `serial_explicit_fluid_first`: fluid first with the last structure velocity, then the
+//!   structure with the new pressure;
+//! - `parallel_explicit` (Jacobi): both step from the same old interface data.
+//!
+//! The step size is the minimum of the participants' `dt_next` (structure `dt_next = 0` means no
+//! preference), cut to land on `t_end`. The run ends when the bubble collapses, when the fluid
+//! discards a step (invalid surface: the reason is in its log and the summary), or at `t_end`.
+//! Implicit schemes (rollback and iteration) are not implemented yet and are refused up front.
+
+use crate::mapping::ArcLengthMap;
+use crate::participant::{ParticipantError, StepResult};
+use crate::system::System;
+
+/// Which explicit order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Order {
+    StructureFirst,
+    FluidFirst,
+    Parallel,
+}
+
+impl Order {
+    /// The order for a scene's scheme; implicit schemes are refused with a message.
+    pub fn from_scene(s: scene::Scheme) -> Result<Order, String> {
+        match s {
+            scene::Scheme::SerialExplicit => Ok(Order::StructureFirst),
+            scene::Scheme::SerialExplicitFluidFirst => Ok(Order::FluidFirst),
+            scene::Scheme::ParallelExplicit => Ok(Order::Parallel),
+            other => Err(format!(
+                "coupling.scheme = {other:?}: implicit coupling is not implemented yet; valid now: serial_explicit, serial_explicit_fluid_first, parallel_explicit"
+            )),
+        }
+    }
+}
+
+/// One row of history.csv.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Row {
+    pub t: f64,
+    pub dt: f64,
+    /// Fluid diagnostics in [`crate::system::names::FLUID_DIAGNOSTICS`] order.
+    pub fluid: Vec<f64>,
+    /// Fluid interface pressure at the first and last interface node.
+    pub p_first_last: Option<(f64, f64)>,
+    /// Structure diagnostics in [`crate::system::names::STRUCTURE_DIAGNOSTICS`] order.
+    pub structure: Vec<f64>,
+    pub iterations: u32,
+}
+
+/// A bubble profile (node coordinates) at a time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Profile {
+    pub t: f64,
+    pub r: Vec<f64>,
+    pub z: Vec<f64>,
+}
+
+/// Why the run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EndReason {
+    Collapsed,
+    EndTime,
+    MaxSteps,
+    Discarded { by: String, at: f64, reason: String },
+}
+
+impl EndReason {
+    pub fn describe(&self) -> String {
+        match self {
+            EndReason::Collapsed => "collapsed: the poles met".into(),
+            EndReason::EndTime => "reached time.t_end".into(),
+            EndReason::MaxSteps => "reached time.max_steps".into(),
+            EndReason::Discarded { by, at, reason } => {
+                format!("{by} stopped at t = {at}: {reason}")
+            }
+        }
+    }
+}
+
+/// Everything a run produced.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    pub rows: Vec<Row>,
+    pub profiles: Vec<Profile>,
+    pub end: EndReason,
+    pub initial: Row,
+}
+
+/// Progress reports from the loop.
+pub trait Progress {
+    fn step(&mut self, row: &Row);
+}
+
+impl Progress for () {
+    fn step(&mut self, _row: &Row) {}
+}
+
+/// Initialise both participants: structure preload, mass per area handed to the fluid's
+/// locally-reacting start (inside its Initialization Mode), fluid initial state and pressure.
+pub fn initialise(sys: &mut System, t_end: f64) -> Result<(), ParticipantError> {
+    sys.fluid.enter_initialization(0.0, t_end)?;
+    let nf = sys.n_fluid_if;
+    let mut rf = vec![0.0; nf];
+    let mut zf = vec![0.0; nf];
+    if let Some(s) = sys.structure.as_mut() {
+        s.participant.enter_initialization(0.0, t_end)?;
+        s.participant.exit_initialization()?;
+        let ns = s.n;
+        let mut rs = vec![0.0; ns];
+        let mut zs = vec![0.0; ns];
+        let r_vr = crate::participant::real_vrs(
+            s.participant.as_ref(),
+            &crate::system::names::indexed("r_if", ns),
+        )?;
+        let z_vr = crate::participant::real_vrs(
+            s.participant.as_ref(),
+            &crate::system::names::indexed("z_if", ns),
+        )?;
+        s.participant.get_real(&r_vr, &mut rs)?;
+        s.participant.get_real(&z_vr, &mut zs)?;
+        let fr = crate::participant::real_vrs(
+            sys.fluid.as_ref(),
+            &crate::system::names::indexed("r_if", nf),
+        )?;
+        let fz = crate::participant::real_vrs(
+            sys.fluid.as_ref(),
+            &crate::system::names::indexed("z_if", nf),
+        )?;
+        sys.fluid.get_real(&fr, &mut rf)?;
+        sys.fluid.get_real(&fz, &mut zf)?;
+        s.fluid_to_structure = ArcLengthMap::new(&rf, &zf, &rs, &zs);
+        s.structure_to_fluid = ArcLengthMap::new(&rs, &zs, &rf, &zf);
+        let mut ms = vec![0.0; ns];
+        s.participant.get_real(&s.m_vr, &mut ms)?;
+        let mut mf = vec![0.0; nf];
+        s.structure_to_fluid.apply(&ms, &mut mf);
+        sys.fluid.set_real(&sys.fluid_m_vr, &mf)?;
+        sys.interface_outline = (rs, zs);
+    }
+    sys.fluid.exit_initialization()?;
+    if sys.structure.is_none() && nf > 0 {
+        let fr = crate::participant::real_vrs(
+            sys.fluid.as_ref(),
+            &crate::system::names::indexed("r_if", nf),
+        )?;
+        let fz = crate::participant::real_vrs(
+            sys.fluid.as_ref(),
+            &crate::system::names::indexed("z_if", nf),
+        )?;
+        sys.fluid.get_real(&fr, &mut rf)?;
+        sys.fluid.get_real(&fz, &mut zf)?;
+        sys.interface_outline = (rf, zf);
+    }
+    Ok(())
+}
+
+fn record(sys: &mut System, t: f64, dt: f64, iterations: u32) -> Result<Row, ParticipantError> {
+    let mut fluid = vec![0.0; sys.fluid_diag_vr.len()];
+    sys.fluid.get_real(&sys.fluid_diag_vr, &mut fluid)?;
+    let p_first_last = if sys.n_fluid_if > 0 {
+        let ends = [sys.fluid_p_vr[0], sys.fluid_p_vr[sys.n_fluid_if - 1]];
+        let mut v = [0.0; 2];
+        sys.fluid.get_real(&ends, &mut v)?;
+        Some((v[0], v[1]))
+    } else {
+        None
+    };
+    let structure = match sys.structure.as_mut() {
+        Some(s) => {
+            let mut v = vec![0.0; s.diag_vr.len()];
+            s.participant.get_real(&s.diag_vr, &mut v)?;
+            v
+        }
+        None => Vec::new(),
+    };
+    Ok(Row {
+        t,
+        dt,
+        fluid,
+        p_first_last,
+        structure,
+        iterations,
+    })
+}
+
+fn profile(sys: &mut System, t: f64) -> Result<Profile, ParticipantError> {
+    let n = sys.fluid_rb_vr.len();
+    let mut r = vec![0.0; n];
+    let mut z = vec![0.0; n];
+    sys.fluid.get_real(&sys.fluid_rb_vr, &mut r)?;
+    sys.fluid.get_real(&sys.fluid_zb_vr, &mut z)?;
+    Ok(Profile { t, r, z })
+}
+
+/// Structure step from `t` by `h` with the fluid's current pressure; leaves the structure's new
+/// normal velocity, mapped to the fluid nodes, in `vn_f_new`.
+#[allow(clippy::too_many_arguments)]
+fn structure_step(
+    sys: &mut System,
+    t: f64,
+    h: f64,
+    p_f: &mut [f64],
+    p_s: &mut [f64],
+    vn_s: &mut [f64],
+    vn_f_new: &mut [f64],
+) -> Result<Option<EndReason>, ParticipantError> {
+    let Some(s) = sys.structure.as_mut() else {
+        return Ok(None);
+    };
+    sys.fluid.get_real(&sys.fluid_p_vr, p_f)?;
+    s.fluid_to_structure.apply(p_f, p_s);
+    s.participant.set_real(&s.p_vr, p_s)?;
+    if let StepResult::Discard { last_time, reason } = s.participant.do_step(t, h)? {
+        return Ok(Some(EndReason::Discarded {
+            by: s.participant.name().into(),
+            at: last_time,
+            reason,
+        }));
+    }
+    s.participant.get_real(&s.vn_vr, vn_s)?;
+    s.structure_to_fluid.apply(vn_s, vn_f_new);
+    Ok(None)
+}
+
+/// Hand the structure velocity to the fluid: with input derivatives, the value at t_i and the
+/// slope to the new value at t_{i+1}; otherwise the new value (held over the step).
+fn set_fluid_vn(
+    sys: &mut System,
+    interpolate: bool,
+    h: f64,
+    vn_old: &[f64],
+    vn_new: &[f64],
+    slope: &mut [f64],
+) -> Result<(), ParticipantError> {
+    if sys.structure.is_none() {
+        return Ok(());
+    }
+    if interpolate {
+        for ((s, a), b) in slope.iter_mut().zip(vn_old).zip(vn_new) {
+            *s = (b - a) / h;
+        }
+        sys.fluid.set_real(&sys.fluid_vn_vr, vn_old)?;
+        sys.fluid.set_input_derivatives(&sys.fluid_vn_vr, slope)
+    } else {
+        sys.fluid.set_real(&sys.fluid_vn_vr, vn_new)
+    }
+}
+
+/// Run the coupled system (already initialised) to the end.
+pub fn run(
+    sys: &mut System,
+    order: Order,
+    t_end: f64,
+    max_steps: u64,
+    profile_times: &[f64],
+    progress: &mut dyn Progress,
+) -> Result<RunResult, ParticipantError> {
+    use crate::system::names::FLUID_DIAGNOSTICS as FD;
+    let dt_next_f = FD
+        .iter()
+        .position(|&n| n == "dt_next")
+        .expect("dt_next is a fluid diagnostic");
+    let initial = record(sys, 0.0, 0.0, 0)?;
+    let mut rows = Vec::new();
+    let mut profiles = vec![profile(sys, 0.0)?];
+    let mut next_profile = profile_times
+        .iter()
+        .copied()
+        .filter(|&x| x > 0.0)
+        .collect::<Vec<_>>();
+    next_profile.sort_by(f64::total_cmp);
+    let mut np = 0;
+
+    let nf = sys.n_fluid_if;
+    let mut p_f = vec![0.0; nf];
+    let mut vn_f_old = vec![0.0; nf];
+    let mut vn_f_new = vec![0.0; nf];
+    let mut slope = vec![0.0; nf];
+    let (mut p_s, mut vn_s) = match &sys.structure {
+        Some(s) => (vec![0.0; s.n], vec![0.0; s.n]),
+        None => (Vec::new(), Vec::new()),
+    };
+    let interpolate = sys.fluid.can_interpolate_inputs();
+    let mut t = 0.0;
+    let mut last = initial.clone();
+    let mut steps = 0u64;
+    let end = loop {
+        if t >= t_end * (1.0 - 1e-12) {
+            break EndReason::EndTime;
+        }
+        if steps >= max_steps {
+            break EndReason::MaxSteps;
+        }
+        let mut h = last.fluid[dt_next_f];
+        if sys.structure.is_some() {
+            let ds = last.structure[6];
+            if ds > 0.0 {
+                h = h.min(ds);
+            }
+        }
+        if t + h > t_end || t + 1.5 * h > t_end {
+            h = if t + h >= t_end {
+                t_end - t
+            } else {
+                0.5 * (t_end - t)
+            };
+        }
+        let mut ended = None;
+        match order {
+            Order::StructureFirst => {
+                ended = structure_step(sys, t, h, &mut p_f, &mut p_s, &mut vn_s, &mut vn_f_new)?;
+                if ended.is_none() {
+                    set_fluid_vn(sys, interpolate, h, &vn_f_old, &vn_f_new, &mut slope)?;
+                }
+            }
+            Order::Parallel => {
+                // Jacobi: the fluid also uses the old structure velocity (zero-order hold).
+                ended = structure_step(sys, t, h, &mut p_f, &mut p_s, &mut vn_s, &mut vn_f_new)?;
+                if ended.is_none() && sys.structure.is_some() {
+                    sys.fluid.set_real(&sys.fluid_vn_vr, &vn_f_old)?;
+                }
+            }
+            Order::FluidFirst => {
+                if sys.structure.is_some() {
+                    sys.fluid.set_real(&sys.fluid_vn_vr, &vn_f_old)?;
+                }
+            }
+        }
+        if let Some(e) = ended {
+            break e;
+        }
+        if let StepResult::Discard { last_time, reason } = sys.fluid.do_step(t, h)? {
+            // A host step longer than the fluid's own step may end in a collapse mid-step.
+            let collapsed = match sys.fluid_collapsed_vr {
+                Some(vr) => sys.fluid.get_boolean(vr)?,
+                None => false,
+            };
+            if collapsed {
+                let used = last_time - t;
+                t = last_time;
+                let row = record(sys, t, used, 1)?;
+                rows.push(row);
+                break EndReason::Collapsed;
+            }
+            break EndReason::Discarded {
+                by: sys.fluid.name().into(),
+                at: last_time,
+                reason,
+            };
+        }
+        if order == Order::FluidFirst {
+            if let Some(e) =
+                structure_step(sys, t, h, &mut p_f, &mut p_s, &mut vn_s, &mut vn_f_new)?
+            {
+                break e;
+            }
+        }
+        vn_f_old.copy_from_slice(&vn_f_new);
+        t += h;
+        steps += 1;
+        let row = record(sys, t, h, 1)?;
+        progress.step(&row);
+        while np < next_profile.len() && t >= next_profile[np] {
+            profiles.push(profile(sys, t)?);
+            np += 1;
+        }
+        let collapsed = match sys.fluid_collapsed_vr {
+            Some(vr) => sys.fluid.get_boolean(vr)?,
+            None => false,
+        };
+        last = row.clone();
+        rows.push(row);
+        if collapsed {
+            break EndReason::Collapsed;
+        }
+    };
+    profiles.push(profile(sys, t)?);
+    Ok(RunResult {
+        rows,
+        profiles,
+        end,
+        initial,
+    })
+}

@@ -1,0 +1,266 @@
+//! FMU participants: a packed `.fmu` imported with the `fmi` crate (unzip, modelDescription,
+//! shared library), driven through its raw fmi2 binding so that every call of the FMI 2.0 CS API
+//! (input derivatives and FMU state included) is available. FMU log messages arrive through the
+//! `log` crate (fmi-sys's C logger forwards them there).
+
+use crate::participant::{Participant, ParticipantError, SavedState, StepResult};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::schema::fmi2::ScalarVariableElement;
+use fmi::traits::FmiImport;
+use fmi_sys::fmi2::*;
+use std::collections::HashMap;
+use std::ffi::CString;
+use std::path::Path;
+
+/// One instance of an FMU.
+pub struct FmuParticipant {
+    name: String,
+    // Field order matters for drop: the instance is freed (Drop) before the library and the
+    // unpacked folder go away.
+    component: fmi2Component,
+    binding: Fmi2Binding,
+    _callbacks: Box<fmi2CallbackFunctions>,
+    reals: HashMap<String, u32>,
+    bools: HashMap<String, u32>,
+    can_interpolate: bool,
+    states: Vec<fmi2FMUstate>,
+    _import: Fmi2Import,
+}
+
+// SAFETY: an FMI 2.0 instance may be used from any thread as long as calls are not concurrent;
+// `&mut self` on every call guarantees that.
+unsafe impl Send for FmuParticipant {}
+
+fn status_name(s: fmi2Status) -> &'static str {
+    [
+        (fmi2Status_fmi2OK, "fmi2OK"),
+        (fmi2Status_fmi2Warning, "fmi2Warning"),
+        (fmi2Status_fmi2Discard, "fmi2Discard"),
+        (fmi2Status_fmi2Error, "fmi2Error"),
+        (fmi2Status_fmi2Fatal, "fmi2Fatal"),
+    ]
+    .iter()
+    .find(|(k, _)| *k == s)
+    .map(|(_, n)| *n)
+    .unwrap_or("unknown status")
+}
+
+impl FmuParticipant {
+    /// Import `fmu` and instantiate it as Co-Simulation slave `name`.
+    pub fn load(name: &str, fmu: &Path, logging: bool) -> Result<Self, ParticipantError> {
+        let fail = |message: String| ParticipantError::Call {
+            participant: name.to_owned(),
+            call: "load",
+            message,
+        };
+        let import: Fmi2Import =
+            fmi::import::from_path(fmu).map_err(|e| fail(format!("{}: {e}", fmu.display())))?;
+        let md = import.model_description();
+        let cs = md
+            .co_simulation
+            .as_ref()
+            .ok_or_else(|| fail("not a Co-Simulation FMU".into()))?;
+        let id = cs.model_identifier.clone();
+        let can_interpolate = cs.can_interpolate_inputs.unwrap_or(false);
+        let mut reals = HashMap::new();
+        let mut bools = HashMap::new();
+        for v in md.get_model_variables() {
+            match v.elem {
+                ScalarVariableElement::Real(_) => {
+                    reals.insert(v.name.clone(), v.value_reference);
+                }
+                ScalarVariableElement::Boolean(_) => {
+                    bools.insert(v.name.clone(), v.value_reference);
+                }
+                _ => {}
+            }
+        }
+        let binding = import.binding(&id).map_err(|e| fail(e.to_string()))?;
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        });
+        let c_name = CString::new(name).map_err(|e| fail(e.to_string()))?;
+        let guid = CString::new(md.guid.as_str()).map_err(|e| fail(e.to_string()))?;
+        let uri = CString::new(import.canonical_resource_path_string())
+            .map_err(|e| fail(e.to_string()))?;
+        // SAFETY: every pointer is valid for the duration of the call; the FMU copies what it keeps.
+        let component = unsafe {
+            binding.fmi2Instantiate(
+                c_name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                uri.as_ptr(),
+                &*callbacks,
+                0,
+                logging as fmi2Boolean,
+            )
+        };
+        if component.is_null() {
+            return Err(fail(
+                "fmi2Instantiate returned null (see the FMU's log above)".into(),
+            ));
+        }
+        Ok(FmuParticipant {
+            name: name.to_owned(),
+            component,
+            binding,
+            _callbacks: callbacks,
+            reals,
+            bools,
+            can_interpolate,
+            states: Vec::new(),
+            _import: import,
+        })
+    }
+
+    fn check(&self, call: &'static str, s: fmi2Status) -> Result<(), ParticipantError> {
+        if s == fmi2Status_fmi2OK || s == fmi2Status_fmi2Warning {
+            Ok(())
+        } else {
+            Err(ParticipantError::Call {
+                participant: self.name.clone(),
+                call,
+                message: format!("returned {}", status_name(s)),
+            })
+        }
+    }
+}
+
+impl Drop for FmuParticipant {
+    fn drop(&mut self) {
+        // SAFETY: the component and the states came from this binding and are freed once.
+        unsafe {
+            for s in &mut self.states {
+                self.binding.fmi2FreeFMUstate(self.component, s);
+            }
+            self.binding.fmi2FreeInstance(self.component);
+        }
+    }
+}
+
+impl Participant for FmuParticipant {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn real_vr(&self, name: &str) -> Option<u32> {
+        self.reals.get(name).copied()
+    }
+    fn bool_vr(&self, name: &str) -> Option<u32> {
+        self.bools.get(name).copied()
+    }
+    fn can_interpolate_inputs(&self) -> bool {
+        self.can_interpolate
+    }
+    fn enter_initialization(&mut self, start: f64, stop: f64) -> Result<(), ParticipantError> {
+        // SAFETY: valid component.
+        let s = unsafe {
+            self.binding
+                .fmi2SetupExperiment(self.component, 0, 0.0, start, 1, stop)
+        };
+        self.check("fmi2SetupExperiment", s)?;
+        // SAFETY: valid component.
+        let s = unsafe { self.binding.fmi2EnterInitializationMode(self.component) };
+        self.check("fmi2EnterInitializationMode", s)
+    }
+    fn exit_initialization(&mut self) -> Result<(), ParticipantError> {
+        // SAFETY: valid component.
+        let s = unsafe { self.binding.fmi2ExitInitializationMode(self.component) };
+        self.check("fmi2ExitInitializationMode", s)
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), ParticipantError> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: arrays of equal length.
+        let s = unsafe {
+            self.binding
+                .fmi2SetReal(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        self.check("fmi2SetReal", s)
+    }
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), ParticipantError> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: arrays of equal length.
+        let s = unsafe {
+            self.binding
+                .fmi2GetReal(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        };
+        self.check("fmi2GetReal", s)
+    }
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, ParticipantError> {
+        let mut b: fmi2Boolean = 0;
+        // SAFETY: one value reference, one slot.
+        let s = unsafe { self.binding.fmi2GetBoolean(self.component, &vr, 1, &mut b) };
+        self.check("fmi2GetBoolean", s)?;
+        Ok(b != 0)
+    }
+    fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        values: &[f64],
+    ) -> Result<(), ParticipantError> {
+        let orders = vec![1 as fmi2Integer; vrs.len()];
+        // SAFETY: arrays of equal length.
+        let s = unsafe {
+            self.binding.fmi2SetRealInputDerivatives(
+                self.component,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
+        };
+        self.check("fmi2SetRealInputDerivatives", s)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError> {
+        // SAFETY: valid component.
+        let s = unsafe { self.binding.fmi2DoStep(self.component, t, h, 1) };
+        if s == fmi2Status_fmi2Discard {
+            let mut last = t;
+            // SAFETY: valid out pointer.
+            unsafe {
+                self.binding.fmi2GetRealStatus(
+                    self.component,
+                    fmi2StatusKind_fmi2LastSuccessfulTime,
+                    &mut last,
+                )
+            };
+            return Ok(StepResult::Discard {
+                last_time: last,
+                reason: "fmi2Discard (the FMU's log says why)".into(),
+            });
+        }
+        self.check("fmi2DoStep", s)?;
+        Ok(StepResult::Complete)
+    }
+    fn save_state(&mut self) -> Result<SavedState, ParticipantError> {
+        let mut st: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: valid out pointer.
+        let s = unsafe { self.binding.fmi2GetFMUstate(self.component, &mut st) };
+        self.check("fmi2GetFMUstate", s)?;
+        self.states.push(st);
+        Ok(SavedState(self.states.len() - 1))
+    }
+    fn update_state(&mut self, h: SavedState) -> Result<(), ParticipantError> {
+        let mut st = self.states[h.0];
+        // SAFETY: a state of this FMU, overwritten in place.
+        let s = unsafe { self.binding.fmi2GetFMUstate(self.component, &mut st) };
+        self.states[h.0] = st;
+        self.check("fmi2GetFMUstate", s)
+    }
+    fn restore_state(&mut self, h: SavedState) -> Result<(), ParticipantError> {
+        // SAFETY: a state of this FMU.
+        let s = unsafe {
+            self.binding
+                .fmi2SetFMUstate(self.component, self.states[h.0])
+        };
+        self.check("fmi2SetFMUstate", s)
+    }
+    fn terminate(&mut self) -> Result<(), ParticipantError> {
+        // SAFETY: valid component.
+        let s = unsafe { self.binding.fmi2Terminate(self.component) };
+        self.check("fmi2Terminate", s)
+    }
+}

@@ -1,0 +1,195 @@
+//! What a run writes: `history.csv` (one row per step), `profiles.csv` (bubble node coordinates at
+//! the profile times), `summary.json`.
+
+use crate::coupling::{EndReason, Row, RunResult};
+use crate::system::names::{FLUID_DIAGNOSTICS, STRUCTURE_DIAGNOSTICS};
+use serde::Serialize;
+use std::io::Write;
+use std::path::Path;
+
+fn col(name: &str) -> usize {
+    FLUID_DIAGNOSTICS
+        .iter()
+        .position(|&n| n == name)
+        .expect("known diagnostic")
+}
+
+/// Header of history.csv for a run with or without a structure / interface.
+pub fn header(has_interface: bool, has_structure: bool) -> Vec<String> {
+    let mut h = vec!["t".to_string(), "dt".to_string()];
+    h.extend(
+        FLUID_DIAGNOSTICS
+            .iter()
+            .filter(|&&n| n != "dt_next")
+            .map(|s| s.to_string()),
+    );
+    if has_interface {
+        h.push("p_if_first".into());
+        h.push("p_if_last".into());
+    }
+    if has_structure {
+        h.extend(
+            STRUCTURE_DIAGNOSTICS
+                .iter()
+                .filter(|&&n| n != "dt_next")
+                .map(|s| format!("structure_{s}")),
+        );
+    }
+    h.push("iterations".into());
+    h
+}
+
+fn row_values(r: &Row) -> Vec<f64> {
+    let mut v = vec![r.t, r.dt];
+    for (k, n) in FLUID_DIAGNOSTICS.iter().enumerate() {
+        if *n != "dt_next" {
+            v.push(r.fluid[k]);
+        }
+    }
+    if let Some((a, b)) = r.p_first_last {
+        v.push(a);
+        v.push(b);
+    }
+    for (k, n) in STRUCTURE_DIAGNOSTICS.iter().enumerate() {
+        if *n != "dt_next" && k < r.structure.len() {
+            v.push(r.structure[k]);
+        }
+    }
+    v.push(r.iterations as f64);
+    v
+}
+
+/// Write history.csv (the initial state is the first row).
+pub fn write_history(path: &Path, res: &RunResult) -> std::io::Result<()> {
+    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let has_if = res.initial.p_first_last.is_some();
+    let has_s = !res.initial.structure.is_empty();
+    writeln!(f, "{}", header(has_if, has_s).join(","))?;
+    for r in std::iter::once(&res.initial).chain(&res.rows) {
+        let line: Vec<String> = row_values(r).iter().map(|x| format!("{x:.12e}")).collect();
+        writeln!(f, "{}", line.join(","))?;
+    }
+    f.flush()
+}
+
+/// Write profiles.csv: columns t, node, r, z.
+pub fn write_profiles(path: &Path, res: &RunResult) -> std::io::Result<()> {
+    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
+    writeln!(f, "t,node,r,z")?;
+    for p in &res.profiles {
+        for (i, (r, z)) in p.r.iter().zip(&p.z).enumerate() {
+            writeln!(f, "{:.9e},{},{:.12e},{:.12e}", p.t, i + 1, r, z)?;
+        }
+    }
+    f.flush()
+}
+
+/// summary.json.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub case: String,
+    pub backend: String,
+    pub coupling: String,
+    pub end_reason: String,
+    pub poles_met: bool,
+    pub collapse_time: Option<f64>,
+    pub collapse_height: Option<f64>,
+    /// "up", "down" or "none" (spherical).
+    pub jet_direction: String,
+    pub r_eq_max: f64,
+    pub t_r_eq_max: f64,
+    pub r_eq_min: f64,
+    pub t_r_eq_min: f64,
+    pub volume_min: f64,
+    pub steps: usize,
+    pub t_end: f64,
+    pub wall_time_s: f64,
+    pub steps_per_second: f64,
+    /// Peak |vn| and |un - preload| of the structure's first interface node (north pole / axis).
+    pub structure_peak_vn_north: Option<f64>,
+    pub structure_peak_un_north: Option<f64>,
+    pub mean_iterations_per_step: f64,
+}
+
+impl Summary {
+    pub fn from_run(
+        case: &str,
+        backend: &str,
+        coupling: &str,
+        res: &RunResult,
+        wall: f64,
+    ) -> Summary {
+        let all: Vec<&Row> = std::iter::once(&res.initial).chain(&res.rows).collect();
+        let (ri, ti) = (col("r_eq"), 0);
+        let _ = ti;
+        let (mut rmax, mut tmax, mut rmin, mut tmin) = (f64::MIN, 0.0, f64::MAX, 0.0);
+        let mut vmin = f64::MAX;
+        for r in &all {
+            let re = r.fluid[ri];
+            if re > rmax {
+                rmax = re;
+                tmax = r.t;
+            }
+            if re < rmin {
+                rmin = re;
+                tmin = r.t;
+            }
+            vmin = vmin.min(r.fluid[col("volume")]);
+        }
+        let last = all.last().expect("at least the initial row");
+        let met = res.end == EndReason::Collapsed;
+        let jet = last.fluid[col("jet_direction")];
+        let jet_direction = if jet > 0.5 {
+            "up"
+        } else if jet < -0.5 {
+            "down"
+        } else {
+            "none"
+        };
+        let (pv, pu) = if last.structure.is_empty() {
+            (None, None)
+        } else {
+            let u0 = res.initial.structure[1];
+            (
+                Some(all.iter().map(|r| r.structure[0].abs()).fold(0.0, f64::max)),
+                Some(
+                    all.iter()
+                        .map(|r| (r.structure[1] - u0).abs())
+                        .fold(0.0, f64::max),
+                ),
+            )
+        };
+        let steps = res.rows.len();
+        Summary {
+            case: case.into(),
+            backend: backend.into(),
+            coupling: coupling.into(),
+            end_reason: res.end.describe(),
+            poles_met: met,
+            collapse_time: met.then_some(last.fluid[col("collapse_time")]),
+            collapse_height: met.then_some(last.fluid[col("collapse_height")]),
+            jet_direction: jet_direction.into(),
+            r_eq_max: rmax,
+            t_r_eq_max: tmax,
+            r_eq_min: rmin,
+            t_r_eq_min: tmin,
+            volume_min: vmin,
+            steps,
+            t_end: last.t,
+            wall_time_s: wall,
+            steps_per_second: if wall > 0.0 { steps as f64 / wall } else { 0.0 },
+            structure_peak_vn_north: pv,
+            structure_peak_un_north: pu,
+            mean_iterations_per_step: if steps > 0 {
+                res.rows.iter().map(|r| r.iterations as f64).sum::<f64>() / steps as f64
+            } else {
+                0.0
+            },
+        }
+    }
+
+    pub fn write(&self, path: &Path) -> std::io::Result<()> {
+        let s = serde_json::to_string_pretty(self).expect("summary serialises");
+        std::fs::write(path, s + "\n")
+    }
+}

@@ -1,0 +1,270 @@
+//! PNG plots of a run (plotters): pole heights against time (the report's Fig. 15), bubble
+//! profiles with the structure outline (Fig. 16), structure pole velocity and displacement
+//! (Figs. 17-19), interface velocity and pressure at r = 0 against pole separation (Figs. 6-7).
+
+use crate::coupling::{Profile, Row, RunResult};
+use crate::system::names::{FLUID_DIAGNOSTICS, STRUCTURE_DIAGNOSTICS};
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+type Series = (String, Vec<(f64, f64)>);
+
+fn fcol(name: &str) -> usize {
+    FLUID_DIAGNOSTICS
+        .iter()
+        .position(|&n| n == name)
+        .expect("known fluid diagnostic")
+}
+fn scol(name: &str) -> usize {
+    STRUCTURE_DIAGNOSTICS
+        .iter()
+        .position(|&n| n == name)
+        .expect("known structure diagnostic")
+}
+
+fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    for v in vals.filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if lo > hi {
+        return (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.05).max(1e-12 * hi.abs().max(1.0));
+    (lo - pad, hi + pad)
+}
+
+const COLORS: [RGBColor; 6] = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
+
+fn line_plot(
+    path: &Path,
+    title: &str,
+    xl: &str,
+    yl: &str,
+    series: &[Series],
+) -> Result<(), String> {
+    let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let (x0, x1) = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
+    let (y0, y1) = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 24))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc(xl)
+        .y_desc(yl)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    for (k, (name, pts)) in series.iter().enumerate() {
+        let c = COLORS[k % COLORS.len()];
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+            .map_err(|e| e.to_string())?
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    root.present().map_err(|e| e.to_string())
+}
+
+fn profile_plot(
+    path: &Path,
+    title: &str,
+    profiles: &[Profile],
+    outline: &(Vec<f64>, Vec<f64>),
+) -> Result<(), String> {
+    let root = BitMapBackend::new(path, (800, 800)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let rmax = profiles
+        .iter()
+        .flat_map(|p| p.r.iter().copied())
+        .fold(0.0f64, f64::max)
+        .max(0.1);
+    let (z0, z1) = range(profiles.iter().flat_map(|p| p.z.iter().copied()));
+    // Equal scales: a square window around the bubble, the structure clipped to it.
+    let half = (rmax * 1.3).max(0.5 * (z1 - z0) * 1.1);
+    let zc = 0.5 * (z0 + z1);
+    let zlo = (zc - half).min(if outline.1.is_empty() {
+        zc - half
+    } else {
+        -0.3 * half
+    });
+    let span = 2.0 * half;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 24))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(-half..half, zlo..zlo + span)
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc("r")
+        .y_desc("z")
+        .draw()
+        .map_err(|e| e.to_string())?;
+    if !outline.0.is_empty() {
+        let pts: Vec<(f64, f64)> = outline
+            .0
+            .iter()
+            .zip(&outline.1)
+            .rev()
+            .map(|(r, z)| (-r, *z))
+            .chain(outline.0.iter().zip(&outline.1).map(|(r, z)| (*r, *z)))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts, BLACK.stroke_width(3)))
+            .map_err(|e| e.to_string())?
+            .label("structure (undisturbed)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
+    }
+    for (k, p) in profiles.iter().enumerate() {
+        let c = COLORS[k % (COLORS.len() - 1)];
+        let pts: Vec<(f64, f64)> =
+            p.r.iter()
+                .zip(&p.z)
+                .map(|(r, z)| (*r, *z))
+                .chain(p.r.iter().zip(&p.z).rev().map(|(r, z)| (-r, *z)))
+                .collect();
+        chart
+            .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+            .map_err(|e| e.to_string())?
+            .label(format!("t = {:.4}", p.t))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    root.present().map_err(|e| e.to_string())
+}
+
+fn series(rows: &[&Row], name: &str, f: impl Fn(&Row) -> f64) -> Series {
+    (name.to_string(), rows.iter().map(|r| (r.t, f(r))).collect())
+}
+
+/// Write every plot that applies to the run; returns the files written. A plot that cannot be
+/// drawn (e.g. no font on the machine) is reported, not fatal: the CSV files hold the data.
+pub fn write_all(
+    dir: &Path,
+    case: &str,
+    res: &RunResult,
+    outline: &(Vec<f64>, Vec<f64>),
+) -> (Vec<PathBuf>, Vec<String>) {
+    let rows: Vec<&Row> = std::iter::once(&res.initial).chain(&res.rows).collect();
+    let mut written = Vec::new();
+    let mut problems = Vec::new();
+    let mut emit = |file: &str, r: Result<(), String>| match r {
+        Ok(()) => written.push(dir.join(file)),
+        Err(e) => problems.push(format!("{file}: {e}")),
+    };
+    let (zn, zs) = (fcol("z_north"), fcol("z_south"));
+    emit(
+        "poles.png",
+        line_plot(
+            &dir.join("poles.png"),
+            &format!("{case}: heights of the bubble poles"),
+            "t",
+            "z",
+            &[
+                series(&rows, "north pole", |r| r.fluid[zn]),
+                series(&rows, "south pole", |r| r.fluid[zs]),
+            ],
+        ),
+    );
+    let re = fcol("r_eq");
+    emit(
+        "radius.png",
+        line_plot(
+            &dir.join("radius.png"),
+            &format!("{case}: equivalent radius"),
+            "t",
+            "R_eq",
+            &[series(&rows, "R_eq = (3V/4pi)^(1/3)", |r| r.fluid[re])],
+        ),
+    );
+    emit(
+        "profiles.png",
+        profile_plot(
+            &dir.join("profiles.png"),
+            &format!("{case}: bubble profiles"),
+            &res.profiles,
+            outline,
+        ),
+    );
+    if !res.initial.structure.is_empty() {
+        let u0 = res.initial.structure[scol("un_north")];
+        let u1 = res.initial.structure[scol("un_south")];
+        let (vn, vs, un, us) = (
+            scol("vn_north"),
+            scol("vn_south"),
+            scol("un_north"),
+            scol("un_south"),
+        );
+        emit(
+            "structure_velocity.png",
+            line_plot(
+                &dir.join("structure_velocity.png"),
+                &format!("{case}: structure normal velocity (positive into the fluid)"),
+                "t",
+                "vn",
+                &[
+                    series(&rows, "first interface node (north pole / axis)", |r| {
+                        r.structure[vn]
+                    }),
+                    series(&rows, "last interface node (south pole / edge)", |r| {
+                        r.structure[vs]
+                    }),
+                ],
+            ),
+        );
+        emit(
+            "structure_displacement.png",
+            line_plot(
+                &dir.join("structure_displacement.png"),
+                &format!("{case}: structure normal displacement beyond the preload"),
+                "t",
+                "un - un(0)",
+                &[
+                    series(&rows, "first interface node", |r| r.structure[un] - u0),
+                    series(&rows, "last interface node", |r| r.structure[us] - u1),
+                ],
+            ),
+        );
+    }
+    if let Some((p0, _)) = res.initial.p_first_last {
+        let sep0 = res.initial.fluid[zn] - res.initial.fluid[zs];
+        let _ = p0;
+        let pts: Vec<(f64, f64)> = rows
+            .iter()
+            .filter_map(|r| {
+                r.p_first_last
+                    .map(|(p, _)| ((r.fluid[zn] - r.fluid[zs]) / sep0, p))
+            })
+            .collect();
+        emit(
+            "interface_pressure.png",
+            line_plot(
+                &dir.join("interface_pressure.png"),
+                &format!("{case}: pressure at the first interface node vs pole separation"),
+                "(z_north - z_south) / initial",
+                "p",
+                &[("p at r = 0 / north pole".into(), pts)],
+            ),
+        );
+    }
+    (written, problems)
+}
