@@ -15,7 +15,15 @@ echo "== release builds of the FMU libraries"
 cargo build --release --quiet --workspace
 echo "== cargo nextest"
 cargo nextest run --workspace --no-fail-fast
-echo "== fmpy cross-checks"
-mkdir -p out/test_fmus
+echo "== packing every scene's FMUs (bubble-cosim pack)"
+mkdir -p out/test_fmus out/fmus
 cargo run --release --quiet -p fmi_host --bin pack_oscillator -- out/test_fmus
+target_dir="${CARGO_TARGET_DIR:-target}"
+export BCOSIM_EXE="$target_dir/release/bubble-cosim"
+for s in scenes/*.toml; do
+  name=$(basename "$s" .toml)
+  "$BCOSIM_EXE" pack "$s" --out "out/fmus/$name" >/dev/null
+done
+"$BCOSIM_EXE" pack scenes/membrane_dz.toml --set structure.model=membrane --out out/fmus/membrane_dz >/dev/null
+echo "== fmpy cross-checks"
 crosscheck/.venv/bin/python -m pytest -q crosscheck/tests

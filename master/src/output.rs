@@ -92,6 +92,9 @@ pub struct Summary {
     pub coupling: String,
     pub end_reason: String,
     pub poles_met: bool,
+    /// The fluid stopped on an invalid surface (or another participant stopped): the collapse
+    /// values below are then projected from the last valid state, not measured.
+    pub collapse_projected: bool,
     pub collapse_time: Option<f64>,
     pub collapse_height: Option<f64>,
     /// "up", "down" or "none" (spherical).
@@ -138,6 +141,7 @@ impl Summary {
         }
         let last = all.last().expect("at least the initial row");
         let met = res.end == EndReason::Collapsed;
+        let projected = matches!(res.end, EndReason::Discarded { .. });
         let jet = last.fluid[col("jet_direction")];
         let jet_direction = if jet > 0.5 {
             "up"
@@ -166,8 +170,9 @@ impl Summary {
             coupling: coupling.into(),
             end_reason: res.end.describe(),
             poles_met: met,
-            collapse_time: met.then_some(last.fluid[col("collapse_time")]),
-            collapse_height: met.then_some(last.fluid[col("collapse_height")]),
+            collapse_projected: projected,
+            collapse_time: (met || projected).then_some(last.fluid[col("collapse_time")]),
+            collapse_height: (met || projected).then_some(last.fluid[col("collapse_height")]),
             jet_direction: jet_direction.into(),
             r_eq_max: rmax,
             t_r_eq_max: tmax,

@@ -1,0 +1,199 @@
+//! End-to-end tests of `bubble-cosim`: bad scenes are refused with exit status 2 and nothing is
+//! written; the FMU path and the in-process path give the same history to the last bit; the
+//! golden modelDescription files match what the code generates.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_owned()
+}
+
+fn cosim(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .expect("run bubble-cosim")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("bcosim-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[test]
+fn bad_scenes_exit_2_and_write_nothing() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["--set", "bubble.r0=1.5"], "bubble.r0"),
+        (&["--set", "bubble.z0=0.2"], "bubble"),
+        (&["--set", "fluid.rho=-1"], "fluid.rho"),
+        (&["--set", "fluid.p_inf=0"], "fluid.p_inf"),
+        (&["--set", "bubble.panels=0"], "bubble.panels"),
+        (&["--set", "numerics.dt_max=-0.01"], "numerics.dt_max"),
+        (&["--set", "bubble.colour=3"], "colour"),
+        (&["--set", "bubble.r0=true"], "bubble.r0"),
+        (&["--set", "gas.gamma=0"], "gas.gamma"),
+        (&["--set", "coupling.scheme=magic"], "coupling.scheme"),
+        (&["--set", "coupling.scheme=serial_implicit"], "implicit"),
+        (
+            &[
+                "--set",
+                "boundary.wall_panels=0",
+                "--set",
+                "boundary.wall_model=panels",
+            ],
+            "boundary.wall_panels",
+        ),
+        (&["--set", "time.t_end=-1"], "time.t_end"),
+    ];
+    for (extra, key) in cases {
+        let out = tmp("bad");
+        let mut args = vec![
+            "run",
+            "scenes/rigid_wall.toml",
+            "--in-process",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = cosim(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(
+            err.contains(key),
+            "{extra:?}: message should name {key}: {err}"
+        );
+        assert!(!out.exists(), "{extra:?}: nothing may be written");
+    }
+    // A scene file that does not exist, and one with a structure for a rigid boundary.
+    let o = cosim(&["check", "scenes/no_such_scene.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = cosim(&[
+        "check",
+        "scenes/membrane_dz.toml",
+        "--set",
+        "boundary.kind=rigid_wall",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn check_prints_the_participants() {
+    let o = cosim(&["check", "scenes/rigid_wall.toml"]);
+    assert!(o.status.success());
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.contains("fluid"), "{s}");
+    let o = cosim(&["check", "scenes/compliant_sphere.toml"]);
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.contains("structure"), "{s}");
+}
+
+/// A short, coarse coupled case so the test stays fast: the membrane_dz wall, 12 bubble panels.
+const COARSE: &[&str] = &[
+    "--set",
+    "bubble.panels=12",
+    "--set",
+    "time.t_end=0.2",
+    "--no-plots",
+];
+
+#[test]
+fn fmu_and_in_process_paths_agree_bit_for_bit() {
+    for (scene, extra) in [
+        ("scenes/membrane_dz.toml", &[][..]),
+        (
+            "scenes/membrane_dz.toml",
+            &["--set", "structure.model=membrane"][..],
+        ),
+        ("scenes/rigid_wall.toml", &[][..]),
+    ] {
+        let a = tmp("fmu");
+        let b = tmp("local");
+        let mut args_a = vec!["run", scene, "--out", a.to_str().unwrap()];
+        args_a.extend_from_slice(COARSE);
+        args_a.extend_from_slice(extra);
+        let mut args_b = vec!["run", scene, "--in-process", "--out", b.to_str().unwrap()];
+        args_b.extend_from_slice(COARSE);
+        args_b.extend_from_slice(extra);
+        let oa = cosim(&args_a);
+        assert!(
+            oa.status.success(),
+            "{}",
+            String::from_utf8_lossy(&oa.stderr)
+        );
+        let ob = cosim(&args_b);
+        assert!(
+            ob.status.success(),
+            "{}",
+            String::from_utf8_lossy(&ob.stderr)
+        );
+        let ha = std::fs::read_to_string(a.join("history.csv")).unwrap();
+        let hb = std::fs::read_to_string(b.join("history.csv")).unwrap();
+        assert!(
+            ha.lines().count() > 10,
+            "a real run: {} rows",
+            ha.lines().count()
+        );
+        assert_eq!(
+            ha, hb,
+            "{scene} {extra:?}: FMU and in-process histories differ"
+        );
+        for f in ["summary.json", "profiles.csv"] {
+            assert!(a.join(f).exists(), "{f}");
+        }
+        assert!(a.join("fmus/bubble_fluid.fmu").exists());
+    }
+}
+
+#[test]
+fn golden_model_descriptions_match() {
+    // BLESS=1 rewrites the golden files (after an intended change of an FMU's variables).
+    let bless = std::env::var_os("BLESS").is_some();
+    let dir = root().join("modelDescription");
+    let mut seen = 0;
+    for case in [
+        "rigid_wall",
+        "compliant_sphere",
+        "membrane_dz",
+        "shima_composite",
+    ] {
+        let mut scenes = vec![(case.to_string(), Vec::<String>::new())];
+        if case == "membrane_dz" {
+            scenes.push((
+                "membrane_dz".into(),
+                vec!["structure.model=membrane".into()],
+            ));
+        }
+        for (name, sets) in scenes {
+            let sc = scene::load_with_overrides(root().join(format!("scenes/{name}.toml")), &sets)
+                .unwrap();
+            for (id, xml) in master::pack::model_descriptions(&sc).unwrap() {
+                let path = dir.join(case).join(format!("{id}.xml"));
+                if bless {
+                    std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+                    std::fs::write(&path, &xml).unwrap();
+                }
+                let golden = std::fs::read_to_string(&path)
+                    .unwrap_or_else(|_| panic!("{} missing: run with BLESS=1", path.display()));
+                assert_eq!(
+                    golden,
+                    xml,
+                    "{} differs from the generated file",
+                    path.display()
+                );
+                seen += 1;
+            }
+        }
+    }
+    assert_eq!(seen, 9);
+}

@@ -1,0 +1,1440 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (shima_composite)" guid="{75a3fa96-bfd5-8a0c-58f4-9321b1fc892a}" description="Axisymmetric boundary-element bubble model; scene shima_composite" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors (always reported)"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusDiscard" description="Steps the model could not complete"/>
+    <Category name="logStatusFatal" description="Fatal errors: the instance is unusable"/>
+    <Category name="logAll" description="Everything, including per-call tracing"/>
+    <Category name="logFluid" description="Bubble model messages (sub-steps, collapse)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="1.5" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="rho" valueReference="1" description="fluid density" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="p_inf" valueReference="2" description="ambient pressure" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="r0" valueReference="3" description="initial bubble radius" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="z0" valueReference="4" description="initial height of the bubble centre" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.43"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="r_max" valueReference="5" description="maximum radius (energy-integral start)" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="p_v" valueReference="6" description="vapour pressure" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="dphi_max" valueReference="7" description="step rule constant" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="dt_max" valueReference="8" description="largest step" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="dt_min_ratio" valueReference="9" description="dt_min = dt_max / dt_min_ratio" causality="parameter" variability="fixed">
+      <Real unit="1" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="m_if[1]" valueReference="700000" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="m_if[2]" valueReference="700001" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="m_if[3]" valueReference="700002" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="m_if[4]" valueReference="700003" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="m_if[5]" valueReference="700004" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="m_if[6]" valueReference="700005" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="m_if[7]" valueReference="700006" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="m_if[8]" valueReference="700007" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="m_if[9]" valueReference="700008" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="m_if[10]" valueReference="700009" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="m_if[11]" valueReference="700010" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="m_if[12]" valueReference="700011" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="m_if[13]" valueReference="700012" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="m_if[14]" valueReference="700013" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="m_if[15]" valueReference="700014" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="m_if[16]" valueReference="700015" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="m_if[17]" valueReference="700016" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="m_if[18]" valueReference="700017" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="m_if[19]" valueReference="700018" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="m_if[20]" valueReference="700019" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="m_if[21]" valueReference="700020" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="m_if[22]" valueReference="700021" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="m_if[23]" valueReference="700022" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="m_if[24]" valueReference="700023" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="m_if[25]" valueReference="700024" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="m_if[26]" valueReference="700025" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="m_if[27]" valueReference="700026" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="m_if[28]" valueReference="700027" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="m_if[29]" valueReference="700028" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="m_if[30]" valueReference="700029" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="m_if[31]" valueReference="700030" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="m_if[32]" valueReference="700031" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="m_if[33]" valueReference="700032" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="m_if[34]" valueReference="700033" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="m_if[35]" valueReference="700034" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="m_if[36]" valueReference="700035" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="m_if[37]" valueReference="700036" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="m_if[38]" valueReference="700037" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="m_if[39]" valueReference="700038" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="m_if[40]" valueReference="700039" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="m_if[41]" valueReference="700040" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
+      <Real unit="1" start="1e300"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="vn[1]" valueReference="100000" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="vn[2]" valueReference="100001" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="vn[3]" valueReference="100002" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="vn[4]" valueReference="100003" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="vn[5]" valueReference="100004" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="vn[6]" valueReference="100005" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="vn[7]" valueReference="100006" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="vn[8]" valueReference="100007" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="vn[9]" valueReference="100008" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="vn[10]" valueReference="100009" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="vn[11]" valueReference="100010" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="vn[12]" valueReference="100011" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="vn[13]" valueReference="100012" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="vn[14]" valueReference="100013" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="vn[15]" valueReference="100014" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="vn[16]" valueReference="100015" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="vn[17]" valueReference="100016" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="vn[18]" valueReference="100017" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="vn[19]" valueReference="100018" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="vn[20]" valueReference="100019" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="vn[21]" valueReference="100020" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="vn[22]" valueReference="100021" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="vn[23]" valueReference="100022" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="vn[24]" valueReference="100023" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="vn[25]" valueReference="100024" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="vn[26]" valueReference="100025" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="vn[27]" valueReference="100026" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="vn[28]" valueReference="100027" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="vn[29]" valueReference="100028" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="vn[30]" valueReference="100029" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="vn[31]" valueReference="100030" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="vn[32]" valueReference="100031" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="vn[33]" valueReference="100032" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="vn[34]" valueReference="100033" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="vn[35]" valueReference="100034" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="vn[36]" valueReference="100035" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="vn[37]" valueReference="100036" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="vn[38]" valueReference="100037" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="vn[39]" valueReference="100038" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="vn[40]" valueReference="100039" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="vn[41]" valueReference="100040" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="p[1]" valueReference="200000" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="p[2]" valueReference="200001" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="p[3]" valueReference="200002" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="p[4]" valueReference="200003" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="p[5]" valueReference="200004" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="p[6]" valueReference="200005" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="p[7]" valueReference="200006" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="p[8]" valueReference="200007" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="p[9]" valueReference="200008" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="p[10]" valueReference="200009" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="p[11]" valueReference="200010" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="p[12]" valueReference="200011" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="p[13]" valueReference="200012" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="p[14]" valueReference="200013" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="p[15]" valueReference="200014" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="p[16]" valueReference="200015" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="p[17]" valueReference="200016" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="p[18]" valueReference="200017" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="p[19]" valueReference="200018" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="p[20]" valueReference="200019" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="p[21]" valueReference="200020" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="p[22]" valueReference="200021" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="p[23]" valueReference="200022" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="p[24]" valueReference="200023" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="p[25]" valueReference="200024" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="p[26]" valueReference="200025" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="p[27]" valueReference="200026" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="p[28]" valueReference="200027" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="p[29]" valueReference="200028" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="p[30]" valueReference="200029" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="p[31]" valueReference="200030" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="p[32]" valueReference="200031" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="p[33]" valueReference="200032" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="p[34]" valueReference="200033" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="p[35]" valueReference="200034" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="p[36]" valueReference="200035" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="p[37]" valueReference="200036" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="p[38]" valueReference="200037" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="p[39]" valueReference="200038" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="p[40]" valueReference="200039" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="p[41]" valueReference="200040" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="z_north" valueReference="1000" description="height of the bubble&apos;s north pole" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="z_south" valueReference="1001" description="height of the bubble&apos;s south pole" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="volume" valueReference="1002" description="bubble volume" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="p_gas" valueReference="1003" description="pressure in the bubble" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="speed_max" valueReference="1004" description="largest fluid speed on the bubble" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="r_eq" valueReference="1005" description="equivalent radius (3V/(4 pi))^(1/3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="dt_next" valueReference="1006" description="the model&apos;s next step by its step rule" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="collapse_height" valueReference="1007" description="height where the poles met (0 before the collapse)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="collapse_time" valueReference="1008" description="time when the poles met (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="z_centroid" valueReference="1009" description="height of the bubble&apos;s centroid" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="jet_direction" valueReference="1010" description="+1 jet upward, -1 downward, 0 none yet" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="r_b[22]" valueReference="300021" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="r_b[23]" valueReference="300022" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="r_b[24]" valueReference="300023" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="r_b[25]" valueReference="300024" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="r_b[26]" valueReference="300025" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="r_b[27]" valueReference="300026" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="z_b[22]" valueReference="400021" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="z_b[23]" valueReference="400022" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 195 -->
+    <ScalarVariable name="z_b[24]" valueReference="400023" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 196 -->
+    <ScalarVariable name="z_b[25]" valueReference="400024" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 197 -->
+    <ScalarVariable name="z_b[26]" valueReference="400025" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 198 -->
+    <ScalarVariable name="z_b[27]" valueReference="400026" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 200 -->
+    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 203 -->
+    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 206 -->
+    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 207 -->
+    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 208 -->
+    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 209 -->
+    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 210 -->
+    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 211 -->
+    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 212 -->
+    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 213 -->
+    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 214 -->
+    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 215 -->
+    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 216 -->
+    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 217 -->
+    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 218 -->
+    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="r_if[22]" valueReference="500021" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 221 -->
+    <ScalarVariable name="r_if[23]" valueReference="500022" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 222 -->
+    <ScalarVariable name="r_if[24]" valueReference="500023" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="r_if[25]" valueReference="500024" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="r_if[26]" valueReference="500025" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="r_if[27]" valueReference="500026" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 226 -->
+    <ScalarVariable name="r_if[28]" valueReference="500027" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 227 -->
+    <ScalarVariable name="r_if[29]" valueReference="500028" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 228 -->
+    <ScalarVariable name="r_if[30]" valueReference="500029" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 229 -->
+    <ScalarVariable name="r_if[31]" valueReference="500030" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 230 -->
+    <ScalarVariable name="r_if[32]" valueReference="500031" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="r_if[33]" valueReference="500032" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="r_if[34]" valueReference="500033" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 233 -->
+    <ScalarVariable name="r_if[35]" valueReference="500034" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="r_if[36]" valueReference="500035" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 235 -->
+    <ScalarVariable name="r_if[37]" valueReference="500036" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 236 -->
+    <ScalarVariable name="r_if[38]" valueReference="500037" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 237 -->
+    <ScalarVariable name="r_if[39]" valueReference="500038" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 238 -->
+    <ScalarVariable name="r_if[40]" valueReference="500039" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 239 -->
+    <ScalarVariable name="r_if[41]" valueReference="500040" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 240 -->
+    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 241 -->
+    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 242 -->
+    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 243 -->
+    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 244 -->
+    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 245 -->
+    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 246 -->
+    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 247 -->
+    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 248 -->
+    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 249 -->
+    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 250 -->
+    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 251 -->
+    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 252 -->
+    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 253 -->
+    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 254 -->
+    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 255 -->
+    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 256 -->
+    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 257 -->
+    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 258 -->
+    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 259 -->
+    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 260 -->
+    <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 261 -->
+    <ScalarVariable name="z_if[22]" valueReference="600021" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 262 -->
+    <ScalarVariable name="z_if[23]" valueReference="600022" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 263 -->
+    <ScalarVariable name="z_if[24]" valueReference="600023" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 264 -->
+    <ScalarVariable name="z_if[25]" valueReference="600024" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 265 -->
+    <ScalarVariable name="z_if[26]" valueReference="600025" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 266 -->
+    <ScalarVariable name="z_if[27]" valueReference="600026" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 267 -->
+    <ScalarVariable name="z_if[28]" valueReference="600027" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 268 -->
+    <ScalarVariable name="z_if[29]" valueReference="600028" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 269 -->
+    <ScalarVariable name="z_if[30]" valueReference="600029" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 270 -->
+    <ScalarVariable name="z_if[31]" valueReference="600030" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 271 -->
+    <ScalarVariable name="z_if[32]" valueReference="600031" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 272 -->
+    <ScalarVariable name="z_if[33]" valueReference="600032" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 273 -->
+    <ScalarVariable name="z_if[34]" valueReference="600033" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 274 -->
+    <ScalarVariable name="z_if[35]" valueReference="600034" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 275 -->
+    <ScalarVariable name="z_if[36]" valueReference="600035" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 276 -->
+    <ScalarVariable name="z_if[37]" valueReference="600036" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 277 -->
+    <ScalarVariable name="z_if[38]" valueReference="600037" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 278 -->
+    <ScalarVariable name="z_if[39]" valueReference="600038" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 279 -->
+    <ScalarVariable name="z_if[40]" valueReference="600039" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 280 -->
+    <ScalarVariable name="z_if[41]" valueReference="600040" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
