@@ -256,6 +256,7 @@ fn fluid_params(sc: &scene::Scene, params: &[Param]) -> FluidParams {
             scene::Pressure::Difference => PressureMethod::FiniteDifference,
             scene::Pressure::DphidtSolve => PressureMethod::DphiDtSolve,
         },
+        step_limits: sc.numerics.step_rule == scene::StepRule::Limited,
     }
 }
 

@@ -122,6 +122,11 @@ pub struct FluidParams {
     pub remesh: bool,
     /// Interface pressure method.
     pub pressure: PressureMethod,
+    /// The step rule: the report's `dPhi_max / (p_inf/rho + q_max^2/2)` alone (`false`), or with
+    /// two extra limits (`true`, the default): `dPhi_max / max|Dphi/Dt|` and growth by at most
+    /// [`DT_GROWTH`] per step from `dt_min` at the start. Without them the gas bubble's rebound
+    /// and the explosive start are less accurate (docs/validation/fluid.md).
+    pub step_limits: bool,
 }
 
 impl Default for FluidParams {
@@ -149,6 +154,7 @@ impl Default for FluidParams {
             smoothing_interval: None,
             remesh: false,
             pressure: PressureMethod::FiniteDifference,
+            step_limits: true,
         }
     }
 }
@@ -988,10 +994,10 @@ impl FluidModel {
         let p = &self.params;
         let (qmax, rate) = self.speed_and_rate_max(state);
         let mut dt = p.dphi_max / (p.p_inf / p.rho + 0.5 * qmax * qmax);
-        if rate > 0.0 {
+        if p.step_limits && rate > 0.0 {
             dt = dt.min(p.dphi_max / rate);
         }
-        if state.dt_last > 0.0 {
+        if p.step_limits && state.dt_last > 0.0 {
             dt = dt.min(DT_GROWTH * state.dt_last);
         }
         dt.clamp(p.dt_min(), p.dt_max)

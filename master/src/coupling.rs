@@ -10,30 +10,87 @@
 //! The step size is the minimum of the participants' `dt_next` (structure `dt_next = 0` means no
 //! preference), cut to land on `t_end`. The run ends when the bubble collapses, when the fluid
 //! discards a step (invalid surface: the reason is in its log and the summary), or at `t_end`.
-//! Implicit schemes (rollback and iteration) are not implemented yet and are refused up front.
+//! - `serial_implicit`: per step, fixed-point iterations on the interface velocity with rollback
+//!   of both participants through their saved states (FMI get/set FMU state), accelerated by
+//!   constant under-relaxation or Aitken's dynamic relaxation; convergence measured absolute,
+//!   relative or relative to the step's first residual, within `[min_iterations, max_iterations]`.
+//!
+//! Not built yet (refused with a message): `parallel_implicit` and IQN-ILS acceleration.
 
 use crate::mapping::ArcLengthMap;
-use crate::participant::{ParticipantError, StepResult};
+use crate::participant::{ParticipantError, SavedState, StepResult};
 use crate::system::System;
 
-/// Which explicit order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Settings of the implicit (iterated) scheme.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Implicit {
+    pub acceleration: scene::Acceleration,
+    /// Initial (Aitken) or constant relaxation factor.
+    pub relaxation: f64,
+    pub tolerance: f64,
+    pub measure: scene::Measure,
+    pub min_iterations: u32,
+    pub max_iterations: u32,
+}
+
+/// The coupling scheme.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Order {
+    /// The report's: structure first with the lagged pressure, then the fluid.
     StructureFirst,
     FluidFirst,
+    /// Jacobi: both from the old interface data.
     Parallel,
+    /// Serial implicit: per step, fixed-point iterations on the interface velocity (fluid with the
+    /// guess, structure with the fluid's end-of-step pressure), both rolled back through their
+    /// saved states between iterations.
+    SerialImplicit(Implicit),
 }
 
 impl Order {
-    /// The order for a scene's scheme; implicit schemes are refused with a message.
+    /// The scheme of a scene; what is not built yet is refused with a message.
     pub fn from_scene(s: scene::Scheme) -> Result<Order, String> {
-        match s {
+        Self::from_coupling(&scene::Coupling {
+            scheme: s,
+            ..Default::default()
+        })
+    }
+
+    /// The scheme and its settings from the scene's `[coupling]`.
+    pub fn from_coupling(c: &scene::Coupling) -> Result<Order, String> {
+        match c.scheme {
             scene::Scheme::SerialExplicit => Ok(Order::StructureFirst),
             scene::Scheme::SerialExplicitFluidFirst => Ok(Order::FluidFirst),
             scene::Scheme::ParallelExplicit => Ok(Order::Parallel),
-            other => Err(format!(
-                "coupling.scheme = {other:?}: implicit coupling is not implemented yet; valid now: serial_explicit, serial_explicit_fluid_first, parallel_explicit"
-            )),
+            scene::Scheme::SerialImplicit => match c.acceleration {
+                scene::Acceleration::IqnIls => Err(
+                    "coupling.acceleration = iqn_ils: not implemented yet; valid now: none, constant, aitken".into(),
+                ),
+                a => Ok(Order::SerialImplicit(Implicit {
+                    acceleration: a,
+                    relaxation: c.relaxation,
+                    tolerance: c.tolerance,
+                    measure: c.measure,
+                    min_iterations: c.min_iterations,
+                    max_iterations: c.max_iterations,
+                })),
+            },
+            scene::Scheme::ParallelImplicit => Err(
+                "coupling.scheme = parallel_implicit: not implemented yet; valid now: serial_explicit, serial_explicit_fluid_first, parallel_explicit, serial_implicit".into(),
+            ),
+        }
+    }
+
+    /// A short name for summaries.
+    pub fn name(&self) -> String {
+        match self {
+            Order::StructureFirst => "serial_explicit (structure first)".into(),
+            Order::FluidFirst => "serial_explicit_fluid_first".into(),
+            Order::Parallel => "parallel_explicit".into(),
+            Order::SerialImplicit(i) => format!(
+                "serial_implicit ({:?}, tol {:e})",
+                i.acceleration, i.tolerance
+            ),
         }
     }
 }
@@ -50,6 +107,10 @@ pub struct Row {
     /// Structure diagnostics in [`crate::system::names::STRUCTURE_DIAGNOSTICS`] order.
     pub structure: Vec<f64>,
     pub iterations: u32,
+    /// Interface residual at the end of the step's iterations (0 for explicit schemes).
+    pub residual: f64,
+    /// Relaxation factor of the last iteration (1 for explicit schemes).
+    pub relaxation: f64,
 }
 
 /// A bubble profile (node coordinates) at a time.
@@ -185,6 +246,8 @@ fn record(sys: &mut System, t: f64, dt: f64, iterations: u32) -> Result<Row, Par
         p_first_last,
         structure,
         iterations,
+        residual: 0.0,
+        relaxation: 1.0,
     })
 }
 
@@ -251,6 +314,152 @@ fn set_fluid_vn(
     }
 }
 
+/// Buffers and saved states of the implicit scheme (no allocation inside the step loop).
+struct ImplicitWork {
+    fluid_state: Option<SavedState>,
+    structure_state: Option<SavedState>,
+    x: Vec<f64>,
+    x_new: Vec<f64>,
+    r: Vec<f64>,
+    r_old: Vec<f64>,
+}
+
+fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// One serial-implicit step: iterate on the interface velocity x (on the fluid nodes) until the
+/// structure's answer to the fluid's pressure reproduces it. Returns (iterations, residual,
+/// relaxation, end).
+#[allow(clippy::too_many_arguments)]
+fn implicit_step(
+    sys: &mut System,
+    cfg: &Implicit,
+    w: &mut ImplicitWork,
+    t: f64,
+    h: f64,
+    p_f: &mut [f64],
+    p_s: &mut [f64],
+    vn_s: &mut [f64],
+    vn_f_old: &[f64],
+) -> Result<(u32, f64, f64, Option<EndReason>), ParticipantError> {
+    let Some(_) = sys.structure.as_ref() else {
+        return Ok((1, 0.0, 1.0, None));
+    };
+    // Save both states at t_i (overwriting last step's snapshots).
+    match w.fluid_state {
+        Some(s) => sys.fluid.update_state(s)?,
+        None => w.fluid_state = Some(sys.fluid.save_state()?),
+    }
+    {
+        let s = sys.structure.as_mut().expect("checked");
+        match w.structure_state {
+            Some(h) => s.participant.update_state(h)?,
+            None => w.structure_state = Some(s.participant.save_state()?),
+        }
+    }
+    // Initial guess: the velocity at t_i.
+    w.x.copy_from_slice(vn_f_old);
+    let mut omega = cfg.relaxation;
+    let mut first_residual = 0.0;
+    let mut k = 0u32;
+    loop {
+        k += 1;
+        if k > 1 {
+            sys.fluid.restore_state(w.fluid_state.expect("saved"))?;
+            let s = sys.structure.as_mut().expect("checked");
+            s.participant
+                .restore_state(w.structure_state.expect("saved"))?;
+        }
+        // Fluid with the guess (held over the step), then the structure with the fluid's
+        // end-of-step pressure.
+        sys.fluid.set_real(&sys.fluid_vn_vr, &w.x)?;
+        if let StepResult::Discard { last_time, reason } = sys.fluid.do_step(t, h)? {
+            return Ok((
+                k,
+                f64::NAN,
+                omega,
+                Some(EndReason::Discarded {
+                    by: sys.fluid.name().into(),
+                    at: last_time,
+                    reason,
+                }),
+            ));
+        }
+        sys.fluid.get_real(&sys.fluid_p_vr, p_f)?;
+        let s = sys.structure.as_mut().expect("checked");
+        s.fluid_to_structure.apply(p_f, p_s);
+        s.participant.set_real(&s.p_vr, p_s)?;
+        if let StepResult::Discard { last_time, reason } = s.participant.do_step(t, h)? {
+            return Ok((
+                k,
+                f64::NAN,
+                omega,
+                Some(EndReason::Discarded {
+                    by: s.participant.name().into(),
+                    at: last_time,
+                    reason,
+                }),
+            ));
+        }
+        s.participant.get_real(&s.vn_vr, vn_s)?;
+        s.structure_to_fluid.apply(vn_s, &mut w.x_new);
+        for ((r, a), b) in w.r.iter_mut().zip(&w.x_new).zip(&w.x) {
+            *r = a - b;
+        }
+        let rn = norm(&w.r);
+        if k == 1 {
+            first_residual = rn;
+        }
+        let scale = match cfg.measure {
+            scene::Measure::Absolute => 1.0,
+            scene::Measure::Relative => norm(&w.x_new).max(1e-300),
+            scene::Measure::ResidualRelative => first_residual.max(1e-300),
+        };
+        let res = rn / scale;
+        if !res.is_finite() {
+            return Err(ParticipantError::Call {
+                participant: "coupling".into(),
+                call: "serial_implicit",
+                message: format!(
+                    "the interface residual became non-finite at t = {t} (iteration {k})"
+                ),
+            });
+        }
+        let converged = res <= cfg.tolerance && k >= cfg.min_iterations;
+        if converged || k >= cfg.max_iterations {
+            if !converged {
+                log::warn!("serial_implicit: not converged at t = {t} after {k} iterations (residual {res:.3e})");
+            }
+            // Accept: both participants stepped with x; the structure's answer is x_new.
+            return Ok((k, res, omega, None));
+        }
+        // Relaxation of the next guess.
+        match cfg.acceleration {
+            scene::Acceleration::None => omega = 1.0,
+            scene::Acceleration::Constant => omega = cfg.relaxation,
+            scene::Acceleration::Aitken => {
+                if k > 1 {
+                    let mut num = 0.0;
+                    let mut den = 0.0;
+                    for (a, b) in w.r.iter().zip(&w.r_old) {
+                        num += b * (a - b);
+                        den += (a - b) * (a - b);
+                    }
+                    if den > 0.0 {
+                        omega = -omega * num / den;
+                    }
+                }
+            }
+            scene::Acceleration::IqnIls => unreachable!("refused in from_coupling"),
+        }
+        w.r_old.copy_from_slice(&w.r);
+        for (x, r) in w.x.iter_mut().zip(&w.r) {
+            *x += omega * r;
+        }
+    }
+}
+
 /// Run the coupled system (already initialised) to the end.
 pub fn run(
     sys: &mut System,
@@ -286,6 +495,15 @@ pub fn run(
         None => (Vec::new(), Vec::new()),
     };
     let interpolate = sys.fluid.can_interpolate_inputs();
+    let mut iw = ImplicitWork {
+        fluid_state: None,
+        structure_state: None,
+        x: vec![0.0; nf],
+        x_new: vec![0.0; nf],
+        r: vec![0.0; nf],
+        r_old: vec![0.0; nf],
+    };
+    let (mut iterations, mut residual, mut relaxation) = (1u32, 0.0, 1.0);
     let mut t = 0.0;
     let mut last = initial.clone();
     let mut steps = 0u64;
@@ -311,6 +529,18 @@ pub fn run(
             };
         }
         let mut ended = None;
+        if let Order::SerialImplicit(cfg) = &order {
+            let (k, r, w, e) = implicit_step(
+                sys, cfg, &mut iw, t, h, &mut p_f, &mut p_s, &mut vn_s, &vn_f_old,
+            )?;
+            (iterations, residual, relaxation) = (k, r, w);
+            if sys.structure.is_some() {
+                vn_f_new.copy_from_slice(&iw.x_new);
+            }
+            if let Some(e) = e {
+                break e;
+            }
+        }
         match order {
             Order::StructureFirst => {
                 ended = structure_step(sys, t, h, &mut p_f, &mut p_s, &mut vn_s, &mut vn_f_new)?;
@@ -330,11 +560,17 @@ pub fn run(
                     sys.fluid.set_real(&sys.fluid_vn_vr, &vn_f_old)?;
                 }
             }
+            Order::SerialImplicit(_) => {}
         }
         if let Some(e) = ended {
             break e;
         }
-        if let StepResult::Discard { last_time, reason } = sys.fluid.do_step(t, h)? {
+        let fluid_result = if matches!(order, Order::SerialImplicit(_)) && sys.structure.is_some() {
+            StepResult::Complete
+        } else {
+            sys.fluid.do_step(t, h)?
+        };
+        if let StepResult::Discard { last_time, reason } = fluid_result {
             // A host step longer than the fluid's own step may end in a collapse mid-step.
             let collapsed = match sys.fluid_collapsed_vr {
                 Some(vr) => sys.fluid.get_boolean(vr)?,
@@ -363,7 +599,9 @@ pub fn run(
         vn_f_old.copy_from_slice(&vn_f_new);
         t += h;
         steps += 1;
-        let row = record(sys, t, h, 1)?;
+        let mut row = record(sys, t, h, iterations)?;
+        row.residual = residual;
+        row.relaxation = relaxation;
         progress.step(&row);
         while np < next_profile.len() && t >= next_profile[np] {
             profiles.push(profile(sys, t)?);

@@ -28,7 +28,7 @@ enum Cmd {
         /// Override any scene key: --set bubble.z0=2.0 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
-        /// Output folder (default out/<case name>).
+        /// Output folder (default `out/<case name>`).
         #[arg(long)]
         out: Option<PathBuf>,
         /// Link the models in-process instead of loading the packed FMUs (same results to round-off).
@@ -111,7 +111,7 @@ fn run(
     let scene = load(scene_path, set)?;
     let out = out.unwrap_or_else(|| PathBuf::from("out").join(&scene.case.name));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let order = Order::from_scene(scene.coupling.scheme).map_err(Failure::Scene)?;
+    let order = Order::from_coupling(&scene.coupling).map_err(Failure::Scene)?;
     let (backend, label) = if in_process {
         (Backend::InProcess, "in-process")
     } else if let Some(d) = fmus {
@@ -161,13 +161,8 @@ fn run(
     master::output::write_history(&out.join("history.csv"), &res).context("writing history.csv")?;
     master::output::write_profiles(&out.join("profiles.csv"), &res)
         .context("writing profiles.csv")?;
-    let summary = master::output::Summary::from_run(
-        &scene.case.name,
-        label,
-        &format!("{order:?}"),
-        &res,
-        wall,
-    );
+    let summary =
+        master::output::Summary::from_run(&scene.case.name, label, &order.name(), &res, wall);
     summary
         .write(&out.join("summary.json"))
         .context("writing summary.json")?;

@@ -36,6 +36,8 @@ pub fn header(has_interface: bool, has_structure: bool) -> Vec<String> {
         );
     }
     h.push("iterations".into());
+    h.push("residual".into());
+    h.push("relaxation".into());
     h
 }
 
@@ -56,6 +58,8 @@ fn row_values(r: &Row) -> Vec<f64> {
         }
     }
     v.push(r.iterations as f64);
+    v.push(r.residual);
+    v.push(r.relaxation);
     v
 }
 
@@ -112,6 +116,7 @@ pub struct Summary {
     pub structure_peak_vn_north: Option<f64>,
     pub structure_peak_un_north: Option<f64>,
     pub mean_iterations_per_step: f64,
+    pub max_iterations_per_step: u32,
 }
 
 impl Summary {
@@ -182,6 +187,7 @@ impl Summary {
             steps,
             t_end: last.t,
             wall_time_s: wall,
+            max_iterations_per_step: res.rows.iter().map(|r| r.iterations).max().unwrap_or(0),
             steps_per_second: if wall > 0.0 { steps as f64 / wall } else { 0.0 },
             structure_peak_vn_north: pv,
             structure_peak_un_north: pu,

@@ -55,7 +55,7 @@ pub fn count_indexed(p: &dyn Participant, base: &str) -> usize {
 /// The structure side and its connection to the fluid.
 pub struct StructureLink {
     pub participant: Box<dyn Participant>,
-    /// Structure inputs p[i], outputs vn[i], un[i], calculated m_if[i], r_if, z_if.
+    /// Structure inputs `p[i]`, outputs `vn[i]`, `un[i]`, calculated `m_if[i]`, `r_if`, `z_if`.
     pub p_vr: Vec<u32>,
     pub vn_vr: Vec<u32>,
     pub un_vr: Vec<u32>,

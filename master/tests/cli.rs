@@ -39,7 +39,10 @@ fn bad_scenes_exit_2_and_write_nothing() {
         (&["--set", "bubble.r0=true"], "bubble.r0"),
         (&["--set", "gas.gamma=0"], "gas.gamma"),
         (&["--set", "coupling.scheme=magic"], "coupling.scheme"),
-        (&["--set", "coupling.scheme=serial_implicit"], "implicit"),
+        (
+            &["--set", "coupling.scheme=parallel_implicit"],
+            "parallel_implicit",
+        ),
         (
             &[
                 "--set",
@@ -196,4 +199,128 @@ fn golden_model_descriptions_match() {
         }
     }
     assert_eq!(seen, 9);
+}
+
+#[test]
+fn serial_implicit_converges_and_agrees_with_explicit_at_high_mass() {
+    // Coarse membrane_dz: the implicit scheme converges every step, and its history stays within
+    // the step error of the explicit one.
+    let a = tmp("impl");
+    let b = tmp("expl");
+    let mut args = vec![
+        "run",
+        "scenes/membrane_dz.toml",
+        "--in-process",
+        "--out",
+        a.to_str().unwrap(),
+    ];
+    args.extend_from_slice(COARSE);
+    args.extend_from_slice(&[
+        "--set",
+        "coupling.scheme=serial_implicit",
+        "--set",
+        "coupling.acceleration=aitken",
+        "--set",
+        "coupling.tolerance=1e-8",
+    ]);
+    let o = cosim(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut args = vec![
+        "run",
+        "scenes/membrane_dz.toml",
+        "--in-process",
+        "--out",
+        b.to_str().unwrap(),
+    ];
+    args.extend_from_slice(COARSE);
+    assert!(cosim(&args).status.success());
+    let read = |p: &Path| -> Vec<Vec<f64>> {
+        std::fs::read_to_string(p.join("history.csv"))
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect()
+    };
+    let (hi, he) = (read(&a), read(&b));
+    let header: Vec<String> = std::fs::read_to_string(a.join("history.csv"))
+        .unwrap()
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .map(String::from)
+        .collect();
+    let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+    let (it, res, zn) = (col("iterations"), col("residual"), col("z_north"));
+    for row in &hi[1..] {
+        assert!(row[res] <= 1e-8, "residual {} at t = {}", row[res], row[0]);
+        assert!(row[it] >= 1.0);
+    }
+    assert!(
+        hi[1..].iter().any(|r| r[it] > 1.0),
+        "the interface really iterates"
+    );
+    let (li, le) = (hi.last().unwrap(), he.last().unwrap());
+    assert!(
+        (li[0] - le[0]).abs() < 1e-12,
+        "same steps: {} vs {}",
+        li[0],
+        le[0]
+    );
+    assert!(
+        (li[zn] - le[zn]).abs() < 1e-3,
+        "z_north {} vs {}",
+        li[zn],
+        le[zn]
+    );
+}
+
+#[test]
+fn rollback_is_exact_on_both_fmus() {
+    use master::participant::Participant;
+    let dir = tmp("rollback");
+    let sc = scene::load_with_overrides(
+        root().join("scenes/membrane_dz.toml"),
+        &["bubble.panels=12".into()],
+    )
+    .unwrap();
+    master::pack::pack(&sc, &dir).unwrap();
+    let mut sys =
+        master::system::build(&sc, &master::system::Backend::Fmu(dir.clone()), &dir).unwrap();
+    master::coupling::initialise(&mut sys, 1.0).unwrap();
+    let h = 1e-3;
+    let fluid_out = sys.fluid_diag_vr.clone();
+    let s = sys.structure.as_mut().unwrap();
+    let (svn, sp) = (s.vn_vr.clone(), s.p_vr.clone());
+    let p = vec![1.3; sp.len()];
+    // structure: save, step, read; restore, step again, read: identical bits.
+    let st = s.participant.save_state().unwrap();
+    s.participant.set_real(&sp, &p).unwrap();
+    s.participant.do_step(0.0, h).unwrap();
+    let mut a = vec![0.0; svn.len()];
+    s.participant.get_real(&svn, &mut a).unwrap();
+    s.participant.restore_state(st).unwrap();
+    s.participant.set_real(&sp, &p).unwrap();
+    s.participant.do_step(0.0, h).unwrap();
+    let mut b = vec![0.0; svn.len()];
+    s.participant.get_real(&svn, &mut b).unwrap();
+    assert!(a.iter().any(|x| *x != 0.0));
+    assert_eq!(
+        a.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        b.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
+    // fluid likewise
+    let fs = sys.fluid.save_state().unwrap();
+    sys.fluid.do_step(0.0, h).unwrap();
+    let mut fa = vec![0.0; fluid_out.len()];
+    sys.fluid.get_real(&fluid_out, &mut fa).unwrap();
+    sys.fluid.restore_state(fs).unwrap();
+    sys.fluid.do_step(0.0, h).unwrap();
+    let mut fb = vec![0.0; fluid_out.len()];
+    sys.fluid.get_real(&fluid_out, &mut fb).unwrap();
+    assert_eq!(
+        fa.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        fb.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
 }

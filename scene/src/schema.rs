@@ -445,6 +445,21 @@ pub struct Numerics {
     /// Default `"difference"`.
     #[serde(default)]
     pub pressure: Pressure,
+    /// `"limited"` (default): the report's rule plus the fluid model's two extra limits (rate of
+    /// Dphi/Dt, growth by 1.25 per step from dt_min); `"report"`: the report's rule alone.
+    #[serde(default)]
+    pub step_rule: StepRule,
+}
+
+/// The fluid's step rule.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepRule {
+    /// The report's rule with the extra limits of the fluid model.
+    #[default]
+    Limited,
+    /// `dt = dPhi_max / (1 + q_max^2/2)` clamped to `[dt_min, dt_max]`, as in the report.
+    Report,
 }
 
 impl Default for Numerics {
@@ -457,6 +472,7 @@ impl Default for Numerics {
             smoothing_interval: 0,
             remesh: false,
             pressure: Pressure::default(),
+            step_rule: StepRule::default(),
         }
     }
 }
