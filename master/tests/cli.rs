@@ -278,7 +278,6 @@ fn serial_implicit_converges_and_agrees_with_explicit_at_high_mass() {
 
 #[test]
 fn rollback_is_exact_on_both_fmus() {
-    use master::participant::Participant;
     let dir = tmp("rollback");
     let sc = scene::load_with_overrides(
         root().join("scenes/membrane_dz.toml"),
