@@ -82,3 +82,33 @@ def test_fluid_fmu_alone_in_fmpy_matches_the_library_run(tmp_path):
         assert err < tol[name], f"{name}: max difference {err:.3e}"
         # and not trivially equal to a constant
         assert np.ptp(res[name]) > 0.05
+
+
+def test_membrane_fmu_in_fmpy_with_a_pressure_step_from_csv(tmp_path):
+    """The membrane FMU alone, driven by fmpy with p[i] from a CSV: a uniform pressure step dp on
+    the spring-backed membrane without tension makes every interior node an oscillator,
+    w(t) = -(dp/K)(1 - cos(sqrt(K/m) t)), an independent closed form."""
+    fmu = PACKED / "membrane_dz" / "bubble_membrane.fmu"
+    md = read_model_description(str(fmu))
+    n = sum(1 for v in md.modelVariables if v.name.startswith("p["))
+    dp, p_inf, m, k = 0.1, 1.0, 2.0, 2.0
+    rows = [(0.0, p_inf + dp), (10.0, p_inf + dp)]
+    names = ["time"] + [f"p[{i}]" for i in range(1, n + 1)]
+    with open(tmp_path / "in.csv", "w") as f:
+        f.write(",".join(names) + "\n")
+        for t, p in rows:
+            f.write(",".join([f"{t}"] + [f"{p}"] * n) + "\n")
+    signals = np.genfromtxt(tmp_path / "in.csv", delimiter=",", names=True, deletechars="")
+    errors = []
+    for h in (0.01, 0.005):
+        res = simulate_fmu(str(fmu), stop_time=6.0, output_interval=h, input=signals,
+                           output=["un_north", "vn_north"])
+        w_exact = -(dp / k) * (1 - np.cos(np.sqrt(k / m) * res["time"]))
+        assert np.max(np.abs(res["un_north"])) > 0.09, "the membrane responds (peak 2 dp/K = 0.1)"
+        errors.append(np.max(np.abs(res["un_north"] - w_exact)))
+    # A host sets the input at the start of each step and the FMU applies it as the end-of-step
+    # load: a lag of one step, so the error is first order in h, bounded by (dp/K) omega h.
+    omega = np.sqrt(k / m)
+    assert errors[0] < (dp / k) * omega * 0.01, errors
+    assert errors[1] < (dp / k) * omega * 0.005, errors
+    assert 1.6 < errors[0] / errors[1] < 2.4, f"first order in h: {errors}"
