@@ -112,3 +112,53 @@ def test_membrane_fmu_in_fmpy_with_a_pressure_step_from_csv(tmp_path):
     assert errors[0] < (dp / k) * omega * 0.01, errors
     assert errors[1] < (dp / k) * omega * 0.005, errors
     assert 1.6 < errors[0] / errors[1] < 2.4, f"first order in h: {errors}"
+
+
+def test_fluid_fmu_in_fmpy_with_the_same_steps_equals_the_library_run(tmp_path):
+    """With the report's step rule and dt_max below the rule's step, every step is dt_max: fmpy's
+    fixed communication step then takes exactly the library's steps, and the histories agree to
+    round-off."""
+    sets = ["--set", "bubble.panels=16", "--set", "time.t_end=0.3", "--set", "numerics.step_rule=report",
+            "--set", "numerics.dphi_max=1.0", "--set", "numerics.dt_max=0.002"]
+    exe = os.environ.get("BCOSIM_EXE", str(ROOT / "target" / "release" / "bubble-cosim"))
+    subprocess.run([exe, "pack", "scenes/rigid_wall.toml", *sets, "--out", str(tmp_path / "fmu")],
+                   cwd=ROOT, check=True, capture_output=True)
+    subprocess.run([exe, "run", "scenes/rigid_wall.toml", *sets, "--in-process", "--no-plots",
+                    "--out", str(tmp_path / "lib")], cwd=ROOT, check=True, capture_output=True)
+    ref = read_history(tmp_path / "lib" / "history.csv")
+    assert np.allclose(ref["dt"][1:], 0.002, rtol=1e-9, atol=0), "the library run took constant steps"
+    res = simulate_fmu(str(tmp_path / "fmu" / "bubble_fluid.fmu"), stop_time=0.3,
+                       output_interval=0.002, output=["z_north", "z_south", "volume"])
+    assert len(res) == len(ref["t"])
+    for name in ["z_north", "z_south", "volume"]:
+        rel = np.max(np.abs(res[name] - ref[name]) / np.abs(ref[name]))
+        assert rel < 1e-12, f"{name}: relative difference {rel:.3e}"
+
+
+def test_structure_fmu_in_fmpy_breathes_like_a_thin_shell(tmp_path):
+    """The finite-element sphere FMU (compliant_sphere data, no fluid) driven by fmpy with a uniform
+    pressure step from a CSV: the breathing response peaks at twice the static deflection,
+    2 dp R^2 (1 - nu) / (2 E t), half a breathing period after the step,
+    f0 = sqrt(2E / (rho (1 - nu))) / (2 pi R). The FE values differ from these thin-shell formulas
+    by about 1-2 % (validation/structure.md: thin vs Lame 1.6 %, breathing +1 %)."""
+    fmu = PACKED / "compliant_sphere" / "bubble_structure.fmu"
+    md = read_model_description(str(fmu))
+    n = sum(1 for v in md.modelVariables if v.name.startswith("p["))
+    rho = next(float(v.start) for v in md.modelVariables if v.name == "steel.density")
+    dp, R, t_s, E, nu = 0.1, 4.0, 0.075, 10000.0, 0.3
+    names = ["time"] + [f"p[{i}]" for i in range(1, n + 1)]
+    with open(tmp_path / "in.csv", "w") as f:
+        f.write(",".join(names) + "\n")
+        for t in (0.0, 10.0):
+            f.write(",".join([f"{t}"] + [f"{1.0 + dp}"] * n) + "\n")
+    signals = np.genfromtxt(tmp_path / "in.csv", delimiter=",", names=True, deletechars="")
+    res = simulate_fmu(str(fmu), stop_time=1.0, output_interval=0.001, input=signals,
+                       output=["un_north", "un_south"])
+    du = res["un_north"] - res["un_north"][0]
+    dus = res["un_south"] - res["un_south"][0]
+    w_static = dp * R**2 * (1 - nu) / (2 * E * t_s)
+    half_period = 0.5 * 2 * np.pi * R / np.sqrt(2 * E / (rho * (1 - nu)))
+    k = np.argmin(du)
+    assert abs(-du[k] / (2 * w_static) - 1) < 0.03, (du[k], 2 * w_static)
+    assert abs(res["time"][k] / half_period - 1) < 0.02, (res["time"][k], half_period)
+    assert np.max(np.abs(du - dus)) < 1e-3 * w_static, "uniform load: north and south breathe alike"

@@ -323,3 +323,38 @@ fn rollback_is_exact_on_both_fmus() {
         fb.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
     );
 }
+
+#[test]
+fn non_matching_interface_meshes_are_mapped() {
+    // 60 fluid panels on the sphere against 40 meridional elements: the maps interpolate in arc
+    // length; the run must stay as close to the matching-mesh run as the mesh difference allows.
+    let run = |extra: &[&str]| -> Vec<f64> {
+        let out = tmp("nonmatch");
+        let mut args = vec![
+            "run",
+            "scenes/compliant_sphere.toml",
+            "--in-process",
+            "--no-plots",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(&["--set", "bubble.panels=12", "--set", "time.t_end=0.1"]);
+        args.extend_from_slice(extra);
+        let o = cosim(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let h = std::fs::read_to_string(out.join("history.csv")).unwrap();
+        let last = h.lines().last().unwrap();
+        last.split(',').map(|x| x.parse().unwrap()).collect()
+    };
+    let matching = run(&[]);
+    let coarse = run(&["--set", "structure.fe.meridional_elements=40"]);
+    // columns 2, 3: z_north, z_south
+    for k in [2, 3] {
+        assert!(
+            (matching[k] - coarse[k]).abs() < 1e-3,
+            "column {k}: {} vs {}",
+            matching[k],
+            coarse[k]
+        );
+    }
+}
