@@ -57,9 +57,12 @@ enum Cmd {
     },
 }
 
-/// Errors with the exit status of the user-facing contract: 2 for a bad scene.
+/// Errors with the exit status of the user-facing contract: 2 for a bad scene, 3 for a run that
+/// stopped before its end (a participant discarded a step: the outputs hold the last valid state,
+/// with projected collapse values), 1 for anything else.
 enum Failure {
     Scene(String),
+    NotConverged(String),
     Run(anyhow::Error),
 }
 
@@ -193,10 +196,7 @@ fn run(
         out.display()
     );
     if let coupling::EndReason::Discarded { .. } = res.end {
-        return Err(Failure::Run(anyhow::anyhow!(
-            "the run stopped early: {}",
-            res.end.describe()
-        )));
+        return Err(Failure::NotConverged(res.end.describe()));
     }
     Ok(())
 }
@@ -244,6 +244,10 @@ fn main() -> ExitCode {
         Err(Failure::Scene(m)) => {
             eprintln!("error: {m}");
             ExitCode::from(2)
+        }
+        Err(Failure::NotConverged(m)) => {
+            eprintln!("not converged: {m}; the outputs hold the last valid state and the collapse values are projected");
+            ExitCode::from(3)
         }
         Err(Failure::Run(e)) => {
             eprintln!("error: {e:#}");
