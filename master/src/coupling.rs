@@ -111,6 +111,11 @@ pub struct Row {
     pub residual: f64,
     /// Relaxation factor of the last iteration (1 for explicit schemes).
     pub relaxation: f64,
+    /// Interface work so far, gauge pressure (p - p_inf) times normal velocity integrated over the
+    /// interface and time, as each side saw it: by the fluid (its end-of-step pressure, the
+    /// velocity it was given) and on the structure (the pressure it was given, its velocity).
+    pub work_fluid: f64,
+    pub work_structure: f64,
 }
 
 /// A bubble profile (node coordinates) at a time.
@@ -127,7 +132,18 @@ pub enum EndReason {
     Collapsed,
     EndTime,
     MaxSteps,
-    Discarded { by: String, at: f64, reason: String },
+    Discarded {
+        by: String,
+        at: f64,
+        reason: String,
+    },
+    /// The interface work of the two sides drifted apart by more than the work exchanged: the
+    /// coupling creates energy (the added-mass instability of explicit schemes, typically).
+    Unstable {
+        at: f64,
+        work_fluid: f64,
+        work_structure: f64,
+    },
 }
 
 impl EndReason {
@@ -139,6 +155,13 @@ impl EndReason {
             EndReason::Discarded { by, at, reason } => {
                 format!("{by} stopped at t = {at}: {reason}")
             }
+            EndReason::Unstable {
+                at,
+                work_fluid,
+                work_structure,
+            } => format!(
+                "coupling instability at t = {at}: interface work by the fluid {work_fluid:.4e}, on the structure {work_structure:.4e}; their difference exceeds the work exchanged (try coupling.scheme = \"serial_implicit\")"
+            ),
         }
     }
 }
@@ -201,6 +224,8 @@ pub fn initialise(sys: &mut System, t_end: f64) -> Result<(), ParticipantError> 
         let mut mf = vec![0.0; nf];
         s.structure_to_fluid.apply(&ms, &mut mf);
         sys.fluid.set_real(&sys.fluid_m_vr, &mf)?;
+        sys.fluid_if_area = crate::system::nodal_areas(&rf, &zf);
+        sys.structure_if_area = crate::system::nodal_areas(&rs, &zs);
         sys.interface_outline = (rs, zs);
     }
     sys.fluid.exit_initialization()?;
@@ -248,6 +273,8 @@ fn record(sys: &mut System, t: f64, dt: f64, iterations: u32) -> Result<Row, Par
         iterations,
         residual: 0.0,
         relaxation: 1.0,
+        work_fluid: 0.0,
+        work_structure: 0.0,
     })
 }
 
@@ -488,6 +515,11 @@ pub fn run(
     let nf = sys.n_fluid_if;
     let mut p_f = vec![0.0; nf];
     let mut vn_f_old = vec![0.0; nf];
+    let mut vn_s_prev = match &sys.structure {
+        Some(s) => vec![0.0; s.n],
+        None => Vec::new(),
+    };
+    let (mut work_f, mut work_s, mut work_scale) = (0.0, 0.0, 0.0);
     let mut vn_f_new = vec![0.0; nf];
     let mut slope = vec![0.0; nf];
     let (mut p_s, mut vn_s) = match &sys.structure {
@@ -599,9 +631,36 @@ pub fn run(
         vn_f_old.copy_from_slice(&vn_f_new);
         t += h;
         steps += 1;
+        // Interface work of this step as each side saw it (gauge pressure).
+        if sys.structure.is_some() {
+            sys.fluid.get_real(&sys.fluid_p_vr, &mut p_f)?;
+            let held = matches!(order, Order::Parallel | Order::FluidFirst);
+            let mut dwf = 0.0;
+            for i in 0..nf {
+                let v = if held {
+                    vn_f_old[i]
+                } else {
+                    0.5 * (vn_f_old[i] + vn_f_new[i])
+                };
+                dwf += sys.fluid_if_area[i] * (p_f[i] - sys.p_inf) * v;
+            }
+            let mut dws = 0.0;
+            for j in 0..vn_s.len() {
+                dws += sys.structure_if_area[j]
+                    * (p_s[j] - sys.p_inf)
+                    * 0.5
+                    * (vn_s_prev[j] + vn_s[j]);
+            }
+            vn_s_prev.copy_from_slice(&vn_s);
+            work_f += h * dwf;
+            work_s += h * dws;
+            work_scale += h * dwf.abs().max(dws.abs());
+        }
         let mut row = record(sys, t, h, iterations)?;
         row.residual = residual;
         row.relaxation = relaxation;
+        row.work_fluid = work_f;
+        row.work_structure = work_s;
         progress.step(&row);
         while np < next_profile.len() && t >= next_profile[np] {
             profiles.push(profile(sys, t)?);
@@ -615,6 +674,15 @@ pub fn run(
         rows.push(row);
         if collapsed {
             break EndReason::Collapsed;
+        }
+        // Energy check: the two sides' work may differ by the step error, not by more than the
+        // work exchanged.
+        if (work_f - work_s).abs() > 0.5 * work_scale + sys.work_floor && steps > 5 {
+            break EndReason::Unstable {
+                at: t,
+                work_fluid: work_f,
+                work_structure: work_s,
+            };
         }
     };
     profiles.push(profile(sys, t)?);

@@ -195,7 +195,7 @@ fn run(
         "wrote {}/summary.json, history.csv, profiles.csv and plots",
         out.display()
     );
-    if let coupling::EndReason::Discarded { .. } = res.end {
+    if let coupling::EndReason::Discarded { .. } | coupling::EndReason::Unstable { .. } = res.end {
         return Err(Failure::NotConverged(res.end.describe()));
     }
     Ok(())

@@ -38,6 +38,8 @@ pub fn header(has_interface: bool, has_structure: bool) -> Vec<String> {
     h.push("iterations".into());
     h.push("residual".into());
     h.push("relaxation".into());
+    h.push("work_fluid".into());
+    h.push("work_structure".into());
     h
 }
 
@@ -60,6 +62,8 @@ fn row_values(r: &Row) -> Vec<f64> {
     v.push(r.iterations as f64);
     v.push(r.residual);
     v.push(r.relaxation);
+    v.push(r.work_fluid);
+    v.push(r.work_structure);
     v
 }
 
@@ -117,6 +121,9 @@ pub struct Summary {
     pub structure_peak_un_north: Option<f64>,
     pub mean_iterations_per_step: f64,
     pub max_iterations_per_step: u32,
+    /// Interface work by the fluid and on the structure at the end (gauge pressure).
+    pub work_fluid: f64,
+    pub work_structure: f64,
 }
 
 impl Summary {
@@ -146,7 +153,10 @@ impl Summary {
         }
         let last = all.last().expect("at least the initial row");
         let met = res.end == EndReason::Collapsed;
-        let projected = matches!(res.end, EndReason::Discarded { .. });
+        let projected = matches!(
+            res.end,
+            EndReason::Discarded { .. } | EndReason::Unstable { .. }
+        );
         let jet = last.fluid[col("jet_direction")];
         let jet_direction = if jet > 0.5 {
             "up"
@@ -188,6 +198,8 @@ impl Summary {
             t_end: last.t,
             wall_time_s: wall,
             max_iterations_per_step: res.rows.iter().map(|r| r.iterations).max().unwrap_or(0),
+            work_fluid: last.work_fluid,
+            work_structure: last.work_structure,
             steps_per_second: if wall > 0.0 { steps as f64 / wall } else { 0.0 },
             structure_peak_vn_north: pv,
             structure_peak_un_north: pu,

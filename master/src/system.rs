@@ -80,6 +80,27 @@ pub struct System {
     pub structure: Option<StructureLink>,
     /// Undisturbed interface outline (r, z) for plots.
     pub interface_outline: (Vec<f64>, Vec<f64>),
+    /// Area of the surface of revolution belonging to each fluid / structure interface node
+    /// (trapezoidal shares of 2 pi r ds), for the interface energy.
+    pub fluid_if_area: Vec<f64>,
+    pub structure_if_area: Vec<f64>,
+    /// Ambient pressure (the work is of the gauge pressure) and the work below which the energy
+    /// check stays quiet (1e-6 p_inf r_max^3: nothing has been exchanged yet).
+    pub p_inf: f64,
+    pub work_floor: f64,
+}
+
+/// Nodal areas of a meridian polyline swept about the axis: node i gets half of each adjacent
+/// segment's area 2 pi r_mid ds.
+pub fn nodal_areas(r: &[f64], z: &[f64]) -> Vec<f64> {
+    let mut a = vec![0.0; r.len()];
+    for i in 1..r.len() {
+        let ds = (r[i] - r[i - 1]).hypot(z[i] - z[i - 1]);
+        let seg = std::f64::consts::PI * (r[i] + r[i - 1]) * ds;
+        a[i - 1] += 0.5 * seg;
+        a[i] += 0.5 * seg;
+    }
+    a
 }
 
 fn write_resources(scene: &scene::Scene, dir: &Path) -> Result<PathBuf, ParticipantError> {
@@ -145,7 +166,10 @@ pub fn build(
             (f, s)
         }
     };
-    connect(fluid, structure)
+    let mut sys = connect(fluid, structure)?;
+    sys.p_inf = scene.fluid.p_inf;
+    sys.work_floor = 1e-6 * scene.fluid.p_inf * scene.bubble.r_max.powi(3);
+    Ok(sys)
 }
 
 /// Connect by name: fluid `vn[i]` <- structure `vn[i]`, structure `p[i]` <- fluid `p[i]`.
@@ -169,6 +193,10 @@ pub fn connect(
         fluid,
         structure: None,
         interface_outline: (Vec::new(), Vec::new()),
+        fluid_if_area: Vec::new(),
+        structure_if_area: Vec::new(),
+        p_inf: 0.0,
+        work_floor: 0.0,
     };
     if let Some(s) = structure {
         let ns = count_indexed(s.as_ref(), "vn");
