@@ -92,14 +92,17 @@ fn profile_plot(
         .fold(0.0f64, f64::max)
         .max(0.1);
     let (z0, z1) = range(profiles.iter().flat_map(|p| p.z.iter().copied()));
-    // Equal scales: a square window around the bubble, the structure clipped to it.
-    let half = (rmax * 1.3).max(0.5 * (z1 - z0) * 1.1);
-    let zc = 0.5 * (z0 + z1);
-    let zlo = (zc - half).min(if outline.1.is_empty() {
-        zc - half
+    // Equal scales: a square window around the bubble, reaching down to just below the top of
+    // the structure (the outline is clipped to the window).
+    let zlo_data = if outline.1.is_empty() {
+        z0
     } else {
-        -0.3 * half
-    });
+        let top = outline.1.iter().copied().fold(f64::MIN, f64::max);
+        z0.min(top - 0.15 * (z1 - z0))
+    };
+    let half = (rmax * 1.25).max(0.55 * (z1 - zlo_data));
+    let zc = 0.5 * (zlo_data + z1);
+    let zlo = zc - half;
     let span = 2.0 * half;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 24))
@@ -130,7 +133,7 @@ fn profile_plot(
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
     }
     for (k, p) in profiles.iter().enumerate() {
-        let c = COLORS[k % (COLORS.len() - 1)];
+        let c = Palette99::pick(k).to_rgba();
         let pts: Vec<(f64, f64)> =
             p.r.iter()
                 .zip(&p.z)
