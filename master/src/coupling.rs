@@ -15,7 +15,10 @@
 //!   constant under-relaxation or Aitken's dynamic relaxation; convergence measured absolute,
 //!   relative or relative to the step's first residual, within `[min_iterations, max_iterations]`.
 //!
-//! Not built yet (refused with a message): `parallel_implicit` and IQN-ILS acceleration.
+//! - IQN-ILS (interface quasi-Newton, inverse least squares) with reuse of the columns of the last
+//!   `reuse` time windows and a QR filter (`filter`).
+//!
+//! Not built yet (refused with a message): `parallel_implicit`.
 
 use crate::mapping::ArcLengthMap;
 use crate::participant::{ParticipantError, SavedState, StepResult};
@@ -31,6 +34,9 @@ pub struct Implicit {
     pub measure: scene::Measure,
     pub min_iterations: u32,
     pub max_iterations: u32,
+    /// IQN-ILS: time windows whose difference columns are reused, and the QR filter threshold.
+    pub reuse: u32,
+    pub filter: f64,
 }
 
 /// The coupling scheme.
@@ -62,19 +68,16 @@ impl Order {
             scene::Scheme::SerialExplicit => Ok(Order::StructureFirst),
             scene::Scheme::SerialExplicitFluidFirst => Ok(Order::FluidFirst),
             scene::Scheme::ParallelExplicit => Ok(Order::Parallel),
-            scene::Scheme::SerialImplicit => match c.acceleration {
-                scene::Acceleration::IqnIls => Err(
-                    "coupling.acceleration = iqn_ils: not implemented yet; valid now: none, constant, aitken".into(),
-                ),
-                a => Ok(Order::SerialImplicit(Implicit {
-                    acceleration: a,
-                    relaxation: c.relaxation,
-                    tolerance: c.tolerance,
-                    measure: c.measure,
-                    min_iterations: c.min_iterations,
-                    max_iterations: c.max_iterations,
-                })),
-            },
+            scene::Scheme::SerialImplicit => Ok(Order::SerialImplicit(Implicit {
+                acceleration: c.acceleration,
+                relaxation: c.relaxation,
+                tolerance: c.tolerance,
+                measure: c.measure,
+                min_iterations: c.min_iterations,
+                max_iterations: c.max_iterations,
+                reuse: c.reuse,
+                filter: c.filter,
+            })),
             scene::Scheme::ParallelImplicit => Err(
                 "coupling.scheme = parallel_implicit: not implemented yet; valid now: serial_explicit, serial_explicit_fluid_first, parallel_explicit, serial_implicit".into(),
             ),
@@ -341,7 +344,11 @@ fn set_fluid_vn(
     }
 }
 
-/// Buffers and saved states of the implicit scheme (no allocation inside the step loop).
+/// The IQN-ILS difference columns (V of residuals, W of H outputs) of one time window.
+type Window = (Vec<Vec<f64>>, Vec<Vec<f64>>);
+
+/// Buffers and saved states of the implicit scheme (the explicit schemes allocate nothing in the
+/// step loop; IQN-ILS keeps its difference columns).
 struct ImplicitWork {
     fluid_state: Option<SavedState>,
     structure_state: Option<SavedState>,
@@ -349,6 +356,78 @@ struct ImplicitWork {
     x_new: Vec<f64>,
     r: Vec<f64>,
     r_old: Vec<f64>,
+    /// IQN-ILS: H(x) of the previous iteration, the difference columns of this window (V of
+    /// residuals, W of H outputs) and those of past windows, newest first.
+    xt_old: Vec<f64>,
+    iqn_v: Vec<Vec<f64>>,
+    iqn_w: Vec<Vec<f64>>,
+    iqn_past: std::collections::VecDeque<Window>,
+}
+
+/// IQN-ILS update: with V, W the difference columns (newest first), c = argmin |V c + r| by a
+/// modified Gram-Schmidt QR whose filter drops columns that are (nearly) dependent on newer ones,
+/// and x_next = H(x) + W c. Returns false when no column survives (the caller relaxes instead).
+fn iqn_ils_update(
+    v: &[&[f64]],
+    w: &[&[f64]],
+    r: &[f64],
+    xt: &[f64],
+    filter: f64,
+    x_next: &mut [f64],
+) -> bool {
+    let n = r.len();
+    let mut q: Vec<Vec<f64>> = Vec::new();
+    let mut rr: Vec<Vec<f64>> = Vec::new(); // R columns (upper triangular, by kept column)
+    let mut kept: Vec<usize> = Vec::new();
+    for (j, col) in v.iter().enumerate() {
+        let mut u = col.to_vec();
+        let norm0 = norm(&u);
+        if norm0 == 0.0 {
+            continue;
+        }
+        let mut rcol = vec![0.0; q.len() + 1];
+        for (i, qi) in q.iter().enumerate() {
+            let d: f64 = qi.iter().zip(&u).map(|(a, b)| a * b).sum();
+            rcol[i] = d;
+            for (uk, qk) in u.iter_mut().zip(qi) {
+                *uk -= d * qk;
+            }
+        }
+        let nu = norm(&u);
+        if nu < filter * norm0 {
+            continue; // filtered: dependent on newer columns
+        }
+        rcol[q.len()] = nu;
+        u.iter_mut().for_each(|x| *x /= nu);
+        q.push(u);
+        rr.push(rcol);
+        kept.push(j);
+    }
+    if kept.is_empty() {
+        return false;
+    }
+    // R c = -Q^T r
+    let m = kept.len();
+    let mut b: Vec<f64> = q
+        .iter()
+        .map(|qi| -qi.iter().zip(r).map(|(a, b)| a * b).sum::<f64>())
+        .collect();
+    let mut c = vec![0.0; m];
+    for i in (0..m).rev() {
+        let mut acc = b[i];
+        for (j, cj) in c.iter().enumerate().skip(i + 1) {
+            acc -= rr[j][i] * cj;
+        }
+        c[i] = acc / rr[i][i];
+        b[i] = acc;
+    }
+    x_next.copy_from_slice(xt);
+    for (ci, &j) in c.iter().zip(&kept) {
+        for k in 0..n {
+            x_next[k] += ci * w[j][k];
+        }
+    }
+    true
 }
 
 fn norm(v: &[f64]) -> f64 {
@@ -390,6 +469,7 @@ fn implicit_step(
     let mut omega = cfg.relaxation;
     let mut first_residual = 0.0;
     let mut k = 0u32;
+    let mut retried = false;
     loop {
         k += 1;
         if k > 1 {
@@ -402,6 +482,20 @@ fn implicit_step(
         // end-of-step pressure.
         sys.fluid.set_real(&sys.fluid_vn_vr, &w.x)?;
         if let StepResult::Discard { last_time, reason } = sys.fluid.do_step(t, h)? {
+            // A quasi-Newton guess built on reused columns can be wild enough to break the
+            // bubble surface: once per step, forget the history and restart from the old velocity.
+            if cfg.acceleration == scene::Acceleration::IqnIls && !retried && k > 1 {
+                retried = true;
+                log::warn!("serial_implicit: the fluid rejected iteration {k} at t = {t} ({reason}); restarting the step without reused IQN columns");
+                w.iqn_past.clear();
+                w.iqn_v.clear();
+                w.iqn_w.clear();
+                w.x.copy_from_slice(vn_f_old);
+                sys.fluid.restore_state(w.fluid_state.expect("saved"))?;
+                k = 0;
+                omega = cfg.relaxation;
+                continue;
+            }
             return Ok((
                 k,
                 f64::NAN,
@@ -459,6 +553,14 @@ fn implicit_step(
                 log::warn!("serial_implicit: not converged at t = {t} after {k} iterations (residual {res:.3e})");
             }
             // Accept: both participants stepped with x; the structure's answer is x_new.
+            if cfg.acceleration == scene::Acceleration::IqnIls {
+                let v = std::mem::take(&mut w.iqn_v);
+                let wc = std::mem::take(&mut w.iqn_w);
+                if cfg.reuse > 0 && !v.is_empty() {
+                    w.iqn_past.push_front((v, wc));
+                    w.iqn_past.truncate(cfg.reuse as usize);
+                }
+            }
             return Ok((k, res, omega, None));
         }
         // Relaxation of the next guess.
@@ -478,7 +580,41 @@ fn implicit_step(
                     }
                 }
             }
-            scene::Acceleration::IqnIls => unreachable!("refused in from_coupling"),
+            scene::Acceleration::IqnIls => {
+                if k > 1 {
+                    let dv: Vec<f64> = w.r.iter().zip(&w.r_old).map(|(a, b)| a - b).collect();
+                    let dw: Vec<f64> = w.x_new.iter().zip(&w.xt_old).map(|(a, b)| a - b).collect();
+                    w.iqn_v.insert(0, dv);
+                    w.iqn_w.insert(0, dw);
+                }
+                let v: Vec<&[f64]> = w
+                    .iqn_v
+                    .iter()
+                    .chain(w.iqn_past.iter().flat_map(|(v, _)| v.iter()))
+                    .map(|c| c.as_slice())
+                    .collect();
+                let wc: Vec<&[f64]> = w
+                    .iqn_w
+                    .iter()
+                    .chain(w.iqn_past.iter().flat_map(|(_, w)| w.iter()))
+                    .map(|c| c.as_slice())
+                    .collect();
+                let mut next = vec![0.0; w.x.len()];
+                let updated = iqn_ils_update(&v, &wc, &w.r, &w.x_new, cfg.filter, &mut next);
+                w.r_old.copy_from_slice(&w.r);
+                w.xt_old.copy_from_slice(&w.x_new);
+                if updated {
+                    w.x.copy_from_slice(&next);
+                    omega = 1.0;
+                } else {
+                    // First iteration without reusable columns: a relaxation step.
+                    omega = cfg.relaxation;
+                    for (x, r) in w.x.iter_mut().zip(&w.r) {
+                        *x += omega * r;
+                    }
+                }
+                continue;
+            }
         }
         w.r_old.copy_from_slice(&w.r);
         for (x, r) in w.x.iter_mut().zip(&w.r) {
@@ -534,6 +670,10 @@ pub fn run(
         x_new: vec![0.0; nf],
         r: vec![0.0; nf],
         r_old: vec![0.0; nf],
+        xt_old: vec![0.0; nf],
+        iqn_v: Vec::new(),
+        iqn_w: Vec::new(),
+        iqn_past: std::collections::VecDeque::new(),
     };
     let (mut iterations, mut residual, mut relaxation) = (1u32, 0.0, 1.0);
     let mut t = 0.0;

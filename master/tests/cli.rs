@@ -389,3 +389,39 @@ fn an_unstable_explicit_run_stops_with_the_instability_message() {
         "{s}"
     );
 }
+
+#[test]
+fn iqn_ils_converges_in_fewer_iterations_than_aitken() {
+    let mean_iterations = |acc: &str| -> f64 {
+        let out = tmp(&format!("acc-{acc}"));
+        let o = cosim(&[
+            "run",
+            "scenes/compliant_sphere.toml",
+            "--in-process",
+            "--no-plots",
+            "--out",
+            out.to_str().unwrap(),
+            "--set",
+            "bubble.panels=12",
+            "--set",
+            "time.t_end=0.2",
+            "--set",
+            "coupling.scheme=serial_implicit",
+            "--set",
+            &format!("coupling.acceleration={acc}"),
+            "--set",
+            "coupling.tolerance=1e-7",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        s["mean_iterations_per_step"].as_f64().unwrap()
+    };
+    let (aitken, iqn) = (mean_iterations("aitken"), mean_iterations("iqn_ils"));
+    assert!(aitken > 1.0 && iqn > 1.0);
+    assert!(
+        iqn < aitken,
+        "IQN-ILS {iqn} vs Aitken {aitken} iterations per step"
+    );
+}
