@@ -2,8 +2,9 @@
 //! same models in-process), the system built from a scene, interface mapping, coupling, outputs
 //! and plots. The CLI is `src/main.rs`.
 //!
-//! Current state: the explicit schemes (the report's staggered scheme, fluid-first, Jacobi);
-//! implicit coupling with rollback is not implemented yet and is refused with a message.
+//! Current state: the explicit schemes (the report's staggered scheme, fluid-first, Jacobi) and
+//! serial implicit coupling with rollback (constant, Aitken or IQN-ILS acceleration); parallel
+//! implicit coupling is not implemented yet and is refused with a message.
 
 pub mod coupling;
 pub mod fmu;
