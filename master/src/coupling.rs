@@ -507,24 +507,10 @@ fn implicit_step(
                 }),
             ));
         }
-        sys.fluid.get_real(&sys.fluid_p_vr, p_f)?;
-        let s = sys.structure.as_mut().expect("checked");
-        s.fluid_to_structure.apply(p_f, p_s);
-        s.participant.set_real(&s.p_vr, p_s)?;
-        if let StepResult::Discard { last_time, reason } = s.participant.do_step(t, h)? {
-            return Ok((
-                k,
-                f64::NAN,
-                omega,
-                Some(EndReason::Discarded {
-                    by: s.participant.name().into(),
-                    at: last_time,
-                    reason,
-                }),
-            ));
+        // The structure with the fluid's end-of-step pressure: its answer H(x) lands in x_new.
+        if let Some(e) = structure_step(sys, t, h, p_f, p_s, vn_s, &mut w.x_new)? {
+            return Ok((k, f64::NAN, omega, Some(e)));
         }
-        s.participant.get_real(&s.vn_vr, vn_s)?;
-        s.structure_to_fluid.apply(vn_s, &mut w.x_new);
         for ((r, a), b) in w.r.iter_mut().zip(&w.x_new).zip(&w.x) {
             *r = a - b;
         }
