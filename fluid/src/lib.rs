@@ -2,7 +2,9 @@
 // Index loops over several parallel node arrays read better than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
 //! Axisymmetric boundary-element model of a gas or vapour bubble near rigid or compliant
-//! boundaries (Duncan & Zhang 1991; Milligan & Ziliacus), a plain numerics library.
+//! boundaries (Duncan & Zhang 1991; Milligan & Ziliacus), a plain numerics library. Only
+//! [`fmu`], the adapter to the FMI export layer's model trait (used by `fluid_fmu` and the
+//! master's in-process path), knows about FMI and scenes; the numerics modules never import it.
 //!
 //! # Conventions (one place; referenced by the modules)
 //! - Cylindrical `(r, z)`, axisymmetric about z; **z points up**, gravity acts in **-z**.

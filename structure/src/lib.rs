@@ -1,6 +1,7 @@
 //! Structure models of the coupled FE-BE bubble project: an axisymmetric finite-element model
 //! ([`FeModel`]) and the Duncan & Zhang spring-backed membrane ([`MembraneModel`]), swappable behind
-//! [`StructureSolver`]. No FMI types here; the FMU adapters live elsewhere.
+//! [`StructureSolver`]. No FMI types in the numerics; [`fmu`] holds the adapters to the FMI export
+//! layer's model trait (used by `structure_fmu`, `membrane_fmu` and the master's in-process path).
 //!
 //! # Conventions (PHYSICS.md 5-6)
 //! - z up, axisymmetric about z; meridian plane (r, z), r >= 0. FE integrals are **per radian**
