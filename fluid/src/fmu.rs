@@ -21,8 +21,8 @@ use super::{
     PressureMethod, StartCondition, TangentialDerivative, WallModel,
 };
 use fmi2_slave::{
-    DefaultExperiment, InstantiateContext, Log, LogLevel, Model, ModelDescription, ModelError,
-    StepOutcome, Value, ValueRef, VarType, Variability, Variable,
+    array_index, DefaultExperiment, InstantiateContext, Log, LogLevel, Model, ModelDescription,
+    ModelError, StepOutcome, Value, ValueRef, VarType, Variability, Variable,
 };
 use std::path::Path;
 
@@ -85,10 +85,7 @@ fn err(e: impl std::fmt::Display) -> ModelError {
 
 /// Load `resources/scene.toml`.
 pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, ModelError> {
-    let dir = resources.ok_or_else(|| {
-        ModelError::new("no resource location: the FMU needs resources/scene.toml")
-    })?;
-    scene::load(dir.join("scene.toml")).map_err(err)
+    scene::load_resources(resources).map_err(ModelError::new)
 }
 
 fn initial_params(sc: &scene::Scene) -> Vec<Param> {
@@ -487,10 +484,6 @@ impl FluidFmu {
     }
 }
 
-fn index(vr: ValueRef, base: u32, n: usize) -> Option<usize> {
-    (vr >= base && vr < base + n as u32).then(|| (vr - base) as usize)
-}
-
 impl Model for FluidFmu {
     type State = Snapshot;
     const STATE_FORMAT_VERSION: u32 = 1;
@@ -508,31 +501,31 @@ impl Model for FluidFmu {
             return Ok(self.params[vr as usize - 1].value);
         }
         let (ni, nb) = (self.n_if, self.n_b);
-        if let Some(i) = index(vr, VR_VN, ni) {
+        if let Some(i) = array_index(vr, VR_VN, ni) {
             return Ok(self.st.vn_in[i]);
         }
-        if let Some(i) = index(vr, VR_P, ni) {
+        if let Some(i) = array_index(vr, VR_P, ni) {
             return Ok(match (&self.model, &self.st.state) {
                 (Some(m), Some(s)) => m.interface_pressure(s)[i],
                 _ => value(&self.params, "p_inf"),
             });
         }
-        if let Some(j) = index(vr, VR_RB, nb) {
+        if let Some(j) = array_index(vr, VR_RB, nb) {
             return Ok(self.rb[j]);
         }
-        if let Some(j) = index(vr, VR_ZB, nb) {
+        if let Some(j) = array_index(vr, VR_ZB, nb) {
             return Ok(self.zb[j]);
         }
-        if let Some(i) = index(vr, VR_R_IF, ni) {
+        if let Some(i) = array_index(vr, VR_R_IF, ni) {
             return Ok(self.r_if[i]);
         }
-        if let Some(i) = index(vr, VR_Z_IF, ni) {
+        if let Some(i) = array_index(vr, VR_Z_IF, ni) {
             return Ok(self.z_if[i]);
         }
-        if let Some(i) = index(vr, VR_M_IF, ni) {
+        if let Some(i) = array_index(vr, VR_M_IF, ni) {
             return Ok(self.m_if[i]);
         }
-        if let Some(k) = index(vr, VR_OUT, OUTPUTS.len()) {
+        if let Some(k) = array_index(vr, VR_OUT, OUTPUTS.len()) {
             return Ok(self.output(k));
         }
         Err(ModelError::new(format!("no Real variable {vr}")))
@@ -543,13 +536,13 @@ impl Model for FluidFmu {
             self.params[vr as usize - 1].value = x;
             return Ok(());
         }
-        if let Some(i) = index(vr, VR_VN, self.n_if) {
+        if let Some(i) = array_index(vr, VR_VN, self.n_if) {
             self.st.vn_in[i] = x;
             self.st.vn_slope[i] = 0.0;
             self.st.t_set = self.st.t;
             return Ok(());
         }
-        if let Some(i) = index(vr, VR_M_IF, self.n_if) {
+        if let Some(i) = array_index(vr, VR_M_IF, self.n_if) {
             if x.is_nan() || x <= 0.0 {
                 return Err(ModelError::new(format!(
                     "m_if[{}] = {x}: must be > 0",
@@ -576,7 +569,7 @@ impl Model for FluidFmu {
         order: i32,
         x: f64,
     ) -> Result<(), ModelError> {
-        match (index(vr, VR_VN, self.n_if), order) {
+        match (array_index(vr, VR_VN, self.n_if), order) {
             (Some(i), 1) => {
                 self.st.vn_slope[i] = x;
                 self.st.t_set = self.st.t;

@@ -22,7 +22,7 @@ pub mod state_machine;
 pub mod uri;
 
 pub use model::{
-    Causality, DefaultExperiment, Initial, InstantiateContext, Log, LogLevel, Model,
+    array_index, Causality, DefaultExperiment, Initial, InstantiateContext, Log, LogLevel, Model,
     ModelDescription, ModelError, NullLog, StepOutcome, Value, ValueRef, VarType, Variability,
     Variable,
 };

@@ -11,6 +11,12 @@ use std::path::{Path, PathBuf};
 /// FMI value reference.
 pub type ValueRef = u32;
 
+/// Position of `vr` in an array variable `name[1..=n]` whose value references are
+/// `base .. base + n` (the layout the project's FMUs use for their interface arrays).
+pub fn array_index(vr: ValueRef, base: ValueRef, n: usize) -> Option<usize> {
+    (vr >= base && vr < base + n as u32).then(|| (vr - base) as usize)
+}
+
 /// Base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum VarType {

@@ -21,7 +21,7 @@
 //! Not built yet (refused with a message): `parallel_implicit`.
 
 use crate::mapping::ArcLengthMap;
-use crate::participant::{ParticipantError, SavedState, StepResult};
+use crate::participant::{Participant, ParticipantError, SavedState, StepResult};
 use crate::system::System;
 
 /// Settings of the implicit (iterated) scheme.
@@ -192,37 +192,14 @@ impl Progress for () {
 pub fn initialise(sys: &mut System, t_end: f64) -> Result<(), ParticipantError> {
     sys.fluid.enter_initialization(0.0, t_end)?;
     let nf = sys.n_fluid_if;
-    let mut rf = vec![0.0; nf];
-    let mut zf = vec![0.0; nf];
+    let (rf, zf) = interface_nodes(sys.fluid.as_mut(), nf)?;
     if let Some(s) = sys.structure.as_mut() {
         s.participant.enter_initialization(0.0, t_end)?;
         s.participant.exit_initialization()?;
-        let ns = s.n;
-        let mut rs = vec![0.0; ns];
-        let mut zs = vec![0.0; ns];
-        let r_vr = crate::participant::real_vrs(
-            s.participant.as_ref(),
-            &crate::system::names::indexed("r_if", ns),
-        )?;
-        let z_vr = crate::participant::real_vrs(
-            s.participant.as_ref(),
-            &crate::system::names::indexed("z_if", ns),
-        )?;
-        s.participant.get_real(&r_vr, &mut rs)?;
-        s.participant.get_real(&z_vr, &mut zs)?;
-        let fr = crate::participant::real_vrs(
-            sys.fluid.as_ref(),
-            &crate::system::names::indexed("r_if", nf),
-        )?;
-        let fz = crate::participant::real_vrs(
-            sys.fluid.as_ref(),
-            &crate::system::names::indexed("z_if", nf),
-        )?;
-        sys.fluid.get_real(&fr, &mut rf)?;
-        sys.fluid.get_real(&fz, &mut zf)?;
+        let (rs, zs) = interface_nodes(s.participant.as_mut(), s.n)?;
         s.fluid_to_structure = ArcLengthMap::new(&rf, &zf, &rs, &zs);
         s.structure_to_fluid = ArcLengthMap::new(&rs, &zs, &rf, &zf);
-        let mut ms = vec![0.0; ns];
+        let mut ms = vec![0.0; s.n];
         s.participant.get_real(&s.m_vr, &mut ms)?;
         let mut mf = vec![0.0; nf];
         s.structure_to_fluid.apply(&ms, &mut mf);
@@ -230,22 +207,24 @@ pub fn initialise(sys: &mut System, t_end: f64) -> Result<(), ParticipantError> 
         sys.fluid_if_area = crate::system::nodal_areas(&rf, &zf);
         sys.structure_if_area = crate::system::nodal_areas(&rs, &zs);
         sys.interface_outline = (rs, zs);
-    }
-    sys.fluid.exit_initialization()?;
-    if sys.structure.is_none() && nf > 0 {
-        let fr = crate::participant::real_vrs(
-            sys.fluid.as_ref(),
-            &crate::system::names::indexed("r_if", nf),
-        )?;
-        let fz = crate::participant::real_vrs(
-            sys.fluid.as_ref(),
-            &crate::system::names::indexed("z_if", nf),
-        )?;
-        sys.fluid.get_real(&fr, &mut rf)?;
-        sys.fluid.get_real(&fz, &mut zf)?;
+    } else if nf > 0 {
         sys.interface_outline = (rf, zf);
     }
-    Ok(())
+    sys.fluid.exit_initialization()
+}
+
+/// The interface node coordinates `r_if[i]`, `z_if[i]` a participant publishes (calculated
+/// parameters, readable from Initialization Mode on).
+fn interface_nodes(
+    p: &mut dyn Participant,
+    n: usize,
+) -> Result<(Vec<f64>, Vec<f64>), ParticipantError> {
+    let mut out = (vec![0.0; n], vec![0.0; n]);
+    let r_vr = crate::participant::real_vrs(p, &crate::system::names::indexed("r_if", n))?;
+    let z_vr = crate::participant::real_vrs(p, &crate::system::names::indexed("z_if", n))?;
+    p.get_real(&r_vr, &mut out.0)?;
+    p.get_real(&z_vr, &mut out.1)?;
+    Ok(out)
 }
 
 fn record(sys: &mut System, t: f64, dt: f64, iterations: u32) -> Result<Row, ParticipantError> {

@@ -59,6 +59,17 @@ use std::path::Path;
 pub use error::SceneError;
 pub use schema::*;
 
+/// The scene file inside an FMU's `resources/` folder (written by `bubble-cosim pack`).
+pub const RESOURCE_FILE: &str = "scene.toml";
+
+/// Loads the scene an FMU carries in its resources folder, for the FMU adapters; the error is
+/// the message to log (no resource location, or the scene's own error).
+pub fn load_resources(resources: Option<&Path>) -> Result<Scene, String> {
+    let dir = resources
+        .ok_or_else(|| format!("no resource location: the FMU needs resources/{RESOURCE_FILE}"))?;
+    load(dir.join(RESOURCE_FILE)).map_err(|e| e.to_string())
+}
+
 /// Reads, parses and validates a scene file.
 pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
     load_with_overrides(path, &[])

@@ -18,8 +18,8 @@ use super::{
     Material, MembraneModel, MembraneParams, StructureSolver, StructureState, TimeScheme,
 };
 use fmi2_slave::{
-    DefaultExperiment, InstantiateContext, Log, Model, ModelDescription, ModelError, StepOutcome,
-    Value, ValueRef, VarType, Variability, Variable,
+    array_index, DefaultExperiment, InstantiateContext, Log, Model, ModelDescription, ModelError,
+    StepOutcome, Value, ValueRef, VarType, Variability, Variable,
 };
 use std::path::Path;
 
@@ -176,10 +176,7 @@ fn err(e: impl std::fmt::Display) -> ModelError {
 
 /// Load `resources/scene.toml`.
 pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, ModelError> {
-    let dir = resources.ok_or_else(|| {
-        ModelError::new("no resource location: the FMU needs resources/scene.toml")
-    })?;
-    scene::load(dir.join("scene.toml")).map_err(err)
+    scene::load_resources(resources).map_err(ModelError::new)
 }
 
 fn initial_params(kind: Kind, sc: &scene::Scene) -> Result<Vec<Param>, ModelError> {
@@ -570,10 +567,6 @@ impl StructureFmu {
     }
 }
 
-fn index(vr: ValueRef, base: u32, n: usize) -> Option<usize> {
-    (vr >= base && vr < base + n as u32).then(|| (vr - base) as usize)
-}
-
 impl Model for StructureFmu {
     type State = FmuState;
     const STATE_FORMAT_VERSION: u32 = 1;
@@ -595,25 +588,25 @@ impl Model for StructureFmu {
         if (1..=self.params.len() as u32).contains(&vr) {
             return Ok(self.params[vr as usize - 1].value);
         }
-        if let Some(i) = index(vr, VR_P, n) {
+        if let Some(i) = array_index(vr, VR_P, n) {
             return Ok(self.p_in[i]);
         }
-        if let Some(i) = index(vr, VR_VN, n) {
+        if let Some(i) = array_index(vr, VR_VN, n) {
             return Ok(self.vn[i]);
         }
-        if let Some(i) = index(vr, VR_UN, n) {
+        if let Some(i) = array_index(vr, VR_UN, n) {
             return Ok(self.un[i]);
         }
-        if let Some(i) = index(vr, VR_R_IF, n) {
+        if let Some(i) = array_index(vr, VR_R_IF, n) {
             return Ok(self.r_if[i]);
         }
-        if let Some(i) = index(vr, VR_Z_IF, n) {
+        if let Some(i) = array_index(vr, VR_Z_IF, n) {
             return Ok(self.z_if[i]);
         }
-        if let Some(i) = index(vr, VR_M_IF, n) {
+        if let Some(i) = array_index(vr, VR_M_IF, n) {
             return Ok(self.m_if[i]);
         }
-        if let Some(k) = index(vr, VR_SCALAR_OUT, SCALAR_OUTPUTS.len()) {
+        if let Some(k) = array_index(vr, VR_SCALAR_OUT, SCALAR_OUTPUTS.len()) {
             return Ok(self.scalar_output(k));
         }
         Err(ModelError::new(format!("no Real variable {vr}")))
@@ -624,7 +617,7 @@ impl Model for StructureFmu {
             self.params[vr as usize - 1].value = value;
             return Ok(());
         }
-        if let Some(i) = index(vr, VR_P, self.n_if) {
+        if let Some(i) = array_index(vr, VR_P, self.n_if) {
             self.p_in[i] = value;
             return Ok(());
         }
