@@ -2,15 +2,17 @@
 //! same models in-process), the system built from a scene, interface mapping, coupling, outputs
 //! and plots. The CLI is `src/main.rs`.
 //!
-//! Current state: the explicit schemes (the report's staggered scheme, fluid-first, Jacobi) and
-//! serial implicit coupling with rollback (constant, Aitken or IQN-ILS acceleration); parallel
-//! implicit coupling is not implemented yet and is refused with a message.
+//! The coupling schemes (explicit: the report's staggered scheme, fluid first, Jacobi; implicit:
+//! serial and parallel with rollback, constant / Aitken / IQN-ILS acceleration) are in [`scheme`],
+//! written once for any pair of participants; [`coupling`] runs them on the bubble system.
 
 pub mod coupling;
 pub mod fmu;
 pub mod mapping;
 pub mod output;
 pub mod pack;
+pub mod pair;
 pub mod participant;
 pub mod plot;
+pub mod scheme;
 pub mod system;

@@ -2,7 +2,8 @@
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
-use master::coupling::{self, Order, Row};
+use master::coupling::{self, Row};
+use master::scheme::Scheme;
 use master::system::{self, Backend};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -49,6 +50,16 @@ enum Cmd {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Couple any two FMUs by a pair file (coupling-scheme experiments): write history.csv and
+    /// summary.json.
+    Couple {
+        pair: PathBuf,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Output folder (default `out/<pair name>`).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Validate a scene and print what a run would instantiate.
     Check {
         scene: PathBuf,
@@ -73,10 +84,7 @@ impl From<anyhow::Error> for Failure {
 }
 
 fn load(scene: &std::path::Path, set: &[String]) -> Result<scene::Scene, Failure> {
-    let s = scene::load_with_overrides(scene, set).map_err(|e| Failure::Scene(e.to_string()))?;
-    Order::from_scene(s.coupling.scheme)
-        .map_err(|e| Failure::Scene(format!("{}: {e}", scene.display())))?;
-    Ok(s)
+    scene::load_with_overrides(scene, set).map_err(|e| Failure::Scene(e.to_string()))
 }
 
 struct Bar {
@@ -114,7 +122,7 @@ fn run(
     let scene = load(scene_path, set)?;
     let out = out.unwrap_or_else(|| PathBuf::from("out").join(&scene.case.name));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let order = Order::from_coupling(&scene.coupling).map_err(Failure::Scene)?;
+    let order = Scheme::from_coupling(&scene.coupling);
     let (backend, label) = if in_process {
         (Backend::InProcess, "in-process")
     } else if let Some(d) = fmus {
@@ -201,6 +209,49 @@ fn run(
     Ok(())
 }
 
+fn couple(path: &std::path::Path, set: &[String], out: Option<PathBuf>) -> Result<(), Failure> {
+    let cfg = master::pair::PairConfig::load(path, set).map_err(Failure::Scene)?;
+    let out = out.unwrap_or_else(|| PathBuf::from("out").join(&cfg.name));
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let start = Instant::now();
+    let res = master::pair::run_file(&cfg).map_err(|e| Failure::Run(e.into()))?;
+    let wall = start.elapsed().as_secs_f64();
+    std::fs::write(out.join("history.csv"), res.to_csv()).context("writing history.csv")?;
+    let scheme = Scheme::from_coupling(&cfg.coupling);
+    let summary = serde_json::json!({
+        "pair": cfg.name,
+        "coupling": scheme.name(),
+        "dt": cfg.time.dt,
+        "t_end": cfg.time.t_end,
+        "windows": res.windows,
+        "iterations_mean": res.mean_iterations(),
+        "iterations_max": res.max_iterations,
+        "iterations_total": res.total_iterations,
+        "windows_not_converged": res.not_converged,
+        "stopped": res.stopped,
+        "wall_seconds": wall,
+    });
+    std::fs::write(
+        out.join("summary.json"),
+        serde_json::to_string_pretty(&summary).expect("json"),
+    )
+    .context("writing summary.json")?;
+    println!(
+        "{}: {} windows, {:.2} iterations per window (max {}), {} not converged; {:.2} s; wrote {}/history.csv, summary.json",
+        cfg.name,
+        res.windows,
+        res.mean_iterations(),
+        res.max_iterations,
+        res.not_converged,
+        wall,
+        out.display()
+    );
+    if let Some(m) = res.stopped {
+        return Err(Failure::NotConverged(m));
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     // FMU and model messages arrive through the `log` crate: warnings and errors to stderr.
     struct Stderr;
@@ -235,6 +286,7 @@ fn main() -> ExitCode {
             }
             Ok(())
         }),
+        Cmd::Couple { pair, set, out } => couple(&pair, &set, out),
         Cmd::Check { scene, set } => load(&scene, &set).map(|s| {
             println!("{}", s.summary());
         }),

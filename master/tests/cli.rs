@@ -40,8 +40,8 @@ fn bad_scenes_exit_2_and_write_nothing() {
         (&["--set", "gas.gamma=0"], "gas.gamma"),
         (&["--set", "coupling.scheme=magic"], "coupling.scheme"),
         (
-            &["--set", "coupling.scheme=parallel_implicit"],
-            "parallel_implicit",
+            &["--set", "coupling.interpolation=2"],
+            "coupling.interpolation",
         ),
         (
             &[

@@ -525,3 +525,16 @@ fn line_of_offset(text: &str, offset: usize) -> usize {
         .count()
         + 1
 }
+
+/// Apply `KEY=VALUE` overrides (the `--set` syntax) to any TOML table: the pair files of
+/// `bubble-cosim couple` take the same overrides as scenes.
+pub fn apply_overrides(
+    root: &mut toml::Table,
+    set: &[String],
+    origin: &str,
+) -> Result<(), SceneError> {
+    for s in set {
+        overrides::apply(root, s, origin)?;
+    }
+    Ok(())
+}

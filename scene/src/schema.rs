@@ -590,9 +590,56 @@ pub struct Coupling {
     /// IQN-ILS: QR filter threshold (default 1e-8, >= 0).
     #[serde(default = "d_filter")]
     pub filter: f64,
-    /// Order of the extrapolation of interface data to start a step's iterations: 0 or 1 (default 0).
+    /// Order of the prediction of an input not yet computed for the step (the lagged input of the
+    /// explicit schemes, the first guess of the implicit ones): 0 = the value at t_i, 1 = linear
+    /// extrapolation from t_{i-1} and t_i (default 0).
     #[serde(default)]
     pub extrapolation: u8,
+    /// Order of the interpolation over the step of an input computed for it (the second
+    /// participant of a serial scheme, the iterates of the implicit ones): 0 = the new value held,
+    /// 1 = linear from the value at t_i to the new value. A participant with input derivatives
+    /// gets the value at t_i and the slope; one without gets the value at t_{i+1} of the polynomial
+    /// (both structure integrators sample their load at the step end). Default: 1 for the serial
+    /// explicit schemes (the report's), 0 for the implicit ones.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interpolation: Option<u8>,
+    /// Interface field whose residual decides convergence of the implicit schemes: `"velocity"`,
+    /// `"pressure"` or `"both"`. Default: velocity for serial_implicit (the iterated unknown),
+    /// both for parallel_implicit (each field is iterated; one alone can pass by coincidence).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field: Option<ConvergenceField>,
+}
+
+/// The interface field(s) an implicit scheme's convergence measure looks at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConvergenceField {
+    /// The structure's normal velocity on the fluid nodes (the iterated unknown of the serial
+    /// scheme).
+    #[default]
+    Velocity,
+    /// The fluid's interface pressure.
+    Pressure,
+    /// Both, each by the measure.
+    Both,
+}
+
+impl Coupling {
+    /// The convergence field in effect (the scheme's default unless set).
+    pub fn convergence_field(&self) -> ConvergenceField {
+        self.field.unwrap_or(match self.scheme {
+            Scheme::ParallelImplicit => ConvergenceField::Both,
+            _ => ConvergenceField::Velocity,
+        })
+    }
+
+    /// The interpolation order in effect (the scheme's default unless set).
+    pub fn interpolation_order(&self) -> u8 {
+        self.interpolation.unwrap_or(match self.scheme {
+            Scheme::SerialExplicit | Scheme::SerialExplicitFluidFirst => 1,
+            _ => 0,
+        })
+    }
 }
 
 impl Default for Coupling {
@@ -608,6 +655,8 @@ impl Default for Coupling {
             reuse: d_reuse(),
             filter: d_filter(),
             extrapolation: 0,
+            interpolation: None,
+            field: None,
         }
     }
 }

@@ -197,11 +197,12 @@ pub(crate) fn summary(s: &Scene) -> String {
             let c = &s.coupling;
             let implicit = if c.scheme.is_implicit() {
                 format!(
-                    ", acceleration {}, relaxation {}, tolerance {} ({}), iterations {}..{}",
+                    ", acceleration {}, relaxation {}, tolerance {} ({} on {}), iterations {}..{}",
                     enum_name(&c.acceleration),
                     num(c.relaxation),
                     num(c.tolerance),
                     enum_name(&c.measure),
+                    enum_name(&c.convergence_field()),
                     c.min_iterations,
                     c.max_iterations
                 )
@@ -210,9 +211,10 @@ pub(crate) fn summary(s: &Scene) -> String {
             };
             let _ = writeln!(
                 w,
-                "coupling: {}{implicit}, extrapolation order {}",
+                "coupling: {}{implicit}, extrapolation order {}, interpolation order {}",
                 enum_name(&c.scheme),
-                c.extrapolation
+                c.extrapolation,
+                c.interpolation_order()
             );
         }
     }

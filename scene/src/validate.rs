@@ -495,6 +495,12 @@ fn coupling(s: &Scene, ctx: &Ctx<'_>) -> R {
             ),
         ));
     }
+    if let Some(i) = c.interpolation.filter(|&i| i > 1) {
+        return Err(ctx.invalid(
+            "coupling.interpolation",
+            format!("coupling.interpolation = {i}: must be 0 or 1"),
+        ));
+    }
     Ok(())
 }
 
