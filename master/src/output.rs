@@ -40,6 +40,7 @@ pub fn header(has_interface: bool, has_structure: bool) -> Vec<String> {
     h.push("relaxation".into());
     h.push("work_fluid".into());
     h.push("work_structure".into());
+    h.push("work_difference".into());
     h
 }
 
@@ -64,6 +65,7 @@ fn row_values(r: &Row) -> Vec<f64> {
     v.push(r.relaxation);
     v.push(r.work_fluid);
     v.push(r.work_structure);
+    v.push(r.work_fluid - r.work_structure);
     v
 }
 
@@ -124,6 +126,10 @@ pub struct Summary {
     /// Interface work by the fluid and on the structure at the end (gauge pressure).
     pub work_fluid: f64,
     pub work_structure: f64,
+    /// Largest |work_fluid - work_structure| over the run (the instability indicator) and the
+    /// largest final residual of an implicit step.
+    pub max_work_difference: f64,
+    pub max_residual: f64,
 }
 
 impl Summary {
@@ -200,6 +206,17 @@ impl Summary {
             max_iterations_per_step: res.rows.iter().map(|r| r.iterations).max().unwrap_or(0),
             work_fluid: last.work_fluid,
             work_structure: last.work_structure,
+            max_work_difference: res
+                .rows
+                .iter()
+                .map(|r| (r.work_fluid - r.work_structure).abs())
+                .fold(0.0, f64::max),
+            max_residual: res
+                .rows
+                .iter()
+                .map(|r| r.residual)
+                .filter(|r| r.is_finite())
+                .fold(0.0, f64::max),
             steps_per_second: if wall > 0.0 { steps as f64 / wall } else { 0.0 },
             structure_peak_vn_north: pv,
             structure_peak_un_north: pu,
