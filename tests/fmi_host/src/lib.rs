@@ -71,6 +71,60 @@ pub fn pack_oscillator(dir: &Path) -> PathBuf {
     unpacked
 }
 
+/// Build and pack one benchmark participant `M` (cdylib crate `<id>_fmu`) as `dir/<id>.fmu`.
+fn pack_benchmark<M: fmi2_slave::Model>(dir: &Path, id: &str, doc: &str) -> PathBuf {
+    let lib = fmu_pack::build_cdylib(&format!("{id}_fmu"))
+        .unwrap_or_else(|e| panic!("build {id}_fmu: {e}"));
+    let desc = M::describe(None).unwrap();
+    assert_eq!(
+        desc.model_identifier, id,
+        "crate and model identifier disagree"
+    );
+    let xml = fmi2_slave::description::to_xml(&desc);
+    let fmu = dir.join(format!("{id}.fmu"));
+    fmu_pack::write_fmu(
+        &fmu_pack::FmuSpec {
+            model_identifier: id,
+            library: &lib,
+            model_description_xml: &xml,
+            resources: vec![("readme.txt".into(), doc.as_bytes().to_vec())],
+            documentation_html: fmu_pack::documentation_page(id, doc),
+        },
+        &fmu,
+    )
+    .unwrap_or_else(|e| panic!("pack {id}: {e}"));
+    fmu
+}
+
+/// Pack the four benchmark FMUs of `tests/benchmarks` into `dir` and return the paths of the
+/// `.fmu` files, in the order two_mass_a, two_mass_b, tube_fluid, tube_solid (unzip them with
+/// [`unzip`] to load them with [`Library::load`]).
+pub fn pack_benchmarks(dir: &Path) -> Vec<PathBuf> {
+    use benchmarks::{elastic_tube, two_mass};
+    vec![
+        pack_benchmark::<two_mass::TwoMassA>(
+            dir,
+            "two_mass_a",
+            "Two-mass benchmark, participant A: mass 1 and the coupling spring; inputs x[1] = u2, x[2] = v2, output y[1] = kc (u1 - u2) + cc (v1 - v2)",
+        ),
+        pack_benchmark::<two_mass::TwoMassB>(
+            dir,
+            "two_mass_b",
+            "Two-mass benchmark, participant B: mass 2; input y[1] = coupling force, outputs x[1] = u2, x[2] = v2",
+        ),
+        pack_benchmark::<elastic_tube::TubeFluid>(
+            dir,
+            "tube_fluid",
+            "preCICE elastic-tube-1d, participant A: the fluid; inputs x[1..=101] = cross sections, outputs y[1..=101] = pressures",
+        ),
+        pack_benchmark::<elastic_tube::TubeSolid>(
+            dir,
+            "tube_solid",
+            "preCICE elastic-tube-1d, participant B: the tube law; inputs y[1..=101] = pressures, outputs x[1..=101] = cross sections",
+        ),
+    ]
+}
+
 /// Extract a zip into `dir`.
 pub fn unzip(zip_path: &Path, dir: &Path) {
     let f = std::fs::File::open(zip_path).unwrap();
@@ -204,6 +258,20 @@ impl Instance<'_> {
         unsafe {
             self.b()
                 .fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
+        }
+    }
+    /// fmi2SetRealInputDerivatives with one order per value reference.
+    pub fn set_real_input_derivatives(&self, vr: &[u32], order: &[i32], v: &[f64]) -> fmi2Status {
+        assert!(vr.len() == order.len() && vr.len() == v.len());
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.b().fmi2SetRealInputDerivatives(
+                self.c,
+                vr.as_ptr(),
+                vr.len(),
+                order.as_ptr(),
+                v.as_ptr(),
+            )
         }
     }
     pub fn set_integer(&self, vr: &[u32], v: &[i32]) -> fmi2Status {
