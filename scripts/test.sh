@@ -25,5 +25,10 @@ for s in scenes/*.toml; do
   "$BCOSIM_EXE" pack "$s" --out "out/fmus/$name" >/dev/null
 done
 "$BCOSIM_EXE" pack scenes/membrane_dz.toml --set structure.model=membrane --out out/fmus/membrane_dz >/dev/null
+echo "== benchmark pairs through their FMUs (bubble-cosim couple)"
+cargo run --release --quiet -p fmi_host --bin pack_benchmarks -- out/bench >/dev/null
+"$BCOSIM_EXE" couple examples/pairs/elastic_tube.toml --fmus out/bench --out out/pairs/elastic_tube
+"$BCOSIM_EXE" couple examples/pairs/two_mass.toml --fmus out/bench --out out/pairs/two_mass \
+  --set coupling.scheme=serial_implicit --set coupling.acceleration=iqn_ils --set coupling.interpolation=1
 echo "== fmpy cross-checks"
 crosscheck/.venv/bin/python -m pytest -q crosscheck/tests

@@ -59,6 +59,9 @@ enum Cmd {
         /// Output folder (default `out/<pair name>`).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Resolve the pair file's relative FMU paths in this folder instead of the file's own.
+        #[arg(long, value_name = "DIR")]
+        fmus: Option<PathBuf>,
     },
     /// Validate a scene and print what a run would instantiate.
     Check {
@@ -209,8 +212,13 @@ fn run(
     Ok(())
 }
 
-fn couple(path: &std::path::Path, set: &[String], out: Option<PathBuf>) -> Result<(), Failure> {
-    let cfg = master::pair::PairConfig::load(path, set).map_err(Failure::Scene)?;
+fn couple(
+    path: &std::path::Path,
+    set: &[String],
+    out: Option<PathBuf>,
+    fmus: Option<PathBuf>,
+) -> Result<(), Failure> {
+    let cfg = master::pair::PairConfig::load(path, set, fmus.as_deref()).map_err(Failure::Scene)?;
     let out = out.unwrap_or_else(|| PathBuf::from("out").join(&cfg.name));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let start = Instant::now();
@@ -286,7 +294,12 @@ fn main() -> ExitCode {
             }
             Ok(())
         }),
-        Cmd::Couple { pair, set, out } => couple(&pair, &set, out),
+        Cmd::Couple {
+            pair,
+            set,
+            out,
+            fmus,
+        } => couple(&pair, &set, out, fmus),
         Cmd::Check { scene, set } => load(&scene, &set).map(|s| {
             println!("{}", s.summary());
         }),

@@ -93,9 +93,9 @@ pub struct PairConfig {
 }
 
 impl PairConfig {
-    /// Read a pair file with `--set KEY=VALUE` overrides; FMU paths become relative to its
-    /// folder. Errors name the file and the key.
-    pub fn load(path: &Path, set: &[String]) -> Result<PairConfig, String> {
+    /// Read a pair file with `--set KEY=VALUE` overrides; relative FMU paths are taken in
+    /// `fmu_dir`, or in the file's folder. Errors name the file and the key.
+    pub fn load(path: &Path, set: &[String], fmu_dir: Option<&Path>) -> Result<PairConfig, String> {
         let origin = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| format!("{origin}: {e}"))?;
         let mut table: toml::Table = toml::from_str(&text).map_err(|e| format!("{origin}: {e}"))?;
@@ -103,7 +103,7 @@ impl PairConfig {
         let mut c: PairConfig = table
             .try_into()
             .map_err(|e: toml::de::Error| format!("{origin}: {e}"))?;
-        let dir = path.parent().unwrap_or(Path::new("."));
+        let dir = fmu_dir.unwrap_or(path.parent().unwrap_or(Path::new(".")));
         for s in [&mut c.a, &mut c.b] {
             if s.fmu.is_relative() {
                 s.fmu = dir.join(&s.fmu);

@@ -425,3 +425,40 @@ fn iqn_ils_converges_in_fewer_iterations_than_aitken() {
         "IQN-ILS {iqn} vs Aitken {aitken} iterations per step"
     );
 }
+
+/// A bad pair file (unknown key, bad value, bad override) exits 2 with the file and the key
+/// named, before any FMU is loaded.
+#[test]
+fn bad_pair_files_exit_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["--set", "coupling.colour=3"], "colour"),
+        (&["--set", "time.dt=-1"], "time.dt"),
+        (&["--set", "coupling.interpolation=3"], "interpolation"),
+        (
+            &[
+                "--set",
+                "coupling.acceleration=aitken",
+                "--set",
+                "coupling.scheme=parallel_explicit",
+            ],
+            "acceleration",
+        ),
+        (&["--set", "a.inputs"], "KEY=VALUE"),
+    ];
+    for (extra, needle) in cases {
+        let out = tmp("badpair");
+        let mut args = vec![
+            "couple",
+            "examples/pairs/two_mass.toml",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = cosim(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains(needle), "{extra:?}: {err}");
+        assert!(err.contains("two_mass.toml"), "{extra:?}: {err}");
+        assert!(!out.exists(), "{extra:?} wrote output");
+    }
+}
