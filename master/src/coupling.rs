@@ -70,6 +70,12 @@ pub enum EndReason {
         at: f64,
         reason: String,
     },
+    /// The implicit iterations diverged at t = `at`.
+    Diverged {
+        at: f64,
+        iterations: u32,
+        residual: f64,
+    },
     /// The interface work of the two sides drifted apart by more than the work exchanged: the
     /// coupling creates energy (the added-mass instability of explicit schemes, typically).
     Unstable {
@@ -88,6 +94,13 @@ impl EndReason {
             EndReason::Discarded { by, at, reason } => {
                 format!("{by} stopped at t = {at}: {reason}")
             }
+            EndReason::Diverged {
+                at,
+                iterations,
+                residual,
+            } => format!(
+                "implicit coupling diverged at t = {at} after {iterations} iterations (residual {residual:.3e}); try a smaller numerics.dt_max, a smaller coupling.relaxation or another coupling.acceleration"
+            ),
             EndReason::Unstable {
                 at,
                 work_fluid,
@@ -393,6 +406,13 @@ pub fn run(
         }
         let stats = match engine.advance(&mut pair, t, h)? {
             Outcome::Complete(s) => s,
+            Outcome::Diverged { at, stats } => {
+                break EndReason::Diverged {
+                    at,
+                    iterations: stats.iterations,
+                    residual: stats.residual,
+                }
+            }
             Outcome::Discard {
                 side: Side::A,
                 last_time,

@@ -206,7 +206,10 @@ fn run(
         "wrote {}/summary.json, history.csv, profiles.csv and plots",
         out.display()
     );
-    if let coupling::EndReason::Discarded { .. } | coupling::EndReason::Unstable { .. } = res.end {
+    if let coupling::EndReason::Discarded { .. }
+    | coupling::EndReason::Unstable { .. }
+    | coupling::EndReason::Diverged { .. } = res.end
+    {
         return Err(Failure::NotConverged(res.end.describe()));
     }
     Ok(())

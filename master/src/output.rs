@@ -161,7 +161,7 @@ impl Summary {
         let met = res.end == EndReason::Collapsed;
         let projected = matches!(
             res.end,
-            EndReason::Discarded { .. } | EndReason::Unstable { .. }
+            EndReason::Discarded { .. } | EndReason::Unstable { .. } | EndReason::Diverged { .. }
         );
         let jet = last.fluid[col("jet_direction")];
         let jet_direction = if jet > 0.5 {

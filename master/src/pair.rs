@@ -368,6 +368,13 @@ pub fn run(mut pair: Pair, cfg: &PairConfig) -> Result<PairResult, ParticipantEr
                 t = t_next;
                 rows.push(record(&mut pair, t, &st)?);
             }
+            Outcome::Diverged { at, stats } => {
+                res.stopped = Some(format!(
+                    "implicit coupling diverged at t = {at} after {} iterations (residual {:.3e})",
+                    stats.iterations, stats.residual
+                ));
+                break;
+            }
             Outcome::Discard {
                 side,
                 last_time,

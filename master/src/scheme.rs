@@ -218,6 +218,10 @@ pub struct StepStats {
 pub enum Outcome {
     /// Both participants reached t_i + h; x and y are their answers.
     Complete(StepStats),
+    /// The implicit iterations diverged (overflow, or worse than the first residual after
+    /// max_iterations, once more after a restart without reused columns); both participants are
+    /// back at t_i = `at`.
+    Diverged { at: f64, stats: StepStats },
     /// A participant could not complete the step (fmi2Discard); it stopped at `last_time`.
     Discard {
         side: Side,
@@ -653,14 +657,39 @@ impl Engine {
                 scene::ConvergenceField::Pressure => res_y,
                 scene::ConvergenceField::Both => res_x.max(res_y),
             };
-            if !res.is_finite() {
-                return Err(ParticipantError::Call {
-                    participant: "coupling".into(),
-                    call: "implicit iteration",
-                    message: format!(
-                        "the interface residual became non-finite at t = {t} (iteration {k})"
-                    ),
-                });
+            let converged = res.is_finite() && res <= cfg.tolerance && k >= cfg.min_iterations;
+            // Diverged: the numbers overflowed, or the iterations ended worse than they began.
+            let growth = match cfg.field {
+                scene::ConvergenceField::Velocity => rx / first.0,
+                scene::ConvergenceField::Pressure => ry / first.1,
+                scene::ConvergenceField::Both => (rx / first.0).max(ry / first.1),
+            };
+            let diverged = !res.is_finite()
+                || (!converged && k >= cfg.max_iterations && growth.is_finite() && growth > 1.0);
+            if diverged {
+                if cfg.acceleration == scene::Acceleration::IqnIls && !restarted {
+                    restarted = true;
+                    log::warn!("implicit coupling: the iterations diverged at t = {t} (iteration {k}, residual {res:.3e}); restarting the step without reused IQN columns");
+                    self.iqn_past.clear();
+                    self.iqn_v.clear();
+                    self.iqn_w.clear();
+                    first_guess(self);
+                    c.restore()?;
+                    k = 0;
+                    omega = cfg.relaxation;
+                    continue;
+                }
+                // Back to t_i: the outputs then hold the last accepted state.
+                c.restore()?;
+                return Ok(Err(Outcome::Diverged {
+                    at: t,
+                    stats: StepStats {
+                        iterations: k,
+                        residual: res,
+                        relaxation: omega,
+                        restarted,
+                    },
+                }));
             }
             let converged = res <= cfg.tolerance && k >= cfg.min_iterations;
             if converged || k >= cfg.max_iterations {
@@ -969,18 +998,34 @@ mod tests {
         sch.implicit.max_iterations = 50;
         let mut e = Engine::new(sch, 1, 1);
         e.start(&mut q).unwrap();
-        let Outcome::Complete(st) = e.advance(&mut q, 0.0, 0.1).unwrap() else {
-            panic!()
+        let Outcome::Diverged { stats: st, .. } = e.advance(&mut q, 0.0, 0.1).unwrap() else {
+            panic!("a divergent iteration is reported")
         };
         assert_eq!(st.iterations, 50);
         assert!(st.residual.is_finite() && st.residual > 1.0);
-        // Left to run until the numbers overflow, it stops with an error, not a NaN.
+        // Stopped early on a contraction: accepted, not converged, the residual reported.
+        let mut p = Linear {
+            a: 0.5,
+            b: 0.5,
+            f: 1.0,
+            x: 0.0,
+            y: 0.0,
+        };
+        let mut sch = scheme(Kind::SerialImplicit, scene::Acceleration::None);
+        sch.implicit.max_iterations = 3;
+        let mut e = Engine::new(sch, 1, 1);
+        e.start(&mut p).unwrap();
+        let Outcome::Complete(st) = e.advance(&mut p, 0.0, 0.1).unwrap() else {
+            panic!("a slow iteration is accepted")
+        };
+        assert_eq!(st.iterations, 3);
+        assert!(st.residual > 1e-12 && st.residual < 1.0);
+        // Left to run until the numbers overflow, it reports divergence, not a NaN.
         sch.implicit.max_iterations = 1000;
         let mut e = Engine::new(sch, 1, 1);
         e.start(&mut q).unwrap();
-        let err = e.advance(&mut q, 0.0, 0.1).unwrap_err();
-        assert!(err.to_string().contains("non-finite"), "{err}");
-        assert!(st.residual.is_finite() && st.residual > 1.0);
+        let out = e.advance(&mut q, 0.0, 0.1).unwrap();
+        assert!(matches!(out, Outcome::Diverged { .. }), "{out:?}");
     }
 
     /// Linear extrapolation predicts a linear signal exactly.
