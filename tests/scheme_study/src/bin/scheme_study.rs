@@ -81,19 +81,35 @@ fn tube_table() {
         (IqnIls, 16, 1e-3),
     ] {
         let c = tube_coupling(acc, reuse, filter);
+        let (reuse, filter) = if acc == IqnIls {
+            (reuse.to_string(), format!("{filter:e}"))
+        } else {
+            ("-".into(), "-".into())
+        };
         match tube(&c) {
             Ok(r) if r.stopped.is_none() => println!(
-                "| {acc:?} | {reuse} | {filter:e} | {:.2} / {} | {} |",
+                "| {acc:?} | {reuse} | {filter} | {:.2} / {} | {} |",
                 r.mean_iterations(),
                 r.max_iterations,
                 r.not_converged
             ),
             Ok(r) => println!(
-                "| {acc:?} | {reuse} | {filter:e} | stopped: {} | |",
+                "| {acc:?} | {reuse} | {filter} | stopped: {} | |",
                 r.stopped.unwrap()
             ),
-            Err(e) => println!("| {acc:?} | {reuse} | {filter:e} | failed: {e} | |"),
+            Err(e) => println!("| {acc:?} | {reuse} | {filter} | failed: {e} | |"),
         }
+    }
+    let mut c = tube_coupling(None, 0, 0.0);
+    c.scheme = scene::Scheme::SerialExplicit;
+    match tube(&c) {
+        Ok(r) => println!(
+            "| serial_explicit (no iterations) | - | - | {} |  |",
+            r.stopped
+                .map(|s| format!("stopped after {} windows: {s}", r.windows))
+                .unwrap_or_else(|| "completed".into())
+        ),
+        Err(e) => println!("| serial_explicit (no iterations) | - | - | failed: {e} | |"),
     }
     let mut c = tube_coupling(IqnIls, 8, 1e-3);
     c.scheme = scene::Scheme::ParallelImplicit;
