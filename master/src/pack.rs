@@ -58,22 +58,8 @@ pub fn pack(scene: &scene::Scene, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     let scene_text = scene.to_toml_string();
     let mut written = Vec::new();
     for p in &plans {
-        let lib = locate_or_build(p.krate)?;
-        let xml = fmi2_slave::description::to_xml(&p.description);
         let path = out.join(format!("{}.fmu", p.model_identifier));
-        fmu_pack::write_fmu(
-            &fmu_pack::FmuSpec {
-                model_identifier: &p.model_identifier,
-                library: &lib,
-                model_description_xml: &xml,
-                resources: vec![("scene.toml".into(), scene_text.clone().into_bytes())],
-                documentation_html: fmu_pack::documentation_page(
-                    &p.model_identifier,
-                    &p.documentation,
-                ),
-            },
-            &path,
-        )?;
+        write_one(p, &scene_text, &path)?;
         written.push(path);
     }
     if plans.len() > 1 {
@@ -82,6 +68,35 @@ pub fn pack(scene: &scene::Scene, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         written.push(ssp);
     }
     Ok(written)
+}
+
+/// Build and write the one FMU of `scene` whose modelIdentifier is `model_identifier` to `path`
+/// (the same file [`pack`] writes for it).
+pub fn pack_one(scene: &scene::Scene, model_identifier: &str, path: &Path) -> anyhow::Result<()> {
+    let plans = plan(scene).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let p = plans
+        .iter()
+        .find(|p| p.model_identifier == model_identifier)
+        .ok_or_else(|| {
+            anyhow::anyhow!("scene {} has no FMU {model_identifier}", scene.case.name)
+        })?;
+    write_one(p, &scene.to_toml_string(), path)
+}
+
+fn write_one(p: &FmuPlan, scene_text: &str, path: &Path) -> anyhow::Result<()> {
+    let lib = locate_or_build(p.krate)?;
+    let xml = fmi2_slave::description::to_xml(&p.description);
+    fmu_pack::write_fmu(
+        &fmu_pack::FmuSpec {
+            model_identifier: &p.model_identifier,
+            library: &lib,
+            model_description_xml: &xml,
+            resources: vec![("scene.toml".into(), scene_text.as_bytes().to_vec())],
+            documentation_html: fmu_pack::documentation_page(&p.model_identifier, &p.documentation),
+        },
+        path,
+    )?;
+    Ok(())
 }
 
 /// The FMU library: next to the running executable (a release build of the workspace puts
