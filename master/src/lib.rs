@@ -14,3 +14,4 @@ pub mod pack;
 pub mod participant;
 pub mod plot;
 pub mod system;
+pub mod xcheck;

@@ -55,6 +55,8 @@ enum Cmd {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
+    /// Write the FMI Cross-Check layout of our FMUs into `OUT/fmus/2.0/cs/linux64/bubble-cosim/VERSION/`.
+    CrosscheckLayout { out: PathBuf },
 }
 
 /// Errors with the exit status of the user-facing contract: 2 for a bad scene, 3 for a run that
@@ -238,6 +240,9 @@ fn main() -> ExitCode {
         Cmd::Check { scene, set } => load(&scene, &set).map(|s| {
             println!("{}", s.summary());
         }),
+        Cmd::CrosscheckLayout { out } => master::xcheck::write_layout(&out)
+            .map(|dirs| dirs.iter().for_each(|d| println!("{}", d.display())))
+            .map_err(Failure::Run),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
