@@ -25,5 +25,9 @@ for s in scenes/*.toml; do
   "$BCOSIM_EXE" pack "$s" --out "out/fmus/$name" >/dev/null
 done
 "$BCOSIM_EXE" pack scenes/membrane_dz.toml --set structure.model=membrane --out out/fmus/membrane_dz >/dev/null
+echo "== FMI Cross-Check layout (bubble-cosim crosscheck-layout, fmpy's vendor-repository validator)"
+"$BCOSIM_EXE" crosscheck-layout out/xcheck >/dev/null
+crosscheck/.venv/bin/python -m fmpy.cross_check.validate_vendor_repo out/xcheck
+export BCOSIM_XCHECK="$PWD/out/xcheck"
 echo "== fmpy cross-checks"
 crosscheck/.venv/bin/python -m pytest -q crosscheck/tests
