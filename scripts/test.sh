@@ -30,5 +30,9 @@ cargo run --release --quiet -p fmi_host --bin pack_benchmarks -- out/bench >/dev
 "$BCOSIM_EXE" couple examples/pairs/elastic_tube.toml --fmus out/bench --out out/pairs/elastic_tube
 "$BCOSIM_EXE" couple examples/pairs/two_mass.toml --fmus out/bench --out out/pairs/two_mass \
   --set coupling.scheme=serial_implicit --set coupling.acceleration=iqn_ils --set coupling.interpolation=1
+echo "== FMI Cross-Check layout (bubble-cosim crosscheck-layout, fmpy's vendor-repository validator)"
+"$BCOSIM_EXE" crosscheck-layout out/xcheck >/dev/null
+crosscheck/.venv/bin/python -m fmpy.cross_check.validate_vendor_repo out/xcheck
+export BCOSIM_XCHECK="$PWD/out/xcheck"
 echo "== fmpy cross-checks"
 crosscheck/.venv/bin/python -m pytest -q crosscheck/tests

@@ -16,3 +16,4 @@ pub mod participant;
 pub mod plot;
 pub mod scheme;
 pub mod system;
+pub mod xcheck;
