@@ -587,7 +587,9 @@ pub struct Coupling {
     /// IQN-ILS: previous time steps whose columns are reused (default 8).
     #[serde(default = "d_reuse")]
     pub reuse: u32,
-    /// IQN-ILS: QR filter threshold (default 1e-8, >= 0).
+    /// IQN-ILS: QR filter threshold, relative (default 1e-3, >= 0): a column whose part orthogonal
+    /// to the newer ones is below `filter` times its norm is dropped. 1e-8 let nearly dependent
+    /// reused columns blow up the elastic-tube benchmark (docs/COUPLING.md).
     #[serde(default = "d_filter")]
     pub filter: f64,
     /// Order of the prediction of an input not yet computed for the step (the lagged input of the
@@ -735,5 +737,5 @@ fn d_reuse() -> u32 {
     8
 }
 fn d_filter() -> f64 {
-    1e-8
+    1e-3
 }

@@ -248,7 +248,7 @@ fn defaults_are_applied() {
     assert_eq!(c.tolerance, 1e-6);
     assert_eq!(c.measure, scene::Measure::Relative);
     assert_eq!((c.min_iterations, c.max_iterations), (1, 50));
-    assert_eq!((c.reuse, c.filter, c.extrapolation), (8, 1e-8, 0));
+    assert_eq!((c.reuse, c.filter, c.extrapolation), (8, 1e-3, 0));
     assert_eq!(s.output, scene::Output::default());
     assert!(s.output.plots);
     assert_eq!(s.output.every, 1);
