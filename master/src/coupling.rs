@@ -480,7 +480,7 @@ pub fn run(
         }
         // Energy check: the two sides' work may differ by the step error, not by more than the
         // work exchanged.
-        if (work_f - work_s).abs() > 0.5 * work_scale + work_floor && steps > 5 {
+        if (work_f - work_s).abs() > 0.5 * work_scale + work_floor {
             break EndReason::Unstable {
                 at: t,
                 work_fluid: work_f,

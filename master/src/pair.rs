@@ -122,7 +122,7 @@ impl PairConfig {
             return Err(format!("time.t_end = {}: must be > 0", self.time.t_end));
         }
         let c = &self.coupling;
-        if c.acceleration != scene::Acceleration::None && !c.scheme.is_implicit() {
+        if c.acceleration_in_effect() != scene::Acceleration::None && !c.scheme.is_implicit() {
             return Err("coupling.acceleration: needs an implicit scheme".into());
         }
         if !(c.relaxation > 0.0 && c.relaxation <= 1.0) {

@@ -151,7 +151,7 @@ impl Scheme {
         Scheme {
             kind,
             implicit: Implicit {
-                acceleration: c.acceleration,
+                acceleration: c.acceleration_in_effect(),
                 relaxation: c.relaxation,
                 tolerance: c.tolerance,
                 measure: c.measure,
@@ -910,7 +910,7 @@ mod tests {
 
     fn scheme(kind: Kind, acc: scene::Acceleration) -> Scheme {
         let mut c = scene::Coupling {
-            acceleration: acc,
+            acceleration: Some(acc),
             tolerance: 1e-12,
             max_iterations: 400,
             ..Default::default()

@@ -565,9 +565,11 @@ pub struct Coupling {
     /// Default `"serial_explicit"`.
     #[serde(default)]
     pub scheme: Scheme,
-    /// Default `"none"`; anything else needs an implicit scheme.
-    #[serde(default)]
-    pub acceleration: Acceleration,
+    /// Default `"none"` for the explicit schemes (anything else needs an implicit scheme) and
+    /// `"iqn_ils"` for the implicit ones (plain iteration diverges on the strongly coupled
+    /// cases, measured).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acceleration: Option<Acceleration>,
     /// Relaxation factor (constant) or first factor (Aitken, IQN-ILS first iteration), in (0, 1]
     /// (default 0.5).
     #[serde(default = "d_half")]
@@ -627,6 +629,15 @@ pub enum ConvergenceField {
 }
 
 impl Coupling {
+    /// The acceleration in effect (the scheme's default unless set).
+    pub fn acceleration_in_effect(&self) -> Acceleration {
+        self.acceleration.unwrap_or(if self.scheme.is_implicit() {
+            Acceleration::IqnIls
+        } else {
+            Acceleration::None
+        })
+    }
+
     /// The convergence field in effect (the scheme's default unless set).
     pub fn convergence_field(&self) -> ConvergenceField {
         self.field.unwrap_or(match self.scheme {
@@ -648,7 +659,7 @@ impl Default for Coupling {
     fn default() -> Self {
         Coupling {
             scheme: Scheme::default(),
-            acceleration: Acceleration::default(),
+            acceleration: None,
             relaxation: d_half(),
             tolerance: d_tol(),
             measure: Measure::default(),

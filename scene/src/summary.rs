@@ -198,7 +198,7 @@ pub(crate) fn summary(s: &Scene) -> String {
             let implicit = if c.scheme.is_implicit() {
                 format!(
                     ", acceleration {}, relaxation {}, tolerance {} ({} on {}), iterations {}..{}",
-                    enum_name(&c.acceleration),
+                    enum_name(&c.acceleration_in_effect()),
                     num(c.relaxation),
                     num(c.tolerance),
                     enum_name(&c.measure),

@@ -455,13 +455,13 @@ fn numerics(s: &Scene, ctx: &Ctx<'_>) -> R {
 
 fn coupling(s: &Scene, ctx: &Ctx<'_>) -> R {
     let c = &s.coupling;
-    if c.acceleration != Acceleration::None && !c.scheme.is_implicit() {
+    if c.acceleration_in_effect() != Acceleration::None && !c.scheme.is_implicit() {
         return Err(ctx.invalid(
             "coupling.acceleration",
             format!(
                 "coupling.acceleration = \"{}\": needs an implicit scheme (coupling.scheme = \"serial_implicit\" \
                  or \"parallel_implicit\"), or acceleration = \"none\"",
-                enum_name(&c.acceleration)
+                enum_name(&c.acceleration_in_effect())
             ),
         ));
     }

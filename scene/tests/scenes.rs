@@ -243,7 +243,7 @@ fn defaults_are_applied() {
     assert_eq!((s.time.t_end, s.time.max_steps), (3.0, 100_000));
     let c = &s.coupling;
     assert_eq!(c.scheme, scene::Scheme::SerialExplicit);
-    assert_eq!(c.acceleration, scene::Acceleration::None);
+    assert_eq!(c.acceleration_in_effect(), scene::Acceleration::None);
     assert_eq!(c.relaxation, 0.5);
     assert_eq!(c.tolerance, 1e-6);
     assert_eq!(c.measure, scene::Measure::Relative);

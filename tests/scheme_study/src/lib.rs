@@ -36,7 +36,7 @@ pub fn order_cases() -> Vec<Case> {
     use scene::Scheme::*;
     let implicit = |s, interpolation| scene::Coupling {
         scheme: s,
-        acceleration: scene::Acceleration::IqnIls,
+        acceleration: Some(scene::Acceleration::IqnIls),
         tolerance: 1e-13,
         field: Some(scene::ConvergenceField::Both),
         max_iterations: 100,
@@ -275,7 +275,7 @@ pub fn tube_config(c: &scene::Coupling) -> PairConfig {
 pub fn tube_coupling(acc: scene::Acceleration, reuse: u32, filter: f64) -> scene::Coupling {
     scene::Coupling {
         scheme: scene::Scheme::SerialImplicit,
-        acceleration: acc,
+        acceleration: Some(acc),
         relaxation: 0.01,
         tolerance: 1e-5,
         field: Some(scene::ConvergenceField::Both),
