@@ -1,0 +1,351 @@
+#!/usr/bin/env python3
+"""Issue 6 items 4 and 5: the explicit stability limit, the implicit iteration counts (compliant_sphere)
+and the Shima composite-wall sweep, run one simulation at a time through `bubble-cosim run`.
+
+    python3 scripts/study_coupling.py explicit   # B: explicit schemes over M*
+    python3 scripts/study_coupling.py bisect     # B: bisection of the explicit limits
+    python3 scripts/study_coupling.py implicit   # C: serial_implicit aitken / iqn_ils over M*
+    python3 scripts/study_coupling.py shima      # D: z_c vs M* for Z0 = 1.14, 1.43, 1.71 (+ rigid, + bbar)
+    python3 scripts/study_coupling.py tables     # print the markdown tables of everything run so far
+
+Environment: B (the bubble-cosim binary, default $CARGO_TARGET_DIR/release/bubble-cosim),
+OUT (output root, default out/study). Runs are cached: a case whose summary.json exists with the
+same command is not run again. Every run is `nice -n 10 B run SCENE --in-process --no-plots --out
+DIR --set ...`; results are collected into OUT/results.json.
+"""
+import json
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+B = os.environ.get("B", os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")),
+                                     "release", "bubble-cosim"))
+OUT = os.environ.get("OUT", os.path.join(ROOT, "out", "study"))
+SPHERE = os.path.join(ROOT, "scenes", "compliant_sphere.toml")
+SHIMA = os.path.join(ROOT, "scenes", "shima_composite.toml")
+
+# The coarsened compliant_sphere discretisation used for the whole of B and C.
+COARSE = ["bubble.panels=20", "boundary.sphere_panels=30", "structure.fe.meridional_elements=30"]
+MSTARS = [226, 150, 92, 56, 30, 15, 10, 5, 2]
+
+
+def sphere_avg():
+    """compliant_sphere with [structure.newmark] replaced by the report's average acceleration."""
+    path = os.path.join(OUT, "compliant_sphere_newmark_avg.toml")
+    text = open(SPHERE).read()
+    assert "[structure.newmark]\nrho_inf = 0.5\n" in text
+    text = text.replace("[structure.newmark]\nrho_inf = 0.5\n", "[structure.newmark]\nbeta = 0.25\ngamma = 0.5\n")
+    os.makedirs(OUT, exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def tag_of(sets):
+    return "_".join(s.split(".")[-1].replace("=", "") for s in sets).replace("[", "").replace("]", "")
+
+
+def run(name, scene, sets):
+    """Run one case (cached); return a dict of its outcome."""
+    d = os.path.join(OUT, name)
+    cmd = ["nice", "-n", "10", B, "run", scene, "--in-process", "--no-plots", "--out", d]
+    for s in sets:
+        cmd += ["--set", s]
+    shown = "B run " + os.path.relpath(scene, ROOT) + "".join(" --set " + s for s in sets)
+    meta = os.path.join(d, "meta.json")
+    if os.path.exists(meta):
+        m = json.load(open(meta))
+        if m.get("cmd") == cmd:
+            return m
+    os.makedirs(d, exist_ok=True)
+    t0 = time.time()
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.time() - t0
+    m = {"name": name, "cmd": cmd, "shown": shown, "rc": p.returncode, "wall": wall,
+         "stdout": p.stdout.strip()[-2000:], "stderr": p.stderr.strip()[-2000:]}
+    sj = os.path.join(d, "summary.json")
+    if os.path.exists(sj) and p.returncode in (0, 3):
+        s = json.load(open(sj))
+        m["summary"] = s
+        m.update(history_stats(os.path.join(d, "history.csv"), sets))
+    json.dump(m, open(meta, "w"), indent=1)
+    print(f"{name}: rc {p.returncode}, {wall:.1f} s, "
+          f"{m.get('summary', {}).get('end_reason', p.stderr.strip()[-300:])}", flush=True)
+    return m
+
+
+def history_stats(path, sets):
+    tol = 1e-6
+    maxit = 50
+    for s in sets:
+        if s.startswith("coupling.tolerance="):
+            tol = float(s.split("=")[1])
+        if s.startswith("coupling.max_iterations="):
+            maxit = int(s.split("=")[1])
+    rows = []
+    with open(path) as f:
+        head = f.readline().strip().split(",")
+        for line in f:
+            rows.append([float(x) for x in line.strip().split(",")])
+    if not rows:
+        return {}
+    col = {h: i for i, h in enumerate(head)}
+    out = {"t_last": rows[-1][col["t"]], "rows": len(rows)}
+    it = col.get("iterations")
+    if it is not None:
+        out["unconverged_steps"] = sum(1 for r in rows[1:] if r[it] >= maxit and r[col["residual"]] > tol)
+    for k in ("structure_vn_north", "structure_un_north"):
+        if k in col:
+            out["peak_" + k] = max(abs(r[col[k]]) for r in rows)
+    return out
+
+
+def explicit_variants():
+    avg = sphere_avg()
+    return [
+        ("se_ga", "serial_explicit, gen.-alpha 0.5", SPHERE, ["coupling.scheme=serial_explicit"]),
+        ("se_avg", "serial_explicit, Newmark avg. accel.", avg, ["coupling.scheme=serial_explicit"]),
+        ("seff_ga", "serial_explicit_fluid_first, gen.-alpha 0.5", SPHERE,
+         ["coupling.scheme=serial_explicit_fluid_first"]),
+        ("pe_ga", "parallel_explicit, gen.-alpha 0.5", SPHERE, ["coupling.scheme=parallel_explicit"]),
+    ]
+
+
+def implicit_variants():
+    base = ["coupling.scheme=serial_implicit"]
+    return [
+        ("si_aitken", "serial_implicit, Aitken", SPHERE, base + ["coupling.acceleration=aitken"]),
+        ("si_iqn8", "serial_implicit, IQN-ILS reuse 8", SPHERE,
+         base + ["coupling.acceleration=iqn_ils", "coupling.reuse=8"]),
+        ("si_iqn0", "serial_implicit, IQN-ILS reuse 0", SPHERE,
+         base + ["coupling.acceleration=iqn_ils", "coupling.reuse=0"]),
+    ]
+
+
+def sphere_case(key, scene, extra, ms):
+    sets = COARSE + extra + [f"structure.fe.mass_ratio={ms:g}"]
+    return run(f"sphere_{key}_M{ms:g}", scene, sets)
+
+
+def stable(m):
+    """Ran to the collapse. At the smallest M* some explicit runs 'collapse' within the first steps
+    (the poles meet at t < 1e-3 after the surface blew up): those count as unstable."""
+    s = m.get("summary", {})
+    return m["rc"] == 0 and (s.get("collapse_time") or 0.0) > 1.0
+
+
+def explicit():
+    for key, _, scene, extra in explicit_variants():
+        for ms in MSTARS:
+            sphere_case(key, scene, extra, ms)
+
+
+def bisect(n=3):
+    for key, _, scene, extra in explicit_variants():
+        done = {}
+        for ms in MSTARS:
+            meta = os.path.join(OUT, f"sphere_{key}_M{ms:g}", "meta.json")
+            if os.path.exists(meta):
+                done[ms] = stable(json.load(open(meta)))
+        ok = [m for m, s in done.items() if s]
+        bad = [m for m, s in done.items() if not s]
+        up = 226
+        while not ok and up < 20000:  # unstable at every listed M*: go up by doubling
+            up *= 2
+            if stable(sphere_case(key, scene, extra, up)):
+                ok.append(up)
+            else:
+                bad.append(up)
+        if not ok or not bad:
+            continue
+        hi = min(ok)  # the smallest stable M*
+        lo = max([b for b in bad if b < hi], default=None)  # the largest unstable one below it
+        if lo is None:
+            continue
+        for _ in range(n):
+            mid = round(0.5 * (lo + hi), 1)
+            if mid in (lo, hi):
+                break
+            if stable(sphere_case(key, scene, extra, mid)):
+                hi = mid
+            else:
+                lo = mid
+
+
+def implicit(mstars=None):
+    only = [k for k in os.environ.get("VARIANTS", "").split(",") if k]
+    for key, _, scene, extra in implicit_variants():
+        if only and key not in only:
+            continue
+        for ms in mstars or MSTARS:
+            sphere_case(key, scene, extra, ms)
+
+
+# Shima composite: M* = 1.39 t_r + 0.137
+SHIMA_TR = [0.086, 0.15, 0.25, 0.4, 0.6, 0.8, 1.0, 1.2, 1.43]
+SHIMA_Z0 = [1.14, 1.43, 1.71]
+SHIMA_COARSE = [s for s in os.environ.get("SHIMA_COARSE", "").split(";") if s]
+SHIMA_SCHEME = ["coupling.scheme=serial_implicit", "coupling.acceleration=" +
+                os.environ.get("SHIMA_ACCEL", "iqn_ils")]
+
+
+def mstar_shima(tr):
+    return 1.39 * tr + 0.024 * 5.714
+
+
+def shima(z0s=None, trs=None, integration="full"):
+    for z0 in z0s or SHIMA_Z0:
+        rigid_shima(z0)
+        for tr in trs or SHIMA_TR:
+            sets = SHIMA_COARSE + SHIMA_SCHEME + [f"bubble.z0={z0}", f"structure.fe.layers[0].thickness={tr}"]
+            if integration != "full":
+                sets.append(f"structure.fe.integration={integration}")
+            run(f"shima_{integration}_z{z0}_tr{tr}", SHIMA, sets)
+
+
+def rigid_scene():
+    """rigid_wall.toml with the Shima bubble's gas (vapour, p_v = 0): a scene copy, since --set cannot
+    switch gas.model while the polytropic keys are in the file."""
+    path = os.path.join(OUT, "rigid_wall_vapour.toml")
+    text = open(os.path.join(ROOT, "scenes", "rigid_wall.toml")).read()
+    old = 'model = "polytropic"\np_g0 = 1.5\ngamma = 1.25\n'
+    assert old in text
+    os.makedirs(OUT, exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text.replace(old, 'model = "vapour"\np_v = 0.0\n'))
+    return path
+
+
+def rigid_shima(z0):
+    """The Shima bubble (vapour, from rest at R0 = Rmax, the scene's bubble panels) over a rigid wall
+    (image source)."""
+    bp = [s for s in SHIMA_COARSE if s.startswith("bubble.panels=")] or ["bubble.panels=26"]
+    sets = bp + [f"bubble.z0={z0}", "bubble.r0=1.0", "bubble.start=rest", "time.t_end=1.5"]
+    return run(f"shima_rigid_z{z0}", rigid_scene(), sets)
+
+
+def load(name):
+    meta = os.path.join(OUT, name, "meta.json")
+    return json.load(open(meta)) if os.path.exists(meta) else None
+
+
+def fmt(x, f="{:.5f}"):
+    return "-" if x is None else f.format(x)
+
+
+def outcome(m):
+    s = m.get("summary", {})
+    if m["rc"] == 0 and (s.get("collapse_time") or 0.0) < 1e-2:
+        return f"spurious 'poles met' at t = {s.get('collapse_time'):.2e} (step {s.get('steps')}): blown up"
+    if m["rc"] == 0:
+        return "completed (" + s.get("end_reason", "") + ")"
+    if "summary" in s or s:
+        return f"stopped, exit {m['rc']}: {s.get('end_reason', '')}"
+    return f"failed, exit {m['rc']}: {m['stderr'][-200:]}"
+
+
+def cell(m):
+    s = m.get("summary", {})
+    if stable(m):
+        return f"ok, z_c {s['collapse_height']:.4f}"
+    if m["rc"] == 0:
+        return f"blown up: spurious 'poles met' at step {s.get('steps')} (exit 0)"
+    why = s.get("end_reason", "")
+    kind = "instability" if "coupling instability" in why else ("surface: " + why.split(": ")[-1])
+    return f"{kind} at t = {m.get('t_last', 0.0):.3g} (step {s.get('steps')})"
+
+
+def explicit_matrix():
+    """B as one table: M* rows, scheme columns."""
+    var = explicit_variants()
+    ms_all = sorted({float(n.split("_M")[1]) for n in os.listdir(OUT) for k, *_ in var
+                     if n.startswith(f"sphere_{k}_M")}, reverse=True)
+    lam = float(os.environ.get("LAMBDA226", "0.8091"))
+    print("| M* | lambda | " + " | ".join(v[1] for v in var) + " |")
+    print("|---|---|" + "---|" * len(var))
+    for ms in ms_all:
+        cells = []
+        for key, *_ in var:
+            m = load(f"sphere_{key}_M{ms:g}")
+            cells.append(cell(m) if m else "")
+        print(f"| {ms:g} | {lam * 226 / ms:.3f} | " + " | ".join(cells) + " |")
+
+
+def tables():
+    explicit_matrix()
+    print("## B explicit\n")
+    print("| scheme | M* | outcome | steps | z_c | t_c | wall s |")
+    print("|---|---|---|---|---|---|---|")
+    for key, label, _, _ in explicit_variants():
+        ms_all = sorted({float(n.split("_M")[1]) for n in os.listdir(OUT) if n.startswith(f"sphere_{key}_M")},
+                        reverse=True)
+        for ms in ms_all:
+            m = load(f"sphere_{key}_M{ms:g}")
+            if not m:
+                continue
+            s = m.get("summary", {})
+            print(f"| {label} | {ms:g} | {outcome(m)} | {s.get('steps', '-')} | "
+                  f"{fmt(s.get('collapse_height')) if m['rc'] == 0 else '-'} | "
+                  f"{fmt(s.get('collapse_time')) if m['rc'] == 0 else '-'} | {m['wall']:.1f} |")
+    print("\n## C implicit\n")
+    print("| scheme | M* | outcome | it/step mean / max | unconverged steps | z_c | t_c | peak vn / un north | wall s |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for key, label, _, _ in implicit_variants():
+        ms_all = sorted({float(n.split("_M")[1]) for n in os.listdir(OUT) if n.startswith(f"sphere_{key}_M")},
+                        reverse=True)
+        for ms in ms_all:
+            m = load(f"sphere_{key}_M{ms:g}")
+            if not m:
+                continue
+            s = m.get("summary", {})
+            print(f"| {label} | {ms:g} | {outcome(m)} | {fmt(s.get('mean_iterations_per_step'), '{:.2f}')} / "
+                  f"{s.get('max_iterations_per_step', '-')} | {m.get('unconverged_steps', '-')} | "
+                  f"{fmt(s.get('collapse_height'))}{' (proj.)' if s.get('collapse_projected') else ''} | "
+                  f"{fmt(s.get('collapse_time'))} | {fmt(s.get('structure_peak_vn_north'), '{:.4f}')} / "
+                  f"{fmt(s.get('structure_peak_un_north'), '{:.4f}')} | {m['wall']:.1f} |")
+    print("\n## D shima\n")
+    print("| integration | Z0 | t_r | M* | outcome | z_c | t_c | it/step mean / max | unconv. | peak vn / un axis | wall s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    names = sorted(n for n in os.listdir(OUT) if n.startswith("shima_"))
+    for n in names:
+        m = load(n)
+        if not m:
+            continue
+        s = m.get("summary", {})
+        parts = n.split("_")
+        if parts[1] == "rigid":
+            z0 = parts[2][1:]
+            print(f"| rigid wall | {z0} | - | inf | {outcome(m)} | {fmt(s.get('collapse_height'))} | "
+                  f"{fmt(s.get('collapse_time'))} | - | - | - | {m['wall']:.1f} |")
+            continue
+        integ, z0, tr = parts[1], parts[2][1:], float(parts[3][2:])
+        print(f"| {integ} | {z0} | {tr:g} | {mstar_shima(tr):.3f} | {outcome(m)} | "
+              f"{fmt(s.get('collapse_height'))}{' (proj.)' if s.get('collapse_projected') else ''} | "
+              f"{fmt(s.get('collapse_time'))} | {fmt(s.get('mean_iterations_per_step'), '{:.2f}')} / "
+              f"{s.get('max_iterations_per_step', '-')} | {m.get('unconverged_steps', '-')} | "
+              f"{fmt(s.get('structure_peak_vn_north'), '{:.4f}')} / {fmt(s.get('structure_peak_un_north'), '{:.4f}')} | "
+              f"{m['wall']:.1f} |")
+
+
+if __name__ == "__main__":
+    what = sys.argv[1] if len(sys.argv) > 1 else "tables"
+    if what == "explicit":
+        explicit()
+    elif what == "bisect":
+        bisect()
+    elif what == "implicit":
+        implicit([float(x) for x in sys.argv[2].split(",")] if len(sys.argv) > 2 else None)
+    elif what == "shima":
+        z0s = [float(x) for x in sys.argv[2].split(",")] if len(sys.argv) > 2 and sys.argv[2] else None
+        trs = [float(x) for x in sys.argv[3].split(",")] if len(sys.argv) > 3 and sys.argv[3] else None
+        integ = sys.argv[4] if len(sys.argv) > 4 else "full"
+        shima(z0s, trs, integ)
+    elif what == "rigid":
+        for z0 in SHIMA_Z0:
+            rigid_shima(z0)
+    elif what == "matrix":
+        explicit_matrix()
+    else:
+        tables()
