@@ -226,6 +226,22 @@ def rigid_shima(z0):
     return run(f"shima_rigid_z{z0}", rigid_scene(), sets)
 
 
+def pole_gap(name):
+    """z_north - z_south at the last valid state (how far the projection of z_c reaches)."""
+    path = os.path.join(OUT, name, "history.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        head = f.readline().strip().split(",")
+        last = None
+        for line in f:
+            last = line
+    if last is None:
+        return None
+    v = [float(x) for x in last.strip().split(",")]
+    return v[head.index("z_north")] - v[head.index("z_south")]
+
+
 def load(name):
     meta = os.path.join(OUT, name, "meta.json")
     return json.load(open(meta)) if os.path.exists(meta) else None
@@ -241,8 +257,11 @@ def outcome(m):
         return f"spurious 'poles met' at t = {s.get('collapse_time'):.2e} (step {s.get('steps')}): blown up"
     if m["rc"] == 0:
         return "completed (" + s.get("end_reason", "") + ")"
-    if "summary" in s or s:
-        return f"stopped, exit {m['rc']}: {s.get('end_reason', '')}"
+    why = s.get("end_reason", "")
+    if "bubble surface invalid" in why:
+        return f"exit {m['rc']}: {why.split(': ')[-1]} at t = {m.get('t_last', 0.0):.4f}"
+    if s:
+        return f"stopped, exit {m['rc']}: {why}"
     return f"failed, exit {m['rc']}: {m['stderr'][-200:]}"
 
 
@@ -290,8 +309,8 @@ def tables():
                   f"{fmt(s.get('collapse_height')) if m['rc'] == 0 else '-'} | "
                   f"{fmt(s.get('collapse_time')) if m['rc'] == 0 else '-'} | {m['wall']:.1f} |")
     print("\n## C implicit\n")
-    print("| scheme | M* | outcome | it/step mean / max | unconverged steps | z_c | t_c | peak vn / un north | wall s |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| scheme | M* | outcome | it/step mean / max | unconverged steps | z_c | last pole gap | t_c | peak vn / un north | wall s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for key, label, _, _ in implicit_variants():
         ms_all = sorted({float(n.split("_M")[1]) for n in os.listdir(OUT) if n.startswith(f"sphere_{key}_M")},
                         reverse=True)
@@ -303,11 +322,12 @@ def tables():
             print(f"| {label} | {ms:g} | {outcome(m)} | {fmt(s.get('mean_iterations_per_step'), '{:.2f}')} / "
                   f"{s.get('max_iterations_per_step', '-')} | {m.get('unconverged_steps', '-')} | "
                   f"{fmt(s.get('collapse_height'))}{' (proj.)' if s.get('collapse_projected') else ''} | "
+                  f"{fmt(pole_gap(f'sphere_{key}_M{ms:g}'), '{:.3f}') if s.get('collapse_projected') else '-'} | "
                   f"{fmt(s.get('collapse_time'))} | {fmt(s.get('structure_peak_vn_north'), '{:.4f}')} / "
                   f"{fmt(s.get('structure_peak_un_north'), '{:.4f}')} | {m['wall']:.1f} |")
     print("\n## D shima\n")
-    print("| integration | Z0 | t_r | M* | outcome | z_c | t_c | it/step mean / max | unconv. | peak vn / un axis | wall s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| integration | Z0 | t_r | M* | outcome | z_c | last pole gap | t_c | it/step mean / max | unconv. | peak vn / un axis | wall s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     names = sorted(n for n in os.listdir(OUT) if n.startswith("shima_"))
     for n in names:
         m = load(n)
@@ -318,11 +338,13 @@ def tables():
         if parts[1] == "rigid":
             z0 = parts[2][1:]
             print(f"| rigid wall | {z0} | - | inf | {outcome(m)} | {fmt(s.get('collapse_height'))} | "
+                  f"{fmt(pole_gap(n), '{:.3f}')} | "
                   f"{fmt(s.get('collapse_time'))} | - | - | - | {m['wall']:.1f} |")
             continue
         integ, z0, tr = parts[1], parts[2][1:], float(parts[3][2:])
         print(f"| {integ} | {z0} | {tr:g} | {mstar_shima(tr):.3f} | {outcome(m)} | "
               f"{fmt(s.get('collapse_height'))}{' (proj.)' if s.get('collapse_projected') else ''} | "
+              f"{fmt(pole_gap(n), '{:.3f}')} | "
               f"{fmt(s.get('collapse_time'))} | {fmt(s.get('mean_iterations_per_step'), '{:.2f}')} / "
               f"{s.get('max_iterations_per_step', '-')} | {m.get('unconverged_steps', '-')} | "
               f"{fmt(s.get('structure_peak_vn_north'), '{:.4f}')} / {fmt(s.get('structure_peak_un_north'), '{:.4f}')} | "

@@ -48,12 +48,12 @@ def explicit_limit():
 
 
 def implicit_plot():
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = plt.subplots(figsize=(10.5, 4.8))
     for key, label, _, _ in sc.implicit_variants():
         pts = []
         for n, m in metas(f"sphere_{key}_M"):
             s = m.get("summary")
-            if not s or m["rc"] != 0:
+            if not s or m.get("t_last", 0.0) < 1.0:  # ran to (or just before) the collapse
                 continue
             pts.append((float(n.split("_M")[1]), s["mean_iterations_per_step"], s["max_iterations_per_step"]))
         pts.sort()
@@ -67,11 +67,12 @@ def implicit_plot():
         ax.axvline(hi, color=f"C{i + 3}", ls=":", lw=1.5, label=f"explicit limit: {label} ({lo:g} < M* <= {hi:g})")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    ax.set_xlim(1.5, 800)
     ax.set_xlabel("M*")
     ax.set_ylabel("coupling iterations per step")
     ax.set_title("compliant_sphere, serial_implicit (coarse: 20 bubble / 30 shell panels, 30 x 1 el.)",
                  fontsize=9)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(IMG, "implicit_iterations.png"), dpi=120)
