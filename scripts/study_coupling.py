@@ -292,6 +292,26 @@ def explicit_matrix():
         print(f"| {ms:g} | {lam * 226 / ms:.3f} | " + " | ".join(cells) + " |")
 
 
+def bbar_table(z0=1.43):
+    """Full integration against B-bar along one standoff."""
+    print("| t_r | M* | z_c full | z_c B-bar | difference | t_c full / B-bar | peak vn axis full / B-bar | "
+          "peak un axis full / B-bar |")
+    print("|---|---|---|---|---|---|---|---|")
+    for tr in SHIMA_TR:
+        f, b = load(f"shima_full_z{z0}_tr{tr}"), load(f"shima_bbar_z{z0}_tr{tr}")
+        if not f or not b:
+            continue
+        sf, sb = f.get("summary", {}), b.get("summary", {})
+        zf, zb = sf.get("collapse_height"), sb.get("collapse_height")
+        pf = "*" if sf.get("collapse_projected") else ""
+        pb = "*" if sb.get("collapse_projected") else ""
+        d = f"{zb - zf:+.5f}" if zf is not None and zb is not None else "-"
+        print(f"| {tr:g} | {mstar_shima(tr):.3f} | {fmt(zf)}{pf} | {fmt(zb)}{pb} | {d} | "
+              f"{fmt(sf.get('collapse_time'))} / {fmt(sb.get('collapse_time'))} | "
+              f"{fmt(sf.get('structure_peak_vn_north'), '{:.4f}')} / {fmt(sb.get('structure_peak_vn_north'), '{:.4f}')} | "
+              f"{fmt(sf.get('structure_peak_un_north'), '{:.4f}')} / {fmt(sb.get('structure_peak_un_north'), '{:.4f}')} |")
+
+
 def tables():
     explicit_matrix()
     print("## B explicit\n")
@@ -367,6 +387,8 @@ if __name__ == "__main__":
     elif what == "rigid":
         for z0 in SHIMA_Z0:
             rigid_shima(z0)
+    elif what == "bbar_table":
+        bbar_table()
     elif what == "matrix":
         explicit_matrix()
     else:

@@ -4,6 +4,8 @@
     OUT=out/study python scripts/study_plots.py     # needs matplotlib (a venv of your own)
 
 Writes docs/img/implicit_iterations.png (C) and docs/img/shima_zc.png, docs/img/shima_bbar.png (D).
+The explicit limits marked in the first are read from the explicit runs (smallest M* that ran to the
+collapse, see study_coupling.stable).
 """
 import json
 import os
@@ -118,9 +120,36 @@ def shima_plot(integ="full", fname="shima_zc.png", extra=None):
     fig.savefig(os.path.join(IMG, fname), dpi=120)
 
 
+def bbar_plot(z0=1.43):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    for integ, mk in (("full", "o-"), ("bbar", "s--")):
+        pts = []
+        for tr in sc.SHIMA_TR:
+            m = sc.load(f"shima_{integ}_z{z0}_tr{tr}")
+            s = (m or {}).get("summary")
+            if s and s.get("collapse_height") is not None:
+                pts.append((sc.mstar_shima(tr), s["collapse_height"], s["structure_peak_vn_north"],
+                            s["structure_peak_un_north"]))
+        if not pts:
+            continue
+        x = [p[0] for p in pts]
+        a1.plot(x, [p[1] for p in pts], mk, label=f"z_c, {integ}")
+        a2.plot(x, [p[2] for p in pts], mk, color="C2", label=f"peak |vn| axis, {integ}")
+        a2.plot(x, [p[3] for p in pts], mk, color="C3", label=f"peak |un - preload| axis, {integ}")
+    for a in (a1, a2):
+        a.set_xlabel("M*")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=7)
+    a1.set_ylabel("z_c / Rmax")
+    a2.set_ylabel("wall response on the axis")
+    fig.suptitle(f"shima_composite, Z0 = {z0}: full 2x2 integration against B-bar", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(IMG, "shima_bbar.png"), dpi=120)
+
+
 if __name__ == "__main__":
     os.makedirs(IMG, exist_ok=True)
     implicit_plot()
     shima_plot()
-    shima_plot("full", "shima_bbar.png", extra="bbar")
+    bbar_plot()
     print(json.dumps(explicit_limit(), indent=1))
