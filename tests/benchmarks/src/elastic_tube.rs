@@ -559,7 +559,7 @@ pub fn monolithic_step(
     Ok((s, a))
 }
 
-/// A run: entry k is the state at t[k] (k = 0 is the initial state).
+/// A run: entry k is the state at `t[k]` (k = 0 is the initial state).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct TubeHistory {
     pub t: Vec<f64>,
