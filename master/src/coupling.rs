@@ -379,7 +379,8 @@ pub fn run(
     let mut pair = BubblePair::new(sys);
     let mut engine = Engine::new(scheme, pair.nx(), pair.ny());
     engine.start(&mut pair)?;
-    let (mut work_f, mut work_s, mut work_scale) = (0.0, 0.0, 0.0);
+    // The largest net interface work so far (either side's view): the scale of the energy check.
+    let (mut work_f, mut work_s, mut work_peak) = (0.0, 0.0, 0.0f64);
     let mut t = 0.0;
     let mut last = initial.clone();
     let mut steps = 0u64;
@@ -456,7 +457,7 @@ pub fn run(
         if coupled {
             work_f += h * pair.power_fluid;
             work_s += h * pair.power_structure;
-            work_scale += h * pair.power_fluid.abs().max(pair.power_structure.abs());
+            work_peak = work_peak.max(work_f.abs()).max(work_s.abs());
         }
         let sys = &mut *pair.sys;
         let mut row = record(sys, t, h, stats.iterations)?;
@@ -475,17 +476,20 @@ pub fn run(
         };
         last = row.clone();
         rows.push(row);
-        if collapsed {
-            break EndReason::Collapsed;
-        }
-        // Energy check: the two sides' work may differ by the step error, not by more than the
-        // work exchanged.
-        if (work_f - work_s).abs() > 0.5 * work_scale + work_floor {
+        // Energy check (before the collapse test: a blow-up can end in a spurious "poles met"):
+        // the two sides' views of the interface work may differ by the step error, not by half
+        // the largest net work exchanged so far. A diverging explicit scheme pumps energy in
+        // with alternating pressures, so its difference grows faster than the net work (a
+        // scale of the work's absolute increments would grow with the blow-up itself).
+        if (work_f - work_s).abs() > 0.5 * work_peak + work_floor {
             break EndReason::Unstable {
                 at: t,
                 work_fluid: work_f,
                 work_structure: work_s,
             };
+        }
+        if collapsed {
+            break EndReason::Collapsed;
         }
     };
     profiles.push(profile(pair.sys, t)?);

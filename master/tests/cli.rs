@@ -362,32 +362,44 @@ fn non_matching_interface_meshes_are_mapped() {
 #[test]
 fn an_unstable_explicit_run_stops_with_the_instability_message() {
     // M* = 92 is below the explicit scheme's limit here: the energy check stops the run early,
-    // with exit status 3, the message, the partial history and no NaN.
-    let out = tmp("unstable");
-    let o = cosim(&[
-        "run",
-        "scenes/compliant_sphere.toml",
-        "--in-process",
-        "--no-plots",
-        "--out",
-        out.to_str().unwrap(),
-        "--set",
-        "structure.fe.mass_ratio=92",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(3), "{err}");
-    assert!(err.contains("coupling instability"), "{err}");
-    let h = std::fs::read_to_string(out.join("history.csv")).unwrap();
-    assert!(h.lines().count() > 3);
-    assert!(
-        !h.contains("NaN") && !h.contains("inf"),
-        "no NaN in the history"
-    );
-    let s = std::fs::read_to_string(out.join("summary.json")).unwrap();
-    assert!(
-        s.contains("coupling instability") && !s.contains("NaN"),
-        "{s}"
-    );
+    // with exit status 3, the message, the partial history and no NaN. At M* = 5 the explicit
+    // run blows up within two steps into a spurious "poles met" unless the check comes first.
+    for m in ["92", "5"] {
+        let out = tmp(&format!("unstable-{m}"));
+        let o = cosim(&[
+            "run",
+            "scenes/compliant_sphere.toml",
+            "--in-process",
+            "--no-plots",
+            "--out",
+            out.to_str().unwrap(),
+            "--set",
+            &format!("structure.fe.mass_ratio={m}"),
+            "--set",
+            "bubble.panels=20",
+        ]);
+        check_unstable(&o, &out);
+    }
+}
+
+fn check_unstable(o: &std::process::Output, out: &Path) {
+    {
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(3), "{err}");
+        assert!(err.contains("coupling instability"), "{err}");
+        let h = std::fs::read_to_string(out.join("history.csv")).unwrap();
+        assert!(h.lines().count() >= 3, "the partial history is kept");
+        assert!(
+            !h.contains("NaN") && !h.contains("inf"),
+            "no NaN in the history"
+        );
+        let s = std::fs::read_to_string(out.join("summary.json")).unwrap();
+        assert!(
+            s.contains("coupling instability") && !s.contains("NaN"),
+            "{s}"
+        );
+        assert!(s.contains("\"poles_met\": false"), "{s}");
+    }
 }
 
 #[test]
