@@ -480,8 +480,11 @@ pub fn run(
         // the two sides' views of the interface work may differ by the step error, not by half
         // the largest net work exchanged so far. A diverging explicit scheme pumps energy in
         // with alternating pressures, so its difference grows faster than the net work (a
-        // scale of the work's absolute increments would grow with the blow-up itself).
-        if (work_f - work_s).abs() > 0.5 * work_peak + work_floor {
+        // scale of the work's absolute increments would grow with the blow-up itself). From the
+        // third step: in the first, a lagged input is the start value (the fluid of the Jacobi
+        // scheme sees the structure at rest while it starts to move), a one-step mismatch that
+        // the growing net work then dilutes.
+        if steps >= 3 && (work_f - work_s).abs() > 0.5 * work_peak + work_floor {
             break EndReason::Unstable {
                 at: t,
                 work_fluid: work_f,
