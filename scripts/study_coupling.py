@@ -121,6 +121,8 @@ def implicit_variants():
          base + ["coupling.acceleration=iqn_ils", "coupling.reuse=8"]),
         ("si_iqn0", "serial_implicit, IQN-ILS reuse 0", SPHERE,
          base + ["coupling.acceleration=iqn_ils", "coupling.reuse=0"]),
+        ("pi_iqn8", "parallel_implicit, IQN-ILS reuse 8", SPHERE,
+         ["coupling.scheme=parallel_implicit", "coupling.acceleration=iqn_ils", "coupling.reuse=8"]),
     ]
 
 
