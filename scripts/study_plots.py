@@ -69,7 +69,7 @@ def implicit_plot():
         ax.axvline(hi, color=f"C{i + 3}", ls=":", lw=1.5, label=f"explicit limit: {label} ({lo:g} < M* <= {hi:g})")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlim(1.5, 1100)
+    ax.set_xlim(0.4, 1100)
     ax.set_xlabel("M*")
     ax.set_ylabel("coupling iterations per step")
     ax.set_title("compliant_sphere, implicit schemes (coarse: 20 bubble / 30 shell panels, 30 x 1 el.)",
