@@ -24,7 +24,7 @@
 //! bubble's diagnostics, profiles and end conditions.
 
 use crate::mapping::ArcLengthMap;
-use crate::participant::{Participant, ParticipantError, SavedState, StepResult};
+use crate::participant::{save_into, Participant, ParticipantError, SavedState, StepResult};
 use crate::scheme::{deliver, Coupled, Engine, Input, Outcome, Scheme, Side};
 use crate::system::System;
 
@@ -245,19 +245,6 @@ impl<'s> BubblePair<'s> {
             structure_state: None,
             power_fluid: 0.0,
             power_structure: 0.0,
-        }
-    }
-}
-
-fn save_into(
-    p: &mut dyn Participant,
-    slot: &mut Option<SavedState>,
-) -> Result<(), ParticipantError> {
-    match *slot {
-        Some(s) => p.update_state(s),
-        None => {
-            *slot = Some(p.save_state()?);
-            Ok(())
         }
     }
 }

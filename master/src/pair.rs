@@ -26,7 +26,7 @@
 //! acceleration = "iqn_ils"
 //! ```
 
-use crate::participant::{real_vrs, Participant, ParticipantError, StepResult};
+use crate::participant::{real_vrs, save_into, Participant, ParticipantError, StepResult};
 use crate::scheme::{deliver, Coupled, Engine, Input, Outcome, Scheme, Side};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -121,23 +121,11 @@ impl PairConfig {
         if !(self.time.t_end > 0.0 && self.time.t_end.is_finite()) {
             return Err(format!("time.t_end = {}: must be > 0", self.time.t_end));
         }
-        let c = &self.coupling;
-        if c.acceleration_in_effect() != scene::Acceleration::None && !c.scheme.is_implicit() {
-            return Err("coupling.acceleration: needs an implicit scheme".into());
+        // The same `[coupling]` checks as a scene's.
+        match scene::coupling_problem(&self.coupling) {
+            Some((_, message)) => Err(message),
+            None => Ok(()),
         }
-        if !(c.relaxation > 0.0 && c.relaxation <= 1.0) {
-            return Err(format!(
-                "coupling.relaxation = {}: must lie in (0, 1]",
-                c.relaxation
-            ));
-        }
-        if c.extrapolation > 1 || c.interpolation.is_some_and(|i| i > 1) {
-            return Err("coupling.extrapolation / interpolation: must be 0 or 1".into());
-        }
-        if c.max_iterations < c.min_iterations.max(1) {
-            return Err("coupling.max_iterations: must be >= min_iterations >= 1".into());
-        }
-        Ok(())
     }
 }
 
@@ -213,16 +201,6 @@ fn step(m: &mut Member, t: f64, h: f64, u: Input<'_>) -> Result<StepResult, Part
     m.p.do_step(t, h)
 }
 
-fn save(m: &mut Member) -> Result<(), ParticipantError> {
-    match m.state {
-        Some(s) => m.p.update_state(s),
-        None => {
-            m.state = Some(m.p.save_state()?);
-            Ok(())
-        }
-    }
-}
-
 impl Coupled for Pair {
     fn nx(&self) -> usize {
         self.a.in_vr.len()
@@ -246,8 +224,8 @@ impl Coupled for Pair {
         step(&mut self.b, t, h, y)
     }
     fn save(&mut self) -> Result<(), ParticipantError> {
-        save(&mut self.a)?;
-        save(&mut self.b)
+        save_into(self.a.p.as_mut(), &mut self.a.state)?;
+        save_into(self.b.p.as_mut(), &mut self.b.state)
     }
     fn restore(&mut self) -> Result<(), ParticipantError> {
         for m in [&mut self.a, &mut self.b] {

@@ -64,6 +64,21 @@ pub trait Participant {
     fn terminate(&mut self) -> Result<(), ParticipantError>;
 }
 
+/// Save a participant's state into `slot`: a new snapshot the first time, overwriting it after
+/// (the implicit schemes save at every t_i; FMUs allocate a state only once).
+pub fn save_into(
+    p: &mut dyn Participant,
+    slot: &mut Option<SavedState>,
+) -> Result<(), ParticipantError> {
+    match *slot {
+        Some(s) => p.update_state(s),
+        None => {
+            *slot = Some(p.save_state()?);
+            Ok(())
+        }
+    }
+}
+
 /// Look up every name of a list of Real variables.
 pub fn real_vrs(p: &dyn Participant, names: &[String]) -> Result<Vec<u32>, ParticipantError> {
     names

@@ -53,6 +53,7 @@ mod overrides;
 mod schema;
 mod summary;
 mod validate;
+pub use validate::coupling_problem;
 
 use std::path::Path;
 

@@ -3,7 +3,8 @@
 
 use crate::error::num;
 use crate::{
-    Acceleration, Boundary, Ctx, Fe, Gas, Scene, SceneError, Start, StructureModel, WallModel,
+    Acceleration, Boundary, Coupling, Ctx, Fe, Gas, Scene, SceneError, Start, StructureModel,
+    WallModel,
 };
 
 type R = Result<(), SceneError>;
@@ -454,9 +455,17 @@ fn numerics(s: &Scene, ctx: &Ctx<'_>) -> R {
 }
 
 fn coupling(s: &Scene, ctx: &Ctx<'_>) -> R {
-    let c = &s.coupling;
+    match coupling_problem(&s.coupling) {
+        Some((key, message)) => Err(ctx.invalid(key, message)),
+        None => Ok(()),
+    }
+}
+
+/// The first invalid value of a `[coupling]` table, as (key path, message), or none. Shared by
+/// scenes and by the pair files of `bubble-cosim couple`, which take the same table.
+pub fn coupling_problem(c: &Coupling) -> Option<(&'static str, String)> {
     if c.acceleration_in_effect() != Acceleration::None && !c.scheme.is_implicit() {
-        return Err(ctx.invalid(
+        return Some((
             "coupling.acceleration",
             format!(
                 "coupling.acceleration = \"{}\": needs an implicit scheme (coupling.scheme = \"serial_implicit\" \
@@ -466,7 +475,7 @@ fn coupling(s: &Scene, ctx: &Ctx<'_>) -> R {
         ));
     }
     if !(c.relaxation > 0.0 && c.relaxation <= 1.0) {
-        return Err(ctx.invalid(
+        return Some((
             "coupling.relaxation",
             format!(
                 "coupling.relaxation = {}: must lie in (0, 1]",
@@ -474,10 +483,23 @@ fn coupling(s: &Scene, ctx: &Ctx<'_>) -> R {
             ),
         ));
     }
-    positive(ctx, "coupling.tolerance", c.tolerance)?;
-    at_least(ctx, "coupling.min_iterations", c.min_iterations.into(), 1)?;
+    if !(c.tolerance.is_finite() && c.tolerance > 0.0) {
+        return Some((
+            "coupling.tolerance",
+            format!("coupling.tolerance = {}: must be > 0", num(c.tolerance)),
+        ));
+    }
+    if c.min_iterations < 1 {
+        return Some((
+            "coupling.min_iterations",
+            format!(
+                "coupling.min_iterations = {}: must be >= 1",
+                c.min_iterations
+            ),
+        ));
+    }
     if c.max_iterations < c.min_iterations {
-        return Err(ctx.invalid(
+        return Some((
             "coupling.max_iterations",
             format!(
                 "coupling.max_iterations = {}: must be >= coupling.min_iterations = {}",
@@ -485,9 +507,14 @@ fn coupling(s: &Scene, ctx: &Ctx<'_>) -> R {
             ),
         ));
     }
-    non_negative(ctx, "coupling.filter", c.filter)?;
+    if !(c.filter.is_finite() && c.filter >= 0.0) {
+        return Some((
+            "coupling.filter",
+            format!("coupling.filter = {}: must be >= 0", num(c.filter)),
+        ));
+    }
     if c.extrapolation > 1 {
-        return Err(ctx.invalid(
+        return Some((
             "coupling.extrapolation",
             format!(
                 "coupling.extrapolation = {}: must be 0 or 1",
@@ -496,12 +523,12 @@ fn coupling(s: &Scene, ctx: &Ctx<'_>) -> R {
         ));
     }
     if let Some(i) = c.interpolation.filter(|&i| i > 1) {
-        return Err(ctx.invalid(
+        return Some((
             "coupling.interpolation",
             format!("coupling.interpolation = {i}: must be 0 or 1"),
         ));
     }
-    Ok(())
+    None
 }
 
 fn output(s: &Scene, ctx: &Ctx<'_>) -> R {
