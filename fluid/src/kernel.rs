@@ -18,9 +18,22 @@
 //! `D = (K - E)/m` (derivation: `r_p J3 = (A I3 - I1)/(2 r_q)`, `A - 2 r_q^2 = b + 2 r_q (r_p - r_q)`,
 //! `K - E = m D`). This form has no cancellation as `q -> p` (where `I3 ~ 1/b`) and no division
 //! by `r_p r_q` on the axis.
+//!
+//! Panel integrals ([`PanelQuadrature`]) choose their rule by the distance `d` from the field
+//! point to the panel (length `L`):
+//! - regular (`d > far_ratio L`): one Gauss-Legendre rule whose order falls with `d / L` so that
+//!   `(4 d / L)^(-2 n)`, the convergence factor of an `n`-point rule for an integrand analytic
+//!   at distance `d`, stays below `far_tol`;
+//! - near-singular: geometric grading toward the closest point, `n_near` points per piece;
+//! - singular (the field point is a node of the panel): `K = A_K + L B_K` with
+//!   `L = ln(1/m1) = ln(a / (s L)^2) + 2 ln(1/s)` (`s` the distance from the node in panel
+//!   lengths), so every kernel is `f(s) = [f(s) - ln(1/s) f_log(s)] + ln(1/s) f_log(s)` with both
+//!   brackets smooth: Gauss-Legendre for the first, the Gauss rule of weight `ln(1/s)` for the
+//!   second (the log-singular quadrature of PHYSICS.md section 3). A pole node (`r_p = 0`) has
+//!   no singularity (`m = 0`) and takes the plain rule.
 
-use crate::elliptic::ellip_ked_m1;
-use crate::quadrature::GaussLegendre;
+use crate::elliptic::{ellip_ked_m1, KeSplit};
+use crate::quadrature::{GaussLegendre, GaussLog};
 
 /// Ring integrals of `G` and of `grad_q G` at one source ring.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,18 +69,38 @@ pub fn ring(rp: f64, zp: f64, rq: f64, zq: f64) -> RingValues {
 /// `(I1, I3, C)` with `C = 8 r_p D(m) / a^{3/2}`, from `rp`, `rq` and the differences
 /// `dr = rp - rq`, `dz = zp - zq` (passed separately so that callers can form them without
 /// cancellation). Then `int dG/dn = I3 (p - q).n - n_r C` with `(p - q).n` the in-plane offset.
-#[inline]
+#[inline(always)]
 pub fn ring_parts(rp: f64, rq: f64, dr: f64, dz: f64) -> (f64, f64, f64) {
     let sp = rp + rq;
     let a = sp * sp + dz * dz;
     let b = dr * dr + dz * dz;
-    let m = 4.0 * rp * rq / a;
-    let m1 = b / a;
-    let sa = a.sqrt();
+    let inv_a = 1.0 / a;
+    let m = 4.0 * rp * rq * inv_a;
+    let m1 = b * inv_a;
+    let inv_sa = a.sqrt() * inv_a;
     let (k, e, dd) = ellip_ked_m1(m, m1);
-    let i1 = 4.0 * k / sa;
-    let i3 = 4.0 * e / (b * sa);
-    (i1, i3, 8.0 * rp * dd / (a * sa))
+    let i1 = 4.0 * k * inv_sa;
+    let i3 = 4.0 * e * inv_sa / b;
+    (i1, i3, 8.0 * rp * dd * inv_a * inv_sa)
+}
+
+/// The coefficients of `ln(1/s)` in `r_q I1` and in `-n_r r_q C` at a source ring a distance
+/// `s` (in units of the straight interval from the singular node) along a panel from the field
+/// point: `(8 r_q B_K / sqrt(a), -4 n_r (B_K - B_E) / sqrt(a))`. Derivation: `L = ln(a / b)`,
+/// `b = (s l)^2`, so `L` carries `2 ln(1/s)`; `I1 = 4 K / sqrt(a)`, `r_q C = 2 (K - E) / sqrt(a)`.
+#[inline(always)]
+fn log_coefficients(rp: f64, rq: f64, dz: f64, nr: f64) -> (f64, f64) {
+    let sp = rp + rq;
+    let a = sp * sp + dz * dz;
+    let dr = rp - rq;
+    let m1 = (dr * dr + dz * dz) / a;
+    let split = KeSplit::new(m1);
+    let inv_sa = 1.0 / a.sqrt();
+    let bk = split.bk();
+    (
+        8.0 * rq * bk * inv_sa,
+        -4.0 * nr * (bk - split.be()) * inv_sa,
+    )
 }
 
 /// Integrals of one straight panel against linear shape functions (report Eq. 16):
@@ -75,40 +108,127 @@ pub fn ring_parts(rp: f64, rq: f64, dr: f64, dz: f64) -> (f64, f64, f64) {
 /// second (`l / L`), each including the Jacobian `r(l)` and the full ring integral.
 pub type PanelCoefficients = [f64; 4];
 
+/// A straight panel's geometry, computed once per assembly and shared by all field points.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Panel {
+    /// First node `(r, z)`.
+    pub a: (f64, f64),
+    /// `r_b - r_a`.
+    pub dr: f64,
+    /// `z_b - z_a`.
+    pub dz: f64,
+    /// Length.
+    pub len: f64,
+    /// `1 / len^2`.
+    pub inv_l2: f64,
+    /// Unit normal `(dz, -dr) / len` (out of the fluid for a chain ordered north to south).
+    pub nr: f64,
+    /// See `nr`.
+    pub nz: f64,
+}
+
+impl Panel {
+    /// The panel from `pa` to `pb`.
+    #[inline]
+    pub fn new(pa: (f64, f64), pb: (f64, f64)) -> Self {
+        let dr = pb.0 - pa.0;
+        let dz = pb.1 - pa.1;
+        let l2 = dr * dr + dz * dz;
+        let len = l2.sqrt();
+        Panel {
+            a: pa,
+            dr,
+            dz,
+            len,
+            inv_l2: 1.0 / l2,
+            nr: dz / len,
+            nz: -dr / len,
+        }
+    }
+}
+
+/// `C` of the regular rules' error model `(C d / L)^(-2 n)`. The ideal is 4 (a Bernstein
+/// ellipse through the field point); measured against the adaptive reference the error falls
+/// more slowly (large panels near the axis, where the ring kernel varies on the scale of `r`),
+/// and 1 keeps the worst measured case within `far_tol` (test `far_tiers_meet_tolerance`).
+const FAR_RATE: f64 = 1.0;
+
+/// The highest regular order; it serves the whole zone from `far_ratio` out to its own tier.
+const MAX_FAR_ORDER: usize = 8;
+
+/// One tier of the regular rules: beyond `ratio2 = (d / L)^2`, use `rule`.
+#[derive(Debug, Clone)]
+struct FarTier {
+    ratio2: f64,
+    rule: GaussLegendre,
+}
+
 /// Quadrature policy for panel integrals.
 #[derive(Debug, Clone)]
 pub struct PanelQuadrature {
-    very_far: GaussLegendre,
-    far: GaussLegendre,
+    far: Vec<FarTier>,
     near: GaussLegendre,
-    /// A field point farther than `far_ratio * L` from the panel uses one `far` rule.
+    log: GaussLog,
+    /// A field point farther than `far_ratio * L` from the panel uses one regular rule.
     pub far_ratio: f64,
+    /// Target of the regular rules' convergence factor `(4 d / L)^(-2 n)`.
+    pub far_tol: f64,
     /// Smallest graded sub-interval (fraction of the panel) next to a near-singular point; a
     /// field point closer than `h_min * L` counts as on the panel.
     pub h_min: f64,
-    /// Innermost interval at a singular end point, integrated with the `u^6` substitution.
-    pub h_sing: f64,
 }
 
 impl Default for PanelQuadrature {
+    /// `far_tol = 1e-10`, 8 points per near piece, the near zone within 2 panel lengths.
     fn default() -> Self {
-        Self::new(8, 8, 2.0)
+        Self::new(1e-10, 8, 2.0)
     }
 }
 
 impl PanelQuadrature {
-    /// `n_far` points on regular panels (half of them beyond `3 far_ratio` panel lengths),
-    /// `n_near` points on each graded sub-interval of near and singular panels, which are those
-    /// within `far_ratio` panel lengths of the field point.
-    pub fn new(n_far: usize, n_near: usize, far_ratio: f64) -> Self {
-        PanelQuadrature {
-            very_far: GaussLegendre::new(n_far.div_ceil(2)),
-            far: GaussLegendre::new(n_far),
-            near: GaussLegendre::new(n_near),
-            far_ratio,
-            h_min: 2f64.powi(-38),
-            h_sing: 2f64.powi(-16),
+    /// Regular rules chosen per distance for the tolerance `far_tol` (orders 3 to 8), `n_near`
+    /// points on each graded piece of a near panel, the near zone within `far_ratio` panel
+    /// lengths; singular panels take the `n_near`-point Gauss-Legendre rule for the smooth part
+    /// and the 8-point logarithmic rule.
+    pub fn new(far_tol: f64, n_near: usize, far_ratio: f64) -> Self {
+        // the smallest n with (C d / L)^(-2n) <= tol holds beyond d / L = tol^(-1/(2n)) / C
+        let mut far = Vec::new();
+        for n in 3..=MAX_FAR_ORDER {
+            let ratio = if n == MAX_FAR_ORDER {
+                far_ratio
+            } else {
+                (far_tol.powf(-1.0 / (2.0 * n as f64)) / FAR_RATE).max(far_ratio)
+            };
+            if far
+                .last()
+                .is_some_and(|t: &FarTier| t.ratio2 <= ratio * ratio)
+            {
+                continue;
+            }
+            far.push(FarTier {
+                ratio2: ratio * ratio,
+                rule: GaussLegendre::new(n),
+            });
+            if ratio <= far_ratio {
+                break;
+            }
         }
+        PanelQuadrature {
+            far,
+            near: GaussLegendre::new(n_near),
+            log: GaussLog::new(8),
+            far_ratio,
+            far_tol,
+            h_min: 2f64.powi(-38),
+        }
+    }
+
+    /// The regular tiers as `(d / L beyond which, points)`, nearest last.
+    pub fn far_tiers(&self) -> Vec<(f64, usize)> {
+        self.far
+            .iter()
+            .map(|t| (t.ratio2.sqrt(), t.rule.len()))
+            .collect()
     }
 
     /// Panel coefficients for field point `(rp, zp)` and the panel from `pa` to `pb`
@@ -122,9 +242,15 @@ impl PanelQuadrature {
         pb: (f64, f64),
         image: bool,
     ) -> PanelCoefficients {
-        let mut c = self.panel_single(rp, zp, pa, pb);
+        self.panel_on(&Panel::new(pa, pb), rp, zp, image)
+    }
+
+    /// [`Self::panel`] with the panel geometry precomputed.
+    #[inline]
+    pub fn panel_on(&self, pan: &Panel, rp: f64, zp: f64, image: bool) -> PanelCoefficients {
+        let mut c = self.panel_single(pan, rp, zp);
         if image {
-            let ci = self.panel_single(rp, -zp, pa, pb);
+            let ci = self.panel_single(pan, rp, -zp);
             for k in 0..4 {
                 c[k] += ci[k];
             }
@@ -132,57 +258,42 @@ impl PanelQuadrature {
         c
     }
 
-    fn panel_single(&self, rp: f64, zp: f64, pa: (f64, f64), pb: (f64, f64)) -> PanelCoefficients {
-        let dr = pb.0 - pa.0;
-        let dzp = pb.1 - pa.1;
-        let l2 = dr * dr + dzp * dzp;
-        let len = l2.sqrt();
+    fn panel_single(&self, pan: &Panel, rp: f64, zp: f64) -> PanelCoefficients {
+        let r0 = rp - pan.a.0;
+        let z0 = zp - pan.a.1;
         // closest point on the segment
-        let ts = (((rp - pa.0) * dr + (zp - pa.1) * dzp) / l2).clamp(0.0, 1.0);
-        let cr = pa.0 + ts * dr - rp;
-        let cz = pa.1 + ts * dzp - zp;
-        let d = (cr * cr + cz * cz).sqrt();
+        let ts = ((r0 * pan.dr + z0 * pan.dz) * pan.inv_l2).clamp(0.0, 1.0);
+        let cr = ts * pan.dr - r0;
+        let cz = ts * pan.dz - z0;
+        let d2 = cr * cr + cz * cz;
+        let l2 = pan.len * pan.len;
         let mut acc = [0.0; 4];
-        if d > 3.0 * self.far_ratio * len {
-            // nearest singularity >= 12 half-lengths away: half the points suffice (~1e-11)
-            self.accumulate(&self.very_far, 0.0, 1.0, rp, zp, pa, pb, &mut acc);
+        for tier in &self.far {
+            if d2 > tier.ratio2 * l2 {
+                self.accumulate(&tier.rule, 0.0, 1.0, rp, zp, pan, &mut acc);
+                return acc;
+            }
+        }
+        let d = d2.sqrt();
+        if d <= self.h_min * pan.len {
+            self.singular(pan, rp, zp, ts, &mut acc);
             return acc;
         }
-        if d > self.far_ratio * len {
-            self.accumulate(&self.far, 0.0, 1.0, rp, zp, pa, pb, &mut acc);
-            return acc;
-        }
-        // a field point on the panel (a panel node) has a logarithmic end-point singularity:
-        // geometric grading down to `h_sing`, then `t = h_sing u^6` on the innermost interval, which
-        // turns `ln t` into the smooth-enough `u^5 ln u`
-        let singular = d <= self.h_min * len;
-        let h0 = if singular {
-            self.h_sing
-        } else {
-            (0.5 * d / len).max(self.h_min)
-        };
-        // graded toward ts on both sides: widths h0, h0, 2 h0, 4 h0, ...
+        // near-singular: geometric grading toward ts on both sides, widths h0, h0, 2 h0, ...
+        let h0 = (0.5 * d / pan.len).max(self.h_min);
         for (side, ell) in [(-1.0, ts), (1.0, 1.0 - ts)] {
             if ell <= 0.0 {
                 continue;
             }
             let mut u0 = 0.0;
             let mut u1 = h0.min(ell);
-            if singular {
-                self.accumulate_power(u1, side, ts, rp, zp, pa, pb, &mut acc);
-                u0 = u1;
-                u1 = (2.0 * u1).min(ell);
-                if u0 >= ell {
-                    continue;
-                }
-            }
             loop {
                 let (t0, t1) = if side > 0.0 {
                     (ts + u0, ts + u1)
                 } else {
                     (ts - u1, ts - u0)
                 };
-                self.accumulate(&self.near, t0, t1, rp, zp, pa, pb, &mut acc);
+                self.accumulate(&self.near, t0, t1, rp, zp, pan, &mut acc);
                 if u1 >= ell {
                     break;
                 }
@@ -193,45 +304,84 @@ impl PanelQuadrature {
         acc
     }
 
-    /// `int` over `t = ts + side * h u^6`, `u in [0, 1]` (the innermost interval at a singular
-    /// end point).
-    #[allow(clippy::too_many_arguments)]
-    fn accumulate_power(
-        &self,
-        h: f64,
-        side: f64,
-        ts: f64,
-        rp: f64,
-        zp: f64,
-        pa: (f64, f64),
-        pb: (f64, f64),
-        acc: &mut [f64; 4],
-    ) {
-        let dr = pb.0 - pa.0;
-        let dz = pb.1 - pa.1;
-        let len = (dr * dr + dz * dz).sqrt();
-        let nr = dz / len;
-        let nz = -dr / len;
-        let r0 = rp - pa.0;
-        let z0 = zp - pa.1;
-        let delta = r0 * nr + z0 * nz;
-        for (x, w) in self.near.x.iter().zip(&self.near.w) {
-            let u2 = x * x;
-            let u5 = u2 * u2 * x;
-            let t = ts + side * h * u5 * x;
-            let jac = 6.0 * h * u5; // dt/du
-            let rq = pa.0 + t * dr;
-            let (i1, i3, c) = ring_parts(rp, rq, r0 - t * dr, z0 - t * dz);
-            let wt = w * jac * len * rq;
-            let g = wt * i1;
-            let hv = wt * (delta * i3 - nr * c);
-            acc[0] += (1.0 - t) * g;
-            acc[1] += t * g;
-            acc[2] += (1.0 - t) * hv;
-            acc[3] += t * hv;
+    /// A field point on the panel at `t = ts`: each side `[ts, ts +- ell]` by the logarithmic
+    /// split (module docs). A pole (`rp = 0`, or within rounding of the axis: a pole node's `r`
+    /// is `R sin(pi)` ~ 1e-16 on a generated sphere) is not singular: `m = 0`, and `r_q /
+    /// sqrt(a)` is constant along a panel from it.
+    fn singular(&self, pan: &Panel, rp: f64, zp: f64, ts: f64, acc: &mut [f64; 4]) {
+        if rp <= self.h_min * pan.len {
+            self.accumulate(&self.near, 0.0, 1.0, rp, zp, pan, acc);
+            return;
+        }
+        // a node's projection lands within rounding of the panel end: snap it (a sliver of width
+        // 1e-16 would put quadrature points on the field point)
+        let ts = if ts < self.h_min {
+            0.0
+        } else if ts > 1.0 - self.h_min {
+            1.0
+        } else {
+            ts
+        };
+        for (side, ell) in [(-1.0, ts), (1.0, 1.0 - ts)] {
+            if ell <= 0.0 {
+                continue;
+            }
+            // The polynomial parts A(m1), B(m1) of K and E are smooth only where m1 is small:
+            // near m1 = 1 (a source ring close to the axis) they carry the fit's high-order
+            // content and the split converges slowly. Split within `r_p / 2` of the node
+            // (m1 <= 1/9 there), grade the rest as a near-singular interval.
+            let u_split = (0.5 * rp / pan.len).min(ell);
+            self.log_split(pan, rp, zp, ts, side * u_split, acc);
+            let (mut u0, mut u1) = (u_split, (2.0 * u_split).min(ell));
+            while u0 < ell {
+                let (t0, t1) = if side > 0.0 {
+                    (ts + u0, ts + u1)
+                } else {
+                    (ts - u1, ts - u0)
+                };
+                self.accumulate(&self.near, t0, t1, rp, zp, pan, acc);
+                u0 = u1;
+                u1 = (2.0 * u1).min(ell);
+            }
         }
     }
 
+    /// `int` over `t = ts + span s`, `s in [0, 1]`, with the field point at `s = 0` on the panel
+    /// line (so the in-plane normal offset is zero and only `-n_r C` remains of `dG/dn`).
+    #[allow(clippy::too_many_arguments)]
+    fn log_split(&self, pan: &Panel, rp: f64, zp: f64, ts: f64, span: f64, acc: &mut [f64; 4]) {
+        let r0 = rp - pan.a.0;
+        let z0 = zp - pan.a.1;
+        let scale = span.abs() * pan.len;
+        let nr = pan.nr;
+        for (x, w) in self.near.x.iter().zip(&self.near.w) {
+            let t = ts + span * x;
+            let rq = pan.a.0 + t * pan.dr;
+            let (dr, dz) = (r0 - t * pan.dr, z0 - t * pan.dz);
+            let (i1, _, c) = ring_parts(rp, rq, dr, dz);
+            let (lg, lh) = log_coefficients(rp, rq, dz, nr);
+            let lns = -x.ln();
+            let g = w * scale * (rq * i1 - lns * lg);
+            let h = w * scale * (-nr * rq * c - lns * lh);
+            acc[0] += (1.0 - t) * g;
+            acc[1] += t * g;
+            acc[2] += (1.0 - t) * h;
+            acc[3] += t * h;
+        }
+        for (x, w) in self.log.x.iter().zip(&self.log.w) {
+            let t = ts + span * x;
+            let rq = pan.a.0 + t * pan.dr;
+            let (lg, lh) = log_coefficients(rp, rq, z0 - t * pan.dz, nr);
+            let g = w * scale * lg;
+            let h = w * scale * lh;
+            acc[0] += (1.0 - t) * g;
+            acc[1] += t * g;
+            acc[2] += (1.0 - t) * h;
+            acc[3] += t * h;
+        }
+    }
+
+    /// `int_{t0}^{t1}` by `rule`, regular integrand.
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn accumulate(
@@ -241,27 +391,22 @@ impl PanelQuadrature {
         t1: f64,
         rp: f64,
         zp: f64,
-        pa: (f64, f64),
-        pb: (f64, f64),
+        pan: &Panel,
         acc: &mut [f64; 4],
     ) {
-        let dr = pb.0 - pa.0;
-        let dz = pb.1 - pa.1;
-        let len = (dr * dr + dz * dz).sqrt();
-        let nr = dz / len;
-        let nz = -dr / len;
         // offsets from the panel start; the in-plane normal offset is constant along the panel
-        let r0 = rp - pa.0;
-        let z0 = zp - pa.1;
-        let delta = r0 * nr + z0 * nz;
+        let r0 = rp - pan.a.0;
+        let z0 = zp - pan.a.1;
+        let delta = r0 * pan.nr + z0 * pan.nz;
         let span = t1 - t0;
+        let scale = span * pan.len;
         for (x, w) in rule.x.iter().zip(&rule.w) {
             let t = t0 + span * x;
-            let rq = pa.0 + t * dr;
-            let (i1, i3, c) = ring_parts(rp, rq, r0 - t * dr, z0 - t * dz);
-            let wt = w * span * len * rq;
+            let rq = pan.a.0 + t * pan.dr;
+            let (i1, i3, c) = ring_parts(rp, rq, r0 - t * pan.dr, z0 - t * pan.dz);
+            let wt = w * scale * rq;
             let g = wt * i1;
-            let h = wt * (delta * i3 - nr * c);
+            let h = wt * (delta * i3 - pan.nr * c);
             acc[0] += (1.0 - t) * g;
             acc[1] += t * g;
             acc[2] += (1.0 - t) * h;
@@ -368,7 +513,7 @@ mod tests {
         tol: f64,
     ) -> [f64; 4] {
         let rule = GaussLegendre::new(10);
-        let q = PanelQuadrature::new(8, 8, 2.0);
+        let q = PanelQuadrature::default();
         #[allow(clippy::too_many_arguments)]
         fn piece(
             q: &PanelQuadrature,
@@ -381,7 +526,7 @@ mod tests {
             pb: (f64, f64),
         ) -> [f64; 4] {
             let mut acc = [0.0; 4];
-            q.accumulate(rule, t0, t1, rp, zp, pa, pb, &mut acc);
+            q.accumulate(rule, t0, t1, rp, zp, &Panel::new(pa, pb), &mut acc);
             acc
         }
         #[allow(clippy::too_many_arguments)]
@@ -497,5 +642,69 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn far_tiers_meet_tolerance() {
+        // every regular tier against the adaptive reference: panels of report size near and
+        // away from the axis, field points on both sides, along the tangent and oblique, at
+        // distances on both sides of every tier boundary
+        let q = PanelQuadrature::default();
+        let panels = [
+            ((0.8, 0.6), (0.95, 0.31)),      // a large panel, r ~ 3 L
+            ((0.05, 0.999), (0.154, 0.988)), // next to the pole, r ~ L
+            ((0.5, 0.87), (0.53, 0.85)),     // r ~ 14 L
+            ((0.0, 0.0), (0.1, 0.0)),        // a patch panel on the axis
+        ];
+        let mut worst = 0.0f64;
+        for &(pa, pb) in &panels {
+            let pan = Panel::new(pa, pb);
+            let (mr, mz) = (0.5 * (pa.0 + pb.0), 0.5 * (pa.1 + pb.1));
+            let (tr, tz) = (pan.dr / pan.len, pan.dz / pan.len);
+            for (ratio, _) in q.far_tiers() {
+                for k in [ratio * 1.01, ratio * 1.3] {
+                    let dist = k * pan.len;
+                    for (ur, uz) in [
+                        (pan.nr, pan.nz),
+                        (-pan.nr, -pan.nz),
+                        (tr, tz),
+                        (0.6 * pan.nr + 0.8 * tr, 0.6 * pan.nz + 0.8 * tz),
+                    ] {
+                        // from the closest point: the midpoint (normal) or beyond the end
+                        let (br, bz) = if (ur * tr + uz * tz).abs() > 0.5 {
+                            pb
+                        } else {
+                            (mr, mz)
+                        };
+                        let (rp, zp) = (br + dist * ur, bz + dist * uz);
+                        if rp < 0.0 {
+                            continue;
+                        }
+                        let c = q.panel(rp, zp, pa, pb, false);
+                        let r = adaptive_reference(rp, zp, pa, pb, 1e-15);
+                        let scale = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                        for i in 0..4 {
+                            worst = worst.max((c[i] - r[i]).abs() / scale);
+                        }
+                    }
+                }
+            }
+        }
+        println!(
+            "worst regular-tier error {worst:.2e} (far_tol {:.0e})",
+            q.far_tol
+        );
+        assert!(worst <= q.far_tol, "worst regular-tier error {worst:e}");
+    }
+
+    #[test]
+    fn singular_panel_next_to_the_pole() {
+        // field point at the node next to the pole on the pole panel (r_p ~ L): the split is
+        // confined to m1 <= 1/9, against mpmath's tanh-sinh quadrature of the same integrals
+        // (G1 = 0.1825127218975401087, G2 = 0.4427101787604906637, 40 digits)
+        let q = PanelQuadrature::default();
+        let c = q.panel(0.156, 0.988, (0.0, 1.0), (0.156, 0.988), false);
+        assert!((c[0] - 0.182_512_721_897_540_1).abs() < 1e-14, "{}", c[0]);
+        assert!((c[1] - 0.442_710_178_760_490_7).abs() < 1e-14, "{}", c[1]);
     }
 }
