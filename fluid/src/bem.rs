@@ -13,10 +13,23 @@
 //! - half space with a paneled wall truncated at `r = R_w` (no image): the hemisphere gives
 //!   `2 pi`, the missing wall `r > R_w` a solid angle `Omega = 2 pi z_p / sqrt(z_p^2 + R_w^2)`
 //!   (exact on the axis), so `C = 2 pi + Omega`.
+//!
+//! Speed (docs/PERFORMANCE.md): the assembly is split over matrix rows between threads of one
+//! process-wide rayon pool (each row computed by one thread in a fixed order, so the result is
+//! bitwise the same for any thread count); the structure-structure block is computed once; the
+//! last three geometries keep their assembled and factored systems, so a solve at a geometry seen
+//! before (a changed interface velocity at the same bubble shape, every iteration of an implicit
+//! window restarting from t_i) costs a back-substitution, not an assembly; the dense LU is faer's
+//! partial-pivoting LU in place with a workspace allocated once.
 
-use crate::kernel::PanelQuadrature;
-use crate::linalg::{lu_factor, lu_solve};
+use crate::kernel::{Panel, PanelQuadrature};
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::lu::partial_pivoting::{factor as lu, solve as lu_solve};
+use faer::perm::PermRef;
+use faer::{MatMut, MatRef, Par};
+use rayon::prelude::*;
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 /// How the boundary is closed at infinity (determines the rigid-mode constant `C`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,8 +45,154 @@ pub enum Closure {
     },
 }
 
-/// Dense BEM system with cached structure-structure block and preallocated workspace.
+/// Error from a singular BEM matrix.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SingularMatrix(pub usize);
+
+/// Work counters of a [`Bem`], for the solves-per-step figures of docs/PERFORMANCE.md.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct BemStats {
+    /// Assemblies of `G`, `H` (each `O(N^2)` panel integrals).
+    pub assemblies: u64,
+    /// LU factorisations.
+    pub factorizations: u64,
+    /// `assemble` calls answered by a cached geometry.
+    pub reuses: u64,
+    /// Back-substitutions.
+    pub solves: u64,
+}
+
+/// The threads an assembly may use when nothing else is said: `BUBBLE_COSIM_THREADS` if set to
+/// a positive integer, else the cores available.
+pub fn default_threads() -> usize {
+    std::env::var("BUBBLE_COSIM_THREADS")
+        .ok()
+        .and_then(|v| v.trim().parse::<usize>().ok())
+        .filter(|&n| n > 0)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+/// The one assembly pool of the process (every model instance shares it, so several FMU
+/// instances in one host never oversubscribe the cores): rayon's global pool, sized by
+/// [`default_threads`] when this library is the first to build it.
+fn pool_ready() {
+    static INIT: OnceLock<()> = OnceLock::new();
+    INIT.get_or_init(|| {
+        // an error means the host built the global pool already: use it as it is
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(default_threads())
+            .build_global();
+    });
+}
+
+/// What a slot holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum SlotState {
+    Empty,
+    Assembled,
+    /// Factored; `robin` when with the locally reacting start condition.
+    Factored {
+        robin: bool,
+    },
+}
+
+/// One geometry's assembled (and possibly factored) system.
 #[derive(Debug, Clone)]
+struct Slot {
+    key_r: Vec<f64>,
+    key_z: Vec<f64>,
+    g: Vec<f64>,
+    h: Vec<f64>,
+    alpha: Vec<f64>,
+    /// The system matrix, column-major (faer's layout), LU-factored in place.
+    lu: Vec<f64>,
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
+    state: SlotState,
+    last_use: u64,
+}
+
+impl Slot {
+    fn new(nb: usize, nt: usize) -> Self {
+        Slot {
+            key_r: vec![0.0; nb],
+            key_z: vec![0.0; nb],
+            g: vec![0.0; nt * nt],
+            h: vec![0.0; nt * nt],
+            alpha: vec![0.0; nt],
+            lu: vec![0.0; nt * nt],
+            perm: (0..nt).collect(),
+            perm_inv: (0..nt).collect(),
+            state: SlotState::Empty,
+            last_use: 0,
+        }
+    }
+}
+
+/// Geometries kept: the step's start, the predictor, the corrector (an implicit window's
+/// iterations all restart from the first).
+const SLOTS: usize = 3;
+
+/// The read-only data of one row's assembly.
+struct RowContext<'a> {
+    nb: usize,
+    ns: usize,
+    rb: &'a [f64],
+    zb: &'a [f64],
+    rs: &'a [f64],
+    zs: &'a [f64],
+    bubble_panels: &'a [Panel],
+    structure_panels: &'a [Panel],
+    g_ss: &'a [f64],
+    h_ss: &'a [f64],
+    image: bool,
+    closure: Closure,
+    quad: &'a PanelQuadrature,
+}
+
+impl RowContext<'_> {
+    /// Row `i` of `G` and `H` (zeroed first) and its `alpha`.
+    fn row(&self, i: usize, grow: &mut [f64], hrow: &mut [f64]) -> f64 {
+        let (nb, ns) = (self.nb, self.ns);
+        grow.fill(0.0);
+        hrow.fill(0.0);
+        let (rp, zp) = if i < nb {
+            (self.rb[i], self.zb[i])
+        } else {
+            (self.rs[i - nb], self.zs[i - nb])
+        };
+        for (k, pan) in self.bubble_panels.iter().enumerate() {
+            let c = self.quad.panel_on(pan, rp, zp, self.image);
+            grow[k] += c[0];
+            grow[k + 1] += c[1];
+            hrow[k] += c[2];
+            hrow[k + 1] += c[3];
+        }
+        if i < nb {
+            for (k, pan) in self.structure_panels.iter().enumerate() {
+                let c = self.quad.panel_on(pan, rp, zp, self.image);
+                grow[nb + k] += c[0];
+                grow[nb + k + 1] += c[1];
+                hrow[nb + k] += c[2];
+                hrow[nb + k + 1] += c[3];
+            }
+        } else {
+            let s = i - nb;
+            grow[nb..].copy_from_slice(&self.g_ss[s * ns..(s + 1) * ns]);
+            hrow[nb..].copy_from_slice(&self.h_ss[s * ns..(s + 1) * ns]);
+        }
+        let c = match self.closure {
+            Closure::FullSpace | Closure::ImageHalfSpace => 4.0 * PI,
+            Closure::TruncatedWall { radius } => {
+                2.0 * PI + 2.0 * PI * zp / (zp * zp + radius * radius).sqrt()
+            }
+        };
+        c - hrow.iter().sum::<f64>()
+    }
+}
+
+/// Dense BEM system with cached structure-structure block, the last geometries' systems, and
+/// preallocated workspace.
 pub struct Bem {
     nb: usize,
     ns: usize,
@@ -42,20 +201,64 @@ pub struct Bem {
     image: bool,
     closure: Closure,
     quad: PanelQuadrature,
-    g: Vec<f64>,
-    h: Vec<f64>,
-    a: Vec<f64>,
-    piv: Vec<usize>,
-    x: Vec<f64>,
-    alpha: Vec<f64>,
+    structure_panels: Vec<Panel>,
+    bubble_panels: Vec<Panel>,
     g_ss: Vec<f64>,
     h_ss: Vec<f64>,
-    factored: bool,
+    slots: Vec<Slot>,
+    cur: usize,
+    clock: u64,
+    x: Vec<f64>,
+    scratch: MemBuffer,
+    threads: usize,
+    stats: BemStats,
 }
 
-/// Error from a singular BEM matrix.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct SingularMatrix(pub usize);
+impl std::fmt::Debug for Bem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Bem")
+            .field("nb", &self.nb)
+            .field("ns", &self.ns)
+            .field("image", &self.image)
+            .field("closure", &self.closure)
+            .field("threads", &self.threads)
+            .field("stats", &self.stats)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Clone for Bem {
+    fn clone(&self) -> Self {
+        let nt = self.nb + self.ns;
+        Bem {
+            nb: self.nb,
+            ns: self.ns,
+            rs: self.rs.clone(),
+            zs: self.zs.clone(),
+            image: self.image,
+            closure: self.closure,
+            quad: self.quad.clone(),
+            structure_panels: self.structure_panels.clone(),
+            bubble_panels: self.bubble_panels.clone(),
+            g_ss: self.g_ss.clone(),
+            h_ss: self.h_ss.clone(),
+            slots: self.slots.clone(),
+            cur: self.cur,
+            clock: self.clock,
+            x: self.x.clone(),
+            scratch: MemBuffer::new(scratch_req(nt)),
+            threads: self.threads,
+            stats: self.stats,
+        }
+    }
+}
+
+fn scratch_req(nt: usize) -> StackReq {
+    StackReq::any_of(&[
+        lu::lu_in_place_scratch::<usize, f64>(nt, nt, Par::Seq, Default::default()),
+        lu_solve::solve_in_place_scratch::<usize, f64>(nt, 1, Par::Seq),
+    ])
+}
 
 impl Bem {
     /// `nb` bubble nodes (a chain north to south pole); structure nodes `(rs, zs)` forming one
@@ -70,7 +273,21 @@ impl Bem {
     ) -> Self {
         let ns = rs.len();
         let nt = nb + ns;
-        let mut bem = Bem {
+        let structure_panels: Vec<Panel> = (0..ns.saturating_sub(1))
+            .map(|k| Panel::new((rs[k], zs[k]), (rs[k + 1], zs[k + 1])))
+            .collect();
+        let mut g_ss = vec![0.0; ns * ns];
+        let mut h_ss = vec![0.0; ns * ns];
+        for i in 0..ns {
+            for (k, pan) in structure_panels.iter().enumerate() {
+                let c = quad.panel_on(pan, rs[i], zs[i], image);
+                g_ss[i * ns + k] += c[0];
+                g_ss[i * ns + k + 1] += c[1];
+                h_ss[i * ns + k] += c[2];
+                h_ss[i * ns + k + 1] += c[3];
+            }
+        }
+        Bem {
             nb,
             ns,
             rs: rs.to_vec(),
@@ -78,28 +295,33 @@ impl Bem {
             image,
             closure,
             quad,
-            g: vec![0.0; nt * nt],
-            h: vec![0.0; nt * nt],
-            a: vec![0.0; nt * nt],
-            piv: vec![0; nt],
+            structure_panels,
+            bubble_panels: vec![Panel::default(); nb.saturating_sub(1)],
+            g_ss,
+            h_ss,
+            slots: (0..SLOTS).map(|_| Slot::new(nb, nt)).collect(),
+            cur: 0,
+            clock: 0,
             x: vec![0.0; nt],
-            alpha: vec![0.0; nt],
-            g_ss: vec![0.0; ns * ns],
-            h_ss: vec![0.0; ns * ns],
-            factored: false,
-        };
-        for i in 0..ns {
-            for k in 0..ns.saturating_sub(1) {
-                let c = bem
-                    .quad
-                    .panel(rs[i], zs[i], (rs[k], zs[k]), (rs[k + 1], zs[k + 1]), image);
-                bem.g_ss[i * ns + k] += c[0];
-                bem.g_ss[i * ns + k + 1] += c[1];
-                bem.h_ss[i * ns + k] += c[2];
-                bem.h_ss[i * ns + k + 1] += c[3];
-            }
+            scratch: MemBuffer::new(scratch_req(nt)),
+            threads: default_threads(),
+            stats: BemStats::default(),
         }
-        bem
+    }
+
+    /// Cap the threads of one assembly (at least 1; the pool itself is shared per process).
+    pub fn set_threads(&mut self, threads: usize) {
+        self.threads = threads.max(1);
+    }
+
+    /// Threads an assembly uses at most.
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
+    /// Work counters since construction.
+    pub fn stats(&self) -> BemStats {
+        self.stats
     }
 
     /// Total node count.
@@ -107,93 +329,144 @@ impl Bem {
         self.nb + self.ns
     }
 
-    /// The diagonal `alpha` of the last assembly.
+    /// The diagonal `alpha` of the current geometry.
     pub fn alpha(&self) -> &[f64] {
-        &self.alpha
+        &self.slots[self.cur].alpha
     }
 
-    /// Assemble `G`, `H` and `alpha` for the bubble nodes `(rb, zb)`.
+    /// Make the system of the bubble nodes `(rb, zb)` current: a geometry still cached is
+    /// reused as it is (bitwise the same nodes), otherwise `G`, `H` and `alpha` are assembled
+    /// into the least recently used slot.
     pub fn assemble(&mut self, rb: &[f64], zb: &[f64]) {
-        let (nb, ns) = (self.nb, self.ns);
-        let nt = nb + ns;
-        self.g.iter_mut().for_each(|v| *v = 0.0);
-        self.h.iter_mut().for_each(|v| *v = 0.0);
-        self.factored = false;
-        for i in 0..nt {
-            let (rp, zp) = if i < nb {
-                (rb[i], zb[i])
-            } else {
-                (self.rs[i - nb], self.zs[i - nb])
-            };
-            let grow = &mut self.g[i * nt..(i + 1) * nt];
-            let hrow = &mut self.h[i * nt..(i + 1) * nt];
-            for k in 0..nb - 1 {
-                let c = self
-                    .quad
-                    .panel(rp, zp, (rb[k], zb[k]), (rb[k + 1], zb[k + 1]), self.image);
-                grow[k] += c[0];
-                grow[k + 1] += c[1];
-                hrow[k] += c[2];
-                hrow[k + 1] += c[3];
-            }
-            if i < nb {
-                for k in 0..ns.saturating_sub(1) {
-                    let c = self.quad.panel(
-                        rp,
-                        zp,
-                        (self.rs[k], self.zs[k]),
-                        (self.rs[k + 1], self.zs[k + 1]),
-                        self.image,
-                    );
-                    grow[nb + k] += c[0];
-                    grow[nb + k + 1] += c[1];
-                    hrow[nb + k] += c[2];
-                    hrow[nb + k + 1] += c[3];
-                }
-            } else {
-                let s = i - nb;
-                grow[nb..].copy_from_slice(&self.g_ss[s * ns..(s + 1) * ns]);
-                hrow[nb..].copy_from_slice(&self.h_ss[s * ns..(s + 1) * ns]);
-            }
-            let c = match self.closure {
-                Closure::FullSpace | Closure::ImageHalfSpace => 4.0 * PI,
-                Closure::TruncatedWall { radius } => {
-                    2.0 * PI + 2.0 * PI * zp / (zp * zp + radius * radius).sqrt()
-                }
-            };
-            self.alpha[i] = c - hrow.iter().sum::<f64>();
+        self.clock += 1;
+        if let Some(i) = self.slots.iter().position(|s| {
+            s.state != SlotState::Empty && s.key_r.as_slice() == rb && s.key_z.as_slice() == zb
+        }) {
+            self.cur = i;
+            self.slots[i].last_use = self.clock;
+            self.stats.reuses += 1;
+            return;
         }
+        let i = (0..self.slots.len())
+            .min_by_key(|&i| self.slots[i].last_use)
+            .unwrap_or(0);
+        self.cur = i;
+        self.stats.assemblies += 1;
+        for (k, pan) in self.bubble_panels.iter_mut().enumerate() {
+            *pan = Panel::new((rb[k], zb[k]), (rb[k + 1], zb[k + 1]));
+        }
+        let nt = self.nb + self.ns;
+        let slot = &mut self.slots[i];
+        slot.last_use = self.clock;
+        slot.key_r.copy_from_slice(rb);
+        slot.key_z.copy_from_slice(zb);
+        let ctx = RowContext {
+            nb: self.nb,
+            ns: self.ns,
+            rb,
+            zb,
+            rs: &self.rs,
+            zs: &self.zs,
+            bubble_panels: &self.bubble_panels,
+            structure_panels: &self.structure_panels,
+            g_ss: &self.g_ss,
+            h_ss: &self.h_ss,
+            image: self.image,
+            closure: self.closure,
+            quad: &self.quad,
+        };
+        // contiguous blocks of rows, one per thread; a row is never split, so the sums run in
+        // the same order whatever the thread count
+        let blocks = self.threads.min(nt).max(1);
+        let rows_per = nt.div_ceil(blocks);
+        let run_block = |b: usize, gb: &mut [f64], hb: &mut [f64], ab: &mut [f64]| {
+            for (l, ((grow, hrow), a)) in gb
+                .chunks_exact_mut(nt)
+                .zip(hb.chunks_exact_mut(nt))
+                .zip(ab.iter_mut())
+                .enumerate()
+            {
+                *a = ctx.row(b * rows_per + l, grow, hrow);
+            }
+        };
+        if blocks == 1 {
+            run_block(0, &mut slot.g, &mut slot.h, &mut slot.alpha);
+        } else {
+            pool_ready();
+            slot.g
+                .par_chunks_mut(rows_per * nt)
+                .zip(slot.h.par_chunks_mut(rows_per * nt))
+                .zip(slot.alpha.par_chunks_mut(rows_per))
+                .enumerate()
+                .for_each(|(b, ((gb, hb), ab))| run_block(b, gb, hb, ab));
+        }
+        slot.state = SlotState::Assembled;
     }
 
     /// Build and LU-factor the system for the mixed problem. `robin[j]` (structure nodes), when
     /// given, replaces the Neumann data by `dphi/dn = -robin[j] * phi` (locally reacting start).
+    /// A plain system already factored for the current geometry is kept.
     pub fn factor(&mut self, robin: Option<&[f64]>) -> Result<(), SingularMatrix> {
         let (nb, nt) = (self.nb, self.nb + self.ns);
-        for i in 0..nt {
-            for j in 0..nt {
-                let hij = self.h[i * nt + j] + if i == j { self.alpha[i] } else { 0.0 };
-                self.a[i * nt + j] = if j < nb {
-                    self.g[i * nt + j]
-                } else {
-                    let beta = robin.map_or(0.0, |b| b[j - nb]);
-                    -hij - self.g[i * nt + j] * beta
-                };
+        let slot = &mut self.slots[self.cur];
+        if robin.is_none() && slot.state == (SlotState::Factored { robin: false }) {
+            return Ok(());
+        }
+        assert!(
+            slot.state != SlotState::Empty,
+            "Bem::factor before assemble"
+        );
+        for j in 0..nt {
+            let col = &mut slot.lu[j * nt..(j + 1) * nt];
+            if j < nb {
+                for (i, v) in col.iter_mut().enumerate() {
+                    *v = slot.g[i * nt + j];
+                }
+            } else {
+                let beta = robin.map_or(0.0, |b| b[j - nb]);
+                for (i, v) in col.iter_mut().enumerate() {
+                    let hij = slot.h[i * nt + j] + if i == j { slot.alpha[i] } else { 0.0 };
+                    *v = -hij - slot.g[i * nt + j] * beta;
+                }
             }
         }
-        lu_factor(&mut self.a, nt, &mut self.piv).map_err(SingularMatrix)?;
-        self.factored = true;
+        slot.state = SlotState::Assembled;
+        let a = MatMut::from_column_major_slice_mut(&mut slot.lu, nt, nt);
+        lu::lu_in_place(
+            a,
+            &mut slot.perm,
+            &mut slot.perm_inv,
+            Par::Seq,
+            MemStack::new(&mut self.scratch),
+            Default::default(),
+        );
+        self.stats.factorizations += 1;
+        // faer does not stop at a zero pivot: check U's diagonal
+        if let Some(k) = (0..nt).find(|&k| {
+            let u = slot.lu[k * nt + k];
+            u == 0.0 || !u.is_finite()
+        }) {
+            return Err(SingularMatrix(k));
+        }
+        slot.state = SlotState::Factored {
+            robin: robin.is_some(),
+        };
         Ok(())
     }
 
     /// Solve with the current factors: `phi_b` on the bubble, `q_s = dphi/dn` on the structure
     /// (ignored under a Robin factorisation: pass zeros). Writes `q_b` and `phi_s`.
     pub fn solve(&mut self, phi_b: &[f64], q_s: &[f64], q_b: &mut [f64], phi_s: &mut [f64]) {
-        assert!(self.factored, "Bem::solve before factor");
+        let slot = &self.slots[self.cur];
+        assert!(
+            matches!(slot.state, SlotState::Factored { .. }),
+            "Bem::solve before factor"
+        );
         let (nb, nt) = (self.nb, self.nb + self.ns);
         for i in 0..nt {
-            let grow = &self.g[i * nt..(i + 1) * nt];
-            let hrow = &self.h[i * nt..(i + 1) * nt];
-            let mut s = self.alpha[i] * if i < nb { phi_b[i] } else { 0.0 };
+            let grow = &slot.g[i * nt..(i + 1) * nt];
+            let hrow = &slot.h[i * nt..(i + 1) * nt];
+            let mut s = slot.alpha[i] * if i < nb { phi_b[i] } else { 0.0 };
             for j in 0..nb {
                 s += hrow[j] * phi_b[j];
             }
@@ -202,7 +475,17 @@ impl Bem {
             }
             self.x[i] = s;
         }
-        lu_solve(&self.a, nt, &self.piv, &mut self.x);
+        let lu_ref = MatRef::from_column_major_slice(&slot.lu, nt, nt);
+        let perm = PermRef::new_checked(&slot.perm, &slot.perm_inv, nt);
+        lu_solve::solve_in_place(
+            lu_ref,
+            lu_ref,
+            perm,
+            MatMut::from_column_major_slice_mut(&mut self.x, nt, 1),
+            Par::Seq,
+            MemStack::new(&mut self.scratch),
+        );
+        self.stats.solves += 1;
         q_b.copy_from_slice(&self.x[..nb]);
         phi_s.copy_from_slice(&self.x[nb..]);
     }
@@ -427,5 +710,85 @@ mod tests {
             &cs,
         );
         assert!(eq < 1e-2 && ep < 1e-2, "{eq} {ep}");
+    }
+
+    #[test]
+    fn thread_count_does_not_change_bits() {
+        // a bubble over a sphere (structure rows, bubble rows, both blocks), solved with 1, 2,
+        // 3 and 4 assembly threads: bitwise the same solution
+        let (rb, zb) = sphere(23, 0.5, 1.5);
+        let ns = 17;
+        let rs: Vec<f64> = (0..=ns)
+            .map(|k| (PI * k as f64 / ns as f64).sin())
+            .collect();
+        let zs: Vec<f64> = (0..=ns)
+            .map(|k| -1.0 + (PI * k as f64 / ns as f64).cos())
+            .collect();
+        let phi: Vec<f64> = zb.iter().map(|z| z * z).collect();
+        let qs: Vec<f64> = rs.iter().map(|r| 0.1 * r).collect();
+        let mut results = Vec::new();
+        for threads in [1, 2, 3, 4] {
+            let mut bem = Bem::new(
+                24,
+                &rs,
+                &zs,
+                false,
+                Closure::FullSpace,
+                PanelQuadrature::default(),
+            );
+            bem.set_threads(threads);
+            bem.assemble(&rb, &zb);
+            bem.factor(None).unwrap();
+            let mut qb = vec![0.0; 24];
+            let mut ps = vec![0.0; ns + 1];
+            bem.solve(&phi, &qs, &mut qb, &mut ps);
+            results.push((qb, ps, bem.alpha().to_vec()));
+        }
+        for r in &results[1..] {
+            assert!(r == &results[0], "results differ between thread counts");
+        }
+    }
+
+    #[test]
+    fn cached_geometries_are_reused() {
+        let (rb, zb) = sphere(16, 0.5, 1.5);
+        let (rb2, zb2) = sphere(16, 0.6, 1.5);
+        let (rb3, zb3) = sphere(16, 0.7, 1.5);
+        let mut bem = Bem::new(
+            17,
+            &[],
+            &[],
+            false,
+            Closure::FullSpace,
+            PanelQuadrature::default(),
+        );
+        let ones = vec![1.0; 17];
+        let mut q = vec![0.0; 17];
+        let mut solve_at = |bem: &mut Bem, r: &[f64], z: &[f64]| {
+            bem.assemble(r, z);
+            bem.factor(None).unwrap();
+            bem.solve(&ones, &[], &mut q, &mut []);
+            q[0]
+        };
+        let a = solve_at(&mut bem, &rb, &zb);
+        // an implicit window: start geometry, predictor, corrector, three times over
+        for k in 0..3 {
+            assert_eq!(solve_at(&mut bem, &rb, &zb), a);
+            let s = 0.01 * k as f64;
+            let zp: Vec<f64> = zb2.iter().map(|z| z + s).collect();
+            solve_at(&mut bem, &rb2, &zp);
+            let zc: Vec<f64> = zb3.iter().map(|z| z + s).collect();
+            solve_at(&mut bem, &rb3, &zc);
+        }
+        let st = bem.stats();
+        assert_eq!(st.assemblies, 7, "{st:?}");
+        assert_eq!(st.factorizations, 7, "{st:?}");
+        assert_eq!(st.reuses, 3, "{st:?}");
+        // a Robin factorisation of the current geometry is redone as plain on the next request
+        let beta: Vec<f64> = vec![];
+        bem.assemble(&rb, &zb);
+        bem.factor(Some(&beta)).unwrap();
+        bem.factor(None).unwrap();
+        assert_eq!(bem.stats().factorizations, 9);
     }
 }

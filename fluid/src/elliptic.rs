@@ -8,7 +8,7 @@
 //! `m1 = 1 - m`, `K = A_K(m1) + L B_K(m1)`, `E = A_E(m1) + L B_E(m1)` with `L = ln(1 / m1)` and
 //! polynomials of degree 10 whose coefficients are the Cephes `ellpk` / `ellpe` minimax fits
 //! (S. L. Moshier). One logarithm and four Horner chains give both integrals with no branch and no
-//! iteration. The constant terms (`ln 4` and `1/2` for `K`, `1` for `E`) are added last, which
+//! iteration (Estrin's scheme for the polynomials). The constant terms (`ln 4` and `1/2` for `K`, `1` for `E`) are added last, which
 //! keeps the result within 1.94e-16 (`K`) and 1.25e-16 (`E`) relative of 50-digit values over
 //! `m1 in [1e-16, 1]` (test `against_fifty_digit_table` and `scripts/reference/`).
 //!
@@ -76,13 +76,21 @@ const QE: [f64; 10] = [
     0.2499999999998883,
 ];
 
+/// `sum c[9 - i] x^i` (coefficients highest power first) by Estrin's scheme: four levels of
+/// independent multiply-adds instead of Horner's chain of nine, which is what bounds the latency
+/// of the kernel's inner loop (no FMA on the baseline x86-64 target).
 #[inline(always)]
-fn horner(x: f64, c: &[f64; 10]) -> f64 {
-    let mut s = c[0];
-    for &ci in &c[1..] {
-        s = s * x + ci;
-    }
-    s
+fn poly9(x: f64, c: &[f64; 10]) -> f64 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let q0 = c[9] + c[8] * x;
+    let q1 = c[7] + c[6] * x;
+    let q2 = c[5] + c[4] * x;
+    let q3 = c[3] + c[2] * x;
+    let q4 = c[1] + c[0] * x;
+    let r0 = q0 + q1 * x2;
+    let r1 = q2 + q3 * x2;
+    (r0 + r1 * x4) + q4 * (x4 * x4)
 }
 
 /// `K = A_K + L B_K` and `E = A_E + L B_E` with `L = ln(1/m1)`: the regular and logarithmic
@@ -108,10 +116,10 @@ impl KeSplit {
     pub fn new(m1: f64) -> Self {
         KeSplit {
             m1,
-            pk: horner(m1, &PK),
-            qk: horner(m1, &QK),
-            pe: horner(m1, &PE),
-            qe: horner(m1, &QE),
+            pk: poly9(m1, &PK),
+            qk: poly9(m1, &QK),
+            pe: poly9(m1, &PE),
+            qe: poly9(m1, &QE),
         }
     }
 

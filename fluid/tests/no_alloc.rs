@@ -1,5 +1,10 @@
 //! The step loop does not touch the heap: a counting global allocator (test-only; the library
 //! itself forbids unsafe code) counts allocations made by this thread while stepping.
+//!
+//! With one assembly thread the count is exactly zero. With a parallel assembly the numerics
+//! still allocate nothing, but handing a job to rayon's pool from outside it pushes onto the
+//! pool's injector queue, which takes a new block of 63 slots every 63 jobs: at most one
+//! allocation per 63 assemblies, bounded and amortised (docs/PERFORMANCE.md).
 
 use fluid::*;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -71,11 +76,31 @@ fn count_steps(params: FluidParams, steps: usize) -> usize {
 
 #[test]
 fn step_loop_does_not_allocate() {
+    // one test function for both thread counts: the variable is read by each new model
+    std::env::set_var("BUBBLE_COSIM_THREADS", "1");
+    for p in cases() {
+        let b = p.boundary;
+        assert_eq!(
+            count_steps(p, 10),
+            0,
+            "allocations in the step loop for {b:?}"
+        );
+    }
+    std::env::set_var("BUBBLE_COSIM_THREADS", "2");
+    for p in cases() {
+        let b = p.boundary;
+        // 10 steps, at most 3 assemblies each: rayon's queue blocks only
+        let n = count_steps(p, 10);
+        assert!(n <= 1, "{n} allocations in 10 parallel steps for {b:?}");
+    }
+}
+
+fn cases() -> Vec<FluidParams> {
     let base = FluidParams {
         bubble_panels: 16,
         ..FluidParams::default()
     };
-    let cases = [
+    vec![
         base.clone(),
         FluidParams {
             boundary: Boundary::RigidWall {
@@ -108,13 +133,5 @@ fn step_loop_does_not_allocate() {
             remesh: true,
             ..base
         },
-    ];
-    for p in cases {
-        let b = p.boundary;
-        assert_eq!(
-            count_steps(p, 10),
-            0,
-            "allocations in the step loop for {b:?}"
-        );
-    }
+    ]
 }

@@ -96,8 +96,11 @@ pub fn write_fmu(spec: &FmuSpec<'_>, out: &Path) -> Result<(), PackError> {
     }
     let file = std::fs::File::create(out).map_err(io(out))?;
     let mut zip = zip::ZipWriter::new(file);
+    // deflate level 1: a run packs its FMUs every time, and level 1 is several times faster than
+    // the default for a few percent more bytes on a shared library
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
+        .compression_level(Some(1))
         .unix_permissions(0o644);
     let zerr = |source| PackError::Zip {
         path: out.to_owned(),

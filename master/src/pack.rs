@@ -198,12 +198,14 @@ fn write_ssp(
     let file = std::fs::File::create(path)?;
     let mut z = zip::ZipWriter::new(file);
     let o = zip::write::SimpleFileOptions::default();
+    // the FMUs are zip files already: stored, not deflated a second time
+    let stored = o.compression_method(zip::CompressionMethod::Stored);
     use std::io::Write;
     z.start_file("SystemStructure.ssd", o)?;
     z.write_all(x.as_bytes())?;
     for p in fmus {
         let name = p.file_name().expect("fmu file name").to_string_lossy();
-        z.start_file(format!("resources/{name}"), o)?;
+        z.start_file(format!("resources/{name}"), stored)?;
         z.write_all(&std::fs::read(p)?)?;
     }
     z.finish()?;
