@@ -61,6 +61,7 @@ pub mod error;
 pub mod fmu;
 pub mod gas;
 pub mod geometry;
+pub mod image_model;
 pub mod kernel;
 pub mod linalg;
 pub mod model;

@@ -28,12 +28,29 @@ pub struct RpResult {
 /// (vapour), or `t_end`.
 pub fn integrate(gas: GasModel, rho: f64, p_inf: f64, r0: f64, rdot0: f64, t_end: f64) -> RpResult {
     let acc = |r: f64, v: f64| -> f64 {
-        let pg = match gas {
-            GasModel::Polytropic { p_g0, gamma } => p_g0 * (r0 / r).powf(3.0 * gamma),
-            GasModel::Vapour { p_v } => p_v,
-        };
+        let pg = gas_pressure(gas, r0, r);
         ((pg - p_inf) / rho - 1.5 * v * v) / r
     };
+    integrate_with(gas, acc, r0, rdot0, t_end)
+}
+
+/// Pressure of the contents at radius `r` (initial radius `r0`).
+pub(crate) fn gas_pressure(gas: GasModel, r0: f64, r: f64) -> f64 {
+    match gas {
+        GasModel::Polytropic { p_g0, gamma } => p_g0 * (r0 / r).powf(3.0 * gamma),
+        GasModel::Vapour { p_v } => p_v,
+    }
+}
+
+/// The integrator of [`integrate`] for any radial equation `R'' = acc(R, R')` whose vapour
+/// collapse keeps the asymptote `R' ~ R^{-3/2}` (the image model of [`crate::image_model`]).
+pub(crate) fn integrate_with(
+    gas: GasModel,
+    acc: impl Fn(f64, f64) -> f64,
+    r0: f64,
+    rdot0: f64,
+    t_end: f64,
+) -> RpResult {
     let (mut t, mut r, mut v) = (0.0f64, r0, rdot0);
     let mut samples = vec![(t, r, v)];
     let (mut t_max, mut r_max) = (f64::NAN, f64::NAN);
