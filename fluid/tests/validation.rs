@@ -140,25 +140,66 @@ fn rigid_wall_image_collapse() {
     assert!(rel(c.t_c, 2.024) < 0.01, "t_c = {}", c.t_c);
 }
 
-/// Known gap: the collapse time near the rigid sphere is ~2.6% above the report's 1.856
-/// (z_c agrees); see docs/validation/fluid.md.
+/// Rigid sphere R_s = 4, free_field data (bubble centre 1.5 above the north pole, d = 5.5 from the
+/// sphere's centre), against the first-order image model (`fluid::image_model`, PHYSICS.md 8),
+/// an independent reference. The report's t_c = 1.856 is not used: it lies below the free-field
+/// time, which a rigid boundary cannot give (docs/VALIDATION.md section 2).
+///
+/// The model's `t_min` is the volume minimum of a bubble that stays spherical; the BEM collapse
+/// ends earlier, when the jet meets the far pole. On the flat wall (same data, k = 1/3) the BEM
+/// keeps a fraction f_wall = (t_c - t_free)/(t_model - t_free) = 0.68 of the model's shift
+/// (N = 24). The sphere (k = 0.0925) must keep the same fraction within 0.1: 0.1 is five times the
+/// 0.02 that the BEM's own free-field offset at N = 24 (1.8577 against 1.8591) contributes to f on
+/// the sphere, and allows f_sphere from 0.58 to 0.78, i.e. t_c from 1.899 to 1.913.
 #[test]
-#[ignore]
 fn rigid_sphere_collapse() {
-    let p = FluidParams {
-        bubble_panels: 24,
-        boundary: Boundary::RigidSphere {
-            radius: 4.0,
-            panels: 60,
-        },
-        ..FluidParams::default()
+    use fluid::image_model::{energy_start_speed, integrate, k_flat_wall, k_rigid_sphere};
+    let bem = |boundary| {
+        let p = FluidParams {
+            bubble_panels: 24,
+            boundary,
+            ..FluidParams::default()
+        };
+        let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+        res.collapse
+            .unwrap_or_else(|| panic!("no collapse: end {}", res.end))
     };
-    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res
-        .collapse
-        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
-    assert!(rel(c.z_c, 0.966) < 0.02, "z_c = {}", c.z_c);
-    assert!(rel(c.t_c, 1.856) < 0.01, "t_c = {}", c.t_c);
+    let g = FluidParams::default().gas;
+    let v0 = g.energy_start_speed(1.0, 1.0, 0.4, 1.0);
+    let model = |k: f64| integrate(g, 1.0, 1.0, k, 0.4, energy_start_speed(v0, k, 0.4), 3.0).t_min;
+    let t_free = model(0.0);
+    let t_sphere = model(k_rigid_sphere(4.0, 5.5));
+    let t_wall = model(k_flat_wall(1.5));
+    let s = bem(Boundary::RigidSphere {
+        radius: 4.0,
+        panels: 60,
+    });
+    let w = bem(Boundary::RigidWall {
+        model: WallModel::Image,
+    });
+    let f_sphere = (s.t_c - t_free) / (t_sphere - t_free);
+    let f_wall = (w.t_c - t_free) / (t_wall - t_free);
+    println!(
+        "FIG rigid sphere: BEM z_c {:.5} t_c {:.5}; image model t_min free {t_free:.5}, sphere {t_sphere:.5}, wall {t_wall:.5}; BEM wall t_c {:.5}; fraction of the model's shift: sphere {f_sphere:.3}, wall {f_wall:.3}",
+        s.z_c, s.t_c, w.t_c
+    );
+    assert_eq!(s.jet, JetDirection::Down);
+    // the report's value is below the free field; a rigid boundary slows the collapse, a sphere
+    // less than the flat wall at the same standoff
+    assert!(1.856 < t_free);
+    assert!(
+        t_free < s.t_c && s.t_c < w.t_c && w.t_c < t_wall,
+        "t_c = {}",
+        s.t_c
+    );
+    assert!(
+        s.t_c < t_sphere,
+        "t_c = {} beyond the volume minimum",
+        s.t_c
+    );
+    assert!((f_sphere - f_wall).abs() < 0.1, "f {f_sphere} vs {f_wall}");
+    // the report's collapse height (a priori 2 %)
+    assert!(rel(s.z_c, 0.966) < 0.02, "z_c = {}", s.z_c);
 }
 
 fn vapour_wall(standoff: f64, n: usize) -> (f64, f64) {
