@@ -1,5 +1,6 @@
 //! Whole-case checks against PHYSICS.md sec. 7 references (fast versions at the report's panel
-//! counts). Longer refinement runs are `#[ignore]`d: `cargo test -p fluid --release -- --ignored`.
+//! counts), the refinement of the free-field minimum and the image against the paneled wall.
+//! Run: `cargo test -p fluid --release --test validation -- --nocapture`.
 
 use fluid::rayleigh_plesset;
 use fluid::*;
@@ -467,30 +468,46 @@ fn smoothing_carries_the_gas_bubble_through_the_rebound() {
     assert!(rel(res.first_min_after_max.1, 0.0883) < 5e-3);
 }
 
-/// Refinement study (long): `cargo test -p fluid --release -- --ignored refinement_free_field`.
+/// Refinement of the free-field R_min against the Rayleigh-Plesset ODE with the same data:
+/// straight panels with linear elements converge at second order (measured errors 8.40e-3,
+/// 3.71e-3, 2.06e-3, 8.95e-4 at N = 16, 24, 32, 48: orders 2.02, 2.04, 2.06); asserted > 1.8 for
+/// every refinement.
 #[test]
-#[ignore]
 fn refinement_free_field() {
-    let mut prev = f64::INFINITY;
+    let g = FluidParams::default().gas;
+    let rp = rayleigh_plesset::integrate(
+        g,
+        1.0,
+        1.0,
+        0.4,
+        g.energy_start_speed(1.0, 1.0, 0.4, 1.0),
+        3.0,
+    );
+    let mut prev: Option<(usize, f64)> = None;
     for n in [16usize, 24, 32, 48] {
         let p = FluidParams {
             bubble_panels: n,
             ..FluidParams::default()
         };
         let res = run_uncoupled(p, 1.87, 200_000).unwrap();
-        let e = rel(res.first_min_after_max.1, 0.08829);
+        let e = rel(res.first_min_after_max.1, rp.r_min);
+        let order = prev.map(|(m, em)| (em / e).ln() / (n as f64 / m as f64).ln());
         println!(
-            "N {n}: R_min {:.5} at {:.5}, error {e:.2e}",
-            res.first_min_after_max.1, res.first_min_after_max.0
+            "FIG refinement N {n}: R_min {:.5} at {:.5}, error {e:.2e}{}",
+            res.first_min_after_max.1,
+            res.first_min_after_max.0,
+            order.map_or(String::new(), |o| format!(", order {o:.2}"))
         );
-        assert!(e < prev, "no convergence at N = {n}");
-        prev = e;
+        if let Some(order) = order {
+            assert!(order > 1.8, "order {order} at N = {n}");
+        }
+        prev = Some((n, e));
     }
 }
 
-/// Image wall vs paneled wall (long): `cargo test -p fluid --release -- --ignored image_vs_paneled_wall`.
+/// Image wall vs the report's paneled wall (40 graded panels to r = 100, closed by the missing
+/// wall's solid angle): measured differences 5.5e-4 in z_c, 1.1e-4 in t_c (N = 24).
 #[test]
-#[ignore]
 fn image_vs_paneled_wall() {
     let run = |model| {
         let p = FluidParams {
@@ -506,7 +523,7 @@ fn image_vs_paneled_wall() {
         panels: 40,
     });
     println!(
-        "image z_c {:.5} t_c {:.5}; panels z_c {:.5} t_c {:.5}",
+        "FIG image z_c {:.5} t_c {:.5}; panels z_c {:.5} t_c {:.5}",
         a.z_c, a.t_c, b.z_c, b.t_c
     );
     assert!((a.z_c - b.z_c).abs() < 2e-3 && (a.t_c - b.t_c).abs() < 2e-3);
