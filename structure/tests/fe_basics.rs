@@ -101,8 +101,10 @@ fn patch_test_distorted_mesh_with_axis() {
             .fold(0.0, f64::max);
         println!("FIG patch {integ:?} max interior displacement error {err:.3e} (field scale 0.4)");
         if integ == Integration::SelectiveReduced {
-            // 1-point volumetric quadrature is not exact for the r-weighted divergence on a
-            // distorted axisymmetric element: reported, not asserted.
+            // Known gap (ratchet): 1-point volumetric quadrature is not exact for the r-weighted
+            // divergence on a distorted axisymmetric element, so SRI fails the patch test
+            // (target: exact, 1e-13); asserted at today's 6.160e-5 (+2%). Use B-bar.
+            assert!(err < 1.02 * 6.160e-5, "{integ:?}: {err} above the ratchet");
             continue;
         }
         assert!(err < 1e-13, "{integ:?}: {err}");

@@ -148,7 +148,9 @@ fn dynamic_pair(
     out
 }
 
-fn dynamic_difference(edge: EdgeCondition, gaussian: bool) -> f64 {
+/// Max |w_FE - w_mem| at r = 0 relative to the membrane's peak, and the membrane's max difference
+/// from the exact SDOF solution relative to its peak.
+fn dynamic_difference(edge: EdgeCondition, gaussian: bool) -> (f64, f64) {
     let t_end = 4.0 * std::f64::consts::PI; // two periods of sqrt(K/m) = 1
     let dp = move |r: f64| if gaussian { (-r * r).exp() } else { 1.0 };
     let h = dynamic_pair(dp, 0.01, t_end, edge);
@@ -166,27 +168,35 @@ fn dynamic_difference(edge: EdgeCondition, gaussian: bool) -> f64 {
         100.0 * diff / peak,
         exact / peak
     );
-    diff / peak
+    (diff / peak, exact / peak)
 }
 
+/// The target is the membrane model within 2% of its peak (the report: "very similar"). Only the
+/// free edge under a uniform load meets it (0.214%); the other three are known gaps, asserted as
+/// ratchets at today's level (+2%), so that a regression fails:
+/// - exp(-r^2) load, free edge 12.064%, held edge 11.553%: the backing's shear modulus
+///   (G = E_b / 2 with nu = 0) couples neighbouring columns (a Pasternak foundation, not Winkler);
+///   continuum elements cannot switch it off (the `studies` example).
+/// - uniform load, held edge (the report's edge condition) 40.761%: the held edge launches a wave
+///   (membrane bending, stiffened by one-element shear locking, plus the backing's shear) that
+///   focuses on the axis.
+///
+/// The membrane itself is checked against the exact SDOF solution `-(dp/K)(1 - cos t)`: the
+/// trapezoidal rule sees a step load half a step late, an error of `omega dt / 4 = 2.5e-3` of the
+/// peak (measured 2.546e-3; asserted below 1.05 times that).
 #[test]
 fn dz_wall_dynamic_response_at_axis() {
-    for edge in [EdgeCondition::Free, EdgeCondition::VerticalFixed] {
-        for g in [false, true] {
-            let d = dynamic_difference(edge, g);
-            if edge == EdgeCondition::Free && !g {
-                assert!(d < 0.02);
-            }
-        }
+    for (edge, gaussian, bound) in [
+        (EdgeCondition::Free, false, 0.02),
+        (EdgeCondition::Free, true, 0.1231),
+        (EdgeCondition::VerticalFixed, false, 0.4158),
+        (EdgeCondition::VerticalFixed, true, 0.1179),
+    ] {
+        let (d, sdof) = dynamic_difference(edge, gaussian);
+        assert!(
+            d < bound,
+            "edge {edge:?}, gaussian {gaussian}: {d} (bound {bound})"
+        );
+        assert!(sdof < 1.05 * 0.01 / 4.0, "membrane vs SDOF {sdof}");
     }
-}
-
-/// Known gap: with the report's edge condition (r = R held vertically) the FE wall is not a set of
-/// independent springs: the held edge launches a wave (membrane bending, stiffened by one-element
-/// shear locking, plus the backing's shear modulus E_b / 2) that focuses on the axis, so under a
-/// sudden uniform load w(0) departs from the membrane model by ~40% within two periods.
-#[test]
-#[ignore = "known gap: edge wave of the held FE wall focuses on the axis under a uniform step"]
-fn dz_wall_dynamic_uniform_held_edge_matches_membrane() {
-    assert!(dynamic_difference(EdgeCondition::VerticalFixed, false) < 0.02);
 }

@@ -86,7 +86,21 @@ fn locking_table() {
             100.0 * s[1],
             100.0 * s[2]
         );
-        // locking-free options: within 1% of Lame at every nu (SRI on the sphere: see the ignored test)
+        // full integration: within 1% of Lame for a compressible material, and locked (more
+        // than 20% too stiff) when nearly incompressible, which the other two must avoid
+        if nu == 0.3 {
+            assert!(
+                c[0].abs() < 0.01 && s[0].abs() < 0.01,
+                "Full at nu 0.3: {c:?} {s:?}"
+            );
+        }
+        if nu >= 0.499 {
+            assert!(
+                c[0] < -0.2 && s[0] < -0.2,
+                "Full at nu {nu} does not lock: {c:?} {s:?}"
+            );
+        }
+        // locking-free options: within 1% of Lame at every nu (SRI on the sphere: the ratchet below)
         for k in [1, 2] {
             assert!(
                 c[k].abs() < 0.01,
@@ -99,14 +113,24 @@ fn locking_table() {
     }
 }
 
-/// Known gap: selective reduced integration (1-point volumetric) on the curved thick sphere is
-/// 1.2% off Lame at nu = 0.49 with the 40 x 8 mesh (B-bar: 0.35%); it also fails the distorted
-/// patch test, see fe_basics. Use B-bar for nearly incompressible material.
+/// Known gap (ratchet): selective reduced integration (1-point volumetric) on the curved thick
+/// sphere misses the 1% target against Lame at nu >= 0.49 with the 40 x 8 mesh (B-bar: 0.35%); it
+/// also fails the distorted patch test, see fe_basics. Use B-bar for nearly incompressible
+/// material. Asserted at today's level (+2%): -0.179%, -1.157%, -1.390%, -1.419% at nu = 0.3,
+/// 0.49, 0.499, 0.4999.
 #[test]
-#[ignore = "known gap: SRI on the thick sphere misses 1% at nu >= 0.49"]
-fn sri_sphere_within_one_percent() {
-    for nu in [0.3, 0.49, 0.499, 0.4999] {
+fn sri_sphere_known_gap_ratchet() {
+    for (nu, level) in [
+        (0.3, 0.00179),
+        (0.49, 0.01157),
+        (0.499, 0.01390),
+        (0.4999, 0.01419),
+    ] {
         let e = sphere_error(nu, Integration::SelectiveReduced);
-        assert!(e.abs() < 0.01, "nu {nu}: {e}");
+        println!("FIG SRI sphere nu {nu}: {:+.3}% (target 1%)", 100.0 * e);
+        assert!(
+            e.abs() < 1.02 * level,
+            "nu {nu}: {e} above the ratchet {level}"
+        );
     }
 }

@@ -57,17 +57,21 @@ fn static_preload_deflection_vs_lame() {
     }
 }
 
-/// Known gap: the reference P R^2 (1-nu)/(2 E t) with R = outer radius (0.00747) is itself 1.6% above
-/// the exact Lame solution for R/t = 53; the FE matches Lame (-0.04% at the equator), so this
-/// 1% check against 0.00747 fails at the equator (-1.6%).
+/// Known gap (ratchet): the target, every node within 1% of the thin-shell formula
+/// P R^2 (1-nu)/(2 E t) = 0.00747 with R = outer radius, is missed (-1.618% at the equator, 1.675% at
+/// the worst node), because the formula is itself 1.6% above the exact Lame solution for R/t = 53;
+/// the FE matches Lame (-0.035% at the equator, test above). The worst node is asserted at
+/// today's level (+2%).
 #[test]
-#[ignore = "known gap: thin formula with the outer radius differs from Lame by 1.6%"]
-fn static_preload_deflection_vs_thin_formula_outer_radius() {
+fn static_preload_deflection_vs_thin_formula_outer_radius_ratchet() {
     let thin = RO * RO * (1.0 - NU) / (2.0 * E * T);
     let d = static_un(60, 1, Integration::Full);
-    for v in d {
-        assert!((v / thin - 1.0).abs() < 0.01, "{v} vs {thin}");
-    }
+    let worst = d.iter().map(|v| (v / thin - 1.0).abs()).fold(0.0, f64::max);
+    println!(
+        "FIG sphere 60x1 Full: worst node vs thin(R=4) {:.3}% (target 1%)",
+        100.0 * worst
+    );
+    assert!(worst < 1.02 * 0.01675, "{worst} above the ratchet");
 }
 
 fn breathing_targets() -> (f64, f64) {

@@ -1,7 +1,8 @@
-//! Reported studies (figures, few assertions): the Shima composite wall under uniform pressure
-//! with full integration vs B-bar, and what makes the FE Duncan-Zhang wall differ from the
-//! finite-difference membrane under a non-uniform load.
-//! Run: `cargo test -p structure --test studies -- --nocapture`
+//! Reported studies (figures without a reference to test against, so an example rather than a
+//! test): the Shima composite wall under uniform and local pressure with full integration vs
+//! B-bar, and what makes the FE Duncan-Zhang wall differ from the finite-difference membrane
+//! under a non-uniform load (docs/validation/structure.md sections 3 and 4).
+//! Run: `cargo run --release -p structure --example studies`
 
 #![allow(clippy::needless_range_loop)]
 use structure::*;
@@ -31,7 +32,6 @@ fn w_axis_static_p(
     -m.nodal_displacement(&u)[0][1]
 }
 
-#[test]
 fn shima_wall_local_load_full_vs_bbar() {
     println!(
         "FIG shima local | t_r | w(0) Full | w(0) BBar | BBar/Full | (static, p = exp(-r^2)) |"
@@ -48,7 +48,6 @@ fn shima_wall_local_load_full_vs_bbar() {
     }
 }
 
-#[test]
 fn shima_wall_static_compliance_full_vs_bbar() {
     println!("FIG shima | t_r | w(0) Full | w(0) BBar | BBar/Full | uniaxial series sum t/E | constrained series sum t/M |");
     for t_r in [0.086, 0.286, 1.0, 1.43] {
@@ -64,7 +63,8 @@ fn shima_wall_static_compliance_full_vs_bbar() {
             "FIG shima | {t_r} | {wf:.5} | {wb:.5} | {:.4} | {uni:.5} | {con:.5} |",
             wb / wf
         );
-        assert!(wb >= wf * 0.999);
+        // B-bar removes locking, so it is never stiffer than full integration
+        assert!(wb >= wf * 0.999, "t_r {t_r}: B-bar {wb} vs Full {wf}");
     }
 }
 
@@ -102,7 +102,6 @@ fn dz_gaussian_difference(ratio: f64, nu_b: f64, edge: EdgeCondition) -> f64 {
     diff / peak
 }
 
-#[test]
 fn dz_wall_lateral_coupling_study() {
     println!("FIG dz coupling | E_m ratio | backing nu | edge | max |w_FE - w_mem| / peak at r=0, load exp(-r^2), t in [0, 4 pi] |");
     for (ratio, nu_b, edge) in [
@@ -118,4 +117,10 @@ fn dz_wall_lateral_coupling_study() {
             100.0 * d
         );
     }
+}
+
+fn main() {
+    shima_wall_static_compliance_full_vs_bbar();
+    shima_wall_local_load_full_vs_bbar();
+    dz_wall_lateral_coupling_study();
 }
