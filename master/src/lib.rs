@@ -5,8 +5,11 @@
 //! The coupling schemes (explicit: the report's staggered scheme, fluid first, Jacobi; implicit:
 //! serial and parallel with rollback, constant / Aitken / IQN-ILS acceleration) are in [`scheme`],
 //! written once for any pair of participants; [`coupling`] runs them on the bubble system.
+#![deny(unsafe_code)]
 
 pub mod coupling;
+// FMU loading calls the FMI C functions of a loaded library: the master's only unsafe code.
+#[allow(unsafe_code)]
 pub mod fmu;
 pub mod mapping;
 pub mod output;

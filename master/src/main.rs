@@ -1,4 +1,5 @@
 //! `bubble-cosim`: run, pack and check scenes (ARCHITECTURE.md section 5).
+#![forbid(unsafe_code)]
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
