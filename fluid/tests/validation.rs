@@ -1,5 +1,6 @@
 //! Whole-case checks against PHYSICS.md sec. 7 references (fast versions at the report's panel
-//! counts). Longer refinement runs are `#[ignore]`d: `cargo test -p fluid --release -- --ignored`.
+//! counts), the refinement of the free-field minimum and the image against the paneled wall.
+//! Run: `cargo test -p fluid --release --test validation -- --nocapture`.
 
 use fluid::rayleigh_plesset;
 use fluid::*;
@@ -140,25 +141,66 @@ fn rigid_wall_image_collapse() {
     assert!(rel(c.t_c, 2.024) < 0.01, "t_c = {}", c.t_c);
 }
 
-/// Known gap: the collapse time near the rigid sphere is ~2.6% above the report's 1.856
-/// (z_c agrees); see docs/validation/fluid.md.
+/// Rigid sphere R_s = 4, free_field data (bubble centre 1.5 above the north pole, d = 5.5 from the
+/// sphere's centre), against the first-order image model (`fluid::image_model`, PHYSICS.md 8),
+/// an independent reference. The report's t_c = 1.856 is not used: it lies below the free-field
+/// time, which a rigid boundary cannot give (docs/VALIDATION.md section 2).
+///
+/// The model's `t_min` is the volume minimum of a bubble that stays spherical; the BEM collapse
+/// ends earlier, when the jet meets the far pole. On the flat wall (same data, k = 1/3) the BEM
+/// keeps a fraction f_wall = (t_c - t_free)/(t_model - t_free) = 0.68 of the model's shift
+/// (N = 24). The sphere (k = 0.0925) must keep the same fraction within 0.1: 0.1 is five times the
+/// 0.02 that the BEM's own free-field offset at N = 24 (1.8577 against 1.8591) contributes to f on
+/// the sphere, and allows f_sphere from 0.58 to 0.78, i.e. t_c from 1.899 to 1.913.
 #[test]
-#[ignore]
 fn rigid_sphere_collapse() {
-    let p = FluidParams {
-        bubble_panels: 24,
-        boundary: Boundary::RigidSphere {
-            radius: 4.0,
-            panels: 60,
-        },
-        ..FluidParams::default()
+    use fluid::image_model::{energy_start_speed, integrate, k_flat_wall, k_rigid_sphere};
+    let bem = |boundary| {
+        let p = FluidParams {
+            bubble_panels: 24,
+            boundary,
+            ..FluidParams::default()
+        };
+        let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+        res.collapse
+            .unwrap_or_else(|| panic!("no collapse: end {}", res.end))
     };
-    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res
-        .collapse
-        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
-    assert!(rel(c.z_c, 0.966) < 0.02, "z_c = {}", c.z_c);
-    assert!(rel(c.t_c, 1.856) < 0.01, "t_c = {}", c.t_c);
+    let g = FluidParams::default().gas;
+    let v0 = g.energy_start_speed(1.0, 1.0, 0.4, 1.0);
+    let model = |k: f64| integrate(g, 1.0, 1.0, k, 0.4, energy_start_speed(v0, k, 0.4), 3.0).t_min;
+    let t_free = model(0.0);
+    let t_sphere = model(k_rigid_sphere(4.0, 5.5));
+    let t_wall = model(k_flat_wall(1.5));
+    let s = bem(Boundary::RigidSphere {
+        radius: 4.0,
+        panels: 60,
+    });
+    let w = bem(Boundary::RigidWall {
+        model: WallModel::Image,
+    });
+    let f_sphere = (s.t_c - t_free) / (t_sphere - t_free);
+    let f_wall = (w.t_c - t_free) / (t_wall - t_free);
+    println!(
+        "FIG rigid sphere: BEM z_c {:.5} t_c {:.5}; image model t_min free {t_free:.5}, sphere {t_sphere:.5}, wall {t_wall:.5}; BEM wall t_c {:.5}; fraction of the model's shift: sphere {f_sphere:.3}, wall {f_wall:.3}",
+        s.z_c, s.t_c, w.t_c
+    );
+    assert_eq!(s.jet, JetDirection::Down);
+    // the report's value is below the free field; a rigid boundary slows the collapse, a sphere
+    // less than the flat wall at the same standoff
+    assert!(1.856 < t_free);
+    assert!(
+        t_free < s.t_c && s.t_c < w.t_c && w.t_c < t_wall,
+        "t_c = {}",
+        s.t_c
+    );
+    assert!(
+        s.t_c < t_sphere,
+        "t_c = {} beyond the volume minimum",
+        s.t_c
+    );
+    assert!((f_sphere - f_wall).abs() < 0.1, "f {f_sphere} vs {f_wall}");
+    // the report's collapse height (a priori 2 %)
+    assert!(rel(s.z_c, 0.966) < 0.02, "z_c = {}", s.z_c);
 }
 
 fn vapour_wall(standoff: f64, n: usize) -> (f64, f64) {
@@ -426,30 +468,46 @@ fn smoothing_carries_the_gas_bubble_through_the_rebound() {
     assert!(rel(res.first_min_after_max.1, 0.0883) < 5e-3);
 }
 
-/// Refinement study (long): `cargo test -p fluid --release -- --ignored refinement_free_field`.
+/// Refinement of the free-field R_min against the Rayleigh-Plesset ODE with the same data:
+/// straight panels with linear elements converge at second order (measured errors 8.40e-3,
+/// 3.71e-3, 2.06e-3, 8.95e-4 at N = 16, 24, 32, 48: orders 2.02, 2.04, 2.06); asserted > 1.8 for
+/// every refinement.
 #[test]
-#[ignore]
 fn refinement_free_field() {
-    let mut prev = f64::INFINITY;
+    let g = FluidParams::default().gas;
+    let rp = rayleigh_plesset::integrate(
+        g,
+        1.0,
+        1.0,
+        0.4,
+        g.energy_start_speed(1.0, 1.0, 0.4, 1.0),
+        3.0,
+    );
+    let mut prev: Option<(usize, f64)> = None;
     for n in [16usize, 24, 32, 48] {
         let p = FluidParams {
             bubble_panels: n,
             ..FluidParams::default()
         };
         let res = run_uncoupled(p, 1.87, 200_000).unwrap();
-        let e = rel(res.first_min_after_max.1, 0.08829);
+        let e = rel(res.first_min_after_max.1, rp.r_min);
+        let order = prev.map(|(m, em)| (em / e).ln() / (n as f64 / m as f64).ln());
         println!(
-            "N {n}: R_min {:.5} at {:.5}, error {e:.2e}",
-            res.first_min_after_max.1, res.first_min_after_max.0
+            "FIG refinement N {n}: R_min {:.5} at {:.5}, error {e:.2e}{}",
+            res.first_min_after_max.1,
+            res.first_min_after_max.0,
+            order.map_or(String::new(), |o| format!(", order {o:.2}"))
         );
-        assert!(e < prev, "no convergence at N = {n}");
-        prev = e;
+        if let Some(order) = order {
+            assert!(order > 1.8, "order {order} at N = {n}");
+        }
+        prev = Some((n, e));
     }
 }
 
-/// Image wall vs paneled wall (long): `cargo test -p fluid --release -- --ignored image_vs_paneled_wall`.
+/// Image wall vs the report's paneled wall (40 graded panels to r = 100, closed by the missing
+/// wall's solid angle): measured differences 5.5e-4 in z_c, 1.1e-4 in t_c (N = 24).
 #[test]
-#[ignore]
 fn image_vs_paneled_wall() {
     let run = |model| {
         let p = FluidParams {
@@ -465,7 +523,7 @@ fn image_vs_paneled_wall() {
         panels: 40,
     });
     println!(
-        "image z_c {:.5} t_c {:.5}; panels z_c {:.5} t_c {:.5}",
+        "FIG image z_c {:.5} t_c {:.5}; panels z_c {:.5} t_c {:.5}",
         a.z_c, a.t_c, b.z_c, b.t_c
     );
     assert!((a.z_c - b.z_c).abs() < 2e-3 && (a.t_c - b.t_c).abs() < 2e-3);
