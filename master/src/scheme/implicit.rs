@@ -5,26 +5,17 @@
 
 use super::acceleration::{self, Acceleration};
 use super::convergence::{Criterion, Field, Verdict};
-use super::{computed, norm, Coupled, Interface, Kind, Outcome, Scheme, Side, StepStats};
-use crate::participant::{ParticipantError, StepResult};
+use super::{computed, norm, Discard, Halt, Interface, Kind, Outcome, Scheme, StepStats, Window};
 
 /// What an implicit scheme iterates on.
 trait Form {
     /// The window's first guess z, from the predicted inputs.
     fn first_guess(&mut self, io: &Interface, z: &mut [f64]);
-    /// zt = H(z) through the participants, their unscaled answers left in io.x_new, io.y_new.
-    /// The side that discarded, if one did.
-    #[allow(clippy::too_many_arguments)]
-    fn evaluate(
-        &mut self,
-        c: &mut dyn Coupled,
-        t: f64,
-        h: f64,
-        io: &mut Interface,
-        z: &mut [f64],
-        zt: &mut [f64],
-        acc: &mut dyn Acceleration,
-    ) -> Result<Option<(Side, StepResult)>, ParticipantError>;
+    /// Step both participants from guess z; their answers in io.x_new, io.y_new.
+    fn evaluate(&mut self, w: &mut Window<'_>, io: &mut Interface, z: &[f64]) -> Result<(), Halt>;
+    /// zt = H(z) from the answers. The first evaluation of a window may rescale z, and with it
+    /// the acceleration's data.
+    fn image(&mut self, io: &Interface, z: &mut [f64], zt: &mut [f64], acc: &mut dyn Acceleration);
     /// The norms of x and y at this iteration, r = zt - z.
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field);
 }
@@ -41,28 +32,16 @@ impl Form for Serial {
         self.y_iter_old.copy_from_slice(&io.y);
     }
 
-    fn evaluate(
-        &mut self,
-        c: &mut dyn Coupled,
-        t: f64,
-        h: f64,
-        io: &mut Interface,
-        z: &mut [f64],
-        zt: &mut [f64],
-        _acc: &mut dyn Acceleration,
-    ) -> Result<Option<(Side, StepResult)>, ParticipantError> {
-        let ra = c.step_a(t, h, computed(self.interpolation, &io.x, z))?;
-        if ra != StepResult::Complete {
-            return Ok(Some((Side::A, ra)));
-        }
-        c.read_y(&mut io.y_new)?;
-        let rb = c.step_b(t, h, computed(self.interpolation, &io.y, &io.y_new))?;
-        if rb != StepResult::Complete {
-            return Ok(Some((Side::B, rb)));
-        }
-        c.read_x(&mut io.x_new)?;
+    fn evaluate(&mut self, w: &mut Window<'_>, io: &mut Interface, z: &[f64]) -> Result<(), Halt> {
+        w.a(computed(self.interpolation, &io.x, z))?;
+        w.c.read_y(&mut io.y_new)?;
+        w.b(computed(self.interpolation, &io.y, &io.y_new))?;
+        w.c.read_x(&mut io.x_new)?;
+        Ok(())
+    }
+
+    fn image(&mut self, io: &Interface, _: &mut [f64], zt: &mut [f64], _: &mut dyn Acceleration) {
         zt.copy_from_slice(&io.x_new);
-        Ok(None)
     }
 
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field) {
@@ -111,34 +90,23 @@ impl Form for Parallel {
         z[self.nx..].copy_from_slice(&io.y_pred);
     }
 
-    fn evaluate(
-        &mut self,
-        c: &mut dyn Coupled,
-        t: f64,
-        h: f64,
-        io: &mut Interface,
-        z: &mut [f64],
-        zt: &mut [f64],
-        acc: &mut dyn Acceleration,
-    ) -> Result<Option<(Side, StepResult)>, ParticipantError> {
-        let nx = self.nx;
+    fn evaluate(&mut self, w: &mut Window<'_>, io: &mut Interface, z: &[f64]) -> Result<(), Halt> {
         let (sx, sy) = self.scale;
-        for (p, z) in self.x_guess.iter_mut().zip(&z[..nx]) {
+        for (p, z) in self.x_guess.iter_mut().zip(&z[..self.nx]) {
             *p = z / sx;
         }
-        for (p, z) in self.y_guess.iter_mut().zip(&z[nx..]) {
+        for (p, z) in self.y_guess.iter_mut().zip(&z[self.nx..]) {
             *p = z / sy;
         }
-        let rb = c.step_b(t, h, computed(self.interpolation, &io.y, &self.y_guess))?;
-        if rb != StepResult::Complete {
-            return Ok(Some((Side::B, rb)));
-        }
-        let ra = c.step_a(t, h, computed(self.interpolation, &io.x, &self.x_guess))?;
-        if ra != StepResult::Complete {
-            return Ok(Some((Side::A, ra)));
-        }
-        c.read_x(&mut io.x_new)?;
-        c.read_y(&mut io.y_new)?;
+        w.b(computed(self.interpolation, &io.y, &self.y_guess))?;
+        w.a(computed(self.interpolation, &io.x, &self.x_guess))?;
+        w.c.read_x(&mut io.x_new)?;
+        w.c.read_y(&mut io.y_new)?;
+        Ok(())
+    }
+
+    fn image(&mut self, io: &Interface, z: &mut [f64], zt: &mut [f64], acc: &mut dyn Acceleration) {
+        let nx = self.nx;
         if self.rescale {
             // By the first answers: the values at t_i may be all zero (a structure at rest).
             let rms = |v: &[f64]| {
@@ -162,7 +130,6 @@ impl Form for Parallel {
         }
         scale_into(&mut zt[..nx], &io.x_new, self.scale.0);
         scale_into(&mut zt[nx..], &io.y_new, self.scale.1);
-        Ok(None)
     }
 
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field) {
@@ -179,16 +146,17 @@ fn scale_into(out: &mut [f64], v: &[f64], s: f64) {
     }
 }
 
+/// What follows an iteration.
+enum Next {
+    Iterate,
+    Accepted(StepStats),
+    Failed(Failure),
+}
+
 /// Why a window's iterations stopped short.
 enum Failure {
-    Discard {
-        side: Side,
-        last_time: f64,
-        reason: String,
-    },
-    Diverged {
-        residual: f64,
-    },
+    Rejected(Discard),
+    Diverged { residual: f64 },
 }
 
 /// The work space of the implicit iterations, allocated once.
@@ -249,87 +217,81 @@ impl Iterations {
         }
     }
 
-    /// The iterations of one step from t by h. `Err(outcome)` when a participant discarded or
-    /// the iterations diverged, also after the one restart from the prediction with what the
-    /// acceleration learnt forgotten.
-    pub fn step(
+    /// One iteration k: evaluate, judge, and accelerate.
+    fn iteration(
         &mut self,
+        w: &mut Window<'_>,
         io: &mut Interface,
-        c: &mut dyn Coupled,
-        t: f64,
-        h: f64,
-    ) -> Result<Result<StepStats, Outcome>, ParticipantError> {
-        c.save()?;
+        k: u32,
+        restarted: bool,
+    ) -> Result<Next, Halt> {
+        match self.form.evaluate(w, io, &self.z) {
+            Ok(()) => {}
+            Err(Halt::Discard(d)) => return Ok(Next::Failed(Failure::Rejected(d))),
+            Err(e) => return Err(e),
+        }
+        self.form
+            .image(io, &mut self.z, &mut self.zt, self.acc.as_mut());
+        for ((r, a), b) in self.r.iter_mut().zip(&self.zt).zip(&self.z) {
+            *r = a - b;
+        }
+        let (fx, fy) = self.form.norms(io, &self.r);
+        let (verdict, res) = self.criterion.judge(k, fx, fy);
+        Ok(match verdict {
+            Verdict::Iterate => {
+                self.acc.update(k, &mut self.z, &self.zt, &self.r);
+                Next::Iterate
+            }
+            Verdict::Accept { converged } => {
+                if !converged {
+                    let t = w.t;
+                    log::warn!("implicit coupling: not converged at t = {t} after {k} iterations (residual {res:.3e})");
+                }
+                self.acc.end_window();
+                Next::Accepted(self.stats(k, res, restarted))
+            }
+            Verdict::Diverged => Next::Failed(Failure::Diverged { residual: res }),
+        })
+    }
+
+    /// The iterations of one step. A step whose iterations fail is retried once from the
+    /// prediction with all the acceleration learnt forgotten, when it has learnt something; a
+    /// rejected first guess of the step is not retried (it would fail again).
+    pub fn step(&mut self, io: &mut Interface, w: &mut Window<'_>) -> Result<StepStats, Halt> {
+        w.c.save()?;
         self.begin(io);
+        let t = w.t;
         let mut k = 0u32;
         let mut restarted = false;
         loop {
             k += 1;
             if k > 1 {
-                c.restore()?;
+                w.c.restore()?;
             }
-            let discard =
-                self.form
-                    .evaluate(c, t, h, io, &mut self.z, &mut self.zt, self.acc.as_mut())?;
-            let failure = if let Some((side, res)) = discard {
-                let StepResult::Discard { last_time, reason } = res else {
-                    unreachable!("evaluate returns discards only")
-                };
-                Failure::Discard {
-                    side,
-                    last_time,
-                    reason,
-                }
-            } else {
-                for ((r, a), b) in self.r.iter_mut().zip(&self.zt).zip(&self.z) {
-                    *r = a - b;
-                }
-                let (fx, fy) = self.form.norms(io, &self.r);
-                match self.criterion.judge(k, fx, fy) {
-                    (Verdict::Iterate, _) => {
-                        self.acc.update(k, &mut self.z, &self.zt, &self.r);
-                        continue;
-                    }
-                    (Verdict::Accept { converged }, res) => {
-                        if !converged {
-                            log::warn!("implicit coupling: not converged at t = {t} after {k} iterations (residual {res:.3e})");
-                        }
-                        self.acc.end_window();
-                        return Ok(Ok(self.stats(k, res, restarted)));
-                    }
-                    (Verdict::Diverged, residual) => Failure::Diverged { residual },
-                }
+            let failure = match self.iteration(w, io, k, restarted)? {
+                Next::Iterate => continue,
+                Next::Accepted(stats) => return Ok(stats),
+                Next::Failed(failure) => failure,
             };
-            // A first guess of the model rejected by a participant is retried, the first guess
-            // of the step is not (it would fail again).
             let retry = !restarted
-                && !matches!(failure, Failure::Discard { .. } if k == 1)
+                && !matches!(failure, Failure::Rejected(_) if k == 1)
                 && self.acc.forget();
             if retry {
                 restarted = true;
                 match &failure {
-                    Failure::Discard { side, reason, .. } => log::warn!("implicit coupling: {side:?} rejected iteration {k} at t = {t} ({reason}); restarting the step without reused IQN columns"),
+                    Failure::Rejected(d) => log::warn!("implicit coupling: {:?} rejected iteration {k} at t = {t} ({}); restarting the step without reused IQN columns", d.side, d.reason),
                     Failure::Diverged { residual } => log::warn!("implicit coupling: the iterations diverged at t = {t} (iteration {k}, residual {residual:.3e}); restarting the step without reused IQN columns"),
                 }
                 self.begin(io);
-                c.restore()?;
+                w.c.restore()?;
                 k = 0;
                 continue;
             }
-            return Ok(Err(match failure {
-                Failure::Discard {
-                    side,
-                    last_time,
-                    reason,
-                } => Outcome::Discard {
-                    side,
-                    last_time,
-                    reason,
-                    stats: self.stats(k, f64::NAN, restarted),
-                },
+            return Err(Halt::Ended(match failure {
+                Failure::Rejected(d) => d.outcome(self.stats(k, f64::NAN, restarted)),
                 Failure::Diverged { residual } => {
                     // Back to t_i: the outputs then hold the last accepted state.
-                    c.restore()?;
+                    w.c.restore()?;
                     Outcome::Diverged {
                         at: t,
                         stats: self.stats(k, residual, restarted),

@@ -159,16 +159,66 @@ impl StepStats {
     };
 }
 
-/// The outcome of a participant's discarded step, None when it completed.
-fn discarded(side: Side, r: StepResult, stats: StepStats) -> Option<Outcome> {
-    match r {
-        StepResult::Complete => None,
-        StepResult::Discard { last_time, reason } => Some(Outcome::Discard {
-            side,
-            last_time,
-            reason,
+/// A participant's step that it could not complete (fmi2Discard).
+struct Discard {
+    side: Side,
+    last_time: f64,
+    reason: String,
+}
+
+impl Discard {
+    fn outcome(self, stats: StepStats) -> Outcome {
+        Outcome::Discard {
+            side: self.side,
+            last_time: self.last_time,
+            reason: self.reason,
             stats,
-        }),
+        }
+    }
+}
+
+/// Why a scheme stops a step short.
+enum Halt {
+    Error(ParticipantError),
+    /// A participant discarded; the outcome gets one pass's statistics.
+    Discard(Discard),
+    /// The implicit iterations ended the step, with their statistics.
+    Ended(Outcome),
+}
+
+impl From<ParticipantError> for Halt {
+    fn from(e: ParticipantError) -> Halt {
+        Halt::Error(e)
+    }
+}
+
+/// The pair over one time window from t by h: the calls of the schemes, a discard as a [`Halt`].
+struct Window<'a> {
+    c: &'a mut dyn Coupled,
+    t: f64,
+    h: f64,
+}
+
+impl Window<'_> {
+    fn a(&mut self, x: Input<'_>) -> Result<(), Halt> {
+        let r = self.c.step_a(self.t, self.h, x)?;
+        Self::done(Side::A, r)
+    }
+
+    fn b(&mut self, y: Input<'_>) -> Result<(), Halt> {
+        let r = self.c.step_b(self.t, self.h, y)?;
+        Self::done(Side::B, r)
+    }
+
+    fn done(side: Side, r: StepResult) -> Result<(), Halt> {
+        match r {
+            StepResult::Complete => Ok(()),
+            StepResult::Discard { last_time, reason } => Err(Halt::Discard(Discard {
+                side,
+                last_time,
+                reason,
+            })),
+        }
     }
 }
 
@@ -325,21 +375,27 @@ impl Engine {
     ) -> Result<Outcome, ParticipantError> {
         debug_assert!(self.started, "Engine::start first");
         let one = StepStats::ONE;
-        if !c.has_b() {
-            let r = c.step_a(t, h, Input::Held(&[]))?;
-            return Ok(discarded(Side::A, r, one).unwrap_or(Outcome::Complete(one)));
-        }
-        self.io.predict(self.scheme.extrapolation, h);
-        let step = match &mut self.implicit {
-            None => explicit::step(&self.scheme, &mut self.io, c, t, h)?,
-            Some(it) => it.step(&mut self.io, c, t, h)?,
+        let mut w = Window { c, t, h };
+        let coupled = w.c.has_b();
+        let stepped = if !coupled {
+            w.a(Input::Held(&[])).map(|()| one)
+        } else {
+            self.io.predict(self.scheme.extrapolation, h);
+            match &mut self.implicit {
+                None => explicit::step(&self.scheme, &mut self.io, &mut w).map(|()| one),
+                Some(it) => it.step(&mut self.io, &mut w),
+            }
         };
-        match step {
+        match stepped {
             Ok(stats) => {
-                self.io.accept(h);
+                if coupled {
+                    self.io.accept(h);
+                }
                 Ok(Outcome::Complete(stats))
             }
-            Err(o) => Ok(o),
+            Err(Halt::Error(e)) => Err(e),
+            Err(Halt::Discard(d)) => Ok(d.outcome(one)),
+            Err(Halt::Ended(o)) => Ok(o),
         }
     }
 }
@@ -393,12 +449,7 @@ mod tests {
             x[0] = self.x;
             Ok(())
         }
-        fn step_a(
-            &mut self,
-            _t: f64,
-            _h: f64,
-            x: Input<'_>,
-        ) -> Result<StepResult, ParticipantError> {
+        fn step_a(&mut self, _: f64, _: f64, x: Input<'_>) -> Result<StepResult, ParticipantError> {
             self.calls += 1;
             if self.reject.contains(&self.calls) {
                 return Ok(StepResult::Discard {
@@ -409,12 +460,7 @@ mod tests {
             self.y = self.a * end(x);
             Ok(StepResult::Complete)
         }
-        fn step_b(
-            &mut self,
-            _t: f64,
-            _h: f64,
-            y: Input<'_>,
-        ) -> Result<StepResult, ParticipantError> {
+        fn step_b(&mut self, _: f64, _: f64, y: Input<'_>) -> Result<StepResult, ParticipantError> {
             self.x = self.b * end(y) + self.f;
             Ok(StepResult::Complete)
         }
