@@ -255,7 +255,7 @@ impl Iterations {
     }
 
     /// The iterations of one step. A step whose iterations fail is retried once from the
-    /// prediction with all the acceleration learnt forgotten, when it has learnt something; a
+    /// prediction, everything the acceleration learnt forgotten, if it learns at all (IQN-ILS); a
     /// rejected first guess of the step is not retried (it would fail again).
     pub fn step(&mut self, io: &mut Interface, w: &mut Window<'_>) -> Result<StepStats, Halt> {
         w.c.save()?;

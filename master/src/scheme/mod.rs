@@ -127,7 +127,8 @@ pub struct StepStats {
     pub residual: f64,
     /// Relaxation factor of the last iteration (1 for explicit schemes and quasi-Newton updates).
     pub relaxation: f64,
-    /// Steps restarted without reused IQN-ILS columns after a guess was rejected.
+    /// The step was retried once, without the IQN-ILS columns, after a rejected or diverging
+    /// iteration.
     pub restarted: bool,
 }
 
