@@ -4,7 +4,7 @@
 //! - `ring/parts`: ns per kernel pair (G and dG/dn share one (K, E) evaluation).
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use fluid::elliptic::{ellip_ke_agm, ellip_ke_from_m1};
-use fluid::kernel::ring_parts;
+use fluid::kernel::{ring_parts, ring_parts_batch, LANES};
 use std::hint::black_box;
 
 /// 1024 complementary parameters spread over [1e-12, 1] in log and linear measure, as the
@@ -66,6 +66,27 @@ fn ring(c: &mut Criterion) {
             for &(rq, zq) in black_box(&pts) {
                 let (i1, i3, cc) = ring_parts(rp, rq, rp - rq, zp - zq);
                 s += i1 + i3 + cc;
+            }
+            s
+        })
+    });
+    g.bench_function("batch", |b| {
+        b.iter(|| {
+            let mut s = 0.0;
+            let mut out = [[0.0; LANES]; 3];
+            for chunk in black_box(&pts).chunks_exact(LANES) {
+                let mut rq = [0.0; LANES];
+                let mut dr = [0.0; LANES];
+                let mut dz = [0.0; LANES];
+                for (i, &(r, z)) in chunk.iter().enumerate() {
+                    rq[i] = r;
+                    dr[i] = rp - r;
+                    dz[i] = zp - z;
+                }
+                ring_parts_batch(rp, &rq, &dr, &dz, &mut out);
+                for o in &out {
+                    s += o.iter().sum::<f64>();
+                }
             }
             s
         })

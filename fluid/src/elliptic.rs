@@ -193,12 +193,12 @@ pub fn ellip_ke_m1(_m: f64, m1: f64) -> (f64, f64) {
 
 /// Below this `m`, `D = (K - E) / m` is summed from its power series instead (the difference
 /// would lose `log10(1/m)` digits).
-const D_SERIES_MAX_M: f64 = 0.05;
+pub(crate) const D_SERIES_MAX_M: f64 = 0.05;
 
 /// `D(m) = (K - E) / m = (pi/2) sum_{n >= 1} c_n^2 (2n / (2n - 1)) m^(n-1)`,
 /// `c_n = (1/2)_n / n!`, for `m < 0.05` (12 terms: truncation below 1e-17 relative).
-#[inline]
-fn d_series(m: f64) -> f64 {
+#[inline(always)]
+pub(crate) fn d_series(m: f64) -> f64 {
     // coefficients (2/pi) D_n, highest power first, from c_n^2 2n / (2n - 1)
     const C: [f64; 12] = {
         let mut c = [0.0; 12];

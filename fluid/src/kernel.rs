@@ -32,7 +32,7 @@
 //!   second (the log-singular quadrature of PHYSICS.md section 3). A pole node (`r_p = 0`) has
 //!   no singularity (`m = 0`) and takes the plain rule.
 
-use crate::elliptic::{ellip_ked_m1, KeSplit};
+use crate::elliptic::{d_series, ellip_ked_m1, KeSplit, D_SERIES_MAX_M};
 use crate::quadrature::{GaussLegendre, GaussLog};
 
 /// Ring integrals of `G` and of `grad_q G` at one source ring.
@@ -82,6 +82,55 @@ pub fn ring_parts(rp: f64, rq: f64, dr: f64, dz: f64) -> (f64, f64, f64) {
     let i1 = 4.0 * k * inv_sa;
     let i3 = 4.0 * e * inv_sa / b;
     (i1, i3, 8.0 * rp * dd * inv_a * inv_sa)
+}
+
+/// Lanes of [`ring_parts_batch`]: the most points of one regular rule.
+pub const LANES: usize = 8;
+
+/// [`ring_parts`] for [`LANES`] source rings at once, as passes over lanes so that the
+/// arithmetic vectorises and the lanes' latency chains (a division, a logarithm, the
+/// polynomials, a division) overlap; only the logarithm is a call per lane. Lanes the caller
+/// does not need may hold any ring off the field point. Writes `(I1, I3, C)` per lane.
+#[inline(always)]
+pub fn ring_parts_batch(
+    rp: f64,
+    rq: &[f64; LANES],
+    dr: &[f64; LANES],
+    dz: &[f64; LANES],
+    out: &mut [[f64; LANES]; 3],
+) {
+    let mut m = [0.0; LANES];
+    let mut m1 = [0.0; LANES];
+    let mut inv_a = [0.0; LANES];
+    let mut inv_sa = [0.0; LANES];
+    let mut inv_b = [0.0; LANES];
+    for i in 0..LANES {
+        let sp = rp + rq[i];
+        let a = sp * sp + dz[i] * dz[i];
+        let b = dr[i] * dr[i] + dz[i] * dz[i];
+        // one division for both reciprocals
+        let inv_ab = 1.0 / (a * b);
+        inv_a[i] = b * inv_ab;
+        inv_b[i] = a * inv_ab;
+        m[i] = 4.0 * rp * rq[i] * inv_a[i];
+        m1[i] = b * inv_a[i];
+        inv_sa[i] = a.sqrt() * inv_a[i];
+    }
+    let mut l = [0.0; LANES];
+    for i in 0..LANES {
+        l[i] = -m1[i].ln();
+    }
+    for i in 0..LANES {
+        let (k, e) = KeSplit::new(m1[i]).ke(l[i]);
+        let d = if m[i] < D_SERIES_MAX_M {
+            d_series(m[i])
+        } else {
+            (k - e) / m[i]
+        };
+        out[0][i] = 4.0 * k * inv_sa[i];
+        out[1][i] = 4.0 * e * inv_sa[i] * inv_b[i];
+        out[2][i] = 8.0 * rp * d * inv_a[i] * inv_sa[i];
+    }
 }
 
 /// The coefficients of `ln(1/s)` in `r_q I1` and in `-n_r r_q C` at a source ring a distance
@@ -381,7 +430,8 @@ impl PanelQuadrature {
         }
     }
 
-    /// `int_{t0}^{t1}` by `rule`, regular integrand.
+    /// `int_{t0}^{t1}` by `rule`, regular integrand; the rule's points go through the batched
+    /// kernel in groups of [`LANES`].
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn accumulate(
@@ -400,17 +450,31 @@ impl PanelQuadrature {
         let delta = r0 * pan.nr + z0 * pan.nz;
         let span = t1 - t0;
         let scale = span * pan.len;
-        for (x, w) in rule.x.iter().zip(&rule.w) {
-            let t = t0 + span * x;
-            let rq = pan.a.0 + t * pan.dr;
-            let (i1, i3, c) = ring_parts(rp, rq, r0 - t * pan.dr, z0 - t * pan.dz);
-            let wt = w * scale * rq;
-            let g = wt * i1;
-            let h = wt * (delta * i3 - pan.nr * c);
-            acc[0] += (1.0 - t) * g;
-            acc[1] += t * g;
-            acc[2] += (1.0 - t) * h;
-            acc[3] += t * h;
+        let mut out = [[0.0; LANES]; 3];
+        for (xs, ws) in rule.x.chunks(LANES).zip(rule.w.chunks(LANES)) {
+            let n = xs.len();
+            let mut t = [0.0; LANES];
+            let mut rq = [0.0; LANES];
+            let mut dr = [0.0; LANES];
+            let mut dz = [0.0; LANES];
+            for i in 0..LANES {
+                // unused lanes repeat the first point (a valid ring, result ignored)
+                let x = xs[if i < n { i } else { 0 }];
+                t[i] = t0 + span * x;
+                rq[i] = pan.a.0 + t[i] * pan.dr;
+                dr[i] = r0 - t[i] * pan.dr;
+                dz[i] = z0 - t[i] * pan.dz;
+            }
+            ring_parts_batch(rp, &rq, &dr, &dz, &mut out);
+            for i in 0..n {
+                let wt = ws[i] * scale * rq[i];
+                let g = wt * out[0][i];
+                let h = wt * (delta * out[1][i] - pan.nr * out[2][i]);
+                acc[0] += (1.0 - t[i]) * g;
+                acc[1] += t[i] * g;
+                acc[2] += (1.0 - t[i]) * h;
+                acc[3] += t[i] * h;
+            }
         }
     }
 }

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Every speed figure of docs/PERFORMANCE.md in one run: the criterion benchmarks of the kernels
+# (new against the method they replaced, in the same run), the assembly and the dense LU, the
+# whole-run medians through the FMUs, the implicit run, the FMI overhead ratio and the
+# speed-at-equal-accuracy table. The machine is shared and noisy: compare ratios taken in one run.
+#
+# Usage: scripts/bench.sh [--quick]      (--quick: 3 whole runs instead of 5, no explosion rows)
+#        BASE=/path/to/old/bubble-cosim scripts/bench.sh   (old and new whole runs alternated)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+quick=0; [ "${1:-}" = "--quick" ] && quick=1
+runs=$([ $quick = 1 ] && echo 3 || echo 5)
+target_dir="${CARGO_TARGET_DIR:-target}"
+exe="$target_dir/release/bubble-cosim"
+cargo build --release --quiet --workspace
+out=$(mktemp -d)
+
+echo "== (K, E) pair and ring kernel pair, ns per element (criterion)"
+cargo bench --quiet -p fluid --bench kernels -- --noplot 2>/dev/null \
+  | grep -E "^(elliptic|ring)/|time:" | paste - - | awk '{printf "%-22s %s %s\n", $1, $5, $6}'
+echo "   (per element = the printed time / 1024)"
+
+echo "== one assembly + LU + solve, free-field sphere, and the dense LU alone (criterion)"
+cargo bench --quiet -p fluid --bench assembly -- --noplot 2>/dev/null \
+  | grep -E "^(assembly_solve|lu)/|time:" | paste - - | awk '{printf "%-30s %s %s\n", $1, $5, $6}'
+
+# wall time of a whole command, in seconds
+wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>&1 || true; t1=$(date +%s.%N); python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.3f}')" "$t0" "$t1"; }
+median() { python3 -c "import statistics,sys; print(f'{statistics.median(map(float, sys.argv[1:])):.3f}')" "$@"; }
+
+whole() { # label, then the run arguments
+  local label=$1; shift
+  local new=() old=()
+  for i in $(seq "$runs"); do
+    new+=("$(wall "$exe" run "$@" --no-plots --out "$out/new_$i")")
+    if [ -n "${BASE:-}" ]; then old+=("$(wall "$BASE" run "$@" --no-plots --out "$out/old_$i")"); fi
+  done
+  local steps; steps=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['steps'])" "$out/new_1/summary.json")
+  if [ -n "${BASE:-}" ]; then
+    local mn mo; mn=$(median "${new[@]}"); mo=$(median "${old[@]}")
+    echo "$label: median of $runs: new $mn s, old $mo s, old/new $(python3 -c "import sys; print(f'{float(sys.argv[1]) / float(sys.argv[2]):.2f}')" "$mo" "$mn") ($steps steps)"
+    cmp -s "$out/new_1/history.csv" "$out/old_1/history.csv" && echo "   histories identical" || echo "   histories differ (compare the digits of VALIDATION.md)"
+  else
+    echo "$label: median of $runs: $(median "${new[@]}") s ($steps steps; runs: ${new[*]})"
+  fi
+}
+
+echo "== whole runs through the FMUs (bubble-cosim run, wall clock of the command)"
+whole "compliant_sphere (explicit, the shipped scene)" scenes/compliant_sphere.toml
+whole "compliant_sphere M* = 56, serial implicit IQN-ILS" scenes/compliant_sphere.toml \
+  --set structure.fe.mass_ratio=56 --set coupling.scheme=serial_implicit
+whole "rigid_wall (image, 30 panels)" scenes/rigid_wall.toml
+
+echo "== FMI overhead (FMUs against in-process, alternated)"
+scripts/bench_fmi_overhead.sh scenes/compliant_sphere.toml 3 | tail -2
+
+echo "== speed at equal accuracy: Rayleigh collapse and explosion period (in-process, one thread)"
+if [ $quick = 1 ]; then
+  cargo run --release --quiet -p fluid --example speed_accuracy -- rayleigh
+else
+  cargo run --release --quiet -p fluid --example speed_accuracy
+fi
+rm -rf "$out"
