@@ -1,0 +1,223 @@
+//! The bubble model: parameters ([`params`]), state ([`state`]), Heun time stepping (Eqs. 14-15,
+//! [`stepper`]), collapse ([`collapse`]), boundaries ([`boundaries`]), interface outputs and
+//! diagnostics ([`diagnostics`]).
+
+mod boundaries;
+mod collapse;
+mod diagnostics;
+mod params;
+mod state;
+mod stepper;
+
+pub use boundaries::graded_wall;
+pub use collapse::{Collapse, JetDirection};
+pub use diagnostics::Diagnostics;
+pub use params::{
+    Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel,
+};
+pub use state::{FluidState, Status};
+pub use stepper::{StepReport, DT_GROWTH};
+
+use crate::bem::Bem;
+use crate::error::{FluidError, SurfaceFailure};
+use crate::gas::dphi_dt;
+use crate::geometry::volume;
+use crate::kernel::PanelQuadrature;
+use boundaries::structure_nodes;
+use std::f64::consts::PI;
+use stepper::Work;
+
+/// The fluid model: immutable setup, the cached structure block, and the workspace.
+#[derive(Debug, Clone)]
+pub struct FluidModel {
+    params: FluidParams,
+    nb: usize,
+    rs: Vec<f64>,
+    zs: Vec<f64>,
+    interface: bool,
+    bem: Bem,
+    work: Work,
+}
+
+impl FluidModel {
+    /// Validate the parameters, build the boundary and precompute the structure block.
+    pub fn new(params: FluidParams) -> Result<Self, FluidError> {
+        params.validate()?;
+        let nb = params.bubble_panels + 1;
+        let (rs, zs, interface, image, closure) = structure_nodes(&params.boundary, params.r_max);
+        let bem = Bem::new(nb, &rs, &zs, image, closure, PanelQuadrature::default());
+        let work = Work::new(nb, rs.len());
+        Ok(FluidModel {
+            params,
+            nb,
+            rs,
+            zs,
+            interface,
+            bem,
+            work,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &FluidParams {
+        &self.params
+    }
+
+    /// Number of interface nodes (0 for rigid boundaries and the free field).
+    pub fn n_interface(&self) -> usize {
+        if self.interface {
+            self.rs.len()
+        } else {
+            0
+        }
+    }
+
+    /// `(r, z)` of the interface nodes: from the axis outward (patch) or from the north pole
+    /// (sphere). Empty without an interface.
+    pub fn interface_nodes(&self) -> (&[f64], &[f64]) {
+        if self.interface {
+            (&self.rs, &self.zs)
+        } else {
+            (&[], &[])
+        }
+    }
+
+    /// `(r, z)` of all structure nodes (rigid ones included).
+    pub fn structure_nodes(&self) -> (&[f64], &[f64]) {
+        (&self.rs, &self.zs)
+    }
+
+    /// Initial state: spherical bubble, the start potential, the first solve, and the initial
+    /// interface pressure from the locally reacting condition `m d(phi_t)/dn = -rho phi_t`
+    /// (`interface_mass_per_area[j]` = m at interface node j; `None` = rigid, m -> infinity).
+    pub fn initial_state(
+        &mut self,
+        interface_mass_per_area: Option<&[f64]>,
+    ) -> Result<FluidState, FluidError> {
+        let p = self.params.clone();
+        let n = p.bubble_panels;
+        let nif = self.n_interface();
+        if let Some(m) = interface_mass_per_area {
+            if m.len() != nif {
+                return Err(FluidError::InvalidInput(format!(
+                    "interface_mass_per_area has {} values, expected {nif}",
+                    m.len()
+                )));
+            }
+            if let Some(v) = m.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
+                return Err(FluidError::InvalidInput(format!(
+                    "interface mass per area {v}: must be finite and >= 0"
+                )));
+            }
+        }
+        let r: Vec<f64> = (0..=n)
+            .map(|k| {
+                if k == 0 || k == n {
+                    0.0
+                } else {
+                    p.r0 * (PI * k as f64 / n as f64).sin()
+                }
+            })
+            .collect();
+        let z: Vec<f64> = (0..=n)
+            .map(|k| p.z0 + p.r0 * (PI * k as f64 / n as f64).cos())
+            .collect();
+        let phi0 = match p.start {
+            StartCondition::AtRest => 0.0,
+            StartCondition::EnergyIntegral => {
+                -p.r0 * p.gas.energy_start_speed(p.rho, p.p_inf, p.r0, p.r_max)
+            }
+        };
+        let phi = vec![phi0; n + 1];
+        let v0 = volume(&r, &z);
+        let req0 = (3.0 * v0 / (4.0 * PI)).cbrt();
+        let ns = self.rs.len();
+        let mut st = FluidState {
+            t: 0.0,
+            r,
+            z,
+            phi,
+            dphidn: vec![0.0; n + 1],
+            phi_struct: vec![0.0; ns],
+            phi_if_prev: vec![0.0; nif],
+            p_if: vec![p.p_inf; nif],
+            vn: vec![0.0; nif],
+            v0,
+            steps: 0,
+            // the step rule ramps up from the minimum step (a start at rest has zero speed but
+            // the largest acceleration)
+            dt_last: p.dt_min(),
+            status: Status::Running,
+            collapse: None,
+            r_eq_max: (req0, 0.0),
+            r_eq_min: (req0, 0.0),
+        };
+        self.work.q_s.iter_mut().for_each(|v| *v = 0.0);
+        self.solve_into(
+            &st.r.clone(),
+            &st.z.clone(),
+            &st.phi.clone(),
+            &mut st.dphidn,
+            &mut st.phi_struct,
+        )?;
+        if nif > 0 {
+            st.phi_if_prev.copy_from_slice(&st.phi_struct);
+            // phi_t on the bubble (Eq. 11 with gravity), Robin data on the interface
+            self.rates(&st.r, &st.z, &st.phi, &st.dphidn, st.v0);
+            let pg = p.gas.pressure(v0, v0);
+            let mut phit_b = vec![0.0; n + 1];
+            for i in 0..=n {
+                let s2 = self.work.speed2[i];
+                phit_b[i] = dphi_dt(s2, p.p_inf, pg, p.rho, p.gravity, st.z[i], p.z0) - s2;
+            }
+            let beta: Vec<f64> = match interface_mass_per_area {
+                None => vec![0.0; nif],
+                Some(m) => m
+                    .iter()
+                    .map(|&mj| p.rho / mj.max(1e-12 * p.rho * p.r_max))
+                    .collect(),
+            };
+            self.bem
+                .factor(Some(&beta))
+                .map_err(|_| FluidError::InvalidSurface {
+                    reason: SurfaceFailure::SingularMatrix,
+                    t: 0.0,
+                })?;
+            let mut qb = vec![0.0; n + 1];
+            let mut phit_s = vec![0.0; ns];
+            self.bem
+                .solve(&phit_b, &vec![0.0; ns], &mut qb, &mut phit_s);
+            for j in 0..nif {
+                st.p_if[j] = p.p_inf - p.rho * phit_s[j];
+            }
+            // restore the Neumann factorisation for later use of the factors
+            self.bem
+                .factor(None)
+                .map_err(|_| FluidError::InvalidSurface {
+                    reason: SurfaceFailure::SingularMatrix,
+                    t: 0.0,
+                })?;
+        }
+        Ok(st)
+    }
+
+    /// Assemble, factor and solve at the geometry `(r, z)` with `phi` on the bubble and
+    /// Absolute pressure at the interface nodes.
+    pub fn interface_pressure<'a>(&self, state: &'a FluidState) -> &'a [f64] {
+        &state.p_if
+    }
+
+    /// Interface potential.
+    pub fn interface_phi<'a>(&self, state: &'a FluidState) -> &'a [f64] {
+        if self.interface {
+            &state.phi_struct
+        } else {
+            &[]
+        }
+    }
+
+    /// Copy of the bubble profile `(r, z)`, north to south pole.
+    pub fn bubble_profile(&self, state: &FluidState) -> (Vec<f64>, Vec<f64>) {
+        (state.r.clone(), state.z.clone())
+    }
+}

@@ -1,0 +1,281 @@
+//! Parameters of the fluid model: the enums that choose the physics and numerics, the defaults
+//! and the validation.
+
+use crate::error::FluidError;
+use crate::gas::GasModel;
+
+/// How the simulation starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StartCondition {
+    /// Spherical bubble of radius `r0` with `phi0 = -R0 R0dot` from the energy integral (Eq. 9).
+    EnergyIntegral,
+    /// Bubble at rest (`phi = 0`).
+    AtRest,
+}
+
+/// Model of a flat rigid wall at z = 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WallModel {
+    /// Image source, no wall panels (exact for an infinite wall).
+    Image,
+    /// Paneled wall out to `radius` with `panels` panels of increasing length (the report).
+    Panels {
+        /// Outer radius of the paneled wall.
+        radius: f64,
+        /// Number of wall panels.
+        panels: usize,
+    },
+}
+
+/// Boundaries other than the bubble. The fluid is `z > 0` for walls and patches; spheres are
+/// centred at `(0, -radius)`, so their north pole is at the origin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Boundary {
+    /// Unbounded fluid.
+    FreeField,
+    /// Rigid flat wall z = 0.
+    RigidWall {
+        /// Image or panels.
+        model: WallModel,
+    },
+    /// Rigid sphere, `panels` equal panels north to south pole.
+    RigidSphere {
+        /// Sphere radius.
+        radius: f64,
+        /// Number of panels.
+        panels: usize,
+    },
+    /// Compliant disc `r < radius` in a rigid wall z = 0 (image + patch panels).
+    CompliantPatch {
+        /// Patch radius.
+        radius: f64,
+        /// Number of equal patch panels.
+        panels: usize,
+    },
+    /// Compliant sphere, `panels` equal panels north to south pole.
+    CompliantSphere {
+        /// Sphere radius.
+        radius: f64,
+        /// Number of panels.
+        panels: usize,
+    },
+}
+
+/// Tangential derivative on the bubble.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TangentialDerivative {
+    /// Three-point central differences in arc length (the report).
+    CentralDifference,
+    /// Periodic cubic spline in arc length over the mirrored meridian.
+    Spline,
+}
+
+/// Interface pressure method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PressureMethod {
+    /// `P_{i+1} = P_inf - rho (phi_{i+1} - phi_i) / (t_{i+1} - t_i)` (Eq. 18 corrected).
+    FiniteDifference,
+    /// Solve the integral equation for `dphi/dt` (harmonic, Eq. 12) at the end of each step.
+    DphiDtSolve,
+}
+
+/// Parameters of the fluid model (consistent units; see the crate docs for conventions).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FluidParams {
+    /// Fluid density.
+    pub rho: f64,
+    /// Ambient pressure at the depth of the initial bubble centre.
+    pub p_inf: f64,
+    /// Bubble contents.
+    pub gas: GasModel,
+    /// Gravitational acceleration `g` (acting in -z); `None` = off.
+    pub gravity: Option<f64>,
+    /// Initial radius.
+    pub r0: f64,
+    /// Initial centre height.
+    pub z0: f64,
+    /// Maximum radius of the energy-integral start.
+    pub r_max: f64,
+    /// Start condition.
+    pub start: StartCondition,
+    /// Number of bubble panels (nodes = panels + 1, poles included).
+    pub bubble_panels: usize,
+    /// Other boundaries.
+    pub boundary: Boundary,
+    /// `dPhi_max` of the step rule `dt = dPhi_max / (1 + q_max^2/2)`.
+    pub dphi_max: f64,
+    /// Largest step.
+    pub dt_max: f64,
+    /// Smallest step is `dt_max / dt_min_ratio` (the report: 200).
+    pub dt_min_ratio: f64,
+    /// Tangential derivative method.
+    pub tangential: TangentialDerivative,
+    /// Five-point smoothing every this many steps (`None` = off).
+    pub smoothing_interval: Option<usize>,
+    /// Redistribute nodes to equal arc length after every step.
+    pub remesh: bool,
+    /// Interface pressure method.
+    pub pressure: PressureMethod,
+    /// The step rule: the report's `dPhi_max / (p_inf/rho + q_max^2/2)` alone (`false`), or with
+    /// two extra limits (`true`, the default): `dPhi_max / max|Dphi/Dt|` and growth by at most
+    /// [`DT_GROWTH`] per step from `dt_min` at the start. Without them the gas bubble's rebound
+    /// and the explosive start are less accurate (docs/validation/fluid.md).
+    pub step_limits: bool,
+}
+
+impl Default for FluidParams {
+    /// The `free_field` case of PHYSICS.md sec. 7 (gas, R0 = 0.4, P_g0 = 1.5, gamma = 1.25,
+    /// Z0 = 1.5, P_inf = rho = 1), 24 bubble panels.
+    fn default() -> Self {
+        FluidParams {
+            rho: 1.0,
+            p_inf: 1.0,
+            gas: GasModel::Polytropic {
+                p_g0: 1.5,
+                gamma: 1.25,
+            },
+            gravity: None,
+            r0: 0.4,
+            z0: 1.5,
+            r_max: 1.0,
+            start: StartCondition::EnergyIntegral,
+            bubble_panels: 24,
+            boundary: Boundary::FreeField,
+            dphi_max: 0.01,
+            dt_max: 0.01,
+            dt_min_ratio: 200.0,
+            tangential: TangentialDerivative::CentralDifference,
+            smoothing_interval: None,
+            remesh: false,
+            pressure: PressureMethod::FiniteDifference,
+            step_limits: true,
+        }
+    }
+}
+
+fn bad(field: &'static str, value: impl std::fmt::Display, valid: &'static str) -> FluidError {
+    FluidError::InvalidParameter {
+        field,
+        value: value.to_string(),
+        valid,
+    }
+}
+
+fn positive(field: &'static str, v: f64) -> Result<(), FluidError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(bad(field, v, "a finite number > 0"))
+    }
+}
+
+impl FluidParams {
+    /// Check every field; the error names the field, its value and the valid range.
+    pub fn validate(&self) -> Result<(), FluidError> {
+        positive("rho", self.rho)?;
+        positive("p_inf", self.p_inf)?;
+        match self.gas {
+            GasModel::Polytropic { p_g0, gamma } => {
+                positive("gas.p_g0", p_g0)?;
+                if !(gamma.is_finite() && gamma > 1.0) {
+                    return Err(bad("gas.gamma", gamma, "a finite number > 1"));
+                }
+            }
+            GasModel::Vapour { p_v } => {
+                if !(p_v.is_finite() && p_v >= 0.0 && p_v < self.p_inf) {
+                    return Err(bad("gas.p_v", p_v, "0 <= p_v < p_inf"));
+                }
+            }
+        }
+        if let Some(g) = self.gravity {
+            if !(g.is_finite() && g >= 0.0) {
+                return Err(bad("gravity", g, "None or a finite number >= 0"));
+            }
+        }
+        positive("r0", self.r0)?;
+        positive("r_max", self.r_max)?;
+        if !self.z0.is_finite() {
+            return Err(bad("z0", self.z0, "a finite number"));
+        }
+        if self.start == StartCondition::EnergyIntegral {
+            if self.r0 > self.r_max {
+                return Err(bad(
+                    "r0",
+                    self.r0,
+                    "r0 <= r_max for the energy-integral start",
+                ));
+            }
+            let v = self
+                .gas
+                .energy_start_speed(self.rho, self.p_inf, self.r0, self.r_max);
+            if !v.is_finite() {
+                return Err(bad(
+                    "r_max",
+                    self.r_max,
+                    "a value for which the energy integral gives a real start speed",
+                ));
+            }
+        }
+        if !(4..=2000).contains(&self.bubble_panels) {
+            return Err(bad("bubble_panels", self.bubble_panels, "4 ..= 2000"));
+        }
+        positive("dphi_max", self.dphi_max)?;
+        positive("dt_max", self.dt_max)?;
+        if !(self.dt_min_ratio.is_finite() && self.dt_min_ratio >= 1.0) {
+            return Err(bad(
+                "dt_min_ratio",
+                self.dt_min_ratio,
+                "a finite number >= 1",
+            ));
+        }
+        if self.smoothing_interval == Some(0) {
+            return Err(bad("smoothing_interval", 0, "None or >= 1"));
+        }
+        let clear = |field, c: f64| -> Result<(), FluidError> {
+            if c > 0.0 {
+                Ok(())
+            } else {
+                Err(bad(
+                    field,
+                    self.z0,
+                    "the initial bubble clear of the boundary",
+                ))
+            }
+        };
+        match self.boundary {
+            Boundary::FreeField => {}
+            Boundary::RigidWall { model } => {
+                if let WallModel::Panels { radius, panels } = model {
+                    positive("boundary.radius", radius)?;
+                    if !(1..=2000).contains(&panels) {
+                        return Err(bad("boundary.panels", panels, "1 ..= 2000"));
+                    }
+                    if radius <= self.r0 {
+                        return Err(bad("boundary.radius", radius, "larger than r0"));
+                    }
+                }
+                clear("z0", self.z0 - self.r0)?;
+            }
+            Boundary::CompliantPatch { radius, panels } => {
+                positive("boundary.radius", radius)?;
+                if !(1..=2000).contains(&panels) {
+                    return Err(bad("boundary.panels", panels, "1 ..= 2000"));
+                }
+                clear("z0", self.z0 - self.r0)?;
+            }
+            Boundary::RigidSphere { radius, panels }
+            | Boundary::CompliantSphere { radius, panels } => {
+                positive("boundary.radius", radius)?;
+                if !(2..=2000).contains(&panels) {
+                    return Err(bad("boundary.panels", panels, "2 ..= 2000"));
+                }
+                clear("z0", self.z0 + radius - radius - self.r0)?;
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn dt_min(&self) -> f64 {
+        self.dt_max / self.dt_min_ratio
+    }
+}

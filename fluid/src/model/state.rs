@@ -1,0 +1,241 @@
+//! The evolving state, the run status and the byte serialisation of the state (FMU states).
+
+use super::collapse::{Collapse, JetDirection};
+use crate::error::{FluidError, SurfaceFailure};
+
+/// Run status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// Steps can continue.
+    Running,
+    /// The poles met (see [`Collapse`]).
+    Collapsed,
+    /// The surface became invalid; the state is the last valid one.
+    Failed(SurfaceFailure),
+}
+
+/// The evolving state; cheap to clone (a few vectors of node values).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FluidState {
+    /// Time.
+    pub t: f64,
+    /// Bubble node radii, north to south pole.
+    pub r: Vec<f64>,
+    /// Bubble node heights.
+    pub z: Vec<f64>,
+    /// Potential on the bubble nodes.
+    pub phi: Vec<f64>,
+    /// `dphi/dn` on the bubble nodes (n into the bubble), consistent with `r, z, phi`.
+    pub dphidn: Vec<f64>,
+    /// Potential on all structure nodes (rigid or compliant).
+    pub phi_struct: Vec<f64>,
+    /// Interface potential at the previous step (finite-difference pressure).
+    pub phi_if_prev: Vec<f64>,
+    /// Interface absolute pressure.
+    pub p_if: Vec<f64>,
+    /// Interface normal velocity used in the last solve (positive into the fluid).
+    pub vn: Vec<f64>,
+    /// Initial bubble volume (gas law).
+    pub v0: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Last step size.
+    pub dt_last: f64,
+    /// Status.
+    pub status: Status,
+    /// Collapse, once the poles met.
+    pub collapse: Option<Collapse>,
+    /// Largest equivalent radius so far and its time.
+    pub r_eq_max: (f64, f64),
+    /// Smallest equivalent radius so far (the start included) and its time.
+    pub r_eq_min: (f64, f64),
+}
+
+const STATE_MAGIC: &[u8; 4] = b"FLST";
+const STATE_VERSION: u32 = 1;
+
+impl FluidState {
+    /// Serialize (little endian, magic `FLST` and a version tag).
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut b = Vec::with_capacity(
+            64 + 8 * (5 * self.r.len() + 4 * self.p_if.len() + self.phi_struct.len()),
+        );
+        b.extend_from_slice(STATE_MAGIC);
+        b.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        let f = |b: &mut Vec<u8>, v: f64| b.extend_from_slice(&v.to_le_bytes());
+        let arr = |b: &mut Vec<u8>, a: &[f64]| {
+            b.extend_from_slice(&(a.len() as u64).to_le_bytes());
+            for v in a {
+                b.extend_from_slice(&v.to_le_bytes());
+            }
+        };
+        f(&mut b, self.t);
+        for a in [
+            &self.r,
+            &self.z,
+            &self.phi,
+            &self.dphidn,
+            &self.phi_struct,
+            &self.phi_if_prev,
+            &self.p_if,
+            &self.vn,
+        ] {
+            arr(&mut b, a);
+        }
+        f(&mut b, self.v0);
+        b.extend_from_slice(&self.steps.to_le_bytes());
+        f(&mut b, self.dt_last);
+        let (st, sub) = match self.status {
+            Status::Running => (0u8, 0u8),
+            Status::Collapsed => (1, 0),
+            Status::Failed(r) => (2, r as u8),
+        };
+        b.push(st);
+        b.push(sub);
+        match self.collapse {
+            None => b.push(0),
+            Some(c) => {
+                b.push(1);
+                f(&mut b, c.t_c);
+                f(&mut b, c.z_c);
+                b.push(match c.jet {
+                    JetDirection::None => 0,
+                    JetDirection::Up => 1,
+                    JetDirection::Down => 2,
+                });
+                b.push(c.projected as u8);
+            }
+        }
+        for v in [
+            self.r_eq_max.0,
+            self.r_eq_max.1,
+            self.r_eq_min.0,
+            self.r_eq_min.1,
+        ] {
+            f(&mut b, v);
+        }
+        b
+    }
+
+    /// Read a state written by [`FluidState::to_bytes`].
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, FluidError> {
+        let mut rd = Reader { b: bytes, pos: 0 };
+        if rd.take(4)? != STATE_MAGIC {
+            return Err(FluidError::Deserialize(
+                "bad magic (not a fluid state)".into(),
+            ));
+        }
+        let ver = u32::from_le_bytes(rd.take(4)?.try_into().expect("4 bytes"));
+        if ver != STATE_VERSION {
+            return Err(FluidError::Deserialize(format!(
+                "version {ver}, expected {STATE_VERSION}"
+            )));
+        }
+        let t = rd.f64()?;
+        let mut arrs: [Vec<f64>; 8] = Default::default();
+        for a in arrs.iter_mut() {
+            *a = rd.arr()?;
+        }
+        let v0 = rd.f64()?;
+        let steps = u64::from_le_bytes(rd.take(8)?.try_into().expect("8 bytes"));
+        let dt_last = rd.f64()?;
+        let st = rd.take(2)?;
+        let failures = [
+            SurfaceFailure::NonFinite,
+            SurfaceFailure::AxisCrossing,
+            SurfaceFailure::SelfIntersection,
+            SurfaceFailure::WallCrossing,
+            SurfaceFailure::SphereCrossing,
+            SurfaceFailure::SingularMatrix,
+        ];
+        let status = match (st[0], st[1]) {
+            (0, _) => Status::Running,
+            (1, _) => Status::Collapsed,
+            (2, k) if (k as usize) < failures.len() => Status::Failed(failures[k as usize]),
+            other => return Err(FluidError::Deserialize(format!("bad status {other:?}"))),
+        };
+        let collapse = match rd.take(1)?[0] {
+            0 => None,
+            1 => {
+                let t_c = rd.f64()?;
+                let z_c = rd.f64()?;
+                let jet = match rd.take(1)?[0] {
+                    0 => JetDirection::None,
+                    1 => JetDirection::Up,
+                    2 => JetDirection::Down,
+                    k => return Err(FluidError::Deserialize(format!("bad jet tag {k}"))),
+                };
+                let projected = rd.take(1)?[0] != 0;
+                Some(Collapse {
+                    t_c,
+                    z_c,
+                    jet,
+                    projected,
+                })
+            }
+            k => return Err(FluidError::Deserialize(format!("bad collapse tag {k}"))),
+        };
+        let e = [rd.f64()?, rd.f64()?, rd.f64()?, rd.f64()?];
+        if rd.pos != bytes.len() {
+            return Err(FluidError::Deserialize("trailing bytes".into()));
+        }
+        let [r, z, phi, dphidn, phi_struct, phi_if_prev, p_if, vn] = arrs;
+        let n = r.len();
+        if z.len() != n
+            || phi.len() != n
+            || dphidn.len() != n
+            || phi_if_prev.len() != p_if.len()
+            || vn.len() != p_if.len()
+        {
+            return Err(FluidError::Deserialize("inconsistent array lengths".into()));
+        }
+        Ok(FluidState {
+            t,
+            r,
+            z,
+            phi,
+            dphidn,
+            phi_struct,
+            phi_if_prev,
+            p_if,
+            vn,
+            v0,
+            steps,
+            dt_last,
+            status,
+            collapse,
+            r_eq_max: (e[0], e[1]),
+            r_eq_min: (e[2], e[3]),
+        })
+    }
+}
+
+struct Reader<'a> {
+    b: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], FluidError> {
+        if self.pos + n > self.b.len() {
+            return Err(FluidError::Deserialize("truncated".into()));
+        }
+        let s = &self.b[self.pos..self.pos + n];
+        self.pos += n;
+        Ok(s)
+    }
+    fn f64(&mut self) -> Result<f64, FluidError> {
+        Ok(f64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
+    }
+    fn arr(&mut self) -> Result<Vec<f64>, FluidError> {
+        let n = u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")) as usize;
+        if n > (self.b.len() - self.pos) / 8 {
+            return Err(FluidError::Deserialize(
+                "array length beyond the data".into(),
+            ));
+        }
+        (0..n).map(|_| self.f64()).collect()
+    }
+}

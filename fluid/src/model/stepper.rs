@@ -1,0 +1,444 @@
+//! The Heun time step (Eqs. 14-15), the step rule, the rates and the workspace.
+
+use super::collapse::project_collapse;
+use super::params::{PressureMethod, TangentialDerivative};
+use super::state::{FluidState, Status};
+use super::FluidModel;
+use crate::error::{FluidError, SurfaceFailure};
+use crate::gas::dphi_dt;
+use crate::geometry::{arc_lengths, central_derivative, smooth5, volume, Parity, SplineWork};
+use std::f64::consts::PI;
+
+/// Largest ratio of consecutive steps proposed by [`FluidModel::dt_next`].
+pub const DT_GROWTH: f64 = 1.25;
+
+/// What one step did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    /// Time after the step (the pre-collapse time when the poles met).
+    pub t: f64,
+    /// Step taken.
+    pub dt: f64,
+    /// Largest fluid speed on the bubble at the end of the step.
+    pub speed_max: f64,
+    /// Integral-equation solves in this step.
+    pub solves: u32,
+    /// True when the poles met in this step.
+    pub collapsed: bool,
+}
+
+#[derive(Debug, Clone)]
+pub(super) struct Work {
+    pub(super) s: Vec<f64>,
+    pub(super) tr: Vec<f64>,
+    pub(super) tz: Vec<f64>,
+    pub(super) phis: Vec<f64>,
+    pub(super) speed2: Vec<f64>,
+    pub(super) k1: [Vec<f64>; 3],
+    pub(super) k2: [Vec<f64>; 3],
+    pub(super) y: [Vec<f64>; 3],
+    pub(super) q_pred: Vec<f64>,
+    pub(super) phi_s_tmp: Vec<f64>,
+    pub(super) q_s: Vec<f64>,
+    pub(super) backup: [Vec<f64>; 4],
+    pub(super) backup_struct: Vec<f64>,
+    pub(super) tmp: Vec<f64>,
+    pub(super) tmp2: Vec<f64>,
+    pub(super) tmp3: Vec<f64>,
+    pub(super) spline: SplineWork,
+}
+
+impl Work {
+    pub(super) fn new(nb: usize, ns: usize) -> Self {
+        let v = |n| vec![0.0; n];
+        Work {
+            s: v(nb),
+            tr: v(nb),
+            tz: v(nb),
+            phis: v(nb),
+            speed2: v(nb),
+            k1: [v(nb), v(nb), v(nb)],
+            k2: [v(nb), v(nb), v(nb)],
+            y: [v(nb), v(nb), v(nb)],
+            q_pred: v(nb),
+            phi_s_tmp: v(ns),
+            q_s: v(ns),
+            backup: [v(nb), v(nb), v(nb), v(nb)],
+            backup_struct: v(ns),
+            tmp: v(nb.max(ns)),
+            tmp2: v(nb),
+            tmp3: v(nb),
+            spline: SplineWork::new(nb),
+        }
+    }
+}
+
+impl FluidModel {
+    /// `work.q_s` on the structure.
+    pub(super) fn solve_into(
+        &mut self,
+        r: &[f64],
+        z: &[f64],
+        phi: &[f64],
+        q_b: &mut [f64],
+        phi_s: &mut [f64],
+    ) -> Result<(), FluidError> {
+        self.bem.assemble(r, z);
+        self.bem
+            .factor(None)
+            .map_err(|_| FluidError::InvalidSurface {
+                reason: SurfaceFailure::SingularMatrix,
+                t: f64::NAN,
+            })?;
+        self.bem.solve(phi, &self.work.q_s, q_b, phi_s);
+        Ok(())
+    }
+
+    /// Rates `(dr/dt, dz/dt, Dphi/Dt)` into `work.k2` and `|grad phi|^2` into `work.speed2`;
+    /// returns the largest speed.
+    pub(super) fn rates(&mut self, r: &[f64], z: &[f64], phi: &[f64], q: &[f64], v0: f64) -> f64 {
+        let p = &self.params;
+        let w = &mut self.work;
+        arc_lengths(r, z, &mut w.s);
+        match p.tangential {
+            TangentialDerivative::CentralDifference => {
+                central_derivative(&w.s, r, Parity::Odd, &mut w.tr);
+                central_derivative(&w.s, z, Parity::Even, &mut w.tz);
+                central_derivative(&w.s, phi, Parity::Even, &mut w.phis);
+            }
+            TangentialDerivative::Spline => {
+                w.spline.derivative(&w.s, r, Parity::Odd, &mut w.tr);
+                w.spline.derivative(&w.s, z, Parity::Even, &mut w.tz);
+                w.spline.derivative(&w.s, phi, Parity::Even, &mut w.phis);
+            }
+        }
+        let pg = p.gas.pressure(volume(r, z), v0);
+        let n = r.len();
+        let mut qmax = 0.0f64;
+        for i in 0..n {
+            let l = w.tr[i].hypot(w.tz[i]);
+            let (tr, tz) = (w.tr[i] / l, w.tz[i] / l);
+            // d phi/ds along the chord arc length, scaled to unit tangent
+            let ps = if i == 0 || i == n - 1 {
+                0.0
+            } else {
+                w.phis[i] / l
+            };
+            let pn = q[i];
+            // velocity = ps t + pn n, n = (tz, -tr)
+            let mut u = ps * tr + pn * tz;
+            let wv = ps * tz - pn * tr;
+            if i == 0 || i == n - 1 {
+                u = 0.0;
+            }
+            let s2 = ps * ps + pn * pn;
+            w.k2[0][i] = u;
+            w.k2[1][i] = wv;
+            w.k2[2][i] = dphi_dt(s2, p.p_inf, pg, p.rho, p.gravity, z[i], p.z0);
+            w.speed2[i] = s2;
+            qmax = qmax.max(s2);
+        }
+        qmax.sqrt()
+    }
+
+    /// The step rule of the report, `dPhi_max / (p_inf/rho + q_max^2/2)` (the report's
+    /// dimensionless `1 + q_max^2/2` with the pressure scale `p_inf/rho` written out), also
+    /// limited to `dPhi_max / max|Dphi/Dt|` and to [`DT_GROWTH`] times the last step, then
+    /// clamped to `[dt_max/ratio, dt_max]`. The two extra limits are not in the report: at the
+    /// minimum of a rebounding gas bubble (and at an explosive start from rest) the speed is
+    /// near zero while the gas pressure, and so `Dphi/Dt`, is largest; the speed rule alone then
+    /// takes steps that destroy the surface. Where `P_g <= P_inf` the report's rule is the binding
+    /// one.
+    pub fn dt_next(&self, state: &FluidState) -> f64 {
+        let p = &self.params;
+        let (qmax, rate) = self.speed_and_rate_max(state);
+        let mut dt = p.dphi_max / (p.p_inf / p.rho + 0.5 * qmax * qmax);
+        if p.step_limits && rate > 0.0 {
+            dt = dt.min(p.dphi_max / rate);
+        }
+        if p.step_limits && state.dt_last > 0.0 {
+            dt = dt.min(DT_GROWTH * state.dt_last);
+        }
+        dt.clamp(p.dt_min(), p.dt_max)
+    }
+
+    /// the report says `collapsed`; further steps return `Err(Terminated)`.
+    pub fn step(
+        &mut self,
+        state: &mut FluidState,
+        dt: f64,
+        vn_value: &[f64],
+        vn_slope: &[f64],
+    ) -> Result<StepReport, FluidError> {
+        match state.status {
+            Status::Running => {}
+            Status::Collapsed => return Err(FluidError::Terminated("the poles met")),
+            Status::Failed(r) => return Err(FluidError::Terminated(r.name())),
+        }
+        let nif = self.n_interface();
+        if vn_value.len() != nif || vn_slope.len() != nif {
+            return Err(FluidError::InvalidInput(format!(
+                "vn_value/vn_slope have {}/{} values, expected {nif}",
+                vn_value.len(),
+                vn_slope.len()
+            )));
+        }
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(FluidError::InvalidInput(format!(
+                "dt = {dt}: must be finite and > 0"
+            )));
+        }
+        if vn_value.iter().chain(vn_slope).any(|v| !v.is_finite()) {
+            return Err(FluidError::InvalidInput("non-finite vn".into()));
+        }
+        if state.r.len() != self.nb || state.phi_struct.len() != self.rs.len() {
+            return Err(FluidError::InvalidInput(
+                "state does not belong to this model".into(),
+            ));
+        }
+        let mut solves = 0u32;
+        // backup of the last valid state (no allocation: copies into the workspace)
+        self.work.backup[0].copy_from_slice(&state.r);
+        self.work.backup[1].copy_from_slice(&state.z);
+        self.work.backup[2].copy_from_slice(&state.phi);
+        self.work.backup[3].copy_from_slice(&state.dphidn);
+        self.work.backup_struct.copy_from_slice(&state.phi_struct);
+        // a changed input at t_i needs a fresh solve at the start state
+        if nif > 0 && vn_value != state.vn.as_slice() {
+            for j in 0..nif {
+                self.work.q_s[j] = -vn_value[j];
+            }
+            let mut phs = std::mem::take(&mut self.work.phi_s_tmp);
+            let res = self.solve_at_state(state, &mut phs);
+            self.work.phi_s_tmp = phs;
+            res?;
+            solves += 1;
+            state.vn.copy_from_slice(vn_value);
+        }
+        // k1
+        let (r, z, phi, q) = (
+            std::mem::take(&mut state.r),
+            std::mem::take(&mut state.z),
+            std::mem::take(&mut state.phi),
+            std::mem::take(&mut state.dphidn),
+        );
+        self.rates(&r, &z, &phi, &q, state.v0);
+        std::mem::swap(&mut self.work.k1, &mut self.work.k2);
+        // predictor
+        for i in 0..self.nb {
+            self.work.y[0][i] = r[i] + dt * self.work.k1[0][i];
+            self.work.y[1][i] = z[i] + dt * self.work.k1[1][i];
+            self.work.y[2][i] = phi[i] + dt * self.work.k1[2][i];
+        }
+        state.r = r;
+        state.z = z;
+        state.phi = phi;
+        state.dphidn = q;
+        let fail = |this: &mut Self,
+                    state: &mut FluidState,
+                    reason: SurfaceFailure|
+         -> Result<StepReport, FluidError> {
+            this.restore(state);
+            state.status = Status::Failed(reason);
+            state.collapse = project_collapse(state);
+            Err(FluidError::InvalidSurface { reason, t: state.t })
+        };
+        let y = std::mem::take(&mut self.work.y);
+        let bad = self.check_surface(&y[0], &y[1], &y[2]);
+        if let Some(reason) = bad {
+            self.work.y = y;
+            // a pole crossing in the predictor is a collapse as well
+            return self.collapse_or_fail(state, dt, reason, fail);
+        }
+        for j in 0..nif {
+            self.work.q_s[j] = -(vn_value[j] + vn_slope[j] * dt);
+        }
+        let mut qp = std::mem::take(&mut self.work.q_pred);
+        let mut phs = std::mem::take(&mut self.work.phi_s_tmp);
+        let res = self.solve_into(&y[0], &y[1], &y[2], &mut qp, &mut phs);
+        solves += 1;
+        if res.is_err() {
+            self.work.y = y;
+            self.work.q_pred = qp;
+            self.work.phi_s_tmp = phs;
+            return fail(self, state, SurfaceFailure::SingularMatrix);
+        }
+        self.rates(&y[0], &y[1], &y[2], &qp, state.v0);
+        self.work.y = y;
+        self.work.q_pred = qp;
+        self.work.phi_s_tmp = phs;
+        // corrector into state arrays
+        for i in 0..self.nb {
+            state.r[i] += 0.5 * dt * (self.work.k1[0][i] + self.work.k2[0][i]);
+            state.z[i] += 0.5 * dt * (self.work.k1[1][i] + self.work.k2[1][i]);
+            state.phi[i] += 0.5 * dt * (self.work.k1[2][i] + self.work.k2[2][i]);
+        }
+        state.r[0] = 0.0;
+        state.r[self.nb - 1] = 0.0;
+        // collapse: poles met or crossed
+        let (zn_old, zs_old) = (self.work.backup[1][0], self.work.backup[1][self.nb - 1]);
+        let (zn, zs) = (state.z[0], state.z[self.nb - 1]);
+        if zn <= zs {
+            return Ok(self.record_collapse(state, dt, zn_old, zs_old, zn, zs));
+        }
+        if let Some(every) = self.params.smoothing_interval {
+            if (state.steps + 1).is_multiple_of(every as u64) {
+                let t = &mut self.work.tmp;
+                smooth5(&mut state.r, Parity::Odd, t);
+                smooth5(&mut state.z, Parity::Even, t);
+                smooth5(&mut state.phi, Parity::Even, t);
+            }
+        }
+        if self.params.remesh {
+            self.remesh(state);
+        }
+        if let Some(reason) = self.check_surface(&state.r, &state.z, &state.phi) {
+            return self.collapse_or_fail(state, dt, reason, fail);
+        }
+        // solve at the corrected state (also gives dphi/dn for the next k1)
+        let mut phs = std::mem::take(&mut self.work.phi_s_tmp);
+        let res = self.solve_at_state(state, &mut phs);
+        solves += 1;
+        self.work.phi_s_tmp = phs;
+        if res.is_err() {
+            return fail(self, state, SurfaceFailure::SingularMatrix);
+        }
+        if state.dphidn.iter().any(|v| !v.is_finite())
+            || self.work.phi_s_tmp.iter().any(|v| !v.is_finite())
+        {
+            return fail(self, state, SurfaceFailure::NonFinite);
+        }
+        let t_new = state.t + dt;
+        // interface outputs
+        if nif > 0 {
+            state.phi_if_prev.copy_from_slice(&state.phi_struct);
+            for j in 0..nif {
+                state.vn[j] = vn_value[j] + vn_slope[j] * dt;
+            }
+        }
+        state.phi_struct.copy_from_slice(&self.work.phi_s_tmp);
+        if nif > 0 {
+            match self.params.pressure {
+                PressureMethod::FiniteDifference => {
+                    for j in 0..nif {
+                        state.p_if[j] = self.params.p_inf
+                            - self.params.rho * (state.phi_struct[j] - state.phi_if_prev[j]) / dt;
+                    }
+                }
+                PressureMethod::DphiDtSolve => {
+                    // phi_t harmonic: phi_t = Dphi/Dt - |grad phi|^2 on the bubble,
+                    // d(phi_t)/dn = -dvn/dt on the interface; same matrix as the last solve.
+                    let (r, z, phi, q) = (
+                        std::mem::take(&mut state.r),
+                        std::mem::take(&mut state.z),
+                        std::mem::take(&mut state.phi),
+                        std::mem::take(&mut state.dphidn),
+                    );
+                    self.rates(&r, &z, &phi, &q, state.v0);
+                    state.r = r;
+                    state.z = z;
+                    state.phi = phi;
+                    state.dphidn = q;
+                    for i in 0..self.nb {
+                        self.work.tmp2[i] = self.work.k2[2][i] - self.work.speed2[i];
+                    }
+                    for j in 0..nif {
+                        self.work.q_s[j] = -vn_slope[j];
+                    }
+                    let mut qb = std::mem::take(&mut self.work.tmp3);
+                    let mut pts = std::mem::take(&mut self.work.phi_s_tmp);
+                    let tmp2 = std::mem::take(&mut self.work.tmp2);
+                    self.bem.solve(&tmp2, &self.work.q_s, &mut qb, &mut pts);
+                    for j in 0..nif {
+                        state.p_if[j] = self.params.p_inf - self.params.rho * pts[j];
+                    }
+                    self.work.tmp2 = tmp2;
+                    self.work.tmp3 = qb;
+                    self.work.phi_s_tmp = pts;
+                    solves += 1;
+                }
+            }
+        }
+        state.t = t_new;
+        state.steps += 1;
+        state.dt_last = dt;
+        let req = (3.0 * volume(&state.r, &state.z) / (4.0 * PI)).cbrt();
+        if req > state.r_eq_max.0 {
+            state.r_eq_max = (req, t_new);
+        }
+        if req < state.r_eq_min.0 {
+            state.r_eq_min = (req, t_new);
+        }
+        Ok(StepReport {
+            t: t_new,
+            dt,
+            speed_max: self.speed_max_of(state),
+            solves,
+            collapsed: false,
+        })
+    }
+
+    fn solve_at_state(
+        &mut self,
+        state: &mut FluidState,
+        phi_s: &mut [f64],
+    ) -> Result<(), FluidError> {
+        let (r, z, phi) = (
+            std::mem::take(&mut state.r),
+            std::mem::take(&mut state.z),
+            std::mem::take(&mut state.phi),
+        );
+        let res = self.solve_into(&r, &z, &phi, &mut state.dphidn, phi_s);
+        state.r = r;
+        state.z = z;
+        state.phi = phi;
+        res
+    }
+
+    pub(super) fn restore(&mut self, state: &mut FluidState) {
+        state.r.copy_from_slice(&self.work.backup[0]);
+        state.z.copy_from_slice(&self.work.backup[1]);
+        state.phi.copy_from_slice(&self.work.backup[2]);
+        state.dphidn.copy_from_slice(&self.work.backup[3]);
+        state.phi_struct.copy_from_slice(&self.work.backup_struct);
+    }
+
+    /// Redistribute the nodes to equal chord arc length (cubic Hermite with spline slopes).
+    fn remesh(&mut self, state: &mut FluidState) {
+        let n = self.nb;
+        let w = &mut self.work;
+        arc_lengths(&state.r, &state.z, &mut w.s);
+        let total = w.s[n - 1];
+        w.spline.derivative(&w.s, &state.r, Parity::Odd, &mut w.tr);
+        w.spline.derivative(&w.s, &state.z, Parity::Even, &mut w.tz);
+        w.spline
+            .derivative(&w.s, &state.phi, Parity::Even, &mut w.phis);
+        // new values into y[0..3]
+        let mut k = 0;
+        for i in 0..n {
+            let target = total * i as f64 / (n - 1) as f64;
+            while k < n - 2 && w.s[k + 1] < target {
+                k += 1;
+            }
+            let h = w.s[k + 1] - w.s[k];
+            let t = ((target - w.s[k]) / h).clamp(0.0, 1.0);
+            let (h00, h10, h01, h11) = (
+                (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t),
+                t * (1.0 - t) * (1.0 - t),
+                t * t * (3.0 - 2.0 * t),
+                t * t * (t - 1.0),
+            );
+            let herm = |f: &[f64], d: &[f64]| {
+                h00 * f[k] + h10 * h * d[k] + h01 * f[k + 1] + h11 * h * d[k + 1]
+            };
+            w.y[0][i] = herm(&state.r, &w.tr);
+            w.y[1][i] = herm(&state.z, &w.tz);
+            w.y[2][i] = herm(&state.phi, &w.phis);
+        }
+        state.r.copy_from_slice(&w.y[0]);
+        state.z.copy_from_slice(&w.y[1]);
+        state.phi.copy_from_slice(&w.y[2]);
+        state.r[0] = 0.0;
+        state.r[n - 1] = 0.0;
+    }
+}
