@@ -78,17 +78,26 @@ impl FluidModel {
         None
     }
 
-    /// Advance by `dt` (Heun, Eqs. 14-15). `vn(t) = vn_value + vn_slope (t - state.t)` on the
-    /// interface (positive into the fluid, so dphi/dn = -vn). On an invalid surface returns
-    /// `Err(InvalidSurface)` with `state` left at the last valid state (status `Failed`). When the
-    /// poles meet, the state is left at the last pre-collapse state, `collapse` is filled in and
+    /// The step failed on `reason`: back to the last valid state, status `Failed`, the collapse
+    /// projected from the pole velocities.
+    pub(super) fn fail(
+        &mut self,
+        state: &mut FluidState,
+        reason: SurfaceFailure,
+    ) -> Result<StepReport, FluidError> {
+        self.restore(state);
+        state.status = Status::Failed(reason);
+        state.collapse = project_collapse(state);
+        Err(FluidError::InvalidSurface { reason, t: state.t })
+    }
 
+    /// An invalid surface after the predictor or the corrector: a collapse if the poles met
+    /// (corrector or predictor poles), otherwise a failure.
     pub(super) fn collapse_or_fail(
         &mut self,
         state: &mut FluidState,
         dt: f64,
         reason: SurfaceFailure,
-        fail: impl Fn(&mut Self, &mut FluidState, SurfaceFailure) -> Result<StepReport, FluidError>,
     ) -> Result<StepReport, FluidError> {
         // the surface at the poles: if the poles crossed, report a collapse instead
         let n = self.nb;
@@ -101,7 +110,7 @@ impl FluidModel {
         if pzn <= pzs && pzn.is_finite() && pzs.is_finite() && reason != SurfaceFailure::NonFinite {
             return Ok(self.record_collapse(state, dt, zn_old, zs_old, pzn, pzs));
         }
-        fail(self, state, reason)
+        self.fail(state, reason)
     }
 
     pub(super) fn record_collapse(

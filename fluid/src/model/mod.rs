@@ -25,7 +25,7 @@ use crate::geometry::volume;
 use crate::kernel::PanelQuadrature;
 use boundaries::structure_nodes;
 use std::f64::consts::PI;
-use stepper::Work;
+use stepper::{solve_into, Workspace};
 
 /// The fluid model: immutable setup, the cached structure block, and the workspace.
 #[derive(Debug, Clone)]
@@ -36,7 +36,7 @@ pub struct FluidModel {
     zs: Vec<f64>,
     interface: bool,
     bem: Bem,
-    work: Work,
+    work: Workspace,
 }
 
 impl FluidModel {
@@ -46,7 +46,7 @@ impl FluidModel {
         let nb = params.bubble_panels + 1;
         let (rs, zs, interface, image, closure) = structure_nodes(&params.boundary, params.r_max);
         let bem = Bem::new(nb, &rs, &zs, image, closure, PanelQuadrature::default());
-        let work = Work::new(nb, rs.len());
+        let work = Workspace::new(nb, rs.len());
         Ok(FluidModel {
             params,
             nb,
@@ -153,21 +153,25 @@ impl FluidModel {
             r_eq_min: (req0, 0.0),
         };
         self.work.q_s.iter_mut().for_each(|v| *v = 0.0);
-        self.solve_into(
-            &st.r.clone(),
-            &st.z.clone(),
-            &st.phi.clone(),
+        solve_into(
+            &mut self.bem,
+            &st.r,
+            &st.z,
+            &st.phi,
+            &self.work.q_s,
             &mut st.dphidn,
             &mut st.phi_struct,
         )?;
         if nif > 0 {
             st.phi_if_prev.copy_from_slice(&st.phi_struct);
             // phi_t on the bubble (Eq. 11 with gravity), Robin data on the interface
-            self.rates(&st.r, &st.z, &st.phi, &st.dphidn, st.v0);
+            self.work
+                .rates
+                .eval(&p, &st.r, &st.z, &st.phi, &st.dphidn, st.v0);
             let pg = p.gas.pressure(v0, v0);
             let mut phit_b = vec![0.0; n + 1];
             for i in 0..=n {
-                let s2 = self.work.speed2[i];
+                let s2 = self.work.rates.speed2[i];
                 phit_b[i] = dphi_dt(s2, p.p_inf, pg, p.rho, p.gravity, st.z[i], p.z0) - s2;
             }
             let beta: Vec<f64> = match interface_mass_per_area {
@@ -201,7 +205,6 @@ impl FluidModel {
         Ok(st)
     }
 
-    /// Assemble, factor and solve at the geometry `(r, z)` with `phi` on the bubble and
     /// Absolute pressure at the interface nodes.
     pub fn interface_pressure<'a>(&self, state: &'a FluidState) -> &'a [f64] {
         &state.p_if

@@ -1,9 +1,9 @@
 //! The Heun time step (Eqs. 14-15), the step rule, the rates and the workspace.
 
-use super::collapse::project_collapse;
-use super::params::{PressureMethod, TangentialDerivative};
+use super::params::{FluidParams, PressureMethod, TangentialDerivative};
 use super::state::{FluidState, Status};
 use super::FluidModel;
+use crate::bem::Bem;
 use crate::error::{FluidError, SurfaceFailure};
 use crate::gas::dphi_dt;
 use crate::geometry::{arc_lengths, central_derivative, smooth5, volume, Parity, SplineWork};
@@ -27,78 +27,60 @@ pub struct StepReport {
     pub collapsed: bool,
 }
 
+/// Scratch of the tangential derivatives: chord arc lengths and the derivatives of `r`, `z`,
+/// `phi` along them.
 #[derive(Debug, Clone)]
-pub(super) struct Work {
-    pub(super) s: Vec<f64>,
-    pub(super) tr: Vec<f64>,
-    pub(super) tz: Vec<f64>,
-    pub(super) phis: Vec<f64>,
-    pub(super) speed2: Vec<f64>,
-    pub(super) k1: [Vec<f64>; 3],
-    pub(super) k2: [Vec<f64>; 3],
-    pub(super) y: [Vec<f64>; 3],
-    pub(super) q_pred: Vec<f64>,
-    pub(super) phi_s_tmp: Vec<f64>,
-    pub(super) q_s: Vec<f64>,
-    pub(super) backup: [Vec<f64>; 4],
-    pub(super) backup_struct: Vec<f64>,
-    pub(super) tmp: Vec<f64>,
-    pub(super) tmp2: Vec<f64>,
-    pub(super) tmp3: Vec<f64>,
-    pub(super) spline: SplineWork,
+pub(super) struct Tangents {
+    s: Vec<f64>,
+    tr: Vec<f64>,
+    tz: Vec<f64>,
+    phis: Vec<f64>,
+    spline: SplineWork,
 }
 
-impl Work {
-    pub(super) fn new(nb: usize, ns: usize) -> Self {
-        let v = |n| vec![0.0; n];
-        Work {
-            s: v(nb),
-            tr: v(nb),
-            tz: v(nb),
-            phis: v(nb),
-            speed2: v(nb),
-            k1: [v(nb), v(nb), v(nb)],
-            k2: [v(nb), v(nb), v(nb)],
-            y: [v(nb), v(nb), v(nb)],
-            q_pred: v(nb),
-            phi_s_tmp: v(ns),
-            q_s: v(ns),
-            backup: [v(nb), v(nb), v(nb), v(nb)],
-            backup_struct: v(ns),
-            tmp: v(nb.max(ns)),
-            tmp2: v(nb),
-            tmp3: v(nb),
+impl Tangents {
+    fn new(nb: usize) -> Self {
+        Tangents {
+            s: vec![0.0; nb],
+            tr: vec![0.0; nb],
+            tz: vec![0.0; nb],
+            phis: vec![0.0; nb],
             spline: SplineWork::new(nb),
         }
     }
 }
 
-impl FluidModel {
-    /// `work.q_s` on the structure.
-    pub(super) fn solve_into(
+/// The rates of one Heun stage and their scratch.
+#[derive(Debug, Clone)]
+pub(super) struct Rates {
+    /// `(dr/dt, dz/dt, Dphi/Dt)` on the bubble nodes.
+    pub(super) k: [Vec<f64>; 3],
+    /// `|grad phi|^2` on the bubble nodes.
+    pub(super) speed2: Vec<f64>,
+    tan: Tangents,
+}
+
+impl Rates {
+    fn new(nb: usize) -> Self {
+        Rates {
+            k: [vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]],
+            speed2: vec![0.0; nb],
+            tan: Tangents::new(nb),
+        }
+    }
+
+    /// Rates `(dr/dt, dz/dt, Dphi/Dt)` into `k` and `|grad phi|^2` into `speed2` at the surface
+    /// `(r, z)` with `phi` and `q = dphi/dn`; returns the largest speed.
+    pub(super) fn eval(
         &mut self,
+        p: &FluidParams,
         r: &[f64],
         z: &[f64],
         phi: &[f64],
-        q_b: &mut [f64],
-        phi_s: &mut [f64],
-    ) -> Result<(), FluidError> {
-        self.bem.assemble(r, z);
-        self.bem
-            .factor(None)
-            .map_err(|_| FluidError::InvalidSurface {
-                reason: SurfaceFailure::SingularMatrix,
-                t: f64::NAN,
-            })?;
-        self.bem.solve(phi, &self.work.q_s, q_b, phi_s);
-        Ok(())
-    }
-
-    /// Rates `(dr/dt, dz/dt, Dphi/Dt)` into `work.k2` and `|grad phi|^2` into `work.speed2`;
-    /// returns the largest speed.
-    pub(super) fn rates(&mut self, r: &[f64], z: &[f64], phi: &[f64], q: &[f64], v0: f64) -> f64 {
-        let p = &self.params;
-        let w = &mut self.work;
+        q: &[f64],
+        v0: f64,
+    ) -> f64 {
+        let w = &mut self.tan;
         arc_lengths(r, z, &mut w.s);
         match p.tangential {
             TangentialDerivative::CentralDifference => {
@@ -132,15 +114,119 @@ impl FluidModel {
                 u = 0.0;
             }
             let s2 = ps * ps + pn * pn;
-            w.k2[0][i] = u;
-            w.k2[1][i] = wv;
-            w.k2[2][i] = dphi_dt(s2, p.p_inf, pg, p.rho, p.gravity, z[i], p.z0);
-            w.speed2[i] = s2;
+            self.k[0][i] = u;
+            self.k[1][i] = wv;
+            self.k[2][i] = dphi_dt(s2, p.p_inf, pg, p.rho, p.gravity, z[i], p.z0);
+            self.speed2[i] = s2;
             qmax = qmax.max(s2);
         }
         qmax.sqrt()
     }
+}
 
+/// The stepper's workspace (allocated once per model, so that a step does not allocate).
+#[derive(Debug, Clone)]
+pub(super) struct Workspace {
+    /// Rates of the latest stage (the corrector's `k2`, or the start state's).
+    pub(super) rates: Rates,
+    /// Rates at the start of the step.
+    pub(super) k1: [Vec<f64>; 3],
+    /// Predictor `(r, z, phi)`; also the scratch of the remesh.
+    pub(super) y: [Vec<f64>; 3],
+    /// `dphi/dn` at the predictor.
+    pub(super) q_pred: Vec<f64>,
+    /// Structure potential of the latest solve.
+    pub(super) phi_s_tmp: Vec<f64>,
+    /// Structure Neumann data (`-vn`) of the next solve.
+    pub(super) q_s: Vec<f64>,
+    /// `(r, z, phi, dphi/dn)` at the start of the step (the last valid state).
+    pub(super) backup: [Vec<f64>; 4],
+    /// Structure potential at the start of the step.
+    pub(super) backup_struct: Vec<f64>,
+    tmp: Vec<f64>,
+    tmp2: Vec<f64>,
+    tmp3: Vec<f64>,
+}
+
+impl Workspace {
+    pub(super) fn new(nb: usize, ns: usize) -> Self {
+        let v = |n| vec![0.0; n];
+        Workspace {
+            rates: Rates::new(nb),
+            k1: [v(nb), v(nb), v(nb)],
+            y: [v(nb), v(nb), v(nb)],
+            q_pred: v(nb),
+            phi_s_tmp: v(ns),
+            q_s: v(ns),
+            backup: [v(nb), v(nb), v(nb), v(nb)],
+            backup_struct: v(ns),
+            tmp: v(nb.max(ns)),
+            tmp2: v(nb),
+            tmp3: v(nb),
+        }
+    }
+}
+
+/// Assemble, factor and solve at the geometry `(r, z)` with `phi` on the bubble and `q_s` on the
+/// structure: `dphi/dn` on the bubble into `q_b`, the structure potential into `phi_s`.
+pub(super) fn solve_into(
+    bem: &mut Bem,
+    r: &[f64],
+    z: &[f64],
+    phi: &[f64],
+    q_s: &[f64],
+    q_b: &mut [f64],
+    phi_s: &mut [f64],
+) -> Result<(), FluidError> {
+    bem.assemble(r, z);
+    bem.factor(None).map_err(|_| FluidError::InvalidSurface {
+        reason: SurfaceFailure::SingularMatrix,
+        t: f64::NAN,
+    })?;
+    bem.solve(phi, q_s, q_b, phi_s);
+    Ok(())
+}
+
+/// Redistribute the nodes of `state` to equal chord arc length (cubic Hermite with spline
+/// slopes); `y` is scratch.
+fn remesh(w: &mut Tangents, y: &mut [Vec<f64>; 3], state: &mut FluidState) {
+    let n = state.r.len();
+    arc_lengths(&state.r, &state.z, &mut w.s);
+    let total = w.s[n - 1];
+    w.spline.derivative(&w.s, &state.r, Parity::Odd, &mut w.tr);
+    w.spline.derivative(&w.s, &state.z, Parity::Even, &mut w.tz);
+    w.spline
+        .derivative(&w.s, &state.phi, Parity::Even, &mut w.phis);
+    // new values into y[0..3]
+    let mut k = 0;
+    for i in 0..n {
+        let target = total * i as f64 / (n - 1) as f64;
+        while k < n - 2 && w.s[k + 1] < target {
+            k += 1;
+        }
+        let h = w.s[k + 1] - w.s[k];
+        let t = ((target - w.s[k]) / h).clamp(0.0, 1.0);
+        let (h00, h10, h01, h11) = (
+            (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t),
+            t * (1.0 - t) * (1.0 - t),
+            t * t * (3.0 - 2.0 * t),
+            t * t * (t - 1.0),
+        );
+        let herm = |f: &[f64], d: &[f64]| {
+            h00 * f[k] + h10 * h * d[k] + h01 * f[k + 1] + h11 * h * d[k + 1]
+        };
+        y[0][i] = herm(&state.r, &w.tr);
+        y[1][i] = herm(&state.z, &w.tz);
+        y[2][i] = herm(&state.phi, &w.phis);
+    }
+    state.r.copy_from_slice(&y[0]);
+    state.z.copy_from_slice(&y[1]);
+    state.phi.copy_from_slice(&y[2]);
+    state.r[0] = 0.0;
+    state.r[n - 1] = 0.0;
+}
+
+impl FluidModel {
     /// The step rule of the report, `dPhi_max / (p_inf/rho + q_max^2/2)` (the report's
     /// dimensionless `1 + q_max^2/2` with the pressure scale `p_inf/rho` written out), also
     /// limited to `dPhi_max / max|Dphi/Dt|` and to [`DT_GROWTH`] times the last step, then
@@ -162,6 +248,10 @@ impl FluidModel {
         dt.clamp(p.dt_min(), p.dt_max)
     }
 
+    /// Advance by `dt` (Heun, Eqs. 14-15). `vn(t) = vn_value + vn_slope (t - state.t)` on the
+    /// interface (positive into the fluid, so dphi/dn = -vn). On an invalid surface returns
+    /// `Err(InvalidSurface)` with `state` left at the last valid state (status `Failed`). When the
+    /// poles meet, the state is left at the last pre-collapse state, `collapse` is filled in and
     /// the report says `collapsed`; further steps return `Err(Terminated)`.
     pub fn step(
         &mut self,
@@ -208,70 +298,56 @@ impl FluidModel {
             for j in 0..nif {
                 self.work.q_s[j] = -vn_value[j];
             }
-            let mut phs = std::mem::take(&mut self.work.phi_s_tmp);
-            let res = self.solve_at_state(state, &mut phs);
-            self.work.phi_s_tmp = phs;
-            res?;
+            self.solve_at_state(state)?;
             solves += 1;
             state.vn.copy_from_slice(vn_value);
         }
         // k1
-        let (r, z, phi, q) = (
-            std::mem::take(&mut state.r),
-            std::mem::take(&mut state.z),
-            std::mem::take(&mut state.phi),
-            std::mem::take(&mut state.dphidn),
+        let w = &mut self.work;
+        w.rates.eval(
+            &self.params,
+            &state.r,
+            &state.z,
+            &state.phi,
+            &state.dphidn,
+            state.v0,
         );
-        self.rates(&r, &z, &phi, &q, state.v0);
-        std::mem::swap(&mut self.work.k1, &mut self.work.k2);
+        std::mem::swap(&mut w.k1, &mut w.rates.k);
         // predictor
         for i in 0..self.nb {
-            self.work.y[0][i] = r[i] + dt * self.work.k1[0][i];
-            self.work.y[1][i] = z[i] + dt * self.work.k1[1][i];
-            self.work.y[2][i] = phi[i] + dt * self.work.k1[2][i];
+            w.y[0][i] = state.r[i] + dt * w.k1[0][i];
+            w.y[1][i] = state.z[i] + dt * w.k1[1][i];
+            w.y[2][i] = state.phi[i] + dt * w.k1[2][i];
         }
-        state.r = r;
-        state.z = z;
-        state.phi = phi;
-        state.dphidn = q;
-        let fail = |this: &mut Self,
-                    state: &mut FluidState,
-                    reason: SurfaceFailure|
-         -> Result<StepReport, FluidError> {
-            this.restore(state);
-            state.status = Status::Failed(reason);
-            state.collapse = project_collapse(state);
-            Err(FluidError::InvalidSurface { reason, t: state.t })
-        };
-        let y = std::mem::take(&mut self.work.y);
-        let bad = self.check_surface(&y[0], &y[1], &y[2]);
+        let bad = self.check_surface(&self.work.y[0], &self.work.y[1], &self.work.y[2]);
         if let Some(reason) = bad {
-            self.work.y = y;
             // a pole crossing in the predictor is a collapse as well
-            return self.collapse_or_fail(state, dt, reason, fail);
+            return self.collapse_or_fail(state, dt, reason);
         }
+        let w = &mut self.work;
         for j in 0..nif {
-            self.work.q_s[j] = -(vn_value[j] + vn_slope[j] * dt);
+            w.q_s[j] = -(vn_value[j] + vn_slope[j] * dt);
         }
-        let mut qp = std::mem::take(&mut self.work.q_pred);
-        let mut phs = std::mem::take(&mut self.work.phi_s_tmp);
-        let res = self.solve_into(&y[0], &y[1], &y[2], &mut qp, &mut phs);
+        let res = solve_into(
+            &mut self.bem,
+            &w.y[0],
+            &w.y[1],
+            &w.y[2],
+            &w.q_s,
+            &mut w.q_pred,
+            &mut w.phi_s_tmp,
+        );
         solves += 1;
         if res.is_err() {
-            self.work.y = y;
-            self.work.q_pred = qp;
-            self.work.phi_s_tmp = phs;
-            return fail(self, state, SurfaceFailure::SingularMatrix);
+            return self.fail(state, SurfaceFailure::SingularMatrix);
         }
-        self.rates(&y[0], &y[1], &y[2], &qp, state.v0);
-        self.work.y = y;
-        self.work.q_pred = qp;
-        self.work.phi_s_tmp = phs;
+        w.rates
+            .eval(&self.params, &w.y[0], &w.y[1], &w.y[2], &w.q_pred, state.v0);
         // corrector into state arrays
         for i in 0..self.nb {
-            state.r[i] += 0.5 * dt * (self.work.k1[0][i] + self.work.k2[0][i]);
-            state.z[i] += 0.5 * dt * (self.work.k1[1][i] + self.work.k2[1][i]);
-            state.phi[i] += 0.5 * dt * (self.work.k1[2][i] + self.work.k2[2][i]);
+            state.r[i] += 0.5 * dt * (w.k1[0][i] + w.rates.k[0][i]);
+            state.z[i] += 0.5 * dt * (w.k1[1][i] + w.rates.k[1][i]);
+            state.phi[i] += 0.5 * dt * (w.k1[2][i] + w.rates.k[2][i]);
         }
         state.r[0] = 0.0;
         state.r[self.nb - 1] = 0.0;
@@ -290,23 +366,21 @@ impl FluidModel {
             }
         }
         if self.params.remesh {
-            self.remesh(state);
+            remesh(&mut self.work.rates.tan, &mut self.work.y, state);
         }
         if let Some(reason) = self.check_surface(&state.r, &state.z, &state.phi) {
-            return self.collapse_or_fail(state, dt, reason, fail);
+            return self.collapse_or_fail(state, dt, reason);
         }
         // solve at the corrected state (also gives dphi/dn for the next k1)
-        let mut phs = std::mem::take(&mut self.work.phi_s_tmp);
-        let res = self.solve_at_state(state, &mut phs);
+        let res = self.solve_at_state(state);
         solves += 1;
-        self.work.phi_s_tmp = phs;
         if res.is_err() {
-            return fail(self, state, SurfaceFailure::SingularMatrix);
+            return self.fail(state, SurfaceFailure::SingularMatrix);
         }
         if state.dphidn.iter().any(|v| !v.is_finite())
             || self.work.phi_s_tmp.iter().any(|v| !v.is_finite())
         {
-            return fail(self, state, SurfaceFailure::NonFinite);
+            return self.fail(state, SurfaceFailure::NonFinite);
         }
         let t_new = state.t + dt;
         // interface outputs
@@ -328,33 +402,26 @@ impl FluidModel {
                 PressureMethod::DphiDtSolve => {
                     // phi_t harmonic: phi_t = Dphi/Dt - |grad phi|^2 on the bubble,
                     // d(phi_t)/dn = -dvn/dt on the interface; same matrix as the last solve.
-                    let (r, z, phi, q) = (
-                        std::mem::take(&mut state.r),
-                        std::mem::take(&mut state.z),
-                        std::mem::take(&mut state.phi),
-                        std::mem::take(&mut state.dphidn),
+                    let w = &mut self.work;
+                    w.rates.eval(
+                        &self.params,
+                        &state.r,
+                        &state.z,
+                        &state.phi,
+                        &state.dphidn,
+                        state.v0,
                     );
-                    self.rates(&r, &z, &phi, &q, state.v0);
-                    state.r = r;
-                    state.z = z;
-                    state.phi = phi;
-                    state.dphidn = q;
                     for i in 0..self.nb {
-                        self.work.tmp2[i] = self.work.k2[2][i] - self.work.speed2[i];
+                        w.tmp2[i] = w.rates.k[2][i] - w.rates.speed2[i];
                     }
                     for j in 0..nif {
-                        self.work.q_s[j] = -vn_slope[j];
+                        w.q_s[j] = -vn_slope[j];
                     }
-                    let mut qb = std::mem::take(&mut self.work.tmp3);
-                    let mut pts = std::mem::take(&mut self.work.phi_s_tmp);
-                    let tmp2 = std::mem::take(&mut self.work.tmp2);
-                    self.bem.solve(&tmp2, &self.work.q_s, &mut qb, &mut pts);
+                    self.bem
+                        .solve(&w.tmp2, &w.q_s, &mut w.tmp3, &mut w.phi_s_tmp);
                     for j in 0..nif {
-                        state.p_if[j] = self.params.p_inf - self.params.rho * pts[j];
+                        state.p_if[j] = self.params.p_inf - self.params.rho * w.phi_s_tmp[j];
                     }
-                    self.work.tmp2 = tmp2;
-                    self.work.tmp3 = qb;
-                    self.work.phi_s_tmp = pts;
                     solves += 1;
                 }
             }
@@ -378,21 +445,18 @@ impl FluidModel {
         })
     }
 
-    fn solve_at_state(
-        &mut self,
-        state: &mut FluidState,
-        phi_s: &mut [f64],
-    ) -> Result<(), FluidError> {
-        let (r, z, phi) = (
-            std::mem::take(&mut state.r),
-            std::mem::take(&mut state.z),
-            std::mem::take(&mut state.phi),
-        );
-        let res = self.solve_into(&r, &z, &phi, &mut state.dphidn, phi_s);
-        state.r = r;
-        state.z = z;
-        state.phi = phi;
-        res
+    /// Solve at `state` with `work.q_s` on the structure: `dphi/dn` into the state, the structure
+    /// potential into `work.phi_s_tmp`.
+    fn solve_at_state(&mut self, state: &mut FluidState) -> Result<(), FluidError> {
+        solve_into(
+            &mut self.bem,
+            &state.r,
+            &state.z,
+            &state.phi,
+            &self.work.q_s,
+            &mut state.dphidn,
+            &mut self.work.phi_s_tmp,
+        )
     }
 
     pub(super) fn restore(&mut self, state: &mut FluidState) {
@@ -401,44 +465,5 @@ impl FluidModel {
         state.phi.copy_from_slice(&self.work.backup[2]);
         state.dphidn.copy_from_slice(&self.work.backup[3]);
         state.phi_struct.copy_from_slice(&self.work.backup_struct);
-    }
-
-    /// Redistribute the nodes to equal chord arc length (cubic Hermite with spline slopes).
-    fn remesh(&mut self, state: &mut FluidState) {
-        let n = self.nb;
-        let w = &mut self.work;
-        arc_lengths(&state.r, &state.z, &mut w.s);
-        let total = w.s[n - 1];
-        w.spline.derivative(&w.s, &state.r, Parity::Odd, &mut w.tr);
-        w.spline.derivative(&w.s, &state.z, Parity::Even, &mut w.tz);
-        w.spline
-            .derivative(&w.s, &state.phi, Parity::Even, &mut w.phis);
-        // new values into y[0..3]
-        let mut k = 0;
-        for i in 0..n {
-            let target = total * i as f64 / (n - 1) as f64;
-            while k < n - 2 && w.s[k + 1] < target {
-                k += 1;
-            }
-            let h = w.s[k + 1] - w.s[k];
-            let t = ((target - w.s[k]) / h).clamp(0.0, 1.0);
-            let (h00, h10, h01, h11) = (
-                (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t),
-                t * (1.0 - t) * (1.0 - t),
-                t * t * (3.0 - 2.0 * t),
-                t * t * (t - 1.0),
-            );
-            let herm = |f: &[f64], d: &[f64]| {
-                h00 * f[k] + h10 * h * d[k] + h01 * f[k + 1] + h11 * h * d[k + 1]
-            };
-            w.y[0][i] = herm(&state.r, &w.tr);
-            w.y[1][i] = herm(&state.z, &w.tz);
-            w.y[2][i] = herm(&state.phi, &w.phis);
-        }
-        state.r.copy_from_slice(&w.y[0]);
-        state.z.copy_from_slice(&w.y[1]);
-        state.phi.copy_from_slice(&w.y[2]);
-        state.r[0] = 0.0;
-        state.r[n - 1] = 0.0;
     }
 }
