@@ -72,6 +72,7 @@ pub use error::{FluidError, SurfaceFailure};
 pub use gas::GasModel;
 pub use model::{
     Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState, JetDirection,
-    PressureMethod, StartCondition, Status, StepReport, TangentialDerivative, WallModel,
+    PressureMethod, RunHistory, StartCondition, Status, StepReport, TangentialDerivative,
+    WallModel,
 };
 pub use run::{run_uncoupled, HistoryRow, RunResult};

@@ -133,7 +133,7 @@ pub fn run_uncoupled(
     let diagnostics = model.diagnostics(&st);
     Ok(RunResult {
         history,
-        collapse: st.collapse,
+        collapse: st.history.collapse,
         state: st,
         diagnostics,
         end,

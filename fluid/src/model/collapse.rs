@@ -1,5 +1,5 @@
-//! Surface checks and collapse: pole meeting within a step, the record, and the projection from
-//! the last valid state after a surface failure.
+//! Surface checks and collapse: the pole meeting within a step, its record in the run history,
+//! and the projection from the last valid state after a surface failure.
 
 use super::state::{FluidState, Status};
 use super::stepper::StepReport;
@@ -32,52 +32,55 @@ pub struct Collapse {
     pub projected: bool,
 }
 
-impl FluidModel {
-    pub(super) fn check_surface(
-        &self,
-        r: &[f64],
-        z: &[f64],
-        phi: &[f64],
-    ) -> Option<SurfaceFailure> {
-        let n = r.len();
-        if r.iter().chain(z).chain(phi).any(|v| !v.is_finite()) {
-            return Some(SurfaceFailure::NonFinite);
-        }
-        if r[1..n - 1].iter().any(|&v| v <= 0.0) {
-            return Some(SurfaceFailure::AxisCrossing);
-        }
-        match self.params.boundary {
-            Boundary::FreeField => {}
-            Boundary::RigidWall { .. } | Boundary::CompliantPatch { .. } => {
-                if z.iter().any(|&v| v <= 0.0) {
-                    return Some(SurfaceFailure::WallCrossing);
-                }
-            }
-            Boundary::RigidSphere { radius, .. } | Boundary::CompliantSphere { radius, .. } => {
-                if r.iter()
-                    .zip(z)
-                    .any(|(&a, &b)| a.hypot(b + radius) <= radius)
-                {
-                    return Some(SurfaceFailure::SphereCrossing);
-                }
-            }
-        }
-        // non-adjacent panel intersections
-        let np = n - 1;
-        for i in 0..np {
-            let (a0, a1) = ((r[i], z[i]), (r[i + 1], z[i + 1]));
-            for j in (i + 2)..np {
-                if i == 0 && j == np - 1 {
-                    continue; // the two pole panels meet only through the interior
-                }
-                if segments_cross(a0, a1, (r[j], z[j]), (r[j + 1], z[j + 1])) {
-                    return Some(SurfaceFailure::SelfIntersection);
-                }
-            }
-        }
-        None
+/// The first defect of the surface `(r, z)` with `phi` near `boundary`: non-finite values, an
+/// interior node on or across the axis, a node on or across a wall or sphere, or two
+/// non-adjacent panels crossing.
+pub(super) fn check_surface(
+    boundary: &Boundary,
+    r: &[f64],
+    z: &[f64],
+    phi: &[f64],
+) -> Option<SurfaceFailure> {
+    let n = r.len();
+    if r.iter().chain(z).chain(phi).any(|v| !v.is_finite()) {
+        return Some(SurfaceFailure::NonFinite);
     }
+    if r[1..n - 1].iter().any(|&v| v <= 0.0) {
+        return Some(SurfaceFailure::AxisCrossing);
+    }
+    match *boundary {
+        Boundary::FreeField => {}
+        Boundary::RigidWall { .. } | Boundary::CompliantPatch { .. } => {
+            if z.iter().any(|&v| v <= 0.0) {
+                return Some(SurfaceFailure::WallCrossing);
+            }
+        }
+        Boundary::RigidSphere { radius, .. } | Boundary::CompliantSphere { radius, .. } => {
+            if r.iter()
+                .zip(z)
+                .any(|(&a, &b)| a.hypot(b + radius) <= radius)
+            {
+                return Some(SurfaceFailure::SphereCrossing);
+            }
+        }
+    }
+    // non-adjacent panel intersections
+    let np = n - 1;
+    for i in 0..np {
+        let (a0, a1) = ((r[i], z[i]), (r[i + 1], z[i + 1]));
+        for j in (i + 2)..np {
+            if i == 0 && j == np - 1 {
+                continue; // the two pole panels meet only through the interior
+            }
+            if segments_cross(a0, a1, (r[j], z[j]), (r[j + 1], z[j + 1])) {
+                return Some(SurfaceFailure::SelfIntersection);
+            }
+        }
+    }
+    None
+}
 
+impl FluidModel {
     /// The step failed on `reason`: back to the last valid state, status `Failed`, the collapse
     /// projected from the pole velocities.
     pub(super) fn fail(
@@ -87,7 +90,7 @@ impl FluidModel {
     ) -> Result<StepReport, FluidError> {
         self.restore(state);
         state.status = Status::Failed(reason);
-        state.collapse = project_collapse(state);
+        state.history.collapse = project_collapse(state.t, &state.z, &state.dphidn);
         Err(FluidError::InvalidSurface { reason, t: state.t })
     }
 
@@ -113,6 +116,8 @@ impl FluidModel {
         self.fail(state, reason)
     }
 
+    /// The poles went from `(zn_old, zs_old)` at the start of the step to `(zn, zs)`, met or
+    /// crossed: back to the start state, status `Collapsed`, the meeting recorded.
     pub(super) fn record_collapse(
         &mut self,
         state: &mut FluidState,
@@ -122,27 +127,9 @@ impl FluidModel {
         zn: f64,
         zs: f64,
     ) -> StepReport {
-        let gap_old = zn_old - zs_old;
-        let gap_new = zn - zs;
-        let f = (gap_old / (gap_old - gap_new)).clamp(0.0, 1.0);
-        let zc = zn_old + f * (zn - zn_old);
-        let dn = (zn - zn_old).abs();
-        let ds = (zs - zs_old).abs();
-        let jet = if dn > ds {
-            JetDirection::Down
-        } else if ds > dn {
-            JetDirection::Up
-        } else {
-            JetDirection::None
-        };
         self.restore(state);
         state.status = Status::Collapsed;
-        state.collapse = Some(Collapse {
-            t_c: state.t + f * dt,
-            z_c: zc,
-            jet,
-            projected: false,
-        });
+        state.history.collapse = Some(pole_meeting(state.t, dt, zn_old, zs_old, zn, zs));
         StepReport {
             t: state.t,
             dt,
@@ -153,12 +140,44 @@ impl FluidModel {
     }
 }
 
-/// Projected pole meeting from the pole velocities of `st` (`w = -dphi/dn` at the north pole,
-/// `+dphi/dn` at the south pole); `None` when the poles are not closing.
-pub(super) fn project_collapse(st: &FluidState) -> Option<Collapse> {
-    let n = st.z.len();
-    let (zn, zs) = (st.z[0], st.z[n - 1]);
-    let (wn, ws) = (-st.dphidn[0], st.dphidn[n - 1]);
+/// The meeting of poles that went from `(zn_old, zs_old)` at time `t` to `(zn, zs)` at `t + dt`
+/// (`zn <= zs`), interpolated linearly in the gap; the jet goes the way of the faster pole.
+pub(super) fn pole_meeting(
+    t: f64,
+    dt: f64,
+    zn_old: f64,
+    zs_old: f64,
+    zn: f64,
+    zs: f64,
+) -> Collapse {
+    let gap_old = zn_old - zs_old;
+    let gap_new = zn - zs;
+    let f = (gap_old / (gap_old - gap_new)).clamp(0.0, 1.0);
+    let zc = zn_old + f * (zn - zn_old);
+    let dn = (zn - zn_old).abs();
+    let ds = (zs - zs_old).abs();
+    let jet = if dn > ds {
+        JetDirection::Down
+    } else if ds > dn {
+        JetDirection::Up
+    } else {
+        JetDirection::None
+    };
+    Collapse {
+        t_c: t + f * dt,
+        z_c: zc,
+        jet,
+        projected: false,
+    }
+}
+
+/// Projected pole meeting from the pole velocities of the surface with heights `z` and
+/// `dphi/dn` at time `t` (`w = -dphi/dn` at the north pole, `+dphi/dn` at the south pole);
+/// `None` when the poles are not closing.
+pub(super) fn project_collapse(t: f64, z: &[f64], dphidn: &[f64]) -> Option<Collapse> {
+    let n = z.len();
+    let (zn, zs) = (z[0], z[n - 1]);
+    let (wn, ws) = (-dphidn[0], dphidn[n - 1]);
     let closing = ws - wn;
     if closing.is_nan() || closing <= 0.0 || zn.is_nan() || zn <= zs {
         return None;
@@ -172,7 +191,7 @@ pub(super) fn project_collapse(st: &FluidState) -> Option<Collapse> {
         JetDirection::None
     };
     let c = Collapse {
-        t_c: st.t + dt,
+        t_c: t + dt,
         z_c: zn + wn * dt,
         jet,
         projected: true,

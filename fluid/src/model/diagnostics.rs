@@ -95,7 +95,7 @@ impl FluidModel {
             }
         }
         ke *= 0.5 * p.rho;
-        let (collapsed, ch, ct, jet) = match state.collapse {
+        let (collapsed, ch, ct, jet) = match state.history.collapse {
             Some(c) => (!c.projected, c.z_c, c.t_c, c.jet),
             // no NaN in outputs: before a collapse, the pole mid-point and the current time
             None => (
@@ -113,15 +113,15 @@ impl FluidModel {
             p_gas: pg,
             speed_max: self.speed_max_of(state),
             r_eq: (3.0 * v / (4.0 * PI)).cbrt(),
-            r_eq_max: state.r_eq_max,
-            r_eq_min: state.r_eq_min,
+            r_eq_max: state.history.r_eq_max,
+            r_eq_min: state.history.r_eq_min,
             kinetic_energy: ke,
             energy: ke + p.p_inf * v + p.gas.energy(v, state.v0)
                 - p.gravity.map_or(0.0, |g| p.rho * g * v * (cz - p.z0)),
             collapsed,
             collapse_height: ch,
             collapse_time: ct,
-            volume_min: 4.0 / 3.0 * PI * state.r_eq_min.0.powi(3),
+            volume_min: 4.0 / 3.0 * PI * state.history.r_eq_min.0.powi(3),
             jet,
             status: state.status,
         }

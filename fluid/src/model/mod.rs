@@ -15,7 +15,7 @@ pub use diagnostics::Diagnostics;
 pub use params::{
     Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel,
 };
-pub use state::{FluidState, Status};
+pub use state::{FluidState, RunHistory, Status};
 pub use stepper::{StepReport, DT_GROWTH};
 
 use crate::bem::Bem;
@@ -148,9 +148,7 @@ impl FluidModel {
             // the largest acceleration)
             dt_last: p.dt_min(),
             status: Status::Running,
-            collapse: None,
-            r_eq_max: (req0, 0.0),
-            r_eq_min: (req0, 0.0),
+            history: RunHistory::new(req0, 0.0),
         };
         self.work.q_s.iter_mut().for_each(|v| *v = 0.0);
         solve_into(

@@ -1,4 +1,6 @@
-//! The evolving state, the run status and the byte serialisation of the state (FMU states).
+//! The integrated state ([`FluidState`]: geometry, potentials, time), the run's bookkeeping
+//! beside it ([`RunHistory`]: extrema of the equivalent radius, the collapse record), the run
+//! status and the byte serialisation of both (FMU states).
 
 use super::collapse::{Collapse, JetDirection};
 use crate::error::{FluidError, SurfaceFailure};
@@ -14,7 +16,43 @@ pub enum Status {
     Failed(SurfaceFailure),
 }
 
-/// The evolving state; cheap to clone (a few vectors of node values).
+/// What a run has seen so far, beside the integrated state: the extrema of the equivalent radius
+/// and the collapse record. The stepper only appends to it; nothing in it feeds back into the
+/// time integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunHistory {
+    /// Collapse, once the poles met (or projected after a surface failure).
+    pub collapse: Option<Collapse>,
+    /// Largest equivalent radius so far and its time.
+    pub r_eq_max: (f64, f64),
+    /// Smallest equivalent radius so far (the start included) and its time.
+    pub r_eq_min: (f64, f64),
+}
+
+impl RunHistory {
+    /// The history of a run starting at time `t0` with equivalent radius `r_eq0`.
+    pub fn new(r_eq0: f64, t0: f64) -> Self {
+        RunHistory {
+            collapse: None,
+            r_eq_max: (r_eq0, t0),
+            r_eq_min: (r_eq0, t0),
+        }
+    }
+
+    /// Note the equivalent radius `r_eq` at time `t` (a new extremum replaces the old one only
+    /// when strictly beyond it).
+    pub fn record_r_eq(&mut self, r_eq: f64, t: f64) {
+        if r_eq > self.r_eq_max.0 {
+            self.r_eq_max = (r_eq, t);
+        }
+        if r_eq < self.r_eq_min.0 {
+            self.r_eq_min = (r_eq, t);
+        }
+    }
+}
+
+/// The evolving state: what the time integration reads and writes, plus the run's
+/// [`RunHistory`] and status; cheap to clone (a few vectors of node values).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FluidState {
     /// Time.
@@ -43,19 +81,15 @@ pub struct FluidState {
     pub dt_last: f64,
     /// Status.
     pub status: Status,
-    /// Collapse, once the poles met.
-    pub collapse: Option<Collapse>,
-    /// Largest equivalent radius so far and its time.
-    pub r_eq_max: (f64, f64),
-    /// Smallest equivalent radius so far (the start included) and its time.
-    pub r_eq_min: (f64, f64),
+    /// The run's bookkeeping (not integrated).
+    pub history: RunHistory,
 }
 
 const STATE_MAGIC: &[u8; 4] = b"FLST";
 const STATE_VERSION: u32 = 1;
 
 impl FluidState {
-    /// Serialize (little endian, magic `FLST` and a version tag).
+    /// Serialize the state and its history (little endian, magic `FLST` and a version tag).
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut b = Vec::with_capacity(
             64 + 8 * (5 * self.r.len() + 4 * self.p_if.len() + self.phi_struct.len()),
@@ -92,7 +126,7 @@ impl FluidState {
         };
         b.push(st);
         b.push(sub);
-        match self.collapse {
+        match self.history.collapse {
             None => b.push(0),
             Some(c) => {
                 b.push(1);
@@ -107,10 +141,10 @@ impl FluidState {
             }
         }
         for v in [
-            self.r_eq_max.0,
-            self.r_eq_max.1,
-            self.r_eq_min.0,
-            self.r_eq_min.1,
+            self.history.r_eq_max.0,
+            self.history.r_eq_max.1,
+            self.history.r_eq_min.0,
+            self.history.r_eq_min.1,
         ] {
             f(&mut b, v);
         }
@@ -203,9 +237,11 @@ impl FluidState {
             steps,
             dt_last,
             status,
-            collapse,
-            r_eq_max: (e[0], e[1]),
-            r_eq_min: (e[2], e[3]),
+            history: RunHistory {
+                collapse,
+                r_eq_max: (e[0], e[1]),
+                r_eq_min: (e[2], e[3]),
+            },
         })
     }
 }

@@ -1,5 +1,6 @@
 //! The Heun time step (Eqs. 14-15), the step rule, the rates and the workspace.
 
+use super::collapse::check_surface;
 use super::params::{FluidParams, PressureMethod, TangentialDerivative};
 use super::state::{FluidState, Status};
 use super::FluidModel;
@@ -319,7 +320,12 @@ impl FluidModel {
             w.y[1][i] = state.z[i] + dt * w.k1[1][i];
             w.y[2][i] = state.phi[i] + dt * w.k1[2][i];
         }
-        let bad = self.check_surface(&self.work.y[0], &self.work.y[1], &self.work.y[2]);
+        let bad = check_surface(
+            &self.params.boundary,
+            &self.work.y[0],
+            &self.work.y[1],
+            &self.work.y[2],
+        );
         if let Some(reason) = bad {
             // a pole crossing in the predictor is a collapse as well
             return self.collapse_or_fail(state, dt, reason);
@@ -368,7 +374,7 @@ impl FluidModel {
         if self.params.remesh {
             remesh(&mut self.work.rates.tan, &mut self.work.y, state);
         }
-        if let Some(reason) = self.check_surface(&state.r, &state.z, &state.phi) {
+        if let Some(reason) = check_surface(&self.params.boundary, &state.r, &state.z, &state.phi) {
             return self.collapse_or_fail(state, dt, reason);
         }
         // solve at the corrected state (also gives dphi/dn for the next k1)
@@ -430,12 +436,7 @@ impl FluidModel {
         state.steps += 1;
         state.dt_last = dt;
         let req = (3.0 * volume(&state.r, &state.z) / (4.0 * PI)).cbrt();
-        if req > state.r_eq_max.0 {
-            state.r_eq_max = (req, t_new);
-        }
-        if req < state.r_eq_min.0 {
-            state.r_eq_min = (req, t_new);
-        }
+        state.history.record_r_eq(req, t_new);
         Ok(StepReport {
             t: t_new,
             dt,
