@@ -92,3 +92,125 @@ pub fn graded_wall(radius: f64, panels: usize, h1: f64) -> Vec<f64> {
     r[panels] = radius;
     r
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unpaneled_boundaries_have_no_nodes() {
+        let (r, z, interface, image, closure) = structure_nodes(&Boundary::FreeField, 1.0);
+        assert!(r.is_empty() && z.is_empty() && !interface && !image);
+        assert_eq!(closure, Closure::FullSpace);
+        let b = Boundary::RigidWall {
+            model: WallModel::Image,
+        };
+        let (r, z, interface, image, closure) = structure_nodes(&b, 1.0);
+        assert!(r.is_empty() && z.is_empty() && !interface && image);
+        assert_eq!(closure, Closure::ImageHalfSpace);
+    }
+
+    #[test]
+    fn sphere_nodes_pole_to_pole() {
+        for (b, compliant) in [
+            (
+                Boundary::RigidSphere {
+                    radius: 2.0,
+                    panels: 16,
+                },
+                false,
+            ),
+            (
+                Boundary::CompliantSphere {
+                    radius: 2.0,
+                    panels: 16,
+                },
+                true,
+            ),
+        ] {
+            let (r, z, interface, image, closure) = structure_nodes(&b, 1.0);
+            assert_eq!((r.len(), z.len()), (17, 17));
+            assert_eq!(
+                (interface, image, closure),
+                (compliant, false, Closure::FullSpace)
+            );
+            // north pole at the origin, south pole at z = -2 radius, on the axis
+            assert_eq!((r[0], z[0]), (0.0, 0.0));
+            assert_eq!(r[16], 0.0);
+            assert!((z[16] + 4.0).abs() < 1e-15);
+            for k in 0..17 {
+                assert!((r[k].hypot(z[k] + 2.0) - 2.0).abs() < 1e-14, "node {k}");
+            }
+            // equal panels
+            let h0 = (r[1] - r[0]).hypot(z[1] - z[0]);
+            for k in 0..16 {
+                let h = (r[k + 1] - r[k]).hypot(z[k + 1] - z[k]);
+                assert!((h - h0).abs() < 1e-14, "panel {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn patch_and_paneled_wall() {
+        let b = Boundary::CompliantPatch {
+            radius: 1.5,
+            panels: 10,
+        };
+        let (r, z, interface, image, closure) = structure_nodes(&b, 1.0);
+        assert_eq!(r.len(), 11);
+        assert!(z.iter().all(|&v| v == 0.0));
+        assert_eq!(
+            (interface, image, closure),
+            (true, true, Closure::ImageHalfSpace)
+        );
+        assert_eq!((r[0], r[10]), (0.0, 1.5));
+        assert!((r[3] - 0.45).abs() < 1e-15);
+        let b = Boundary::RigidWall {
+            model: WallModel::Panels {
+                radius: 20.0,
+                panels: 30,
+            },
+        };
+        let (r, z, interface, image, closure) = structure_nodes(&b, 2.0);
+        assert_eq!((r.len(), z.len()), (31, 31));
+        assert!(z.iter().all(|&v| v == 0.0));
+        assert_eq!(
+            (interface, image, closure),
+            (false, false, Closure::TruncatedWall { radius: 20.0 })
+        );
+        // graded from a first panel of 0.1 r_max
+        assert_eq!(r, graded_wall(20.0, 30, 0.2));
+    }
+
+    #[test]
+    fn graded_wall_equal_when_short_enough() {
+        let r = graded_wall(2.0, 20, 0.1);
+        assert_eq!(r.len(), 21);
+        for (k, &v) in r.iter().enumerate() {
+            assert_eq!(v, 2.0 * k as f64 / 20.0);
+        }
+    }
+
+    #[test]
+    fn graded_wall_geometric_progression() {
+        let (radius, n, h1) = (50.0, 40, 0.1);
+        let r = graded_wall(radius, n, h1);
+        assert_eq!(r.len(), n + 1);
+        assert_eq!((r[0], r[n]), (0.0, radius));
+        assert!((r[1] - h1).abs() < 1e-15);
+        // constant ratio q > 1 of consecutive panels
+        let h: Vec<f64> = r.windows(2).map(|w| w[1] - w[0]).collect();
+        let q = h[1] / h[0];
+        assert!(q > 1.0);
+        for k in 1..n {
+            assert!(
+                (h[k] / h[k - 1] - q).abs() < 1e-9,
+                "panel {k}: {}",
+                h[k] / h[k - 1]
+            );
+        }
+        // and the sum of the progression is the radius
+        let total = h1 * (q.powi(n as i32) - 1.0) / (q - 1.0);
+        assert!((total - radius).abs() < 1e-9 * radius, "{total}");
+    }
+}

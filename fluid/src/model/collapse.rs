@@ -215,3 +215,154 @@ fn segments_cross(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) ->
         && d3 != 0.0
         && d4 != 0.0
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::WallModel;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn segments_cross_only_properly() {
+        let (o, x, y, xy) = ((0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0));
+        // the diagonals of the unit square, either orientation
+        assert!(segments_cross(o, xy, x, y));
+        assert!(segments_cross(xy, o, y, x));
+        // opposite sides: parallel, apart
+        assert!(!segments_cross(o, x, y, xy));
+        // sharing an end point
+        assert!(!segments_cross(o, x, x, xy));
+        // an end point on the other segment's interior (a T)
+        assert!(!segments_cross(o, (2.0, 0.0), (1.0, 0.0), (1.0, 1.0)));
+        // collinear and overlapping
+        assert!(!segments_cross(o, (2.0, 0.0), x, (3.0, 0.0)));
+        // the lines cross, the segments do not
+        assert!(!segments_cross(o, (0.4, 0.4), x, y));
+    }
+
+    #[test]
+    fn pole_meeting_interpolates_the_gap() {
+        // gap 1 -> -0.2: met at f = 1/1.2 of the step; the north pole moved 0.8, the south 0.4
+        let c = pole_meeting(2.0, 0.12, 1.0, 0.0, 0.2, 0.4);
+        assert!((c.t_c - (2.0 + 0.1)).abs() < 1e-14, "{c:?}");
+        assert!((c.z_c - (1.0 - 0.8 / 1.2)).abs() < 1e-14, "{c:?}");
+        assert_eq!(c.jet, JetDirection::Down);
+        assert!(!c.projected);
+        // the south pole faster: jet up
+        let c = pole_meeting(0.0, 1.0, 1.0, 0.0, 0.7, 0.9);
+        assert_eq!(c.jet, JetDirection::Up);
+        assert!((c.t_c - 1.0 / 1.2).abs() < 1e-14);
+        assert!((c.z_c - (1.0 - 0.3 / 1.2)).abs() < 1e-14);
+        // symmetric: no jet, meeting in the middle
+        let c = pole_meeting(0.0, 1.0, 1.0, 0.0, 0.25, 0.75);
+        assert_eq!(c.jet, JetDirection::None);
+        assert!((c.t_c - 2.0 / 3.0).abs() < 1e-15 && (c.z_c - 0.5).abs() < 1e-15);
+        // poles just touching at the end of the step: f = 1
+        let c = pole_meeting(1.0, 0.5, 1.0, 0.0, 0.5, 0.5);
+        assert_eq!((c.t_c, c.z_c), (1.5, 0.5));
+    }
+
+    #[test]
+    fn projection_from_pole_velocities() {
+        let z = [1.0, 0.5, 0.0];
+        // north pole down at 1 (dphi/dn = 1, w = -1), south pole up at 3
+        let c = project_collapse(4.0, &z, &[1.0, 0.0, 3.0]).unwrap();
+        assert_eq!((c.t_c, c.z_c), (4.25, 0.75));
+        assert_eq!(c.jet, JetDirection::Up);
+        assert!(c.projected);
+        // north pole faster
+        let c = project_collapse(0.0, &z, &[3.0, 0.0, 1.0]).unwrap();
+        assert_eq!((c.t_c, c.z_c), (0.25, 0.25));
+        assert_eq!(c.jet, JetDirection::Down);
+        // equal speeds
+        let c = project_collapse(0.0, &z, &[1.0, 0.0, 1.0]).unwrap();
+        assert_eq!((c.t_c, c.z_c, c.jet), (0.5, 0.5, JetDirection::None));
+        // both moving up at the same speed, separating, or not finite: no projection
+        assert_eq!(project_collapse(0.0, &z, &[-1.0, 0.0, 1.0]), None);
+        assert_eq!(project_collapse(0.0, &z, &[-1.0, 0.0, -1.0]), None);
+        assert_eq!(project_collapse(0.0, &z, &[f64::NAN, 0.0, 1.0]), None);
+        assert_eq!(
+            project_collapse(0.0, &[f64::NAN, 0.5, 0.0], &[1.0, 0.0, 1.0]),
+            None
+        );
+        // poles already crossed
+        assert_eq!(
+            project_collapse(0.0, &[0.0, 0.5, 1.0], &[1.0, 0.0, 1.0]),
+            None
+        );
+        // closing so slowly that the meeting time overflows
+        assert_eq!(project_collapse(0.0, &z, &[0.0, 0.0, 1e-320]), None);
+    }
+
+    /// A circle of radius `a` centred at `(0, zc)`, `n` panels, north to south pole.
+    fn circle(a: f64, zc: f64, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let th = |k: usize| PI * k as f64 / n as f64;
+        let r = (0..=n)
+            .map(|k| {
+                if k == 0 || k == n {
+                    0.0
+                } else {
+                    a * th(k).sin()
+                }
+            })
+            .collect();
+        let z = (0..=n).map(|k| zc + a * th(k).cos()).collect();
+        (r, z, vec![0.0; n + 1])
+    }
+
+    #[test]
+    fn surface_checks() {
+        let free = Boundary::FreeField;
+        let (r, z, phi) = circle(0.4, 1.5, 12);
+        assert_eq!(check_surface(&free, &r, &z, &phi), None);
+        let mut p = phi.clone();
+        p[3] = f64::NAN;
+        assert_eq!(
+            check_surface(&free, &r, &z, &p),
+            Some(SurfaceFailure::NonFinite)
+        );
+        let mut rr = r.clone();
+        rr[6] = 0.0;
+        assert_eq!(
+            check_surface(&free, &rr, &z, &phi),
+            Some(SurfaceFailure::AxisCrossing)
+        );
+        // through a wall at z = 0 (the circle reaches z = -0.1)
+        let (r2, z2, _) = circle(0.4, 0.3, 12);
+        let wall = Boundary::RigidWall {
+            model: WallModel::Image,
+        };
+        assert_eq!(check_surface(&free, &r2, &z2, &phi), None);
+        assert_eq!(
+            check_surface(&wall, &r2, &z2, &phi),
+            Some(SurfaceFailure::WallCrossing)
+        );
+        let patch = Boundary::CompliantPatch {
+            radius: 1.0,
+            panels: 4,
+        };
+        assert_eq!(
+            check_surface(&patch, &r2, &z2, &phi),
+            Some(SurfaceFailure::WallCrossing)
+        );
+        assert_eq!(check_surface(&wall, &r, &z, &phi), None);
+        // into a sphere of radius 1 centred at (0, -1)
+        let sphere = Boundary::RigidSphere {
+            radius: 1.0,
+            panels: 8,
+        };
+        assert_eq!(check_surface(&sphere, &r, &z, &phi), None);
+        assert_eq!(
+            check_surface(&sphere, &r2, &z2, &phi),
+            Some(SurfaceFailure::SphereCrossing)
+        );
+        // the south pole pulled up through the north pole: panels cross
+        let mut zz = z.clone();
+        zz[12] = 2.0;
+        zz[11] = 1.95;
+        assert_eq!(
+            check_surface(&free, &r, &zz, &phi),
+            Some(SurfaceFailure::SelfIntersection)
+        );
+    }
+}

@@ -155,3 +155,68 @@ impl FluidModel {
         (qmax, rmax)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::model::{FluidModel, FluidParams, JetDirection, Status};
+    use std::f64::consts::PI;
+
+    #[test]
+    fn spherical_start_state() {
+        let p = FluidParams {
+            bubble_panels: 48,
+            ..FluidParams::default()
+        };
+        let mut m = FluidModel::new(p.clone()).unwrap();
+        let st = m.initial_state(None).unwrap();
+        let d = m.diagnostics(&st);
+        let rdot = p.gas.energy_start_speed(p.rho, p.p_inf, p.r0, p.r_max);
+        let v = 4.0 / 3.0 * PI * p.r0.powi(3);
+        // the polygon of revolution inscribed in the sphere
+        assert!(d.volume < v && d.volume > 0.995 * v, "{} vs {v}", d.volume);
+        assert!((d.r_eq - p.r0).abs() < 2e-3 * p.r0);
+        assert!((d.centroid_z - p.z0).abs() < 1e-12);
+        assert_eq!((d.z_north, d.z_south), (p.z0 + p.r0, p.z0 - p.r0));
+        assert_eq!(d.p_gas, 1.5);
+        // KE of the radial flow 2 pi rho R^3 Rdot^2
+        let ke = 2.0 * PI * p.rho * p.r0.powi(3) * rdot * rdot;
+        assert!(
+            (d.kinetic_energy - ke).abs() < 1e-2 * ke,
+            "{} vs {ke}",
+            d.kinetic_energy
+        );
+        assert!(
+            (d.speed_max - rdot).abs() < 1e-2 * rdot,
+            "{} vs {rdot}",
+            d.speed_max
+        );
+        assert_eq!(d.r_eq_max, (d.r_eq, 0.0));
+        assert_eq!(d.r_eq_min, (d.r_eq, 0.0));
+        assert!((d.volume_min - d.volume).abs() < 1e-14);
+        let e = d.kinetic_energy + p.p_inf * d.volume + p.gas.energy(d.volume, st.v0);
+        assert_eq!(d.energy, e);
+        // before any collapse: no NaN, the pole mid-point and the current time
+        assert!(!d.collapsed);
+        assert_eq!(d.collapse_height, p.z0);
+        assert_eq!(d.collapse_time, 0.0);
+        assert_eq!(d.jet, JetDirection::None);
+        assert_eq!(d.status, Status::Running);
+    }
+
+    #[test]
+    fn energy_with_gravity_counts_the_hydrostatic_work() {
+        let p = FluidParams {
+            bubble_panels: 16,
+            gravity: Some(0.3),
+            ..FluidParams::default()
+        };
+        let mut m = FluidModel::new(p.clone()).unwrap();
+        let mut st = m.initial_state(None).unwrap();
+        st.z.iter_mut().for_each(|z| *z += 0.1);
+        let d = m.diagnostics(&st);
+        let e = d.kinetic_energy + p.p_inf * d.volume + p.gas.energy(d.volume, st.v0)
+            - p.rho * 0.3 * d.volume * (d.centroid_z - p.z0);
+        assert_eq!(d.energy, e);
+        assert!((d.centroid_z - p.z0 - 0.1).abs() < 1e-12);
+    }
+}

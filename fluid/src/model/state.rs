@@ -275,3 +275,145 @@ impl<'a> Reader<'a> {
         (0..n).map(|_| self.f64()).collect()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A state with every field distinct and non-trivial (3 bubble nodes, 2 interface nodes,
+    /// 4 structure nodes).
+    fn sample(status: Status, collapse: Option<Collapse>) -> FluidState {
+        FluidState {
+            t: 0.125,
+            r: vec![0.0, 0.5, 0.0],
+            z: vec![1.5, 1.0, 0.5],
+            phi: vec![-0.25, -0.26, -0.27],
+            dphidn: vec![0.1, -0.2, 0.3],
+            phi_struct: vec![1e-3, 2e-3, -3e-3, 4e-300],
+            phi_if_prev: vec![5.0, -6.0],
+            p_if: vec![1.01, 0.99],
+            vn: vec![-1e-9, f64::MIN_POSITIVE],
+            v0: 0.268,
+            steps: u64::MAX - 7,
+            dt_last: 3.5e-5,
+            status,
+            history: RunHistory {
+                collapse,
+                r_eq_max: (0.99, 0.9),
+                r_eq_min: (0.088, 1.86),
+            },
+        }
+    }
+
+    #[test]
+    fn bytes_round_trip_every_status_and_collapse() {
+        let collapses = [
+            None,
+            Some(Collapse {
+                t_c: 1.864,
+                z_c: 1.5,
+                jet: JetDirection::Up,
+                projected: false,
+            }),
+            Some(Collapse {
+                t_c: -0.0,
+                z_c: 2.0,
+                jet: JetDirection::Down,
+                projected: true,
+            }),
+            Some(Collapse {
+                t_c: 1.0,
+                z_c: -2.0,
+                jet: JetDirection::None,
+                projected: true,
+            }),
+        ];
+        let mut statuses = vec![Status::Running, Status::Collapsed];
+        statuses.extend(
+            [
+                SurfaceFailure::NonFinite,
+                SurfaceFailure::AxisCrossing,
+                SurfaceFailure::SelfIntersection,
+                SurfaceFailure::WallCrossing,
+                SurfaceFailure::SphereCrossing,
+                SurfaceFailure::SingularMatrix,
+            ]
+            .map(Status::Failed),
+        );
+        for status in statuses {
+            for collapse in collapses {
+                let s = sample(status, collapse);
+                let b = s.to_bytes();
+                let back = FluidState::from_bytes(&b).unwrap();
+                assert_eq!(back, s);
+                // bit for bit, signs of zero included
+                assert_eq!(back.to_bytes(), b);
+                assert_eq!(back.history, s.history);
+            }
+        }
+    }
+
+    #[test]
+    fn bytes_round_trip_without_interface() {
+        let mut s = sample(Status::Running, None);
+        s.phi_struct.clear();
+        s.phi_if_prev.clear();
+        s.p_if.clear();
+        s.vn.clear();
+        assert_eq!(FluidState::from_bytes(&s.to_bytes()).unwrap(), s);
+    }
+
+    #[test]
+    fn bad_bytes_are_errors() {
+        let b = sample(Status::Collapsed, None).to_bytes();
+        let err = |bytes: &[u8]| match FluidState::from_bytes(bytes) {
+            Err(FluidError::Deserialize(m)) => m,
+            other => panic!("expected Deserialize, got {other:?}"),
+        };
+        assert!(err(b"nope").contains("magic"));
+        assert!(err(b"FLST").contains("truncated"));
+        for cut in [8, 20, b.len() - 1] {
+            assert!(FluidState::from_bytes(&b[..cut]).is_err(), "cut at {cut}");
+        }
+        let mut v = b.clone();
+        v[4] = 9;
+        assert!(err(&v).contains("version"));
+        let mut v = b.clone();
+        v.push(0);
+        assert!(err(&v).contains("trailing"));
+        // the status byte follows t, 8 arrays, v0, steps and dt_last
+        let arrays = 8 * 8 + 8 * (3 * 4 + 4 + 3 * 2);
+        let at = 8 + 8 + arrays + 24;
+        assert_eq!(b[at], 1);
+        let mut v = b.clone();
+        v[at] = 7;
+        assert!(err(&v).contains("status"));
+        let mut v = b.clone();
+        v[at + 2] = 5;
+        assert!(err(&v).contains("collapse tag"));
+        // z one value short: the lengths no longer agree
+        let mut s = sample(Status::Running, None);
+        s.z.pop();
+        assert!(err(&s.to_bytes()).contains("inconsistent"));
+        // an array length beyond the data
+        let mut v = b.clone();
+        v[16..24].copy_from_slice(&u64::MAX.to_le_bytes());
+        assert!(err(&v).contains("beyond"));
+    }
+
+    #[test]
+    fn history_keeps_strict_extrema() {
+        let mut h = RunHistory::new(0.4, 0.0);
+        assert_eq!(h.collapse, None);
+        assert_eq!((h.r_eq_max, h.r_eq_min), ((0.4, 0.0), (0.4, 0.0)));
+        h.record_r_eq(0.5, 1.0);
+        h.record_r_eq(0.5, 2.0); // equal: the first time stays
+        h.record_r_eq(0.45, 3.0);
+        assert_eq!(h.r_eq_max, (0.5, 1.0));
+        assert_eq!(h.r_eq_min, (0.4, 0.0));
+        h.record_r_eq(0.1, 4.0);
+        h.record_r_eq(0.2, 5.0);
+        assert_eq!(h.r_eq_min, (0.1, 4.0));
+        assert_eq!(h.r_eq_max, (0.5, 1.0));
+    }
+}

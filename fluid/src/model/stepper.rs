@@ -468,3 +468,87 @@ impl FluidModel {
         state.phi_struct.copy_from_slice(&self.work.backup_struct);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::model::{FluidModel, FluidParams, Status, DT_GROWTH};
+    use crate::rayleigh_plesset::{integrate, radius_at};
+
+    /// Mean and largest deviation from it of the node distances from the axis point `(0, zc)`.
+    fn radius_stats(r: &[f64], z: &[f64], zc: f64) -> (f64, f64) {
+        let d: Vec<f64> = r.iter().zip(z).map(|(&a, &b)| a.hypot(b - zc)).collect();
+        let mean = d.iter().sum::<f64>() / d.len() as f64;
+        let spread = d.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max);
+        (mean, spread)
+    }
+
+    #[test]
+    fn spherical_bubble_follows_rayleigh_plesset() {
+        let p = FluidParams::default();
+        let mut m = FluidModel::new(p.clone()).unwrap();
+        let mut st = m.initial_state(None).unwrap();
+        let rdot0 = p.gas.energy_start_speed(p.rho, p.p_inf, p.r0, p.r_max);
+        let mut dt_prev = st.dt_last;
+        let mut samples = vec![];
+        for _ in 0..40 {
+            let dt = m.dt_next(&st);
+            assert!(dt <= DT_GROWTH * dt_prev * (1.0 + 1e-15) && dt <= p.dt_max);
+            let rep = m.step(&mut st, dt, &[], &[]).unwrap();
+            assert!(!rep.collapsed);
+            // predictor and corrector solves (no interface input)
+            assert_eq!((rep.t, rep.dt, rep.solves), (st.t, dt, 2));
+            dt_prev = dt;
+            samples.push((st.t, radius_stats(&st.r, &st.z, p.z0)));
+        }
+        assert_eq!(st.steps, 40);
+        assert_eq!(st.status, Status::Running);
+        let t_end = st.t;
+        assert!(t_end > 0.05, "t_end {t_end}");
+        let rp = integrate(p.gas, p.rho, p.p_inf, p.r0, rdot0, t_end);
+        let (mut worst, mut worst_spread) = (0.0f64, 0.0f64);
+        for (t, (mean, spread)) in samples {
+            let r_rp = radius_at(&rp, t);
+            // the bubble stays a sphere about z0 ...
+            worst_spread = worst_spread.max(spread / mean);
+            // ... and grows like the Rayleigh-Plesset bubble
+            worst = worst.max((mean - r_rp).abs() / r_rp);
+        }
+        // measured (24 panels, 40 steps to t = 0.088, R = 0.4 -> 0.58): 3.1e-4 and 2.0e-4
+        assert!(worst < 1e-3, "worst relative radius error {worst}");
+        assert!(worst_spread < 1e-3, "worst relative spread {worst_spread}");
+        // it has grown well beyond r0 meanwhile
+        assert!(radius_at(&rp, t_end) > 1.2 * p.r0);
+        // the potential stays uniform over the surface
+        let (lo, hi) = st
+            .phi
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+        assert!(hi - lo < 1e-3 * lo.abs(), "phi {lo} .. {hi}");
+    }
+
+    #[test]
+    fn step_is_reproducible_from_a_cloned_state() {
+        let mut m = FluidModel::new(FluidParams {
+            bubble_panels: 12,
+            ..FluidParams::default()
+        })
+        .unwrap();
+        let mut a = m.initial_state(None).unwrap();
+        for _ in 0..3 {
+            let dt = m.dt_next(&a);
+            m.step(&mut a, dt, &[], &[]).unwrap();
+        }
+        let mut b = a.clone();
+        let dt = m.dt_next(&a);
+        let ra = m.step(&mut a, dt, &[], &[]).unwrap();
+        // the workspace carries nothing from one step into the next
+        let mut other = FluidModel::new(FluidParams {
+            bubble_panels: 12,
+            ..FluidParams::default()
+        })
+        .unwrap();
+        let rb = other.step(&mut b, dt, &[], &[]).unwrap();
+        assert_eq!(ra, rb);
+        assert_eq!(a, b);
+    }
+}
