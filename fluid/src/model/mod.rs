@@ -1,6 +1,9 @@
-//! The bubble model: parameters ([`params`]), state ([`state`]), Heun time stepping (Eqs. 14-15,
-//! [`stepper`]), collapse ([`collapse`]), boundaries ([`boundaries`]), interface outputs and
-//! diagnostics ([`diagnostics`]).
+//! The bubble model, one concern per file (private modules; the public items are re-exported
+//! here): `params` (parameters, defaults, validation), `state` (the integrated state, the run
+//! history beside it, the FMU bytes), `stepper` (Heun time stepping, Eqs. 14-15, the step rule
+//! and the workspace), `collapse` (surface checks, pole meeting, projection), `diagnostics`,
+//! `boundaries` (structure nodes); here the model itself: setup, the initial state and the
+//! interface outputs.
 
 mod boundaries;
 mod collapse;

@@ -82,43 +82,43 @@ pub enum PressureMethod {
 /// Parameters of the fluid model (consistent units; see the crate docs for conventions).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FluidParams {
-    /// Fluid density.
+    /// Fluid density (default 1).
     pub rho: f64,
-    /// Ambient pressure at the depth of the initial bubble centre.
+    /// Ambient pressure at the depth of the initial bubble centre (default 1).
     pub p_inf: f64,
-    /// Bubble contents.
+    /// Bubble contents (default polytropic gas, `p_g0 = 1.5`, `gamma = 1.25`).
     pub gas: GasModel,
-    /// Gravitational acceleration `g` (acting in -z); `None` = off.
+    /// Gravitational acceleration `g` (acting in -z); `None` = off (the default).
     pub gravity: Option<f64>,
-    /// Initial radius.
+    /// Initial radius (default 0.4).
     pub r0: f64,
-    /// Initial centre height.
+    /// Initial centre height (default 1.5).
     pub z0: f64,
-    /// Maximum radius of the energy-integral start.
+    /// Maximum radius of the energy-integral start (default 1).
     pub r_max: f64,
-    /// Start condition.
+    /// Start condition (default [`StartCondition::EnergyIntegral`]).
     pub start: StartCondition,
-    /// Number of bubble panels (nodes = panels + 1, poles included).
+    /// Number of bubble panels (nodes = panels + 1, poles included; default 24).
     pub bubble_panels: usize,
-    /// Other boundaries.
+    /// Other boundaries (default [`Boundary::FreeField`]).
     pub boundary: Boundary,
-    /// `dPhi_max` of the step rule `dt = dPhi_max / (1 + q_max^2/2)`.
+    /// `dPhi_max` of the step rule `dt = dPhi_max / (1 + q_max^2/2)` (default 0.01).
     pub dphi_max: f64,
-    /// Largest step.
+    /// Largest step (default 0.01).
     pub dt_max: f64,
-    /// Smallest step is `dt_max / dt_min_ratio` (the report: 200).
+    /// Smallest step is `dt_max / dt_min_ratio` (default as the report: 200).
     pub dt_min_ratio: f64,
-    /// Tangential derivative method.
+    /// Tangential derivative method (default [`TangentialDerivative::CentralDifference`]).
     pub tangential: TangentialDerivative,
-    /// Five-point smoothing every this many steps (`None` = off).
+    /// Five-point smoothing every this many steps (`None` = off, the default).
     pub smoothing_interval: Option<usize>,
-    /// Redistribute nodes to equal arc length after every step.
+    /// Redistribute nodes to equal arc length after every step (default `false`).
     pub remesh: bool,
-    /// Interface pressure method.
+    /// Interface pressure method (default [`PressureMethod::FiniteDifference`]).
     pub pressure: PressureMethod,
     /// The step rule: the report's `dPhi_max / (p_inf/rho + q_max^2/2)` alone (`false`), or with
     /// two extra limits (`true`, the default): `dPhi_max / max|Dphi/Dt|` and growth by at most
-    /// [`DT_GROWTH`] per step from `dt_min` at the start. Without them the gas bubble's rebound
+    /// [`DT_GROWTH`](super::DT_GROWTH) per step from `dt_min` at the start. Without them the gas bubble's rebound
     /// and the explosive start are less accurate (docs/validation/fluid.md).
     pub step_limits: bool,
 }
