@@ -225,3 +225,91 @@ impl FluidModel {
         (state.r.clone(), state.z.clone())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn patch_model() -> FluidModel {
+        FluidModel::new(FluidParams {
+            bubble_panels: 12,
+            z0: 1.0,
+            boundary: Boundary::CompliantPatch {
+                radius: 1.0,
+                panels: 6,
+            },
+            ..FluidParams::default()
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn construction_validates_and_sizes_the_interface() {
+        let e = FluidModel::new(FluidParams {
+            rho: -1.0,
+            ..FluidParams::default()
+        });
+        assert!(matches!(
+            e,
+            Err(FluidError::InvalidParameter { field: "rho", .. })
+        ));
+        let m = patch_model();
+        assert_eq!(m.n_interface(), 7);
+        assert_eq!(m.interface_nodes().0.len(), 7);
+        assert_eq!(m.structure_nodes().0.len(), 7);
+        let free = FluidModel::new(FluidParams::default()).unwrap();
+        assert_eq!(free.n_interface(), 0);
+        assert!(free.interface_nodes().0.is_empty());
+    }
+
+    #[test]
+    fn initial_state_of_a_patch() {
+        let mut m = patch_model();
+        assert!(m.initial_state(Some(&[1.0; 3])).is_err());
+        assert!(m.initial_state(Some(&[-1.0; 7])).is_err());
+        let st = m.initial_state(Some(&[0.5; 7])).unwrap();
+        assert_eq!((st.r.len(), st.phi_struct.len(), st.p_if.len()), (13, 7, 7));
+        assert_eq!((st.t, st.steps, st.status), (0.0, 0, Status::Running));
+        assert_eq!(st.history.collapse, None);
+        assert_eq!(st.dt_last, m.params().dt_min());
+        assert_eq!(m.interface_pressure(&st), &st.p_if[..]);
+        assert_eq!(m.interface_phi(&st), &st.phi_struct[..]);
+        let (r, z) = m.bubble_profile(&st);
+        assert_eq!((r, z), (st.r.clone(), st.z.clone()));
+        // the rigid start: interface pressure from the same state, different mass
+        let rigid = m.initial_state(None).unwrap();
+        assert_eq!(rigid.r, st.r);
+        assert_ne!(rigid.p_if, st.p_if);
+    }
+
+    #[test]
+    fn step_rejects_bad_input_and_ended_runs() {
+        let mut m = patch_model();
+        let mut st = m.initial_state(None).unwrap();
+        let z = [0.0; 7];
+        let inval =
+            |r: Result<StepReport, FluidError>| matches!(r, Err(FluidError::InvalidInput(_)));
+        assert!(inval(m.step(&mut st, 1e-3, &z[..3], &z)));
+        assert!(inval(m.step(&mut st, 0.0, &z, &z)));
+        assert!(inval(m.step(&mut st, f64::NAN, &z, &z)));
+        assert!(inval(m.step(&mut st, 1e-3, &[f64::INFINITY; 7], &z)));
+        let mut other = FluidModel::new(FluidParams::default())
+            .unwrap()
+            .initial_state(None)
+            .unwrap();
+        assert!(inval(m.step(&mut other, 1e-3, &z, &z)));
+        // nothing was changed by the rejected calls
+        assert_eq!(st, m.initial_state(None).unwrap());
+        m.step(&mut st, 1e-3, &z, &z).unwrap();
+        st.status = Status::Collapsed;
+        assert!(matches!(
+            m.step(&mut st, 1e-3, &z, &z),
+            Err(FluidError::Terminated(_))
+        ));
+        st.status = Status::Failed(SurfaceFailure::WallCrossing);
+        assert!(matches!(
+            m.step(&mut st, 1e-3, &z, &z),
+            Err(FluidError::Terminated(_))
+        ));
+    }
+}
