@@ -161,21 +161,11 @@ impl RowContext<'_> {
         } else {
             (self.rs[i - nb], self.zs[i - nb])
         };
-        for (k, pan) in self.bubble_panels.iter().enumerate() {
-            let c = self.quad.panel_on(pan, rp, zp, self.image);
-            grow[k] += c[0];
-            grow[k + 1] += c[1];
-            hrow[k] += c[2];
-            hrow[k + 1] += c[3];
-        }
+        self.quad
+            .add_chain(self.bubble_panels, rp, zp, self.image, 0, grow, hrow);
         if i < nb {
-            for (k, pan) in self.structure_panels.iter().enumerate() {
-                let c = self.quad.panel_on(pan, rp, zp, self.image);
-                grow[nb + k] += c[0];
-                grow[nb + k + 1] += c[1];
-                hrow[nb + k] += c[2];
-                hrow[nb + k + 1] += c[3];
-            }
+            self.quad
+                .add_chain(self.structure_panels, rp, zp, self.image, nb, grow, hrow);
         } else {
             let s = i - nb;
             grow[nb..].copy_from_slice(&self.g_ss[s * ns..(s + 1) * ns]);

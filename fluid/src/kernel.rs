@@ -205,6 +205,60 @@ const FAR_RATE: f64 = 1.0;
 /// The highest regular order; it serves the whole zone from `far_ratio` out to its own tier.
 const MAX_FAR_ORDER: usize = 8;
 
+/// The rule a field point takes on a panel.
+#[derive(Debug, Clone, Copy)]
+enum Zone {
+    /// A regular rule: the index of its tier.
+    Far(usize),
+    /// Within `far_ratio` panel lengths: the closest point `ts` and squared distance `d2`.
+    Close { ts: f64, d2: f64 },
+}
+
+/// Regular-rule points of one field point gathered across panels, flushed through the batched
+/// kernel when full (so no lane is wasted on a 3-point rule).
+#[derive(Debug, Default)]
+struct Lanes {
+    n: usize,
+    t: [f64; LANES],
+    rq: [f64; LANES],
+    dr: [f64; LANES],
+    dz: [f64; LANES],
+    /// Gauss weight times panel length.
+    w: [f64; LANES],
+    /// In-plane normal offset of the field point from the panel.
+    delta: [f64; LANES],
+    nr: [f64; LANES],
+    col: [usize; LANES],
+}
+
+impl Lanes {
+    fn flush(&mut self, rp: f64, grow: &mut [f64], hrow: &mut [f64]) {
+        let n = self.n;
+        if n == 0 {
+            return;
+        }
+        // unused lanes repeat the first point (a valid ring; results ignored)
+        for i in n..LANES {
+            self.rq[i] = self.rq[0];
+            self.dr[i] = self.dr[0];
+            self.dz[i] = self.dz[0];
+        }
+        let mut out = [[0.0; LANES]; 3];
+        ring_parts_batch(rp, &self.rq, &self.dr, &self.dz, &mut out);
+        for i in 0..n {
+            let wt = self.w[i] * self.rq[i];
+            let g = wt * out[0][i];
+            let h = wt * (self.delta[i] * out[1][i] - self.nr[i] * out[2][i]);
+            let (t, c) = (self.t[i], self.col[i]);
+            grow[c] += (1.0 - t) * g;
+            grow[c + 1] += t * g;
+            hrow[c] += (1.0 - t) * h;
+            hrow[c + 1] += t * h;
+        }
+        self.n = 0;
+    }
+}
+
 /// One tier of the regular rules: beyond `ratio2 = (d / L)^2`, use `rule`.
 #[derive(Debug, Clone)]
 struct FarTier {
@@ -308,6 +362,19 @@ impl PanelQuadrature {
     }
 
     fn panel_single(&self, pan: &Panel, rp: f64, zp: f64) -> PanelCoefficients {
+        let mut acc = [0.0; 4];
+        match self.zone(pan, rp, zp) {
+            Zone::Far(tier) => {
+                self.accumulate(&self.far[tier].rule, 0.0, 1.0, rp, zp, pan, &mut acc)
+            }
+            Zone::Close { ts, d2 } => self.close(pan, rp, zp, ts, d2, &mut acc),
+        }
+        acc
+    }
+
+    /// Which rule the field point `(rp, zp)` takes on `pan`.
+    #[inline]
+    fn zone(&self, pan: &Panel, rp: f64, zp: f64) -> Zone {
         let r0 = rp - pan.a.0;
         let z0 = zp - pan.a.1;
         // closest point on the segment
@@ -316,17 +383,76 @@ impl PanelQuadrature {
         let cz = ts * pan.dz - z0;
         let d2 = cr * cr + cz * cz;
         let l2 = pan.len * pan.len;
-        let mut acc = [0.0; 4];
-        for tier in &self.far {
-            if d2 > tier.ratio2 * l2 {
-                self.accumulate(&tier.rule, 0.0, 1.0, rp, zp, pan, &mut acc);
-                return acc;
+        match self.far.iter().position(|tier| d2 > tier.ratio2 * l2) {
+            Some(tier) => Zone::Far(tier),
+            None => Zone::Close { ts, d2 },
+        }
+    }
+
+    /// Add the coefficients of a chain of panels (panel `k` joins columns `col0 + k` and
+    /// `col0 + k + 1`) for the field point `(rp, zp)` (and its image) to a row of `G` and `H`.
+    /// The regular panels' points are gathered across panels into full batches of the kernel;
+    /// near and singular panels are integrated one by one.
+    #[allow(clippy::too_many_arguments)]
+    pub fn add_chain(
+        &self,
+        panels: &[Panel],
+        rp: f64,
+        zp: f64,
+        image: bool,
+        col0: usize,
+        grow: &mut [f64],
+        hrow: &mut [f64],
+    ) {
+        let mut lanes = Lanes::default();
+        let fields: &[f64] = if image { &[1.0, -1.0] } else { &[1.0] };
+        for (k, pan) in panels.iter().enumerate() {
+            let col = col0 + k;
+            for &sign in fields {
+                let zf = sign * zp;
+                match self.zone(pan, rp, zf) {
+                    Zone::Far(tier) => {
+                        let rule = &self.far[tier].rule;
+                        let r0 = rp - pan.a.0;
+                        let z0 = zf - pan.a.1;
+                        let delta = r0 * pan.nr + z0 * pan.nz;
+                        for (x, w) in rule.x.iter().zip(&rule.w) {
+                            let n = lanes.n;
+                            lanes.t[n] = *x;
+                            lanes.rq[n] = pan.a.0 + x * pan.dr;
+                            lanes.dr[n] = r0 - x * pan.dr;
+                            lanes.dz[n] = z0 - x * pan.dz;
+                            lanes.w[n] = w * pan.len;
+                            lanes.delta[n] = delta;
+                            lanes.nr[n] = pan.nr;
+                            lanes.col[n] = col;
+                            lanes.n += 1;
+                            if lanes.n == LANES {
+                                lanes.flush(rp, grow, hrow);
+                            }
+                        }
+                    }
+                    Zone::Close { ts, d2 } => {
+                        let mut acc = [0.0; 4];
+                        self.close(pan, rp, zf, ts, d2, &mut acc);
+                        grow[col] += acc[0];
+                        grow[col + 1] += acc[1];
+                        hrow[col] += acc[2];
+                        hrow[col + 1] += acc[3];
+                    }
+                }
             }
         }
+        lanes.flush(rp, grow, hrow);
+    }
+
+    /// A near-singular or singular panel (closest point `ts`, squared distance `d2`).
+    #[allow(clippy::too_many_arguments)]
+    fn close(&self, pan: &Panel, rp: f64, zp: f64, ts: f64, d2: f64, acc: &mut [f64; 4]) {
         let d = d2.sqrt();
         if d <= self.h_min * pan.len {
-            self.singular(pan, rp, zp, ts, &mut acc);
-            return acc;
+            self.singular(pan, rp, zp, ts, acc);
+            return;
         }
         // near-singular: geometric grading toward ts on both sides, widths h0, h0, 2 h0, ...
         let h0 = (0.5 * d / pan.len).max(self.h_min);
@@ -342,7 +468,7 @@ impl PanelQuadrature {
                 } else {
                     (ts - u1, ts - u0)
                 };
-                self.accumulate(&self.near, t0, t1, rp, zp, pan, &mut acc);
+                self.accumulate(&self.near, t0, t1, rp, zp, pan, acc);
                 if u1 >= ell {
                     break;
                 }
@@ -350,7 +476,6 @@ impl PanelQuadrature {
                 u1 = (2.0 * u1).min(ell);
             }
         }
-        acc
     }
 
     /// A field point on the panel at `t = ts`: each side `[ts, ts +- ell]` by the logarithmic
@@ -710,10 +835,17 @@ mod tests {
 
     #[test]
     fn far_tiers_meet_tolerance() {
-        // every regular tier against the adaptive reference: panels of report size near and
-        // away from the axis, field points on both sides, along the tangent and oblique, at
-        // distances on both sides of every tier boundary
-        let q = PanelQuadrature::default();
+        // the supported range: below 1e-10 the 8-point floor of the nearest tier (2 panel lengths)
+        // limits the accuracy to ~4e-12
+        for tol in [1e-6, 1e-8, 1e-10] {
+            far_tiers_within(&PanelQuadrature::new(tol, 8, 2.0));
+        }
+    }
+
+    /// Every regular tier against the adaptive reference: panels of report size near and away
+    /// from the axis, field points on both sides, along the tangent and oblique, at distances on
+    /// both sides of every tier boundary.
+    fn far_tiers_within(q: &PanelQuadrature) {
         let panels = [
             ((0.8, 0.6), (0.95, 0.31)),      // a large panel, r ~ 3 L
             ((0.05, 0.999), (0.154, 0.988)), // next to the pole, r ~ L
@@ -770,5 +902,48 @@ mod tests {
         let c = q.panel(0.156, 0.988, (0.0, 1.0), (0.156, 0.988), false);
         assert!((c[0] - 0.182_512_721_897_540_1).abs() < 1e-14, "{}", c[0]);
         assert!((c[1] - 0.442_710_178_760_490_7).abs() < 1e-14, "{}", c[1]);
+    }
+
+    #[test]
+    fn chain_equals_panel_by_panel() {
+        // the gathered batches give the per-panel integrals up to the order of the sums
+        let q = PanelQuadrature::default();
+        let n = 24;
+        let pts: Vec<(f64, f64)> = (0..=n)
+            .map(|k| {
+                let th = std::f64::consts::PI * k as f64 / n as f64;
+                (0.7 * th.sin(), 1.2 + 0.9 * th.cos())
+            })
+            .collect();
+        let panels: Vec<Panel> = (0..n).map(|k| Panel::new(pts[k], pts[k + 1])).collect();
+        for image in [false, true] {
+            for &(rp, zp) in &[pts[0], pts[5], pts[12], (0.3, 0.4), (2.0, 3.0)] {
+                let (mut g, mut h) = (vec![0.0; n + 3], vec![0.0; n + 3]);
+                q.add_chain(&panels, rp, zp, image, 2, &mut g, &mut h);
+                let (mut g2, mut h2) = (vec![0.0; n + 3], vec![0.0; n + 3]);
+                for (k, pan) in panels.iter().enumerate() {
+                    let c = q.panel_on(pan, rp, zp, image);
+                    g2[k + 2] += c[0];
+                    g2[k + 3] += c[1];
+                    h2[k + 2] += c[2];
+                    h2[k + 3] += c[3];
+                }
+                let scale = g2.iter().chain(&h2).fold(0.0f64, |m, v| m.max(v.abs()));
+                for j in 0..n + 3 {
+                    assert!(
+                        (g[j] - g2[j]).abs() <= 1e-14 * scale,
+                        "G col {j}: {} {}",
+                        g[j],
+                        g2[j]
+                    );
+                    assert!(
+                        (h[j] - h2[j]).abs() <= 1e-14 * scale,
+                        "H col {j}: {} {}",
+                        h[j],
+                        h2[j]
+                    );
+                }
+            }
+        }
     }
 }
