@@ -1,7 +1,7 @@
 //! Adapter of the boundary-element bubble model to the FMI export layer's [`fmi2_slave::Model`]
-//! trait, used by `fluid_fmu` and by the master's in-process path. The model is built from the
-//! scene in the FMU's `resources/scene.toml`; scalar physical data are FMI parameters whose start
-//! values are the scene's.
+//! trait, used by `fluid_fmu` and by the master's in-process path. The scene (the FMU's
+//! `resources/scene.toml`, or the master's validated scene) is read once into a [`FluidConfig`];
+//! scalar physical data are FMI parameters whose start values are the scene's.
 //!
 //! Interface (ARCHITECTURE.md section 2): inputs `vn[i]` (normal velocity of the structure at
 //! interface node i, positive into the fluid; with `canInterpolateInputs`, first derivatives are
@@ -10,21 +10,28 @@
 //! `r_if[i]`, `z_if[i]`; parameters `m_if[i]`, the structure's mass per area behind each
 //! interface node, for the locally reacting start (default 1e300: a rigid start).
 //!
+//! The variables are declared once, in [`FluidConfig`]'s [`Table`]; the modelDescription and
+//! get/set both read it. The [`FluidModel`] is built once, at fmi2ExitInitializationMode, from
+//! the parameters as set; the interface nodes are computed from the boundary's geometry before.
+//!
 //! A host step larger than the model's own step (`dt_next`) is sub-stepped internally. When the
 //! poles meet the step completes with `collapsed = true` if it was the step's last sub-step, and
 //! is discarded (fmi2Discard, terminated) at the collapse time otherwise; any later step is
 //! discarded. An invalid surface discards the step at the last valid state with the reason logged.
-#![allow(missing_docs)]
 
 use super::{
     Boundary, Diagnostics, FluidModel, FluidParams, FluidState, GasModel, JetDirection,
     PressureMethod, StartCondition, TangentialDerivative, WallModel,
 };
+use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
 use fmi2_slave::{
-    array_index, DefaultExperiment, InstantiateContext, Log, LogLevel, Model, ModelDescription,
-    ModelError, StepOutcome, Value, ValueRef, VarType, Variability, Variable,
+    Adapter, AdapterState, Config, DefaultExperiment, Fmu, Log, LogLevel, ModelDescription,
+    ModelError, StepOutcome, Table, VarType,
 };
+use std::cell::Cell;
+use std::f64::consts::PI;
 use std::path::Path;
+use std::sync::Arc;
 
 /// Plain-text documentation packed into the FMU.
 pub const DOCUMENTATION: &str = "\
@@ -42,41 +49,142 @@ collapse_height, collapse_time, z_centroid, jet_direction (+1 up, -1 down, 0 non
 The FMU sub-steps any communication step larger than dt_next.
 ";
 
-const VR_VN: u32 = 100_000;
-const VR_P: u32 = 200_000;
-const VR_RB: u32 = 300_000;
-const VR_ZB: u32 = 400_000;
-const VR_R_IF: u32 = 500_000;
-const VR_Z_IF: u32 = 600_000;
-const VR_M_IF: u32 = 700_000;
-const VR_OUT: u32 = 1000;
-const VR_COLLAPSED: u32 = 2000;
 /// Mass per area meaning "rigid" (the start value of `m_if[i]`).
 pub const RIGID_MASS: f64 = 1e300;
+/// The model identifier, also the identity sealed into serialised states.
+pub const MODEL_IDENTIFIER: &str = "bubble_fluid";
 
-/// Scalar outputs in value-reference order from `VR_OUT` (the master's FLUID_DIAGNOSTICS order).
-pub const OUTPUTS: [(&str, &str); 11] = [
-    ("z_north", "height of the bubble's north pole"),
-    ("z_south", "height of the bubble's south pole"),
-    ("volume", "bubble volume"),
-    ("p_gas", "pressure in the bubble"),
-    ("speed_max", "largest fluid speed on the bubble"),
-    ("r_eq", "equivalent radius (3V/(4 pi))^(1/3)"),
-    ("dt_next", "the model's next step by its step rule"),
-    (
-        "collapse_height",
-        "height where the poles met (0 before the collapse)",
-    ),
-    ("collapse_time", "time when the poles met (0 before)"),
-    ("z_centroid", "height of the bubble's centroid"),
-    ("jet_direction", "+1 jet upward, -1 downward, 0 none yet"),
-];
+fmi2_slave::outputs! {
+    /// The scalar Real outputs, in value-reference order from 1000 (the typed diagnostics the
+    /// master records: [`FluidOutput::ALL`] is the one name table).
+    pub enum FluidOutput {
+        /// height of the bubble's north pole
+        ZNorth,
+        /// height of the bubble's south pole
+        ZSouth,
+        /// bubble volume
+        Volume,
+        /// pressure in the bubble
+        PGas,
+        /// largest fluid speed on the bubble
+        SpeedMax,
+        /// equivalent radius (3V/(4 pi))^(1/3)
+        REq,
+        /// the model's next step by its step rule
+        DtNext,
+        /// height where the poles met (0 before the collapse)
+        CollapseHeight,
+        /// time when the poles met (0 before)
+        CollapseTime,
+        /// height of the bubble's centroid
+        ZCentroid,
+        /// +1 jet upward, -1 downward, 0 none yet
+        JetDirection,
+    }
+}
 
-#[derive(Debug, Clone)]
-struct Param {
-    name: &'static str,
-    value: f64,
-    description: &'static str,
+impl FluidOutput {
+    fn of(self, d: &Diagnostics, dt_next: f64) -> f64 {
+        match self {
+            FluidOutput::ZNorth => d.z_north,
+            FluidOutput::ZSouth => d.z_south,
+            FluidOutput::Volume => d.volume,
+            FluidOutput::PGas => d.p_gas,
+            FluidOutput::SpeedMax => d.speed_max,
+            FluidOutput::REq => d.r_eq,
+            FluidOutput::DtNext => dt_next,
+            FluidOutput::CollapseHeight => d.collapse_height,
+            FluidOutput::CollapseTime => d.collapse_time,
+            FluidOutput::ZCentroid => d.centroid_z,
+            FluidOutput::JetDirection => match d.jet {
+                JetDirection::Up => 1.0,
+                JetDirection::Down => -1.0,
+                JetDirection::None => 0.0,
+            },
+        }
+    }
+}
+
+/// The scalar parameters of the fluid (value references 1, 2, ... in declaration order).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    Rho,
+    PInf,
+    R0,
+    Z0,
+    RMax,
+    PG0,
+    Gamma,
+    PV,
+    Froude,
+    DphiMax,
+    DtMax,
+    DtMinRatio,
+}
+
+/// Keys of the fluid's variable table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Var {
+    Param(Param),
+    MIf,
+    Vn,
+    P,
+    Out(FluidOutput),
+    Collapsed,
+    Rb,
+    Zb,
+    RIf,
+    Zif,
+}
+
+/// What can be set before initialisation: the model parameters plus the Froude number (gravity
+/// is derived from it, p_inf, rho and r_max when the model is built).
+#[derive(Debug, Clone, PartialEq)]
+struct Tunables {
+    params: FluidParams,
+    froude: Option<f64>,
+}
+
+impl Tunables {
+    fn slot(&mut self, p: Param) -> Option<&mut f64> {
+        let m = &mut self.params;
+        Some(match (p, &mut m.gas) {
+            (Param::Rho, _) => &mut m.rho,
+            (Param::PInf, _) => &mut m.p_inf,
+            (Param::R0, _) => &mut m.r0,
+            (Param::Z0, _) => &mut m.z0,
+            (Param::RMax, _) => &mut m.r_max,
+            (Param::PG0, GasModel::Polytropic { p_g0, .. }) => p_g0,
+            (Param::Gamma, GasModel::Polytropic { gamma, .. }) => gamma,
+            (Param::PV, GasModel::Vapour { p_v }) => p_v,
+            (Param::Froude, _) => self.froude.as_mut()?,
+            (Param::DphiMax, _) => &mut m.dphi_max,
+            (Param::DtMax, _) => &mut m.dt_max,
+            (Param::DtMinRatio, _) => &mut m.dt_min_ratio,
+            _ => return None,
+        })
+    }
+
+    fn get(&self, p: Param) -> Option<f64> {
+        self.clone().slot(p).map(|x| *x)
+    }
+
+    /// The model parameters with gravity from the current Froude number.
+    fn model_params(&self) -> FluidParams {
+        let mut p = self.params.clone();
+        p.gravity = self.froude.map(|fr| p.p_inf / (p.rho * fr * p.r_max));
+        p
+    }
+}
+
+thread_local! {
+    static MODEL_BUILDS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Debug counter: how many [`FluidModel`]s the adapter has built on this thread (a test checks
+/// that a run builds each model once).
+pub fn model_builds() -> usize {
+    MODEL_BUILDS.with(Cell::get)
 }
 
 fn err(e: impl std::fmt::Display) -> ModelError {
@@ -88,106 +196,45 @@ pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, Mo
     scene::load_resources(resources).map_err(ModelError::new)
 }
 
-fn initial_params(sc: &scene::Scene) -> Vec<Param> {
-    let mut v = vec![
-        Param {
-            name: "rho",
-            value: sc.fluid.rho,
-            description: "fluid density",
-        },
-        Param {
-            name: "p_inf",
-            value: sc.fluid.p_inf,
-            description: "ambient pressure",
-        },
-        Param {
-            name: "r0",
-            value: sc.bubble.r0,
-            description: "initial bubble radius",
-        },
-        Param {
-            name: "z0",
-            value: sc.bubble.z0,
-            description: "initial height of the bubble centre",
-        },
-        Param {
-            name: "r_max",
-            value: sc.bubble.r_max,
-            description: "maximum radius (energy-integral start)",
-        },
-    ];
-    match sc.gas {
-        scene::Gas::Polytropic { p_g0, gamma } => {
-            v.push(Param {
-                name: "p_g0",
-                value: p_g0,
-                description: "initial gas pressure",
-            });
-            v.push(Param {
-                name: "gamma",
-                value: gamma,
-                description: "polytropic exponent",
-            });
+/// The interface nodes of a boundary, from its geometry (the same node placement as the BEM's
+/// structure nodes; a test checks them against [`FluidModel::interface_nodes`]).
+fn interface_geometry(b: &Boundary) -> (Vec<f64>, Vec<f64>) {
+    match *b {
+        Boundary::CompliantSphere { radius, panels: n } => {
+            let r = (0..=n)
+                .map(|k| {
+                    if k == 0 || k == n {
+                        0.0
+                    } else {
+                        radius * (PI * k as f64 / n as f64).sin()
+                    }
+                })
+                .collect();
+            let z = (0..=n)
+                .map(|k| -radius + radius * (PI * k as f64 / n as f64).cos())
+                .collect();
+            (r, z)
         }
-        scene::Gas::Vapour { p_v } => {
-            v.push(Param {
-                name: "p_v",
-                value: p_v,
-                description: "vapour pressure",
-            });
-        }
+        Boundary::CompliantPatch { radius, panels } => (
+            (0..=panels)
+                .map(|k| radius * k as f64 / panels as f64)
+                .collect(),
+            vec![0.0; panels + 1],
+        ),
+        _ => (Vec::new(), Vec::new()),
     }
-    if let Some(fr) = sc.froude() {
-        v.push(Param {
-            name: "froude",
-            value: fr,
-            description: "Froude number p_inf/(rho g r_max)",
-        });
-    }
-    v.push(Param {
-        name: "dphi_max",
-        value: sc.numerics.dphi_max,
-        description: "step rule constant",
-    });
-    v.push(Param {
-        name: "dt_max",
-        value: sc.numerics.dt_max,
-        description: "largest step",
-    });
-    v.push(Param {
-        name: "dt_min_ratio",
-        value: sc.numerics.dt_min_ratio,
-        description: "dt_min = dt_max / dt_min_ratio",
-    });
-    v
-}
-
-fn value(params: &[Param], name: &str) -> f64 {
-    params
-        .iter()
-        .find(|p| p.name == name)
-        .map(|p| p.value)
-        .unwrap_or(f64::NAN)
 }
 
 /// FluidParams of a scene (the FMU's start values).
 pub fn scene_params(sc: &scene::Scene) -> FluidParams {
-    fluid_params(sc, &initial_params(sc))
+    start_values(sc).model_params()
 }
 
-/// FluidParams from the scene and the current parameter values.
-fn fluid_params(sc: &scene::Scene, params: &[Param]) -> FluidParams {
-    let v = |n: &str| value(params, n);
+fn start_values(sc: &scene::Scene) -> Tunables {
     let gas = match sc.gas {
-        scene::Gas::Polytropic { .. } => GasModel::Polytropic {
-            p_g0: v("p_g0"),
-            gamma: v("gamma"),
-        },
-        scene::Gas::Vapour { .. } => GasModel::Vapour { p_v: v("p_v") },
+        scene::Gas::Polytropic { p_g0, gamma } => GasModel::Polytropic { p_g0, gamma },
+        scene::Gas::Vapour { p_v } => GasModel::Vapour { p_v },
     };
-    let gravity = sc
-        .froude()
-        .map(|_| v("p_inf") / (v("rho") * v("froude") * v("r_max")));
     let boundary = match sc.boundary {
         scene::Boundary::FreeField {} => Boundary::FreeField,
         scene::Boundary::RigidWall {
@@ -225,23 +272,23 @@ fn fluid_params(sc: &scene::Scene, params: &[Param]) -> FluidParams {
             panels: sphere_panels,
         },
     };
-    FluidParams {
-        rho: v("rho"),
-        p_inf: v("p_inf"),
+    let params = FluidParams {
+        rho: sc.fluid.rho,
+        p_inf: sc.fluid.p_inf,
         gas,
-        gravity,
-        r0: v("r0"),
-        z0: v("z0"),
-        r_max: v("r_max"),
+        gravity: None,
+        r0: sc.bubble.r0,
+        z0: sc.bubble.z0,
+        r_max: sc.bubble.r_max,
         start: match sc.bubble.start {
             scene::Start::Energy => StartCondition::EnergyIntegral,
             scene::Start::Rest => StartCondition::AtRest,
         },
         bubble_panels: sc.bubble.panels,
         boundary,
-        dphi_max: v("dphi_max"),
-        dt_max: v("dt_max"),
-        dt_min_ratio: v("dt_min_ratio"),
+        dphi_max: sc.numerics.dphi_max,
+        dt_max: sc.numerics.dt_max,
+        dt_min_ratio: sc.numerics.dt_min_ratio,
         tangential: match sc.numerics.tangential {
             scene::Tangential::Central => TangentialDerivative::CentralDifference,
             scene::Tangential::Spline => TangentialDerivative::Spline,
@@ -254,130 +301,129 @@ fn fluid_params(sc: &scene::Scene, params: &[Param]) -> FluidParams {
             scene::Pressure::DphidtSolve => PressureMethod::DphiDtSolve,
         },
         step_limits: sc.numerics.step_rule == scene::StepRule::Limited,
+    };
+    Tunables {
+        params,
+        froude: sc.froude(),
     }
 }
 
-/// The fluid FMU model.
-pub struct FluidFmu {
-    scene: scene::Scene,
-    params: Vec<Param>,
+/// The validated configuration of one fluid FMU: start values, node counts, interface geometry
+/// and the variable table. Read once from the scene; instances share it.
+#[derive(Debug)]
+pub struct FluidConfig {
+    start: Tunables,
     n_if: usize,
     n_b: usize,
-    model: Option<FluidModel>,
-    st: Snapshot,
     r_if: Vec<f64>,
     z_if: Vec<f64>,
-    m_if: Vec<f64>,
-    diag: Option<Diagnostics>,
-    rb: Vec<f64>,
-    zb: Vec<f64>,
-    vn_now: Vec<f64>,
+    table: Table<Var>,
+    description: ModelDescription,
 }
 
-/// The time-varying part (FMU state).
-#[derive(Debug, Clone)]
-pub struct Snapshot {
-    t: f64,
-    state: Option<FluidState>,
-    vn_in: Vec<f64>,
-    vn_slope: Vec<f64>,
-    t_set: f64,
-}
-
-impl FluidFmu {
-    /// The variable table for a scene.
-    pub fn describe_scene(sc: &scene::Scene) -> Result<ModelDescription, ModelError> {
-        let params = initial_params(sc);
-        let n_if = if sc.boundary.is_compliant() {
-            sc.boundary.panels() + 1
-        } else {
-            0
-        };
-        let n_b = sc.bubble.panels + 1;
-        let mut vars = Vec::new();
-        for (k, p) in params.iter().enumerate() {
-            vars.push(
-                Variable::parameter(
-                    p.name,
-                    1 + k as u32,
-                    Value::Real(p.value),
-                    Variability::Fixed,
-                )
-                .with_description(p.description)
-                .with_unit("1"),
-            );
-        }
-        for i in 0..n_if {
-            vars.push(
-                Variable::parameter(&format!("m_if[{}]", i + 1), VR_M_IF + i as u32, Value::Real(RIGID_MASS), Variability::Fixed)
-                    .with_description("structure mass per area behind the interface node (locally reacting start); 1e300 = rigid")
-                    .with_unit("1"),
-            );
-        }
-        for i in 0..n_if {
-            vars.push(
-                Variable::input(
-                    &format!("vn[{}]", i + 1),
-                    VR_VN + i as u32,
-                    Value::Real(0.0),
-                )
-                .with_description(
-                    "structure normal velocity, positive into the fluid (dphi/dn = -vn)",
-                )
-                .with_unit("1"),
-            );
-        }
-        for i in 0..n_if {
-            vars.push(
-                Variable::output(&format!("p[{}]", i + 1), VR_P + i as u32, VarType::Real)
-                    .with_description("absolute pressure on the interface node")
-                    .with_unit("1"),
-            );
-        }
-        for (k, (name, d)) in OUTPUTS.iter().enumerate() {
-            vars.push(
-                Variable::output(name, VR_OUT + k as u32, VarType::Real)
-                    .with_description(d)
-                    .with_unit("1"),
-            );
-        }
-        vars.push(
-            Variable::output("collapsed", VR_COLLAPSED, VarType::Boolean)
-                .with_description("the poles have met"),
-        );
-        for j in 0..n_b {
-            vars.push(
-                Variable::output(&format!("r_b[{}]", j + 1), VR_RB + j as u32, VarType::Real)
-                    .with_description("radial coordinate of bubble node (north to south)")
-                    .with_unit("1"),
-            );
-        }
-        for j in 0..n_b {
-            vars.push(
-                Variable::output(&format!("z_b[{}]", j + 1), VR_ZB + j as u32, VarType::Real)
-                    .with_description("axial coordinate of bubble node")
-                    .with_unit("1"),
-            );
-        }
-        for (base, vr0, d) in [
-            ("r_if", VR_R_IF, "radial coordinate of the interface node"),
-            ("z_if", VR_Z_IF, "axial coordinate of the interface node"),
-        ] {
-            for i in 0..n_if {
-                vars.push(
-                    Variable::calculated_parameter(
-                        &format!("{base}[{}]", i + 1),
-                        vr0 + i as u32,
-                        VarType::Real,
-                    )
-                    .with_description(d)
-                    .with_unit("1"),
-                );
+impl FluidConfig {
+    /// Validate the scene's fluid data and declare the variables.
+    pub fn new(sc: &scene::Scene) -> Result<Self, ModelError> {
+        let start = start_values(sc);
+        start.model_params().validate().map_err(err)?;
+        let (r_if, z_if) = interface_geometry(&start.params.boundary);
+        let (n_if, n_b) = (r_if.len(), sc.bubble.panels + 1);
+        let mut t = Table::new(Some("1"));
+        let mut vr = 0;
+        let mut param = |t: &mut Table<Var>, p: Param, name: &str, desc: &str| {
+            if let Some(x) = start.get(p) {
+                vr += 1;
+                t.parameter(Var::Param(p), name, vr, x, desc);
             }
-        }
-        let d = ModelDescription {
-            model_name: format!("bubble_fluid ({})", sc.case.name),
-            model_identifier: "bubble_fluid".into(),
+        };
+        param(&mut t, Param::Rho, "rho", "fluid density");
+        param(&mut t, Param::PInf, "p_inf", "ambient pressure");
+        param(&mut t, Param::R0, "r0", "initial bubble radius");
+        param(
+            &mut t,
+            Param::Z0,
+            "z0",
+            "initial height of the bubble centre",
+        );
+        param(
+            &mut t,
+            Param::RMax,
+            "r_max",
+            "maximum radius (energy-integral start)",
+        );
+        param(&mut t, Param::PG0, "p_g0", "initial gas pressure");
+        param(&mut t, Param::Gamma, "gamma", "polytropic exponent");
+        param(&mut t, Param::PV, "p_v", "vapour pressure");
+        param(
+            &mut t,
+            Param::Froude,
+            "froude",
+            "Froude number p_inf/(rho g r_max)",
+        );
+        param(&mut t, Param::DphiMax, "dphi_max", "step rule constant");
+        param(&mut t, Param::DtMax, "dt_max", "largest step");
+        param(
+            &mut t,
+            Param::DtMinRatio,
+            "dt_min_ratio",
+            "dt_min = dt_max / dt_min_ratio",
+        );
+        t.parameter_array(Var::MIf, "m_if", 700_000, n_if, RIGID_MASS,
+            "structure mass per area behind the interface node (locally reacting start); 1e300 = rigid");
+        t.input_array(
+            Var::Vn,
+            "vn",
+            100_000,
+            n_if,
+            0.0,
+            "structure normal velocity, positive into the fluid (dphi/dn = -vn)",
+        );
+        t.output_array(
+            Var::P,
+            "p",
+            200_000,
+            n_if,
+            "absolute pressure on the interface node",
+        );
+        FluidOutput::declare(&mut t, 1000, Var::Out);
+        t.output(
+            Var::Collapsed,
+            "collapsed",
+            2000,
+            VarType::Boolean,
+            "the poles have met",
+        );
+        t.output_array(
+            Var::Rb,
+            "r_b",
+            300_000,
+            n_b,
+            "radial coordinate of bubble node (north to south)",
+        );
+        t.output_array(
+            Var::Zb,
+            "z_b",
+            400_000,
+            n_b,
+            "axial coordinate of bubble node",
+        );
+        t.calculated_array(
+            Var::RIf,
+            "r_if",
+            500_000,
+            n_if,
+            "radial coordinate of the interface node",
+        );
+        t.calculated_array(
+            Var::Zif,
+            "z_if",
+            600_000,
+            n_if,
+            "axial coordinate of the interface node",
+        );
+        let description = ModelDescription {
+            model_name: format!("{MODEL_IDENTIFIER} ({})", sc.case.name),
+            model_identifier: MODEL_IDENTIFIER.into(),
             description: format!(
                 "Axisymmetric boundary-element bubble model; scene {}",
                 sc.case.name
@@ -395,51 +441,111 @@ impl FluidFmu {
                 step_size: sc.numerics.dt_max,
                 tolerance: None,
             },
-            variables: vars,
+            variables: t.variables(),
         };
-        d.check()?;
-        Ok(d)
-    }
-
-    /// Build from a scene (in-process path and `instantiate`).
-    pub fn from_scene(sc: scene::Scene) -> Result<Self, ModelError> {
-        let params = initial_params(&sc);
-        let n_if = if sc.boundary.is_compliant() {
-            sc.boundary.panels() + 1
-        } else {
-            0
-        };
-        let n_b = sc.bubble.panels + 1;
-        let fp = fluid_params(&sc, &params);
-        fp.validate().map_err(err)?;
-        // The interface nodes depend on the geometry only: known from instantiation on, so a
-        // master can read them in Initialization Mode (before it sets m_if[i]).
-        let probe = FluidModel::new(fp).map_err(err)?;
-        let (r, z) = probe.interface_nodes();
-        let (r_if, z_if) = (r.to_vec(), z.to_vec());
-        Ok(FluidFmu {
-            scene: sc,
-            params,
+        description.check()?;
+        Ok(FluidConfig {
+            start,
             n_if,
             n_b,
-            model: None,
-            st: Snapshot {
-                t: 0.0,
-                state: None,
-                vn_in: vec![0.0; n_if],
-                vn_slope: vec![0.0; n_if],
-                t_set: 0.0,
-            },
             r_if,
             z_if,
-            m_if: vec![RIGID_MASS; n_if],
-            diag: None,
-            rb: vec![0.0; n_b],
-            zb: vec![0.0; n_b],
-            vn_now: vec![0.0; n_if],
+            table: t,
+            description,
         })
     }
 
+    /// The modelDescription of this configuration.
+    pub fn description(&self) -> &ModelDescription {
+        &self.description
+    }
+}
+
+/// The fluid model behind the FMU interface (the model-specific part of [`FluidFmu`]).
+pub struct FluidAdapter {
+    cfg: Arc<FluidConfig>,
+    tun: Tunables,
+    model: Option<FluidModel>,
+    st: Snapshot,
+    m_if: Vec<f64>,
+    diag: Option<Diagnostics>,
+    rb: Vec<f64>,
+    zb: Vec<f64>,
+    vn_now: Vec<f64>,
+}
+
+/// The time-varying part (FMU state).
+#[derive(Debug, Clone)]
+pub struct Snapshot {
+    t: f64,
+    state: Option<FluidState>,
+    vn_in: Vec<f64>,
+    vn_slope: Vec<f64>,
+    t_set: f64,
+}
+
+impl AdapterState for Snapshot {
+    fn time(&self) -> f64 {
+        self.t
+    }
+}
+
+/// The body of a serialised [`Snapshot`]. The [`FluidState`] goes in as its own `to_bytes` blob
+/// (its fields include private enums of `fluid::model`; the model module is being split).
+impl Encode for Snapshot {
+    fn encode(&self, w: &mut Writer) {
+        w.f64(self.t)
+            .f64(self.t_set)
+            .put(&self.vn_in)
+            .put(&self.vn_slope);
+        match &self.state {
+            None => w.u8(0),
+            Some(s) => w.u8(1).blob(&s.to_bytes()),
+        };
+    }
+}
+
+impl Decode for Snapshot {
+    fn decode(r: &mut Reader<'_>) -> Result<Self, String> {
+        let (t, t_set) = (r.f64()?, r.f64()?);
+        let (vn_in, vn_slope) = (r.get()?, r.get()?);
+        let state = match r.u8()? {
+            0 => None,
+            1 => Some(FluidState::from_bytes(r.blob()?).map_err(|e| e.to_string())?),
+            b => return Err(format!("bad fluid state tag {b}")),
+        };
+        Ok(Snapshot {
+            t,
+            state,
+            vn_in,
+            vn_slope,
+            t_set,
+        })
+    }
+}
+
+/// The fluid FMU model: the [`FluidAdapter`] behind the export layer's common [`Fmu`] body.
+pub type FluidFmu = Fmu<FluidAdapter>;
+
+/// The variable table for a scene.
+pub fn describe_scene(sc: &scene::Scene) -> Result<ModelDescription, ModelError> {
+    Ok(FluidConfig::new(sc)?.description)
+}
+
+/// Configure from an already validated scene and build an instance (the in-process path): the
+/// description and the model of one configuration.
+pub fn from_scene(sc: &scene::Scene) -> Result<(ModelDescription, FluidFmu), ModelError> {
+    FluidFmu::from_config(FluidConfig::new(sc)?)
+}
+
+impl Config for FluidConfig {
+    type Key = Var;
+    fn declared(&self) -> (&Table<Var>, &ModelDescription) {
+        (&self.table, &self.description)
+    }
+}
+
+impl FluidAdapter {
     fn refresh(&mut self) {
         if let (Some(m), Some(s)) = (&self.model, &self.st.state) {
             self.diag = Some(m.diagnostics(s));
@@ -449,29 +555,13 @@ impl FluidFmu {
         }
     }
 
-    fn output(&self, k: usize) -> f64 {
+    fn output(&self, o: FluidOutput) -> f64 {
         let Some(d) = &self.diag else { return 0.0 };
-        let v = match k {
-            0 => d.z_north,
-            1 => d.z_south,
-            2 => d.volume,
-            3 => d.p_gas,
-            4 => d.speed_max,
-            5 => d.r_eq,
-            6 => match (&self.model, &self.st.state) {
-                (Some(m), Some(s)) => m.dt_next(s),
-                _ => 0.0,
-            },
-            7 => d.collapse_height,
-            8 => d.collapse_time,
-            9 => d.centroid_z,
-            10 => match d.jet {
-                JetDirection::Up => 1.0,
-                JetDirection::Down => -1.0,
-                JetDirection::None => 0.0,
-            },
-            _ => f64::NAN,
+        let dt_next = match (&self.model, &self.st.state) {
+            (Some(m), Some(s)) if o == FluidOutput::DtNext => m.dt_next(s),
+            _ => 0.0,
         };
+        let v = o.of(d, dt_next);
         if v.is_finite() {
             v
         } else {
@@ -484,127 +574,124 @@ impl FluidFmu {
     }
 }
 
-impl Model for FluidFmu {
+impl Adapter for FluidAdapter {
+    type Config = FluidConfig;
     type State = Snapshot;
-    const STATE_FORMAT_VERSION: u32 = 1;
+    const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+    const STATE_FORMAT_VERSION: u32 = 2;
 
-    fn describe(resources: Option<&Path>) -> Result<ModelDescription, ModelError> {
-        Self::describe_scene(&scene_from_resources(resources)?)
+    fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
+        let (n_if, n_b) = (cfg.n_if, cfg.n_b);
+        Ok(FluidAdapter {
+            tun: cfg.start.clone(),
+            model: None,
+            st: Snapshot {
+                t: 0.0,
+                state: None,
+                vn_in: vec![0.0; n_if],
+                vn_slope: vec![0.0; n_if],
+                t_set: 0.0,
+            },
+            m_if: vec![RIGID_MASS; n_if],
+            diag: None,
+            rb: vec![0.0; n_b],
+            zb: vec![0.0; n_b],
+            vn_now: vec![0.0; n_if],
+            cfg: cfg.clone(),
+        })
     }
 
-    fn instantiate(ctx: InstantiateContext<'_>) -> Result<Self, ModelError> {
-        Self::from_scene(scene_from_resources(ctx.resources.as_deref())?)
+    fn configure(resources: Option<&Path>) -> Result<FluidConfig, ModelError> {
+        FluidConfig::new(&scene_from_resources(resources)?)
     }
 
-    fn get_real(&self, vr: ValueRef) -> Result<f64, ModelError> {
-        if (1..=self.params.len() as u32).contains(&vr) {
-            return Ok(self.params[vr as usize - 1].value);
-        }
-        let (ni, nb) = (self.n_if, self.n_b);
-        if let Some(i) = array_index(vr, VR_VN, ni) {
-            return Ok(self.st.vn_in[i]);
-        }
-        if let Some(i) = array_index(vr, VR_P, ni) {
-            return Ok(match (&self.model, &self.st.state) {
+    fn real(&self, key: Var, i: usize) -> Option<f64> {
+        Some(match key {
+            Var::Param(p) => self.tun.get(p)?,
+            Var::MIf => self.m_if[i],
+            Var::Vn => self.st.vn_in[i],
+            Var::P => match (&self.model, &self.st.state) {
                 (Some(m), Some(s)) => m.interface_pressure(s)[i],
-                _ => value(&self.params, "p_inf"),
-            });
-        }
-        if let Some(j) = array_index(vr, VR_RB, nb) {
-            return Ok(self.rb[j]);
-        }
-        if let Some(j) = array_index(vr, VR_ZB, nb) {
-            return Ok(self.zb[j]);
-        }
-        if let Some(i) = array_index(vr, VR_R_IF, ni) {
-            return Ok(self.r_if[i]);
-        }
-        if let Some(i) = array_index(vr, VR_Z_IF, ni) {
-            return Ok(self.z_if[i]);
-        }
-        if let Some(i) = array_index(vr, VR_M_IF, ni) {
-            return Ok(self.m_if[i]);
-        }
-        if let Some(k) = array_index(vr, VR_OUT, OUTPUTS.len()) {
-            return Ok(self.output(k));
-        }
-        Err(ModelError::new(format!("no Real variable {vr}")))
+                _ => self.tun.params.p_inf,
+            },
+            Var::Out(o) => self.output(o),
+            Var::Rb => self.rb[i],
+            Var::Zb => self.zb[i],
+            Var::RIf => self.cfg.r_if[i],
+            Var::Zif => self.cfg.z_if[i],
+            Var::Collapsed => return None,
+        })
     }
 
-    fn set_real(&mut self, vr: ValueRef, x: f64) -> Result<(), ModelError> {
-        if (1..=self.params.len() as u32).contains(&vr) {
-            self.params[vr as usize - 1].value = x;
-            return Ok(());
-        }
-        if let Some(i) = array_index(vr, VR_VN, self.n_if) {
-            self.st.vn_in[i] = x;
-            self.st.vn_slope[i] = 0.0;
-            self.st.t_set = self.st.t;
-            return Ok(());
-        }
-        if let Some(i) = array_index(vr, VR_M_IF, self.n_if) {
-            if x.is_nan() || x <= 0.0 {
+    fn set_real(&mut self, key: Var, i: usize, x: f64) -> Result<bool, ModelError> {
+        match key {
+            Var::Param(p) => match self.tun.slot(p) {
+                Some(slot) => *slot = x,
+                None => return Ok(false),
+            },
+            Var::Vn => {
+                self.st.vn_in[i] = x;
+                self.st.vn_slope[i] = 0.0;
+                self.st.t_set = self.st.t;
+            }
+            Var::MIf if x.is_nan() || x <= 0.0 => {
                 return Err(ModelError::new(format!(
                     "m_if[{}] = {x}: must be > 0",
                     i + 1
-                )));
+                )))
             }
-            self.m_if[i] = x;
-            return Ok(());
+            Var::MIf => self.m_if[i] = x,
+            _ => return Ok(false),
         }
-        Err(ModelError::new(format!("Real variable {vr} cannot be set")))
+        Ok(true)
     }
 
-    fn get_boolean(&self, vr: ValueRef) -> Result<bool, ModelError> {
-        if vr == VR_COLLAPSED {
-            Ok(self.collapsed())
-        } else {
-            Err(ModelError::new(format!("no Boolean variable {vr}")))
-        }
+    fn boolean(&self, key: Var, _: usize) -> Option<bool> {
+        (key == Var::Collapsed).then(|| self.collapsed())
     }
 
-    fn set_real_input_derivative(
+    fn set_input_derivative(
         &mut self,
-        vr: ValueRef,
+        key: Var,
+        i: usize,
         order: i32,
         x: f64,
     ) -> Result<(), ModelError> {
-        match (array_index(vr, VR_VN, self.n_if), order) {
-            (Some(i), 1) => {
+        match (key, order) {
+            (Var::Vn, 1) => {
                 self.st.vn_slope[i] = x;
                 self.st.t_set = self.st.t;
                 Ok(())
             }
-            (Some(_), _) => Err(ModelError::new(format!(
+            (Var::Vn, _) => Err(ModelError::new(format!(
                 "only first derivatives of vn are used (order {order})"
             ))),
-            _ => Err(ModelError::new(format!("vr {vr} is not an input"))),
+            _ => Err(ModelError::new("not an input")),
         }
     }
 
-    fn setup_experiment(&mut self, start: f64, _stop: Option<f64>, _tol: Option<f64>) {
+    fn start_at(&mut self, start: f64) {
         self.st.t = start;
         self.st.t_set = start;
     }
 
-    fn exit_initialization_mode(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
-        let p = fluid_params(&self.scene, &self.params);
+    fn initialise(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
+        let p = self.tun.model_params();
         p.validate().map_err(err)?;
         let mut m = FluidModel::new(p).map_err(err)?;
+        MODEL_BUILDS.with(|c| c.set(c.get() + 1));
+        let n_if = self.cfg.n_if;
         let mass =
-            (self.n_if > 0 && self.m_if.iter().any(|&x| x < 1e100)).then_some(self.m_if.as_slice());
+            (n_if > 0 && self.m_if.iter().any(|&x| x < 1e100)).then_some(self.m_if.as_slice());
         let mut s = m.initial_state(mass).map_err(err)?;
         s.t = self.st.t;
-        let (r, z) = m.interface_nodes();
-        self.r_if = r.to_vec();
-        self.z_if = z.to_vec();
         self.model = Some(m);
         self.st.state = Some(s);
         self.refresh();
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
+    fn step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
         if self.collapsed() {
             return Ok(StepOutcome::Discard {
                 last_time: self.st.t,
@@ -681,53 +768,71 @@ impl Model for FluidFmu {
         Ok(StepOutcome::Complete)
     }
 
-    fn reset(&mut self) -> Result<(), ModelError> {
-        *self = Self::from_scene(self.scene.clone())?;
-        Ok(())
+    fn state(&self) -> &Snapshot {
+        &self.st
     }
 
-    fn time(&self) -> f64 {
-        self.st.t
-    }
-
-    fn get_state(&self) -> Snapshot {
-        self.st.clone()
-    }
-
-    fn set_state(&mut self, s: &Snapshot) {
+    fn restore(&mut self, s: &Snapshot) {
         self.st = s.clone();
         self.refresh();
     }
+}
 
-    fn serialize_state(s: &Snapshot) -> Vec<u8> {
-        let mut w = fmi2_slave::bytes::Writer::new();
-        w.f64(s.t).f64(s.t_set).f64s(&s.vn_in).f64s(&s.vn_slope);
-        let body = s.state.as_ref().map(|x| x.to_bytes()).unwrap_or_default();
-        w.u64(body.len() as u64);
-        w.buf.extend_from_slice(&body);
-        w.finish()
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_slave::{Model, NullLog};
+
+    fn scene(name: &str) -> scene::Scene {
+        let path = format!("{}/../scenes/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let sets = ["bubble.panels=16".to_owned()];
+        scene::load_with_overrides(path, &sets).unwrap()
     }
 
-    fn deserialize_state(b: &[u8]) -> Result<Snapshot, ModelError> {
-        let mut r = fmi2_slave::bytes::Reader::new(b);
-        let t = r.f64().map_err(err)?;
-        let t_set = r.f64().map_err(err)?;
-        let vn_in = r.f64s().map_err(err)?;
-        let vn_slope = r.f64s().map_err(err)?;
-        let n = r.u64().map_err(err)? as usize;
-        let body = r.take(n).map_err(err)?;
-        r.finish().map_err(err)?;
-        let state = if n == 0 {
-            None
-        } else {
-            Some(FluidState::from_bytes(body).map_err(err)?)
-        };
-        Ok(Snapshot {
-            t,
-            state,
-            vn_in,
-            vn_slope,
-            t_set,
-        })
+    #[test]
+    fn interface_nodes_from_the_geometry_are_the_models() {
+        for name in ["membrane_dz", "compliant_sphere", "rigid_wall"] {
+            let cfg = FluidConfig::new(&scene(name)).unwrap();
+            let m = FluidModel::new(cfg.start.model_params()).unwrap();
+            let (r, z) = m.interface_nodes();
+            assert_eq!((r, z), (cfg.r_if.as_slice(), cfg.z_if.as_slice()), "{name}");
+        }
+    }
+
+    #[test]
+    fn resources_are_read_once_and_the_model_built_once() {
+        let dir = std::env::temp_dir().join(format!("fluid_fmu_once_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let text = scene("membrane_dz").to_toml_string();
+        std::fs::write(dir.join(scene::RESOURCE_FILE), text).unwrap();
+        let (p0, b0) = (scene::parse_count(), model_builds());
+        let (desc, mut m) = FluidFmu::load(Some(&dir), "fluid").unwrap();
+        assert_eq!(scene::parse_count() - p0, 1);
+        assert_eq!(model_builds() - b0, 0, "no model before initialisation");
+        assert!(desc.variables.iter().any(|v| v.name == "r_if[1]"));
+        m.setup_experiment(0.0, None, None);
+        m.exit_initialization_mode(&NullLog).unwrap();
+        m.do_step(0.0, 1e-3, &NullLog).unwrap();
+        assert_eq!(model_builds() - b0, 1);
+        assert_eq!(scene::parse_count() - p0, 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn serialised_states_carry_identity_and_checksum() {
+        let (_, mut m) = from_scene(&scene("rigid_wall")).unwrap();
+        m.exit_initialization_mode(&NullLog).unwrap();
+        m.do_step(0.0, 1e-3, &NullLog).unwrap();
+        let b = FluidFmu::serialize_state(&m.get_state());
+        let back = FluidFmu::deserialize_state(&b).unwrap();
+        assert_eq!(FluidFmu::serialize_state(&back), b);
+        let mut bad = b.clone();
+        let k = bad.len() / 2;
+        bad[k] ^= 1;
+        let e = FluidFmu::deserialize_state(&bad).unwrap_err();
+        assert!(e.message.contains("checksum"), "{e}");
+        let other = fmi2_slave::bytes::seal("bubble_structure", 2, &b);
+        let e = FluidFmu::deserialize_state(&other).unwrap_err();
+        assert!(e.message.contains("bubble_structure"), "{e}");
     }
 }

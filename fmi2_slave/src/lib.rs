@@ -1,3 +1,4 @@
+#![deny(missing_docs)]
 //! `fmi2_slave`: the one FMI 2.0 Co-Simulation export layer of the project.
 //!
 //! A model implements [`Model`] (plain Rust, no C types); one line,
@@ -14,18 +15,22 @@
 //! Safety: `unsafe` code lives here and in the master's FMU loading only; every FMI entry catches
 //! panics (a panic becomes fmi2Fatal plus a log line and the instance becomes unusable).
 
+pub mod adapter;
 pub mod bytes;
 pub mod description;
 pub mod model;
 pub mod runtime;
 pub mod state_machine;
+pub mod table;
 pub mod uri;
 
+pub use adapter::{Adapter, AdapterState, Config, Fmu};
 pub use model::{
     array_index, Causality, DefaultExperiment, Initial, InstantiateContext, Log, LogLevel, Model,
     ModelDescription, ModelError, NullLog, StepOutcome, Value, ValueRef, VarType, Variability,
     Variable,
 };
+pub use table::{Decl, Table};
 
 /// Re-exported so that FMU crates need no direct dependency on the bindings.
 pub use fmi_sys;

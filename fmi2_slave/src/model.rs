@@ -20,9 +20,13 @@ pub fn array_index(vr: ValueRef, base: ValueRef, n: usize) -> Option<usize> {
 /// Base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum VarType {
+    /// FMI base type `Real`.
     Real,
+    /// FMI base type `Integer`.
     Integer,
+    /// FMI base type `Boolean`.
     Boolean,
+    /// FMI base type `String`.
     String,
 }
 
@@ -41,15 +45,22 @@ impl VarType {
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
+    /// causality `parameter`.
     Parameter,
+    /// causality `calculatedParameter`.
     CalculatedParameter,
+    /// causality `input`.
     Input,
+    /// causality `output`.
     Output,
+    /// causality `local`.
     Local,
+    /// causality `independent`.
     Independent,
 }
 
 impl Causality {
+    /// The attribute value (or element name) in modelDescription.xml.
     pub fn xml_name(self) -> &'static str {
         match self {
             Causality::Parameter => "parameter",
@@ -65,14 +76,20 @@ impl Causality {
 /// FMI 2.0 variability.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
+    /// variability `constant`.
     Constant,
+    /// variability `fixed`.
     Fixed,
+    /// variability `tunable`.
     Tunable,
+    /// variability `discrete`.
     Discrete,
+    /// variability `continuous`.
     Continuous,
 }
 
 impl Variability {
+    /// The attribute value (or element name) in modelDescription.xml.
     pub fn xml_name(self) -> &'static str {
         match self {
             Variability::Constant => "constant",
@@ -87,12 +104,16 @@ impl Variability {
 /// FMI 2.0 `initial` attribute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Initial {
+    /// initial `exact`.
     Exact,
+    /// initial `approx`.
     Approx,
+    /// initial `calculated`.
     Calculated,
 }
 
 impl Initial {
+    /// The attribute value (or element name) in modelDescription.xml.
     pub fn xml_name(self) -> &'static str {
         match self {
             Initial::Exact => "exact",
@@ -105,13 +126,18 @@ impl Initial {
 /// A start value.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
+    /// A value of type Real.
     Real(f64),
+    /// A value of type Integer.
     Integer(i32),
+    /// A value of type Boolean.
     Boolean(bool),
+    /// A value of type String.
     String(String),
 }
 
 impl Value {
+    /// The base type of the value.
     pub fn var_type(&self) -> VarType {
         match self {
             Value::Real(_) => VarType::Real,
@@ -125,14 +151,23 @@ impl Value {
 /// One scalar variable of the model. Arrays are scalars named `name[i]`, 1-based.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Variable {
+    /// Name (arrays: `base[i]`, 1-based).
     pub name: String,
+    /// Value reference.
     pub vr: ValueRef,
+    /// Base type.
     pub ty: VarType,
+    /// Causality.
     pub causality: Causality,
+    /// Variability.
     pub variability: Variability,
+    /// The `initial` attribute, if written.
     pub initial: Option<Initial>,
+    /// Start value (parameters and inputs).
     pub start: Option<Value>,
+    /// Description text.
     pub description: String,
+    /// Unit name, declared in UnitDefinitions.
     pub unit: Option<String>,
     /// Output dependencies (value references of inputs this output depends on directly);
     /// `None` means "unknown, depends on everything" and is written without the attribute.
@@ -206,16 +241,19 @@ impl Variable {
         v
     }
 
+    /// With this description.
     pub fn with_description(mut self, d: &str) -> Self {
         self.description = d.to_owned();
         self
     }
 
+    /// With this unit.
     pub fn with_unit(mut self, u: &str) -> Self {
         self.unit = Some(u.to_owned());
         self
     }
 
+    /// With these output dependencies (`None`: unknown).
     pub fn with_dependencies(mut self, deps: Option<Vec<ValueRef>>) -> Self {
         self.dependencies = deps;
         self
@@ -231,30 +269,43 @@ impl Variable {
 /// A unit declared in `UnitDefinitions` (a name only: our quantities are dimensionless or SI).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Unit {
+    /// Name (arrays: `base[i]`, 1-based).
     pub name: String,
 }
 
 /// The default experiment of the modelDescription.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DefaultExperiment {
+    /// startTime.
     pub start_time: f64,
+    /// stopTime.
     pub stop_time: f64,
+    /// stepSize (the communication step a plain host uses).
     pub step_size: f64,
+    /// tolerance, if any.
     pub tolerance: Option<f64>,
 }
 
 /// Everything needed to write modelDescription.xml and to run the checks of the runtime.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelDescription {
+    /// modelName.
     pub model_name: String,
+    /// modelIdentifier (the binary is `<id>.so`).
     pub model_identifier: String,
+    /// Description text.
     pub description: String,
+    /// generationTool.
     pub generation_tool: String,
+    /// version.
     pub version: String,
+    /// canInterpolateInputs: the model uses input derivatives.
     pub can_interpolate_inputs: bool,
     /// Model-defined log categories (name, description), in addition to the standard ones.
     pub log_categories: Vec<(String, String)>,
+    /// DefaultExperiment.
     pub default_experiment: DefaultExperiment,
+    /// Every scalar variable, in modelDescription order.
     pub variables: Vec<Variable>,
 }
 
@@ -321,6 +372,7 @@ impl ModelDescription {
         )
     }
 
+    /// The variable with value reference `vr` and type `ty`.
     pub fn variable(&self, vr: ValueRef, ty: VarType) -> Option<&Variable> {
         self.variables.iter().find(|v| v.vr == vr && v.ty == ty)
     }
@@ -389,10 +441,12 @@ impl Fnv128 {
 /// An error a model reports; the runtime logs the message and returns fmi2Error.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelError {
+    /// What went wrong (logged by the runtime).
     pub message: String,
 }
 
 impl ModelError {
+    /// An error with this message.
     pub fn new(message: impl Into<String>) -> Self {
         ModelError {
             message: message.into(),
@@ -415,14 +469,22 @@ pub enum StepOutcome {
     Complete,
     /// The model cannot continue (e.g. the bubble collapsed or its surface became invalid). The
     /// state stays at `last_time`; the runtime returns fmi2Discard and reports terminated.
-    Discard { last_time: f64, reason: String },
+    Discard {
+        /// The time of the state the model stays at.
+        last_time: f64,
+        /// Why (logged with fmi2Discard).
+        reason: String,
+    },
 }
 
 /// Severity of a log message sent by a model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LogLevel {
+    /// Severity Info.
     Info,
+    /// Severity Warning.
     Warning,
+    /// Severity Error.
     Error,
 }
 
@@ -447,9 +509,11 @@ impl Log for NullLog {
 
 /// What the runtime gives a model at instantiation.
 pub struct InstantiateContext<'a> {
+    /// The instance name the host gave.
     pub instance_name: &'a str,
     /// The FMU's `resources/` folder, decoded from the resource location URI.
     pub resources: Option<PathBuf>,
+    /// Description text.
     pub description: &'a ModelDescription,
 }
 
@@ -466,25 +530,51 @@ pub trait Model: Sized + Send + 'static {
     /// Called by the packer (to write modelDescription.xml) and at instantiation (GUID check).
     fn describe(resources: Option<&Path>) -> Result<ModelDescription, ModelError>;
 
+    /// Build an instance for the FMU whose resources are in `ctx.resources`.
     fn instantiate(ctx: InstantiateContext<'_>) -> Result<Self, ModelError>;
 
+    /// Read the resources once and return the description together with an instance built from
+    /// the same configuration; `fmi2Instantiate` and the master's in-process path call this. The
+    /// default calls [`Model::describe`] and then [`Model::instantiate`] (two reads of the
+    /// resources); a model whose resources are expensive to read overrides it.
+    fn load(
+        resources: Option<&Path>,
+        instance_name: &str,
+    ) -> Result<(ModelDescription, Self), ModelError> {
+        let description = Self::describe(resources)?;
+        let model = Self::instantiate(InstantiateContext {
+            instance_name,
+            resources: resources.map(Path::to_owned),
+            description: &description,
+        })?;
+        Ok((description, model))
+    }
+
+    /// The value of a Real variable.
     fn get_real(&self, vr: ValueRef) -> Result<f64, ModelError>;
+    /// Set a Real variable (a parameter or input).
     fn set_real(&mut self, vr: ValueRef, value: f64) -> Result<(), ModelError>;
+    /// The value of an Integer variable.
     fn get_integer(&self, vr: ValueRef) -> Result<i32, ModelError> {
         Err(ModelError::new(format!("no Integer variable {vr}")))
     }
+    /// Set an Integer variable.
     fn set_integer(&mut self, vr: ValueRef, _value: i32) -> Result<(), ModelError> {
         Err(ModelError::new(format!("no Integer variable {vr}")))
     }
+    /// The value of a Boolean variable.
     fn get_boolean(&self, vr: ValueRef) -> Result<bool, ModelError> {
         Err(ModelError::new(format!("no Boolean variable {vr}")))
     }
+    /// Set a Boolean variable.
     fn set_boolean(&mut self, vr: ValueRef, _value: bool) -> Result<(), ModelError> {
         Err(ModelError::new(format!("no Boolean variable {vr}")))
     }
+    /// The value of a String variable.
     fn get_string(&self, vr: ValueRef) -> Result<String, ModelError> {
         Err(ModelError::new(format!("no String variable {vr}")))
     }
+    /// Set a String variable.
     fn set_string(&mut self, vr: ValueRef, _value: &str) -> Result<(), ModelError> {
         Err(ModelError::new(format!("no String variable {vr}")))
     }
@@ -501,21 +591,28 @@ pub trait Model: Sized + Send + 'static {
         )))
     }
 
+    /// fmi2SetupExperiment: start time, stop time and tolerance if defined.
     fn setup_experiment(&mut self, _start: f64, _stop: Option<f64>, _tolerance: Option<f64>) {}
+    /// fmi2EnterInitializationMode.
     fn enter_initialization_mode(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
         Ok(())
     }
     /// Compute the initial state from the parameters set so far (FMI.md: parameters may be set
     /// before or inside Initialization Mode).
     fn exit_initialization_mode(&mut self, log: &dyn Log) -> Result<(), ModelError>;
+    /// fmi2DoStep: advance from `t` to `t + h` (sub-stepping as the model needs).
     fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError>;
     /// Back to the state right after instantiation (parameters at their start values).
     fn reset(&mut self) -> Result<(), ModelError>;
     /// The model's current time.
     fn time(&self) -> f64;
 
+    /// A snapshot of the state (fmi2GetFMUstate).
     fn get_state(&self) -> Self::State;
+    /// Restore a snapshot (fmi2SetFMUstate).
     fn set_state(&mut self, state: &Self::State);
+    /// The snapshot as bytes without pointers (fmi2SerializeFMUstate).
     fn serialize_state(state: &Self::State) -> Vec<u8>;
+    /// Inverse of `serialize_state`; refuses bytes of another model, version or a corrupted state.
     fn deserialize_state(bytes: &[u8]) -> Result<Self::State, ModelError>;
 }

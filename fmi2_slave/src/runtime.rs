@@ -8,8 +8,8 @@
 //! [`Instance`] the host holds.
 
 use crate::model::{
-    Causality, InstantiateContext, Log, LogLevel, Model, ModelDescription, ModelError, StepOutcome,
-    ValueRef, VarType, Variability,
+    Causality, Log, LogLevel, Model, ModelDescription, ModelError, StepOutcome, ValueRef, VarType,
+    Variability,
 };
 use crate::state_machine::{allowed, Call, MachineState};
 use crate::uri::resource_path_from_uri;
@@ -324,8 +324,10 @@ pub unsafe fn instantiate<M: Model>(
                 None | Some("") => None,
                 Some(uri) => Some(resource_path_from_uri(uri).map_err(|e| (name.to_owned(), e))?),
             };
-            let desc = M::describe(resources.as_deref())
-                .map_err(|e| (name.to_owned(), format!("cannot describe the model: {e}")))?;
+            // One read of the resources gives both the description and the model (ARCHITECTURE.md:
+            // the scene is parsed once per instance).
+            let (desc, model) = M::load(resources.as_deref(), name)
+                .map_err(|e| (name.to_owned(), format!("cannot instantiate: {e}")))?;
             let categories: Vec<String> = desc
                 .all_log_categories()
                 .into_iter()
@@ -362,12 +364,6 @@ pub unsafe fn instantiate<M: Model>(
             }
             None => return Err(fail("the GUID is null".to_owned())),
         }
-            let model = M::instantiate(InstantiateContext {
-                instance_name: name,
-                resources: resources.clone(),
-                description: &desc,
-            })
-            .map_err(|e| fail(format!("cannot instantiate: {e}")))?;
             let index = desc
                 .variables
                 .iter()

@@ -5,11 +5,15 @@
 /// `StepInProgress` / `StepCanceled`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MachineState {
+    /// The slave state Instantiated.
     Instantiated,
+    /// The slave state InitializationMode.
     InitializationMode,
+    /// The slave state StepComplete.
     StepComplete,
     /// After fmi2Discard from fmi2DoStep: outputs can be read, the slave reports terminated.
     StepFailed,
+    /// The slave state Terminated.
     Terminated,
     /// After a model error (fmi2Error from a model call).
     Error,
@@ -30,6 +34,7 @@ impl MachineState {
         }
     }
 
+    /// The state name used in log messages.
     pub fn name(self) -> &'static str {
         match self {
             MachineState::Instantiated => "Instantiated",
@@ -46,29 +51,49 @@ impl MachineState {
 /// Every function of the common and Co-Simulation interfaces that takes an instance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Call {
+    /// The call(s) fmi2SetDebugLogging.
     SetDebugLogging,
+    /// The call(s) fmi2FreeInstance.
     FreeInstance,
+    /// The call(s) fmi2SetupExperiment.
     SetupExperiment,
+    /// The call(s) fmi2EnterInitializationMode.
     EnterInitializationMode,
+    /// The call(s) fmi2ExitInitializationMode.
     ExitInitializationMode,
+    /// The call(s) fmi2Terminate.
     Terminate,
+    /// The call(s) fmi2Reset.
     Reset,
+    /// The call(s) fmi2GetValue.
     GetValue,
+    /// The call(s) fmi2SetValue.
     SetValue,
     /// Setting a parameter of variability `fixed` (legal only before the end of initialisation).
     SetFixedParameter,
     /// Setting a `tunable` parameter or an input.
     SetTunable,
+    /// The call(s) fmi2GetFmuState.
     GetFmuState,
+    /// The call(s) fmi2SetFmuState.
     SetFmuState,
+    /// The call(s) fmi2FreeFmuState.
     FreeFmuState,
+    /// The call(s) fmi2SerializeFmuState.
     SerializeFmuState,
+    /// The call(s) fmi2DeSerializeFmuState.
     DeSerializeFmuState,
+    /// The call(s) fmi2GetDirectionalDerivative.
     GetDirectionalDerivative,
+    /// The call(s) fmi2SetRealInputDerivatives.
     SetRealInputDerivatives,
+    /// The call(s) fmi2GetRealOutputDerivatives.
     GetRealOutputDerivatives,
+    /// The call(s) fmi2DoStep.
     DoStep,
+    /// The call(s) fmi2CancelStep.
     CancelStep,
+    /// The call(s) fmi2GetStatus.
     GetStatus,
 }
 

@@ -115,7 +115,6 @@ fn main() -> anyhow::Result<()> {
             .collect::<Result<_, _>>()?,
         None => vec![None],
     };
-    let work = std::env::temp_dir().join(format!("added_mass_{}", std::process::id()));
     println!(
         "scene {} {}",
         scene_path.display(),
@@ -135,7 +134,7 @@ fn main() -> anyhow::Result<()> {
         }
         let sc = scene::load_with_overrides(&scene_path, &set)?;
         // structure: the calculated parameters m_if, r_if, z_if through the in-process participant
-        let mut sys = system::build(&sc, &Backend::InProcess, &work)?;
+        let mut sys = system::build(&sc, &Backend::InProcess)?;
         let link = sys
             .structure
             .as_mut()
@@ -273,6 +272,5 @@ fn main() -> anyhow::Result<()> {
             }
         }
     }
-    let _ = std::fs::remove_dir_all(&work);
     Ok(())
 }

@@ -27,17 +27,20 @@ use crate::mapping::ArcLengthMap;
 use crate::participant::{save_into, Participant, ParticipantError, SavedState, StepResult};
 use crate::scheme::{deliver, Coupled, Engine, Input, Outcome, Scheme, Side};
 use crate::system::System;
+use fluid::fmu::FluidOutput;
+use structure::fmu::StructureOutput;
 
 /// One row of history.csv.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Row {
     pub t: f64,
     pub dt: f64,
-    /// Fluid diagnostics in [`crate::system::names::FLUID_DIAGNOSTICS`] order.
+    /// Fluid diagnostics in [`FluidOutput::ALL`] order (read them with [`Row::fluid_value`]).
     pub fluid: Vec<f64>,
     /// Fluid interface pressure at the first and last interface node.
     pub p_first_last: Option<(f64, f64)>,
-    /// Structure diagnostics in [`crate::system::names::STRUCTURE_DIAGNOSTICS`] order.
+    /// Structure diagnostics in [`StructureOutput::ALL`] order, empty without a structure (read
+    /// them with [`Row::structure_value`]).
     pub structure: Vec<f64>,
     pub iterations: u32,
     /// Interface residual at the end of the step's iterations (0 for explicit schemes).
@@ -49,6 +52,18 @@ pub struct Row {
     /// velocity it was given) and on the structure (the pressure it was given, its velocity).
     pub work_fluid: f64,
     pub work_structure: f64,
+}
+
+impl Row {
+    /// A fluid diagnostic.
+    pub fn fluid_value(&self, o: FluidOutput) -> f64 {
+        self.fluid[o.index()]
+    }
+
+    /// A structure diagnostic (`None` without a structure).
+    pub fn structure_value(&self, o: StructureOutput) -> Option<f64> {
+        self.structure.get(o.index()).copied()
+    }
 }
 
 /// A bubble profile (node coordinates) at a time.
@@ -345,11 +360,6 @@ pub fn run(
     profile_times: &[f64],
     progress: &mut dyn Progress,
 ) -> Result<RunResult, ParticipantError> {
-    use crate::system::names::FLUID_DIAGNOSTICS as FD;
-    let dt_next_f = FD
-        .iter()
-        .position(|&n| n == "dt_next")
-        .expect("dt_next is a fluid diagnostic");
     let initial = record(sys, 0.0, 0.0, 0)?;
     let mut rows = Vec::new();
     let mut profiles = vec![profile(sys, 0.0)?];
@@ -378,9 +388,8 @@ pub fn run(
         if steps >= max_steps {
             break EndReason::MaxSteps;
         }
-        let mut h = last.fluid[dt_next_f];
-        if coupled {
-            let ds = last.structure[6];
+        let mut h = last.fluid_value(FluidOutput::DtNext);
+        if let Some(ds) = last.structure_value(StructureOutput::DtNext) {
             if ds > 0.0 {
                 h = h.min(ds);
             }

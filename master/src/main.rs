@@ -105,7 +105,7 @@ impl coupling::Progress for Bar {
         if let Some(b) = &self.bar {
             if self.steps.is_multiple_of(10) || row.t >= self.t_end {
                 let rate = self.steps as f64 / self.start.elapsed().as_secs_f64().max(1e-9);
-                let vol = row.fluid[2];
+                let vol = row.fluid_value(fluid::fmu::FluidOutput::Volume);
                 b.set_position((row.t / self.t_end * 1000.0) as u64);
                 b.set_message(format!(
                     "t = {:.4}  dt = {:.2e}  V = {:.4}  {:.0} steps/s",
@@ -142,7 +142,7 @@ fn run(
         master::pack::pack(&scene, &dir)?;
         (Backend::Fmu(dir), "fmu")
     };
-    let mut sys = system::build(&scene, &backend, &out).map_err(|e| Failure::Run(e.into()))?;
+    let mut sys = system::build(&scene, &backend).map_err(|e| Failure::Run(e.into()))?;
     let t_end = scene.time.t_end;
     let start = Instant::now();
     coupling::initialise(&mut sys, t_end).map_err(|e| Failure::Run(e.into()))?;

@@ -2,38 +2,39 @@
 //! the profile times), `summary.json`.
 
 use crate::coupling::{EndReason, Row, RunResult};
-use crate::system::names::{FLUID_DIAGNOSTICS, STRUCTURE_DIAGNOSTICS};
+use fluid::fmu::FluidOutput;
 use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
+use structure::fmu::StructureOutput;
 
-fn col(name: &str) -> usize {
-    FLUID_DIAGNOSTICS
+/// The fluid diagnostics that are columns of history.csv (the step has its own column `dt`).
+fn fluid_columns() -> impl Iterator<Item = FluidOutput> {
+    FluidOutput::ALL
         .iter()
-        .position(|&n| n == name)
-        .expect("known diagnostic")
+        .copied()
+        .filter(|&o| o != FluidOutput::DtNext)
+}
+
+/// The structure diagnostics that are columns of history.csv (the preload is the first row's
+/// displacement).
+fn structure_columns() -> impl Iterator<Item = StructureOutput> {
+    StructureOutput::ALL
+        .iter()
+        .copied()
+        .filter(|&o| !matches!(o, StructureOutput::DtNext | StructureOutput::UnPreloadNorth))
 }
 
 /// Header of history.csv for a run with or without a structure / interface.
 pub fn header(has_interface: bool, has_structure: bool) -> Vec<String> {
     let mut h = vec!["t".to_string(), "dt".to_string()];
-    h.extend(
-        FLUID_DIAGNOSTICS
-            .iter()
-            .filter(|&&n| n != "dt_next")
-            .map(|s| s.to_string()),
-    );
+    h.extend(fluid_columns().map(|o| o.name()));
     if has_interface {
         h.push("p_if_first".into());
         h.push("p_if_last".into());
     }
     if has_structure {
-        h.extend(
-            STRUCTURE_DIAGNOSTICS
-                .iter()
-                .filter(|&&n| n != "dt_next")
-                .map(|s| format!("structure_{s}")),
-        );
+        h.extend(structure_columns().map(|o| format!("structure_{}", o.name())));
     }
     h.push("iterations".into());
     h.push("residual".into());
@@ -46,20 +47,12 @@ pub fn header(has_interface: bool, has_structure: bool) -> Vec<String> {
 
 fn row_values(r: &Row) -> Vec<f64> {
     let mut v = vec![r.t, r.dt];
-    for (k, n) in FLUID_DIAGNOSTICS.iter().enumerate() {
-        if *n != "dt_next" {
-            v.push(r.fluid[k]);
-        }
-    }
+    v.extend(fluid_columns().map(|o| r.fluid_value(o)));
     if let Some((a, b)) = r.p_first_last {
         v.push(a);
         v.push(b);
     }
-    for (k, n) in STRUCTURE_DIAGNOSTICS.iter().enumerate() {
-        if *n != "dt_next" && k < r.structure.len() {
-            v.push(r.structure[k]);
-        }
-    }
+    v.extend(structure_columns().filter_map(|o| r.structure_value(o)));
     v.push(r.iterations as f64);
     v.push(r.residual);
     v.push(r.relaxation);
@@ -141,12 +134,10 @@ impl Summary {
         wall: f64,
     ) -> Summary {
         let all: Vec<&Row> = std::iter::once(&res.initial).chain(&res.rows).collect();
-        let (ri, ti) = (col("r_eq"), 0);
-        let _ = ti;
         let (mut rmax, mut tmax, mut rmin, mut tmin) = (f64::MIN, 0.0, f64::MAX, 0.0);
         let mut vmin = f64::MAX;
         for r in &all {
-            let re = r.fluid[ri];
+            let re = r.fluid_value(FluidOutput::REq);
             if re > rmax {
                 rmax = re;
                 tmax = r.t;
@@ -155,7 +146,7 @@ impl Summary {
                 rmin = re;
                 tmin = r.t;
             }
-            vmin = vmin.min(r.fluid[col("volume")]);
+            vmin = vmin.min(r.fluid_value(FluidOutput::Volume));
         }
         let last = all.last().expect("at least the initial row");
         let met = res.end == EndReason::Collapsed;
@@ -163,7 +154,7 @@ impl Summary {
             res.end,
             EndReason::Discarded { .. } | EndReason::Unstable { .. } | EndReason::Diverged { .. }
         );
-        let jet = last.fluid[col("jet_direction")];
+        let jet = last.fluid_value(FluidOutput::JetDirection);
         let jet_direction = if jet > 0.5 {
             "up"
         } else if jet < -0.5 {
@@ -171,18 +162,16 @@ impl Summary {
         } else {
             "none"
         };
-        let (pv, pu) = if last.structure.is_empty() {
-            (None, None)
-        } else {
-            let u0 = res.initial.structure[1];
-            (
-                Some(all.iter().map(|r| r.structure[0].abs()).fold(0.0, f64::max)),
-                Some(
-                    all.iter()
-                        .map(|r| (r.structure[1] - u0).abs())
-                        .fold(0.0, f64::max),
-                ),
-            )
+        let (pv, pu) = match res.initial.structure_value(StructureOutput::UnNorth) {
+            None => (None, None),
+            Some(u0) => {
+                let (vn, un) = (StructureOutput::VnNorth, StructureOutput::UnNorth);
+                let max = |f: &dyn Fn(&Row) -> f64| all.iter().map(|r| f(r)).fold(0.0, f64::max);
+                (
+                    Some(max(&|r| r.structure[vn.index()].abs())),
+                    Some(max(&|r| (r.structure[un.index()] - u0).abs())),
+                )
+            }
         };
         let steps = res.rows.len();
         Summary {
@@ -192,8 +181,10 @@ impl Summary {
             end_reason: res.end.describe(),
             poles_met: met,
             collapse_projected: projected,
-            collapse_time: (met || projected).then_some(last.fluid[col("collapse_time")]),
-            collapse_height: (met || projected).then_some(last.fluid[col("collapse_height")]),
+            collapse_time: (met || projected)
+                .then_some(last.fluid_value(FluidOutput::CollapseTime)),
+            collapse_height: (met || projected)
+                .then_some(last.fluid_value(FluidOutput::CollapseHeight)),
             jet_direction: jet_direction.into(),
             r_eq_max: rmax,
             t_r_eq_max: tmax,

@@ -19,7 +19,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Vec<FmuPlan>, fmi2_slave::ModelError
     let mut v = vec![FmuPlan {
         model_identifier: "bubble_fluid".into(),
         krate: "fluid_fmu",
-        description: fluid::fmu::FluidFmu::describe_scene(scene)?,
+        description: fluid::fmu::describe_scene(scene)?,
         documentation: fluid::fmu::DOCUMENTATION.into(),
     }];
     if let Some(st) = &scene.structure {
@@ -30,7 +30,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Vec<FmuPlan>, fmi2_slave::ModelError
         v.push(FmuPlan {
             model_identifier: kind.model_identifier().into(),
             krate,
-            description: structure::fmu::StructureFmu::describe_scene(kind, scene)?,
+            description: structure::fmu::describe_scene(kind, scene)?,
             documentation: structure::fmu::documentation(kind).into(),
         });
     }

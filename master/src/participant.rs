@@ -3,7 +3,7 @@
 //! code sees only this trait, so both paths run the same sequence of calls and must agree to
 //! round-off.
 
-use fmi2_slave::{InstantiateContext, Model, ModelDescription, StepOutcome, VarType};
+use fmi2_slave::{Model, ModelDescription, StepOutcome, VarType};
 use std::collections::HashMap;
 
 /// Errors of a participant call.
@@ -147,13 +147,7 @@ impl<M: Model> Local<M> {
             call: "instantiate",
             message: e.message,
         };
-        let desc = M::describe(Some(resources)).map_err(fail)?;
-        let model = M::instantiate(InstantiateContext {
-            instance_name: name,
-            resources: Some(resources.to_owned()),
-            description: &desc,
-        })
-        .map_err(fail)?;
+        let (desc, model) = M::load(Some(resources), name).map_err(fail)?;
         Ok(Self::new(name, model, &desc))
     }
 

@@ -3,24 +3,12 @@
 //! (Figs. 17-19), interface velocity and pressure at r = 0 against pole separation (Figs. 6-7).
 
 use crate::coupling::{Profile, Row, RunResult};
-use crate::system::names::{FLUID_DIAGNOSTICS, STRUCTURE_DIAGNOSTICS};
+use fluid::fmu::FluidOutput;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
+use structure::fmu::StructureOutput;
 
 type Series = (String, Vec<(f64, f64)>);
-
-fn fcol(name: &str) -> usize {
-    FLUID_DIAGNOSTICS
-        .iter()
-        .position(|&n| n == name)
-        .expect("known fluid diagnostic")
-}
-fn scol(name: &str) -> usize {
-    STRUCTURE_DIAGNOSTICS
-        .iter()
-        .position(|&n| n == name)
-        .expect("known structure diagnostic")
-}
 
 fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::MAX, f64::MIN);
@@ -174,7 +162,7 @@ pub fn write_all(
         Ok(()) => written.push(dir.join(file)),
         Err(e) => problems.push(format!("{file}: {e}")),
     };
-    let (zn, zs) = (fcol("z_north"), fcol("z_south"));
+    let (zn, zs) = (FluidOutput::ZNorth.index(), FluidOutput::ZSouth.index());
     emit(
         "poles.png",
         line_plot(
@@ -188,7 +176,7 @@ pub fn write_all(
             ],
         ),
     );
-    let re = fcol("r_eq");
+    let re = FluidOutput::REq.index();
     emit(
         "radius.png",
         line_plot(
@@ -209,14 +197,13 @@ pub fn write_all(
         ),
     );
     if !res.initial.structure.is_empty() {
-        let u0 = res.initial.structure[scol("un_north")];
-        let u1 = res.initial.structure[scol("un_south")];
         let (vn, vs, un, us) = (
-            scol("vn_north"),
-            scol("vn_south"),
-            scol("un_north"),
-            scol("un_south"),
+            StructureOutput::VnNorth.index(),
+            StructureOutput::VnSouth.index(),
+            StructureOutput::UnNorth.index(),
+            StructureOutput::UnSouth.index(),
         );
+        let (u0, u1) = (res.initial.structure[un], res.initial.structure[us]);
         emit(
             "structure_velocity.png",
             line_plot(

@@ -5,7 +5,9 @@
 use crate::fmu::FmuParticipant;
 use crate::mapping::ArcLengthMap;
 use crate::participant::{real_vrs, Local, Participant, ParticipantError};
-use std::path::{Path, PathBuf};
+use fluid::fmu::FluidOutput;
+use std::path::PathBuf;
+use structure::fmu::StructureOutput;
 
 /// Where participants come from.
 #[derive(Debug, Clone, PartialEq)]
@@ -16,33 +18,13 @@ pub enum Backend {
     Fmu(PathBuf),
 }
 
-/// Interface and diagnostic variable names of the FMU contract (ARCHITECTURE.md section 2).
+/// Interface variable names of the FMU contract (ARCHITECTURE.md section 2). The diagnostics
+/// are typed: [`fluid::fmu::FluidOutput`] and [`structure::fmu::StructureOutput`] name them.
 pub mod names {
+    /// `base[1]`, ..., `base[n]`.
     pub fn indexed(base: &str, n: usize) -> Vec<String> {
         (1..=n).map(|i| format!("{base}[{i}]")).collect()
     }
-    pub const FLUID_DIAGNOSTICS: [&str; 11] = [
-        "z_north",
-        "z_south",
-        "volume",
-        "p_gas",
-        "speed_max",
-        "r_eq",
-        "dt_next",
-        "collapse_height",
-        "collapse_time",
-        "z_centroid",
-        "jet_direction",
-    ];
-    pub const STRUCTURE_DIAGNOSTICS: [&str; 7] = [
-        "vn_north",
-        "un_north",
-        "vn_south",
-        "un_south",
-        "strain_energy",
-        "kinetic_energy",
-        "dt_next",
-    ];
 }
 
 /// Count `base[1]`, `base[2]`, ... present in a participant.
@@ -60,6 +42,7 @@ pub struct StructureLink {
     pub vn_vr: Vec<u32>,
     pub un_vr: Vec<u32>,
     pub m_vr: Vec<u32>,
+    /// The diagnostics, in [`StructureOutput::ALL`] order.
     pub diag_vr: Vec<u32>,
     pub fluid_to_structure: ArcLengthMap,
     pub structure_to_fluid: ArcLengthMap,
@@ -72,6 +55,7 @@ pub struct System {
     pub fluid_vn_vr: Vec<u32>,
     pub fluid_p_vr: Vec<u32>,
     pub fluid_m_vr: Vec<u32>,
+    /// The diagnostics, in [`FluidOutput::ALL`] order.
     pub fluid_diag_vr: Vec<u32>,
     pub fluid_rb_vr: Vec<u32>,
     pub fluid_zb_vr: Vec<u32>,
@@ -103,44 +87,37 @@ pub fn nodal_areas(r: &[f64], z: &[f64]) -> Vec<f64> {
     a
 }
 
-fn write_resources(scene: &scene::Scene, dir: &Path) -> Result<PathBuf, ParticipantError> {
-    let res = dir.join("resources");
-    std::fs::create_dir_all(&res)
-        .and_then(|_| std::fs::write(res.join("scene.toml"), scene.to_toml_string()))
-        .map_err(|e| ParticipantError::Call {
-            participant: "master".into(),
-            call: "write resources",
-            message: e.to_string(),
-        })?;
-    Ok(res)
+/// An in-process participant from a description and model of one configuration.
+fn local<M: fmi2_slave::Model>(
+    name: &str,
+    made: Result<(fmi2_slave::ModelDescription, M), fmi2_slave::ModelError>,
+) -> Result<Box<dyn Participant>, ParticipantError> {
+    let (desc, model) = made.map_err(|e| ParticipantError::Call {
+        participant: name.to_owned(),
+        call: "instantiate",
+        message: e.message,
+    })?;
+    Ok(Box::new(Local::new(name, model, &desc)))
 }
 
-/// Instantiate the participants of `scene` (the in-process path writes the effective scene into
-/// `work/resources/scene.toml`, exactly what `pack` puts into an FMU).
-pub fn build(
-    scene: &scene::Scene,
-    backend: &Backend,
-    work: &Path,
-) -> Result<System, ParticipantError> {
+/// Instantiate the participants of `scene`. The in-process path builds the adapters from the
+/// master's scene, parsed and validated once (the FMUs read the same scene from their
+/// `resources/scene.toml`, which `pack` writes from it).
+pub fn build(scene: &scene::Scene, backend: &Backend) -> Result<System, ParticipantError> {
     let kind = scene.structure.as_ref().map(|s| s.model);
     let (fluid, structure): (Box<dyn Participant>, Option<Box<dyn Participant>>) = match backend {
         Backend::InProcess => {
-            let res = write_resources(scene, work)?;
-            let f: Box<dyn Participant> = Box::new(Local::<fluid::fmu::FluidFmu>::from_resources(
-                "fluid", &res,
-            )?);
-            let s: Option<Box<dyn Participant>> = match kind {
+            let f = local("fluid", fluid::fmu::from_scene(scene))?;
+            let s = match kind {
                 None => None,
-                Some(scene::StructureModel::Fe) => {
-                    Some(Box::new(
-                        Local::<structure::fmu::FeStructureFmu>::from_resources("structure", &res)?,
-                    ))
-                }
-                Some(scene::StructureModel::Membrane) => {
-                    Some(Box::new(
-                        Local::<structure::fmu::MembraneFmu>::from_resources("membrane", &res)?,
-                    ))
-                }
+                Some(scene::StructureModel::Fe) => Some(local(
+                    "structure",
+                    structure::fmu::from_scene::<structure::fmu::FeKind>(scene),
+                )?),
+                Some(scene::StructureModel::Membrane) => Some(local(
+                    "membrane",
+                    structure::fmu::from_scene::<structure::fmu::MembraneKind>(scene),
+                )?),
             };
             (f, s)
         }
@@ -180,7 +157,10 @@ pub fn connect(
     use names::*;
     let nf = count_indexed(fluid.as_ref(), "vn");
     let nb = count_indexed(fluid.as_ref(), "r_b");
-    let fluid_diag: Vec<String> = FLUID_DIAGNOSTICS.iter().map(|s| s.to_string()).collect();
+    let fluid_diag: Vec<String> = FluidOutput::ALL
+        .iter()
+        .map(|o| o.name().to_owned())
+        .collect();
     let mut sys = System {
         fluid_vn_vr: real_vrs(fluid.as_ref(), &indexed("vn", nf))?,
         fluid_p_vr: real_vrs(fluid.as_ref(), &indexed("p", nf))?,
@@ -208,9 +188,9 @@ pub fn connect(
                     .into(),
             });
         }
-        let sd: Vec<String> = STRUCTURE_DIAGNOSTICS
+        let sd: Vec<String> = StructureOutput::ALL
             .iter()
-            .map(|s| s.to_string())
+            .map(|o| o.name().to_owned())
             .collect();
         sys.structure = Some(StructureLink {
             p_vr: real_vrs(s.as_ref(), &indexed("p", ns))?,
@@ -226,4 +206,29 @@ pub fn connect(
         });
     }
     Ok(sys)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Item A of the architecture issue: one parse of the scene per process, one build of each
+    /// model per run (counted by the debug counters of `scene`, `fluid::fmu`, `structure::fmu`).
+    #[test]
+    fn a_run_reads_the_scene_once_and_builds_each_model_once() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenes/membrane_dz.toml");
+        let sets = ["time.t_end=0.02".to_owned(), "bubble.panels=16".to_owned()];
+        let (p0, f0) = (scene::parse_count(), fluid::fmu::model_builds());
+        let s0 = structure::fmu::solver_builds();
+        let sc = scene::load_with_overrides(path, &sets).unwrap();
+        let mut sys = build(&sc, &Backend::InProcess).unwrap();
+        crate::coupling::initialise(&mut sys, sc.time.t_end).unwrap();
+        let scheme = crate::scheme::Scheme::from_coupling(&sc.coupling);
+        let res =
+            crate::coupling::run(&mut sys, scheme, sc.time.t_end, 1000, &[], &mut ()).unwrap();
+        assert!(res.rows.len() > 2, "the run made steps");
+        assert_eq!(scene::parse_count() - p0, 1, "scene parses");
+        assert_eq!(fluid::fmu::model_builds() - f0, 1, "fluid model builds");
+        assert_eq!(structure::fmu::solver_builds() - s0, 1, "structure builds");
+    }
 }

@@ -285,8 +285,7 @@ fn rollback_is_exact_on_both_fmus() {
     )
     .unwrap();
     master::pack::pack(&sc, &dir).unwrap();
-    let mut sys =
-        master::system::build(&sc, &master::system::Backend::Fmu(dir.clone()), &dir).unwrap();
+    let mut sys = master::system::build(&sc, &master::system::Backend::Fmu(dir.clone())).unwrap();
     master::coupling::initialise(&mut sys, 1.0).unwrap();
     let h = 1e-3;
     let fluid_out = sys.fluid_diag_vr.clone();

@@ -98,12 +98,23 @@ pub fn load_with_overrides(
     from_str_with_overrides(&text, &origin, overrides)
 }
 
+thread_local! {
+    static PARSES: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// Debug counter: how many scene texts this thread has parsed and validated (every entry point
+/// ends in [`from_str_with_overrides`]); a test checks that a run reads its scene once.
+pub fn parse_count() -> usize {
+    PARSES.with(std::cell::Cell::get)
+}
+
 /// [`from_str`] with overrides, as [`load_with_overrides`].
 pub fn from_str_with_overrides(
     text: &str,
     origin: &str,
     overrides: &[String],
 ) -> Result<Scene, SceneError> {
+    PARSES.with(|c| c.set(c.get() + 1));
     let doc = toml::de::DeTable::parse(text).map_err(|e| SceneError::Syntax {
         origin: origin.to_string(),
         line: e.span().map(|s| line_of_offset(text, s.start)),

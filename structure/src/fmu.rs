@@ -1,7 +1,8 @@
 //! Adapter of the structure models to the FMI export layer's [`fmi2_slave::Model`] trait, used by
 //! `structure_fmu` (finite elements) and `membrane_fmu` (Duncan & Zhang membrane), and by the
-//! master's in-process path. The model is built from the scene in the FMU's `resources/scene.toml`;
-//! scalar physical data are FMI parameters with the scene's values as start values.
+//! master's in-process path. The scene (the FMU's `resources/scene.toml`, or the master's
+//! validated scene) is read once into a [`StructureConfig`]; scalar physical data are FMI
+//! parameters with the scene's values as start values.
 //!
 //! Interface (ARCHITECTURE.md section 2): inputs `p[i]` (absolute pressure at wetted node i,
 //! applied as the load at the end of the step: the report's lagged pressure), outputs `vn[i]`,
@@ -11,17 +12,26 @@
 //! last node (the sphere's south pole, or a wall's outer edge). Energies are of the whole body of
 //! revolution (2 pi times the per-radian values). `dt_next` is 0: the implicit integrator has no
 //! step preference.
+//!
+//! The solver (the assembled FE model or the membrane) is built once, at instantiation, from the
+//! start values; fmi2ExitInitializationMode rebuilds it only if a parameter was set to another
+//! value in between. The two FMUs are one generic type, [`StructureFmu<K>`], with the model kind
+//! as a type parameter ([`FeStructureFmu`], [`MembraneFmu`]).
 #![allow(missing_docs)]
 
 use super::{
     layered_wall, spherical_shell, EdgeCondition, FeModel, FeParams, IntegratorParams, Layer,
     Material, MembraneModel, MembraneParams, StructureSolver, StructureState, TimeScheme,
 };
+use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
 use fmi2_slave::{
-    array_index, DefaultExperiment, InstantiateContext, Log, Model, ModelDescription, ModelError,
-    StepOutcome, Value, ValueRef, VarType, Variability, Variable,
+    Adapter, AdapterState, Config, DefaultExperiment, Fmu, Log, ModelDescription, ModelError,
+    StepOutcome, Table,
 };
+use std::cell::Cell;
+use std::marker::PhantomData;
 use std::path::Path;
+use std::sync::Arc;
 
 /// Plain-text documentation packed into the FMU.
 pub fn documentation(kind: Kind) -> &'static str {
@@ -60,85 +70,156 @@ pub enum Kind {
 impl Kind {
     pub fn model_identifier(self) -> &'static str {
         match self {
-            Kind::Fe => "bubble_structure",
-            Kind::Membrane => "bubble_membrane",
+            Kind::Fe => FeKind::IDENTIFIER,
+            Kind::Membrane => MembraneKind::IDENTIFIER,
         }
     }
 }
 
-const VR_P: u32 = 100_000;
-const VR_VN: u32 = 200_000;
-const VR_UN: u32 = 300_000;
-const VR_R_IF: u32 = 400_000;
-const VR_Z_IF: u32 = 500_000;
-const VR_M_IF: u32 = 600_000;
-const VR_SCALAR_OUT: u32 = 1000;
-
-/// Scalar outputs, in value-reference order from `VR_SCALAR_OUT`.
-const SCALAR_OUTPUTS: [(&str, &str, &str); 8] = [
-    (
-        "vn_north",
-        "normal velocity of interface node 1 (axis / north pole), positive into the fluid",
-        "1",
-    ),
-    (
-        "un_north",
-        "normal displacement of interface node 1, preload included",
-        "1",
-    ),
-    (
-        "vn_south",
-        "normal velocity of the last interface node (south pole / wall edge)",
-        "1",
-    ),
-    (
-        "un_south",
-        "normal displacement of the last interface node",
-        "1",
-    ),
-    (
-        "strain_energy",
-        "strain energy of the whole body (2 pi x per radian)",
-        "1",
-    ),
-    ("kinetic_energy", "kinetic energy of the whole body", "1"),
-    (
-        "dt_next",
-        "preferred next step; 0 = no preference (implicit integrator)",
-        "1",
-    ),
-    (
-        "un_preload_north",
-        "static preload displacement of node 1 under p_inf",
-        "1",
-    ),
-];
-
-/// A named scalar parameter and its current value.
-#[derive(Debug, Clone)]
-struct Param {
-    name: String,
-    value: f64,
-    description: &'static str,
+/// The model kind of a [`StructureFmu`] as a type (one exported type per FMU crate).
+pub trait StructureKind: Send + 'static {
+    /// The kind.
+    const KIND: Kind;
+    /// Its model identifier (the identity sealed into serialised states).
+    const IDENTIFIER: &'static str;
 }
 
-/// The structure FMU model.
-pub struct StructureFmu {
-    kind: Kind,
-    scene: scene::Scene,
-    params: Vec<Param>,
-    n_if: usize,
-    solver: Option<Solver>,
-    state: Option<StructureState>,
-    p_in: Vec<f64>,
-    p_prev: Vec<f64>,
-    r_if: Vec<f64>,
-    z_if: Vec<f64>,
-    m_if: Vec<f64>,
-    preload_north: f64,
-    t: f64,
-    vn: Vec<f64>,
-    un: Vec<f64>,
+/// Marker of the finite-element structure.
+pub struct FeKind;
+/// Marker of the membrane.
+pub struct MembraneKind;
+
+impl StructureKind for FeKind {
+    const KIND: Kind = Kind::Fe;
+    const IDENTIFIER: &'static str = "bubble_structure";
+}
+impl StructureKind for MembraneKind {
+    const KIND: Kind = Kind::Membrane;
+    const IDENTIFIER: &'static str = "bubble_membrane";
+}
+
+/// The finite-element structure FMU model (`bubble_structure`).
+pub type FeStructureFmu = Fmu<StructureAdapter<FeKind>>;
+/// The spring-backed membrane FMU model (`bubble_membrane`).
+pub type MembraneFmu = Fmu<StructureAdapter<MembraneKind>>;
+
+fmi2_slave::outputs! {
+    /// The scalar Real outputs, in value-reference order from 1000 (the typed diagnostics the
+    /// master records: [`StructureOutput::ALL`] is the one name table).
+    pub enum StructureOutput {
+        /// normal velocity of interface node 1 (axis / north pole), positive into the fluid
+        VnNorth,
+        /// normal displacement of interface node 1, preload included
+        UnNorth,
+        /// normal velocity of the last interface node (south pole / wall edge)
+        VnSouth,
+        /// normal displacement of the last interface node
+        UnSouth,
+        /// strain energy of the whole body (2 pi x per radian)
+        StrainEnergy,
+        /// kinetic energy of the whole body
+        KineticEnergy,
+        /// preferred next step; 0 = no preference (implicit integrator)
+        DtNext,
+        /// static preload displacement of node 1 under p_inf
+        UnPreloadNorth,
+    }
+}
+
+/// The scalar parameters; material parameters carry the index into the scene's material list.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    PInf,
+    Density(usize),
+    Youngs(usize),
+    Poisson(usize),
+    MassPerArea,
+    StiffnessPerArea,
+    Tension,
+    Beta,
+    Gamma,
+    RhoInf,
+}
+
+/// Keys of the structure's variable table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Var {
+    Param(Param),
+    P,
+    Vn,
+    Un,
+    Out(StructureOutput),
+    RIf,
+    ZIf,
+    MIf,
+}
+
+/// What can be set before initialisation.
+#[derive(Debug, Clone, PartialEq)]
+struct Tunables {
+    p_inf: f64,
+    /// (density, Young's modulus, Poisson's ratio) of each material, in the scene's order.
+    materials: Vec<[f64; 3]>,
+    /// Membrane mass per area, stiffness per area, tension (the membrane only).
+    membrane: Option<[f64; 3]>,
+    scheme: TimeScheme,
+}
+
+impl Tunables {
+    fn slot(&mut self, p: Param) -> Option<&mut f64> {
+        Some(match (p, &mut self.scheme) {
+            (Param::PInf, _) => &mut self.p_inf,
+            (Param::Density(k), _) => &mut self.materials.get_mut(k)?[0],
+            (Param::Youngs(k), _) => &mut self.materials.get_mut(k)?[1],
+            (Param::Poisson(k), _) => &mut self.materials.get_mut(k)?[2],
+            (Param::MassPerArea, _) => &mut self.membrane.as_mut()?[0],
+            (Param::StiffnessPerArea, _) => &mut self.membrane.as_mut()?[1],
+            (Param::Tension, _) => &mut self.membrane.as_mut()?[2],
+            (Param::Beta, TimeScheme::Newmark { beta, .. }) => beta,
+            (Param::Gamma, TimeScheme::Newmark { gamma, .. }) => gamma,
+            (Param::RhoInf, TimeScheme::GeneralizedAlpha { rho_inf }) => rho_inf,
+            _ => return None,
+        })
+    }
+
+    fn get(&self, p: Param) -> Option<f64> {
+        self.clone().slot(p).map(|x| *x)
+    }
+}
+
+/// The body geometry and discretisation, validated against the scene's boundary.
+#[derive(Debug, Clone)]
+enum Geometry {
+    Membrane {
+        radius: f64,
+        n: usize,
+    },
+    LayeredWall {
+        radius: f64,
+        radial_elements: usize,
+        edge: EdgeCondition,
+        /// (thickness, elements, material index)
+        layers: Vec<(f64, usize, usize)>,
+        integration: super::Integration,
+    },
+    SphericalShell {
+        radius: f64,
+        thickness: f64,
+        meridional_elements: usize,
+        thickness_elements: usize,
+        material: usize,
+        integration: super::Integration,
+    },
+}
+
+thread_local! {
+    static SOLVER_BUILDS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Debug counter: how many solvers (assembled FE models or membranes) the adapter has built on
+/// this thread (a test checks that a run builds each model once).
+pub fn solver_builds() -> usize {
+    SOLVER_BUILDS.with(Cell::get)
 }
 
 enum Solver {
@@ -161,15 +242,6 @@ impl Solver {
     }
 }
 
-/// FMU state: the structural state plus the inputs as set.
-#[derive(Debug, Clone)]
-pub struct FmuState {
-    t: f64,
-    s: Option<StructureState>,
-    p_in: Vec<f64>,
-    p_prev: Vec<f64>,
-}
-
 fn err(e: impl std::fmt::Display) -> ModelError {
     ModelError::new(e.to_string())
 }
@@ -179,297 +251,276 @@ pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, Mo
     scene::load_resources(resources).map_err(ModelError::new)
 }
 
-fn initial_params(kind: Kind, sc: &scene::Scene) -> Result<Vec<Param>, ModelError> {
-    let st = sc
-        .structure
-        .as_ref()
-        .ok_or_else(|| ModelError::new("the scene has no [structure] section"))?;
-    let mut v = vec![Param {
-        name: "p_inf".into(),
-        value: sc.fluid.p_inf,
-        description: "ambient pressure: static preload and the pressure at rest",
-    }];
-    match kind {
-        Kind::Fe => {
-            for (name, m) in &st.materials {
-                let rho = sc
-                    .material_density(name)
-                    .or(m.density)
-                    .ok_or_else(|| ModelError::new(format!("material {name} has no density")))?;
-                v.push(Param {
-                    name: format!("{name}.density"),
-                    value: rho,
-                    description: "density",
-                });
-                v.push(Param {
-                    name: format!("{name}.youngs_modulus"),
-                    value: m.youngs_modulus,
-                    description: "Young's modulus",
-                });
-                v.push(Param {
-                    name: format!("{name}.poisson_ratio"),
-                    value: m.poisson_ratio,
-                    description: "Poisson's ratio",
-                });
+/// The validated configuration of one structure FMU: geometry, start values, the interface node
+/// count and the variable table. Read once from the scene; instances share it.
+#[derive(Debug)]
+pub struct StructureConfig<K> {
+    kind: Kind,
+    marker: PhantomData<fn() -> K>,
+    material_names: Vec<String>,
+    geometry: Geometry,
+    start: Tunables,
+    n_if: usize,
+    table: Table<Var>,
+    description: ModelDescription,
+}
+
+impl<K: StructureKind> StructureConfig<K> {
+    /// Validate the scene's structure data for the kind `K` and declare the variables.
+    pub fn new(sc: &scene::Scene) -> Result<Self, ModelError> {
+        let kind = K::KIND;
+        let st = sc
+            .structure
+            .as_ref()
+            .ok_or_else(|| ModelError::new("the scene has no [structure] section"))?;
+        let material_names: Vec<String> = st.materials.keys().cloned().collect();
+        let mut materials = Vec::new();
+        for (name, m) in st.materials.iter().filter(|_| kind == Kind::Fe) {
+            let rho = sc
+                .material_density(name)
+                .or(m.density)
+                .ok_or_else(|| ModelError::new(format!("material {name} has no density")))?;
+            materials.push([rho, m.youngs_modulus, m.poisson_ratio]);
+        }
+        let index = |name: &str| {
+            material_names
+                .iter()
+                .position(|n| n == name)
+                .ok_or_else(|| ModelError::new(format!("material {name}: not defined")))
+        };
+        let (membrane, geometry) = match kind {
+            Kind::Membrane => {
+                let m = st.membrane.as_ref().ok_or_else(|| {
+                    ModelError::new(
+                        "structure.model = membrane needs a [structure.membrane] section",
+                    )
+                })?;
+                let radius = match sc.boundary {
+                    scene::Boundary::CompliantPatch { patch_radius, .. } => patch_radius,
+                    _ => {
+                        return Err(ModelError::new(
+                            "the membrane model needs boundary.kind = compliant_patch",
+                        ))
+                    }
+                };
+                let g = Geometry::Membrane {
+                    radius,
+                    n: sc.boundary.panels(),
+                };
+                (Some([m.mass_per_area, m.stiffness_per_area, m.tension]), g)
+            }
+            Kind::Fe => {
+                let fe = st.fe.as_ref().ok_or_else(|| {
+                    ModelError::new("structure.model = fe needs a [structure.fe] section")
+                })?;
+                let integration = match fe.integration() {
+                    scene::Integration::Full => super::Integration::Full,
+                    scene::Integration::Selective => super::Integration::SelectiveReduced,
+                    scene::Integration::Bbar => super::Integration::BBar,
+                };
+                let g = match (fe, &sc.boundary) {
+                    (
+                        scene::Fe::LayeredWall {
+                            radial_elements,
+                            edge,
+                            layers,
+                            ..
+                        },
+                        scene::Boundary::CompliantPatch { patch_radius, .. },
+                    ) => Geometry::LayeredWall {
+                        radius: *patch_radius,
+                        radial_elements: *radial_elements,
+                        edge: match edge {
+                            scene::Edge::Free => EdgeCondition::Free,
+                            scene::Edge::VerticalFixed => EdgeCondition::VerticalFixed,
+                            scene::Edge::Fixed => EdgeCondition::Fixed,
+                        },
+                        layers: layers
+                            .iter()
+                            .map(|l| Ok((l.thickness, l.elements, index(&l.material)?)))
+                            .collect::<Result<_, ModelError>>()?,
+                        integration,
+                    },
+                    (scene::Fe::LayeredWall { .. }, _) => {
+                        return Err(ModelError::new(
+                            "a layered wall needs boundary.kind = compliant_patch",
+                        ))
+                    }
+                    (
+                        scene::Fe::SphericalShell {
+                            thickness,
+                            meridional_elements,
+                            thickness_elements,
+                            material,
+                            ..
+                        },
+                        scene::Boundary::CompliantSphere { sphere_radius, .. },
+                    ) => Geometry::SphericalShell {
+                        radius: *sphere_radius,
+                        thickness: *thickness,
+                        meridional_elements: *meridional_elements,
+                        thickness_elements: *thickness_elements,
+                        material: index(material)?,
+                        integration,
+                    },
+                    (scene::Fe::SphericalShell { .. }, _) => {
+                        return Err(ModelError::new(
+                            "a spherical shell needs boundary.kind = compliant_sphere",
+                        ))
+                    }
+                };
+                (None, g)
+            }
+        };
+        let scheme = match st.newmark.rho_inf {
+            None => TimeScheme::Newmark {
+                beta: st.newmark.beta(),
+                gamma: st.newmark.gamma(),
+            },
+            Some(rho_inf) => TimeScheme::GeneralizedAlpha { rho_inf },
+        };
+        let start = Tunables {
+            p_inf: sc.fluid.p_inf,
+            materials,
+            membrane,
+            scheme,
+        };
+        let n_if = match &geometry {
+            Geometry::Membrane { n, .. } => n + 1,
+            // The mesh generators are cheap (no assembly): the node count without a model.
+            g => mesh(g, &start, &material_names)?.0.wetted.len(),
+        };
+        let mut cfg = StructureConfig {
+            kind,
+            marker: PhantomData,
+            material_names,
+            geometry,
+            start,
+            n_if,
+            table: Table::new(Some("1")),
+            description: ModelDescription {
+                model_name: format!("{} ({})", kind.model_identifier(), sc.case.name),
+                model_identifier: kind.model_identifier().into(),
+                description: String::new(),
+                generation_tool: format!("bubble-cosim {}", env!("CARGO_PKG_VERSION")),
+                version: env!("CARGO_PKG_VERSION").into(),
+                can_interpolate_inputs: false,
+                log_categories: vec![("logStructure".into(), "Structure model messages".into())],
+                default_experiment: DefaultExperiment {
+                    start_time: 0.0,
+                    stop_time: sc.time.t_end,
+                    step_size: sc.numerics.dt_max,
+                    tolerance: None,
+                },
+                variables: Vec::new(),
+            },
+        };
+        cfg.declare(sc);
+        Ok(cfg)
+    }
+
+    fn declare(&mut self, sc: &scene::Scene) {
+        let (n, t) = (self.n_if, &mut self.table);
+        let mut params = vec![(
+            Param::PInf,
+            "p_inf".to_owned(),
+            "ambient pressure: static preload and the pressure at rest",
+        )];
+        match self.kind {
+            Kind::Fe => {
+                for (k, name) in self.material_names.iter().enumerate() {
+                    params.push((Param::Density(k), format!("{name}.density"), "density"));
+                    params.push((
+                        Param::Youngs(k),
+                        format!("{name}.youngs_modulus"),
+                        "Young's modulus",
+                    ));
+                    params.push((
+                        Param::Poisson(k),
+                        format!("{name}.poisson_ratio"),
+                        "Poisson's ratio",
+                    ));
+                }
+            }
+            Kind::Membrane => params.extend([
+                (
+                    Param::MassPerArea,
+                    "mass_per_area".into(),
+                    "membrane mass per area m",
+                ),
+                (
+                    Param::StiffnessPerArea,
+                    "stiffness_per_area".into(),
+                    "spring constant per area K",
+                ),
+                (
+                    Param::Tension,
+                    "tension".into(),
+                    "membrane tension per length T",
+                ),
+            ]),
+        }
+        params.extend([
+            (Param::Beta, "newmark.beta".into(), "Newmark beta"),
+            (Param::Gamma, "newmark.gamma".into(), "Newmark gamma"),
+            (
+                Param::RhoInf,
+                "newmark.rho_inf".into(),
+                "generalised-alpha spectral radius at infinite frequency",
+            ),
+        ]);
+        let mut vr = 0;
+        for (p, name, desc) in params {
+            if let Some(x) = self.start.get(p) {
+                vr += 1;
+                t.parameter(Var::Param(p), &name, vr, x, desc);
             }
         }
-        Kind::Membrane => {
-            let m = st.membrane.as_ref().ok_or_else(|| {
-                ModelError::new("structure.model = membrane needs a [structure.membrane] section")
-            })?;
-            v.push(Param {
-                name: "mass_per_area".into(),
-                value: m.mass_per_area,
-                description: "membrane mass per area m",
-            });
-            v.push(Param {
-                name: "stiffness_per_area".into(),
-                value: m.stiffness_per_area,
-                description: "spring constant per area K",
-            });
-            v.push(Param {
-                name: "tension".into(),
-                value: m.tension,
-                description: "membrane tension per length T",
-            });
-        }
-    }
-    if st.newmark.rho_inf.is_none() {
-        v.push(Param {
-            name: "newmark.beta".into(),
-            value: st.newmark.beta(),
-            description: "Newmark beta",
-        });
-        v.push(Param {
-            name: "newmark.gamma".into(),
-            value: st.newmark.gamma(),
-            description: "Newmark gamma",
-        });
-    } else {
-        v.push(Param {
-            name: "newmark.rho_inf".into(),
-            value: st.newmark.rho_inf.unwrap_or(1.0),
-            description: "generalised-alpha spectral radius at infinite frequency",
-        });
-    }
-    Ok(v)
-}
-
-fn param(params: &[Param], name: &str) -> f64 {
-    params
-        .iter()
-        .find(|p| p.name == name)
-        .map(|p| p.value)
-        .unwrap_or(f64::NAN)
-}
-
-/// Build the solver of the scene with the current parameter values.
-fn build(kind: Kind, sc: &scene::Scene, params: &[Param]) -> Result<Solver, ModelError> {
-    let st = sc
-        .structure
-        .as_ref()
-        .ok_or_else(|| ModelError::new("the scene has no [structure] section"))?;
-    let scheme = if params.iter().any(|p| p.name == "newmark.rho_inf") {
-        TimeScheme::GeneralizedAlpha {
-            rho_inf: param(params, "newmark.rho_inf"),
-        }
-    } else {
-        TimeScheme::Newmark {
-            beta: param(params, "newmark.beta"),
-            gamma: param(params, "newmark.gamma"),
-        }
-    };
-    let integrator = IntegratorParams {
-        scheme,
-        ..IntegratorParams::default()
-    };
-    let material = |name: &str| -> Result<Material, ModelError> {
-        Material::new(
-            param(params, &format!("{name}.density")),
-            param(params, &format!("{name}.youngs_modulus")),
-            param(params, &format!("{name}.poisson_ratio")),
-        )
-        .map_err(|e| ModelError::new(format!("material {name}: {e}")))
-    };
-    match kind {
-        Kind::Membrane => {
-            let radius = match sc.boundary {
-                scene::Boundary::CompliantPatch { patch_radius, .. } => patch_radius,
-                _ => {
-                    return Err(ModelError::new(
-                        "the membrane model needs boundary.kind = compliant_patch",
-                    ))
-                }
-            };
-            let n = sc.boundary.panels();
-            let m = MembraneModel::new(MembraneParams {
-                radius,
-                n,
-                mass_per_area: param(params, "mass_per_area"),
-                stiffness_per_area: param(params, "stiffness_per_area"),
-                tension: param(params, "tension"),
-                integrator,
-            })
-            .map_err(err)?;
-            Ok(Solver::Membrane(Box::new(m)))
-        }
-        Kind::Fe => {
-            let fe = st.fe.as_ref().ok_or_else(|| {
-                ModelError::new("structure.model = fe needs a [structure.fe] section")
-            })?;
-            let integration = match fe.integration() {
-                scene::Integration::Full => super::Integration::Full,
-                scene::Integration::Selective => super::Integration::SelectiveReduced,
-                scene::Integration::Bbar => super::Integration::BBar,
-            };
-            let fe_params = FeParams {
-                integration,
-                integrator,
-            };
-            let (mesh, materials) = match fe {
-                scene::Fe::LayeredWall {
-                    radial_elements,
-                    edge,
-                    layers,
-                    ..
-                } => {
-                    let radius = match sc.boundary {
-                        scene::Boundary::CompliantPatch { patch_radius, .. } => patch_radius,
-                        _ => {
-                            return Err(ModelError::new(
-                                "a layered wall needs boundary.kind = compliant_patch",
-                            ))
-                        }
-                    };
-                    let ls = layers
-                        .iter()
-                        .map(|l| {
-                            Ok(Layer {
-                                thickness: l.thickness,
-                                n_elems: l.elements,
-                                material: material(&l.material)?,
-                            })
-                        })
-                        .collect::<Result<Vec<_>, ModelError>>()?;
-                    let edge = match edge {
-                        scene::Edge::Free => EdgeCondition::Free,
-                        scene::Edge::VerticalFixed => EdgeCondition::VerticalFixed,
-                        scene::Edge::Fixed => EdgeCondition::Fixed,
-                    };
-                    layered_wall(radius, *radial_elements, &ls, edge).map_err(err)?
-                }
-                scene::Fe::SphericalShell {
-                    thickness,
-                    meridional_elements,
-                    thickness_elements,
-                    material: mat,
-                    ..
-                } => {
-                    let radius = match sc.boundary {
-                        scene::Boundary::CompliantSphere { sphere_radius, .. } => sphere_radius,
-                        _ => {
-                            return Err(ModelError::new(
-                                "a spherical shell needs boundary.kind = compliant_sphere",
-                            ))
-                        }
-                    };
-                    let mesh = spherical_shell(
-                        radius,
-                        *thickness,
-                        *meridional_elements,
-                        *thickness_elements,
-                    )
-                    .map_err(err)?;
-                    (mesh, vec![material(mat)?])
-                }
-            };
-            let m = FeModel::new(mesh, materials, fe_params).map_err(err)?;
-            Ok(Solver::Fe(Box::new(m)))
-        }
-    }
-}
-
-impl StructureFmu {
-    /// The variable table for a scene (what `describe` returns for `resources/scene.toml`).
-    pub fn describe_scene(kind: Kind, sc: &scene::Scene) -> Result<ModelDescription, ModelError> {
-        let params = initial_params(kind, sc)?;
-        let solver = build(kind, sc, &params)?;
-        let n = solver.get().n_interface();
-        let mut vars = Vec::new();
-        for (k, p) in params.iter().enumerate() {
-            vars.push(
-                Variable::parameter(
-                    &p.name,
-                    1 + k as u32,
-                    Value::Real(p.value),
-                    Variability::Fixed,
-                )
-                .with_description(p.description)
-                .with_unit("1"),
-            );
-        }
-        for i in 0..n {
-            vars.push(
-                Variable::input(
-                    &format!("p[{}]", i + 1),
-                    VR_P + i as u32,
-                    Value::Real(sc.fluid.p_inf),
-                )
-                .with_description(
-                    "absolute fluid pressure at the wetted node (load at the end of the step)",
-                )
-                .with_unit("1"),
-            );
-        }
-        for i in 0..n {
-            vars.push(
-                Variable::output(&format!("vn[{}]", i + 1), VR_VN + i as u32, VarType::Real)
-                    .with_description("normal velocity, positive into the fluid")
-                    .with_unit("1"),
-            );
-        }
-        for i in 0..n {
-            vars.push(
-                Variable::output(&format!("un[{}]", i + 1), VR_UN + i as u32, VarType::Real)
-                    .with_description(
-                        "normal displacement (preload included), positive into the fluid",
-                    )
-                    .with_unit("1"),
-            );
-        }
-        for (k, (name, d, u)) in SCALAR_OUTPUTS.iter().enumerate() {
-            vars.push(
-                Variable::output(name, VR_SCALAR_OUT + k as u32, VarType::Real)
-                    .with_description(d)
-                    .with_unit(u),
-            );
-        }
-        for (base, vr0, d) in [
-            (
-                "r_if",
-                VR_R_IF,
-                "radial coordinate of the wetted node (undisturbed)",
-            ),
-            (
-                "z_if",
-                VR_Z_IF,
-                "axial coordinate of the wetted node (undisturbed)",
-            ),
-            ("m_if", VR_M_IF, "mass per unit area behind the wetted node"),
-        ] {
-            for i in 0..n {
-                vars.push(
-                    Variable::calculated_parameter(
-                        &format!("{base}[{}]", i + 1),
-                        vr0 + i as u32,
-                        VarType::Real,
-                    )
-                    .with_description(d)
-                    .with_unit("1"),
-                );
-            }
-        }
-        let (what, eq) = match kind {
+        t.input_array(
+            Var::P,
+            "p",
+            100_000,
+            n,
+            sc.fluid.p_inf,
+            "absolute fluid pressure at the wetted node (load at the end of the step)",
+        );
+        t.output_array(
+            Var::Vn,
+            "vn",
+            200_000,
+            n,
+            "normal velocity, positive into the fluid",
+        );
+        t.output_array(
+            Var::Un,
+            "un",
+            300_000,
+            n,
+            "normal displacement (preload included), positive into the fluid",
+        );
+        StructureOutput::declare(t, 1000, Var::Out);
+        t.calculated_array(
+            Var::RIf,
+            "r_if",
+            400_000,
+            n,
+            "radial coordinate of the wetted node (undisturbed)",
+        );
+        t.calculated_array(
+            Var::ZIf,
+            "z_if",
+            500_000,
+            n,
+            "axial coordinate of the wetted node (undisturbed)",
+        );
+        t.calculated_array(
+            Var::MIf,
+            "m_if",
+            600_000,
+            n,
+            "mass per unit area behind the wetted node",
+        );
+        let (what, eq) = match self.kind {
             Kind::Fe => (
                 "Axisymmetric linear-elastic finite elements (4-node quads, consistent mass, Newmark)",
                 "M u'' + K u = R(p)",
@@ -479,184 +530,339 @@ impl StructureFmu {
                 "m w'' + K w - T (1/r)(r w')' = -(p - p_inf)",
             ),
         };
-        let d = ModelDescription {
-            model_name: format!("{} ({})", kind.model_identifier(), sc.case.name),
-            model_identifier: kind.model_identifier().into(),
-            description: format!("{what}: {eq}; scene {}", sc.case.name),
-            generation_tool: format!("bubble-cosim {}", env!("CARGO_PKG_VERSION")),
-            version: env!("CARGO_PKG_VERSION").into(),
-            can_interpolate_inputs: false,
-            log_categories: vec![("logStructure".into(), "Structure model messages".into())],
-            default_experiment: DefaultExperiment {
-                start_time: 0.0,
-                stop_time: sc.time.t_end,
-                step_size: sc.numerics.dt_max,
-                tolerance: None,
-            },
-            variables: vars,
-        };
-        d.check()?;
-        Ok(d)
+        self.description.description = format!("{what}: {eq}; scene {}", sc.case.name);
+        self.description.variables = t.variables();
     }
 
-    /// Build from a scene (the in-process path and `instantiate`).
-    pub fn from_scene(kind: Kind, sc: scene::Scene) -> Result<Self, ModelError> {
-        let params = initial_params(kind, &sc)?;
-        let solver = build(kind, &sc, &params)?;
-        let n = solver.get().n_interface();
-        let (r, z) = solver.get().interface_nodes();
-        let (r_if, z_if) = (r.to_vec(), z.to_vec());
-        let m_if = solver.get().interface_mass_per_area();
-        Ok(StructureFmu {
-            kind,
-            p_in: vec![sc.fluid.p_inf; n],
-            p_prev: vec![sc.fluid.p_inf; n],
-            scene: sc,
-            params,
-            n_if: n,
-            solver: None,
-            state: None,
-            r_if,
-            z_if,
-            m_if,
-            preload_north: 0.0,
-            t: 0.0,
-            vn: vec![0.0; n],
-            un: vec![0.0; n],
-        })
+    /// Build the solver with the parameter values `tun` (the one place a model is assembled).
+    fn build(&self, tun: &Tunables) -> Result<Solver, ModelError> {
+        SOLVER_BUILDS.with(|c| c.set(c.get() + 1));
+        let integrator = IntegratorParams {
+            scheme: tun.scheme,
+            ..IntegratorParams::default()
+        };
+        match &self.geometry {
+            &Geometry::Membrane { radius, n } => {
+                let [mass_per_area, stiffness_per_area, tension] = tun
+                    .membrane
+                    .ok_or_else(|| ModelError::new("no membrane data"))?;
+                let m = MembraneModel::new(MembraneParams {
+                    radius,
+                    n,
+                    mass_per_area,
+                    stiffness_per_area,
+                    tension,
+                    integrator,
+                })
+                .map_err(err)?;
+                Ok(Solver::Membrane(Box::new(m)))
+            }
+            g => {
+                let (mesh, materials, integration) = mesh(g, tun, &self.material_names)?;
+                let fe_params = FeParams {
+                    integration,
+                    integrator,
+                };
+                let m = FeModel::new(mesh, materials, fe_params).map_err(err)?;
+                Ok(Solver::Fe(Box::new(m)))
+            }
+        }
+    }
+}
+
+/// The FE mesh of a geometry with the materials of `tun`.
+fn mesh(
+    g: &Geometry,
+    tun: &Tunables,
+    names: &[String],
+) -> Result<(super::Mesh, Vec<Material>, super::Integration), ModelError> {
+    let material = |k: usize| -> Result<Material, ModelError> {
+        let [rho, e, nu] = tun.materials[k];
+        Material::new(rho, e, nu)
+            .map_err(|e| ModelError::new(format!("material {}: {e}", names[k])))
+    };
+    match g {
+        Geometry::LayeredWall {
+            radius,
+            radial_elements,
+            edge,
+            layers,
+            integration,
+        } => {
+            let ls = layers
+                .iter()
+                .map(|&(thickness, n_elems, k)| {
+                    Ok(Layer {
+                        thickness,
+                        n_elems,
+                        material: material(k)?,
+                    })
+                })
+                .collect::<Result<Vec<_>, ModelError>>()?;
+            let (mesh, materials) =
+                layered_wall(*radius, *radial_elements, &ls, *edge).map_err(err)?;
+            Ok((mesh, materials, *integration))
+        }
+        Geometry::SphericalShell {
+            radius,
+            thickness,
+            meridional_elements,
+            thickness_elements,
+            material: k,
+            integration,
+        } => {
+            let mesh = spherical_shell(
+                *radius,
+                *thickness,
+                *meridional_elements,
+                *thickness_elements,
+            )
+            .map_err(err)?;
+            Ok((mesh, vec![material(*k)?], *integration))
+        }
+        Geometry::Membrane { .. } => Err(ModelError::new("the membrane has no FE mesh")),
+    }
+}
+
+/// The variable table of a scene's structure FMU of `kind` (what `describe` returns).
+pub fn describe_scene(kind: Kind, sc: &scene::Scene) -> Result<ModelDescription, ModelError> {
+    Ok(match kind {
+        Kind::Fe => StructureConfig::<FeKind>::new(sc)?.description,
+        Kind::Membrane => StructureConfig::<MembraneKind>::new(sc)?.description,
+    })
+}
+
+/// Configure from an already validated scene and build an instance of kind `K` (the in-process
+/// path): the description and the model of one configuration.
+pub fn from_scene<K: StructureKind>(
+    sc: &scene::Scene,
+) -> Result<(ModelDescription, Fmu<StructureAdapter<K>>), ModelError> {
+    Fmu::from_config(StructureConfig::<K>::new(sc)?)
+}
+
+impl<K: StructureKind> Config for StructureConfig<K> {
+    type Key = Var;
+    fn declared(&self) -> (&Table<Var>, &ModelDescription) {
+        (&self.table, &self.description)
+    }
+}
+
+/// The structure model of kind `K` behind the FMU interface (the model-specific part of
+/// [`FeStructureFmu`] and [`MembraneFmu`]).
+pub struct StructureAdapter<K> {
+    cfg: Arc<StructureConfig<K>>,
+    tun: Tunables,
+    /// The parameter values the solver was built with.
+    built_with: Tunables,
+    solver: Solver,
+    st: FmuState,
+    initialised: bool,
+    r_if: Vec<f64>,
+    z_if: Vec<f64>,
+    m_if: Vec<f64>,
+    preload_north: f64,
+    vn: Vec<f64>,
+    un: Vec<f64>,
+}
+
+/// FMU state: the structural state plus the inputs as set.
+#[derive(Debug, Clone)]
+pub struct FmuState {
+    t: f64,
+    s: Option<StructureState>,
+    p_in: Vec<f64>,
+    p_prev: Vec<f64>,
+}
+
+impl AdapterState for FmuState {
+    fn time(&self) -> f64 {
+        self.t
+    }
+}
+
+impl Encode for FmuState {
+    fn encode(&self, w: &mut Writer) {
+        w.f64(self.t).put(&self.p_in).put(&self.p_prev);
+        match &self.s {
+            None => w.u8(0),
+            Some(s) => w.u8(1).f64(s.t).put(&s.u).put(&s.v).put(&s.a),
+        };
+    }
+}
+
+impl Decode for FmuState {
+    fn decode(r: &mut Reader<'_>) -> Result<Self, String> {
+        let t = r.f64()?;
+        let (p_in, p_prev) = (r.get()?, r.get()?);
+        let s = match r.u8()? {
+            0 => None,
+            1 => Some(StructureState {
+                t: r.f64()?,
+                u: r.get()?,
+                v: r.get()?,
+                a: r.get()?,
+            }),
+            b => return Err(format!("bad structure state tag {b}")),
+        };
+        Ok(FmuState { t, s, p_in, p_prev })
+    }
+}
+
+impl<K: StructureKind> StructureAdapter<K> {
+    fn take_interface(&mut self) {
+        let s = self.solver.get();
+        let (r, z) = s.interface_nodes();
+        self.r_if = r.to_vec();
+        self.z_if = z.to_vec();
+        self.m_if = s.interface_mass_per_area();
     }
 
     fn refresh_outputs(&mut self) {
-        if let (Some(s), Some(st)) = (&self.solver, &self.state) {
-            s.get().normal_velocity(st, &mut self.vn);
-            s.get().normal_displacement(st, &mut self.un);
+        if let Some(st) = &self.st.s {
+            self.solver.get().normal_velocity(st, &mut self.vn);
+            self.solver.get().normal_displacement(st, &mut self.un);
         }
     }
 
-    fn scalar_output(&self, k: usize) -> f64 {
-        let n = self.n_if;
-        let energies = || match (&self.solver, &self.state) {
-            (Some(s), Some(st)) => {
-                let (e, k) = s.get().energies(st);
+    fn scalar_output(&self, o: StructureOutput) -> f64 {
+        let n = self.cfg.n_if;
+        let energies = || match &self.st.s {
+            Some(st) => {
+                let (e, k) = self.solver.get().energies(st);
                 (
                     2.0 * std::f64::consts::PI * e,
                     2.0 * std::f64::consts::PI * k,
                 )
             }
-            _ => (0.0, 0.0),
+            None => (0.0, 0.0),
         };
-        match k {
-            0 => self.vn[0],
-            1 => self.un[0],
-            2 => self.vn[n - 1],
-            3 => self.un[n - 1],
-            4 => energies().0,
-            5 => energies().1,
-            6 => match (&self.solver, &self.state) {
-                (Some(s), Some(st)) => s.get().dt_next(st).unwrap_or(0.0),
-                _ => 0.0,
+        match o {
+            StructureOutput::VnNorth => self.vn[0],
+            StructureOutput::UnNorth => self.un[0],
+            StructureOutput::VnSouth => self.vn[n - 1],
+            StructureOutput::UnSouth => self.un[n - 1],
+            StructureOutput::StrainEnergy => energies().0,
+            StructureOutput::KineticEnergy => energies().1,
+            StructureOutput::DtNext => match &self.st.s {
+                Some(st) => self.solver.get().dt_next(st).unwrap_or(0.0),
+                None => 0.0,
             },
-            7 => self.preload_north,
-            _ => f64::NAN,
+            StructureOutput::UnPreloadNorth => self.preload_north,
         }
     }
 
     /// Number of interface nodes.
     pub fn n_interface(&self) -> usize {
-        self.n_if
+        self.cfg.n_if
     }
 }
 
-impl Model for StructureFmu {
+impl<K: StructureKind> Adapter for StructureAdapter<K> {
+    const STATE_FORMAT_VERSION: u32 = 2;
+    const IDENTIFIER: &'static str = K::IDENTIFIER;
     type State = FmuState;
-    const STATE_FORMAT_VERSION: u32 = 1;
+    type Config = StructureConfig<K>;
 
-    fn describe(resources: Option<&Path>) -> Result<ModelDescription, ModelError> {
-        let sc = scene_from_resources(resources)?;
-        let kind = kind_of(&sc)?;
-        Self::describe_scene(kind, &sc)
+    fn restore(&mut self, s: &FmuState) {
+        self.st.clone_from(s);
+        self.refresh_outputs();
     }
 
-    fn instantiate(ctx: InstantiateContext<'_>) -> Result<Self, ModelError> {
-        let sc = scene_from_resources(ctx.resources.as_deref())?;
-        let kind = kind_of(&sc)?;
-        Self::from_scene(kind, sc)
+    fn state(&self) -> &FmuState {
+        &self.st
     }
 
-    fn get_real(&self, vr: ValueRef) -> Result<f64, ModelError> {
-        let n = self.n_if;
-        if (1..=self.params.len() as u32).contains(&vr) {
-            return Ok(self.params[vr as usize - 1].value);
-        }
-        if let Some(i) = array_index(vr, VR_P, n) {
-            return Ok(self.p_in[i]);
-        }
-        if let Some(i) = array_index(vr, VR_VN, n) {
-            return Ok(self.vn[i]);
-        }
-        if let Some(i) = array_index(vr, VR_UN, n) {
-            return Ok(self.un[i]);
-        }
-        if let Some(i) = array_index(vr, VR_R_IF, n) {
-            return Ok(self.r_if[i]);
-        }
-        if let Some(i) = array_index(vr, VR_Z_IF, n) {
-            return Ok(self.z_if[i]);
-        }
-        if let Some(i) = array_index(vr, VR_M_IF, n) {
-            return Ok(self.m_if[i]);
-        }
-        if let Some(k) = array_index(vr, VR_SCALAR_OUT, SCALAR_OUTPUTS.len()) {
-            return Ok(self.scalar_output(k));
-        }
-        Err(ModelError::new(format!("no Real variable {vr}")))
+    fn configure(resources: Option<&Path>) -> Result<StructureConfig<K>, ModelError> {
+        StructureConfig::new(&scene_from_resources(resources)?)
     }
 
-    fn set_real(&mut self, vr: ValueRef, value: f64) -> Result<(), ModelError> {
-        if (1..=self.params.len() as u32).contains(&vr) {
-            self.params[vr as usize - 1].value = value;
-            return Ok(());
-        }
-        if let Some(i) = array_index(vr, VR_P, self.n_if) {
-            self.p_in[i] = value;
-            return Ok(());
-        }
-        Err(ModelError::new(format!("Real variable {vr} cannot be set")))
+    /// A new instance; builds the solver from the start values.
+    fn new(cfg: &Arc<StructureConfig<K>>) -> Result<Self, ModelError> {
+        let tun = cfg.start.clone();
+        let solver = cfg.build(&tun)?;
+        let n = cfg.n_if;
+        let p_inf = tun.p_inf;
+        let mut fmu = StructureAdapter {
+            built_with: tun.clone(),
+            tun,
+            solver,
+            st: FmuState {
+                t: 0.0,
+                s: None,
+                p_in: vec![p_inf; n],
+                p_prev: vec![p_inf; n],
+            },
+            initialised: false,
+            r_if: Vec::new(),
+            z_if: Vec::new(),
+            m_if: Vec::new(),
+            preload_north: 0.0,
+            vn: vec![0.0; n],
+            un: vec![0.0; n],
+            cfg: cfg.clone(),
+        };
+        fmu.take_interface();
+        Ok(fmu)
     }
 
-    fn setup_experiment(&mut self, start: f64, _stop: Option<f64>, _tol: Option<f64>) {
-        self.t = start;
+    fn real(&self, key: Var, i: usize) -> Option<f64> {
+        Some(match key {
+            Var::Param(p) => self.tun.get(p)?,
+            Var::P => self.st.p_in[i],
+            Var::Vn => self.vn[i],
+            Var::Un => self.un[i],
+            Var::Out(o) => self.scalar_output(o),
+            Var::RIf => self.r_if[i],
+            Var::ZIf => self.z_if[i],
+            Var::MIf => self.m_if[i],
+        })
     }
 
-    fn exit_initialization_mode(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
-        // Parameters may have changed since instantiation: rebuild with their values.
-        let mut solver = build(self.kind, &self.scene, &self.params)?;
-        let p_inf = param(&self.params, "p_inf");
-        let mut st = solver.get_mut().initial_state(p_inf).map_err(err)?;
-        st.t = self.t;
-        self.m_if = solver.get().interface_mass_per_area();
-        let (r, z) = solver.get().interface_nodes();
-        self.r_if = r.to_vec();
-        self.z_if = z.to_vec();
-        self.solver = Some(solver);
-        self.state = Some(st);
-        self.p_prev.clone_from(&self.p_in);
+    fn set_real(&mut self, key: Var, i: usize, value: f64) -> Result<bool, ModelError> {
+        let slot = match key {
+            Var::Param(p) => self.tun.slot(p),
+            Var::P => Some(&mut self.st.p_in[i]),
+            _ => None,
+        };
+        Ok(slot.map(|x| *x = value).is_some())
+    }
+
+    fn start_at(&mut self, start: f64) {
+        self.st.t = start;
+    }
+
+    fn initialise(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
+        // Parameters set since instantiation: rebuild with their values (only then).
+        if self.tun != self.built_with || self.initialised {
+            self.solver = self.cfg.build(&self.tun)?;
+            self.built_with = self.tun.clone();
+            self.take_interface();
+        }
+        self.initialised = true;
+        let mut st = self
+            .solver
+            .get_mut()
+            .initial_state(self.tun.p_inf)
+            .map_err(err)?;
+        st.t = self.st.t;
+        self.st.s = Some(st);
+        self.st.p_prev.clone_from(&self.st.p_in);
         self.refresh_outputs();
         self.preload_north = self.un[0];
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64, _log: &dyn Log) -> Result<StepOutcome, ModelError> {
-        let (Some(solver), Some(st)) = (self.solver.as_mut(), self.state.as_mut()) else {
+    fn step(&mut self, t: f64, h: f64, _log: &dyn Log) -> Result<StepOutcome, ModelError> {
+        let Some(st) = self.st.s.as_mut() else {
             return Err(ModelError::new("not initialised"));
         };
-        solver
+        self.solver
             .get_mut()
-            .step(st, h, &self.p_prev, &self.p_in)
+            .step(st, h, &self.st.p_prev, &self.st.p_in)
             .map_err(err)?;
         st.t = t + h;
-        self.t = t + h;
-        self.p_prev.clone_from(&self.p_in);
+        self.st.t = t + h;
+        self.st.p_prev.clone_from(&self.st.p_in);
         self.refresh_outputs();
         if let Some(bad) = self.vn.iter().chain(&self.un).find(|x| !x.is_finite()) {
             return Err(ModelError::new(format!(
@@ -665,57 +871,6 @@ impl Model for StructureFmu {
             )));
         }
         Ok(StepOutcome::Complete)
-    }
-
-    fn reset(&mut self) -> Result<(), ModelError> {
-        *self = Self::from_scene(self.kind, self.scene.clone())?;
-        Ok(())
-    }
-
-    fn time(&self) -> f64 {
-        self.t
-    }
-
-    fn get_state(&self) -> FmuState {
-        FmuState {
-            t: self.t,
-            s: self.state.clone(),
-            p_in: self.p_in.clone(),
-            p_prev: self.p_prev.clone(),
-        }
-    }
-
-    fn set_state(&mut self, s: &FmuState) {
-        self.t = s.t;
-        self.state.clone_from(&s.s);
-        self.p_in.clone_from(&s.p_in);
-        self.p_prev.clone_from(&s.p_prev);
-        self.refresh_outputs();
-    }
-
-    fn serialize_state(s: &FmuState) -> Vec<u8> {
-        let mut w = fmi2_slave::bytes::Writer::new();
-        w.f64(s.t).f64s(&s.p_in).f64s(&s.p_prev);
-        let body = s.s.as_ref().map(|x| x.to_bytes()).unwrap_or_default();
-        w.u64(body.len() as u64);
-        w.buf.extend_from_slice(&body);
-        w.finish()
-    }
-
-    fn deserialize_state(b: &[u8]) -> Result<FmuState, ModelError> {
-        let mut r = fmi2_slave::bytes::Reader::new(b);
-        let t = r.f64().map_err(err)?;
-        let p_in = r.f64s().map_err(err)?;
-        let p_prev = r.f64s().map_err(err)?;
-        let n = r.u64().map_err(err)? as usize;
-        let body = r.take(n).map_err(err)?;
-        r.finish().map_err(err)?;
-        let s = if n == 0 {
-            None
-        } else {
-            Some(StructureState::from_bytes(body).map_err(err)?)
-        };
-        Ok(FmuState { t, s, p_in, p_prev })
     }
 }
 
@@ -730,74 +885,59 @@ pub fn kind_of(sc: &scene::Scene) -> Result<Kind, ModelError> {
     }
 }
 
-/// Implement [`Model`] for a newtype around [`StructureFmu`] with a fixed [`Kind`], so that each
-/// FMU crate exports a type of its own (one `export_fmu!` per type).
-macro_rules! fixed_kind_model {
-    ($name:ident, $kind:expr, $doc:literal) => {
-        #[doc = $doc]
-        pub struct $name(pub StructureFmu);
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_slave::{Model, NullLog};
 
-        impl Model for $name {
-            type State = FmuState;
-            const STATE_FORMAT_VERSION: u32 = StructureFmu::STATE_FORMAT_VERSION;
+    fn scene(name: &str) -> scene::Scene {
+        let path = format!("{}/../scenes/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        scene::load(path).unwrap()
+    }
 
-            fn describe(resources: Option<&Path>) -> Result<ModelDescription, ModelError> {
-                let sc = scene_from_resources(resources)?;
-                StructureFmu::describe_scene($kind, &sc)
-            }
-            fn instantiate(ctx: InstantiateContext<'_>) -> Result<Self, ModelError> {
-                let sc = scene_from_resources(ctx.resources.as_deref())?;
-                StructureFmu::from_scene($kind, sc).map($name)
-            }
-            fn get_real(&self, vr: ValueRef) -> Result<f64, ModelError> {
-                self.0.get_real(vr)
-            }
-            fn set_real(&mut self, vr: ValueRef, value: f64) -> Result<(), ModelError> {
-                self.0.set_real(vr, value)
-            }
-            fn setup_experiment(&mut self, start: f64, stop: Option<f64>, tol: Option<f64>) {
-                self.0.setup_experiment(start, stop, tol)
-            }
-            fn exit_initialization_mode(&mut self, log: &dyn Log) -> Result<(), ModelError> {
-                self.0.exit_initialization_mode(log)
-            }
-            fn do_step(
-                &mut self,
-                t: f64,
-                h: f64,
-                log: &dyn Log,
-            ) -> Result<StepOutcome, ModelError> {
-                self.0.do_step(t, h, log)
-            }
-            fn reset(&mut self) -> Result<(), ModelError> {
-                self.0.reset()
-            }
-            fn time(&self) -> f64 {
-                self.0.time()
-            }
-            fn get_state(&self) -> FmuState {
-                self.0.get_state()
-            }
-            fn set_state(&mut self, s: &FmuState) {
-                self.0.set_state(s)
-            }
-            fn serialize_state(s: &FmuState) -> Vec<u8> {
-                StructureFmu::serialize_state(s)
-            }
-            fn deserialize_state(b: &[u8]) -> Result<FmuState, ModelError> {
-                StructureFmu::deserialize_state(b)
-            }
-        }
-    };
+    #[test]
+    fn the_solver_is_built_once_unless_a_parameter_changes() {
+        let sc = scene("shima_composite");
+        let b0 = solver_builds();
+        let (desc, mut m) = from_scene::<FeKind>(&sc).unwrap();
+        assert_eq!(
+            solver_builds() - b0,
+            1,
+            "describe and instantiate build once"
+        );
+        m.exit_initialization_mode(&NullLog).unwrap();
+        m.do_step(0.0, 1e-3, &NullLog).unwrap();
+        assert_eq!(solver_builds() - b0, 1, "initialisation reuses the solver");
+        let dt_next = 1000 + StructureOutput::DtNext.index() as u32;
+        assert_eq!(
+            m.get_real(dt_next).unwrap(),
+            0.0,
+            "dt_next is documented as always 0"
+        );
+        let (_, mut m2) = from_scene::<FeKind>(&sc).unwrap();
+        let vr = desc
+            .variables
+            .iter()
+            .find(|v| v.name.ends_with(".density"))
+            .unwrap()
+            .vr;
+        m2.set_real(vr, 2.0 * m2.get_real(vr).unwrap()).unwrap();
+        m2.exit_initialization_mode(&NullLog).unwrap();
+        assert_eq!(solver_builds() - b0, 3, "a changed parameter rebuilds");
+    }
+
+    #[test]
+    fn states_of_another_model_or_corrupted_ones_are_refused() {
+        let (_, mut m) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
+        m.exit_initialization_mode(&NullLog).unwrap();
+        m.do_step(0.0, 1e-3, &NullLog).unwrap();
+        let b = MembraneFmu::serialize_state(&m.get_state());
+        let back = MembraneFmu::deserialize_state(&b).unwrap();
+        assert_eq!(MembraneFmu::serialize_state(&back), b);
+        let e = FeStructureFmu::deserialize_state(&b).unwrap_err();
+        assert!(e.message.contains("bubble_membrane"), "{e}");
+        let mut bad = b.clone();
+        *bad.last_mut().unwrap() ^= 4;
+        assert!(MembraneFmu::deserialize_state(&bad).is_err());
+    }
 }
-
-fixed_kind_model!(
-    FeStructureFmu,
-    Kind::Fe,
-    "The finite-element structure FMU model (`bubble_structure`)."
-);
-fixed_kind_model!(
-    MembraneFmu,
-    Kind::Membrane,
-    "The spring-backed membrane FMU model (`bubble_membrane`)."
-);
