@@ -39,13 +39,18 @@ Axisymmetric potential-flow boundary-element model of a gas or vapour bubble (bu
 
 Laplace's equation in the fluid; on the bubble Dphi/Dt = |grad phi|^2/2 + (p_inf - p_gas)/rho - g (z - z0),
 Dx/Dt = grad phi; gas p_gas = p_g0 (V0/V)^gamma or constant vapour pressure. Linear panels,
-azimuthal integrals by complete elliptic integrals, Heun predictor-corrector, step
-dt = dphi_max / (1 + q_max^2 / 2) clamped to [dt_max/dt_min_ratio, dt_max].
+azimuthal integrals by complete elliptic integrals, Heun predictor-corrector.
+
+Step rule (scene key numerics.step_rule): the report's dt = dphi_max / (1 + q_max^2 / 2)
+clamped to [dt_max/dt_min_ratio, dt_max] (step_rule = report), and by default
+(step_rule = limited) in addition dt <= dphi_max / max|Dphi/Dt| and growth by at most a factor
+1.25 per step from dt_min at the start.
 
 Inputs vn[i]: normal velocity of the structure (positive into the fluid), dphi/dn = -vn.
 Outputs p[i]: absolute pressure p_inf - rho dphi/dt on the interface (linearised at the undisturbed
 position). Diagnostics: z_north, z_south, volume, p_gas, speed_max, r_eq, dt_next, collapsed,
-collapse_height, collapse_time, z_centroid, jet_direction (+1 up, -1 down, 0 none).
+collapse_height, collapse_time (before the collapse: the poles' mid-point and the current time),
+z_centroid, jet_direction (+1 up, -1 down, 0 none).
 The FMU sub-steps any communication step larger than dt_next.
 ";
 
@@ -72,9 +77,9 @@ fmi2_slave::outputs! {
         REq,
         /// the model's next step by its step rule
         DtNext,
-        /// height where the poles met (0 before the collapse)
+        /// height where the poles met (before the collapse: the mid-point of the poles)
         CollapseHeight,
-        /// time when the poles met (0 before)
+        /// time when the poles met (before the collapse: the current time)
         CollapseTime,
         /// height of the bubble's centroid
         ZCentroid,
@@ -834,5 +839,21 @@ mod tests {
         let other = fmi2_slave::bytes::seal("bubble_structure", 2, &b);
         let e = FluidFmu::deserialize_state(&other).unwrap_err();
         assert!(e.message.contains("bubble_structure"), "{e}");
+    }
+
+    #[test]
+    fn documented_diagnostics_before_the_collapse() {
+        let (_, mut m) = from_scene(&scene("rigid_wall")).unwrap();
+        m.exit_initialization_mode(&NullLog).unwrap();
+        m.do_step(0.0, 1e-3, &NullLog).unwrap();
+        let out = |o: FluidOutput| m.get_real(1000 + o.index() as u32).unwrap();
+        let mid = 0.5 * (out(FluidOutput::ZNorth) + out(FluidOutput::ZSouth));
+        assert!((out(FluidOutput::CollapseHeight) - mid).abs() < 1e-12);
+        assert_eq!(out(FluidOutput::CollapseTime), m.time());
+        let d = FluidOutput::CollapseHeight.description();
+        assert!(d.contains("mid-point"), "{d}");
+        // The documented default step rule is the scene's default.
+        assert_eq!(scene::StepRule::default(), scene::StepRule::Limited);
+        assert!(DOCUMENTATION.contains("by default\n(step_rule = limited)"));
     }
 }

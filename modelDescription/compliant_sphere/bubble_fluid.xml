@@ -815,11 +815,11 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="collapse_height" valueReference="1007" description="height where the poles met (0 before the collapse)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="collapse_height" valueReference="1007" description="height where the poles met (before the collapse: the mid-point of the poles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="collapse_time" valueReference="1008" description="time when the poles met (0 before)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="collapse_time" valueReference="1008" description="time when the poles met (before the collapse: the current time)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 203 -->

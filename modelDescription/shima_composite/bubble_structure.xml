@@ -563,7 +563,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="dt_next" valueReference="1006" description="preferred next step; 0 = no preference (implicit integrator)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dt_next" valueReference="1006" description="always 0: the implicit Newmark integrator has no step preference" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 139 -->

@@ -10,8 +10,8 @@
 //! parameters `r_if[i]`, `z_if[i]`, `m_if[i]` (mass per area behind each node). Node 1 is on the
 //! axis (walls) or the north pole (sphere); `*_north` diagnostics refer to node 1, `*_south` to the
 //! last node (the sphere's south pole, or a wall's outer edge). Energies are of the whole body of
-//! revolution (2 pi times the per-radian values). `dt_next` is 0: the implicit integrator has no
-//! step preference.
+//! revolution (2 pi times the per-radian values). `dt_next` is always 0: the implicit integrator
+//! has no step preference (a master takes the fluid's; a plain host its own step).
 //!
 //! The solver (the assembled FE model or the membrane) is built once, at instantiation, from the
 //! start values; fmi2ExitInitializationMode rebuilds it only if a parameter was set to another
@@ -119,7 +119,7 @@ fmi2_slave::outputs! {
         StrainEnergy,
         /// kinetic energy of the whole body
         KineticEnergy,
-        /// preferred next step; 0 = no preference (implicit integrator)
+        /// always 0: the implicit Newmark integrator has no step preference
         DtNext,
         /// static preload displacement of node 1 under p_inf
         UnPreloadNorth,
