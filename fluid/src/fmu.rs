@@ -113,32 +113,54 @@ impl FluidOutput {
 /// The scalar parameters of the fluid (value references 1, 2, ... in declaration order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Param {
+    /// `rho`: fluid density.
     Rho,
+    /// `p_inf`: ambient pressure.
     PInf,
+    /// `r0`: initial bubble radius.
     R0,
+    /// `z0`: initial height of the bubble centre.
     Z0,
+    /// `r_max`: maximum radius.
     RMax,
+    /// `p_g0`: initial gas pressure (polytropic gas only).
     PG0,
+    /// `gamma`: polytropic exponent (polytropic gas only).
     Gamma,
+    /// `p_v`: vapour pressure (vapour only).
     PV,
+    /// `froude`: Froude number (with gravity only).
     Froude,
+    /// `dphi_max`: step rule constant.
     DphiMax,
+    /// `dt_max`: largest step.
     DtMax,
+    /// `dt_min_ratio`: dt_max / dt_min.
     DtMinRatio,
 }
 
 /// Keys of the fluid's variable table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Var {
+    /// A scalar parameter.
     Param(Param),
+    /// Parameters `m_if[i]`.
     MIf,
+    /// Inputs `vn[i]`.
     Vn,
+    /// Outputs `p[i]`.
     P,
+    /// A scalar Real output.
     Out(FluidOutput),
+    /// The Boolean output `collapsed`.
     Collapsed,
+    /// Outputs `r_b[j]`.
     Rb,
+    /// Outputs `z_b[j]`.
     Zb,
+    /// Calculated parameters `r_if[i]`.
     RIf,
+    /// Calculated parameters `z_if[i]`.
     Zif,
 }
 

@@ -15,9 +15,9 @@
 //!
 //! The solver (the assembled FE model or the membrane) is built once, at instantiation, from the
 //! start values; fmi2ExitInitializationMode rebuilds it only if a parameter was set to another
-//! value in between. The two FMUs are one generic type, [`StructureFmu<K>`], with the model kind
-//! as a type parameter ([`FeStructureFmu`], [`MembraneFmu`]).
-#![allow(missing_docs)]
+//! value in between. The two FMUs are one generic adapter, [`StructureAdapter<K>`] behind the
+//! export layer's [`Fmu`], with the model kind as a type parameter ([`FeStructureFmu`],
+//! [`MembraneFmu`]).
 
 use super::{
     layered_wall, spherical_shell, EdgeCondition, FeModel, FeParams, IntegratorParams, Layer,
@@ -63,11 +63,14 @@ positive into the fluid. Calculated parameters r_if[i], z_if[i], m_if[i].
 /// Which of the two structure models an FMU carries.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
+    /// Axisymmetric finite elements (`bubble_structure`).
     Fe,
+    /// The Duncan & Zhang membrane (`bubble_membrane`).
     Membrane,
 }
 
 impl Kind {
+    /// The FMU's modelIdentifier.
     pub fn model_identifier(self) -> &'static str {
         match self {
             Kind::Fe => FeKind::IDENTIFIER,
@@ -76,7 +79,7 @@ impl Kind {
     }
 }
 
-/// The model kind of a [`StructureFmu`] as a type (one exported type per FMU crate).
+/// The model kind of a [`StructureAdapter`] as a type (one exported type per FMU crate).
 pub trait StructureKind: Send + 'static {
     /// The kind.
     const KIND: Kind;
@@ -129,28 +132,46 @@ fmi2_slave::outputs! {
 /// The scalar parameters; material parameters carry the index into the scene's material list.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Param {
+    /// `p_inf`: ambient pressure (static preload).
     PInf,
+    /// `NAME.density` of material k.
     Density(usize),
+    /// `NAME.youngs_modulus` of material k.
     Youngs(usize),
+    /// `NAME.poisson_ratio` of material k.
     Poisson(usize),
+    /// `mass_per_area` of the membrane.
     MassPerArea,
+    /// `stiffness_per_area` of the membrane.
     StiffnessPerArea,
+    /// `tension` of the membrane.
     Tension,
+    /// `newmark.beta`.
     Beta,
+    /// `newmark.gamma`.
     Gamma,
+    /// `newmark.rho_inf` (generalised-alpha).
     RhoInf,
 }
 
 /// Keys of the structure's variable table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Var {
+    /// A scalar parameter.
     Param(Param),
+    /// Inputs `p[i]`.
     P,
+    /// Outputs `vn[i]`.
     Vn,
+    /// Outputs `un[i]`.
     Un,
+    /// A scalar output.
     Out(StructureOutput),
+    /// Calculated parameters `r_if[i]`.
     RIf,
+    /// Calculated parameters `z_if[i]`.
     ZIf,
+    /// Calculated parameters `m_if[i]`.
     MIf,
 }
 
