@@ -328,6 +328,8 @@ fn start_values(sc: &scene::Scene) -> Tunables {
             scene::Pressure::DphidtSolve => PressureMethod::DphiDtSolve,
         },
         step_limits: sc.numerics.step_rule == scene::StepRule::Limited,
+        threads: (sc.numerics.threads > 0).then_some(sc.numerics.threads as usize),
+        quadrature_tol: sc.numerics.quadrature_tol,
     };
     Tunables {
         params,

@@ -449,6 +449,19 @@ pub struct Numerics {
     /// Dphi/Dt, growth by 1.25 per step from dt_min); `"report"`: the report's rule alone.
     #[serde(default)]
     pub step_rule: StepRule,
+    /// Threads of one boundary-element assembly, 0 = the process's pool size (the cores, or
+    /// `BUBBLE_COSIM_THREADS`; default 0). Results do not depend on it (docs/FMI_HOSTS.md).
+    #[serde(default)]
+    pub threads: u32,
+    /// Target error of the regular panel rules, relative (default 1e-10, within [1e-10, 1e-4]):
+    /// the rule's order falls with the distance to the panel so that its error model stays below
+    /// this (fluid::kernel).
+    #[serde(default = "d_quadrature_tol")]
+    pub quadrature_tol: f64,
+}
+
+fn d_quadrature_tol() -> f64 {
+    1e-10
 }
 
 /// The fluid's step rule.
@@ -473,6 +486,8 @@ impl Default for Numerics {
             remesh: false,
             pressure: Pressure::default(),
             step_rule: StepRule::default(),
+            threads: 0,
+            quadrature_tol: d_quadrature_tol(),
         }
     }
 }

@@ -450,6 +450,16 @@ fn numerics(s: &Scene, ctx: &Ctx<'_>) -> R {
             ),
         ));
     }
+    if !(n.quadrature_tol.is_finite() && (1e-10..=1e-4).contains(&n.quadrature_tol)) {
+        return Err(ctx.invalid(
+            "numerics.quadrature_tol",
+            format!(
+                "numerics.quadrature_tol = {}: must be within [1e-10, 1e-4] (below 1e-10 the \
+                 nearest regular rule cannot deliver it)",
+                num(n.quadrature_tol)
+            ),
+        ));
+    }
     positive(ctx, "time.t_end", s.time.t_end)?;
     at_least(ctx, "time.max_steps", s.time.max_steps, 1)
 }

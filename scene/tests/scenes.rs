@@ -240,6 +240,8 @@ fn defaults_are_applied() {
     assert_eq!(s.numerics.smoothing_interval, 0);
     assert!(!s.numerics.remesh);
     assert_eq!(s.numerics.pressure, scene::Pressure::Difference);
+    assert_eq!(s.numerics.threads, 0);
+    assert_eq!(s.numerics.quadrature_tol, 1e-10);
     assert_eq!((s.time.t_end, s.time.max_steps), (3.0, 100_000));
     let c = &s.coupling;
     assert_eq!(c.scheme, scene::Scheme::SerialExplicit);
@@ -404,6 +406,18 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             m("r0 = 0.4", "r0 = 0.4\nradius = 3"),
             "bubble.radius",
             "unknown key",
+        ),
+        (
+            "quadrature tolerance below what the rules deliver",
+            format!("{MINIMAL}\n[numerics]\nquadrature_tol = 1e-12\n"),
+            "numerics.quadrature_tol",
+            "within [1e-10, 1e-4]",
+        ),
+        (
+            "negative thread count",
+            format!("{MINIMAL}\n[numerics]\nthreads = -1\n"),
+            "numerics.threads",
+            "expected a non-negative integer",
         ),
         (
             "unknown section",

@@ -48,7 +48,11 @@ impl FluidModel {
         params.validate()?;
         let nb = params.bubble_panels + 1;
         let (rs, zs, interface, image, closure) = structure_nodes(&params.boundary, params.r_max);
-        let bem = Bem::new(nb, &rs, &zs, image, closure, PanelQuadrature::default());
+        let quad = PanelQuadrature::new(params.quadrature_tol, 8, 2.0);
+        let mut bem = Bem::new(nb, &rs, &zs, image, closure, quad);
+        if let Some(t) = params.threads {
+            bem.set_threads(t);
+        }
         let work = Workspace::new(nb, rs.len());
         Ok(FluidModel {
             params,

@@ -121,6 +121,11 @@ pub struct FluidParams {
     /// [`DT_GROWTH`](super::DT_GROWTH) per step from `dt_min` at the start. Without them the gas bubble's rebound
     /// and the explosive start are less accurate (docs/validation/fluid.md).
     pub step_limits: bool,
+    /// Threads of one assembly (`None`, the default: the process pool's size, the cores or
+    /// `BUBBLE_COSIM_THREADS`). Results are bitwise the same for any count.
+    pub threads: Option<usize>,
+    /// Target relative error of the regular panel rules (default 1e-10, within [1e-10, 1e-4]).
+    pub quadrature_tol: f64,
 }
 
 impl Default for FluidParams {
@@ -149,6 +154,8 @@ impl Default for FluidParams {
             remesh: false,
             pressure: PressureMethod::FiniteDifference,
             step_limits: true,
+            threads: None,
+            quadrature_tol: 1e-10,
         }
     }
 }
@@ -173,6 +180,16 @@ impl FluidParams {
     /// Check every field; the error names the field, its value and the valid range.
     pub fn validate(&self) -> Result<(), FluidError> {
         positive("rho", self.rho)?;
+        if !(self.quadrature_tol.is_finite() && (1e-10..=1e-4).contains(&self.quadrature_tol)) {
+            return Err(bad(
+                "quadrature_tol",
+                self.quadrature_tol,
+                "within [1e-10, 1e-4]",
+            ));
+        }
+        if self.threads == Some(0) {
+            return Err(bad("threads", 0, "at least 1 (or None for the pool size)"));
+        }
         positive("p_inf", self.p_inf)?;
         match self.gas {
             GasModel::Polytropic { p_g0, gamma } => {
