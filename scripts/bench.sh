@@ -5,7 +5,8 @@
 # speed-at-equal-accuracy table. The machine is shared and noisy: compare ratios taken in one run.
 #
 # Usage: scripts/bench.sh [--quick]      (--quick: 3 whole runs instead of 5, no explosion rows)
-#        BASE=/path/to/old/bubble-cosim scripts/bench.sh   (old and new whole runs alternated)
+#        BASE=/path/to/old/bubble-cosim scripts/bench.sh   (old and new whole runs alternated,
+#        in-process: an old binary alone cannot pack FMUs of its own)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick=0; [ "${1:-}" = "--quick" ] && quick=1
@@ -14,15 +15,20 @@ target_dir="${CARGO_TARGET_DIR:-target}"
 exe="$target_dir/release/bubble-cosim"
 cargo build --release --quiet --workspace
 out=$(mktemp -d)
+# criterion prints "name  time: [lo median hi]", the name on the line before when it is long
+criterion_medians() {
+  awk '/change:/ { next }
+       /time:/ { if ($1 != "time:") name = $1; i = index($0, "["); split(substr($0, i + 1), v, " ");
+                 printf "%-32s %s %s\n", name, v[3], v[4]; next }
+       NF == 1 { name = $1 }'
+}
 
 echo "== (K, E) pair and ring kernel pair, ns per element (criterion)"
-cargo bench --quiet -p fluid --bench kernels -- --noplot 2>/dev/null \
-  | grep -E "^(elliptic|ring)/|time:" | paste - - | awk '{printf "%-22s %s %s\n", $1, $5, $6}'
+cargo bench --quiet -p fluid --bench kernels -- --noplot 2>/dev/null | criterion_medians
 echo "   (per element = the printed time / 1024)"
 
 echo "== one assembly + LU + solve, free-field sphere, and the dense LU alone (criterion)"
-cargo bench --quiet -p fluid --bench assembly -- --noplot 2>/dev/null \
-  | grep -E "^(assembly_solve|lu)/|time:" | paste - - | awk '{printf "%-30s %s %s\n", $1, $5, $6}'
+cargo bench --quiet -p fluid --bench assembly -- --noplot 2>/dev/null | criterion_medians
 
 # wall time of a whole command, in seconds
 wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>&1 || true; t1=$(date +%s.%N); python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.3f}')" "$t0" "$t1"; }
@@ -30,18 +36,22 @@ median() { python3 -c "import statistics,sys; print(f'{statistics.median(map(flo
 
 whole() { # label, then the run arguments
   local label=$1; shift
-  local new=() old=()
+  local new=() loc=() old=()
+  # the first run packs the FMU libraries if the build is newer: not timed
+  "$exe" run "$@" --no-plots --out "$out/warm" >/dev/null 2>&1 || true
   for i in $(seq "$runs"); do
     new+=("$(wall "$exe" run "$@" --no-plots --out "$out/new_$i")")
-    if [ -n "${BASE:-}" ]; then old+=("$(wall "$BASE" run "$@" --no-plots --out "$out/old_$i")"); fi
+    if [ -n "${BASE:-}" ]; then
+      loc+=("$(wall "$exe" run "$@" --in-process --no-plots --out "$out/loc_$i")")
+      old+=("$(wall "$BASE" run "$@" --in-process --no-plots --out "$out/old_$i")")
+    fi
   done
   local steps; steps=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['steps'])" "$out/new_1/summary.json")
+  echo "$label: through the FMUs, median of $runs: $(median "${new[@]}") s ($steps steps; runs: ${new[*]})"
   if [ -n "${BASE:-}" ]; then
-    local mn mo; mn=$(median "${new[@]}"); mo=$(median "${old[@]}")
-    echo "$label: median of $runs: new $mn s, old $mo s, old/new $(python3 -c "import sys; print(f'{float(sys.argv[1]) / float(sys.argv[2]):.2f}')" "$mo" "$mn") ($steps steps)"
-    cmp -s "$out/new_1/history.csv" "$out/old_1/history.csv" && echo "   histories identical" || echo "   histories differ (compare the digits of VALIDATION.md)"
-  else
-    echo "$label: median of $runs: $(median "${new[@]}") s ($steps steps; runs: ${new[*]})"
+    local mn mo; mn=$(median "${loc[@]}"); mo=$(median "${old[@]}")
+    echo "   in-process, alternated with BASE: new $mn s, old $mo s, old/new $(python3 -c "import sys; print(f'{float(sys.argv[1]) / float(sys.argv[2]):.1f}')" "$mo" "$mn")"
+    python3 scripts/compare_histories.py "$out/old_1" "$out/loc_1" | sed 's/^/   /'
   fi
 }
 
