@@ -87,6 +87,50 @@ pub fn ring_parts(rp: f64, rq: f64, dr: f64, dz: f64) -> (f64, f64, f64) {
 /// Lanes of [`ring_parts_batch`]: the most points of one regular rule.
 pub const LANES: usize = 8;
 
+/// `ln(x)` for positive normal `x`, lane by lane, as arithmetic that vectorises (the library
+/// logarithm is a call per lane): `x = 2^e m` with `m` in `[sqrt(1/2), sqrt(2))` from the bits,
+/// `ln m = 2 atanh(s)`, `s = (m - 1)/(m + 1)`, `|s| <= 0.1716`, by its series to `s^21`
+/// (truncation 2e-18), `e ln 2` in two parts. Within 2 ulp of `f64::ln` (test
+/// `ln_lanes_matches_the_library`). Why by hand: no vectorisable logarithm in `std`.
+#[inline(always)]
+pub fn ln_lanes(x: &[f64; LANES], out: &mut [f64; LANES]) {
+    // ln 2 split as in fdlibm: the high part has 21 trailing zero bits, so e * LN2_HI is exact
+    const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    const SQRT2: f64 = std::f64::consts::SQRT_2;
+    // 2 / (2k + 1), k = 1 ..= 10, highest first
+    const C: [f64; 10] = [
+        2.0 / 21.0,
+        2.0 / 19.0,
+        2.0 / 17.0,
+        2.0 / 15.0,
+        2.0 / 13.0,
+        2.0 / 11.0,
+        2.0 / 9.0,
+        2.0 / 7.0,
+        2.0 / 5.0,
+        2.0 / 3.0,
+    ];
+    for i in 0..LANES {
+        let bits = x[i].to_bits();
+        // the biased exponent as a double without an int-to-float conversion (2^52 trick)
+        let e = f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000)
+            - (4_503_599_627_370_496.0 + 1023.0);
+        let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+        let big = m > SQRT2;
+        let m = if big { 0.5 * m } else { m };
+        let e = if big { e + 1.0 } else { e };
+        let s = (m - 1.0) / (m + 1.0);
+        let s2 = s * s;
+        let mut p = C[0];
+        for &c in &C[1..] {
+            p = p * s2 + c;
+        }
+        // ln m = 2 s + s s2 p
+        out[i] = e * LN2_HI + ((e * LN2_LO + s * s2 * p) + 2.0 * s);
+    }
+}
+
 /// [`ring_parts`] for [`LANES`] source rings at once, as passes over lanes so that the
 /// arithmetic vectorises and the lanes' latency chains (a division, a logarithm, the
 /// polynomials, a division) overlap; only the logarithm is a call per lane. Lanes the caller
@@ -117,8 +161,9 @@ pub fn ring_parts_batch(
         inv_sa[i] = a.sqrt() * inv_a[i];
     }
     let mut l = [0.0; LANES];
-    for i in 0..LANES {
-        l[i] = -m1[i].ln();
+    ln_lanes(&m1, &mut l);
+    for v in &mut l {
+        *v = -*v;
     }
     for i in 0..LANES {
         let (k, e) = KeSplit::new(m1[i]).ke(l[i]);
@@ -945,5 +990,37 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn ln_lanes_matches_the_library() {
+        // m1 = b / a spans (1e-30, 1]: log-spaced and near 1
+        let mut worst = 0.0f64;
+        let mut k = 0u64;
+        while k < 40_000 {
+            let mut x = [0.0; LANES];
+            for (i, v) in x.iter_mut().enumerate() {
+                let u = (k + i as u64) as f64 / 40_000.0;
+                *v = if k % 2 == 0 {
+                    10f64.powf(-30.0 * u)
+                } else {
+                    1.0 - 0.999 * u
+                };
+            }
+            let mut out = [0.0; LANES];
+            ln_lanes(&x, &mut out);
+            for i in 0..LANES {
+                let l = x[i].ln();
+                let ulp = f64::EPSILON * l.abs().max(f64::MIN_POSITIVE);
+                if l != 0.0 {
+                    worst = worst.max((out[i] - l).abs() / ulp);
+                }
+            }
+            k += LANES as u64;
+        }
+        assert!(worst <= 2.0, "ln_lanes: {worst} ulp from f64::ln");
+        let mut out = [0.0; LANES];
+        ln_lanes(&[1.0; LANES], &mut out);
+        assert_eq!(out, [0.0; LANES]);
     }
 }
