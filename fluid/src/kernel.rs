@@ -1001,7 +1001,7 @@ mod tests {
             let mut x = [0.0; LANES];
             for (i, v) in x.iter_mut().enumerate() {
                 let u = (k + i as u64) as f64 / 40_000.0;
-                *v = if k % 2 == 0 {
+                *v = if k.is_multiple_of(2) {
                     10f64.powf(-30.0 * u)
                 } else {
                     1.0 - 0.999 * u
