@@ -1,0 +1,279 @@
+//! Instantiation, experiment setup, mode changes, termination and reset.
+
+use super::*;
+
+/// `fmi2Instantiate`.
+///
+/// # Safety
+/// Pointers as in the FMI 2.0 standard: strings NUL-terminated or null, `functions` null or valid.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: checked non-null; the host owns it for the duration of this call, we copy it.
+    let cbs = unsafe { *functions };
+    // SAFETY: FMI strings are NUL-terminated or null.
+    let name = unsafe { c_str(instance_name) }.unwrap_or("");
+    let result = catch_unwind(AssertUnwindSafe(
+        || -> Result<Box<Instance<M>>, (String, String)> {
+            let resources = match unsafe { c_str(resource_location) } {
+                None | Some("") => None,
+                Some(uri) => Some(resource_path_from_uri(uri).map_err(|e| (name.to_owned(), e))?),
+            };
+            // One read of the resources gives both the description and the model (ARCHITECTURE.md:
+            // the scene is parsed once per instance).
+            let (desc, model) = M::load(resources.as_deref(), name)
+                .map_err(|e| (name.to_owned(), format!("cannot instantiate: {e}")))?;
+            let categories: Vec<String> = desc
+                .all_log_categories()
+                .into_iter()
+                .map(|(n, _)| n)
+                .collect();
+            let logger = HostLogger::new(
+                cbs.logger,
+                cbs.componentEnvironment,
+                name,
+                categories,
+                logging_on != 0,
+            );
+            let fail = |msg: String| {
+                logger.send(
+                    fmi2Status_fmi2Error,
+                    "logStatusError",
+                    &format!("fmi2Instantiate: {msg}"),
+                );
+                (String::new(), msg)
+            };
+            if fmu_type != fmi2Type_fmi2CoSimulation {
+                return Err(fail(format!(
+                    "fmuType {fmu_type} is not supported: this FMU implements Co-Simulation only"
+                )));
+            }
+            let expected = desc.guid();
+            // SAFETY: as above.
+            match unsafe { c_str(guid) } {
+            Some(g) if g == expected => {}
+            Some(g) => {
+                return Err(fail(format!(
+                    "GUID {g} does not match this FMU's GUID {expected}: the modelDescription.xml and the binary are from different builds"
+                )))
+            }
+            None => return Err(fail("the GUID is null".to_owned())),
+        }
+            let index = desc
+                .variables
+                .iter()
+                .enumerate()
+                .map(|(i, v)| ((v.vr, v.ty), i))
+                .collect();
+            Ok(Box::new(Instance {
+                magic: INSTANCE_MAGIC,
+                model,
+                guid: expected,
+                desc,
+                index,
+                state: MachineState::Instantiated,
+                logger,
+                strings: Vec::new(),
+                last_successful_time: 0.0,
+                terminated: false,
+                last_step_status: fmi2Status_fmi2OK,
+            }))
+        },
+    ));
+    match result {
+        Ok(Ok(b)) => Box::into_raw(b) as fmi2Component,
+        Ok(Err((n, msg))) => {
+            if !n.is_empty() {
+                // The logger did not exist yet: report through a temporary one.
+                let l = HostLogger::new(cbs.logger, cbs.componentEnvironment, &n, vec![], true);
+                l.send(
+                    fmi2Status_fmi2Error,
+                    "logStatusError",
+                    &format!("fmi2Instantiate: {msg}"),
+                );
+            }
+            std::ptr::null_mut()
+        }
+        Err(p) => {
+            let l = HostLogger::new(cbs.logger, cbs.componentEnvironment, name, vec![], true);
+            l.send(
+                fmi2Status_fmi2Fatal,
+                "logStatusFatal",
+                &format!(
+                    "fmi2Instantiate: internal error (panic: {})",
+                    panic_message(&*p)
+                ),
+            );
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// `fmi2FreeInstance`.
+///
+/// # Safety
+/// `c` null or from [`instantiate`] of the same model type, not yet freed.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    // SAFETY: forwarded contract.
+    let status = unsafe {
+        with_instance::<M>(c, "fmi2FreeInstance", Call::FreeInstance, |_| {
+            fmi2Status_fmi2OK
+        })
+    };
+    if status == fmi2Status_fmi2OK {
+        // SAFETY: `c` came from Box::into_raw in `instantiate` and is freed exactly once here.
+        let mut b = unsafe { Box::from_raw(c as *mut Instance<M>) };
+        b.magic = 0;
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(b)));
+    }
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// `categories` null or an array of `n` C strings.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, F, Call::SetDebugLogging, |inst| {
+            if n > 0 && categories.is_null() {
+                return inst.error(F, "categories is null but nCategories > 0");
+            }
+            let mut names = Vec::with_capacity(n);
+            for i in 0..n {
+                match c_str(*categories.add(i)) {
+                    Some(s) => names.push(s.to_owned()),
+                    None => return inst.error(F, &format!("category {i} is null or not UTF-8")),
+                }
+            }
+            match inst.logger.set(logging_on != 0, &names) {
+                Ok(()) => fmi2Status_fmi2OK,
+                Err(m) => inst.error(F, &m),
+            }
+        })
+    }
+}
+
+/// `fmi2SetupExperiment`.
+///
+/// # Safety
+/// `c` as for [`free_instance`].
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetupExperiment";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, F, Call::SetupExperiment, |inst| {
+            if !start.is_finite() {
+                return inst.error(F, &format!("startTime {start} is not finite"));
+            }
+            if stop_defined != 0 && stop < start {
+                return inst.error(F, &format!("stopTime {stop} is before startTime {start}"));
+            }
+            inst.model.setup_experiment(
+                start,
+                (stop_defined != 0).then_some(stop),
+                (tolerance_defined != 0).then_some(tolerance),
+            );
+            inst.last_successful_time = start;
+            fmi2Status_fmi2OK
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// `c` as for [`free_instance`].
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2EnterInitializationMode";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, F, Call::EnterInitializationMode, |inst| {
+            match inst.model.enter_initialization_mode(&inst.logger) {
+                Ok(()) => {
+                    inst.state = MachineState::InitializationMode;
+                    fmi2Status_fmi2OK
+                }
+                Err(e) => inst.model_error(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi2ExitInitializationMode`.
+///
+/// # Safety
+/// `c` as for [`free_instance`].
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2ExitInitializationMode";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, F, Call::ExitInitializationMode, |inst| {
+            match inst.model.exit_initialization_mode(&inst.logger) {
+                Ok(()) => {
+                    inst.state = MachineState::StepComplete;
+                    inst.last_successful_time = inst.model.time();
+                    fmi2Status_fmi2OK
+                }
+                Err(e) => inst.model_error(F, e),
+            }
+        })
+    }
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// `c` as for [`free_instance`].
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, "fmi2Terminate", Call::Terminate, |inst| {
+            inst.state = MachineState::Terminated;
+            fmi2Status_fmi2OK
+        })
+    }
+}
+
+/// `fmi2Reset`.
+///
+/// # Safety
+/// `c` as for [`free_instance`].
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    const F: &str = "fmi2Reset";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, F, Call::Reset, |inst| match inst.model.reset() {
+            Ok(()) => {
+                inst.state = MachineState::Instantiated;
+                inst.terminated = false;
+                inst.last_successful_time = 0.0;
+                inst.last_step_status = fmi2Status_fmi2OK;
+                fmi2Status_fmi2OK
+            }
+            Err(e) => inst.model_error(F, e),
+        })
+    }
+}

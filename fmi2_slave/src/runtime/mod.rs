@@ -1,0 +1,312 @@
+//! The generic runtime behind every exported fmi2* function.
+//!
+//! Each entry point of [`crate::export_fmu!`] calls one function here, generic over the model type.
+//! Every function: checks the instance pointer, asks the call-sequence table
+//! ([`crate::state_machine`]), checks pointers and value references, calls the model inside
+//! `catch_unwind` (a panic becomes fmi2Fatal plus a log line and the instance becomes unusable),
+//! and maps the result to an fmi2Status. There is no global state: everything lives in the boxed
+//! [`Instance`] the host holds.
+
+use crate::model::{
+    Causality, Log, LogLevel, Model, ModelDescription, ModelError, StepOutcome, ValueRef, VarType,
+    Variability,
+};
+use crate::state_machine::{allowed, Call, MachineState};
+use crate::uri::resource_path_from_uri;
+use fmi_sys::fmi2::*;
+use std::collections::HashMap;
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+const INSTANCE_MAGIC: u64 = 0x4243_4f53_494d_4632; // "BCOSIMF2"
+const SNAPSHOT_MAGIC: u64 = 0x4243_534e_4150_5332;
+const SERIAL_MAGIC: &[u8; 8] = b"BCFMUST\0";
+const SERIAL_RUNTIME_VERSION: u32 = 1;
+
+/// The host's logger plus the categories it enabled.
+pub struct HostLogger {
+    callback: fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+    instance_name: CString,
+    categories: Vec<String>,
+    enabled: Vec<bool>,
+}
+
+// SAFETY: the environment pointer is only handed back to the host's own callback, which FMI
+// requires to be callable from any thread that calls into the FMU.
+unsafe impl Send for HostLogger {}
+
+impl HostLogger {
+    fn new(
+        callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        name: &str,
+        categories: Vec<String>,
+        logging_on: bool,
+    ) -> Self {
+        let n = categories.len();
+        HostLogger {
+            callback,
+            env,
+            instance_name: to_cstring(name),
+            categories,
+            enabled: vec![logging_on; n],
+        }
+    }
+
+    /// Send one message; errors and fatal errors are always sent, the rest only when enabled.
+    pub fn send(&self, status: fmi2Status, category: &str, message: &str) {
+        let always = status == fmi2Status_fmi2Error || status == fmi2Status_fmi2Fatal;
+        if !always && !self.enabled(category) {
+            return;
+        }
+        if let Some(cb) = self.callback {
+            let cat = to_cstring(category);
+            let msg = to_cstring(message);
+            // SAFETY: the callback comes from the host's fmi2CallbackFunctions; FMI requires it
+            // to be a printf-style function, which we call with the format "%s" and one C string.
+            unsafe {
+                cb(
+                    self.env,
+                    self.instance_name.as_ptr(),
+                    status,
+                    cat.as_ptr(),
+                    c"%s".as_ptr(),
+                    msg.as_ptr(),
+                )
+            };
+        }
+    }
+
+    fn set(&mut self, on: bool, names: &[String]) -> Result<(), String> {
+        if names.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = on);
+            return Ok(());
+        }
+        for n in names {
+            match self.categories.iter().position(|c| c == n) {
+                Some(i) => self.enabled[i] = on,
+                None => {
+                    return Err(format!(
+                        "unknown log category \"{n}\"; declared: {}",
+                        self.categories.join(", ")
+                    ))
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Log for HostLogger {
+    fn log(&self, level: LogLevel, category: &str, message: &str) {
+        let status = match level {
+            LogLevel::Info => fmi2Status_fmi2OK,
+            LogLevel::Warning => fmi2Status_fmi2Warning,
+            LogLevel::Error => fmi2Status_fmi2Error,
+        };
+        self.send(status, category, message);
+    }
+
+    fn enabled(&self, category: &str) -> bool {
+        let on = |name: &str| {
+            self.categories
+                .iter()
+                .position(|c| c == name)
+                .map(|i| self.enabled[i])
+                .unwrap_or(false)
+        };
+        on(category) || on("logAll")
+    }
+}
+
+fn to_cstring(s: &str) -> CString {
+    CString::new(s.replace('\0', " ")).expect("NULs were replaced")
+}
+
+/// One FMU instance: the model plus everything the runtime tracks around it.
+pub struct Instance<M: Model> {
+    magic: u64,
+    model: M,
+    desc: ModelDescription,
+    guid: String,
+    index: HashMap<(ValueRef, VarType), usize>,
+    state: MachineState,
+    logger: HostLogger,
+    strings: Vec<CString>,
+    last_successful_time: f64,
+    terminated: bool,
+    last_step_status: fmi2Status,
+}
+
+/// The FMU state handed to the host by fmi2GetFMUstate.
+struct Snapshot<S> {
+    magic: u64,
+    model: S,
+    machine: MachineState,
+    last_successful_time: f64,
+    terminated: bool,
+}
+
+impl<M: Model> Instance<M> {
+    fn error(&self, function: &str, message: &str) -> fmi2Status {
+        self.logger.send(
+            fmi2Status_fmi2Error,
+            "logStatusError",
+            &format!("{function}: {message}"),
+        );
+        fmi2Status_fmi2Error
+    }
+
+    fn variable_index(&self, vr: ValueRef, ty: VarType) -> Option<usize> {
+        self.index.get(&(vr, ty)).copied()
+    }
+
+    fn set_check(&self, function: &str, vr: ValueRef, ty: VarType) -> Result<(), fmi2Status> {
+        let Some(i) = self.variable_index(vr, ty) else {
+            return Err(self.error(
+                function,
+                &format!(
+                    "unknown value reference {vr} (no {} variable has it)",
+                    ty.xml_name()
+                ),
+            ));
+        };
+        let v = &self.desc.variables[i];
+        if !v.is_settable() {
+            return Err(self.error(
+                function,
+                &format!(
+                    "variable {} (vr {vr}) has causality {} and cannot be set",
+                    v.name,
+                    v.causality.xml_name()
+                ),
+            ));
+        }
+        let call = if v.causality == Causality::Parameter && v.variability == Variability::Fixed {
+            Call::SetFixedParameter
+        } else {
+            Call::SetTunable
+        };
+        if !allowed(call, self.state) {
+            return Err(self.error(
+                function,
+                &format!(
+                    "illegal call sequence: {} {} (vr {vr}) cannot be set in state {}",
+                    v.variability.xml_name(),
+                    v.name,
+                    self.state.name()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn model_error(&mut self, function: &str, e: ModelError) -> fmi2Status {
+        self.state = MachineState::Error;
+        self.error(function, &e.message)
+    }
+}
+
+/// Panic payload as text.
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_owned()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".to_owned()
+    }
+}
+
+/// Check the instance pointer and the call sequence, then run `f` with panics contained.
+///
+/// # Safety
+/// `c` must be null or a pointer returned by [`instantiate`] for the same model type and not yet
+/// freed.
+unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    call: Call,
+    f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Status_fmi2Error;
+    }
+    // SAFETY: per the contract above, a non-null `c` points to a live `Instance<M>`.
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    if inst.magic != INSTANCE_MAGIC {
+        return fmi2Status_fmi2Error;
+    }
+    if inst.state == MachineState::Fatal && call != Call::FreeInstance {
+        inst.logger.send(
+            fmi2Status_fmi2Fatal,
+            "logStatusFatal",
+            &format!("{function}: the instance had a fatal error and is unusable"),
+        );
+        return fmi2Status_fmi2Fatal;
+    }
+    if !allowed(call, inst.state) {
+        return inst.error(
+            function,
+            &format!(
+                "illegal call sequence: {function} is not allowed in state {}",
+                inst.state.name()
+            ),
+        );
+    }
+    if inst.logger.enabled("logAll") {
+        inst.logger.send(fmi2Status_fmi2OK, "logAll", function);
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+        Ok(s) => s,
+        Err(p) => {
+            inst.state = MachineState::Fatal;
+            inst.logger.send(
+                fmi2Status_fmi2Fatal,
+                "logStatusFatal",
+                &format!(
+                    "{function}: internal error (panic: {}); the instance is unusable",
+                    panic_message(&*p)
+                ),
+            );
+            fmi2Status_fmi2Fatal
+        }
+    }
+}
+
+/// `fmi2GetTypesPlatform`.
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`.
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// Read a C string the host passed, None for null or invalid UTF-8.
+///
+/// # Safety
+/// `s` must be null or point to a NUL-terminated string.
+unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        None
+    } else {
+        // SAFETY: non-null and NUL-terminated per the FMI contract.
+        unsafe { CStr::from_ptr(s) }.to_str().ok()
+    }
+}
+
+mod fmu_state;
+mod lifecycle;
+mod step;
+mod values;
+
+pub use fmu_state::*;
+pub use lifecycle::*;
+pub use step::*;
+pub use values::*;
+
+/// Keep `c_void` in scope for the macro's generated signatures.
+pub type Void = c_void;
