@@ -1,0 +1,300 @@
+//! [`FluidAdapter`]: the model behind the FMU interface, its FMU state ([`Snapshot`]) and the
+//! stepping (sub-steps, collapse, discards).
+
+use super::*;
+
+/// The fluid model behind the FMU interface (the model-specific part of [`FluidFmu`]).
+pub struct FluidAdapter {
+    cfg: Arc<FluidConfig>,
+    tun: Tunables,
+    model: Option<FluidModel>,
+    st: Snapshot,
+    m_if: Vec<f64>,
+    diag: Option<Diagnostics>,
+    rb: Vec<f64>,
+    zb: Vec<f64>,
+    vn_now: Vec<f64>,
+}
+
+/// The time-varying part (FMU state).
+#[derive(Debug, Clone)]
+pub struct Snapshot {
+    t: f64,
+    state: Option<FluidState>,
+    vn_in: Vec<f64>,
+    vn_slope: Vec<f64>,
+    t_set: f64,
+}
+
+impl AdapterState for Snapshot {
+    fn time(&self) -> f64 {
+        self.t
+    }
+}
+
+/// The body of a serialised [`Snapshot`]. The [`FluidState`] goes in as its own `to_bytes` blob
+/// (its fields include private enums of `fluid::model`; the model module is being split).
+impl Encode for Snapshot {
+    fn encode(&self, w: &mut Writer) {
+        w.f64(self.t)
+            .f64(self.t_set)
+            .put(&self.vn_in)
+            .put(&self.vn_slope);
+        match &self.state {
+            None => w.u8(0),
+            Some(s) => w.u8(1).blob(&s.to_bytes()),
+        };
+    }
+}
+
+impl Decode for Snapshot {
+    fn decode(r: &mut Reader<'_>) -> Result<Self, String> {
+        let (t, t_set) = (r.f64()?, r.f64()?);
+        let (vn_in, vn_slope) = (r.get()?, r.get()?);
+        let state = match r.u8()? {
+            0 => None,
+            1 => Some(FluidState::from_bytes(r.blob()?).map_err(|e| e.to_string())?),
+            b => return Err(format!("bad fluid state tag {b}")),
+        };
+        Ok(Snapshot {
+            t,
+            state,
+            vn_in,
+            vn_slope,
+            t_set,
+        })
+    }
+}
+
+impl FluidAdapter {
+    fn refresh(&mut self) {
+        if let (Some(m), Some(s)) = (&self.model, &self.st.state) {
+            self.diag = Some(m.diagnostics(s));
+            let (r, z) = m.bubble_profile(s);
+            self.rb.copy_from_slice(&r);
+            self.zb.copy_from_slice(&z);
+        }
+    }
+
+    fn output(&self, o: FluidOutput) -> f64 {
+        let Some(d) = &self.diag else { return 0.0 };
+        let dt_next = match (&self.model, &self.st.state) {
+            (Some(m), Some(s)) if o == FluidOutput::DtNext => m.dt_next(s),
+            _ => 0.0,
+        };
+        let v = o.of(d, dt_next);
+        if v.is_finite() {
+            v
+        } else {
+            0.0
+        }
+    }
+
+    fn collapsed(&self) -> bool {
+        self.diag.as_ref().is_some_and(|d| d.collapsed)
+    }
+}
+
+impl Adapter for FluidAdapter {
+    type Config = FluidConfig;
+    type State = Snapshot;
+    const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+    const STATE_FORMAT_VERSION: u32 = 2;
+
+    fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
+        let (n_if, n_b) = (cfg.n_if, cfg.n_b);
+        Ok(FluidAdapter {
+            tun: cfg.start.clone(),
+            model: None,
+            st: Snapshot {
+                t: 0.0,
+                state: None,
+                vn_in: vec![0.0; n_if],
+                vn_slope: vec![0.0; n_if],
+                t_set: 0.0,
+            },
+            m_if: vec![RIGID_MASS; n_if],
+            diag: None,
+            rb: vec![0.0; n_b],
+            zb: vec![0.0; n_b],
+            vn_now: vec![0.0; n_if],
+            cfg: cfg.clone(),
+        })
+    }
+
+    fn configure(resources: Option<&Path>) -> Result<FluidConfig, ModelError> {
+        FluidConfig::new(&scene_from_resources(resources)?)
+    }
+
+    fn real(&self, key: Var, i: usize) -> Option<f64> {
+        Some(match key {
+            Var::Param(p) => self.tun.get(p)?,
+            Var::MIf => self.m_if[i],
+            Var::Vn => self.st.vn_in[i],
+            Var::P => match (&self.model, &self.st.state) {
+                (Some(m), Some(s)) => m.interface_pressure(s)[i],
+                _ => self.tun.params.p_inf,
+            },
+            Var::Out(o) => self.output(o),
+            Var::Rb => self.rb[i],
+            Var::Zb => self.zb[i],
+            Var::RIf => self.cfg.r_if[i],
+            Var::Zif => self.cfg.z_if[i],
+            Var::Collapsed => return None,
+        })
+    }
+
+    fn set_real(&mut self, key: Var, i: usize, x: f64) -> Result<bool, ModelError> {
+        match key {
+            Var::Param(p) => match self.tun.slot(p) {
+                Some(slot) => *slot = x,
+                None => return Ok(false),
+            },
+            Var::Vn => {
+                self.st.vn_in[i] = x;
+                self.st.vn_slope[i] = 0.0;
+                self.st.t_set = self.st.t;
+            }
+            Var::MIf if x.is_nan() || x <= 0.0 => {
+                return Err(ModelError::new(format!(
+                    "m_if[{}] = {x}: must be > 0",
+                    i + 1
+                )))
+            }
+            Var::MIf => self.m_if[i] = x,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    fn boolean(&self, key: Var, _: usize) -> Option<bool> {
+        (key == Var::Collapsed).then(|| self.collapsed())
+    }
+
+    fn set_input_derivative(
+        &mut self,
+        key: Var,
+        i: usize,
+        order: i32,
+        x: f64,
+    ) -> Result<(), ModelError> {
+        match (key, order) {
+            (Var::Vn, 1) => {
+                self.st.vn_slope[i] = x;
+                self.st.t_set = self.st.t;
+                Ok(())
+            }
+            (Var::Vn, _) => Err(ModelError::new(format!(
+                "only first derivatives of vn are used (order {order})"
+            ))),
+            _ => Err(ModelError::new("not an input")),
+        }
+    }
+
+    fn start_at(&mut self, start: f64) {
+        self.st.t = start;
+        self.st.t_set = start;
+    }
+
+    fn initialise(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
+        let p = self.tun.model_params();
+        p.validate().map_err(err)?;
+        let mut m = FluidModel::new(p).map_err(err)?;
+        MODEL_BUILDS.with(|c| c.set(c.get() + 1));
+        let n_if = self.cfg.n_if;
+        let mass =
+            (n_if > 0 && self.m_if.iter().any(|&x| x < 1e100)).then_some(self.m_if.as_slice());
+        let mut s = m.initial_state(mass).map_err(err)?;
+        s.t = self.st.t;
+        self.model = Some(m);
+        self.st.state = Some(s);
+        self.refresh();
+        Ok(())
+    }
+
+    fn step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
+        if self.collapsed() {
+            return Ok(StepOutcome::Discard {
+                last_time: self.st.t,
+                reason: "the bubble has collapsed".into(),
+            });
+        }
+        let (Some(m), Some(s)) = (self.model.as_mut(), self.st.state.as_mut()) else {
+            return Err(ModelError::new("not initialised"));
+        };
+        let t_end = t + h;
+        let mut sub = 0usize;
+        loop {
+            let remaining = t_end - s.t;
+            if remaining <= 1e-12 * t_end.abs().max(1.0) {
+                break;
+            }
+            let rule = m.dt_next(s);
+            // A host that follows dt_next asks for exactly one step (up to the rounding of t + h);
+            // otherwise avoid a sliver at the end by splitting the last two steps evenly.
+            let last_sub = remaining <= rule * (1.0 + 1e-9);
+            let dt = if last_sub {
+                remaining
+            } else if remaining < 2.0 * rule {
+                0.5 * remaining
+            } else {
+                rule
+            };
+            for i in 0..self.vn_now.len() {
+                self.vn_now[i] = self.st.vn_in[i] + self.st.vn_slope[i] * (s.t - self.st.t_set);
+            }
+            if let Err(e) = m.step(s, dt, &self.vn_now, &self.st.vn_slope) {
+                let last = s.t;
+                self.st.t = last;
+                self.refresh();
+                return Ok(StepOutcome::Discard {
+                    last_time: last,
+                    reason: e.to_string(),
+                });
+            }
+            sub += 1;
+            if m.diagnostics(s).collapsed {
+                let last = s.t;
+                let final_sub = last_sub;
+                self.st.t = if final_sub { t_end } else { last };
+                self.refresh();
+                if log.enabled("logFluid") {
+                    log.log(
+                        LogLevel::Info,
+                        "logFluid",
+                        &format!("poles met at t = {last}"),
+                    );
+                }
+                return Ok(if final_sub {
+                    StepOutcome::Complete
+                } else {
+                    StepOutcome::Discard {
+                        last_time: last,
+                        reason: format!("collapsed: the poles met at t = {last}"),
+                    }
+                });
+            }
+        }
+        // The host's time is authoritative (no drift from summing sub-steps).
+        s.t = t_end;
+        self.st.t = t_end;
+        if sub > 1 && log.enabled("logFluid") {
+            log.log(
+                LogLevel::Info,
+                "logFluid",
+                &format!("step to t = {t_end} in {sub} sub-steps"),
+            );
+        }
+        self.refresh();
+        Ok(StepOutcome::Complete)
+    }
+
+    fn state(&self) -> &Snapshot {
+        &self.st
+    }
+
+    fn restore(&mut self, s: &Snapshot) {
+        self.st = s.clone();
+        self.refresh();
+    }
+}

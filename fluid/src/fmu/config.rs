@@ -1,0 +1,218 @@
+//! The validated configuration of one fluid FMU: the variable table ([`Var`]), the interface
+//! geometry and the modelDescription.
+
+use super::*;
+
+/// Keys of the fluid's variable table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Var {
+    /// A scalar parameter.
+    Param(Param),
+    /// Parameters `m_if[i]`.
+    MIf,
+    /// Inputs `vn[i]`.
+    Vn,
+    /// Outputs `p[i]`.
+    P,
+    /// A scalar Real output.
+    Out(FluidOutput),
+    /// The Boolean output `collapsed`.
+    Collapsed,
+    /// Outputs `r_b[j]`.
+    Rb,
+    /// Outputs `z_b[j]`.
+    Zb,
+    /// Calculated parameters `r_if[i]`.
+    RIf,
+    /// Calculated parameters `z_if[i]`.
+    Zif,
+}
+
+/// The interface nodes of a boundary, from its geometry (the same node placement as the BEM's
+/// structure nodes; a test checks them against [`FluidModel::interface_nodes`]).
+fn interface_geometry(b: &Boundary) -> (Vec<f64>, Vec<f64>) {
+    match *b {
+        Boundary::CompliantSphere { radius, panels: n } => {
+            let r = (0..=n)
+                .map(|k| {
+                    if k == 0 || k == n {
+                        0.0
+                    } else {
+                        radius * (PI * k as f64 / n as f64).sin()
+                    }
+                })
+                .collect();
+            let z = (0..=n)
+                .map(|k| -radius + radius * (PI * k as f64 / n as f64).cos())
+                .collect();
+            (r, z)
+        }
+        Boundary::CompliantPatch { radius, panels } => (
+            (0..=panels)
+                .map(|k| radius * k as f64 / panels as f64)
+                .collect(),
+            vec![0.0; panels + 1],
+        ),
+        _ => (Vec::new(), Vec::new()),
+    }
+}
+
+/// The validated configuration of one fluid FMU: start values, node counts, interface geometry
+/// and the variable table. Read once from the scene; instances share it.
+#[derive(Debug)]
+pub struct FluidConfig {
+    pub(super) start: Tunables,
+    pub(super) n_if: usize,
+    pub(super) n_b: usize,
+    pub(super) r_if: Vec<f64>,
+    pub(super) z_if: Vec<f64>,
+    pub(super) table: Table<Var>,
+    pub(super) description: ModelDescription,
+}
+
+impl FluidConfig {
+    /// Validate the scene's fluid data and declare the variables.
+    pub fn new(sc: &scene::Scene) -> Result<Self, ModelError> {
+        let start = start_values(sc);
+        start.model_params().validate().map_err(err)?;
+        let (r_if, z_if) = interface_geometry(&start.params.boundary);
+        let (n_if, n_b) = (r_if.len(), sc.bubble.panels + 1);
+        let mut t = Table::new(Some("1"));
+        let mut vr = 0;
+        let mut param = |t: &mut Table<Var>, p: Param, name: &str, desc: &str| {
+            if let Some(x) = start.get(p) {
+                vr += 1;
+                t.parameter(Var::Param(p), name, vr, x, desc);
+            }
+        };
+        param(&mut t, Param::Rho, "rho", "fluid density");
+        param(&mut t, Param::PInf, "p_inf", "ambient pressure");
+        param(&mut t, Param::R0, "r0", "initial bubble radius");
+        param(
+            &mut t,
+            Param::Z0,
+            "z0",
+            "initial height of the bubble centre",
+        );
+        param(
+            &mut t,
+            Param::RMax,
+            "r_max",
+            "maximum radius (energy-integral start)",
+        );
+        param(&mut t, Param::PG0, "p_g0", "initial gas pressure");
+        param(&mut t, Param::Gamma, "gamma", "polytropic exponent");
+        param(&mut t, Param::PV, "p_v", "vapour pressure");
+        param(
+            &mut t,
+            Param::Froude,
+            "froude",
+            "Froude number p_inf/(rho g r_max)",
+        );
+        param(&mut t, Param::DphiMax, "dphi_max", "step rule constant");
+        param(&mut t, Param::DtMax, "dt_max", "largest step");
+        param(
+            &mut t,
+            Param::DtMinRatio,
+            "dt_min_ratio",
+            "dt_min = dt_max / dt_min_ratio",
+        );
+        t.parameter_array(Var::MIf, "m_if", 700_000, n_if, RIGID_MASS,
+            "structure mass per area behind the interface node (locally reacting start); 1e300 = rigid");
+        t.input_array(
+            Var::Vn,
+            "vn",
+            100_000,
+            n_if,
+            0.0,
+            "structure normal velocity, positive into the fluid (dphi/dn = -vn)",
+        );
+        t.output_array(
+            Var::P,
+            "p",
+            200_000,
+            n_if,
+            "absolute pressure on the interface node",
+        );
+        FluidOutput::declare(&mut t, 1000, Var::Out);
+        t.output(
+            Var::Collapsed,
+            "collapsed",
+            2000,
+            VarType::Boolean,
+            "the poles have met",
+        );
+        t.output_array(
+            Var::Rb,
+            "r_b",
+            300_000,
+            n_b,
+            "radial coordinate of bubble node (north to south)",
+        );
+        t.output_array(
+            Var::Zb,
+            "z_b",
+            400_000,
+            n_b,
+            "axial coordinate of bubble node",
+        );
+        t.calculated_array(
+            Var::RIf,
+            "r_if",
+            500_000,
+            n_if,
+            "radial coordinate of the interface node",
+        );
+        t.calculated_array(
+            Var::Zif,
+            "z_if",
+            600_000,
+            n_if,
+            "axial coordinate of the interface node",
+        );
+        let description = ModelDescription {
+            model_name: format!("{MODEL_IDENTIFIER} ({})", sc.case.name),
+            model_identifier: MODEL_IDENTIFIER.into(),
+            description: format!(
+                "Axisymmetric boundary-element bubble model; scene {}",
+                sc.case.name
+            ),
+            generation_tool: format!("bubble-cosim {}", env!("CARGO_PKG_VERSION")),
+            version: env!("CARGO_PKG_VERSION").into(),
+            can_interpolate_inputs: true,
+            log_categories: vec![(
+                "logFluid".into(),
+                "Bubble model messages (sub-steps, collapse)".into(),
+            )],
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: sc.time.t_end,
+                step_size: sc.numerics.dt_max,
+                tolerance: None,
+            },
+            variables: t.variables(),
+        };
+        description.check()?;
+        Ok(FluidConfig {
+            start,
+            n_if,
+            n_b,
+            r_if,
+            z_if,
+            table: t,
+            description,
+        })
+    }
+
+    /// The modelDescription of this configuration.
+    pub fn description(&self) -> &ModelDescription {
+        &self.description
+    }
+}
+
+impl Config for FluidConfig {
+    type Key = Var;
+    fn declared(&self) -> (&Table<Var>, &ModelDescription) {
+        (&self.table, &self.description)
+    }
+}

@@ -1,0 +1,106 @@
+//! Adapter of the boundary-element bubble model to the FMI export layer's [`fmi2_slave::Model`]
+//! trait, used by `fluid_fmu` and by the master's in-process path. The scene (the FMU's
+//! `resources/scene.toml`, or the master's validated scene) is read once into a [`FluidConfig`];
+//! scalar physical data are FMI parameters whose start values are the scene's.
+//!
+//! Interface (ARCHITECTURE.md section 2): inputs `vn[i]` (normal velocity of the structure at
+//! interface node i, positive into the fluid; with `canInterpolateInputs`, first derivatives are
+//! used: `vn(t) = vn + dvn/dt (t - t_set)`), outputs `p[i]` (absolute interface pressure), the
+//! bubble nodes `r_b[j]`, `z_b[j]` (north to south pole) and diagnostics; calculated parameters
+//! `r_if[i]`, `z_if[i]`; parameters `m_if[i]`, the structure's mass per area behind each
+//! interface node, for the locally reacting start (default 1e300: a rigid start).
+//!
+//! The variables are declared once, in [`FluidConfig`]'s [`Table`]; the modelDescription and
+//! get/set both read it. The [`FluidModel`] is built once, at fmi2ExitInitializationMode, from
+//! the parameters as set; the interface nodes are computed from the boundary's geometry before.
+//!
+//! A host step larger than the model's own step (`dt_next`) is sub-stepped internally. When the
+//! poles meet the step completes with `collapsed = true` if it was the step's last sub-step, and
+//! is discarded (fmi2Discard, terminated) at the collapse time otherwise; any later step is
+//! discarded. An invalid surface discards the step at the last valid state with the reason logged.
+
+use super::{
+    Boundary, Diagnostics, FluidModel, FluidParams, FluidState, GasModel, JetDirection,
+    PressureMethod, StartCondition, TangentialDerivative, WallModel,
+};
+use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
+use fmi2_slave::{
+    Adapter, AdapterState, Config, DefaultExperiment, Fmu, Log, LogLevel, ModelDescription,
+    ModelError, StepOutcome, Table, VarType,
+};
+use std::cell::Cell;
+use std::f64::consts::PI;
+use std::path::Path;
+use std::sync::Arc;
+
+/// Plain-text documentation packed into the FMU.
+pub const DOCUMENTATION: &str = "\
+Axisymmetric potential-flow boundary-element model of a gas or vapour bubble (bubble-cosim).
+
+Laplace's equation in the fluid; on the bubble Dphi/Dt = |grad phi|^2/2 + (p_inf - p_gas)/rho - g (z - z0),
+Dx/Dt = grad phi; gas p_gas = p_g0 (V0/V)^gamma or constant vapour pressure. Linear panels,
+azimuthal integrals by complete elliptic integrals, Heun predictor-corrector.
+
+Step rule (scene key numerics.step_rule): the report's dt = dphi_max / (1 + q_max^2 / 2)
+clamped to [dt_max/dt_min_ratio, dt_max] (step_rule = report), and by default
+(step_rule = limited) in addition dt <= dphi_max / max|Dphi/Dt| and growth by at most a factor
+1.25 per step from dt_min at the start.
+
+Inputs vn[i]: normal velocity of the structure (positive into the fluid), dphi/dn = -vn.
+Outputs p[i]: absolute pressure p_inf - rho dphi/dt on the interface (linearised at the undisturbed
+position). Diagnostics: z_north, z_south, volume, p_gas, speed_max, r_eq, dt_next, collapsed,
+collapse_height, collapse_time (before the collapse: the poles' mid-point and the current time),
+z_centroid, jet_direction (+1 up, -1 down, 0 none).
+The FMU sub-steps any communication step larger than dt_next.
+";
+
+/// Mass per area meaning "rigid" (the start value of `m_if[i]`).
+pub const RIGID_MASS: f64 = 1e300;
+/// The model identifier, also the identity sealed into serialised states.
+pub const MODEL_IDENTIFIER: &str = "bubble_fluid";
+
+mod adapter;
+mod config;
+mod outputs;
+mod params;
+#[cfg(test)]
+mod tests;
+
+pub use adapter::{FluidAdapter, Snapshot};
+pub use config::{FluidConfig, Var};
+pub use outputs::FluidOutput;
+pub use params::{scene_params, Param};
+use params::{start_values, Tunables};
+
+thread_local! {
+    static MODEL_BUILDS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Debug counter: how many [`FluidModel`]s the adapter has built on this thread (a test checks
+/// that a run builds each model once).
+pub fn model_builds() -> usize {
+    MODEL_BUILDS.with(Cell::get)
+}
+
+fn err(e: impl std::fmt::Display) -> ModelError {
+    ModelError::new(e.to_string())
+}
+
+/// Load `resources/scene.toml`.
+pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, ModelError> {
+    scene::load_resources(resources).map_err(ModelError::new)
+}
+
+/// The fluid FMU model: the [`FluidAdapter`] behind the export layer's common [`Fmu`] body.
+pub type FluidFmu = Fmu<FluidAdapter>;
+
+/// The variable table for a scene.
+pub fn describe_scene(sc: &scene::Scene) -> Result<ModelDescription, ModelError> {
+    Ok(FluidConfig::new(sc)?.description)
+}
+
+/// Configure from an already validated scene and build an instance (the in-process path): the
+/// description and the model of one configuration.
+pub fn from_scene(sc: &scene::Scene) -> Result<(ModelDescription, FluidFmu), ModelError> {
+    FluidFmu::from_config(FluidConfig::new(sc)?)
+}

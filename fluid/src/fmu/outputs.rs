@@ -1,0 +1,54 @@
+//! The scalar Real outputs ([`FluidOutput`]) and how each is read from the diagnostics.
+
+use super::*;
+
+fmi2_slave::outputs! {
+    /// The scalar Real outputs, in value-reference order from 1000 (the typed diagnostics the
+    /// master records: [`FluidOutput::ALL`] is the one name table).
+    pub enum FluidOutput {
+        /// height of the bubble's north pole
+        ZNorth,
+        /// height of the bubble's south pole
+        ZSouth,
+        /// bubble volume
+        Volume,
+        /// pressure in the bubble
+        PGas,
+        /// largest fluid speed on the bubble
+        SpeedMax,
+        /// equivalent radius (3V/(4 pi))^(1/3)
+        REq,
+        /// the model's next step by its step rule
+        DtNext,
+        /// height where the poles met (before the collapse: the mid-point of the poles)
+        CollapseHeight,
+        /// time when the poles met (before the collapse: the current time)
+        CollapseTime,
+        /// height of the bubble's centroid
+        ZCentroid,
+        /// +1 jet upward, -1 downward, 0 none yet
+        JetDirection,
+    }
+}
+
+impl FluidOutput {
+    pub(super) fn of(self, d: &Diagnostics, dt_next: f64) -> f64 {
+        match self {
+            FluidOutput::ZNorth => d.z_north,
+            FluidOutput::ZSouth => d.z_south,
+            FluidOutput::Volume => d.volume,
+            FluidOutput::PGas => d.p_gas,
+            FluidOutput::SpeedMax => d.speed_max,
+            FluidOutput::REq => d.r_eq,
+            FluidOutput::DtNext => dt_next,
+            FluidOutput::CollapseHeight => d.collapse_height,
+            FluidOutput::CollapseTime => d.collapse_time,
+            FluidOutput::ZCentroid => d.centroid_z,
+            FluidOutput::JetDirection => match d.jet {
+                JetDirection::Up => 1.0,
+                JetDirection::Down => -1.0,
+                JetDirection::None => 0.0,
+            },
+        }
+    }
+}

@@ -1,0 +1,158 @@
+//! The scalar FMI parameters ([`Param`]), what can be set before initialisation, and the
+//! scene -> [`FluidParams`] conversion (the start values).
+
+use super::*;
+
+/// The scalar parameters of the fluid (value references 1, 2, ... in declaration order).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    /// `rho`: fluid density.
+    Rho,
+    /// `p_inf`: ambient pressure.
+    PInf,
+    /// `r0`: initial bubble radius.
+    R0,
+    /// `z0`: initial height of the bubble centre.
+    Z0,
+    /// `r_max`: maximum radius.
+    RMax,
+    /// `p_g0`: initial gas pressure (polytropic gas only).
+    PG0,
+    /// `gamma`: polytropic exponent (polytropic gas only).
+    Gamma,
+    /// `p_v`: vapour pressure (vapour only).
+    PV,
+    /// `froude`: Froude number (with gravity only).
+    Froude,
+    /// `dphi_max`: step rule constant.
+    DphiMax,
+    /// `dt_max`: largest step.
+    DtMax,
+    /// `dt_min_ratio`: dt_max / dt_min.
+    DtMinRatio,
+}
+
+/// What can be set before initialisation: the model parameters plus the Froude number (gravity
+/// is derived from it, p_inf, rho and r_max when the model is built).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Tunables {
+    pub(super) params: FluidParams,
+    pub(super) froude: Option<f64>,
+}
+
+impl Tunables {
+    pub(super) fn slot(&mut self, p: Param) -> Option<&mut f64> {
+        let m = &mut self.params;
+        Some(match (p, &mut m.gas) {
+            (Param::Rho, _) => &mut m.rho,
+            (Param::PInf, _) => &mut m.p_inf,
+            (Param::R0, _) => &mut m.r0,
+            (Param::Z0, _) => &mut m.z0,
+            (Param::RMax, _) => &mut m.r_max,
+            (Param::PG0, GasModel::Polytropic { p_g0, .. }) => p_g0,
+            (Param::Gamma, GasModel::Polytropic { gamma, .. }) => gamma,
+            (Param::PV, GasModel::Vapour { p_v }) => p_v,
+            (Param::Froude, _) => self.froude.as_mut()?,
+            (Param::DphiMax, _) => &mut m.dphi_max,
+            (Param::DtMax, _) => &mut m.dt_max,
+            (Param::DtMinRatio, _) => &mut m.dt_min_ratio,
+            _ => return None,
+        })
+    }
+
+    pub(super) fn get(&self, p: Param) -> Option<f64> {
+        self.clone().slot(p).map(|x| *x)
+    }
+
+    /// The model parameters with gravity from the current Froude number.
+    pub(super) fn model_params(&self) -> FluidParams {
+        let mut p = self.params.clone();
+        p.gravity = self.froude.map(|fr| p.p_inf / (p.rho * fr * p.r_max));
+        p
+    }
+}
+
+/// FluidParams of a scene (the FMU's start values).
+pub fn scene_params(sc: &scene::Scene) -> FluidParams {
+    start_values(sc).model_params()
+}
+
+pub(super) fn start_values(sc: &scene::Scene) -> Tunables {
+    let gas = match sc.gas {
+        scene::Gas::Polytropic { p_g0, gamma } => GasModel::Polytropic { p_g0, gamma },
+        scene::Gas::Vapour { p_v } => GasModel::Vapour { p_v },
+    };
+    let boundary = match sc.boundary {
+        scene::Boundary::FreeField {} => Boundary::FreeField,
+        scene::Boundary::RigidWall {
+            wall_model,
+            wall_radius,
+            wall_panels,
+        } => Boundary::RigidWall {
+            model: match wall_model {
+                scene::WallModel::Image => WallModel::Image,
+                scene::WallModel::Panels => WallModel::Panels {
+                    radius: wall_radius,
+                    panels: wall_panels,
+                },
+            },
+        },
+        scene::Boundary::RigidSphere {
+            sphere_radius,
+            sphere_panels,
+        } => Boundary::RigidSphere {
+            radius: sphere_radius,
+            panels: sphere_panels,
+        },
+        scene::Boundary::CompliantPatch {
+            patch_radius,
+            patch_panels,
+        } => Boundary::CompliantPatch {
+            radius: patch_radius,
+            panels: patch_panels,
+        },
+        scene::Boundary::CompliantSphere {
+            sphere_radius,
+            sphere_panels,
+        } => Boundary::CompliantSphere {
+            radius: sphere_radius,
+            panels: sphere_panels,
+        },
+    };
+    let params = FluidParams {
+        rho: sc.fluid.rho,
+        p_inf: sc.fluid.p_inf,
+        gas,
+        gravity: None,
+        r0: sc.bubble.r0,
+        z0: sc.bubble.z0,
+        r_max: sc.bubble.r_max,
+        start: match sc.bubble.start {
+            scene::Start::Energy => StartCondition::EnergyIntegral,
+            scene::Start::Rest => StartCondition::AtRest,
+        },
+        bubble_panels: sc.bubble.panels,
+        boundary,
+        dphi_max: sc.numerics.dphi_max,
+        dt_max: sc.numerics.dt_max,
+        dt_min_ratio: sc.numerics.dt_min_ratio,
+        tangential: match sc.numerics.tangential {
+            scene::Tangential::Central => TangentialDerivative::CentralDifference,
+            scene::Tangential::Spline => TangentialDerivative::Spline,
+        },
+        smoothing_interval: (sc.numerics.smoothing_interval > 0)
+            .then_some(sc.numerics.smoothing_interval as usize),
+        remesh: sc.numerics.remesh,
+        pressure: match sc.numerics.pressure {
+            scene::Pressure::Difference => PressureMethod::FiniteDifference,
+            scene::Pressure::DphidtSolve => PressureMethod::DphiDtSolve,
+        },
+        step_limits: sc.numerics.step_rule == scene::StepRule::Limited,
+        threads: (sc.numerics.threads > 0).then_some(sc.numerics.threads as usize),
+        quadrature_tol: sc.numerics.quadrature_tol,
+    };
+    Tunables {
+        params,
+        froude: sc.froude(),
+    }
+}
