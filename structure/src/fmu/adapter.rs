@@ -1,0 +1,230 @@
+//! [`StructureAdapter`]: the model behind the FMU interface and its FMU state ([`FmuState`]).
+
+use super::*;
+
+/// The structure model of kind `K` behind the FMU interface (the model-specific part of
+/// [`FeStructureFmu`] and [`MembraneFmu`]).
+pub struct StructureAdapter<K> {
+    cfg: Arc<StructureConfig<K>>,
+    tun: Tunables,
+    /// The parameter values the solver was built with.
+    built_with: Tunables,
+    solver: Solver,
+    st: FmuState,
+    initialised: bool,
+    r_if: Vec<f64>,
+    z_if: Vec<f64>,
+    m_if: Vec<f64>,
+    preload_north: f64,
+    vn: Vec<f64>,
+    un: Vec<f64>,
+}
+
+/// FMU state: the structural state plus the inputs as set.
+#[derive(Debug, Clone)]
+pub struct FmuState {
+    t: f64,
+    s: Option<StructureState>,
+    p_in: Vec<f64>,
+    p_prev: Vec<f64>,
+}
+
+impl AdapterState for FmuState {
+    fn time(&self) -> f64 {
+        self.t
+    }
+}
+
+impl Encode for FmuState {
+    fn encode(&self, w: &mut Writer) {
+        w.f64(self.t).put(&self.p_in).put(&self.p_prev);
+        match &self.s {
+            None => w.u8(0),
+            Some(s) => w.u8(1).f64(s.t).put(&s.u).put(&s.v).put(&s.a),
+        };
+    }
+}
+
+impl Decode for FmuState {
+    fn decode(r: &mut Reader<'_>) -> Result<Self, String> {
+        let t = r.f64()?;
+        let (p_in, p_prev) = (r.get()?, r.get()?);
+        let s = match r.u8()? {
+            0 => None,
+            1 => Some(StructureState {
+                t: r.f64()?,
+                u: r.get()?,
+                v: r.get()?,
+                a: r.get()?,
+            }),
+            b => return Err(format!("bad structure state tag {b}")),
+        };
+        Ok(FmuState { t, s, p_in, p_prev })
+    }
+}
+
+impl<K: StructureKind> StructureAdapter<K> {
+    fn take_interface(&mut self) {
+        let s = self.solver.get();
+        let (r, z) = s.interface_nodes();
+        self.r_if = r.to_vec();
+        self.z_if = z.to_vec();
+        self.m_if = s.interface_mass_per_area();
+    }
+
+    fn refresh_outputs(&mut self) {
+        if let Some(st) = &self.st.s {
+            self.solver.get().normal_velocity(st, &mut self.vn);
+            self.solver.get().normal_displacement(st, &mut self.un);
+        }
+    }
+
+    fn scalar_output(&self, o: StructureOutput) -> f64 {
+        let n = self.cfg.n_if;
+        let energies = || match &self.st.s {
+            Some(st) => {
+                let (e, k) = self.solver.get().energies(st);
+                (
+                    2.0 * std::f64::consts::PI * e,
+                    2.0 * std::f64::consts::PI * k,
+                )
+            }
+            None => (0.0, 0.0),
+        };
+        match o {
+            StructureOutput::VnNorth => self.vn[0],
+            StructureOutput::UnNorth => self.un[0],
+            StructureOutput::VnSouth => self.vn[n - 1],
+            StructureOutput::UnSouth => self.un[n - 1],
+            StructureOutput::StrainEnergy => energies().0,
+            StructureOutput::KineticEnergy => energies().1,
+            StructureOutput::DtNext => match &self.st.s {
+                Some(st) => self.solver.get().dt_next(st).unwrap_or(0.0),
+                None => 0.0,
+            },
+            StructureOutput::UnPreloadNorth => self.preload_north,
+        }
+    }
+
+    /// Number of interface nodes.
+    pub fn n_interface(&self) -> usize {
+        self.cfg.n_if
+    }
+}
+
+impl<K: StructureKind> Adapter for StructureAdapter<K> {
+    const STATE_FORMAT_VERSION: u32 = 2;
+    const IDENTIFIER: &'static str = K::IDENTIFIER;
+    type State = FmuState;
+    type Config = StructureConfig<K>;
+
+    fn restore(&mut self, s: &FmuState) {
+        self.st.clone_from(s);
+        self.refresh_outputs();
+    }
+
+    fn state(&self) -> &FmuState {
+        &self.st
+    }
+
+    fn configure(resources: Option<&Path>) -> Result<StructureConfig<K>, ModelError> {
+        StructureConfig::new(&scene_from_resources(resources)?)
+    }
+
+    /// A new instance; builds the solver from the start values.
+    fn new(cfg: &Arc<StructureConfig<K>>) -> Result<Self, ModelError> {
+        let tun = cfg.start.clone();
+        let solver = cfg.build(&tun)?;
+        let n = cfg.n_if;
+        let p_inf = tun.p_inf;
+        let mut fmu = StructureAdapter {
+            built_with: tun.clone(),
+            tun,
+            solver,
+            st: FmuState {
+                t: 0.0,
+                s: None,
+                p_in: vec![p_inf; n],
+                p_prev: vec![p_inf; n],
+            },
+            initialised: false,
+            r_if: Vec::new(),
+            z_if: Vec::new(),
+            m_if: Vec::new(),
+            preload_north: 0.0,
+            vn: vec![0.0; n],
+            un: vec![0.0; n],
+            cfg: cfg.clone(),
+        };
+        fmu.take_interface();
+        Ok(fmu)
+    }
+
+    fn real(&self, key: Var, i: usize) -> Option<f64> {
+        Some(match key {
+            Var::Param(p) => self.tun.get(p)?,
+            Var::P => self.st.p_in[i],
+            Var::Vn => self.vn[i],
+            Var::Un => self.un[i],
+            Var::Out(o) => self.scalar_output(o),
+            Var::RIf => self.r_if[i],
+            Var::ZIf => self.z_if[i],
+            Var::MIf => self.m_if[i],
+        })
+    }
+
+    fn set_real(&mut self, key: Var, i: usize, value: f64) -> Result<bool, ModelError> {
+        let slot = match key {
+            Var::Param(p) => self.tun.slot(p),
+            Var::P => Some(&mut self.st.p_in[i]),
+            _ => None,
+        };
+        Ok(slot.map(|x| *x = value).is_some())
+    }
+
+    fn start_at(&mut self, start: f64) {
+        self.st.t = start;
+    }
+
+    fn initialise(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
+        // Parameters set since instantiation: rebuild with their values (only then).
+        if self.tun != self.built_with || self.initialised {
+            self.solver = self.cfg.build(&self.tun)?;
+            self.built_with = self.tun.clone();
+            self.take_interface();
+        }
+        self.initialised = true;
+        let mut st = self
+            .solver
+            .get_mut()
+            .initial_state(self.tun.p_inf)
+            .map_err(err)?;
+        st.t = self.st.t;
+        self.st.s = Some(st);
+        self.st.p_prev.clone_from(&self.st.p_in);
+        self.refresh_outputs();
+        self.preload_north = self.un[0];
+        Ok(())
+    }
+
+    fn step(&mut self, t: f64, h: f64, _log: &dyn Log) -> Result<StepOutcome, ModelError> {
+        let Some(st) = self.st.s.as_mut() else {
+            return Err(ModelError::new("not initialised"));
+        };
+        self.solver
+            .get_mut()
+            .step(st, h, &self.st.p_prev, &self.st.p_in)
+            .map_err(err)?;
+        st.t = t + h;
+        self.st.t = t + h;
+        self.st.p_prev.clone_from(&self.st.p_in);
+        self.refresh_outputs();
+        if let Some(bad) = self.vn.iter().chain(&self.un).find(|x| !x.is_finite()) {
+            return Err(ModelError::new(format!(
+                "the structural response became non-finite ({bad}) at t = {}",
+                t + h
+            )));
+        }
+        Ok(StepOutcome::Complete)
+    }
+}
