@@ -39,14 +39,16 @@ impl SurfaceFailure {
 #[non_exhaustive]
 pub enum FluidError {
     /// A parameter is out of its valid range.
-    #[error("invalid parameter `{field}` = {value}: valid is {valid}")]
+    #[error("invalid parameter `{field}` = {value}: {valid}")]
     InvalidParameter {
-        /// Field name in `FluidParams`.
+        /// Field name in `FluidParams` (`gas.p_g0`, `boundary.radius` for fields of its enums;
+        /// `froude` for the adapter's Froude number).
         field: &'static str,
         /// The offending value.
         value: String,
-        /// The valid range.
-        valid: &'static str,
+        /// What would be valid, completing "`field` = value: ..." (`must be > 0 and finite`);
+        /// other fields are named in backticks, so an adapter can rename them (scene key paths).
+        valid: String,
     },
     /// A step input had the wrong length or a non-finite value.
     #[error("invalid input: {0}")]

@@ -41,8 +41,19 @@ impl GasModel {
     /// vapour `R0dot^2 = (2/3)((p_inf - p_v)/rho)(a^-3 - 1)`, `a = r0 / r_max`. Negative values
     /// (no real start) are returned as NaN.
     pub fn energy_start_speed(&self, rho: f64, p_inf: f64, r0: f64, r_max: f64) -> f64 {
+        let v2 = self.energy_start_speed_squared(rho, p_inf, r0, r_max);
+        if v2 < 0.0 {
+            f64::NAN
+        } else {
+            v2.sqrt()
+        }
+    }
+
+    /// `R0dot^2` of [`GasModel::energy_start_speed`], negative where the data allow no real
+    /// start (the gas alone would drive the bubble past `r_max`).
+    pub fn energy_start_speed_squared(&self, rho: f64, p_inf: f64, r0: f64, r_max: f64) -> f64 {
         let a = r0 / r_max;
-        let v2 = match *self {
+        match *self {
             GasModel::Polytropic { p_g0, gamma } => {
                 let gas = if (gamma - 1.0).abs() < 1e-12 {
                     // limit gamma -> 1: (1 - a^(3g-3))/(1 - g) -> 3 ln a
@@ -53,11 +64,6 @@ impl GasModel {
                 2.0 / (3.0 * rho) * (gas - p_inf * (1.0 - a.powi(-3)))
             }
             GasModel::Vapour { p_v } => 2.0 / 3.0 * (p_inf - p_v) / rho * (a.powi(-3) - 1.0),
-        };
-        if v2 < 0.0 {
-            f64::NAN
-        } else {
-            v2.sqrt()
         }
     }
 }
@@ -98,6 +104,23 @@ mod tests {
         let vap = GasModel::Vapour { p_v: 0.0 };
         let v = vap.energy_start_speed(1.0, 1.0, 0.1, 1.0);
         assert!((v - (2.0f64 / 3.0 * 999.0).sqrt()).abs() < 1e-12);
+    }
+
+    /// The gamma -> 1 branch is the limit of the general formula, with its sign: the gas term
+    /// `p_g0 (1 - a^(3 gamma - 3)) / (1 - gamma) -> 3 p_g0 ln a < 0` (the scene layer once had the
+    /// opposite sign here; the rule now lives in this function alone).
+    #[test]
+    fn energy_start_is_continuous_through_the_gamma_1_branch() {
+        let v2 = |gamma| {
+            GasModel::Polytropic { p_g0: 1.5, gamma }.energy_start_speed_squared(1.0, 1.0, 0.4, 1.0)
+        };
+        let (branch, formula) = (v2(1.0 + 1e-13), v2(1.0 + 1e-7));
+        assert!(
+            (branch - formula).abs() < 1e-5 * formula.abs(),
+            "{branch} {formula}"
+        );
+        let exact = 2.0 / 3.0 * (1.5 * 3.0 * 0.4f64.ln() - (1.0 - 0.4f64.powi(-3)));
+        assert!((branch - exact).abs() < 1e-12, "{branch} {exact}");
     }
 
     #[test]

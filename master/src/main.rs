@@ -89,8 +89,10 @@ impl From<anyhow::Error> for Failure {
     }
 }
 
+/// Parse and validate a scene: its own checks and the numerics' rules of the participants it
+/// instantiates ([`system::check`]), before anything is written.
 fn load(scene: &std::path::Path, set: &[String]) -> Result<scene::Scene, Failure> {
-    scene::load_with_overrides(scene, set).map_err(|e| Failure::Scene(e.to_string()))
+    scene::load_checked(scene, set, &system::check).map_err(|e| Failure::Scene(e.to_string()))
 }
 
 struct Bar {

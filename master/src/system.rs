@@ -87,6 +87,15 @@ pub fn nodal_areas(r: &[f64], z: &[f64]) -> Vec<f64> {
     a
 }
 
+/// The numerics' parameter rules over a scene, for the participants it instantiates: the
+/// fluid's ([`fluid::fmu::check_scene`]) and, with a structure, the structure's
+/// ([`structure::fmu::check_scene`]), each mapping its parameter fields to key paths. Passed to
+/// [`scene::load_checked`] by `bubble-cosim check`, `run` and `pack`.
+pub fn check(sc: &scene::Scene) -> Result<(), scene::Violation> {
+    fluid::fmu::check_scene(sc)?;
+    structure::fmu::check_scene(sc)
+}
+
 /// An in-process participant from a description and model of one configuration.
 fn local<M: fmi2_slave::Model>(
     name: &str,

@@ -24,8 +24,8 @@
 //! assert_eq!(scene.bubble.panels, 30); // default
 //! let again = scene::from_str(&scene.to_toml_string(), "again").unwrap();
 //! assert_eq!(scene, again);
-//! let err = scene::from_str_with_overrides(text, "example.toml", &["bubble.r0=1.5".into()]).unwrap_err();
-//! assert_eq!(err.key(), Some("bubble.r0"));
+//! let err = scene::from_str_with_overrides(text, "example.toml", &["bubble.radius=1.5".into()]).unwrap_err();
+//! assert_eq!(err.key(), Some("bubble.radius"));
 //! ```
 //!
 //! # Current state
@@ -39,20 +39,27 @@
 //! - `scene/schema.toml` is the whole schema as one commented example (loaded by a test).
 //!
 //! # Validation
-//! Beyond serde's unknown key / wrong type / missing key / unknown variant: positive densities,
-//! pressures, radii, thicknesses and moduli; Poisson's ratio in (-1, 0.5); `r0 <= r_max`; the initial
-//! bubble clear of the wall or sphere; panel and element counts >= 1 (bubble >= 4); a real energy-integral
-//! start; `gravity.froude` when gravity is on; `[structure]` present exactly for compliant boundaries,
-//! with the section its `model` names and the mesh that fits the boundary; materials defined; density
-//! or `mass_ratio` (exactly one) for a shell; step sizes, tolerances and iteration limits sane;
-//! acceleration only with an implicit scheme.
+//! Two sets of checks, each rule in one place:
+//! - the scene's own (this crate): serde's unknown key / wrong type / missing key / unknown variant;
+//!   a case name; `gravity.froude` when gravity is on; `[structure]` present exactly for compliant
+//!   boundaries, with the section its `model` names and the mesh that fits the boundary; materials
+//!   defined, a density for every layer's material, density or `mass_ratio` (exactly one) for a shell;
+//!   `beta`/`gamma` not given with `rho_inf`; the run length, coupling and output settings.
+//! - the numerics' (densities, pressures, radii, thicknesses, moduli, Poisson's ratio, `r0 <= r_max`,
+//!   the bubble clear of the boundary, panel and element counts, the energy-integral start, gamma,
+//!   step sizes, Newmark coefficients): held by the numerics' parameter types and applied by the
+//!   caller's [`Check`] ([`load_checked`], [`from_str_checked`]): the fluid and structure adapters'
+//!   `check_scene` and `master::system::check`, which map each parameter field to its key path.
+//!   [`load`] and [`from_str`] apply the scene's own checks only.
 #![forbid(unsafe_code)]
 
 mod error;
 mod overrides;
+mod rules;
 mod schema;
 mod summary;
 mod validate;
+pub use rules::{Check, Violation};
 pub use validate::coupling_problem;
 
 use std::path::Path;
@@ -65,13 +72,14 @@ pub const RESOURCE_FILE: &str = "scene.toml";
 
 /// Loads the scene an FMU carries in its resources folder, for the FMU adapters; the error is
 /// the message to log (no resource location, or the scene's own error).
-pub fn load_resources(resources: Option<&Path>) -> Result<Scene, String> {
+/// An adapter passes its own [`Check`] (the numerics' rules of its model).
+pub fn load_resources(resources: Option<&Path>, check: Check<'_>) -> Result<Scene, String> {
     let dir = resources
         .ok_or_else(|| format!("no resource location: the FMU needs resources/{RESOURCE_FILE}"))?;
-    load(dir.join(RESOURCE_FILE)).map_err(|e| e.to_string())
+    load_checked(dir.join(RESOURCE_FILE), &[], check).map_err(|e| e.to_string())
 }
 
-/// Reads, parses and validates a scene file.
+/// Reads, parses and validates a scene file (the scene's own rules only: see [`load_checked`]).
 pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
     load_with_overrides(path, &[])
 }
@@ -98,6 +106,22 @@ pub fn load_with_overrides(
     from_str_with_overrides(&text, &origin, overrides)
 }
 
+/// [`load_with_overrides`], then the caller's rules (the numerics' parameter rules, [`Check`]):
+/// a broken rule is reported at its key path like the scene's own errors.
+pub fn load_checked(
+    path: impl AsRef<Path>,
+    overrides: &[String],
+    check: Check<'_>,
+) -> Result<Scene, SceneError> {
+    let path = path.as_ref();
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+        origin: origin.clone(),
+        source,
+    })?;
+    from_str_checked(&text, &origin, overrides, check)
+}
+
 thread_local! {
     static PARSES: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
@@ -113,6 +137,16 @@ pub fn from_str_with_overrides(
     text: &str,
     origin: &str,
     overrides: &[String],
+) -> Result<Scene, SceneError> {
+    from_str_checked(text, origin, overrides, &|_| Ok(()))
+}
+
+/// [`from_str_with_overrides`], then the caller's rules, as [`load_checked`].
+pub fn from_str_checked(
+    text: &str,
+    origin: &str,
+    overrides: &[String],
+    check: Check<'_>,
 ) -> Result<Scene, SceneError> {
     PARSES.with(|c| c.set(c.get() + 1));
     let doc = toml::de::DeTable::parse(text).map_err(|e| SceneError::Syntax {
@@ -139,6 +173,7 @@ pub fn from_str_with_overrides(
     let scene: Scene =
         serde_path_to_error::deserialize(tree.clone()).map_err(|e| ctx.serde_error(&e, &tree))?;
     validate::validate(&scene, &ctx)?;
+    check(&scene).map_err(|v| ctx.invalid(&v.key, v.message(&scene)))?;
     Ok(scene)
 }
 

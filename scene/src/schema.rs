@@ -105,7 +105,7 @@ pub enum Gas {
     Polytropic {
         /// Initial gas pressure `P_g0` (> 0).
         p_g0: f64,
-        /// Polytropic exponent (> 0; 1.25 for explosion products).
+        /// Polytropic exponent (> 1; 1.25 for explosion products).
         gamma: f64,
     },
     /// Constant vapour pressure `P_g = p_v`; `dP = p_inf - p_v` drives the collapse.
@@ -362,40 +362,15 @@ pub struct Newmark {
 }
 
 impl Newmark {
-    /// Effective beta: given, else from `rho_inf` (generalised-alpha), else 0.25.
+    /// Beta of plain Newmark (no `rho_inf`): given, else 0.25. With `rho_inf`, the structure's
+    /// `IntegratorParams::coefficients` derives beta and gamma (the one place of that formula).
     pub fn beta(&self) -> f64 {
-        match (self.beta, self.rho_inf) {
-            (Some(b), _) => b,
-            (None, Some(r)) => {
-                let (am, af) = alphas(r);
-                0.25 * (1.0 - am + af).powi(2)
-            }
-            (None, None) => 0.25,
-        }
+        self.beta.unwrap_or(0.25)
     }
-    /// Effective gamma: given, else from `rho_inf` (generalised-alpha), else 0.5.
+    /// Gamma of plain Newmark (no `rho_inf`): given, else 0.5.
     pub fn gamma(&self) -> f64 {
-        match (self.gamma, self.rho_inf) {
-            (Some(g), _) => g,
-            (None, Some(r)) => {
-                let (am, af) = alphas(r);
-                0.5 - am + af
-            }
-            (None, None) => 0.5,
-        }
+        self.gamma.unwrap_or(0.5)
     }
-    /// Generalised-alpha `(alpha_m, alpha_f)` from `rho_inf` (Chung & Hulbert 1993), `None` for plain
-    /// Newmark.
-    pub fn alphas(&self) -> Option<(f64, f64)> {
-        self.rho_inf.map(alphas)
-    }
-}
-
-fn alphas(rho_inf: f64) -> (f64, f64) {
-    (
-        (2.0 * rho_inf - 1.0) / (rho_inf + 1.0),
-        rho_inf / (rho_inf + 1.0),
-    )
 }
 
 /// Tangential derivative on the bubble (PHYSICS.md section 3).

@@ -171,10 +171,8 @@ pub(crate) fn summary(s: &Scene) -> String {
                         "  time integration: {}",
                         match nm.rho_inf {
                             Some(r) => format!(
-                                "generalised-alpha rho_inf = {} (beta = {}, gamma = {})",
-                                num(r),
-                                num(nm.beta()),
-                                num(nm.gamma())
+                                "generalised-alpha rho_inf = {} (beta and gamma from rho_inf)",
+                                num(r)
                             ),
                             None => format!(
                                 "Newmark beta = {}, gamma = {}",

@@ -18,8 +18,16 @@ fn scene_files() -> Vec<PathBuf> {
     files
 }
 
+/// The numerics' rules, as the master applies them (`master::system::check`): each adapter maps
+/// its parameter fields to key paths.
+fn rules(s: &Scene) -> Result<(), scene::Violation> {
+    fluid::fmu::check_scene(s)?;
+    structure::fmu::check_scene(s)
+}
+
 fn load(name: &str) -> Scene {
-    scene::load(scenes_dir().join(format!("{name}.toml"))).unwrap_or_else(|e| panic!("{e}"))
+    scene::load_checked(scenes_dir().join(format!("{name}.toml")), &[], &rules)
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 const MINIMAL: &str = r#"
@@ -92,7 +100,7 @@ stiffness_per_area = 2.0
 
 fn err(text: &str, overrides: &[&str]) -> SceneError {
     let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    match scene::from_str_with_overrides(text, "test.toml", &o) {
+    match scene::from_str_checked(text, "test.toml", &o, &rules) {
         Ok(s) => panic!("expected an error, got {s:?}"),
         Err(e) => e,
     }
@@ -129,7 +137,7 @@ fn every_scene_file_loads_round_trips_and_summarises() {
             "{} must start with a comment saying what it reproduces",
             path.display()
         );
-        let s = scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let s = scene::load_checked(&path, &[], &rules).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(
             s.case.name,
             path.file_stem().unwrap().to_string_lossy(),
@@ -266,14 +274,14 @@ fn defaults_are_applied() {
     );
     assert_eq!(st.membrane.as_ref().unwrap().tension, 0.0);
     assert_eq!((st.newmark.beta(), st.newmark.gamma()), (0.25, 0.5));
-    assert_eq!(st.newmark.alphas(), None);
-    // rho_inf = 1 is the trapezoidal rule: alpha_m = alpha_f = 0.5, beta = 1/4, gamma = 1/2.
-    let ga = scene::Newmark {
-        rho_inf: Some(1.0),
+    assert_eq!(st.newmark.rho_inf, None);
+    // The generalised-alpha coefficients are the structure's alone (IntegratorParams): rho_inf = 1
+    // is the trapezoidal rule, alpha_m = alpha_f = 0.5, beta = 1/4, gamma = 1/2.
+    let ga = structure::IntegratorParams {
+        scheme: structure::TimeScheme::GeneralizedAlpha { rho_inf: 1.0 },
         ..Default::default()
     };
-    assert_eq!(ga.alphas(), Some((0.5, 0.5)));
-    assert_eq!((ga.beta(), ga.gamma()), (0.25, 0.5));
+    assert_eq!(ga.coefficients().unwrap(), (0.5, 0.5, 0.25, 0.5));
 
     // A [gravity] section without `enabled` means on.
     let s = scene::from_str(&format!("{MINIMAL}\n[gravity]\nfroude = 100\n"), "g").unwrap();
@@ -400,7 +408,8 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
         "kind = \"rigid_sphere\"\nsphere_radius = -4.0",
     );
     let shell = load("compliant_sphere").to_toml_string();
-    let cases: Vec<(&str, String, &str, &str)> = vec![
+    let cases: Vec<(&str, String, &str, &str)> =
+        vec![
         (
             "unknown key",
             m("r0 = 0.4", "r0 = 0.4\nradius = 3"),
@@ -673,10 +682,130 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "time.max_steps",
             "expected a non-negative integer",
         ),
+        // Where the scene's rules and the numerics' disagreed: the numerics' rule now holds
+        // (PHYSICS.md), reported at the key path.
+        (
+            "isothermal gamma (the scene allowed gamma > 0, the model needs > 1)",
+            m("gamma = 1.25", "gamma = 1.0"),
+            "gas.gamma",
+            "gas.gamma = 1: must be > 1",
+        ),
+        (
+            "gamma below 1",
+            m("gamma = 1.25", "gamma = 0.5"),
+            "gas.gamma",
+            "must be > 1",
+        ),
+        (
+            "energy start near gamma = 1 (the scene's limit had the opposite sign and accepted it)",
+            m("gamma = 1.25", "gamma = 1.0000000000001").replace("p_g0 = 1.5", "p_g0 = 10.0"),
+            "bubble.start",
+            "R0dot^2 = -",
+        ),
+        (
+            "one sphere panel (on the axis: the scene allowed >= 1)",
+            m(
+                "kind = \"rigid_wall\"",
+                "kind = \"rigid_sphere\"\nsphere_radius = 4.0\nsphere_panels = 1",
+            ),
+            "boundary.sphere_panels",
+            "boundary.sphere_panels = 1: must be >= 2",
+        ),
+        (
+            "too many bubble panels (the scene had no upper bound)",
+            m("start = \"energy\"", "start = \"energy\"\npanels = 3000"),
+            "bubble.panels",
+            "must be >= 4 and <= 2000",
+        ),
+        (
+            "too many patch panels",
+            p("patch_radius = 2.5", "patch_radius = 2.5\npatch_panels = 2001"),
+            "boundary.patch_panels",
+            "<= 2000",
+        ),
+        (
+            "paneled wall inside the bubble's reach (the model allowed any radius > r0)",
+            m(
+                "kind = \"rigid_wall\"",
+                "kind = \"rigid_wall\"\nwall_model = \"panels\"\nwall_radius = 0.8",
+            ),
+            "boundary.wall_radius",
+            "must exceed bubble.r_max = 1",
+        ),
+        (
+            "r0 above r_max at rest (the model checked it for the energy start only)",
+            p("r0 = 1.0", "r0 = 1.2"),
+            "bubble.r0",
+            "bubble.r0 = 1.2: must not exceed bubble.r_max = 1",
+        ),
+        (
+            "one meridional element of a shell (the scene allowed >= 1)",
+            shell.replacen("meridional_elements = 60", "meridional_elements = 1", 1),
+            "structure.fe.meridional_elements",
+            "must be >= 2",
+        ),
+        (
+            "negative mass ratio (held by the shell density's formula)",
+            shell.replacen("mass_ratio = ", "mass_ratio = -", 1),
+            "structure.fe.mass_ratio",
+            "must be > 0",
+        ),
+        (
+            "shell thicker than the sphere",
+            shell.replacen("thickness = 0.075", "thickness = 5.0", 1),
+            "structure.fe.thickness",
+            "must be < boundary.sphere_radius = 4",
+        ),
+        (
+            "no layers",
+            {
+                let head = PATCH.split("[[structure.fe.layers]]").next().unwrap();
+                let tail = PATCH.split("[structure.materials.membrane]").nth(1).unwrap();
+                format!("{head}layers = []\n[structure.materials.membrane]{tail}")
+            },
+            "structure.fe.layers",
+            "at least one layer",
+        ),
+        (
+            "zero radial elements",
+            p("radial_elements = 20", "radial_elements = 0"),
+            "structure.fe.radial_elements",
+            "must be >= 1",
+        ),
+        (
+            "rho_inf above 1",
+            format!("{PATCH}\n[structure.newmark]\nrho_inf = 1.5\n"),
+            "structure.newmark.rho_inf",
+            "[0, 1]",
+        ),
+        (
+            "Newmark beta above 1/2",
+            format!("{PATCH}\n[structure.newmark]\nbeta = 0.6\n"),
+            "structure.newmark.beta",
+            "(0, 0.5]",
+        ),
+        (
+            "negative membrane tension",
+            p("stiffness_per_area = 2.0", "stiffness_per_area = 2.0\ntension = -1.0"),
+            "structure.membrane.tension",
+            "must be >= 0",
+        ),
+        (
+            "negative Froude number with gravity off (a value in the file is checked)",
+            format!("{MINIMAL}\n[gravity]\nenabled = false\nfroude = -5.0\n"),
+            "gravity.froude",
+            "must be > 0",
+        ),
+        (
+            "zero paneled-wall radius under the image model (checked as before)",
+            m("kind = \"rigid_wall\"", "kind = \"rigid_wall\"\nwall_radius = 0.0"),
+            "boundary.wall_radius",
+            "must be > 0",
+        ),
     ];
     assert!(cases.len() >= 12);
     for (what, text, key, phrase) in cases {
-        let result = scene::from_str(&text, "bad.toml");
+        let result = scene::from_str_checked(&text, "bad.toml", &[], &rules);
         if key.is_empty() {
             // Cases that may or may not be errors are only required not to panic.
             let _ = result;
@@ -707,10 +836,29 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
     }
 }
 
+/// `load` and `from_str` apply the scene's own checks only; a rule of the numerics' parameter
+/// types needs the caller's check (the master passes `master::system::check`).
+#[test]
+fn the_numerics_rules_come_from_the_check() {
+    let text = MINIMAL.replacen("gamma = 1.25", "gamma = 0.5", 1);
+    assert!(scene::from_str(&text, "scene only").is_ok());
+    let e = scene::from_str_checked(&text, "checked", &[], &rules).unwrap_err();
+    assert_eq!(e.key(), Some("gas.gamma"));
+    let line = text.lines().position(|l| l == "gamma = 0.5").unwrap() + 1;
+    assert_eq!(e.line(), Some(line), "{e}");
+    let e = scene::from_str_checked(MINIMAL, "set", &["gas.gamma=0.5".into()], &rules).unwrap_err();
+    assert!(
+        e.to_string().contains("(set by --set gas.gamma=0.5)"),
+        "{e}"
+    );
+    // The structure's rules only for a scene with a structure; the fluid's for every scene.
+    assert!(structure::fmu::check_scene(&scene::from_str(&text, "x").unwrap()).is_ok());
+}
+
 #[test]
 fn errors_carry_line_numbers() {
     let text = MINIMAL.replacen("r0 = 0.4", "r0 = 1.5", 1);
-    let e = scene::from_str(&text, "lines.toml").unwrap_err();
+    let e = scene::from_str_checked(&text, "lines.toml", &[], &rules).unwrap_err();
     let line = text.lines().position(|l| l == "r0 = 1.5").unwrap() + 1;
     assert_eq!(e.line(), Some(line));
     assert!(

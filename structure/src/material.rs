@@ -26,10 +26,16 @@ impl Material {
     /// Check the ranges; `name` prefixes the parameter names in the message.
     pub fn validate(&self, name: &str) -> Result<(), StructureError> {
         if !(self.rho.is_finite() && self.rho > 0.0) {
-            return Err(invalid(format!("{name}.rho"), self.rho, "finite and > 0"));
+            return Err(invalid(format!("{name}.rho"), self.rho, "> 0 and finite"));
         }
+        self.validate_elastic(name)
+    }
+
+    /// The elastic constants' part of [`Material::validate`] (for a material whose density is
+    /// given elsewhere or not needed).
+    pub fn validate_elastic(&self, name: &str) -> Result<(), StructureError> {
         if !(self.e.is_finite() && self.e > 0.0) {
-            return Err(invalid(format!("{name}.e"), self.e, "finite and > 0"));
+            return Err(invalid(format!("{name}.e"), self.e, "> 0 and finite"));
         }
         if !(self.nu.is_finite() && self.nu > -1.0 && self.nu < 0.5) {
             return Err(invalid(format!("{name}.nu"), self.nu, "in (-1, 0.5)"));

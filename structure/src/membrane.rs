@@ -58,29 +58,39 @@ pub struct MembraneModel {
     f1: Vec<f64>,
 }
 
-impl MembraneModel {
-    /// Build and validate.
-    pub fn new(params: MembraneParams) -> Result<Self, StructureError> {
-        let p = params;
+impl MembraneParams {
+    /// Check every field (the integrator's coefficients included); the error names the field.
+    pub fn validate(&self) -> Result<(), StructureError> {
+        let p = self;
         if !(p.radius.is_finite() && p.radius > 0.0) {
-            return Err(invalid("radius", p.radius, "finite and > 0"));
+            return Err(invalid("radius", p.radius, "> 0 and finite"));
         }
         if p.n == 0 {
-            return Err(invalid("n", 0.0, "an integer >= 1"));
+            return Err(invalid("n", 0.0, ">= 1"));
         }
         if !(p.mass_per_area.is_finite() && p.mass_per_area > 0.0) {
-            return Err(invalid("mass_per_area", p.mass_per_area, "finite and > 0"));
+            return Err(invalid("mass_per_area", p.mass_per_area, "> 0 and finite"));
         }
         if !(p.stiffness_per_area.is_finite() && p.stiffness_per_area >= 0.0) {
             return Err(invalid(
                 "stiffness_per_area",
                 p.stiffness_per_area,
-                "finite and >= 0",
+                ">= 0 and finite",
             ));
         }
         if !(p.tension.is_finite() && p.tension >= 0.0) {
-            return Err(invalid("tension", p.tension, "finite and >= 0"));
+            return Err(invalid("tension", p.tension, ">= 0 and finite"));
         }
+        p.integrator.coefficients()?;
+        Ok(())
+    }
+}
+
+impl MembraneModel {
+    /// Build and validate.
+    pub fn new(params: MembraneParams) -> Result<Self, StructureError> {
+        params.validate()?;
+        let p = params;
         let n = p.n;
         let h = p.radius / n as f64;
         let r: Vec<f64> = (0..=n).map(|i| h * i as f64).collect();

@@ -242,14 +242,14 @@ impl Mesh {
 
 fn check_pos(name: &str, v: f64) -> Result<(), StructureError> {
     if !(v.is_finite() && v > 0.0) {
-        return Err(invalid(name, v, "finite and > 0"));
+        return Err(invalid(name, v, "> 0 and finite"));
     }
     Ok(())
 }
 
 fn check_count(name: &str, v: usize) -> Result<(), StructureError> {
     if v == 0 {
-        return Err(invalid(name, 0.0, "an integer >= 1"));
+        return Err(invalid(name, 0.0, ">= 1"));
     }
     Ok(())
 }
@@ -267,8 +267,10 @@ pub fn layered_wall(
     check_pos("radius", radius)?;
     check_count("n_radial", n_radial)?;
     if layers.is_empty() {
-        return Err(StructureError::InvalidMesh(
-            "layered wall needs at least one layer".into(),
+        return Err(invalid(
+            "layers",
+            0.0,
+            "at least one layer (thickness, elements, material)",
         ));
     }
     let mut zs = vec![0.0];
@@ -345,17 +347,13 @@ pub fn spherical_shell(
     check_count("n_meridional", n_meridional)?;
     check_count("n_thickness", n_thickness)?;
     if n_meridional < 2 {
-        return Err(invalid(
-            "n_meridional",
-            n_meridional as f64,
-            "an integer >= 2",
-        ));
+        return Err(invalid("n_meridional", n_meridional as f64, ">= 2"));
     }
     if !(thickness < outer_radius) {
         return Err(invalid(
             "thickness",
             thickness,
-            &format!("< outer_radius = {outer_radius}"),
+            &format!("< `outer_radius` = {outer_radius}"),
         ));
     }
     let nc = n_meridional + 1;
@@ -428,7 +426,7 @@ pub fn sphere_density_for_m_star(
         return Err(invalid(
             "thickness",
             thickness,
-            &format!("< outer_radius = {outer_radius}"),
+            &format!("< `outer_radius` = {outer_radius}"),
         ));
     }
     let ri = outer_radius - thickness;

@@ -60,7 +60,7 @@ impl IntegratorParams {
     /// (am, af, beta, gamma) after validation.
     pub fn coefficients(&self) -> Result<(f64, f64, f64, f64), StructureError> {
         if self.cache_size == 0 {
-            return Err(invalid("cache_size", 0.0, "an integer >= 1"));
+            return Err(invalid("cache_size", 0.0, ">= 1"));
         }
         match self.scheme {
             TimeScheme::Newmark { beta, gamma } => {
@@ -179,7 +179,7 @@ impl Integrator {
         dt: f64,
     ) -> Result<(), StructureError> {
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(invalid("dt", dt, "finite and > 0"));
+            return Err(invalid("dt", dt, "> 0 and finite"));
         }
         self.clock += 1;
         let bits = dt.to_bits();

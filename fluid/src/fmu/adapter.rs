@@ -197,8 +197,8 @@ impl Adapter for FluidAdapter {
     }
 
     fn initialise(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
+        self.tun.validate().map_err(err)?;
         let p = self.tun.model_params();
-        p.validate().map_err(err)?;
         let mut m = FluidModel::new(p).map_err(err)?;
         MODEL_BUILDS.with(|c| c.set(c.get() + 1));
         let n_if = self.cfg.n_if;

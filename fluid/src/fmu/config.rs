@@ -74,7 +74,7 @@ impl FluidConfig {
     /// Validate the scene's fluid data and declare the variables.
     pub fn new(sc: &scene::Scene) -> Result<Self, ModelError> {
         let start = start_values(sc);
-        start.model_params().validate().map_err(err)?;
+        start.validate().map_err(err)?;
         let (r_if, z_if) = interface_geometry(&start.params.boundary);
         let (n_if, n_b) = (r_if.len(), sc.bubble.panels + 1);
         let mut t = Table::new(Some("1"));

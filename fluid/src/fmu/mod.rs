@@ -63,6 +63,7 @@ mod adapter;
 mod config;
 mod outputs;
 mod params;
+mod rules;
 #[cfg(test)]
 mod tests;
 
@@ -71,6 +72,7 @@ pub use config::{FluidConfig, Var};
 pub use outputs::FluidOutput;
 pub use params::{scene_params, Param};
 use params::{start_values, Tunables};
+pub use rules::{check_scene, scene_key, violation};
 
 thread_local! {
     static MODEL_BUILDS: Cell<usize> = const { Cell::new(0) };
@@ -86,9 +88,9 @@ fn err(e: impl std::fmt::Display) -> ModelError {
     ModelError::new(e.to_string())
 }
 
-/// Load `resources/scene.toml`.
+/// Load `resources/scene.toml`, checked by the fluid's rules ([`check_scene`]).
 pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, ModelError> {
-    scene::load_resources(resources).map_err(ModelError::new)
+    scene::load_resources(resources, &check_scene).map_err(ModelError::new)
 }
 
 /// The fluid FMU model: the [`FluidAdapter`] behind the export layer's common [`Fmu`] body.

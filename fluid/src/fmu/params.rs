@@ -64,6 +64,21 @@ impl Tunables {
         self.clone().slot(p).map(|x| *x)
     }
 
+    /// The Froude number (> 0, the one parameter that is not a [`FluidParams`] field), then
+    /// [`FluidParams::validate`] of [`Tunables::model_params`].
+    pub(super) fn validate(&self) -> Result<(), crate::error::FluidError> {
+        if let Some(fr) = self.froude {
+            if !(fr.is_finite() && fr > 0.0) {
+                return Err(crate::error::FluidError::InvalidParameter {
+                    field: "froude",
+                    value: fr.to_string(),
+                    valid: "must be > 0 and finite (Fr = p_inf / (rho g r_max))".into(),
+                });
+            }
+        }
+        self.model_params().validate()
+    }
+
     /// The model parameters with gravity from the current Froude number.
     pub(super) fn model_params(&self) -> FluidParams {
         let mut p = self.params.clone();

@@ -160,102 +160,160 @@ impl Default for FluidParams {
     }
 }
 
-fn bad(field: &'static str, value: impl std::fmt::Display, valid: &'static str) -> FluidError {
+fn bad(field: &'static str, value: impl std::fmt::Display, valid: impl Into<String>) -> FluidError {
     FluidError::InvalidParameter {
         field,
         value: value.to_string(),
-        valid,
+        valid: valid.into(),
     }
 }
+
+const POSITIVE: &str = "must be > 0 and finite";
 
 fn positive(field: &'static str, v: f64) -> Result<(), FluidError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(bad(field, v, "a finite number > 0"))
+        Err(bad(field, v, POSITIVE))
+    }
+}
+
+fn count(field: &'static str, n: usize, min: usize) -> Result<(), FluidError> {
+    if (min..=2000).contains(&n) {
+        Ok(())
+    } else {
+        Err(bad(field, n, format!("must be >= {min} and <= 2000")))
+    }
+}
+
+/// A computed number for a message, rounded to 12 significant digits (`0.3 - 0.4` as `-0.1`).
+fn sig(x: f64) -> String {
+    if !x.is_finite() || x == 0.0 {
+        return format!("{x}");
+    }
+    let r: f64 = format!("{x:.11e}").parse().unwrap_or(x);
+    if (1e-4..1e12).contains(&r.abs()) {
+        format!("{r}")
+    } else {
+        format!("{r:e}")
     }
 }
 
 impl FluidParams {
-    /// Check every field; the error names the field, its value and the valid range.
+    /// Check every field (the one place of these rules: the scene reaches them through the
+    /// adapter's `fluid::fmu::check_scene`). The error names the field, its value and what
+    /// would be valid; other fields in the message are in backticks.
     pub fn validate(&self) -> Result<(), FluidError> {
         positive("rho", self.rho)?;
+        positive("p_inf", self.p_inf)?;
         if !(self.quadrature_tol.is_finite() && (1e-10..=1e-4).contains(&self.quadrature_tol)) {
             return Err(bad(
                 "quadrature_tol",
                 self.quadrature_tol,
-                "within [1e-10, 1e-4]",
+                "must be within [1e-10, 1e-4] (below 1e-10 the nearest regular rule cannot \
+                 deliver it)",
             ));
         }
         if self.threads == Some(0) {
-            return Err(bad("threads", 0, "at least 1 (or None for the pool size)"));
+            return Err(bad(
+                "threads",
+                0,
+                "must be at least 1 (or None for the pool size)",
+            ));
         }
-        positive("p_inf", self.p_inf)?;
         match self.gas {
             GasModel::Polytropic { p_g0, gamma } => {
                 positive("gas.p_g0", p_g0)?;
+                // PHYSICS.md section 2 and Eq. 9: the gas energy P V / (gamma - 1) and the
+                // energy-integral start need gamma > 1 (1.25 for explosion products).
                 if !(gamma.is_finite() && gamma > 1.0) {
-                    return Err(bad("gas.gamma", gamma, "a finite number > 1"));
+                    return Err(bad(
+                        "gas.gamma",
+                        gamma,
+                        "must be > 1 and finite (the gas energy P V / (gamma - 1) needs it; 1.25 \
+                         for explosion products)",
+                    ));
                 }
             }
             GasModel::Vapour { p_v } => {
-                if !(p_v.is_finite() && p_v >= 0.0 && p_v < self.p_inf) {
-                    return Err(bad("gas.p_v", p_v, "0 <= p_v < p_inf"));
+                if !(p_v.is_finite() && p_v >= 0.0) {
+                    return Err(bad("gas.p_v", p_v, "must be >= 0 and finite"));
                 }
-            }
-        }
-        if let Some(g) = self.gravity {
-            if !(g.is_finite() && g >= 0.0) {
-                return Err(bad("gravity", g, "None or a finite number >= 0"));
+                if p_v >= self.p_inf {
+                    return Err(bad(
+                        "gas.p_v",
+                        p_v,
+                        format!(
+                            "must be < `p_inf` = {} (dP = p_inf - p_v drives the collapse)",
+                            self.p_inf
+                        ),
+                    ));
+                }
             }
         }
         positive("r0", self.r0)?;
         positive("r_max", self.r_max)?;
         if !self.z0.is_finite() {
-            return Err(bad("z0", self.z0, "a finite number"));
+            return Err(bad("z0", self.z0, "must be finite"));
+        }
+        // r_max is the maximum radius, the length scale (PHYSICS.md section 1), whatever the start.
+        if self.r0 > self.r_max {
+            return Err(bad(
+                "r0",
+                self.r0,
+                format!("must not exceed `r_max` = {}", self.r_max),
+            ));
         }
         if self.start == StartCondition::EnergyIntegral {
-            if self.r0 > self.r_max {
-                return Err(bad(
-                    "r0",
-                    self.r0,
-                    "r0 <= r_max for the energy-integral start",
-                ));
-            }
-            let v = self
+            // PHYSICS.md section 5, Eq. 9 with the square root restored: R0dot^2 must be >= 0.
+            let v2 = self
                 .gas
-                .energy_start_speed(self.rho, self.p_inf, self.r0, self.r_max);
-            if !v.is_finite() {
+                .energy_start_speed_squared(self.rho, self.p_inf, self.r0, self.r_max);
+            if v2.is_nan() || v2 < 0.0 {
                 return Err(bad(
-                    "r_max",
-                    self.r_max,
-                    "a value for which the energy integral gives a real start speed",
+                    "start",
+                    "energy integral",
+                    format!(
+                        "the energy integral gives R0dot^2 = {} < 0 for `r0` = {}, `r_max` = {} \
+                         and these gas data (the gas alone would drive the bubble past `r_max`, \
+                         so no initial velocity makes it stop there); start at rest, or use a \
+                         smaller `gas.p_g0` or a larger `r_max`",
+                        sig(v2),
+                        self.r0,
+                        self.r_max
+                    ),
                 ));
             }
         }
-        if !(4..=2000).contains(&self.bubble_panels) {
-            return Err(bad("bubble_panels", self.bubble_panels, "4 ..= 2000"));
+        if let Some(g) = self.gravity {
+            if !(g.is_finite() && g >= 0.0) {
+                return Err(bad("gravity", g, "must be None or finite and >= 0"));
+            }
         }
+        count("bubble_panels", self.bubble_panels, 4)?;
         positive("dphi_max", self.dphi_max)?;
         positive("dt_max", self.dt_max)?;
         if !(self.dt_min_ratio.is_finite() && self.dt_min_ratio >= 1.0) {
             return Err(bad(
                 "dt_min_ratio",
                 self.dt_min_ratio,
-                "a finite number >= 1",
+                "must be >= 1 and finite (dt_min = dt_max / dt_min_ratio)",
             ));
         }
         if self.smoothing_interval == Some(0) {
-            return Err(bad("smoothing_interval", 0, "None or >= 1"));
+            return Err(bad("smoothing_interval", 0, "must be None or >= 1"));
         }
-        let clear = |field, c: f64| -> Result<(), FluidError> {
-            if c > 0.0 {
+        let clear = |what: &str, gap: f64| -> Result<(), FluidError> {
+            if gap > 0.0 {
                 Ok(())
             } else {
                 Err(bad(
-                    field,
+                    "z0",
                     self.z0,
-                    "the initial bubble clear of the boundary",
+                    format!(
+                        "bubble intersects the {what}: `z0` - `r0` = {} must be > 0",
+                        sig(gap)
+                    ),
                 ))
             }
         };
@@ -264,29 +322,30 @@ impl FluidParams {
             Boundary::RigidWall { model } => {
                 if let WallModel::Panels { radius, panels } = model {
                     positive("boundary.radius", radius)?;
-                    if !(1..=2000).contains(&panels) {
-                        return Err(bad("boundary.panels", panels, "1 ..= 2000"));
-                    }
-                    if radius <= self.r0 {
-                        return Err(bad("boundary.radius", radius, "larger than r0"));
+                    count("boundary.panels", panels, 1)?;
+                    // The bubble grows to r_max: a wall truncated inside its reach measures nothing.
+                    if radius <= self.r_max {
+                        return Err(bad(
+                            "boundary.radius",
+                            radius,
+                            format!("must exceed `r_max` = {} (the report uses 100)", self.r_max),
+                        ));
                     }
                 }
-                clear("z0", self.z0 - self.r0)?;
+                clear("wall", self.z0 - self.r0)?;
             }
             Boundary::CompliantPatch { radius, panels } => {
                 positive("boundary.radius", radius)?;
-                if !(1..=2000).contains(&panels) {
-                    return Err(bad("boundary.panels", panels, "1 ..= 2000"));
-                }
-                clear("z0", self.z0 - self.r0)?;
+                count("boundary.panels", panels, 1)?;
+                clear("wall", self.z0 - self.r0)?;
             }
             Boundary::RigidSphere { radius, panels }
             | Boundary::CompliantSphere { radius, panels } => {
                 positive("boundary.radius", radius)?;
-                if !(2..=2000).contains(&panels) {
-                    return Err(bad("boundary.panels", panels, "2 ..= 2000"));
-                }
-                clear("z0", self.z0 + radius - radius - self.r0)?;
+                // One panel would lie on the axis (both ends at r = 0).
+                count("boundary.panels", panels, 2)?;
+                // Centred at z = -radius: the centre distance z0 + radius must exceed radius + r0.
+                clear("sphere", self.z0 + radius - radius - self.r0)?;
             }
         }
         Ok(())
@@ -413,8 +472,37 @@ mod tests {
             // the energy-integral start needs r0 <= r_max
             (FluidParams { r0: 1.2, ..d() }, "r0"),
             (FluidParams { r_max: -1.0, ..d() }, "r_max"),
-            // gas too weak to reach r_max = 0.41 from r0 = 0.4: no real start speed
-            (FluidParams { r_max: 0.41, ..d() }, "r_max"),
+            // gas too strong to stop at r_max = 0.41 from r0 = 0.4: no real start speed, a rule
+            // of the start condition with these data
+            (FluidParams { r_max: 0.41, ..d() }, "start"),
+            // r_max is the maximum radius whatever the start
+            (
+                FluidParams {
+                    r0: 1.2,
+                    start: StartCondition::AtRest,
+                    ..d()
+                },
+                "r0",
+            ),
+            // gamma > 1 (PHYSICS.md: the gas energy P V / (gamma - 1))
+            (
+                FluidParams {
+                    gas: GasModel::Polytropic {
+                        p_g0: 1.0,
+                        gamma: 0.5,
+                    },
+                    ..d()
+                },
+                "gas.gamma",
+            ),
+            // a paneled wall inside the bubble's reach
+            (
+                FluidParams {
+                    boundary: wall_panels(0.9, 20),
+                    ..d()
+                },
+                "boundary.radius",
+            ),
             (
                 FluidParams {
                     z0: f64::INFINITY,

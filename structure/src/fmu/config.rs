@@ -74,9 +74,8 @@ impl<K: StructureKind> StructureConfig<K> {
         let material_names: Vec<String> = st.materials.keys().cloned().collect();
         let mut materials = Vec::new();
         for (name, m) in st.materials.iter().filter(|_| kind == Kind::Fe) {
-            let rho = sc
-                .material_density(name)
-                .or(m.density)
+            let rho = density(sc, name)
+                .map_err(err)?
                 .ok_or_else(|| ModelError::new(format!("material {name} has no density")))?;
             materials.push([rho, m.youngs_modulus, m.poisson_ratio]);
         }
@@ -128,11 +127,7 @@ impl<K: StructureKind> StructureConfig<K> {
                     ) => Geometry::LayeredWall {
                         radius: *patch_radius,
                         radial_elements: *radial_elements,
-                        edge: match edge {
-                            scene::Edge::Free => EdgeCondition::Free,
-                            scene::Edge::VerticalFixed => EdgeCondition::VerticalFixed,
-                            scene::Edge::Fixed => EdgeCondition::Fixed,
-                        },
+                        edge: edge_of(*edge),
                         layers: layers
                             .iter()
                             .map(|l| Ok((l.thickness, l.elements, index(&l.material)?)))
@@ -170,13 +165,7 @@ impl<K: StructureKind> StructureConfig<K> {
                 (None, g)
             }
         };
-        let scheme = match st.newmark.rho_inf {
-            None => TimeScheme::Newmark {
-                beta: st.newmark.beta(),
-                gamma: st.newmark.gamma(),
-            },
-            Some(rho_inf) => TimeScheme::GeneralizedAlpha { rho_inf },
-        };
+        let scheme = scheme_of(&st.newmark);
         let start = Tunables {
             p_inf: sc.fluid.p_inf,
             materials,

@@ -20,8 +20,9 @@
 //! [`MembraneFmu`]).
 
 use super::{
-    layered_wall, spherical_shell, EdgeCondition, FeModel, FeParams, IntegratorParams, Layer,
-    Material, MembraneModel, MembraneParams, StructureSolver, StructureState, TimeScheme,
+    layered_wall, sphere_density_for_m_star, spherical_shell, EdgeCondition, FeModel, FeParams,
+    IntegratorParams, Layer, Material, MembraneModel, MembraneParams, StructureSolver,
+    StructureState, TimeScheme,
 };
 use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
 use fmi2_slave::{
@@ -110,6 +111,7 @@ mod adapter;
 mod config;
 mod outputs;
 mod params;
+mod rules;
 mod solver;
 #[cfg(test)]
 mod tests;
@@ -120,6 +122,8 @@ pub use config::{StructureConfig, Var};
 pub use outputs::StructureOutput;
 pub use params::Param;
 use params::Tunables;
+pub use rules::{check_scene, scene_key, violation};
+use rules::{density, edge_of, scheme_of};
 use solver::{mesh, Solver};
 
 thread_local! {
@@ -136,9 +140,9 @@ fn err(e: impl std::fmt::Display) -> ModelError {
     ModelError::new(e.to_string())
 }
 
-/// Load `resources/scene.toml`.
+/// Load `resources/scene.toml`, checked by the structure's rules ([`check_scene`]).
 pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, ModelError> {
-    scene::load_resources(resources).map_err(ModelError::new)
+    scene::load_resources(resources, &check_scene).map_err(ModelError::new)
 }
 
 /// The variable table of a scene's structure FMU of `kind` (what `describe` returns).
