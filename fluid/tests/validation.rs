@@ -366,7 +366,7 @@ fn state_round_trip_and_errors() {
     .unwrap_err();
     let msg = e.to_string();
     assert!(
-        msg.contains("bubble_panels") && msg.contains('2') && msg.contains("4 ..= 2000"),
+        msg.contains("bubble_panels") && msg.contains('2') && msg.contains(">= 4 and <= 2000"),
         "{msg}"
     );
     assert!(m.step(&mut s, -1.0, &[], &[]).is_err());

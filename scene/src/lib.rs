@@ -238,7 +238,9 @@ impl Scene {
 
     /// Density of material `name`: its `density`, or for the spherical shell's material with
     /// `mass_ratio` `M* rho_f r_max^3 / (R_s^3 - R_i^3)`, `R_i = R_s - thickness`. `None` for an unknown
-    /// name (cannot happen for a name the validated scene references).
+    /// name (cannot happen for a name the validated scene references). For display (the summary):
+    /// the structure model takes its density from `structure::sphere_density_for_m_star`, which
+    /// also holds the rules of `mass_ratio` (the same arithmetic).
     pub fn material_density(&self, name: &str) -> Option<f64> {
         let s = self.structure.as_ref()?;
         let m = s.materials.get(name)?;

@@ -62,8 +62,8 @@ pub(super) fn edge_of(e: scene::Edge) -> EdgeCondition {
     }
 }
 
-/// The scene key path of a structure parameter name (`youngs`-style names of the numerics:
-/// `NAME.rho`, `layers[1].thickness`, `n_meridional`, `beta` ...).
+/// The scene key path of a parameter name as the structure's numerics report it (`NAME.rho`,
+/// `layers[1].thickness`, `n_meridional`, `beta` ...), on the scene `sc`.
 pub fn scene_key(name: &str, sc: &scene::Scene) -> String {
     let Some(st) = &sc.structure else {
         return "structure".into();
