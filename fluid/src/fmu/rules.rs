@@ -58,10 +58,11 @@ pub fn violation(e: &FluidError, sc: &scene::Scene) -> scene::Violation {
     }
 }
 
-/// The fluid's rules over a scene: its start values through [`Tunables::validate`]. Values the
-/// file gives but the run does not use are checked too (the paneled wall's radius and panels
-/// under the image model, the Froude number of gravity switched off), so that a `--set` of the
-/// model or of `gravity.enabled` cannot turn a checked scene into a failing one.
+/// The fluid's rules over a scene: its start values through the adapter's parameter check (the
+/// Froude number, then [`FluidParams::validate`]). Values the file gives but the run does not
+/// use are checked too (the paneled wall's radius and panels under the image model, the Froude
+/// number of gravity switched off), so that a `--set` of the model or of `gravity.enabled` cannot
+/// turn a checked scene into a failing one.
 pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
     let mut t = start_values(sc);
     if t.froude.is_none() {
