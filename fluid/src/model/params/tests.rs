@@ -1,0 +1,267 @@
+use super::*;
+
+/// The field named by the validation error of `p`.
+fn failing_field(p: &FluidParams) -> &'static str {
+    match p.validate() {
+        Err(FluidError::InvalidParameter { field, .. }) => field,
+        other => panic!("expected InvalidParameter, got {other:?}"),
+    }
+}
+
+#[test]
+fn default_is_the_free_field_case_and_valid() {
+    let p = FluidParams::default();
+    p.validate().unwrap();
+    assert_eq!(
+        (p.rho, p.p_inf, p.r0, p.z0, p.r_max),
+        (1.0, 1.0, 0.4, 1.5, 1.0)
+    );
+    assert_eq!(
+        p.gas,
+        GasModel::Polytropic {
+            p_g0: 1.5,
+            gamma: 1.25
+        }
+    );
+    assert_eq!(p.bubble_panels, 24);
+    assert_eq!(p.boundary, Boundary::FreeField);
+    assert_eq!(p.dt_min(), 0.01 / 200.0);
+}
+
+#[test]
+fn every_valid_boundary_passes() {
+    let wall = |model| Boundary::RigidWall { model };
+    for boundary in [
+        wall(WallModel::Image),
+        wall(WallModel::Panels {
+            radius: 5.0,
+            panels: 40,
+        }),
+        Boundary::CompliantPatch {
+            radius: 1.0,
+            panels: 10,
+        },
+        Boundary::RigidSphere {
+            radius: 1.0,
+            panels: 20,
+        },
+        Boundary::CompliantSphere {
+            radius: 1.0,
+            panels: 20,
+        },
+    ] {
+        let p = FluidParams {
+            boundary,
+            ..FluidParams::default()
+        };
+        p.validate().unwrap_or_else(|e| panic!("{boundary:?}: {e}"));
+    }
+}
+
+#[test]
+fn a_bad_value_names_its_field() {
+    let d = FluidParams::default;
+    let wall_panels = |radius, panels| Boundary::RigidWall {
+        model: WallModel::Panels { radius, panels },
+    };
+    let cases: Vec<(FluidParams, &str)> = vec![
+        (FluidParams { rho: 0.0, ..d() }, "rho"),
+        (
+            FluidParams {
+                rho: f64::NAN,
+                ..d()
+            },
+            "rho",
+        ),
+        (FluidParams { p_inf: -1.0, ..d() }, "p_inf"),
+        (
+            FluidParams {
+                gas: GasModel::Polytropic {
+                    p_g0: 0.0,
+                    gamma: 1.4,
+                },
+                ..d()
+            },
+            "gas.p_g0",
+        ),
+        (
+            FluidParams {
+                gas: GasModel::Polytropic {
+                    p_g0: 1.0,
+                    gamma: 1.0,
+                },
+                ..d()
+            },
+            "gas.gamma",
+        ),
+        (
+            FluidParams {
+                gas: GasModel::Vapour { p_v: 1.0 },
+                ..d()
+            },
+            "gas.p_v",
+        ),
+        (
+            FluidParams {
+                gravity: Some(-9.81),
+                ..d()
+            },
+            "gravity",
+        ),
+        (FluidParams { r0: 0.0, ..d() }, "r0"),
+        // the energy-integral start needs r0 <= r_max
+        (FluidParams { r0: 1.2, ..d() }, "r0"),
+        (FluidParams { r_max: -1.0, ..d() }, "r_max"),
+        // gas too strong to stop at r_max = 0.41 from r0 = 0.4: no real start speed, a rule
+        // of the start condition with these data
+        (FluidParams { r_max: 0.41, ..d() }, "start"),
+        // r_max is the maximum radius whatever the start
+        (
+            FluidParams {
+                r0: 1.2,
+                start: StartCondition::AtRest,
+                ..d()
+            },
+            "r0",
+        ),
+        // gamma > 1 (PHYSICS.md: the gas energy P V / (gamma - 1))
+        (
+            FluidParams {
+                gas: GasModel::Polytropic {
+                    p_g0: 1.0,
+                    gamma: 0.5,
+                },
+                ..d()
+            },
+            "gas.gamma",
+        ),
+        // a paneled wall inside the bubble's reach
+        (
+            FluidParams {
+                boundary: wall_panels(0.9, 20),
+                ..d()
+            },
+            "boundary.radius",
+        ),
+        (
+            FluidParams {
+                z0: f64::INFINITY,
+                ..d()
+            },
+            "z0",
+        ),
+        (
+            FluidParams {
+                bubble_panels: 3,
+                ..d()
+            },
+            "bubble_panels",
+        ),
+        (
+            FluidParams {
+                bubble_panels: 2001,
+                ..d()
+            },
+            "bubble_panels",
+        ),
+        (
+            FluidParams {
+                dphi_max: 0.0,
+                ..d()
+            },
+            "dphi_max",
+        ),
+        (
+            FluidParams {
+                dt_max: f64::INFINITY,
+                ..d()
+            },
+            "dt_max",
+        ),
+        (
+            FluidParams {
+                dt_min_ratio: 0.5,
+                ..d()
+            },
+            "dt_min_ratio",
+        ),
+        (
+            FluidParams {
+                smoothing_interval: Some(0),
+                ..d()
+            },
+            "smoothing_interval",
+        ),
+        (
+            FluidParams {
+                boundary: wall_panels(0.3, 20),
+                ..d()
+            },
+            "boundary.radius",
+        ),
+        (
+            FluidParams {
+                boundary: wall_panels(5.0, 0),
+                ..d()
+            },
+            "boundary.panels",
+        ),
+        (
+            FluidParams {
+                boundary: Boundary::RigidWall {
+                    model: WallModel::Image,
+                },
+                z0: 0.4,
+                ..d()
+            },
+            "z0",
+        ),
+        (
+            FluidParams {
+                boundary: Boundary::CompliantPatch {
+                    radius: -1.0,
+                    panels: 10,
+                },
+                ..d()
+            },
+            "boundary.radius",
+        ),
+        (
+            FluidParams {
+                boundary: Boundary::CompliantPatch {
+                    radius: 1.0,
+                    panels: 3000,
+                },
+                ..d()
+            },
+            "boundary.panels",
+        ),
+        (
+            FluidParams {
+                boundary: Boundary::RigidSphere {
+                    radius: 1.0,
+                    panels: 1,
+                },
+                ..d()
+            },
+            "boundary.panels",
+        ),
+        (
+            FluidParams {
+                boundary: Boundary::CompliantSphere {
+                    radius: 1.0,
+                    panels: 10,
+                },
+                z0: 0.3,
+                ..d()
+            },
+            "z0",
+        ),
+    ];
+    for (p, field) in &cases {
+        assert_eq!(failing_field(p), *field, "{p:?}");
+        // the message names the field as well
+        let msg = p.validate().unwrap_err().to_string();
+        assert!(msg.contains(&format!("`{field}`")), "{msg}");
+    }
+}

@@ -1,0 +1,319 @@
+//! `[numerics]`, `[time]`, `[coupling]`, `[output]`: how a run steps, couples and writes.
+
+use super::*;
+
+/// Tangential derivative on the bubble (PHYSICS.md section 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Tangential {
+    /// Central differences in arc length, as in the report (default).
+    #[default]
+    Central,
+    /// Cubic spline in arc length.
+    Spline,
+}
+
+/// Structure pressure from the fluid (PHYSICS.md section 5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Pressure {
+    /// Eq. 18 corrected: backward difference of phi in time (default).
+    #[default]
+    Difference,
+    /// Solve the integral equation for dphi/dt each step.
+    DphidtSolve,
+}
+
+/// `[numerics]`: all defaulted.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Numerics {
+    /// `dPhi_max` of the step rule `dt = dPhi_max / (1 + q_max^2/2)` (default 0.01, > 0).
+    #[serde(default = "d_001")]
+    pub dphi_max: f64,
+    /// Largest step (default 0.01, > 0).
+    #[serde(default = "d_001")]
+    pub dt_max: f64,
+    /// Smallest step is `dt_max / dt_min_ratio` (default 200, >= 1).
+    #[serde(default = "d_200")]
+    pub dt_min_ratio: f64,
+    /// Default `"central"`.
+    #[serde(default)]
+    pub tangential: Tangential,
+    /// Five-point smoothing every this many steps, 0 = off (default 0).
+    #[serde(default)]
+    pub smoothing_interval: u32,
+    /// Arc-length remeshing of the bubble each step (default false).
+    #[serde(default)]
+    pub remesh: bool,
+    /// Default `"difference"`.
+    #[serde(default)]
+    pub pressure: Pressure,
+    /// `"limited"` (default): the report's rule plus the fluid model's two extra limits (rate of
+    /// Dphi/Dt, growth by 1.25 per step from dt_min); `"report"`: the report's rule alone.
+    #[serde(default)]
+    pub step_rule: StepRule,
+    /// Threads of one boundary-element assembly, 0 = the process's pool size (the cores, or
+    /// `BUBBLE_COSIM_THREADS`; default 0). Results do not depend on it (docs/FMI_HOSTS.md).
+    #[serde(default)]
+    pub threads: u32,
+    /// Target error of the regular panel rules, relative (default 1e-10, within [1e-10, 1e-4]):
+    /// the rule's order falls with the distance to the panel so that its error model stays below
+    /// this (fluid::kernel).
+    #[serde(default = "d_quadrature_tol")]
+    pub quadrature_tol: f64,
+}
+
+fn d_quadrature_tol() -> f64 {
+    1e-10
+}
+
+/// The fluid's step rule.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepRule {
+    /// The report's rule with the extra limits of the fluid model.
+    #[default]
+    Limited,
+    /// `dt = dPhi_max / (1 + q_max^2/2)` clamped to `[dt_min, dt_max]`, as in the report.
+    Report,
+}
+
+impl Default for Numerics {
+    fn default() -> Self {
+        Numerics {
+            dphi_max: d_001(),
+            dt_max: d_001(),
+            dt_min_ratio: d_200(),
+            tangential: Tangential::default(),
+            smoothing_interval: 0,
+            remesh: false,
+            pressure: Pressure::default(),
+            step_rule: StepRule::default(),
+            threads: 0,
+            quadrature_tol: d_quadrature_tol(),
+        }
+    }
+}
+
+impl Numerics {
+    /// Smallest step `dt_max / dt_min_ratio`.
+    pub fn dt_min(&self) -> f64 {
+        self.dt_max / self.dt_min_ratio
+    }
+}
+
+/// `[time]`: all defaulted.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Time {
+    /// End time if the collapse has not ended the run before (default 3.0, > 0).
+    #[serde(default = "d_t_end")]
+    pub t_end: f64,
+    /// Step limit (default 100000, >= 1).
+    #[serde(default = "d_max_steps")]
+    pub max_steps: u64,
+}
+
+impl Default for Time {
+    fn default() -> Self {
+        Time {
+            t_end: d_t_end(),
+            max_steps: d_max_steps(),
+        }
+    }
+}
+
+/// Coupling scheme of the master (ARCHITECTURE.md section 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Scheme {
+    /// Staggered Gauss-Seidel, structure first with the pressure lagged one step: the report's
+    /// scheme (ARCHITECTURE.md section 4), the default.
+    #[default]
+    SerialExplicit,
+    /// Staggered Gauss-Seidel, fluid first with the structure velocity of the last step.
+    SerialExplicitFluidFirst,
+    /// Jacobi: both participants step from the same old interface data.
+    ParallelExplicit,
+    /// Iterated Gauss-Seidel with rollback.
+    SerialImplicit,
+    /// Iterated Jacobi with rollback.
+    ParallelImplicit,
+}
+
+impl Scheme {
+    /// True for the iterated schemes.
+    pub fn is_implicit(self) -> bool {
+        matches!(self, Scheme::SerialImplicit | Scheme::ParallelImplicit)
+    }
+}
+
+/// Acceleration of implicit coupling iterations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Acceleration {
+    /// Plain fixed-point iteration (default).
+    #[default]
+    None,
+    /// Constant under-relaxation by `relaxation`.
+    Constant,
+    /// Aitken dynamic relaxation, starting from `relaxation`.
+    Aitken,
+    /// Interface quasi-Newton, inverse least squares (`reuse`, `filter`).
+    IqnIls,
+}
+
+/// Convergence measure of implicit coupling.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Measure {
+    /// `|x_k+1 - x_k| / |x_k+1|` (default).
+    #[default]
+    Relative,
+    /// `|x_k+1 - x_k|`.
+    Absolute,
+    /// Residual relative to the first residual of the step.
+    ResidualRelative,
+}
+
+/// `[coupling]`: all defaulted.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Coupling {
+    /// Default `"serial_explicit"`.
+    #[serde(default)]
+    pub scheme: Scheme,
+    /// Default `"none"` for the explicit schemes (anything else needs an implicit scheme) and
+    /// `"iqn_ils"` for the implicit ones (plain iteration diverges on the strongly coupled
+    /// cases, measured).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acceleration: Option<Acceleration>,
+    /// Relaxation factor (constant) or first factor (Aitken, IQN-ILS first iteration), in (0, 1]
+    /// (default 0.5).
+    #[serde(default = "d_half")]
+    pub relaxation: f64,
+    /// Convergence tolerance (default 1e-6, > 0).
+    #[serde(default = "d_tol")]
+    pub tolerance: f64,
+    /// Default `"relative"`.
+    #[serde(default)]
+    pub measure: Measure,
+    /// Default 1, >= 1.
+    #[serde(default = "d_one_u32")]
+    pub min_iterations: u32,
+    /// Default 50, >= `min_iterations`.
+    #[serde(default = "d_max_it")]
+    pub max_iterations: u32,
+    /// IQN-ILS: previous time steps whose columns are reused (default 8).
+    #[serde(default = "d_reuse")]
+    pub reuse: u32,
+    /// IQN-ILS: QR filter threshold, relative (default 1e-3, >= 0): a column whose part orthogonal
+    /// to the newer ones is below `filter` times its norm is dropped. 1e-8 let nearly dependent
+    /// reused columns blow up the elastic-tube benchmark (docs/COUPLING.md).
+    #[serde(default = "d_filter")]
+    pub filter: f64,
+    /// Order of the prediction of an input not yet computed for the step (the lagged input of the
+    /// explicit schemes, the first guess of the implicit ones): 0 = the value at t_i, 1 = linear
+    /// extrapolation from t_{i-1} and t_i (default 0).
+    #[serde(default)]
+    pub extrapolation: u8,
+    /// Order of the interpolation over the step of an input computed for it (the second
+    /// participant of a serial scheme, the iterates of the implicit ones): 0 = the new value held,
+    /// 1 = linear from the value at t_i to the new value. A participant with input derivatives
+    /// gets the value at t_i and the slope; one without gets the value at t_{i+1} of the polynomial
+    /// (both structure integrators sample their load at the step end). Default: 1 for the serial
+    /// explicit schemes (the report's), 0 for the implicit ones.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interpolation: Option<u8>,
+    /// Interface field whose residual decides convergence of the implicit schemes: `"velocity"`,
+    /// `"pressure"` or `"both"`. Default: velocity for serial_implicit (the iterated unknown),
+    /// both for parallel_implicit (each field is iterated; one alone can pass by coincidence).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field: Option<ConvergenceField>,
+}
+
+/// The interface field(s) an implicit scheme's convergence measure looks at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConvergenceField {
+    /// The structure's normal velocity on the fluid nodes (the iterated unknown of the serial
+    /// scheme).
+    #[default]
+    Velocity,
+    /// The fluid's interface pressure.
+    Pressure,
+    /// Both, each by the measure.
+    Both,
+}
+
+impl Coupling {
+    /// The acceleration in effect (the scheme's default unless set).
+    pub fn acceleration_in_effect(&self) -> Acceleration {
+        self.acceleration.unwrap_or(if self.scheme.is_implicit() {
+            Acceleration::IqnIls
+        } else {
+            Acceleration::None
+        })
+    }
+
+    /// The convergence field in effect (the scheme's default unless set).
+    pub fn convergence_field(&self) -> ConvergenceField {
+        self.field.unwrap_or(match self.scheme {
+            Scheme::ParallelImplicit => ConvergenceField::Both,
+            _ => ConvergenceField::Velocity,
+        })
+    }
+
+    /// The interpolation order in effect (the scheme's default unless set).
+    pub fn interpolation_order(&self) -> u8 {
+        self.interpolation.unwrap_or(match self.scheme {
+            Scheme::SerialExplicit | Scheme::SerialExplicitFluidFirst => 1,
+            _ => 0,
+        })
+    }
+}
+
+impl Default for Coupling {
+    fn default() -> Self {
+        Coupling {
+            scheme: Scheme::default(),
+            acceleration: None,
+            relaxation: d_half(),
+            tolerance: d_tol(),
+            measure: Measure::default(),
+            min_iterations: 1,
+            max_iterations: d_max_it(),
+            reuse: d_reuse(),
+            filter: d_filter(),
+            extrapolation: 0,
+            interpolation: None,
+            field: None,
+        }
+    }
+}
+
+/// `[output]`: all defaulted.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    /// Times at which bubble profiles are written, ascending, >= 0 (default none).
+    #[serde(default)]
+    pub profile_times: Vec<f64>,
+    /// Write plots (default true).
+    #[serde(default = "d_true")]
+    pub plots: bool,
+    /// Write every n-th step to the history (default 1, >= 1).
+    #[serde(default = "d_one_u32")]
+    pub every: u32,
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Output {
+            profile_times: Vec::new(),
+            plots: true,
+            every: 1,
+        }
+    }
+}
