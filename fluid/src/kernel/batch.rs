@@ -51,7 +51,7 @@ pub fn ln_lanes(x: &[f64; LANES], out: &mut [f64; LANES]) {
     }
 }
 
-/// [`ring_parts`] for [`LANES`] source rings at once, as passes over lanes so that the
+/// [`ring_parts`](super::ring_parts) for [`LANES`] source rings at once, as passes over lanes so that the
 /// arithmetic vectorises and the lanes' latency chains (a division, a logarithm, the
 /// polynomials, a division) overlap; only the logarithm is a call per lane. Lanes the caller
 /// does not need may hold any ring off the field point. Writes `(I1, I3, C)` per lane.
