@@ -539,10 +539,10 @@ mod tests {
         }
     }
 
-    /// Prints the convergence table of docs/validation/fluid.md:
-    /// `cargo test -p fluid --release --lib -- --ignored --nocapture sphere_convergence_table`
+    /// The convergence table of docs/validation/fluid.md, asserted (order >= 1.95 at every
+    /// refinement, measured 2.00 - 2.01):
+    /// `cargo test -p fluid --release --lib -- --nocapture sphere_convergence_table`
     #[test]
-    #[ignore]
     fn sphere_convergence_table() {
         let mut prev: Option<(f64, f64)> = None;
         println!("| N panels | max rel. error phi=1 | order | max rel. error phi=cos | order |");
@@ -552,6 +552,9 @@ mod tests {
                 ((p1 / e1).log2(), (p2 / e2).log2())
             });
             println!("| {n} | {e1:.3e} | {o1:.2} | {e2:.3e} | {o2:.2} |");
+            if prev.is_some() {
+                assert!(o1 >= 1.95 && o2 >= 1.95, "orders {o1} {o2} at N = {n}");
+            }
             prev = Some((e1, e2));
         }
     }

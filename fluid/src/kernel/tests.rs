@@ -145,10 +145,10 @@ pub(crate) fn adaptive_reference(
     rec(&q, &rule, 0.0, 1.0, whole, rp, zp, pa, pb, tol * scale, 0)
 }
 
-/// Prints the panel table of docs/validation/fluid.md:
-/// `cargo test -p fluid --release --lib -- --ignored --nocapture panel_table`
+/// The panel table of docs/validation/fluid.md, asserted (measured: <= 7.9e-16 singular,
+/// 4.2e-13 near, 2e-15 one panel length away):
+/// `cargo test -p fluid --release --lib -- --nocapture panel_table`
 #[test]
-#[ignore]
 fn panel_table() {
     let q = PanelQuadrature::default();
     let pa = (0.8, 0.6);
@@ -172,6 +172,8 @@ fn panel_table() {
             .map(|k| (c[k] - r[k]).abs() / r[k].abs().max(1e-3))
             .fold(0.0, f64::max);
         println!("| {name} ({rp:.3}, {zp:.3}) | {e:.2e} |");
+        let bound = if name.starts_with("near, d") { 1e-12 } else { 1e-14 };
+        assert!(e <= bound, "{name}: {e:e} > {bound:e}");
     }
     let k = ring(1.0, 0.0, 0.5, 0.3);
     println!(
