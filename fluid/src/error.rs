@@ -64,7 +64,4 @@ pub enum FluidError {
     /// The run already ended (collapse or failure); no further steps.
     #[error("the run has ended ({0}); no further steps")]
     Terminated(&'static str),
-    /// A serialized state could not be read.
-    #[error("cannot read fluid state: {0}")]
-    Deserialize(String),
 }

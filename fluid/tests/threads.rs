@@ -19,7 +19,7 @@ fn run(threads: usize, boundary: Boundary) -> Vec<Vec<u8>> {
         let vn: Vec<f64> = (0..n).map(|j| 1e-3 * ((j + k) as f64).sin()).collect();
         let slope = vec![1e-2; n];
         model.step(&mut st, dt, &vn, &slope).unwrap();
-        states.push(st.to_bytes());
+        states.push(fluid::fmu::state_bytes(&st));
     }
     states
 }

@@ -353,11 +353,11 @@ fn state_round_trip_and_errors() {
     let mut s = m.initial_state(None).unwrap();
     let dt = m.dt_next(&s);
     m.step(&mut s, dt, &[], &[]).unwrap();
-    let b = s.to_bytes();
-    let s2 = FluidState::from_bytes(&b).unwrap();
+    let b = fluid::fmu::state_bytes(&s);
+    let s2 = fluid::fmu::state_from_bytes(&b).unwrap();
     assert_eq!(s, s2);
-    assert!(FluidState::from_bytes(&b[..b.len() - 3]).is_err());
-    assert!(FluidState::from_bytes(b"nope").is_err());
+    assert!(fluid::fmu::state_from_bytes(&b[..b.len() - 3]).is_err());
+    assert!(fluid::fmu::state_from_bytes(b"nope").is_err());
     let e = FluidParams {
         bubble_panels: 2,
         ..FluidParams::default()

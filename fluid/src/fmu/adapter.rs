@@ -32,8 +32,8 @@ impl AdapterState for Snapshot {
     }
 }
 
-/// The body of a serialised [`Snapshot`]. The [`FluidState`] goes in as its own `to_bytes` blob
-/// (its fields include private enums of `fluid::model`; the model module is being split).
+/// The body of a serialised [`Snapshot`], the [`FluidState`] in the same format
+/// (`state_codec.rs`).
 impl Encode for Snapshot {
     fn encode(&self, w: &mut Writer) {
         w.f64(self.t)
@@ -42,7 +42,7 @@ impl Encode for Snapshot {
             .put(&self.vn_slope);
         match &self.state {
             None => w.u8(0),
-            Some(s) => w.u8(1).blob(&s.to_bytes()),
+            Some(s) => w.u8(1).put(s),
         };
     }
 }
@@ -53,7 +53,7 @@ impl Decode for Snapshot {
         let (vn_in, vn_slope) = (r.get()?, r.get()?);
         let state = match r.u8()? {
             0 => None,
-            1 => Some(FluidState::from_bytes(r.blob()?).map_err(|e| e.to_string())?),
+            1 => Some(r.get()?),
             b => return Err(format!("bad fluid state tag {b}")),
         };
         Ok(Snapshot {
@@ -99,7 +99,8 @@ impl Adapter for FluidAdapter {
     type Config = FluidConfig;
     type State = Snapshot;
     const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
-    const STATE_FORMAT_VERSION: u32 = 2;
+    // 3: the fluid state's fields directly in the one format (2 held its own FLST blob)
+    const STATE_FORMAT_VERSION: u32 = 3;
 
     fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
         let (n_if, n_b) = (cfg.n_if, cfg.n_b);

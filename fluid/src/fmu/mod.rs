@@ -64,6 +64,7 @@ mod config;
 mod outputs;
 mod params;
 mod rules;
+mod state_codec;
 #[cfg(test)]
 mod tests;
 
@@ -73,6 +74,7 @@ pub use outputs::FluidOutput;
 pub use params::{scene_params, Param};
 use params::{start_values, Tunables};
 pub use rules::{check_scene, scene_key, violation};
+pub use state_codec::{state_bytes, state_from_bytes};
 
 thread_local! {
     static MODEL_BUILDS: Cell<usize> = const { Cell::new(0) };

@@ -172,7 +172,11 @@ fn panel_table() {
             .map(|k| (c[k] - r[k]).abs() / r[k].abs().max(1e-3))
             .fold(0.0, f64::max);
         println!("| {name} ({rp:.3}, {zp:.3}) | {e:.2e} |");
-        let bound = if name.starts_with("near, d") { 1e-12 } else { 1e-14 };
+        let bound = if name.starts_with("near, d") {
+            1e-12
+        } else {
+            1e-14
+        };
         assert!(e <= bound, "{name}: {e:e} > {bound:e}");
     }
     let k = ring(1.0, 0.0, 0.5, 0.3);
