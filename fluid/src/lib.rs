@@ -72,8 +72,8 @@ pub mod run;
 pub use error::{FluidError, SurfaceFailure};
 pub use gas::GasModel;
 pub use model::{
-    Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState, JetDirection,
-    PressureMethod, RunHistory, StartCondition, Status, StepReport, TangentialDerivative,
-    WallModel,
+    interface_nodes, Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState,
+    JetDirection, PressureMethod, RunHistory, StartCondition, Status, StepReport,
+    TangentialDerivative, WallModel,
 };
 pub use run::{run_uncoupled, HistoryRow, RunResult};

@@ -28,35 +28,6 @@ pub enum Var {
     Zif,
 }
 
-/// The interface nodes of a boundary, from its geometry (the same node placement as the BEM's
-/// structure nodes; a test checks them against [`FluidModel::interface_nodes`]).
-fn interface_geometry(b: &Boundary) -> (Vec<f64>, Vec<f64>) {
-    match *b {
-        Boundary::CompliantSphere { radius, panels: n } => {
-            let r = (0..=n)
-                .map(|k| {
-                    if k == 0 || k == n {
-                        0.0
-                    } else {
-                        radius * (PI * k as f64 / n as f64).sin()
-                    }
-                })
-                .collect();
-            let z = (0..=n)
-                .map(|k| -radius + radius * (PI * k as f64 / n as f64).cos())
-                .collect();
-            (r, z)
-        }
-        Boundary::CompliantPatch { radius, panels } => (
-            (0..=panels)
-                .map(|k| radius * k as f64 / panels as f64)
-                .collect(),
-            vec![0.0; panels + 1],
-        ),
-        _ => (Vec::new(), Vec::new()),
-    }
-}
-
 /// The validated configuration of one fluid FMU: start values, node counts, interface geometry
 /// and the variable table. Read once from the scene; instances share it.
 #[derive(Debug)]
@@ -75,7 +46,7 @@ impl FluidConfig {
     pub fn new(sc: &scene::Scene) -> Result<Self, ModelError> {
         let start = start_values(sc);
         start.validate().map_err(err)?;
-        let (r_if, z_if) = interface_geometry(&start.params.boundary);
+        let (r_if, z_if) = interface_nodes(&start.params.boundary, start.params.r_max);
         let (n_if, n_b) = (r_if.len(), sc.bubble.panels + 1);
         let mut t = Table::new(Some("1"));
         let mut vr = 0;

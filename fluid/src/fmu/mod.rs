@@ -20,8 +20,8 @@
 //! discarded. An invalid surface discards the step at the last valid state with the reason logged.
 
 use super::{
-    Boundary, Diagnostics, FluidModel, FluidParams, FluidState, GasModel, JetDirection,
-    PressureMethod, StartCondition, TangentialDerivative, WallModel,
+    interface_nodes, Boundary, Diagnostics, FluidModel, FluidParams, FluidState, GasModel,
+    JetDirection, PressureMethod, StartCondition, TangentialDerivative, WallModel,
 };
 use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
 use fmi2_slave::{
@@ -29,7 +29,6 @@ use fmi2_slave::{
     ModelError, StepOutcome, Table, VarType,
 };
 use std::cell::Cell;
-use std::f64::consts::PI;
 use std::path::Path;
 use std::sync::Arc;
 

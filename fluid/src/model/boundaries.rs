@@ -4,6 +4,18 @@ use super::params::{Boundary, WallModel};
 use crate::bem::Closure;
 use std::f64::consts::PI;
 
+/// The interface nodes of a compliant boundary (empty for the others), from its geometry alone:
+/// the node placement the BEM uses, without building it (the FMU publishes them before the
+/// model exists).
+pub fn interface_nodes(b: &Boundary, r_max: f64) -> (Vec<f64>, Vec<f64>) {
+    let (r, z, interface, _, _) = structure_nodes(b, r_max);
+    if interface {
+        (r, z)
+    } else {
+        (Vec::new(), Vec::new())
+    }
+}
+
 /// Structure nodes for a boundary: `(r, z, is_interface, image, closure)`.
 pub(super) fn structure_nodes(
     b: &Boundary,

@@ -12,7 +12,7 @@ mod params;
 mod state;
 mod stepper;
 
-pub use boundaries::graded_wall;
+pub use boundaries::{graded_wall, interface_nodes};
 pub use collapse::{Collapse, JetDirection};
 pub use diagnostics::Diagnostics;
 pub use params::{
