@@ -27,7 +27,6 @@ use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::lu::partial_pivoting::{factor as lu, solve as lu_solve};
 use faer::perm::PermRef;
 use faer::{MatMut, MatRef, Par};
-use rayon::prelude::*;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
@@ -179,6 +178,72 @@ impl RowContext<'_> {
         };
         c - hrow.iter().sum::<f64>()
     }
+}
+
+/// Rows `first ..` of `G`, `H` and `alpha` (the slices hold whole rows of width `nt`).
+fn assemble_rows(
+    ctx: &RowContext<'_>,
+    first: usize,
+    g: &mut [f64],
+    h: &mut [f64],
+    alpha: &mut [f64],
+    nt: usize,
+) {
+    for (l, ((grow, hrow), a)) in g
+        .chunks_exact_mut(nt)
+        .zip(h.chunks_exact_mut(nt))
+        .zip(alpha.iter_mut())
+        .enumerate()
+    {
+        *a = ctx.row(first + l, grow, hrow);
+    }
+}
+
+/// Split the rows `first ..` into `blocks` contiguous blocks of about equal `cost` and assemble
+/// them in parallel (`rayon::join`, halving: no allocation, any block count).
+#[allow(clippy::too_many_arguments)]
+fn split_rows(
+    ctx: &RowContext<'_>,
+    cost: &(dyn Fn(usize) -> f64 + Sync),
+    first: usize,
+    blocks: usize,
+    g: &mut [f64],
+    h: &mut [f64],
+    alpha: &mut [f64],
+    nt: usize,
+) {
+    let rows = alpha.len();
+    if blocks <= 1 || rows <= 1 {
+        assemble_rows(ctx, first, g, h, alpha, nt);
+        return;
+    }
+    let left_blocks = blocks / 2;
+    let total: f64 = (first..first + rows).map(cost).sum();
+    let target = total * left_blocks as f64 / blocks as f64;
+    let (mut acc, mut split) = (0.0, 0);
+    while split < rows - 1 && acc + cost(first + split) <= target {
+        acc += cost(first + split);
+        split += 1;
+    }
+    let split = split.max(1);
+    let (g0, g1) = g.split_at_mut(split * nt);
+    let (h0, h1) = h.split_at_mut(split * nt);
+    let (a0, a1) = alpha.split_at_mut(split);
+    rayon::join(
+        || split_rows(ctx, cost, first, left_blocks, g0, h0, a0, nt),
+        || {
+            split_rows(
+                ctx,
+                cost,
+                first + split,
+                blocks - left_blocks,
+                g1,
+                h1,
+                a1,
+                nt,
+            )
+        },
+    );
 }
 
 /// Dense BEM system with cached structure-structure block, the last geometries' systems, and
@@ -365,30 +430,26 @@ impl Bem {
             closure: self.closure,
             quad: &self.quad,
         };
-        // contiguous blocks of rows, one per thread; a row is never split, so the sums run in
-        // the same order whatever the thread count
+        // contiguous blocks of rows, one per thread, split where the panel work balances (a
+        // bubble row also integrates the structure panels); a row is never split, so the sums
+        // run in the same order whatever the thread count
         let blocks = self.threads.min(nt).max(1);
-        let rows_per = nt.div_ceil(blocks);
-        let run_block = |b: usize, gb: &mut [f64], hb: &mut [f64], ab: &mut [f64]| {
-            for (l, ((grow, hrow), a)) in gb
-                .chunks_exact_mut(nt)
-                .zip(hb.chunks_exact_mut(nt))
-                .zip(ab.iter_mut())
-                .enumerate()
-            {
-                *a = ctx.row(b * rows_per + l, grow, hrow);
-            }
-        };
+        let (nb, ns) = (self.nb, self.ns);
+        let cost = |i: usize| (nb - 1 + if i < nb { ns.saturating_sub(1) } else { 0 }) as f64;
         if blocks == 1 {
-            run_block(0, &mut slot.g, &mut slot.h, &mut slot.alpha);
+            assemble_rows(&ctx, 0, &mut slot.g, &mut slot.h, &mut slot.alpha, nt);
         } else {
             pool_ready();
-            slot.g
-                .par_chunks_mut(rows_per * nt)
-                .zip(slot.h.par_chunks_mut(rows_per * nt))
-                .zip(slot.alpha.par_chunks_mut(rows_per))
-                .enumerate()
-                .for_each(|(b, ((gb, hb), ab))| run_block(b, gb, hb, ab));
+            split_rows(
+                &ctx,
+                &cost,
+                0,
+                blocks,
+                &mut slot.g,
+                &mut slot.h,
+                &mut slot.alpha,
+                nt,
+            );
         }
         slot.state = SlotState::Assembled;
     }
