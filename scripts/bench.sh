@@ -17,7 +17,8 @@ cargo build --release --quiet --workspace
 out=$(mktemp -d)
 # criterion prints "name  time: [lo median hi]", the name on the line before when it is long
 criterion_medians() {
-  awk '/change:/ { skip = 1; next }
+  # a "change:" line without values announces a second "time:" line of percentages: skip that
+  awk '/change:/ { if (index($0, "[") == 0) skip = 1; next }
        /time:/ { if (skip) { skip = 0; next } if ($1 != "time:") name = $1; i = index($0, "["); split(substr($0, i + 1), v, " ");
                  printf "%-32s %s %s\n", name, v[3], v[4]; next }
        NF == 1 { name = $1 }'

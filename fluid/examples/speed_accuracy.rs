@@ -44,7 +44,7 @@ fn main() {
     };
     let ns: Vec<usize> = args.iter().filter_map(|a| a.parse().ok()).collect();
     let ns = if ns.is_empty() {
-        vec![16, 24, 32, 48, 64, 96, 128]
+        vec![16, 24, 32, 48, 64, 96, 112, 120, 128]
     } else {
         ns
     };
@@ -77,11 +77,12 @@ fn main() {
                 if projected { " (projected)" } else { "" },
                 res.end
             );
-            rows.push((n, err, wall, 1e3 * wall / res.steps as f64));
+            rows.push((n, err, wall, 1e3 * wall / res.steps as f64, projected));
         }
         for (perr, pwall, pms) in peer {
-            match rows.iter().find(|r| r.1.abs() <= perr.abs()) {
-                Some(&(n, err, wall, ms)) => {
+            // a projected collapse time (the run ended on an invalid surface) does not count
+            match rows.iter().find(|r| r.1.abs() <= perr.abs() && !r.4) {
+                Some(&(n, err, wall, ms, _)) => {
                     let whole = if pwall.is_nan() {
                         "whole run not published".to_string()
                     } else {
