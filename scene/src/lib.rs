@@ -97,13 +97,18 @@ pub fn load_with_overrides(
     path: impl AsRef<Path>,
     overrides: &[String],
 ) -> Result<Scene, SceneError> {
-    let path = path.as_ref();
+    let (text, origin) = read_scene(path.as_ref())?;
+    from_str_with_overrides(&text, &origin, overrides)
+}
+
+/// The text of a scene file and its name for messages.
+fn read_scene(path: &Path) -> Result<(String, String), SceneError> {
     let origin = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
         origin: origin.clone(),
         source,
     })?;
-    from_str_with_overrides(&text, &origin, overrides)
+    Ok((text, origin))
 }
 
 /// [`load_with_overrides`], then the caller's rules (the numerics' parameter rules, [`Check`]):
@@ -113,12 +118,7 @@ pub fn load_checked(
     overrides: &[String],
     check: Check<'_>,
 ) -> Result<Scene, SceneError> {
-    let path = path.as_ref();
-    let origin = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
-        origin: origin.clone(),
-        source,
-    })?;
+    let (text, origin) = read_scene(path.as_ref())?;
     from_str_checked(&text, &origin, overrides, check)
 }
 
