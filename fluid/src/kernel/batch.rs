@@ -107,7 +107,7 @@ pub(super) struct Lanes {
     pub(super) rq: [f64; LANES],
     pub(super) dr: [f64; LANES],
     pub(super) dz: [f64; LANES],
-    /// Gauss weight times panel length.
+    /// Gauss weight times the integration length (span times panel length).
     pub(super) w: [f64; LANES],
     /// In-plane normal offset of the field point from the panel.
     pub(super) delta: [f64; LANES],

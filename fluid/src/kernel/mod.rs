@@ -323,27 +323,16 @@ impl PanelQuadrature {
             for &sign in fields {
                 let zf = sign * zp;
                 match self.zone(pan, rp, zf) {
-                    Zone::Far(tier) => {
-                        let rule = &self.far[tier].rule;
-                        let r0 = rp - pan.a.0;
-                        let z0 = zf - pan.a.1;
-                        let delta = r0 * pan.nr + z0 * pan.nz;
-                        for (x, w) in rule.x.iter().zip(&rule.w) {
-                            let n = lanes.n;
-                            lanes.t[n] = *x;
-                            lanes.rq[n] = pan.a.0 + x * pan.dr;
-                            lanes.dr[n] = r0 - x * pan.dr;
-                            lanes.dz[n] = z0 - x * pan.dz;
-                            lanes.w[n] = w * pan.len;
-                            lanes.delta[n] = delta;
-                            lanes.nr[n] = pan.nr;
-                            lanes.col[n] = col;
-                            lanes.n += 1;
-                            if lanes.n == LANES {
-                                lanes.flush(rp, grow, hrow);
-                            }
-                        }
-                    }
+                    Zone::Far(tier) => self.push_rule(
+                        &mut lanes,
+                        &self.far[tier].rule,
+                        (0.0, 1.0),
+                        (rp, zf),
+                        pan,
+                        col,
+                        grow,
+                        hrow,
+                    ),
                     Zone::Close { ts, d2 } => {
                         let mut acc = [0.0; 4];
                         self.close(pan, rp, zf, ts, d2, &mut acc);
@@ -467,8 +456,7 @@ impl PanelQuadrature {
         }
     }
 
-    /// `int_{t0}^{t1}` by `rule`, regular integrand; the rule's points go through the batched
-    /// kernel in groups of [`LANES`].
+    /// `int_{t0}^{t1}` by `rule`, regular integrand, into one panel's `[G1, G2, GN1, GN2]`.
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn accumulate(
@@ -481,36 +469,47 @@ impl PanelQuadrature {
         pan: &Panel,
         acc: &mut [f64; 4],
     ) {
+        let mut lanes = Lanes::default();
+        let (g, h) = acc.split_at_mut(2);
+        self.push_rule(&mut lanes, rule, (t0, t1), (rp, zp), pan, 0, g, h);
+        lanes.flush(rp, g, h);
+    }
+
+    /// Put the points of `rule` on `[t0, t1]` of `pan` into the batch for field point `p` (the
+    /// batch flushes into columns `col`, `col + 1` of `grow` and `hrow` whenever it is full).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn push_rule(
+        &self,
+        lanes: &mut Lanes,
+        rule: &GaussLegendre,
+        (t0, t1): (f64, f64),
+        (rp, zp): (f64, f64),
+        pan: &Panel,
+        col: usize,
+        grow: &mut [f64],
+        hrow: &mut [f64],
+    ) {
         // offsets from the panel start; the in-plane normal offset is constant along the panel
         let r0 = rp - pan.a.0;
         let z0 = zp - pan.a.1;
         let delta = r0 * pan.nr + z0 * pan.nz;
         let span = t1 - t0;
         let scale = span * pan.len;
-        let mut out = [[0.0; LANES]; 3];
-        for (xs, ws) in rule.x.chunks(LANES).zip(rule.w.chunks(LANES)) {
-            let n = xs.len();
-            let mut t = [0.0; LANES];
-            let mut rq = [0.0; LANES];
-            let mut dr = [0.0; LANES];
-            let mut dz = [0.0; LANES];
-            for i in 0..LANES {
-                // unused lanes repeat the first point (a valid ring, result ignored)
-                let x = xs[if i < n { i } else { 0 }];
-                t[i] = t0 + span * x;
-                rq[i] = pan.a.0 + t[i] * pan.dr;
-                dr[i] = r0 - t[i] * pan.dr;
-                dz[i] = z0 - t[i] * pan.dz;
-            }
-            ring_parts_batch(rp, &rq, &dr, &dz, &mut out);
-            for i in 0..n {
-                let wt = ws[i] * scale * rq[i];
-                let g = wt * out[0][i];
-                let h = wt * (delta * out[1][i] - pan.nr * out[2][i]);
-                acc[0] += (1.0 - t[i]) * g;
-                acc[1] += t[i] * g;
-                acc[2] += (1.0 - t[i]) * h;
-                acc[3] += t[i] * h;
+        for (x, w) in rule.x.iter().zip(&rule.w) {
+            let n = lanes.n;
+            let t = t0 + span * x;
+            lanes.t[n] = t;
+            lanes.rq[n] = pan.a.0 + t * pan.dr;
+            lanes.dr[n] = r0 - t * pan.dr;
+            lanes.dz[n] = z0 - t * pan.dz;
+            lanes.w[n] = w * scale;
+            lanes.delta[n] = delta;
+            lanes.nr[n] = pan.nr;
+            lanes.col[n] = col;
+            lanes.n += 1;
+            if lanes.n == LANES {
+                lanes.flush(rp, grow, hrow);
             }
         }
     }
