@@ -54,12 +54,12 @@ def run(name, scene, sets):
     for s in sets:
         cmd += ["--set", s]
     shown = "B run " + os.path.relpath(scene, ROOT) + "".join(" --set " + s for s in sets)
-    meta = os.path.join(d, "meta.json")
+    # beside the run folder: a run replaces its folder whole and refuses one with other files
+    meta = d + ".meta.json"
     if os.path.exists(meta):
         m = json.load(open(meta))
         if m.get("cmd") == cmd:
             return m
-    os.makedirs(d, exist_ok=True)
     t0 = time.time()
     p = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.time() - t0
@@ -148,7 +148,7 @@ def bisect(n=3):
     for key, _, scene, extra in explicit_variants():
         done = {}
         for ms in MSTARS:
-            meta = os.path.join(OUT, f"sphere_{key}_M{ms:g}", "meta.json")
+            meta = os.path.join(OUT, f"sphere_{key}_M{ms:g}") + ".meta.json"
             if os.path.exists(meta):
                 done[ms] = stable(json.load(open(meta)))
         ok = [m for m, s in done.items() if s]
@@ -245,7 +245,7 @@ def pole_gap(name):
 
 
 def load(name):
-    meta = os.path.join(OUT, name, "meta.json")
+    meta = os.path.join(OUT, name) + ".meta.json"
     return json.load(open(meta)) if os.path.exists(meta) else None
 
 

@@ -98,6 +98,12 @@ pub enum EndReason {
         work_fluid: f64,
         work_structure: f64,
     },
+    /// [`Progress::interrupted`] asked the run to stop (SIGINT / SIGTERM): it stopped at the step
+    /// boundary `at`, every step before it complete.
+    Interrupted {
+        at: f64,
+        signal: String,
+    },
 }
 
 impl EndReason {
@@ -106,6 +112,7 @@ impl EndReason {
             EndReason::Collapsed => "collapsed: the poles met".into(),
             EndReason::EndTime => "reached time.t_end".into(),
             EndReason::MaxSteps => "reached time.max_steps".into(),
+            EndReason::Interrupted { .. } => "interrupted".into(),
             EndReason::Discarded { by, at, reason } => {
                 format!("{by} stopped at t = {at}: {reason}")
             }
@@ -136,9 +143,18 @@ pub struct RunResult {
     pub initial: Row,
 }
 
-/// Progress reports from the loop.
+/// What the loop reports as it goes, and how it is asked to stop.
 pub trait Progress {
+    /// The initial state, before the first step.
+    fn start(&mut self, _initial: &Row) {}
+    /// One finished step (every row of [`RunResult::rows`], in order, as soon as it exists:
+    /// a writer streams them so that a killed run keeps its history).
     fn step(&mut self, row: &Row);
+    /// Asked before every step: `Some(signal name)` stops the run at this step boundary with
+    /// [`EndReason::Interrupted`].
+    fn interrupted(&self) -> Option<String> {
+        None
+    }
 }
 
 impl Progress for () {
@@ -361,6 +377,7 @@ pub fn run(
     progress: &mut dyn Progress,
 ) -> Result<RunResult, ParticipantError> {
     let initial = record(sys, 0.0, 0.0, 0)?;
+    progress.start(&initial);
     let mut rows = Vec::new();
     let mut profiles = vec![profile(sys, 0.0)?];
     let mut next_profile = profile_times
@@ -387,6 +404,9 @@ pub fn run(
         }
         if steps >= max_steps {
             break EndReason::MaxSteps;
+        }
+        if let Some(signal) = progress.interrupted() {
+            break EndReason::Interrupted { at: t, signal };
         }
         let mut h = last.fluid_value(FluidOutput::DtNext);
         if let Some(ds) = last.structure_value(StructureOutput::DtNext) {
@@ -425,7 +445,9 @@ pub fn run(
                 if collapsed {
                     let used = last_time - t;
                     t = last_time;
-                    rows.push(record(sys, t, used, 1)?);
+                    let row = record(sys, t, used, 1)?;
+                    progress.step(&row);
+                    rows.push(row);
                     break EndReason::Collapsed;
                 }
                 break EndReason::Discarded {

@@ -1,16 +1,65 @@
 //! FMU participants: a packed `.fmu` imported with the `fmi` crate (unzip, modelDescription,
 //! shared library), driven through its raw fmi2 binding so that every call of the FMI 2.0 CS API
 //! (input derivatives and FMU state included) is available. FMU log messages arrive through the
-//! `log` crate (fmi-sys's C logger forwards them there).
+//! `log` crate (fmi-sys's C logger forwards them there, with the instance name as the target);
+//! [`CapturingLogger`] keeps each instance's last warning, discard or error message so that a
+//! failed call can say why (the FMU's own words) instead of only its status.
 
 use crate::participant::{Participant, ParticipantError, SavedState, StepResult};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::schema::fmi2::ScalarVariableElement;
 use fmi::traits::FmiImport;
 use fmi_sys::fmi2::*;
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::ffi::CString;
 use std::path::Path;
+use std::sync::Mutex;
+
+/// The last message (status other than fmi2OK) each FMU instance logged, by instance name.
+static LAST_MESSAGE: Mutex<BTreeMap<String, String>> = Mutex::new(BTreeMap::new());
+
+/// fmi-sys marks the records of its C logger with this module path.
+const FMU_LOG_MODULE: &str = "logger";
+
+/// A `log` logger that records each FMU instance's last non-OK message (fmi-sys logs discards
+/// at trace level) and passes every record to `inner` (which decides what is printed).
+pub struct CapturingLogger<L> {
+    pub inner: L,
+}
+
+impl<L: log::Log> log::Log for CapturingLogger<L> {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, r: &log::Record) {
+        if r.module_path() == Some(FMU_LOG_MODULE) && r.level() != log::Level::Info {
+            if let Ok(mut m) = LAST_MESSAGE.lock() {
+                m.insert(r.target().to_owned(), r.args().to_string());
+            }
+        }
+        if self.inner.enabled(r.metadata()) {
+            self.inner.log(r);
+        }
+    }
+    fn flush(&self) {
+        self.inner.flush()
+    }
+}
+
+/// Take (and forget) the last non-OK message of instance `name`.
+fn take_message(name: &str) -> Option<String> {
+    LAST_MESSAGE.lock().ok()?.remove(name)
+}
+
+/// The standard FMI 2.0 log categories of the non-OK statuses: a participant switches on those
+/// its FMU declares, so that discards and errors come with their reason (and nothing else is
+/// logged).
+const STATUS_CATEGORIES: [&str; 4] = [
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+];
 
 /// One instance of an FMU.
 pub struct FmuParticipant {
@@ -61,6 +110,13 @@ impl FmuParticipant {
             .as_ref()
             .ok_or_else(|| fail("not a Co-Simulation FMU".into()))?;
         let id = cs.model_identifier.clone();
+        let status_categories: Vec<CString> = md
+            .log_categories
+            .iter()
+            .flat_map(|c| &c.categories)
+            .filter(|c| STATUS_CATEGORIES.contains(&c.name.as_str()))
+            .filter_map(|c| CString::new(c.name.as_str()).ok())
+            .collect();
         let can_interpolate = cs.can_interpolate_inputs.unwrap_or(false);
         let mut reals = HashMap::new();
         let mut bools = HashMap::new();
@@ -100,9 +156,16 @@ impl FmuParticipant {
             )
         };
         if component.is_null() {
-            return Err(fail(
-                "fmi2Instantiate returned null (see the FMU's log above)".into(),
-            ));
+            let why = take_message(name).unwrap_or_else(|| "see the FMU's log above".into());
+            return Err(fail(format!("fmi2Instantiate returned null: {why}")));
+        }
+        if !logging && !status_categories.is_empty() {
+            let ptrs: Vec<fmi2String> = status_categories.iter().map(|c| c.as_ptr()).collect();
+            // SAFETY: valid component; the category strings outlive the call. A refusal only
+            // means fewer reasons in messages, so its status is not an error.
+            unsafe {
+                binding.fmi2SetDebugLogging(component, 1, ptrs.len(), ptrs.as_ptr());
+            }
         }
         Ok(FmuParticipant {
             name: name.to_owned(),
@@ -121,10 +184,13 @@ impl FmuParticipant {
         if s == fmi2Status_fmi2OK || s == fmi2Status_fmi2Warning {
             Ok(())
         } else {
+            let why = take_message(&self.name)
+                .map(|m| format!(": {m}"))
+                .unwrap_or_default();
             Err(ParticipantError::Call {
                 participant: self.name.clone(),
                 call,
-                message: format!("returned {}", status_name(s)),
+                message: format!("returned {}{why}", status_name(s)),
             })
         }
     }
@@ -215,7 +281,8 @@ impl Participant for FmuParticipant {
         self.check("fmi2SetRealInputDerivatives", s)
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError> {
-        // SAFETY: valid component.
+        take_message(&self.name); // a warning of an earlier call is not this step's reason
+                                  // SAFETY: valid component.
         let s = unsafe { self.binding.fmi2DoStep(self.component, t, h, 1) };
         if s == fmi2Status_fmi2Discard {
             let mut last = t;
@@ -227,9 +294,12 @@ impl Participant for FmuParticipant {
                     &mut last,
                 )
             };
+            let reason = take_message(&self.name).unwrap_or_else(|| {
+                "fmi2Discard (the FMU logged no reason; rerun with --in-process to see it)".into()
+            });
             return Ok(StepResult::Discard {
                 last_time: last,
-                reason: "fmi2Discard (the FMU's log says why)".into(),
+                reason,
             });
         }
         self.check("fmi2DoStep", s)?;

@@ -17,6 +17,7 @@ pub mod pack;
 pub mod pair;
 pub mod participant;
 pub mod plot;
+pub mod run_dir;
 pub mod scheme;
 pub mod system;
 pub mod xcheck;

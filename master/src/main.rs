@@ -4,6 +4,7 @@
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 use master::coupling::{self, Row};
+use master::run_dir::{self, RunDir};
 use master::scheme::Scheme;
 use master::system::{self, Backend};
 use std::io::IsTerminal;
@@ -80,6 +81,8 @@ enum Cmd {
 enum Failure {
     Scene(String),
     NotConverged(String),
+    /// Stopped by this signal (SIGINT, SIGTERM): exit status 128 + signal, after writing.
+    Interrupted(i32),
     Run(anyhow::Error),
 }
 
@@ -95,15 +98,80 @@ fn load(scene: &std::path::Path, set: &[String]) -> Result<scene::Scene, Failure
     scene::load_checked(scene, set, &system::check).map_err(|e| Failure::Scene(e.to_string()))
 }
 
-struct Bar {
+/// SIGINT and SIGTERM: the first one asks the run to stop at the next step boundary (and write
+/// everything up to there), a second one ends the process at once.
+struct Interrupt {
+    signal: std::sync::Arc<std::sync::atomic::AtomicUsize>,
+}
+
+impl Interrupt {
+    fn install() -> std::io::Result<Interrupt> {
+        use signal_hook::consts::{SIGINT, SIGTERM};
+        use std::sync::atomic::AtomicBool;
+        use std::sync::Arc;
+        let signal = Arc::new(std::sync::atomic::AtomicUsize::new(0));
+        let again = Arc::new(AtomicBool::new(false));
+        for sig in [SIGINT, SIGTERM] {
+            // Registered first, so it sees the flag of an earlier signal only.
+            signal_hook::flag::register_conditional_shutdown(sig, 128 + sig, Arc::clone(&again))?;
+            signal_hook::flag::register(sig, Arc::clone(&again))?;
+            signal_hook::flag::register_usize(sig, Arc::clone(&signal), sig as usize)?;
+        }
+        Ok(Interrupt { signal })
+    }
+
+    /// The signal received, if any.
+    fn received(&self) -> Option<i32> {
+        match self.signal.load(std::sync::atomic::Ordering::Relaxed) {
+            0 => None,
+            s => Some(s as i32),
+        }
+    }
+}
+
+fn signal_name(sig: i32) -> String {
+    match sig {
+        signal_hook::consts::SIGINT => "SIGINT".into(),
+        signal_hook::consts::SIGTERM => "SIGTERM".into(),
+        s => format!("signal {s}"),
+    }
+}
+
+/// What a run's loop reports to: the progress bar, history.csv streamed row by row, and the
+/// interrupt flag it is asked about before every step.
+struct Observer<'a> {
     bar: Option<indicatif::ProgressBar>,
     t_end: f64,
     start: Instant,
     steps: u64,
+    history_path: PathBuf,
+    history: Option<master::output::HistoryWriter>,
+    history_error: Option<std::io::Error>,
+    interrupt: &'a Interrupt,
 }
 
-impl coupling::Progress for Bar {
+impl Observer<'_> {
+    fn keep(&mut self, r: std::io::Result<()>) {
+        if let Err(e) = r {
+            self.history = None;
+            self.history_error.get_or_insert(e);
+        }
+    }
+}
+
+impl coupling::Progress for Observer<'_> {
+    fn start(&mut self, initial: &Row) {
+        match master::output::HistoryWriter::create(&self.history_path, initial) {
+            Ok(w) => self.history = Some(w),
+            Err(e) => self.keep(Err(e)),
+        }
+    }
+
     fn step(&mut self, row: &Row) {
+        if let Some(w) = self.history.as_mut() {
+            let r = w.append(row);
+            self.keep(r);
+        }
         self.steps += 1;
         if let Some(b) = &self.bar {
             if self.steps.is_multiple_of(10) || row.t >= self.t_end {
@@ -117,6 +185,68 @@ impl coupling::Progress for Bar {
             }
         }
     }
+
+    fn interrupted(&self) -> Option<String> {
+        self.interrupt.received().map(signal_name)
+    }
+}
+
+/// The FMUs of a run: packed into the run folder, or `--fmus DIR` (checked against the scene
+/// first). FMUs inside the output folder that the run replaces are copied into the new one.
+fn backend_for(
+    scene: &scene::Scene,
+    in_process: bool,
+    fmus: Option<PathBuf>,
+    dir: &RunDir,
+) -> Result<(Backend, &'static str), Failure> {
+    let into = dir.path().join("fmus");
+    match fmus {
+        _ if in_process => Ok((Backend::InProcess, "in-process")),
+        Some(d) => {
+            let inside_old = std::path::absolute(&d)
+                .map(|a| a.starts_with(dir.out()))
+                .unwrap_or(false);
+            if !inside_old {
+                return Ok((Backend::Fmu(d), "fmu"));
+            }
+            std::fs::create_dir_all(&into)
+                .with_context(|| format!("creating {}", into.display()))?;
+            for p in master::pack::plan(scene).map_err(|e| Failure::Run(e.into()))? {
+                let file = format!("{}.fmu", p.model_identifier);
+                std::fs::copy(d.join(&file), into.join(&file))
+                    .with_context(|| format!("copying {}", d.join(&file).display()))?;
+            }
+            Ok((Backend::Fmu(into), "fmu"))
+        }
+        None => {
+            eprintln!(
+                "packing the FMUs of {} into {}",
+                scene.case.name,
+                dir.out().join("fmus").display()
+            );
+            master::pack::pack(scene, &into)?;
+            Ok((Backend::Fmu(into), "fmu"))
+        }
+    }
+}
+
+/// Steps decided by a step limit rather than the step rule: a warning when they are most of
+/// the run (the results then depend on the limit).
+fn step_limit_warnings(scene: &scene::Scene, res: &coupling::RunResult) -> Vec<String> {
+    let n = res.rows.len();
+    let dt_max = scene.numerics.dt_max;
+    let at_max = res
+        .rows
+        .iter()
+        .filter(|r| r.dt >= dt_max * (1.0 - 1e-9))
+        .count();
+    let mut w = Vec::new();
+    if n >= 10 && 2 * at_max > n {
+        w.push(format!(
+            "numerics.dt_max = {dt_max} decided {at_max} of {n} steps (the step rule asked for longer ones): the results depend on dt_max"
+        ));
+    }
+    w
 }
 
 fn run(
@@ -128,23 +258,24 @@ fn run(
     no_plots: bool,
 ) -> Result<(), Failure> {
     let scene = load(scene_path, set)?;
-    let out = out.unwrap_or_else(|| PathBuf::from("out").join(&scene.case.name));
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let order = Scheme::from_coupling(&scene.coupling);
-    let (backend, label) = if in_process {
-        (Backend::InProcess, "in-process")
-    } else if let Some(d) = fmus {
-        (Backend::Fmu(d), "fmu")
-    } else {
-        let dir = out.join("fmus");
-        eprintln!(
-            "packing the FMUs of {} into {}",
-            scene.case.name,
-            dir.display()
-        );
-        master::pack::pack(&scene, &dir)?;
-        (Backend::Fmu(dir), "fmu")
+    let out = match out {
+        Some(o) => o,
+        None => run_dir::default_out(&scene.case.name)
+            .map_err(|e| Failure::Scene(format!("case.name: {e}")))?,
     };
+    if let Some(d) = &fmus {
+        let unchecked = master::pack::check_packed(&scene, d).map_err(Failure::Scene)?;
+        for u in unchecked {
+            eprintln!("warning: {u} carries no scene: it cannot be checked against this one");
+        }
+    }
+    let interrupt = Interrupt::install().context("installing the SIGINT / SIGTERM handlers")?;
+    let dir = RunDir::create(&out).map_err(|e| match e {
+        run_dir::RunDirError::Io(_) => Failure::Run(e.into()),
+        _ => Failure::Scene(e.to_string()),
+    })?;
+    let order = Scheme::from_coupling(&scene.coupling);
+    let (backend, label) = backend_for(&scene, in_process, fmus, &dir)?;
     let mut sys = system::build(&scene, &backend).map_err(|e| Failure::Run(e.into()))?;
     let t_end = scene.time.t_end;
     let start = Instant::now();
@@ -158,11 +289,15 @@ fn run(
     } else {
         None
     };
-    let mut progress = Bar {
+    let mut observer = Observer {
         bar,
         t_end,
         start,
         steps: 0,
+        history_path: dir.path().join("history.csv"),
+        history: None,
+        history_error: None,
+        interrupt: &interrupt,
     };
     let res = coupling::run(
         &mut sys,
@@ -170,28 +305,42 @@ fn run(
         t_end,
         scene.time.max_steps,
         &scene.output.profile_times,
-        &mut progress,
+        &mut observer,
     )
     .map_err(|e| Failure::Run(e.into()))?;
     let wall = start.elapsed().as_secs_f64();
-    if let Some(b) = &progress.bar {
+    if let Some(b) = &observer.bar {
         b.finish_and_clear();
     }
-    master::output::write_history(&out.join("history.csv"), &res).context("writing history.csv")?;
-    master::output::write_profiles(&out.join("profiles.csv"), &res)
+    if let Some(e) = observer.history_error.take() {
+        return Err(Failure::Run(
+            anyhow::Error::new(e).context("writing history.csv"),
+        ));
+    }
+    if let Some(w) = observer.history.take() {
+        w.finish().context("writing history.csv")?;
+    }
+    let staging = dir.path();
+    master::output::write_profiles(&staging.join("profiles.csv"), &res)
         .context("writing profiles.csv")?;
-    let summary =
+    let mut summary =
         master::output::Summary::from_run(&scene.case.name, label, &order.name(), &res, wall);
+    summary.warnings = step_limit_warnings(&scene, &res);
+    for w in &summary.warnings {
+        eprintln!("warning: {w}");
+    }
     summary
-        .write(&out.join("summary.json"))
+        .write(&staging.join("summary.json"))
         .context("writing summary.json")?;
     if scene.output.plots && !no_plots {
         let (_, problems) =
-            master::plot::write_all(&out, &scene.case.name, &res, &sys.interface_outline);
+            master::plot::write_all(staging, &scene.case.name, &res, &sys.interface_outline);
         for p in problems {
             eprintln!("warning: plot not written: {p}");
         }
     }
+    drop(sys); // the FMU instances and their unpacked folders go before the folder moves
+    let out = dir.commit().map_err(|e| Failure::Run(e.into()))?;
     println!(
         "{}: {} after {} steps ({:.2} s, {:.0} steps/s); collapse time {}, height {}, jet {}; R_eq max {:.5} at t = {:.5}, min {:.5} at t = {:.5}",
         scene.case.name,
@@ -207,17 +356,25 @@ fn run(
         summary.r_eq_min,
         summary.t_r_eq_min,
     );
+    let plots = if scene.output.plots && !no_plots {
+        " and plots"
+    } else {
+        ""
+    };
     println!(
-        "wrote {}/summary.json, history.csv, profiles.csv and plots",
+        "wrote {}/summary.json, history.csv, profiles.csv{plots}",
         out.display()
     );
-    if let coupling::EndReason::Discarded { .. }
-    | coupling::EndReason::Unstable { .. }
-    | coupling::EndReason::Diverged { .. } = res.end
-    {
-        return Err(Failure::NotConverged(res.end.describe()));
+    match &res.end {
+        coupling::EndReason::Discarded { .. }
+        | coupling::EndReason::Unstable { .. }
+        | coupling::EndReason::Diverged { .. } => Err(Failure::NotConverged(res.end.describe())),
+        coupling::EndReason::Interrupted { at, signal } => {
+            eprintln!("interrupted by {signal} at t = {at}: the outputs hold every step before it");
+            Err(Failure::Interrupted(interrupt.received().unwrap_or(2)))
+        }
+        _ => Ok(()),
     }
-    Ok(())
 }
 
 fn couple(
@@ -227,12 +384,21 @@ fn couple(
     fmus: Option<PathBuf>,
 ) -> Result<(), Failure> {
     let cfg = master::pair::PairConfig::load(path, set, fmus.as_deref()).map_err(Failure::Scene)?;
-    let out = out.unwrap_or_else(|| PathBuf::from("out").join(&cfg.name));
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let out = match out {
+        Some(o) => o,
+        None => {
+            run_dir::default_out(&cfg.name).map_err(|e| Failure::Scene(format!("name: {e}")))?
+        }
+    };
+    let dir = RunDir::create(&out).map_err(|e| match e {
+        run_dir::RunDirError::Io(_) => Failure::Run(e.into()),
+        _ => Failure::Scene(e.to_string()),
+    })?;
     let start = Instant::now();
     let res = master::pair::run_file(&cfg).map_err(|e| Failure::Run(e.into()))?;
     let wall = start.elapsed().as_secs_f64();
-    std::fs::write(out.join("history.csv"), res.to_csv()).context("writing history.csv")?;
+    master::output::write_atomic(&dir.path().join("history.csv"), res.to_csv().as_bytes())
+        .context("writing history.csv")?;
     let scheme = Scheme::from_coupling(&cfg.coupling);
     let summary = serde_json::json!({
         "pair": cfg.name,
@@ -247,11 +413,14 @@ fn couple(
         "stopped": res.stopped,
         "wall_seconds": wall,
     });
-    std::fs::write(
-        out.join("summary.json"),
-        serde_json::to_string_pretty(&summary).expect("json"),
+    master::output::write_atomic(
+        &dir.path().join("summary.json"),
+        serde_json::to_string_pretty(&summary)
+            .expect("json")
+            .as_bytes(),
     )
     .context("writing summary.json")?;
+    let out = dir.commit().map_err(|e| Failure::Run(e.into()))?;
     println!(
         "{}: {} windows, {:.2} iterations per window (max {}), {} not converged; {:.2} s; wrote {}/history.csv, summary.json",
         cfg.name,
@@ -282,7 +451,8 @@ fn main() -> ExitCode {
         }
         fn flush(&self) {}
     }
-    static LOGGER: Stderr = Stderr;
+    static LOGGER: master::fmu::CapturingLogger<Stderr> =
+        master::fmu::CapturingLogger { inner: Stderr };
     let _ = log::set_logger(&LOGGER).map(|()| log::set_max_level(log::LevelFilter::Warn));
 
     let cli = Cli::parse();
@@ -325,6 +495,7 @@ fn main() -> ExitCode {
             eprintln!("not converged: {m}; the outputs hold the last valid state and the collapse values are projected");
             ExitCode::from(3)
         }
+        Err(Failure::Interrupted(sig)) => ExitCode::from((128 + sig) as u8),
         Err(Failure::Run(e)) => {
             eprintln!("error: {e:#}");
             ExitCode::from(1)

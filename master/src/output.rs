@@ -62,29 +62,86 @@ fn row_values(r: &Row) -> Vec<f64> {
     v
 }
 
-/// Write history.csv (the initial state is the first row).
+/// One line of history.csv.
+fn history_line(r: &Row) -> String {
+    let line: Vec<String> = row_values(r).iter().map(|x| format!("{x:.12e}")).collect();
+    line.join(",") + "\n"
+}
+
+/// Write history.csv at once (the initial state is the first row): what [`HistoryWriter`]
+/// streams, for callers that hold a whole [`RunResult`].
 pub fn write_history(path: &Path, res: &RunResult) -> std::io::Result<()> {
-    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
-    let has_if = res.initial.p_first_last.is_some();
-    let has_s = !res.initial.structure.is_empty();
-    writeln!(f, "{}", header(has_if, has_s).join(","))?;
-    for r in std::iter::once(&res.initial).chain(&res.rows) {
-        let line: Vec<String> = row_values(r).iter().map(|x| format!("{x:.12e}")).collect();
-        writeln!(f, "{}", line.join(","))?;
+    let mut w = HistoryWriter::create(path, &res.initial)?;
+    for r in &res.rows {
+        w.append(r)?;
     }
-    f.flush()
+    w.finish()
+}
+
+/// history.csv streamed row by row as the steps finish: each row reaches the file (is written
+/// to the operating system) before the next step starts, so a run that is killed keeps every
+/// finished step; [`finish`](Self::finish) syncs the file to disk.
+pub struct HistoryWriter {
+    file: std::fs::File,
+    line: String,
+}
+
+impl HistoryWriter {
+    /// Create (truncate) `path` and write the header and the initial state.
+    pub fn create(path: &Path, initial: &Row) -> std::io::Result<Self> {
+        let file = std::fs::File::create(path)?;
+        let mut w = HistoryWriter {
+            file,
+            line: String::new(),
+        };
+        let has_if = initial.p_first_last.is_some();
+        let has_s = !initial.structure.is_empty();
+        let head = header(has_if, has_s).join(",") + "\n";
+        w.file.write_all(head.as_bytes())?;
+        w.append(initial)?;
+        Ok(w)
+    }
+
+    /// Append one row and hand it to the operating system.
+    pub fn append(&mut self, r: &Row) -> std::io::Result<()> {
+        self.line = history_line(r);
+        self.file.write_all(self.line.as_bytes())
+    }
+
+    /// Sync the file to disk.
+    pub fn finish(self) -> std::io::Result<()> {
+        self.file.sync_all()
+    }
+}
+
+/// Write `bytes` to `path` through a temporary file in the same folder and a rename: a reader (or
+/// a run killed midway) sees the old file or the whole new one, never a truncated one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let name = path
+        .file_name()
+        .ok_or_else(|| std::io::Error::other(format!("{} is not a file path", path.display())))?;
+    let mut tmp_name = std::ffi::OsString::from(".");
+    tmp_name.push(name);
+    tmp_name.push(".tmp");
+    let tmp = path.with_file_name(tmp_name);
+    {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+    }
+    std::fs::rename(&tmp, path)
 }
 
 /// Write profiles.csv: columns t, node, r, z.
 pub fn write_profiles(path: &Path, res: &RunResult) -> std::io::Result<()> {
-    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let mut f = Vec::new();
     writeln!(f, "t,node,r,z")?;
     for p in &res.profiles {
         for (i, (r, z)) in p.r.iter().zip(&p.z).enumerate() {
             writeln!(f, "{:.9e},{},{:.12e},{:.12e}", p.t, i + 1, r, z)?;
         }
     }
-    f.flush()
+    write_atomic(path, &f)
 }
 
 /// summary.json.
@@ -123,6 +180,12 @@ pub struct Summary {
     /// largest final residual of an implicit step.
     pub max_work_difference: f64,
     pub max_residual: f64,
+    /// The signal that interrupted the run ("SIGINT", "SIGTERM"), when `end_reason` is
+    /// "interrupted".
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub signal: Option<String>,
+    /// What the user should know about the results (a step limit that decided most steps).
+    pub warnings: Vec<String>,
 }
 
 impl Summary {
@@ -209,6 +272,11 @@ impl Summary {
                 .filter(|r| r.is_finite())
                 .fold(0.0, f64::max),
             steps_per_second: if wall > 0.0 { steps as f64 / wall } else { 0.0 },
+            signal: match &res.end {
+                EndReason::Interrupted { signal, .. } => Some(signal.clone()),
+                _ => None,
+            },
+            warnings: Vec::new(),
             structure_peak_vn_north: pv,
             structure_peak_un_north: pu,
             mean_iterations_per_step: if steps > 0 {
@@ -221,6 +289,6 @@ impl Summary {
 
     pub fn write(&self, path: &Path) -> std::io::Result<()> {
         let s = serde_json::to_string_pretty(self).expect("summary serialises");
-        std::fs::write(path, s + "\n")
+        write_atomic(path, (s + "\n").as_bytes())
     }
 }

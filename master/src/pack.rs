@@ -63,7 +63,9 @@ pub fn pack(scene: &scene::Scene, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         written.push(path);
     }
     if plans.len() > 1 {
-        let ssp = out.join(format!("{}.ssp", scene.case.name));
+        let file = format!("{}.ssp", scene.case.name);
+        crate::run_dir::plain_name(&file).map_err(|e| anyhow::anyhow!("case.name: {e}"))?;
+        let ssp = out.join(file);
         write_ssp(&ssp, scene, &plans, &written)?;
         written.push(ssp);
     }
@@ -81,6 +83,118 @@ pub fn pack_one(scene: &scene::Scene, model_identifier: &str, path: &Path) -> an
             anyhow::anyhow!("scene {} has no FMU {model_identifier}", scene.case.name)
         })?;
     write_one(p, &scene.to_toml_string(), path)
+}
+
+/// The tables of a scene that only the master reads: FMUs packed for a scene run another scene
+/// if every other table (what the models read) is equal.
+const MASTER_TABLES: [&str; 4] = ["case", "time", "output", "coupling"];
+
+/// Why FMUs in `dir` cannot run `scene` (`--fmus`): a FMU the scene needs is missing, or the
+/// scene embedded in one of them differs from `scene` in a table its model reads; the message
+/// names the first differing key. An FMU without an embedded scene (not packed by bubble-cosim)
+/// cannot be checked: it is returned in the `Ok` list, for a warning.
+pub fn check_packed(scene: &scene::Scene, dir: &Path) -> Result<Vec<String>, String> {
+    let plans = plan(scene).map_err(|e| e.to_string())?;
+    let ours: toml::Value = toml::from_str(&scene.to_toml_string()).map_err(|e| e.to_string())?;
+    let path_of = |p: &FmuPlan| dir.join(format!("{}.fmu", p.model_identifier));
+    if let Some(p) = plans.iter().find(|p| !path_of(p).is_file()) {
+        return Err(format!(
+            "--fmus {}: no {}.fmu, which the scene needs",
+            dir.display(),
+            p.model_identifier
+        ));
+    }
+    let mut unchecked = Vec::new();
+    for p in &plans {
+        let path = path_of(p);
+        let Some(text) = embedded_scene(&path).map_err(|e| format!("{}: {e}", path.display()))?
+        else {
+            unchecked.push(path.display().to_string());
+            continue;
+        };
+        let theirs: toml::Value = toml::from_str(&text)
+            .map_err(|e| format!("{}: resources/scene.toml: {e}", path.display()))?;
+        let tables: std::collections::BTreeSet<&String> = [&ours, &theirs]
+            .into_iter()
+            .filter_map(|v| v.as_table())
+            .flat_map(|t| t.keys())
+            .filter(|k| !MASTER_TABLES.contains(&k.as_str()))
+            .collect();
+        for table in tables {
+            let (a, b) = (ours.get(table), theirs.get(table));
+            if let Some(key) = first_difference(table, a, b) {
+                let show = |v: Option<&toml::Value>| match v {
+                    Some(toml::Value::Table(_)) => "a table".to_string(),
+                    Some(v) => v.to_string(),
+                    None => "absent".to_string(),
+                };
+                let (va, vb) = (lookup(&ours, &key), lookup(&theirs, &key));
+                return Err(format!(
+                    "--fmus {}: {}.fmu was packed for another scene: {key} is {} there and {} in this scene (pack the FMUs of this scene, or run without --fmus)",
+                    dir.display(),
+                    p.model_identifier,
+                    show(vb),
+                    show(va),
+                ));
+            }
+        }
+    }
+    Ok(unchecked)
+}
+
+/// The `resources/scene.toml` of an FMU file, if it has one.
+fn embedded_scene(fmu: &Path) -> Result<Option<String>, String> {
+    let f = std::fs::File::open(fmu).map_err(|e| e.to_string())?;
+    let mut z = zip::ZipArchive::new(f).map_err(|e| e.to_string())?;
+    let name = format!("resources/{}", scene::RESOURCE_FILE);
+    let mut entry = match z.by_name(&name) {
+        Ok(e) => e,
+        Err(zip::result::ZipError::FileNotFound) => return Ok(None),
+        Err(e) => return Err(e.to_string()),
+    };
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut entry, &mut text).map_err(|e| e.to_string())?;
+    Ok(Some(text))
+}
+
+/// The dotted key path of the first difference between two TOML values (tables by sorted key,
+/// arrays by index), or `None` when they are equal.
+fn first_difference(
+    path: &str,
+    a: Option<&toml::Value>,
+    b: Option<&toml::Value>,
+) -> Option<String> {
+    use toml::Value::{Array, Table};
+    match (a, b) {
+        (Some(Table(x)), Some(Table(y))) => {
+            let keys: std::collections::BTreeSet<&String> = x.keys().chain(y.keys()).collect();
+            keys.into_iter()
+                .find_map(|k| first_difference(&format!("{path}.{k}"), x.get(k), y.get(k)))
+        }
+        (Some(Array(x)), Some(Array(y))) if x.len() == y.len() => x
+            .iter()
+            .zip(y)
+            .enumerate()
+            .find_map(|(i, (u, v))| first_difference(&format!("{path}[{i}]"), Some(u), Some(v))),
+        (x, y) if x == y => None,
+        _ => Some(path.to_owned()),
+    }
+}
+
+/// The value at a dotted key path written by [`first_difference`].
+fn lookup<'v>(v: &'v toml::Value, path: &str) -> Option<&'v toml::Value> {
+    let mut cur = v;
+    for part in path.split('.') {
+        let (key, index) = match part.split_once('[') {
+            Some((k, i)) => (k, i.trim_end_matches(']').parse::<usize>().ok()),
+            None => (part, None),
+        };
+        cur = cur.get(key)?;
+        if let Some(i) = index {
+            cur = cur.get(i)?;
+        }
+    }
+    Some(cur)
 }
 
 fn write_one(p: &FmuPlan, scene_text: &str, path: &Path) -> anyhow::Result<()> {

@@ -1,0 +1,397 @@
+//! Reliability of `bubble-cosim run` (docs/RELIABILITY.md): outputs stay inside the chosen
+//! folder, a run replaces its folder only when it is complete, history.csv survives a kill,
+//! SIGINT / SIGTERM stop at a step boundary with everything written, `--fmus` refuses FMUs
+//! packed for another scene, and a discard through the FMUs carries the FMU's reason.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_owned()
+}
+
+fn cosim(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .expect("run bubble-cosim")
+}
+
+/// Run with a private temporary folder (where the FMUs are unpacked), to check it is emptied.
+fn cosim_tmp(args: &[&str], tmpdir: &Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+        .current_dir(root())
+        .env("TMPDIR", tmpdir)
+        .args(args)
+        .output()
+        .expect("run bubble-cosim")
+}
+
+fn empty(dir: &Path) -> bool {
+    std::fs::read_dir(dir).unwrap().next().is_none()
+}
+
+fn spawn(args: &[&str], tmpdir: &Path) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+        .current_dir(root())
+        .env("TMPDIR", tmpdir)
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn bubble-cosim")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("bcosim-rel-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn summary(dir: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
+    serde_json::from_str(&text).unwrap()
+}
+
+/// Rows of a history.csv after its header, each checked to be complete (as many fields as the
+/// header, every field a number).
+fn complete_rows(path: &Path) -> usize {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let n = lines.next().expect("header").split(',').count();
+    let mut rows = 0;
+    for l in lines {
+        let fields: Vec<&str> = l.split(',').collect();
+        assert_eq!(fields.len(), n, "incomplete row {l:?}");
+        assert!(fields.iter().all(|f| f.parse::<f64>().is_ok()), "{l:?}");
+        rows += 1;
+    }
+    rows
+}
+
+/// Wait until the staging folder's streamed history has at least `rows` rows.
+fn wait_for_rows(history: &Path, rows: usize, child: &mut Child) {
+    let t0 = Instant::now();
+    loop {
+        let n = std::fs::read_to_string(history)
+            .map(|t| t.lines().count())
+            .unwrap_or(0);
+        if n > rows {
+            return;
+        }
+        if let Ok(Some(st)) = child.try_wait() {
+            panic!("the run ended ({st}) before {rows} rows were written");
+        }
+        assert!(t0.elapsed() < Duration::from_secs(120), "no rows streamed");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// A long enough run: the compliant sphere with small steps (in-process or through the FMUs).
+fn long_run(out: &Path, in_process: bool) -> Vec<String> {
+    let mut v: Vec<String> = [
+        "run",
+        "scenes/compliant_sphere.toml",
+        "--no-plots",
+        "--set",
+        "numerics.dphi_max=0.001",
+        "--set",
+        "numerics.dt_max=0.001",
+        "--out",
+        s(out),
+    ]
+    .iter()
+    .map(|x| x.to_string())
+    .collect();
+    if in_process {
+        v.push("--in-process".into());
+    }
+    v
+}
+
+fn signal(child: &Child, sig: &str) {
+    let st = Command::new("kill")
+        .args([sig, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+}
+
+#[test]
+fn sigint_and_sigterm_stop_at_a_step_and_write_everything() {
+    // SIGTERM through the FMUs: their unpacked folders are removed too.
+    for (sig, code, name, in_process) in [
+        ("-INT", 130, "SIGINT", true),
+        ("-TERM", 143, "SIGTERM", false),
+    ] {
+        let root = tmp(&format!("sig{code}"));
+        let out = root.join("case");
+        let tmpdir = root.join("tmp");
+        std::fs::create_dir_all(&tmpdir).unwrap();
+        let args = long_run(&out, in_process);
+        let mut child = spawn(
+            &args.iter().map(String::as_str).collect::<Vec<_>>(),
+            &tmpdir,
+        );
+        wait_for_rows(&root.join("case.partial/history.csv"), 5, &mut child);
+        signal(&child, sig);
+        let o = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(code), "{name}: {err}");
+        let sm = summary(&out);
+        assert_eq!(sm["end_reason"], "interrupted", "{sm}");
+        assert_eq!(sm["signal"], name);
+        let steps = sm["steps"].as_u64().unwrap() as usize;
+        assert!(steps >= 5, "{steps}");
+        // every finished step is in history.csv, with the initial state as the first row
+        assert_eq!(complete_rows(&out.join("history.csv")), steps + 1);
+        assert!(out.join("profiles.csv").exists());
+        assert!(!root.join("case.partial").exists());
+        assert!(empty(&tmpdir), "{name}: unpacked FMU folders left behind");
+    }
+}
+
+#[test]
+fn a_killed_run_keeps_its_rows_and_leaves_the_previous_results() {
+    let root = tmp("kill");
+    let out = root.join("case");
+    // a previous complete run
+    let o = cosim(&[
+        "run",
+        "scenes/rigid_wall.toml",
+        "--in-process",
+        "--no-plots",
+        "--set",
+        "time.max_steps=20",
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let before = std::fs::read(out.join("history.csv")).unwrap();
+    let args = long_run(&out, true);
+    let mut child = spawn(&args.iter().map(String::as_str).collect::<Vec<_>>(), &root);
+    let staged = root.join("case.partial/history.csv");
+    wait_for_rows(&staged, 5, &mut child);
+    child.kill().unwrap(); // SIGKILL: no handler runs
+    child.wait().unwrap();
+    assert!(complete_rows(&staged) >= 5);
+    assert_eq!(std::fs::read(out.join("history.csv")).unwrap(), before);
+    assert!(out.join("summary.json").exists());
+    // the next run clears the stale staging folder and replaces the old results whole
+    let o = cosim(&[
+        "run",
+        "scenes/rigid_wall.toml",
+        "--in-process",
+        "--no-plots",
+        "--set",
+        "time.max_steps=10",
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(complete_rows(&out.join("history.csv")), 11);
+    assert!(!root.join("case.partial").exists());
+}
+
+#[test]
+fn a_rerun_replaces_the_folder_whole_and_a_refused_run_touches_nothing() {
+    let root = tmp("rerun");
+    let out = root.join("case");
+    let base = [
+        "run",
+        "scenes/rigid_wall.toml",
+        "--in-process",
+        "--set",
+        "time.max_steps=10",
+        "--out",
+        s(&out),
+    ];
+    assert_eq!(cosim(&base).status.code(), Some(0));
+    assert!(out.join("poles.png").exists());
+    let mut no_plots = base.to_vec();
+    no_plots.push("--no-plots");
+    assert_eq!(cosim(&no_plots).status.code(), Some(0));
+    assert!(
+        !out.join("poles.png").exists(),
+        "old plots must not survive a rerun"
+    );
+    // a refused scene writes nothing and leaves the previous results
+    let before = std::fs::read(out.join("history.csv")).unwrap();
+    let mut bad = base.to_vec();
+    bad.extend(["--set", "bubble.r0=5"]);
+    assert_eq!(cosim(&bad).status.code(), Some(2));
+    assert_eq!(std::fs::read(out.join("history.csv")).unwrap(), before);
+    assert!(!root.join("case.partial").exists());
+    // a folder with a user's file is refused (exit 2), the file untouched
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let o = cosim(&base);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("notes.txt"));
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    assert_eq!(std::fs::read(out.join("history.csv")).unwrap(), before);
+}
+
+#[test]
+fn outputs_never_leave_the_chosen_folder() {
+    let root = tmp("escape");
+    for name in ["../../escaped", "/tmp/escaped-abs", "a/b"] {
+        let set = format!("case.name={name}");
+        // default output folder out/<case.name>
+        let o = cosim(&["check", "scenes/rigid_wall.toml", "--set", &set]);
+        assert_eq!(o.status.code(), Some(2), "check {name}");
+        let o = cosim(&[
+            "run",
+            "scenes/rigid_wall.toml",
+            "--in-process",
+            "--set",
+            &set,
+            "--set",
+            "time.max_steps=2",
+        ]);
+        assert_eq!(o.status.code(), Some(2), "run {name}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains("case.name"));
+        // the SSP file of `pack` is named after the case
+        let pack = root.join("pack");
+        let o = cosim(&[
+            "pack",
+            "scenes/compliant_sphere.toml",
+            "--set",
+            &set,
+            "--out",
+            s(&pack),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "pack {name}");
+    }
+    assert!(!root.parent().unwrap().join("escaped.ssp").exists());
+    assert!(!Path::new("/tmp/escaped-abs").exists());
+}
+
+#[test]
+fn fmus_of_another_scene_are_refused_naming_the_key() {
+    let root = tmp("fmus");
+    let fmus = root.join("fmus");
+    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&fmus)]);
+    assert_eq!(o.status.code(), Some(0));
+    let out = root.join("run");
+    for (extra, key) in [
+        (vec!["--set", "bubble.z0=2.0"], "bubble.z0"),
+        (vec!["--set", "bubble.panels=24"], "bubble.panels"),
+    ] {
+        let mut args = vec![
+            "run",
+            "scenes/rigid_wall.toml",
+            "--fmus",
+            s(&fmus),
+            "--out",
+            s(&out),
+        ];
+        args.extend(extra);
+        let o = cosim(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(key), "{err}");
+        assert!(!out.exists(), "nothing may be written");
+    }
+    // another boundary (free field FMUs for a rigid-wall scene)
+    let ff = root.join("ff");
+    assert_eq!(
+        cosim(&["pack", "scenes/free_field.toml", "--out", s(&ff)])
+            .status
+            .code(),
+        Some(0)
+    );
+    let o = cosim(&[
+        "run",
+        "scenes/rigid_wall.toml",
+        "--fmus",
+        s(&ff),
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("boundary"));
+    // a missing FMU the scene needs
+    let o = cosim(&[
+        "run",
+        "scenes/compliant_sphere.toml",
+        "--fmus",
+        s(&fmus),
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("bubble_structure.fmu"));
+    // master-only keys may differ: the same FMUs run a shorter run
+    let o = cosim(&[
+        "run",
+        "scenes/rigid_wall.toml",
+        "--fmus",
+        s(&fmus),
+        "--out",
+        s(&out),
+        "--no-plots",
+        "--set",
+        "time.max_steps=3",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn a_discard_through_the_fmus_names_the_fmus_reason() {
+    // The Rayleigh collapse stops on an invalid surface (a known gap, issue 14: when it finishes,
+    // choose another case that discards); through the FMUs the reason must be the model's, as
+    // in-process.
+    let root = tmp("reason");
+    let (a, b, tmpdir) = (root.join("fmu"), root.join("inproc"), root.join("tmp"));
+    std::fs::create_dir_all(&tmpdir).unwrap();
+    let oa = cosim_tmp(
+        &["run", "scenes/rayleigh.toml", "--no-plots", "--out", s(&a)],
+        &tmpdir,
+    );
+    assert!(
+        empty(&tmpdir),
+        "unpacked FMU folders left behind after exit 3"
+    );
+    let ob = cosim(&[
+        "run",
+        "scenes/rayleigh.toml",
+        "--no-plots",
+        "--in-process",
+        "--out",
+        s(&b),
+    ]);
+    assert_eq!(ob.status.code(), Some(3), "the case must discard");
+    assert_eq!(oa.status.code(), Some(3));
+    let (ra, rb) = (
+        summary(&a)["end_reason"].clone(),
+        summary(&b)["end_reason"].clone(),
+    );
+    let (ra, rb) = (ra.as_str().unwrap(), rb.as_str().unwrap());
+    let model_reason = rb.split_once(": ").unwrap().1;
+    assert!(ra.ends_with(model_reason), "FMU: {ra}\nin-process: {rb}");
+    assert!(!ra.contains("the FMU's log says why"));
+    assert!(String::from_utf8_lossy(&oa.stderr).contains(model_reason));
+}
