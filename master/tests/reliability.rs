@@ -395,3 +395,35 @@ fn a_discard_through_the_fmus_names_the_fmus_reason() {
     assert!(!ra.contains("the FMU's log says why"));
     assert!(String::from_utf8_lossy(&oa.stderr).contains(model_reason));
 }
+
+#[test]
+fn a_step_limit_that_decides_most_steps_is_a_warning() {
+    let root = tmp("dtmax");
+    let run = |dt_max: &str, out: &Path| {
+        let set = format!("numerics.dt_max={dt_max}");
+        let o = cosim(&[
+            "run",
+            "scenes/rigid_wall.toml",
+            "--in-process",
+            "--no-plots",
+            "--set",
+            &set,
+            "--set",
+            "time.max_steps=100",
+            "--out",
+            s(out),
+        ]);
+        assert_eq!(o.status.code(), Some(0));
+        (
+            summary(out),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let (sm, err) = run("1e-5", &root.join("small"));
+    let w = sm["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 1, "{sm}");
+    assert!(w[0].as_str().unwrap().contains("numerics.dt_max"));
+    assert!(err.contains("warning: numerics.dt_max"));
+    let (sm, _) = run("0.01", &root.join("default"));
+    assert!(sm["warnings"].as_array().unwrap().is_empty(), "{sm}");
+}
