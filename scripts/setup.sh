@@ -24,4 +24,10 @@ if [ ! -x crosscheck/.venv/bin/python ] || ! crosscheck/.venv/bin/python -c 'imp
   cp crosscheck/requirements.txt crosscheck/.venv/.installed-requirements
 fi
 
+# The project's Python package (the Dask sweep runner, python/bubble_cosim), editable.
+if ! crosscheck/.venv/bin/python -c 'import bubble_cosim.sweep, dask.distributed' 2>/dev/null; then
+  echo "setup: installing python/ (bubble_cosim) into crosscheck/.venv"
+  crosscheck/.venv/bin/pip install -q -e python/
+fi
+
 command -v cargo-nextest >/dev/null 2>&1 || cargo install --locked cargo-nextest

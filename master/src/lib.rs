@@ -19,5 +19,6 @@ pub mod participant;
 pub mod plot;
 pub mod run_dir;
 pub mod scheme;
+pub mod sweep;
 pub mod system;
 pub mod xcheck;

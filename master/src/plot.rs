@@ -25,7 +25,8 @@ fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
 
 const COLORS: [RGBColor; 6] = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
 
-fn line_plot(
+/// One PNG of line series (also the sweep plots).
+pub(crate) fn line_plot(
     path: &Path,
     title: &str,
     xl: &str,
