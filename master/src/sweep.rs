@@ -71,10 +71,12 @@ pub struct Axis {
     pub key: String,
     #[serde(default)]
     pub values: Option<Vec<toml::Value>>,
-    /// `{ start, stop, num }`: `num` values evenly spaced, both ends included.
+    /// `{ start, stop, num }`: `num` values evenly spaced, both ends included (interior values
+    /// rounded to 15 significant digits).
     #[serde(default)]
     pub range: Option<Span>,
-    /// `{ start, stop, num }`: `num` values evenly spaced in the logarithm, both ends included.
+    /// `{ start, stop, num }`: `num` values evenly spaced in the logarithm, both ends included
+    /// (interior values rounded to 15 significant digits).
     #[serde(default)]
     pub geomspace: Option<Span>,
 }
@@ -136,11 +138,14 @@ impl Axis {
                 } else {
                     i as f64 / (s.num - 1) as f64
                 };
-                if geometric {
-                    (s.start.ln() + u * (s.stop.ln() - s.start.ln())).exp()
+                let x = if geometric {
+                    10f64.powf(s.start.log10() + u * (s.stop.log10() - s.start.log10()))
                 } else {
                     s.start + u * (s.stop - s.start)
-                }
+                };
+                // 15 significant digits: round-off does not show in case names (10, not
+                // 9.999999999999998)
+                format!("{x:.14e}").parse::<f64>().unwrap_or(x)
             };
             // the ends exactly as written
             Ok((0..s.num)
