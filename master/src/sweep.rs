@@ -491,7 +491,8 @@ pub fn table(plan: &Plan, out: &Path) -> String {
 }
 
 /// Write sweep.csv and, for every numeric field and every axis, a PNG of the field against the
-/// axis (the next axis as separate lines). Returns the plot problems (not fatal).
+/// axis (the next axis as separate lines; a collapse value that was projected, not measured, as a
+/// hollow marker). Returns the plot problems (not fatal).
 pub fn gather(plan: &Plan, out: &Path) -> std::io::Result<Vec<String>> {
     crate::output::write_atomic(&out.join("sweep.csv"), table(plan, out).as_bytes())?;
     let mut problems = Vec::new();
@@ -504,25 +505,25 @@ pub fn gather(plan: &Plan, out: &Path) -> std::io::Result<Vec<String>> {
         for (ai, axis) in plan.axis_keys.iter().enumerate() {
             // series by the value of the next axis (if any)
             let other = (ai + 1) % plan.axis_keys.len().max(1);
-            let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+            let mut series: Vec<(String, Vec<(f64, f64, bool)>)> = Vec::new();
             for (c, r) in plan.cases.iter().zip(&recs) {
+                let sm = r.as_ref().and_then(|r| r.summary.as_ref());
                 let (Some(x), Some(y)) = (
                     num(&c.axes[ai].1),
-                    r.as_ref()
-                        .and_then(|r| r.summary.as_ref())
-                        .and_then(|s| s.get(field))
-                        .and_then(|v| v.as_f64()),
+                    sm.and_then(|s| s.get(field)).and_then(|v| v.as_f64()),
                 ) else {
                     continue;
                 };
+                let projected = field.starts_with("collapse_")
+                    && sm.and_then(|s| s.get("collapse_projected")) == Some(&true.into());
                 let label = if other != ai {
                     format!("{} = {}", c.axes[other].0, c.axes[other].1)
                 } else {
                     field.clone()
                 };
                 match series.iter_mut().find(|s| s.0 == label) {
-                    Some(s) => s.1.push((x, y)),
-                    None => series.push((label, vec![(x, y)])),
+                    Some(s) => s.1.push((x, y, !projected)),
+                    None => series.push((label, vec![(x, y, !projected)])),
                 }
             }
             if series.iter().all(|s| s.1.len() < 2) {
@@ -532,9 +533,9 @@ pub fn gather(plan: &Plan, out: &Path) -> std::io::Result<Vec<String>> {
                 s.1.sort_by(|a, b| a.0.total_cmp(&b.0));
             }
             let file = format!("{field}_vs_{}.png", axis.replace(['.', '[', ']'], "_"));
-            if let Err(e) = crate::plot::line_plot(
+            if let Err(e) = crate::plot::sweep_plot(
                 &out.join(&file),
-                &format!("{}: {field} against {axis}", plan.name),
+                &format!("{}: {field} against {axis} (hollow: projected)", plan.name),
                 axis,
                 field,
                 &series,
