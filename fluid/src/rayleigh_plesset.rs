@@ -8,6 +8,9 @@
 
 use crate::gas::GasModel;
 
+/// Most steps of one integration (the reference cases take 1e4 to 1e6).
+pub const MAX_STEPS: usize = 20_000_000;
+
 /// Result of a Rayleigh-Plesset integration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RpResult {
@@ -57,7 +60,12 @@ pub(crate) fn integrate_with(
     let (mut t_min, mut r_min) = (f64::NAN, f64::NAN);
     let base = 1e-4 * t_end.max(1e-12);
     let mut passed_max = false;
-    while t < t_end {
+    // Bounded: at most MAX_STEPS steps, and a step that no longer advances `t` (or a NaN
+    // state) ends the integration with what it has.
+    for _ in 0..MAX_STEPS {
+        if t.partial_cmp(&t_end) != Some(std::cmp::Ordering::Less) {
+            break;
+        }
         let a = acc(r, v);
         let mut h = base;
         if v.abs() > 0.0 {
@@ -67,6 +75,9 @@ pub(crate) fn integrate_with(
             h = h.min(2e-3 * (r / a.abs()).sqrt());
         }
         h = h.min(t_end - t).max(1e-300);
+        if t + h == t || !(r.is_finite() && v.is_finite()) {
+            break;
+        }
         let (k1r, k1v) = (v, a);
         let (k2r, k2v) = (v + 0.5 * h * k1v, acc(r + 0.5 * h * k1r, v + 0.5 * h * k1v));
         let (k3r, k3v) = (v + 0.5 * h * k2v, acc(r + 0.5 * h * k2r, v + 0.5 * h * k2v));

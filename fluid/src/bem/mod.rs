@@ -61,6 +61,16 @@ pub struct BemStats {
     pub solves: u64,
 }
 
+/// The first panel of the chain `(r, z)` whose squared length is zero, subnormal or not finite
+/// (a NaN or infinite coordinate included): such a panel has no normal and its quadrature
+/// intervals are NaN, so callers refuse the geometry before [`Bem::assemble`].
+pub fn degenerate_panel(r: &[f64], z: &[f64]) -> Option<usize> {
+    (1..r.len().min(z.len())).map(|k| k - 1).find(|&k| {
+        let (dr, dz) = (r[k + 1] - r[k], z[k + 1] - z[k]);
+        !(dr * dr + dz * dz).is_normal() || !r[k].is_finite() || !z[k].is_finite()
+    })
+}
+
 /// The threads an assembly may use when nothing else is said: `BUBBLE_COSIM_THREADS` if set to
 /// a positive integer, else the cores available.
 pub fn default_threads() -> usize {

@@ -162,6 +162,11 @@ const FAR_RATE: f64 = 1.0;
 /// The highest regular order; it serves the whole zone from `far_ratio` out to its own tier.
 const MAX_FAR_ORDER: usize = 8;
 
+/// Most graded pieces on one side of a near-singular or singular point: the widths double from
+/// at least `h_min = 2^-38` of the panel, so 40 reach any end of it; the bound only ends the
+/// loop on a NaN geometry.
+const MAX_PIECES: usize = 64;
+
 /// The rule a field point takes on a panel.
 #[derive(Debug, Clone, Copy)]
 enum Zone {
@@ -347,7 +352,9 @@ impl PanelQuadrature {
         lanes.flush(rp, grow, hrow);
     }
 
-    /// A near-singular or singular panel (closest point `ts`, squared distance `d2`).
+    /// A near-singular or singular panel (closest point `ts`, squared distance `d2`). The graded
+    /// pieces double from at least `h_min` to at most the whole panel, so [`MAX_PIECES`] bounds
+    /// their number also for a NaN geometry (which the assembly's callers refuse before).
     #[allow(clippy::too_many_arguments)]
     fn close(&self, pan: &Panel, rp: f64, zp: f64, ts: f64, d2: f64, acc: &mut [f64; 4]) {
         let d = d2.sqrt();
@@ -363,7 +370,7 @@ impl PanelQuadrature {
             }
             let mut u0 = 0.0;
             let mut u1 = h0.min(ell);
-            loop {
+            for _ in 0..MAX_PIECES {
                 let (t0, t1) = if side > 0.0 {
                     (ts + u0, ts + u1)
                 } else {
@@ -408,7 +415,11 @@ impl PanelQuadrature {
             let u_split = (0.5 * rp / pan.len).min(ell);
             self.log_split(pan, rp, zp, ts, side * u_split, acc);
             let (mut u0, mut u1) = (u_split, (2.0 * u_split).min(ell));
-            while u0 < ell {
+            for _ in 0..MAX_PIECES {
+                // (not `u0 >= ell`: a NaN `ell` ends the loop, as `while u0 < ell` did)
+                if u0.partial_cmp(&ell) != Some(std::cmp::Ordering::Less) {
+                    break;
+                }
                 let (t0, t1) = if side > 0.0 {
                     (ts + u0, ts + u1)
                 } else {

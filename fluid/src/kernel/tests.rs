@@ -378,3 +378,19 @@ fn ln_lanes_matches_the_library() {
     ln_lanes(&[1.0; LANES], &mut out);
     assert_eq!(out, [0.0; LANES]);
 }
+
+/// A panel of underflowed length (`r0 = 1e-300`: squared coordinates are 0, the length 0 and
+/// the graded interval NaN) once looped forever in the near-singular grading; the loops are
+/// bounded, so it returns (with NaN coefficients, which the callers never assemble).
+#[test]
+fn a_degenerate_panel_ends() {
+    let q = PanelQuadrature::default();
+    let (pa, pb) = ((1e-300, 1.5), (2e-300, 1.5 - 1e-300));
+    for &(rp, zp) in &[pa, pb, (1.5e-300, 1.5)] {
+        let _ = q.panel(rp, zp, pa, pb, false);
+        let _ = q.panel(rp, zp, pa, pb, true);
+    }
+    let nan = (f64::NAN, 1.0);
+    let _ = q.panel(0.5, 1.0, nan, (0.6, 1.1), false);
+    let _ = q.panel(f64::NAN, f64::NAN, (0.5, 1.0), (0.6, 1.1), false);
+}

@@ -83,7 +83,11 @@ pub fn graded_wall(radius: f64, panels: usize, h1: f64) -> Vec<f64> {
     let n = panels as i32;
     let total = |q: f64| h1 * (q.powi(n) - 1.0) / (q - 1.0);
     let (mut lo, mut hi) = (1.0 + 1e-12, 2.0);
-    while total(hi) < radius {
+    // q = 2^k reaches any finite radius within ~1100 doublings (then `total` overflows)
+    for _ in 0..1100 {
+        if total(hi).partial_cmp(&radius) != Some(std::cmp::Ordering::Less) {
+            break;
+        }
         hi *= 2.0;
     }
     for _ in 0..200 {

@@ -16,7 +16,8 @@ pub use boundaries::{graded_wall, interface_nodes};
 pub use collapse::{Collapse, JetDirection};
 pub use diagnostics::Diagnostics;
 pub use params::{
-    Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel,
+    Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel, LENGTH,
+    MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, STEP,
 };
 pub use state::{FluidState, RunHistory, Status};
 pub use stepper::{StepReport, DT_GROWTH};
@@ -166,6 +167,7 @@ impl FluidModel {
             &self.work.q_s,
             &mut st.dphidn,
             &mut st.phi_struct,
+            0.0,
         )?;
         if nif > 0 {
             st.phi_if_prev.copy_from_slice(&st.phi_struct);
@@ -284,6 +286,38 @@ mod tests {
         let rigid = m.initial_state(None).unwrap();
         assert_eq!(rigid.r, st.r);
         assert_ne!(rigid.p_if, st.p_if);
+    }
+
+    /// A degenerate bubble panel (two coincident nodes) is refused before assembly as a
+    /// non-finite surface at the state's time (the error once said `t = NaN`, and the
+    /// assembly of a zero-length panel could loop forever in the kernel).
+    #[test]
+    fn a_degenerate_panel_is_refused_at_the_state_time() {
+        let mut m = patch_model();
+        let mut st = m.initial_state(None).unwrap();
+        st.t = 0.25;
+        st.r[3] = st.r[2];
+        st.z[3] = st.z[2];
+        let vn = [1e-3; 7];
+        let e = m.step(&mut st, 1e-3, &vn, &[0.0; 7]).unwrap_err();
+        assert_eq!(
+            e,
+            FluidError::InvalidSurface {
+                reason: SurfaceFailure::NonFinite,
+                t: 0.25
+            }
+        );
+        assert!(!e.to_string().contains("NaN"), "{e}");
+        assert_eq!(crate::bem::degenerate_panel(&st.r, &st.z), Some(2));
+        assert_eq!(crate::bem::degenerate_panel(&[0.0, 1.0], &[0.0, 0.0]), None);
+        assert_eq!(
+            crate::bem::degenerate_panel(&[0.0, 1e-300], &[0.0, 0.0]),
+            Some(0)
+        );
+        assert_eq!(
+            crate::bem::degenerate_panel(&[0.0, f64::NAN], &[0.0, 0.0]),
+            Some(0)
+        );
     }
 
     #[test]

@@ -178,13 +178,73 @@ fn positive(field: &'static str, v: f64) -> Result<(), FluidError> {
     }
 }
 
+/// Most panels of one surface: the dense integral-equation system grows as the square of the
+/// count (the report's surfaces have 20 to 60 panels), and the FMU's value-reference layout gives
+/// each node array room for 99999 nodes.
+pub const MAX_PANELS: usize = 2000;
+
 fn count(field: &'static str, n: usize, min: usize) -> Result<(), FluidError> {
-    if (min..=2000).contains(&n) {
+    if (min..=MAX_PANELS).contains(&n) {
         Ok(())
     } else {
-        Err(bad(field, n, format!("must be >= {min} and <= 2000")))
+        Err(bad(
+            field,
+            n,
+            format!(
+                "must be >= {min} and <= {MAX_PANELS} (the dense integral-equation system grows \
+                 as the square of the panel count; the report uses 20 to 60)"
+            ),
+        ))
     }
 }
+
+/// The range of a dimensional scale (`rho`, `p_inf`, `r_max`): any consistent units, but far
+/// enough from the limits of double precision that the model's products (volumes `r_max^3`,
+/// energies `p_inf r_max^3`, the start speed) neither overflow nor underflow.
+const SCALE: (f64, f64) = (1e-30, 1e30);
+
+fn scale(field: &'static str, v: f64) -> Result<(), FluidError> {
+    positive(field, v)?;
+    if (SCALE.0..=SCALE.1).contains(&v) {
+        Ok(())
+    } else {
+        Err(bad(
+            field,
+            v,
+            format!(
+                "must be within [{:e}, {:e}] (any consistent units; beyond them the products of \
+                 the model, such as p_inf r_max^3, leave double precision)",
+                SCALE.0, SCALE.1
+            ),
+        ))
+    }
+}
+
+/// Lengths relative to `r_max`, the model's length scale (PHYSICS.md section 1): a start radius,
+/// a boundary radius or a standoff smaller than [`LENGTH.0`](LENGTH) `r_max` is not resolved
+/// by panels sized for the bubble at `r_max`, and coordinates beyond [`LENGTH.1`](LENGTH)
+/// `r_max` carry rounding errors (1e-16 of the coordinate) that reach the bubble's panel size.
+pub const LENGTH: (f64, f64) = (1e-3, 1e4);
+
+/// Largest `dt_max` and `dt_min` as fractions of the time scale `T0` (PHYSICS.md section 1;
+/// a Rayleigh collapse takes 0.915 T0, the defaults are 0.01 T0 and 5e-5 T0), and the smallest
+/// `dt_min`: a step beyond `0.1 T0` skips the dynamics, a smallest step beyond `1e-3 T0`
+/// overrides the step rule near every collapse, and one below `1e-12 T0` is lost in the
+/// rounding of `t`.
+pub const STEP: (f64, f64, f64) = (0.1, 1e-3, 1e-12);
+
+/// The Froude number `Fr = p_inf / (rho g r_max)` is the depth of the bubble centre in units of
+/// `r_max`: below 1 the hydrostatic pressure at the top of the bubble at its maximum size
+/// would be negative.
+pub const MIN_FROUDE: f64 = 1.0;
+
+/// Largest polytropic exponent: `5/3`, the adiabatic exponent of a monatomic ideal gas, is the
+/// largest of any gas (explosion products 1.25).
+pub const MAX_GAMMA: f64 = 5.0 / 3.0;
+
+/// Largest `p_g0 / p_inf`: the explosion cases use 100; beyond 1e6 the start's acceleration
+/// needs steps far below any `dt_min` the step bounds allow.
+pub const MAX_GAS_RATIO: f64 = 1e6;
 
 /// A computed number for a message, rounded to 12 significant digits (`0.3 - 0.4` as `-0.1`).
 fn sig(x: f64) -> String {
@@ -204,8 +264,8 @@ impl FluidParams {
     /// adapter's `fluid::fmu::check_scene`). The error names the field, its value and what
     /// would be valid; other fields in the message are in backticks.
     pub fn validate(&self) -> Result<(), FluidError> {
-        positive("rho", self.rho)?;
-        positive("p_inf", self.p_inf)?;
+        scale("rho", self.rho)?;
+        scale("p_inf", self.p_inf)?;
         if !(self.quadrature_tol.is_finite() && (1e-10..=1e-4).contains(&self.quadrature_tol)) {
             return Err(bad(
                 "quadrature_tol",
@@ -224,14 +284,26 @@ impl FluidParams {
         match self.gas {
             GasModel::Polytropic { p_g0, gamma } => {
                 positive("gas.p_g0", p_g0)?;
+                if p_g0 > MAX_GAS_RATIO * self.p_inf {
+                    return Err(bad(
+                        "gas.p_g0",
+                        sig(p_g0),
+                        format!(
+                            "must be <= {MAX_GAS_RATIO:e} `p_inf` = {} (the explosion cases use \
+                             100 p_inf; a stronger start needs steps far below dt_min)",
+                            sig(MAX_GAS_RATIO * self.p_inf)
+                        ),
+                    ));
+                }
                 // PHYSICS.md section 2 and Eq. 9: the gas energy P V / (gamma - 1) and the
                 // energy-integral start need gamma > 1 (1.25 for explosion products).
-                if !(gamma.is_finite() && gamma > 1.0) {
+                if !(gamma.is_finite() && gamma > 1.0 && gamma <= MAX_GAMMA) {
                     return Err(bad(
                         "gas.gamma",
                         gamma,
-                        "must be > 1 and finite (the gas energy P V / (gamma - 1) needs it; 1.25 \
-                         for explosion products)",
+                        "must be > 1 and <= 5/3 (the gas energy P V / (gamma - 1) needs gamma > \
+                         1; 5/3, a monatomic gas, is the largest exponent of any gas; 1.25 for \
+                         explosion products)",
                     ));
                 }
             }
@@ -252,7 +324,7 @@ impl FluidParams {
             }
         }
         positive("r0", self.r0)?;
-        positive("r_max", self.r_max)?;
+        scale("r_max", self.r_max)?;
         if !self.z0.is_finite() {
             return Err(bad("z0", self.z0, "must be finite"));
         }
@@ -261,7 +333,20 @@ impl FluidParams {
             return Err(bad(
                 "r0",
                 self.r0,
-                format!("must not exceed `r_max` = {}", self.r_max),
+                format!("must not exceed `r_max` = {}", sig(self.r_max)),
+            ));
+        }
+        self.length("r0", self.r0, "the start radius")?;
+        if self.z0.abs() > LENGTH.1 * self.r_max {
+            return Err(bad(
+                "z0",
+                sig(self.z0),
+                format!(
+                    "must be within +-{:e} `r_max` = {} (node coordinates carry the rounding of \
+                     z0, 1e-16 |z0|, which must stay far below the bubble's panel size)",
+                    LENGTH.1,
+                    sig(LENGTH.1 * self.r_max)
+                ),
             ));
         }
         if self.start == StartCondition::EnergyIntegral {
@@ -269,7 +354,7 @@ impl FluidParams {
             let v2 = self
                 .gas
                 .energy_start_speed_squared(self.rho, self.p_inf, self.r0, self.r_max);
-            if v2.is_nan() || v2 < 0.0 {
+            if !v2.is_finite() || v2 < 0.0 {
                 return Err(bad(
                     "start",
                     "energy integral",
@@ -289,6 +374,20 @@ impl FluidParams {
             if !(g.is_finite() && g >= 0.0) {
                 return Err(bad("gravity", g, "must be None or finite and >= 0"));
             }
+            let fr = self.p_inf / (self.rho * g * self.r_max);
+            if fr < MIN_FROUDE {
+                return Err(bad(
+                    "gravity",
+                    sig(g),
+                    format!(
+                        "gives the Froude number `p_inf` / (`rho` g `r_max`) = {}, which must be \
+                         >= {MIN_FROUDE} (Fr is the depth of the bubble centre in units of r_max: \
+                         shallower, the hydrostatic pressure at the top of the bubble at its \
+                         maximum size is negative)",
+                        sig(fr)
+                    ),
+                ));
+            }
         }
         count("bubble_panels", self.bubble_panels, 4)?;
         positive("dphi_max", self.dphi_max)?;
@@ -300,6 +399,7 @@ impl FluidParams {
                 "must be >= 1 and finite (dt_min = dt_max / dt_min_ratio)",
             ));
         }
+        self.steps()?;
         if self.smoothing_interval == Some(0) {
             return Err(bad("smoothing_interval", 0, "must be None or >= 1"));
         }
@@ -322,13 +422,17 @@ impl FluidParams {
             Boundary::RigidWall { model } => {
                 if let WallModel::Panels { radius, panels } = model {
                     positive("boundary.radius", radius)?;
+                    self.length("boundary.radius", radius, "the wall radius")?;
                     count("boundary.panels", panels, 1)?;
                     // The bubble grows to r_max: a wall truncated inside its reach measures nothing.
                     if radius <= self.r_max {
                         return Err(bad(
                             "boundary.radius",
                             radius,
-                            format!("must exceed `r_max` = {} (the report uses 100)", self.r_max),
+                            format!(
+                                "must exceed `r_max` = {} (the report uses 100)",
+                                sig(self.r_max)
+                            ),
                         ));
                     }
                 }
@@ -336,12 +440,14 @@ impl FluidParams {
             }
             Boundary::CompliantPatch { radius, panels } => {
                 positive("boundary.radius", radius)?;
+                self.length("boundary.radius", radius, "the patch radius")?;
                 count("boundary.panels", panels, 1)?;
                 clear("wall", self.z0 - self.r0)?;
             }
             Boundary::RigidSphere { radius, panels }
             | Boundary::CompliantSphere { radius, panels } => {
                 positive("boundary.radius", radius)?;
+                self.length("boundary.radius", radius, "the sphere radius")?;
                 // One panel would lie on the axis (both ends at r = 0).
                 count("boundary.panels", panels, 2)?;
                 // Centred at z = -radius: the centre distance z0 + radius must exceed radius + r0.
@@ -353,6 +459,80 @@ impl FluidParams {
 
     pub(super) fn dt_min(&self) -> f64 {
         self.dt_max / self.dt_min_ratio
+    }
+
+    /// The pressure scale: `p_inf - p_v` for vapour, `p_inf` for gas (PHYSICS.md section 1).
+    pub fn pressure_scale(&self) -> f64 {
+        match self.gas {
+            GasModel::Vapour { p_v } => self.p_inf - p_v,
+            GasModel::Polytropic { .. } => self.p_inf,
+        }
+    }
+
+    /// The time scale `T0 = r_max sqrt(rho / p_scale)` (PHYSICS.md section 1).
+    pub fn time_scale(&self) -> f64 {
+        self.r_max * (self.rho / self.pressure_scale()).sqrt()
+    }
+
+    /// A length in `[LENGTH.0, LENGTH.1] r_max` (see [`LENGTH`]); `what` says what the length is.
+    fn length(&self, field: &'static str, v: f64, what: &str) -> Result<(), FluidError> {
+        let (lo, hi) = (LENGTH.0 * self.r_max, LENGTH.1 * self.r_max);
+        if v.is_finite() && (lo..=hi).contains(&v) {
+            Ok(())
+        } else {
+            Err(bad(
+                field,
+                sig(v),
+                format!(
+                    "{what} must be within [{:e}, {:e}] `r_max` = [{}, {}] (r_max is the length \
+                     scale: shorter lengths are not resolved by panels sized for the bubble, \
+                     longer ones carry rounding errors of the bubble's panel size)",
+                    LENGTH.0,
+                    LENGTH.1,
+                    sig(lo),
+                    sig(hi)
+                ),
+            ))
+        }
+    }
+
+    /// The step bounds against the time scale ([`STEP`]).
+    fn steps(&self) -> Result<(), FluidError> {
+        let t0 = self.time_scale();
+        let scale = "T0 = `r_max` sqrt(`rho` / p_scale), p_scale = `p_inf` (- `gas.p_v` for \
+                     vapour), the time scale: a Rayleigh collapse takes 0.915 T0";
+        if self.dt_max > STEP.0 * t0 {
+            return Err(bad(
+                "dt_max",
+                sig(self.dt_max),
+                format!(
+                    "must be <= {} T0 = {} (longer steps skip the dynamics; {scale}; the \
+                     default is 0.01 T0)",
+                    STEP.0,
+                    sig(STEP.0 * t0)
+                ),
+            ));
+        }
+        let dt_min = self.dt_min();
+        if !(STEP.2 * t0..=STEP.1 * t0).contains(&dt_min) {
+            return Err(bad(
+                "dt_min_ratio",
+                sig(self.dt_min_ratio),
+                format!(
+                    "gives dt_min = `dt_max` / dt_min_ratio = {}, which must be within [{:e}, \
+                     {:e}] T0 = [{}, {}] (no step is shorter than dt_min, and the step rule \
+                     needs shorter ones near a collapse; steps below {:e} T0 are lost in the \
+                     rounding of t; {scale}; the default is 5e-5 T0)",
+                    sig(dt_min),
+                    STEP.2,
+                    STEP.1,
+                    sig(STEP.2 * t0),
+                    sig(STEP.1 * t0),
+                    STEP.2
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 

@@ -178,11 +178,20 @@ pub(super) fn solve_into(
     q_s: &[f64],
     q_b: &mut [f64],
     phi_s: &mut [f64],
+    t: f64,
 ) -> Result<(), FluidError> {
+    // A panel of zero, subnormal or non-finite length has no normal and no quadrature (the
+    // kernel's graded intervals would be NaN): refuse the geometry instead of assembling it.
+    if crate::bem::degenerate_panel(r, z).is_some() {
+        return Err(FluidError::InvalidSurface {
+            reason: SurfaceFailure::NonFinite,
+            t,
+        });
+    }
     bem.assemble(r, z);
     bem.factor(None).map_err(|_| FluidError::InvalidSurface {
         reason: SurfaceFailure::SingularMatrix,
-        t: f64::NAN,
+        t,
     })?;
     bem.solve(phi, q_s, q_b, phi_s);
     Ok(())
@@ -342,6 +351,7 @@ impl FluidModel {
             &w.q_s,
             &mut w.q_pred,
             &mut w.phi_s_tmp,
+            state.t,
         );
         solves += 1;
         if res.is_err() {
@@ -457,6 +467,7 @@ impl FluidModel {
             &self.work.q_s,
             &mut state.dphidn,
             &mut self.work.phi_s_tmp,
+            state.t,
         )
     }
 

@@ -265,3 +265,182 @@ fn a_bad_value_names_its_field() {
         assert!(msg.contains(&format!("`{field}`")), "{msg}");
     }
 }
+
+/// The physical ranges (issue 13, items 4, 5 and 7): values that once passed validation and
+/// then hung in the kernel (`r0 = 1e-300`, `r0 = r_max = 1e300`), failed in the first solve
+/// (`z0 = 1e300`) or stepped wrongly (`dt_max = 1e300` in one giant step, `dt_max = 10` with
+/// steps >= 0.05 from dt_min) are refused with the field and the reason.
+#[test]
+fn physical_ranges_refuse_what_the_numerics_cannot_do() {
+    let d = FluidParams::default;
+    let gas = |p_g0, gamma| GasModel::Polytropic { p_g0, gamma };
+    let cases: Vec<(FluidParams, &str, &str)> = vec![
+        (FluidParams { r0: 1e-300, ..d() }, "r0", "r_max"),
+        (FluidParams { r0: 1e-320, ..d() }, "r0", "r_max"),
+        (FluidParams { r0: 9e-4, ..d() }, "r0", "length scale"),
+        (
+            FluidParams {
+                r0: 1e300,
+                r_max: 1e300,
+                ..d()
+            },
+            "r_max",
+            "double precision",
+        ),
+        (
+            FluidParams { rho: 1e-300, ..d() },
+            "rho",
+            "double precision",
+        ),
+        (
+            FluidParams { p_inf: 1e40, ..d() },
+            "p_inf",
+            "double precision",
+        ),
+        (FluidParams { z0: 1e300, ..d() }, "z0", "rounding"),
+        (FluidParams { z0: -2e4, ..d() }, "z0", "rounding"),
+        (
+            FluidParams {
+                dt_max: 1e300,
+                ..d()
+            },
+            "dt_max",
+            "T0",
+        ),
+        (
+            FluidParams {
+                dt_max: 10.0,
+                ..d()
+            },
+            "dt_max",
+            "T0",
+        ),
+        (
+            FluidParams {
+                dt_max: 0.1,
+                dt_min_ratio: 1.0,
+                ..d()
+            },
+            "dt_min_ratio",
+            "dt_min",
+        ),
+        (
+            FluidParams {
+                dt_max: 1e-300,
+                ..d()
+            },
+            "dt_min_ratio",
+            "rounding of t",
+        ),
+        (
+            FluidParams {
+                gas: gas(1.5, 1e300),
+                ..d()
+            },
+            "gas.gamma",
+            "5/3",
+        ),
+        (
+            FluidParams {
+                gas: gas(1e300, 1.25),
+                start: StartCondition::AtRest,
+                ..d()
+            },
+            "gas.p_g0",
+            "p_inf",
+        ),
+        (
+            FluidParams {
+                gravity: Some(2.0),
+                ..d()
+            },
+            "gravity",
+            "Froude",
+        ),
+        (
+            FluidParams {
+                boundary: Boundary::RigidSphere {
+                    radius: 1e300,
+                    panels: 20,
+                },
+                ..d()
+            },
+            "boundary.radius",
+            "sphere radius",
+        ),
+        (
+            FluidParams {
+                boundary: Boundary::CompliantPatch {
+                    radius: 1e-9,
+                    panels: 20,
+                },
+                ..d()
+            },
+            "boundary.radius",
+            "patch radius",
+        ),
+        (
+            FluidParams {
+                boundary: Boundary::RigidWall {
+                    model: WallModel::Panels {
+                        radius: 1e300,
+                        panels: 20,
+                    },
+                },
+                ..d()
+            },
+            "boundary.radius",
+            "wall radius",
+        ),
+        (
+            FluidParams {
+                bubble_panels: 99999,
+                ..d()
+            },
+            "bubble_panels",
+            "square of the panel count",
+        ),
+    ];
+    for (p, field, reason) in &cases {
+        assert_eq!(failing_field(p), *field, "{p:?}");
+        let msg = p.validate().unwrap_err().to_string();
+        assert!(msg.contains(reason), "{field}: {msg}");
+        // a computed bound prints as a number a person writes (no 300-digit integers)
+        assert!(msg.len() < 600, "{msg}");
+    }
+    // the edges stay valid: r0 = 1e-3 r_max, |z0| = 1e4 r_max, Fr = 1, gamma = 5/3, dt_min
+    // = 1e-3 T0, and dimensional data (water, SI units)
+    for p in [
+        FluidParams {
+            r0: 1e-3,
+            start: StartCondition::AtRest,
+            ..d()
+        },
+        FluidParams { z0: 1e4, ..d() },
+        FluidParams {
+            gravity: Some(1.0),
+            ..d()
+        },
+        FluidParams {
+            gas: gas(1.5, 5.0 / 3.0),
+            ..d()
+        },
+        FluidParams {
+            dt_max: 1e-3,
+            dt_min_ratio: 1.0,
+            ..d()
+        },
+        FluidParams {
+            rho: 1000.0,
+            p_inf: 1e5,
+            gas: gas(1.5e5, 1.25),
+            r0: 0.004,
+            z0: 0.015,
+            r_max: 0.01,
+            dt_max: 1e-7,
+            ..d()
+        },
+    ] {
+        p.validate().unwrap_or_else(|e| panic!("{p:?}: {e}"));
+    }
+}
