@@ -60,7 +60,7 @@ mod schema;
 mod summary;
 mod validate;
 pub use rules::{Check, Violation};
-pub use validate::coupling_problem;
+pub use validate::{case_name_problem, coupling_problem, MAX_NAME};
 
 use std::path::Path;
 
@@ -104,11 +104,95 @@ pub fn load_with_overrides(
 /// The text of a scene file and its name for messages.
 fn read_scene(path: &Path) -> Result<(String, String), SceneError> {
     let origin = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+    let bytes = std::fs::read(path).map_err(|source| SceneError::Io {
         origin: origin.clone(),
         source,
     })?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let before = &e.as_bytes()[..at];
+        let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+        let column = at
+            - before
+                .iter()
+                .rposition(|&b| b == b'\n')
+                .map_or(0, |i| i + 1)
+            + 1;
+        SceneError::Syntax {
+            origin: origin.clone(),
+            line: Some(line),
+            message: format!(
+                "invalid UTF-8 at byte offset {at} (line {line}, byte {column} of the line): a \
+                 scene file is UTF-8 text"
+            ),
+        }
+    })?;
     Ok((text, origin))
+}
+
+/// A TOML parse error as a scene error: a duplicate key names its full key path (the parser's
+/// message does not), any other keeps the parser's message with its line.
+fn syntax_error(
+    text: &str,
+    origin: &str,
+    message: &str,
+    span: Option<std::ops::Range<usize>>,
+) -> SceneError {
+    let line = span.as_ref().map(|s| line_of_offset(text, s.start));
+    let message = message.trim();
+    if message.contains("duplicate key") {
+        if let Some(key) = span.and_then(|s| duplicate_key(text, s.start)) {
+            return SceneError::Invalid {
+                origin: origin.to_string(),
+                line,
+                message: format!("{key}: given twice; give each key (and each [section]) once"),
+                key,
+                via: None,
+            };
+        }
+    }
+    SceneError::Syntax {
+        origin: origin.to_string(),
+        line,
+        message: message.to_string(),
+    }
+}
+
+/// The dotted key path of the key (or `[table]` header) on the line holding byte `at`, inside
+/// the table of the last header above it.
+fn duplicate_key(text: &str, at: usize) -> Option<String> {
+    let at = at.min(text.len());
+    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    let this = text[start..].lines().next()?.trim();
+    let header = |l: &str| -> Option<String> {
+        let inner = l.strip_prefix('[')?.trim_start_matches('[');
+        Some(dotted(inner.split(']').next()?))
+    };
+    if this.starts_with('[') {
+        return header(this);
+    }
+    let key = dotted(this.split('=').next()?);
+    if key.is_empty() {
+        return None;
+    }
+    let table = text[..start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('['))
+        .and_then(header);
+    Some(match table {
+        Some(t) if !t.is_empty() => format!("{t}.{key}"),
+        _ => key,
+    })
+}
+
+/// `a . "b" . c` as `a.b.c`.
+fn dotted(raw: &str) -> String {
+    raw.split('.')
+        .map(|k| k.trim().trim_matches('"').trim_matches('\''))
+        .collect::<Vec<_>>()
+        .join(".")
 }
 
 /// [`load_with_overrides`], then the caller's rules (the numerics' parameter rules, [`Check`]):
@@ -149,16 +233,10 @@ pub fn from_str_checked(
     check: Check<'_>,
 ) -> Result<Scene, SceneError> {
     PARSES.with(|c| c.set(c.get() + 1));
-    let doc = toml::de::DeTable::parse(text).map_err(|e| SceneError::Syntax {
-        origin: origin.to_string(),
-        line: e.span().map(|s| line_of_offset(text, s.start)),
-        message: e.message().trim().to_string(),
-    })?;
-    let mut table: toml::Table = toml::from_str(text).map_err(|e| SceneError::Syntax {
-        origin: origin.to_string(),
-        line: e.span().map(|s| line_of_offset(text, s.start)),
-        message: e.message().trim().to_string(),
-    })?;
+    let doc = toml::de::DeTable::parse(text)
+        .map_err(|e| syntax_error(text, origin, e.message(), e.span()))?;
+    let mut table: toml::Table =
+        toml::from_str(text).map_err(|e| syntax_error(text, origin, e.message(), e.span()))?;
     let mut applied = Vec::with_capacity(overrides.len());
     for spec in overrides {
         applied.push(overrides::apply(&mut table, spec, origin)?);

@@ -37,10 +37,15 @@ fn at_least(ctx: &Ctx<'_>, key: &str, n: u64, min: u64) -> R {
 }
 
 pub(crate) fn validate(s: &Scene, ctx: &Ctx<'_>) -> R {
-    if s.case.name.trim().is_empty() {
+    if let Some(why) = case_name_problem(&s.case.name) {
         return Err(ctx.invalid(
             "case.name",
-            "case.name is empty: give the case a name".into(),
+            format!(
+                "case.name = {:?}: {why}; a case name is 1 to {MAX_NAME} characters of \
+                 A-Z a-z 0-9 _ . - not starting with '.' (it names the output folder and the \
+                 SSP file)",
+                s.case.name
+            ),
         ));
     }
     if let Some(g) = &s.gravity {
@@ -57,6 +62,27 @@ pub(crate) fn validate(s: &Scene, ctx: &Ctx<'_>) -> R {
     numerics(s, ctx)?;
     coupling(s, ctx)?;
     output(s, ctx)
+}
+
+/// Longest case name.
+pub const MAX_NAME: usize = 64;
+
+/// Why `name` is not a case name, or `None`: a case name becomes a file name (`out/<name>`,
+/// `<pack dir>/<name>.ssp`), so it is 1 to [`MAX_NAME`] characters of `[A-Za-z0-9_.-]` and
+/// does not start with `.` (no `..`, no hidden file, no separator, no absolute path).
+pub fn case_name_problem(name: &str) -> Option<String> {
+    if name.is_empty() {
+        return Some("is empty".into());
+    }
+    if name.chars().count() > MAX_NAME {
+        return Some(format!("is {} characters long", name.chars().count()));
+    }
+    if name.starts_with('.') {
+        return Some("starts with '.'".into());
+    }
+    name.chars()
+        .find(|c| !(c.is_ascii_alphanumeric() || matches!(c, '_' | '.' | '-')))
+        .map(|c| format!("contains {c:?}"))
 }
 
 fn structure(s: &Scene, ctx: &Ctx<'_>) -> R {

@@ -326,7 +326,7 @@ fn overrides_apply_to_nested_keys_with_toml_types() {
         "numerics.remesh=true",
         "structure.fe.layers[1].thickness=0.5",
         "structure.materials.backing.youngs_modulus=1",
-        "case.name=\"dz sweep\"",
+        "case.name=\"dz_sweep.2\"",
         "output.profile_times=[0.5, 1.0]",
         "coupling.scheme=parallel_explicit",
     ]);
@@ -341,7 +341,7 @@ fn overrides_apply_to_nested_keys_with_toml_types() {
     assert_eq!(layers[1].thickness, 0.5);
     // An integer override into a float key.
     assert_eq!(st.materials["backing"].youngs_modulus, 1.0);
-    assert_eq!(s.case.name, "dz sweep");
+    assert_eq!(s.case.name, "dz_sweep.2");
     assert_eq!(s.output.profile_times, vec![0.5, 1.0]);
     assert_eq!(s.coupling.scheme, scene::Scheme::ParallelExplicit);
     assert!(s.summary().contains("membrane"));
@@ -998,4 +998,70 @@ fn every_key_of_every_scene_is_reachable_by_set() {
             assert_eq!(again, s, "--set {set}");
         }
     }
+}
+
+/// A case name becomes a path (`out/<name>`, `<pack dir>/<name>.ssp`): only `[A-Za-z0-9_.-]`,
+/// not starting with `.`, 1 to 64 characters, through the file and through `--set`
+/// (issue 13, item 1).
+#[test]
+fn case_names_are_safe_file_names() {
+    let named = |name: &str| MINIMAL.replacen("name = \"minimal\"", &format!("name = {name:?}"), 1);
+    for bad in [
+        "../../x",
+        "/tmp/x",
+        "a/b",
+        "a\\b",
+        ".hidden",
+        "..",
+        "",
+        "dz sweep",
+        "x\u{e9}",
+        "a\tb",
+        &"x".repeat(65),
+    ] {
+        for e in [
+            err(&named(bad), &[]),
+            err(MINIMAL, &[&format!("case.name={bad:?}")]),
+        ] {
+            assert_eq!(e.key(), Some("case.name"), "{bad:?}: {e}");
+            assert_eq!(e.exit_code(), 2);
+            assert!(e.to_string().contains("A-Z a-z 0-9 _ . -"), "{e}");
+        }
+    }
+    for good in ["rigid_wall", "dz-sweep.2", "A1", &"x".repeat(64)] {
+        let s = scene::from_str(&named(good), "t").unwrap_or_else(|e| panic!("{good}: {e}"));
+        assert_eq!(s.case.name, good);
+    }
+}
+
+/// Duplicate keys name their key path (the parser's message alone says "duplicate key"), and a
+/// file that is not UTF-8 says where (issue 13, item 11).
+#[test]
+fn duplicate_keys_and_invalid_utf8_say_where() {
+    let e = err(&MINIMAL.replacen("r0 = 0.4", "r0 = 0.4\nr0 = 0.5", 1), &[]);
+    assert_eq!(e.key(), Some("bubble.r0"), "{e}");
+    assert_eq!(e.line(), Some(11), "{e}");
+    assert!(e.to_string().contains("bubble.r0: given twice"), "{e}");
+    let e = err(&MINIMAL.replacen("[gas]", "[gas]\n[gas]", 1), &[]);
+    assert_eq!(e.key(), Some("gas"), "{e}");
+    let e = err(
+        &MINIMAL.replacen("name = \"minimal\"", "name = \"a\"\nname = \"b\"", 1),
+        &[],
+    );
+    assert_eq!(e.key(), Some("case.name"), "{e}");
+    assert_eq!(e.exit_code(), 2);
+
+    let dir = std::env::temp_dir().join(format!("scene_utf8_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.toml");
+    let mut bytes = MINIMAL.as_bytes().to_vec();
+    let at = MINIMAL.find("minimal\"").unwrap() + 2;
+    bytes[at] = 0xff;
+    std::fs::write(&path, &bytes).unwrap();
+    let e = scene::load(&path).unwrap_err();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let msg = e.to_string();
+    assert!(msg.contains(&format!("byte offset {at}")), "{msg}");
+    assert_eq!(e.line(), Some(3), "{msg}");
+    assert_eq!(e.exit_code(), 2);
 }
