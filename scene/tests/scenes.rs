@@ -1065,3 +1065,71 @@ fn duplicate_keys_and_invalid_utf8_say_where() {
     assert_eq!(e.line(), Some(3), "{msg}");
     assert_eq!(e.exit_code(), 2);
 }
+
+/// Issue 13, items 4, 5 and 7: values that `check` once accepted and `run` then failed on
+/// (exit 1 after writing files), hung on, or stepped wrongly with, are refused by the check at
+/// their key, with the reason, through the same rules the models apply.
+#[test]
+fn values_the_models_cannot_run_are_refused_at_their_key() {
+    let shell = load("compliant_sphere").to_toml_string();
+    let dz = load("membrane_dz").to_toml_string();
+    let cases: &[(&str, &str, &str, &str)] = &[
+        (MINIMAL, "bubble.r0=1e-300", "bubble.r0", "bubble.r_max"),
+        (MINIMAL, "bubble.r0=1e-320", "bubble.r0", "bubble.r_max"),
+        (MINIMAL, "bubble.z0=1e300", "bubble.z0", "rounding"),
+        (
+            MINIMAL,
+            "bubble.r_max=1e300",
+            "bubble.r_max",
+            "double precision",
+        ),
+        (MINIMAL, "bubble.panels=99999", "bubble.panels", "<= 2000"),
+        (MINIMAL, "gas.gamma=1.0", "gas.gamma", "> 1"),
+        (MINIMAL, "gas.gamma=0.5", "gas.gamma", "> 1"),
+        (MINIMAL, "numerics.dt_max=1e300", "numerics.dt_max", "T0"),
+        (MINIMAL, "numerics.dt_max=10", "numerics.dt_max", "T0"),
+        (
+            MINIMAL,
+            "numerics.dt_min_ratio=1",
+            "numerics.dt_min_ratio",
+            "dt_min",
+        ),
+        (MINIMAL, "gravity.froude=0.5", "gravity.froude", "Froude"),
+        (
+            &shell,
+            "structure.fe.mass_ratio=1e-300",
+            "structure.fe.mass_ratio",
+            "fluid.rho",
+        ),
+        (
+            &shell,
+            "structure.materials.steel.youngs_modulus=1e300",
+            "structure.materials.steel.youngs_modulus",
+            "fluid.p_inf",
+        ),
+        (
+            &dz,
+            "structure.materials.membrane.density=1e300",
+            "structure.materials.membrane.density",
+            "fluid.rho",
+        ),
+        (
+            &dz,
+            "structure.materials.backing.youngs_modulus=1e-300",
+            "structure.materials.backing.youngs_modulus",
+            "fluid.p_inf",
+        ),
+        (
+            &dz,
+            "structure.materials.membrane.youngs_modulus=1e10",
+            "structure.materials.membrane.youngs_modulus",
+            "softest layer",
+        ),
+    ];
+    for (text, set, key, reason) in cases {
+        let e = err(text, &[set]);
+        assert_eq!(e.key(), Some(*key), "{set}: {e}");
+        assert!(e.to_string().contains(reason), "{set}: {e}");
+        assert!(e.to_string().len() < 700, "{e}");
+    }
+}

@@ -42,6 +42,52 @@ pub(super) fn density(sc: &scene::Scene, name: &str) -> Result<Option<f64>, Stru
     }
 }
 
+/// Densities relative to the fluid's, `[DENSITY.0, DENSITY.1] rho_f`: solids are 1e-3
+/// (aerogels) to 23 (osmium) times as dense as water, the idealised membrane of membrane_dz 64;
+/// far beyond, the mass and stiffness terms of the Newmark matrix differ by more than double
+/// precision resolves (its Cholesky pivots fail).
+pub const DENSITY: (f64, f64) = (1e-6, 1e6);
+
+/// Young's moduli relative to the ambient pressure, `[MODULUS.0, MODULUS.1] p_inf` (steel at
+/// 1 bar is 2e6 p_inf, a soft foam 0.1 p_inf), and the largest ratio of the moduli of the layers
+/// of one wall: beyond either, the static stiffness is singular to rounding.
+pub const MODULUS: (f64, f64, f64) = (1e-6, 1e10, 1e9);
+
+/// The ranges of [`DENSITY`] and [`MODULUS`] of material `name` (its density only when it has
+/// one), against the scene's fluid density and ambient pressure.
+fn material_ranges(
+    name: &str,
+    m: &Material,
+    has_density: bool,
+    sc: &scene::Scene,
+) -> Result<(), StructureError> {
+    let (rho_f, p_inf) = (sc.fluid.rho, sc.fluid.p_inf);
+    if has_density && !(DENSITY.0 * rho_f..=DENSITY.1 * rho_f).contains(&m.rho) {
+        return Err(StructureError::InvalidParameter {
+            name: format!("{name}.rho"),
+            value: m.rho,
+            valid: format!(
+                "within [{:e}, {:e}] `rho_f` (solids are 1e-3 to 23 times as dense as water; \
+                 farther, the mass and stiffness terms of the Newmark matrix differ by more than \
+                 double precision resolves)",
+                DENSITY.0, DENSITY.1
+            ),
+        });
+    }
+    if !(MODULUS.0 * p_inf..=MODULUS.1 * p_inf).contains(&m.e) {
+        return Err(StructureError::InvalidParameter {
+            name: format!("{name}.e"),
+            value: m.e,
+            valid: format!(
+                "within [{:e}, {:e}] `p_inf` (steel at 1 bar is 2e6 p_inf, a soft foam 0.1 \
+                 p_inf; farther, the static stiffness is singular to rounding against the load)",
+                MODULUS.0, MODULUS.1
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// The time scheme of `[structure.newmark]`.
 pub(super) fn scheme_of(nm: &scene::Newmark) -> TimeScheme {
     match nm.rho_inf {
@@ -161,6 +207,7 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
             None => mat.validate_elastic(name),
         }
         .map_err(v)?;
+        material_ranges(name, &mat, rho.is_some(), sc).map_err(v)?;
         with_density.insert(name.as_str(), mat);
     }
     match (&st.fe, &sc.boundary) {
@@ -183,6 +230,26 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
                     })
                 })
                 .collect();
+            let e = |l: &Layer| l.material.e;
+            if let (Some(soft), Some((i, stiff))) = (
+                ls.iter().map(e).reduce(f64::min),
+                ls.iter()
+                    .enumerate()
+                    .max_by(|a, b| e(a.1).total_cmp(&e(b.1))),
+            ) {
+                if stiff.material.e > MODULUS.2 * soft {
+                    return Err(v(StructureError::InvalidParameter {
+                        name: format!("layers[{i}].material.e"),
+                        value: stiff.material.e,
+                        valid: format!(
+                            "at most {:e} times the softest layer's modulus {soft} (beyond, the \
+                             static stiffness of the wall is singular to rounding; a stiffer layer \
+                             is rigid for the model)",
+                            MODULUS.2
+                        ),
+                    }));
+                }
+            }
             layered_wall(*patch_radius, *radial_elements, &ls, edge_of(*edge)).map_err(v)?;
         }
         (
