@@ -220,10 +220,11 @@ fn scale(field: &'static str, v: f64) -> Result<(), FluidError> {
     }
 }
 
-/// Lengths relative to `r_max`, the model's length scale (PHYSICS.md section 1): a start radius,
-/// a boundary radius or a standoff smaller than [`LENGTH.0`](LENGTH) `r_max` is not resolved
-/// by panels sized for the bubble at `r_max`, and coordinates beyond [`LENGTH.1`](LENGTH)
-/// `r_max` carry rounding errors (1e-16 of the coordinate) that reach the bubble's panel size.
+/// Lengths relative to `r_max`, the model's length scale (PHYSICS.md section 1): a start radius
+/// or a boundary radius smaller than [`LENGTH.0`](LENGTH) `r_max` is not resolved by panels
+/// sized for the bubble at `r_max`, and coordinates (`|z0|`, boundary radii) beyond
+/// [`LENGTH.1`](LENGTH) `r_max` carry rounding errors (1e-16 of the coordinate) that reach the
+/// bubble's panel size. The standoff from a wall or sphere only has to be positive.
 pub const LENGTH: (f64, f64) = (1e-3, 1e4);
 
 /// Largest `dt_max` and `dt_min` as fractions of the time scale `T0` (PHYSICS.md section 1;
