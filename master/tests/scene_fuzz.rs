@@ -1,0 +1,354 @@
+//! Scene fuzzing (issue 13, "Also"): random mutations of every shipped scene (a value replaced
+//! by an extreme or a value of another type, a key or section deleted, an unknown key added)
+//! are either refused as a scene error naming a key (exit status 2 in the CLI), or accepted
+//! and then run a few steps in-process without an internal error (the exit-1 class), a panic
+//! or a hang. A stop of the run (exit 3, e.g. a surface that becomes invalid) is allowed.
+//!
+//! Bounded: `CASES` mutated scenes, each accepted one run for at most 3 steps, each case in a
+//! thread given `CASE_TIMEOUT`.
+
+use std::path::{Path, PathBuf};
+use std::sync::mpsc;
+use std::time::Duration;
+
+use master::coupling;
+use master::scheme::Scheme;
+use master::system::{self, Backend};
+use proptest::prelude::*;
+
+const CASES: u32 = 256;
+const CASE_TIMEOUT: Duration = Duration::from_secs(60);
+
+fn scenes() -> Vec<(String, toml::Table)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(&p).unwrap();
+            (p.display().to_string(), toml::from_str(&text).unwrap())
+        })
+        .collect()
+}
+
+/// One step of a path into a TOML tree.
+#[derive(Debug, Clone)]
+enum Seg {
+    Key(String),
+    Index(usize),
+}
+
+/// Every node of the tree below the root (tables, arrays and values), as paths.
+fn nodes(v: &toml::Value, at: &mut Vec<Seg>, out: &mut Vec<Vec<Seg>>) {
+    match v {
+        toml::Value::Table(t) => {
+            for (k, x) in t {
+                at.push(Seg::Key(k.clone()));
+                out.push(at.clone());
+                nodes(x, at, out);
+                at.pop();
+            }
+        }
+        toml::Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                at.push(Seg::Index(i));
+                out.push(at.clone());
+                nodes(x, at, out);
+                at.pop();
+            }
+        }
+        _ => {}
+    }
+}
+
+fn get_mut<'a>(v: &'a mut toml::Value, path: &[Seg]) -> Option<&'a mut toml::Value> {
+    path.iter().try_fold(v, |v, s| match s {
+        Seg::Key(k) => v.as_table_mut()?.get_mut(k),
+        Seg::Index(i) => v.as_array_mut()?.get_mut(*i),
+    })
+}
+
+/// A replacement value: extremes, non-finite numbers, other types, scaled numbers.
+#[derive(Debug, Clone, Copy)]
+enum Val {
+    Zero,
+    Negative,
+    Tiny,
+    Huge,
+    Nan,
+    Inf,
+    NegInf,
+    Scale(f64),
+    IntZero,
+    IntNegative,
+    IntHuge,
+    Text,
+    Bool,
+    EmptyArray,
+    EmptyTable,
+}
+
+impl Val {
+    fn value(self, old: &toml::Value) -> toml::Value {
+        use toml::Value as V;
+        match self {
+            Val::Zero => V::Float(0.0),
+            Val::Negative => V::Float(-1.0),
+            Val::Tiny => V::Float(1e-300),
+            Val::Huge => V::Float(1e300),
+            Val::Nan => V::Float(f64::NAN),
+            Val::Inf => V::Float(f64::INFINITY),
+            Val::NegInf => V::Float(f64::NEG_INFINITY),
+            Val::Scale(f) => match old {
+                V::Float(x) => V::Float(x * f),
+                // integers (panel and element counts) only grow or shrink by 2
+                V::Integer(n) if f >= 1.0 => V::Integer(n.saturating_mul(2)),
+                V::Integer(n) => V::Integer(n / 2),
+                other => other.clone(),
+            },
+            Val::IntZero => V::Integer(0),
+            Val::IntNegative => V::Integer(-3),
+            Val::IntHuge => V::Integer(i64::MAX),
+            Val::Text => V::String("fuzz/../x".into()),
+            Val::Bool => V::Boolean(true),
+            Val::EmptyArray => V::Array(vec![]),
+            Val::EmptyTable => V::Table(toml::Table::new()),
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+enum Mutation {
+    /// Replace node `n` (an index into the node list, modulo its length).
+    Set(usize, Val),
+    /// Delete node `n`.
+    Delete(usize),
+    /// Add an unknown key to the table at or above node `n`.
+    Unknown(usize),
+}
+
+fn val() -> impl Strategy<Value = Val> {
+    prop_oneof![
+        Just(Val::Zero),
+        Just(Val::Negative),
+        Just(Val::Tiny),
+        Just(Val::Huge),
+        Just(Val::Nan),
+        Just(Val::Inf),
+        Just(Val::NegInf),
+        prop_oneof![Just(0.1), Just(0.5), Just(2.0), Just(10.0)].prop_map(Val::Scale),
+        Just(Val::IntZero),
+        Just(Val::IntNegative),
+        Just(Val::IntHuge),
+        Just(Val::Text),
+        Just(Val::Bool),
+        Just(Val::EmptyArray),
+        Just(Val::EmptyTable),
+    ]
+}
+
+/// A mild change, mostly accepted: a number scaled by 0.9 or 1.1 (integers by 2 or 1/2).
+fn mild() -> impl Strategy<Value = Val> {
+    prop_oneof![Just(0.9), Just(1.1)].prop_map(Val::Scale)
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    prop_oneof![
+        6 => (any::<usize>(), val()).prop_map(|(n, v)| Mutation::Set(n, v)),
+        3 => (any::<usize>(), mild()).prop_map(|(n, v)| Mutation::Set(n, v)),
+        2 => any::<usize>().prop_map(Mutation::Delete),
+        1 => any::<usize>().prop_map(Mutation::Unknown),
+    ]
+}
+
+fn apply(root: &mut toml::Value, m: &Mutation) {
+    let mut all = Vec::new();
+    nodes(root, &mut Vec::new(), &mut all);
+    let pick = |n: usize| all[n % all.len()].clone();
+    match *m {
+        Mutation::Set(n, v) => {
+            let path = pick(n);
+            let slot = get_mut(root, &path).expect("a listed node");
+            *slot = v.value(slot);
+        }
+        Mutation::Delete(n) => {
+            let path = pick(n);
+            let (last, parent) = path.split_last().expect("below the root");
+            match (get_mut(root, parent).expect("a listed node"), last) {
+                (toml::Value::Table(t), Seg::Key(k)) => {
+                    t.remove(k);
+                }
+                (toml::Value::Array(a), Seg::Index(i)) => {
+                    a.remove(*i);
+                }
+                _ => unreachable!("a path follows the tree"),
+            }
+        }
+        Mutation::Unknown(n) => {
+            let mut path = pick(n);
+            loop {
+                if let Some(toml::Value::Table(t)) = get_mut(root, &path) {
+                    t.insert("fuzz_unknown".into(), toml::Value::Integer(1));
+                    return;
+                }
+                if path.pop().is_none() {
+                    break;
+                }
+            }
+            if let toml::Value::Table(t) = root {
+                t.insert("fuzz_unknown".into(), toml::Value::Integer(1));
+            }
+        }
+    }
+}
+
+/// What a CLI run of the scene would end in: `Ok` with the steps run (exit 0 or 3), or the
+/// internal error.
+fn run_few_steps(mut sc: scene::Scene) -> Result<usize, String> {
+    sc.time.max_steps = sc.time.max_steps.min(3);
+    let mut sys = system::build(&sc, &Backend::InProcess).map_err(|e| format!("build: {e}"))?;
+    coupling::initialise(&mut sys, sc.time.t_end).map_err(|e| format!("initialise: {e}"))?;
+    coupling::run(
+        &mut sys,
+        Scheme::from_coupling(&sc.coupling),
+        sc.time.t_end,
+        sc.time.max_steps,
+        &sc.output.profile_times,
+        &mut (),
+    )
+    .map(|r| r.rows.len())
+    .map_err(|e| format!("run: {e}"))
+}
+
+/// What became of one scene text.
+#[derive(Debug, PartialEq)]
+enum Outcome {
+    /// A scene error naming a key (exit 2).
+    Refused,
+    /// Accepted, and this many steps ran.
+    Ran(usize),
+}
+
+/// The outcome of one mutated scene text, `Err` with the reason when it breaks the contract.
+fn verdict(text: String, origin: String) -> Result<Outcome, String> {
+    let (tx, rx) = mpsc::channel();
+    let t = text.clone();
+    std::thread::spawn(move || {
+        let out = std::panic::catch_unwind(|| {
+            match scene::from_str_checked(&t, "fuzz.toml", &[], &system::check) {
+                Err(e) if e.key().is_some() && e.exit_code() == 2 => Ok(Outcome::Refused),
+                Err(e) => Err(format!("a scene error without a key: {e}")),
+                Ok(sc) => run_few_steps(sc).map(Outcome::Ran),
+            }
+        });
+        let _ = tx.send(out);
+    });
+    match rx.recv_timeout(CASE_TIMEOUT) {
+        Ok(Ok(r)) => r.map_err(|e| format!("{origin}: {e}\n{text}")),
+        Ok(Err(_)) => Err(format!("{origin}: panicked\n{text}")),
+        Err(_) => Err(format!(
+            "{origin}: no answer in {CASE_TIMEOUT:?} (a hang)\n{text}"
+        )),
+    }
+}
+
+#[test]
+fn mutated_scenes_are_refused_by_key_or_run() {
+    use proptest::test_runner::{Config, TestCaseError, TestRunner};
+    let all = scenes();
+    let mut runner = TestRunner::new(Config {
+        cases: CASES,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    let (ran, refused) = (std::cell::Cell::new(0), std::cell::Cell::new(0));
+    let strategy = (any::<usize>(), proptest::collection::vec(mutation(), 1..=3));
+    let result = runner.run(&strategy, |(which, mutations)| {
+        let (origin, table) = &all[which % all.len()];
+        let mut root = toml::Value::Table(table.clone());
+        for m in &mutations {
+            apply(&mut root, m);
+        }
+        let text = toml::to_string(&root).expect("a TOML table serialises");
+        match verdict(text, format!("{origin} with {mutations:?}")) {
+            Ok(Outcome::Refused) => refused.set(refused.get() + 1),
+            Ok(Outcome::Ran(_)) => ran.set(ran.get() + 1),
+            Err(e) => return Err(TestCaseError::fail(e)),
+        }
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    let (ran, refused) = (ran.get(), refused.get());
+    eprintln!("{CASES} mutated scenes: {ran} ran a few steps, {refused} refused naming a key");
+    // both branches are exercised (a mutation of a value the scene does not use, or a scaled
+    // value, is accepted; most extremes are refused)
+    assert!(ran >= 10 && refused >= 10, "{ran} ran, {refused} refused");
+}
+
+/// Every shipped scene unchanged is accepted and runs its 3 steps (the fuzz test's baseline).
+#[test]
+fn every_shipped_scene_runs_a_few_steps() {
+    for (origin, table) in scenes() {
+        let text = toml::to_string(&table).unwrap();
+        assert_eq!(
+            verdict(text, origin.clone()),
+            Ok(Outcome::Ran(3)),
+            "{origin}"
+        );
+    }
+}
+
+/// The deterministic part (the CLI's `scripts/bad_value_sweep.py` in-process): every numeric
+/// key of every shipped scene set to each extreme (0, -1, 1e-300, 1e300, nan, +-inf), one at a
+/// time. Before the structure's ranges, 18 of these ended in an internal error (a Cholesky
+/// pivot of the static or the Newmark matrix) after the check had accepted them.
+#[test]
+fn every_numeric_key_at_every_extreme() {
+    let extremes = [
+        Val::Zero,
+        Val::Negative,
+        Val::Tiny,
+        Val::Huge,
+        Val::Nan,
+        Val::Inf,
+        Val::NegInf,
+    ];
+    let (mut ran, mut refused, mut bad) = (0, 0, Vec::new());
+    for (origin, table) in scenes() {
+        let root = toml::Value::Table(table);
+        let mut all = Vec::new();
+        nodes(&root, &mut Vec::new(), &mut all);
+        for path in all {
+            let mut probe = root.clone();
+            let slot = get_mut(&mut probe, &path).expect("a listed node");
+            if !(slot.is_float() || slot.is_integer()) {
+                continue;
+            }
+            for v in extremes {
+                let mut mutated = root.clone();
+                let slot = get_mut(&mut mutated, &path).expect("a listed node");
+                *slot = v.value(slot);
+                let text = toml::to_string(&mutated).unwrap();
+                match verdict(text, format!("{origin}: {path:?} = {v:?}")) {
+                    Ok(Outcome::Refused) => refused += 1,
+                    Ok(Outcome::Ran(_)) => ran += 1,
+                    Err(e) => bad.push(e.lines().next().unwrap_or_default().to_owned()),
+                }
+            }
+        }
+    }
+    eprintln!("numeric keys at extremes: {ran} ran a few steps, {refused} refused naming a key");
+    assert!(
+        bad.is_empty(),
+        "{} broke the contract:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
