@@ -167,8 +167,8 @@ impl FluidModel {
             &self.work.q_s,
             &mut st.dphidn,
             &mut st.phi_struct,
-            0.0,
-        )?;
+        )
+        .map_err(|reason| FluidError::InvalidSurface { reason, t: 0.0 })?;
         if nif > 0 {
             st.phi_if_prev.copy_from_slice(&st.phi_struct);
             // phi_t on the bubble (Eq. 11 with gravity), Robin data on the interface

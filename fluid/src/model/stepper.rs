@@ -169,7 +169,9 @@ impl Workspace {
 }
 
 /// Assemble, factor and solve at the geometry `(r, z)` with `phi` on the bubble and `q_s` on the
-/// structure: `dphi/dn` on the bubble into `q_b`, the structure potential into `phi_s`.
+/// structure: `dphi/dn` on the bubble into `q_b`, the structure potential into `phi_s`. A
+/// degenerate panel fails as [`SurfaceFailure::NonFinite`], a singular matrix as
+/// [`SurfaceFailure::SingularMatrix`]; the caller adds the time.
 pub(super) fn solve_into(
     bem: &mut Bem,
     r: &[f64],
@@ -178,21 +180,15 @@ pub(super) fn solve_into(
     q_s: &[f64],
     q_b: &mut [f64],
     phi_s: &mut [f64],
-    t: f64,
-) -> Result<(), FluidError> {
+) -> Result<(), SurfaceFailure> {
     // A panel of zero, subnormal or non-finite length has no normal and no quadrature (the
     // kernel's graded intervals would be NaN): refuse the geometry instead of assembling it.
     if crate::bem::degenerate_panel(r, z).is_some() {
-        return Err(FluidError::InvalidSurface {
-            reason: SurfaceFailure::NonFinite,
-            t,
-        });
+        return Err(SurfaceFailure::NonFinite);
     }
     bem.assemble(r, z);
-    bem.factor(None).map_err(|_| FluidError::InvalidSurface {
-        reason: SurfaceFailure::SingularMatrix,
-        t,
-    })?;
+    bem.factor(None)
+        .map_err(|_| SurfaceFailure::SingularMatrix)?;
     bem.solve(phi, q_s, q_b, phi_s);
     Ok(())
 }
@@ -351,11 +347,10 @@ impl FluidModel {
             &w.q_s,
             &mut w.q_pred,
             &mut w.phi_s_tmp,
-            state.t,
         );
         solves += 1;
-        if res.is_err() {
-            return self.fail(state, SurfaceFailure::SingularMatrix);
+        if let Err(reason) = res {
+            return self.fail(state, reason);
         }
         w.rates
             .eval(&self.params, &w.y[0], &w.y[1], &w.y[2], &w.q_pred, state.v0);
@@ -390,8 +385,8 @@ impl FluidModel {
         // solve at the corrected state (also gives dphi/dn for the next k1)
         let res = self.solve_at_state(state);
         solves += 1;
-        if res.is_err() {
-            return self.fail(state, SurfaceFailure::SingularMatrix);
+        if let Err(FluidError::InvalidSurface { reason, .. }) = res {
+            return self.fail(state, reason);
         }
         if state.dphidn.iter().any(|v| !v.is_finite())
             || self.work.phi_s_tmp.iter().any(|v| !v.is_finite())
@@ -467,8 +462,8 @@ impl FluidModel {
             &self.work.q_s,
             &mut state.dphidn,
             &mut self.work.phi_s_tmp,
-            state.t,
         )
+        .map_err(|reason| FluidError::InvalidSurface { reason, t: state.t })
     }
 
     pub(super) fn restore(&mut self, state: &mut FluidState) {
