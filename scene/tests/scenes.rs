@@ -326,7 +326,7 @@ fn overrides_apply_to_nested_keys_with_toml_types() {
         "numerics.remesh=true",
         "structure.fe.layers[1].thickness=0.5",
         "structure.materials.backing.youngs_modulus=1",
-        "case.name=\"dz sweep\"",
+        "case.name=\"dz_sweep.2\"",
         "output.profile_times=[0.5, 1.0]",
         "coupling.scheme=parallel_explicit",
     ]);
@@ -341,7 +341,7 @@ fn overrides_apply_to_nested_keys_with_toml_types() {
     assert_eq!(layers[1].thickness, 0.5);
     // An integer override into a float key.
     assert_eq!(st.materials["backing"].youngs_modulus, 1.0);
-    assert_eq!(s.case.name, "dz sweep");
+    assert_eq!(s.case.name, "dz_sweep.2");
     assert_eq!(s.output.profile_times, vec![0.5, 1.0]);
     assert_eq!(s.coupling.scheme, scene::Scheme::ParallelExplicit);
     assert!(s.summary().contains("membrane"));
@@ -997,5 +997,139 @@ fn every_key_of_every_scene_is_reachable_by_set() {
                 .unwrap_or_else(|e| panic!("--set {set}: {e}"));
             assert_eq!(again, s, "--set {set}");
         }
+    }
+}
+
+/// A case name becomes a path (`out/<name>`, `<pack dir>/<name>.ssp`): only `[A-Za-z0-9_.-]`,
+/// not starting with `.`, 1 to 64 characters, through the file and through `--set`
+/// (issue 13, item 1).
+#[test]
+fn case_names_are_safe_file_names() {
+    let named = |name: &str| MINIMAL.replacen("name = \"minimal\"", &format!("name = {name:?}"), 1);
+    for bad in [
+        "../../x",
+        "/tmp/x",
+        "a/b",
+        "a\\b",
+        ".hidden",
+        "..",
+        "",
+        "dz sweep",
+        "x\u{e9}",
+        "a\tb",
+        &"x".repeat(65),
+    ] {
+        for e in [
+            err(&named(bad), &[]),
+            err(MINIMAL, &[&format!("case.name={bad:?}")]),
+        ] {
+            assert_eq!(e.key(), Some("case.name"), "{bad:?}: {e}");
+            assert_eq!(e.exit_code(), 2);
+            assert!(e.to_string().contains("A-Z a-z 0-9 _ . -"), "{e}");
+        }
+    }
+    for good in ["rigid_wall", "dz-sweep.2", "A1", &"x".repeat(64)] {
+        let s = scene::from_str(&named(good), "t").unwrap_or_else(|e| panic!("{good}: {e}"));
+        assert_eq!(s.case.name, good);
+    }
+}
+
+/// Duplicate keys name their key path (the parser's message alone says "duplicate key"), and a
+/// file that is not UTF-8 says where (issue 13, item 11).
+#[test]
+fn duplicate_keys_and_invalid_utf8_say_where() {
+    let e = err(&MINIMAL.replacen("r0 = 0.4", "r0 = 0.4\nr0 = 0.5", 1), &[]);
+    assert_eq!(e.key(), Some("bubble.r0"), "{e}");
+    assert_eq!(e.line(), Some(11), "{e}");
+    assert!(e.to_string().contains("bubble.r0: given twice"), "{e}");
+    let e = err(&MINIMAL.replacen("[gas]", "[gas]\n[gas]", 1), &[]);
+    assert_eq!(e.key(), Some("gas"), "{e}");
+    let e = err(
+        &MINIMAL.replacen("name = \"minimal\"", "name = \"a\"\nname = \"b\"", 1),
+        &[],
+    );
+    assert_eq!(e.key(), Some("case.name"), "{e}");
+    assert_eq!(e.exit_code(), 2);
+
+    let dir = std::env::temp_dir().join(format!("scene_utf8_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.toml");
+    let mut bytes = MINIMAL.as_bytes().to_vec();
+    let at = MINIMAL.find("minimal\"").unwrap() + 2;
+    bytes[at] = 0xff;
+    std::fs::write(&path, &bytes).unwrap();
+    let e = scene::load(&path).unwrap_err();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let msg = e.to_string();
+    assert!(msg.contains(&format!("byte offset {at}")), "{msg}");
+    assert_eq!(e.line(), Some(3), "{msg}");
+    assert_eq!(e.exit_code(), 2);
+}
+
+/// Issue 13, items 4, 5 and 7: values that `check` once accepted and `run` then failed on
+/// (exit 1 after writing files), hung on, or stepped wrongly with, are refused by the check at
+/// their key, with the reason, through the same rules the models apply.
+#[test]
+fn values_the_models_cannot_run_are_refused_at_their_key() {
+    let shell = load("compliant_sphere").to_toml_string();
+    let dz = load("membrane_dz").to_toml_string();
+    let cases: &[(&str, &str, &str, &str)] = &[
+        (MINIMAL, "bubble.r0=1e-300", "bubble.r0", "bubble.r_max"),
+        (MINIMAL, "bubble.r0=1e-320", "bubble.r0", "bubble.r_max"),
+        (MINIMAL, "bubble.z0=1e300", "bubble.z0", "rounding"),
+        (
+            MINIMAL,
+            "bubble.r_max=1e300",
+            "bubble.r_max",
+            "double precision",
+        ),
+        (MINIMAL, "bubble.panels=99999", "bubble.panels", "<= 2000"),
+        (MINIMAL, "gas.gamma=1.0", "gas.gamma", "> 1"),
+        (MINIMAL, "gas.gamma=0.5", "gas.gamma", "> 1"),
+        (MINIMAL, "numerics.dt_max=1e300", "numerics.dt_max", "T0"),
+        (MINIMAL, "numerics.dt_max=10", "numerics.dt_max", "T0"),
+        (
+            MINIMAL,
+            "numerics.dt_min_ratio=1",
+            "numerics.dt_min_ratio",
+            "dt_min",
+        ),
+        (MINIMAL, "gravity.froude=0.5", "gravity.froude", "Froude"),
+        (
+            &shell,
+            "structure.fe.mass_ratio=1e-300",
+            "structure.fe.mass_ratio",
+            "fluid.rho",
+        ),
+        (
+            &shell,
+            "structure.materials.steel.youngs_modulus=1e300",
+            "structure.materials.steel.youngs_modulus",
+            "fluid.p_inf",
+        ),
+        (
+            &dz,
+            "structure.materials.membrane.density=1e300",
+            "structure.materials.membrane.density",
+            "fluid.rho",
+        ),
+        (
+            &dz,
+            "structure.materials.backing.youngs_modulus=1e-300",
+            "structure.materials.backing.youngs_modulus",
+            "fluid.p_inf",
+        ),
+        (
+            &dz,
+            "structure.materials.membrane.youngs_modulus=1e10",
+            "structure.materials.membrane.youngs_modulus",
+            "softest layer",
+        ),
+    ];
+    for (text, set, key, reason) in cases {
+        let e = err(text, &[set]);
+        assert_eq!(e.key(), Some(*key), "{set}: {e}");
+        assert!(e.to_string().contains(reason), "{set}: {e}");
+        assert!(e.to_string().len() < 700, "{e}");
     }
 }
