@@ -239,9 +239,11 @@ pub const STEP: (f64, f64, f64) = (0.1, 1e-3, 1e-12);
 /// would be negative.
 pub const MIN_FROUDE: f64 = 1.0;
 
-/// Largest polytropic exponent: `5/3`, the adiabatic exponent of a monatomic ideal gas, is the
-/// largest of any gas (explosion products 1.25).
-pub const MAX_GAMMA: f64 = 5.0 / 3.0;
+/// Largest polytropic exponent: 3, the gamma-law fit of condensed-explosive detonation products
+/// near their Chapman-Jouguet state (the largest exponent in use; an ideal gas has at most 5/3,
+/// expanded explosion products about 1.25). The polytropic law is a model fit, so exponents above
+/// 5/3 are valid input (issue 14's stability matrix runs 1.001 ... 3).
+pub const MAX_GAMMA: f64 = 3.0;
 
 /// Largest `p_g0 / p_inf`: the explosion cases use 100; beyond 1e6 the start's acceleration
 /// needs steps far below any `dt_min` the step bounds allow.
@@ -302,9 +304,9 @@ impl FluidParams {
                     return Err(bad(
                         "gas.gamma",
                         gamma,
-                        "must be > 1 and <= 5/3 (the gas energy P V / (gamma - 1) needs gamma > \
-                         1; 5/3, a monatomic gas, is the largest exponent of any gas; 1.25 for \
-                         explosion products)",
+                        "must be > 1 and <= 3 (the gas energy P V / (gamma - 1) needs gamma > \
+                         1; 3, the gamma-law fit of detonation products, is the largest exponent \
+                         in use; 1.4 for air, 1.25 for expanded explosion products)",
                     ));
                 }
             }

@@ -338,7 +338,7 @@ fn physical_ranges_refuse_what_the_numerics_cannot_do() {
                 ..d()
             },
             "gas.gamma",
-            "5/3",
+            "<= 3",
         ),
         (
             FluidParams {
@@ -408,7 +408,7 @@ fn physical_ranges_refuse_what_the_numerics_cannot_do() {
         // a computed bound prints as a number a person writes (no 300-digit integers)
         assert!(msg.len() < 600, "{msg}");
     }
-    // the edges stay valid: r0 = 1e-3 r_max, |z0| = 1e4 r_max, Fr = 1, gamma = 5/3, dt_min
+    // the edges stay valid: r0 = 1e-3 r_max, |z0| = 1e4 r_max, Fr = 1, gamma = 3, dt_min
     // = 1e-3 T0, and dimensional data (water, SI units)
     for p in [
         FluidParams {
@@ -422,7 +422,7 @@ fn physical_ranges_refuse_what_the_numerics_cannot_do() {
             ..d()
         },
         FluidParams {
-            gas: gas(1.5, 5.0 / 3.0),
+            gas: gas(1.5, 3.0),
             ..d()
         },
         FluidParams {
