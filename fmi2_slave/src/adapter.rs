@@ -5,7 +5,8 @@
 
 use crate::bytes::{self, Decode, Encode};
 use crate::model::{
-    InstantiateContext, Log, Model, ModelDescription, ModelError, StepOutcome, ValueRef, VarType,
+    Causality, InstantiateContext, Log, Model, ModelDescription, ModelError, StepOutcome, ValueRef,
+    VarType,
 };
 use crate::table::Table;
 use std::path::Path;
@@ -17,10 +18,66 @@ pub trait AdapterState: Clone + Send + Encode + Decode + 'static {
     fn time(&self) -> f64;
 }
 
+/// The first non-finite value among named arrays, as `name[i] = value` (`None`: all finite):
+/// the one rule behind the adapters' state and output checks.
+pub fn first_non_finite<'a>(
+    fields: impl IntoIterator<Item = (&'a str, &'a [f64])>,
+) -> Option<String> {
+    fields.into_iter().find_map(|(name, xs)| {
+        let i = xs.iter().position(|x| !x.is_finite())?;
+        Some(if xs.len() == 1 {
+            format!("{name} = {}", xs[i])
+        } else {
+            format!("{name}[{}] = {}", i + 1, xs[i])
+        })
+    })
+}
+
+/// Check that the array `name` has `n` elements, all finite (a state read back from bytes or
+/// taken from another instance).
+pub fn check_array(name: &str, xs: &[f64], n: usize) -> Result<(), String> {
+    if xs.len() != n {
+        return Err(format!(
+            "{name} has {} elements, this instance has {n}",
+            xs.len()
+        ));
+    }
+    match first_non_finite([(name, xs)]) {
+        Some(bad) => Err(format!("{bad} is not finite")),
+        None => Ok(()),
+    }
+}
+
+/// The FMU state of an [`Fmu`]: the adapter's state plus the value of every Real parameter (an
+/// FMU state holds all variables, FMI 2.0 section 2.1.8, so a fresh instance restores the
+/// parameters a state was computed with).
+#[derive(Debug, Clone)]
+pub struct Saved<S> {
+    /// The Real parameters in modelDescription order (arrays expanded).
+    pub params: Vec<f64>,
+    /// The adapter's state.
+    pub model: S,
+}
+
+impl<S: AdapterState> Encode for Saved<S> {
+    fn encode(&self, w: &mut crate::bytes::Writer) {
+        w.put(&self.params).put(&self.model);
+    }
+}
+
+impl<S: AdapterState> Decode for Saved<S> {
+    fn decode(r: &mut crate::bytes::Reader<'_>) -> Result<Self, String> {
+        Ok(Saved {
+            params: r.get()?,
+            model: r.get()?,
+        })
+    }
+}
+
 /// A validated configuration: what an adapter reads once from the FMU's resources.
 pub trait Config: Send + Sync + 'static {
     /// The key type of the variable table.
-    type Key: Copy + 'static;
+    type Key: Copy + Send + Sync + 'static;
     /// The variable table and the modelDescription whose variables are the table's.
     fn declared(&self) -> (&Table<Self::Key>, &ModelDescription);
 }
@@ -74,14 +131,24 @@ pub trait Adapter: Sized + Send + 'static {
     fn step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError>;
     /// The FMU state (its time is the model's time).
     fn state(&self) -> &Self::State;
-    /// Restore an FMU state.
-    fn restore(&mut self, s: &Self::State);
+    /// Check that a state fits this instance: array lengths, finite values, tags (a state read
+    /// from bytes, or one of another instance). Called before [`Adapter::restore`].
+    fn check_state(&self, s: &Self::State) -> Result<(), String>;
+    /// Restore an FMU state that passed [`Adapter::check_state`], with the parameters already
+    /// set to the state's: rebuild what the state needs (the solver of a fresh instance, or of
+    /// other parameters), so that the next step continues exactly.
+    fn restore(&mut self, s: &Self::State) -> Result<(), ModelError>;
+    /// The first non-finite value of the state or of an output after a completed step, named
+    /// (see [`first_non_finite`]); see [`Model::non_finite`].
+    fn non_finite(&self) -> Option<String>;
 }
 
 /// An [`Adapter`] with its shared configuration: the [`Model`] the FMU crates export.
 pub struct Fmu<A: Adapter> {
     cfg: Arc<A::Config>,
     model: A,
+    /// The Real parameters (key, array position), in modelDescription order.
+    params: Vec<(<A::Config as Config>::Key, usize)>,
 }
 
 impl<A: Adapter> Fmu<A> {
@@ -89,7 +156,25 @@ impl<A: Adapter> Fmu<A> {
     pub fn from_config(cfg: A::Config) -> Result<(ModelDescription, Self), ModelError> {
         let cfg = Arc::new(cfg);
         let model = A::new(&cfg)?;
-        Ok((cfg.declared().1.clone(), Fmu { cfg, model }))
+        let (table, desc) = cfg.declared();
+        let params = desc
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter && v.ty == VarType::Real)
+            .map(|v| {
+                table.find(v.vr, VarType::Real).ok_or_else(|| {
+                    ModelError::new(format!("parameter {} is not in the table", v.name))
+                })
+            })
+            .collect::<Result<_, _>>()?;
+        Ok((desc.clone(), Fmu { cfg, model, params }))
+    }
+
+    fn param_values(&self) -> Vec<f64> {
+        self.params
+            .iter()
+            .map(|&(k, i)| self.model.real(k, i).unwrap_or(f64::NAN))
+            .collect()
     }
 
     /// The adapter.
@@ -111,7 +196,7 @@ impl<A: Adapter> Fmu<A> {
 }
 
 impl<A: Adapter> Model for Fmu<A> {
-    type State = A::State;
+    type State = Saved<A::State>;
     const STATE_FORMAT_VERSION: u32 = A::STATE_FORMAT_VERSION;
 
     fn describe(resources: Option<&Path>) -> Result<ModelDescription, ModelError> {
@@ -172,6 +257,10 @@ impl<A: Adapter> Model for Fmu<A> {
         self.model.step(t, h, log)
     }
 
+    fn non_finite(&self) -> Option<String> {
+        self.model.non_finite()
+    }
+
     fn reset(&mut self) -> Result<(), ModelError> {
         self.model = A::new(&self.cfg)?;
         Ok(())
@@ -181,19 +270,58 @@ impl<A: Adapter> Model for Fmu<A> {
         self.model.state().time()
     }
 
-    fn get_state(&self) -> A::State {
-        self.model.state().clone()
+    fn get_state(&self) -> Saved<A::State> {
+        Saved {
+            params: self.param_values(),
+            model: self.model.state().clone(),
+        }
     }
 
-    fn set_state(&mut self, state: &A::State) {
-        self.model.restore(state);
+    /// In-process restore of a snapshot of this instance.
+    ///
+    /// # Panics
+    /// If the snapshot does not fit (only a caller mixing up instances); the runtime uses
+    /// [`Model::restore_state`], which refuses such a state with an error.
+    fn set_state(&mut self, state: &Saved<A::State>) {
+        if let Err(e) = self.restore_state(state) {
+            panic!("set_state: {e}");
+        }
     }
 
-    fn serialize_state(state: &A::State) -> Vec<u8> {
+    fn check_state(&self, state: &Saved<A::State>) -> Result<(), ModelError> {
+        check_array("the parameters", &state.params, self.params.len())
+            .and_then(|()| self.model.check_state(&state.model))
+            .map_err(|e| ModelError::new(format!("the state does not fit this instance: {e}")))
+    }
+
+    fn restore_state(&mut self, state: &Saved<A::State>) -> Result<(), ModelError> {
+        self.check_state(state)?;
+        let now = self.param_values();
+        for (j, &(k, i)) in self.params.iter().enumerate() {
+            let x = state.params[j];
+            if x.to_bits() != now[j].to_bits() && !self.model.set_real(k, i, x)? {
+                return Err(ModelError::new(format!(
+                    "parameter {j} of the state cannot be set"
+                )));
+            }
+        }
+        match self.model.restore(&state.model) {
+            Ok(()) => Ok(()),
+            Err(e) => {
+                // Leave the parameters as they were.
+                for (j, &(k, i)) in self.params.iter().enumerate() {
+                    let _ = self.model.set_real(k, i, now[j]);
+                }
+                Err(e)
+            }
+        }
+    }
+
+    fn serialize_state(state: &Saved<A::State>) -> Vec<u8> {
         bytes::seal_value(A::IDENTIFIER, A::STATE_FORMAT_VERSION, state)
     }
 
-    fn deserialize_state(b: &[u8]) -> Result<A::State, ModelError> {
+    fn deserialize_state(b: &[u8]) -> Result<Saved<A::State>, ModelError> {
         bytes::open_value(A::IDENTIFIER, A::STATE_FORMAT_VERSION, b).map_err(ModelError::new)
     }
 }

@@ -602,6 +602,12 @@ pub trait Model: Sized + Send + 'static {
     fn exit_initialization_mode(&mut self, log: &dyn Log) -> Result<(), ModelError>;
     /// fmi2DoStep: advance from `t` to `t + h` (sub-stepping as the model needs).
     fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError>;
+    /// The first non-finite value of the state or of an output, named (`None`: all finite). The
+    /// runtime asks after every completed step and discards a step that left one (fmi2Discard
+    /// with it as the reason): never a non-finite state behind fmi2OK.
+    fn non_finite(&self) -> Option<String> {
+        None
+    }
     /// Back to the state right after instantiation (parameters at their start values).
     fn reset(&mut self) -> Result<(), ModelError>;
     /// The model's current time.
@@ -609,8 +615,23 @@ pub trait Model: Sized + Send + 'static {
 
     /// A snapshot of the state (fmi2GetFMUstate).
     fn get_state(&self) -> Self::State;
-    /// Restore a snapshot (fmi2SetFMUstate).
+    /// Restore a snapshot (fmi2SetFMUstate). A model whose restore can fail (a state that does not
+    /// fit, a solver to rebuild) overrides [`Model::restore_state`]; this infallible form is for
+    /// in-process callers restoring their own snapshots.
     fn set_state(&mut self, state: &Self::State);
+    /// Check that `state` fits this instance (lengths of its arrays, finite values) without
+    /// changing anything; the runtime asks before accepting a deserialised state.
+    fn check_state(&self, _state: &Self::State) -> Result<(), ModelError> {
+        Ok(())
+    }
+    /// Restore a snapshot, refusing one that does not fit ([`Model::check_state`]) and rebuilding
+    /// whatever the state needs (a fresh instance restores a state saved by another process);
+    /// on an error the instance is unchanged. The runtime's fmi2SetFMUstate calls this.
+    fn restore_state(&mut self, state: &Self::State) -> Result<(), ModelError> {
+        self.check_state(state)?;
+        self.set_state(state);
+        Ok(())
+    }
     /// The snapshot as bytes without pointers (fmi2SerializeFMUstate).
     fn serialize_state(state: &Self::State) -> Vec<u8>;
     /// Inverse of `serialize_state`; refuses bytes of another model, version or a corrupted state.

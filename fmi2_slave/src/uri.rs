@@ -11,13 +11,18 @@ pub fn resource_path_from_uri(uri: &str) -> Result<PathBuf, String> {
     let path = if let Some(after) = rest.strip_prefix("//") {
         // Authority form: file://host/path. Empty host or localhost only; file:////p is a path
         // with an empty authority followed by "//p".
-        if let Some(p) = after.strip_prefix("localhost/") {
-            format!("/{p}")
-        } else if after.starts_with('/') {
+        let (host, path) = after.split_at(after.find('/').unwrap_or(after.len()));
+        let host_decoded = percent_decode(host)
+            .ok_or_else(|| format!("resource location \"{uri}\" has bad percent-encoding"))?;
+        if host.is_empty() || host.eq_ignore_ascii_case("localhost") {
+            path.to_owned()
+        } else if host_decoded.starts_with('/') {
+            // A percent-encoded path right after "file://" (`file://%2Ftmp%2Fx`): the host
+            // encoded its slashes; "%2F" cannot start a host name, so it is the path.
             after.to_owned()
         } else {
             return Err(format!(
-                "resource location \"{uri}\" names a remote host; only local files are supported"
+                "resource location \"{uri}\" names the remote host \"{host_decoded}\"; only local files (file:///path or file://localhost/path) are supported"
             ));
         }
     } else {
@@ -79,6 +84,28 @@ mod tests {
                 "{u}"
             );
         }
+    }
+
+    #[test]
+    fn percent_encoded_slashes_are_a_path_not_a_host() {
+        for u in [
+            "file://%2Ftmp%2Fa%20b%2Fresources",
+            "file://%2ftmp/a%20b/resources/",
+            "file:%2Ftmp%2Fa%20b%2Fresources",
+            "file:///tmp%2Fa%20b%2Fresources",
+        ] {
+            assert_eq!(
+                resource_path_from_uri(u).unwrap(),
+                PathBuf::from("/tmp/a b/resources"),
+                "{u}"
+            );
+        }
+        let e = resource_path_from_uri("file://server/share").unwrap_err();
+        assert!(e.contains("remote host \"server\""), "{e}");
+        assert_eq!(
+            resource_path_from_uri("file://LOCALHOST/tmp").unwrap(),
+            PathBuf::from("/tmp")
+        );
     }
 
     #[test]

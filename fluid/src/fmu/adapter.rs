@@ -2,12 +2,15 @@
 //! stepping (sub-steps, collapse, discards).
 
 use super::*;
+use fmi2_slave::adapter::{check_array, first_non_finite};
 
 /// The fluid model behind the FMU interface (the model-specific part of [`FluidFmu`]).
 pub struct FluidAdapter {
     cfg: Arc<FluidConfig>,
     tun: Tunables,
     model: Option<FluidModel>,
+    /// The parameters `model` was built with.
+    built_with: Option<Tunables>,
     st: Snapshot,
     m_if: Vec<f64>,
     diag: Option<Diagnostics>,
@@ -99,14 +102,16 @@ impl Adapter for FluidAdapter {
     type Config = FluidConfig;
     type State = Snapshot;
     const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
-    // 3: the fluid state's fields directly in the one format (2 held its own FLST blob)
-    const STATE_FORMAT_VERSION: u32 = 3;
+    // 3: the fluid state's fields directly in the one format (2 held its own FLST blob);
+    // 4: inside the export layer's Saved (the parameters before the state)
+    const STATE_FORMAT_VERSION: u32 = 4;
 
     fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
         let (n_if, n_b) = (cfg.n_if, cfg.n_b);
         Ok(FluidAdapter {
             tun: cfg.start.clone(),
             model: None,
+            built_with: None,
             st: Snapshot {
                 t: 0.0,
                 state: None,
@@ -208,6 +213,7 @@ impl Adapter for FluidAdapter {
         let mut s = m.initial_state(mass).map_err(err)?;
         s.t = self.st.t;
         self.model = Some(m);
+        self.built_with = Some(self.tun.clone());
         self.st.state = Some(s);
         self.refresh();
         Ok(())
@@ -294,8 +300,81 @@ impl Adapter for FluidAdapter {
         &self.st
     }
 
-    fn restore(&mut self, s: &Snapshot) {
+    fn check_state(&self, s: &Snapshot) -> Result<(), String> {
+        let (n_if, n_b) = (self.cfg.n_if, self.cfg.n_b);
+        check_array("t", &[s.t, s.t_set], 2)?;
+        check_array("vn", &s.vn_in, n_if)?;
+        check_array("the derivatives of vn", &s.vn_slope, n_if)?;
+        let Some(f) = &s.state else { return Ok(()) };
+        let h = &f.history;
+        let scalars = [
+            f.t,
+            f.v0,
+            f.dt_last,
+            h.r_eq_max.0,
+            h.r_eq_max.1,
+            h.r_eq_min.0,
+            h.r_eq_min.1,
+        ];
+        check_array("the fluid state's scalars", &scalars, scalars.len())?;
+        if let Some(c) = &h.collapse {
+            check_array("the collapse time and height", &[c.t_c, c.z_c], 2)?;
+        }
+        for (name, xs, n) in [
+            ("r_b", &f.r, n_b),
+            ("z_b", &f.z, n_b),
+            ("phi", &f.phi, n_b),
+            ("dphi/dn", &f.dphidn, n_b),
+            ("the interface potential", &f.phi_if_prev, n_if),
+            ("p", &f.p_if, n_if),
+            ("the interface velocity", &f.vn, n_if),
+        ] {
+            check_array(name, xs, n)?;
+        }
+        let n_s = match &self.model {
+            Some(m) => m.structure_nodes().0.len(),
+            None => f.phi_struct.len(),
+        };
+        check_array("the structure potential", &f.phi_struct, n_s)
+    }
+
+    /// Restore; a fresh instance (or one whose parameters the state changed) first builds the
+    /// model as fmi2ExitInitializationMode does, with the state's parameters.
+    fn restore(&mut self, s: &Snapshot) -> Result<(), ModelError> {
+        if let Some(f) = &s.state {
+            if self.model.is_none() || self.built_with.as_ref() != Some(&self.tun) {
+                self.tun.validate().map_err(err)?;
+                let m = FluidModel::new(self.tun.model_params()).map_err(err)?;
+                MODEL_BUILDS.with(|c| c.set(c.get() + 1));
+                let n_s = m.structure_nodes().0.len();
+                if f.phi_struct.len() != n_s {
+                    return Err(ModelError::new(format!(
+                        "the state has {} structure nodes, this model {n_s}",
+                        f.phi_struct.len()
+                    )));
+                }
+                self.model = Some(m);
+                self.built_with = Some(self.tun.clone());
+            }
+        }
         self.st = s.clone();
         self.refresh();
+        Ok(())
+    }
+
+    fn non_finite(&self) -> Option<String> {
+        let f = self.st.state.as_ref()?;
+        first_non_finite([
+            ("r_b", f.r.as_slice()),
+            ("z_b", f.z.as_slice()),
+            ("phi", f.phi.as_slice()),
+            ("dphi/dn", f.dphidn.as_slice()),
+            ("phi_struct", f.phi_struct.as_slice()),
+            ("p", f.p_if.as_slice()),
+            (
+                "volume",
+                &[self.diag.as_ref().map_or(0.0, |d| d.volume)][..],
+            ),
+        ])
     }
 }

@@ -16,13 +16,14 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
             }
             let snap = Snapshot {
                 magic: SNAPSHOT_MAGIC,
+                owner: owner_of(&inst.guid),
                 model: inst.model.get_state(),
                 machine: inst.state,
                 last_successful_time: inst.last_successful_time,
                 terminated: inst.terminated,
             };
             let existing = *state as *mut Snapshot<M::State>;
-            if !existing.is_null() && (*existing).magic == SNAPSHOT_MAGIC {
+            if ours(inst, existing) {
                 *existing = snap;
             } else {
                 *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
@@ -42,11 +43,16 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
     unsafe {
         with_instance::<M>(c, F, Call::SetFmuState, |inst| {
             let snap = state as *const Snapshot<M::State>;
-            if snap.is_null() || (*snap).magic != SNAPSHOT_MAGIC {
-                return inst.error(F, "FMUstate is null or not a state of this FMU");
+            if !ours(inst, snap) {
+                return inst.error(
+                    F,
+                    "FMUstate is null or not a state of this FMU (another FMU's or another scene's)",
+                );
             }
             let s = &*snap;
-            inst.model.set_state(&s.model);
+            if let Err(e) = inst.model.restore_state(&s.model) {
+                return inst.error(F, &format!("the state is refused: {e}"));
+            }
             inst.state = s.machine;
             inst.last_successful_time = s.last_successful_time;
             inst.terminated = s.terminated;
@@ -71,7 +77,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             if snap.is_null() {
                 return fmi2Status_fmi2OK;
             }
-            if (*snap).magic != SNAPSHOT_MAGIC {
+            if !ours(inst, snap) {
                 return inst.error(F, "not a state of this FMU");
             }
             (*snap).magic = 0;
@@ -82,20 +88,29 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
     }
 }
 
+/// Is `snap` a live snapshot made by an instance of this FMU (same GUID)? Reads only the
+/// `repr(C)` prefix that snapshots of every model share.
+///
+/// # Safety
+/// `snap` null or pointing to at least the prefix of a [`Snapshot`] (of any model).
+unsafe fn ours<M: Model, S>(inst: &Instance<M>, snap: *const Snapshot<S>) -> bool {
+    // SAFETY: per the contract; magic and owner are the first two fields of every Snapshot.
+    !snap.is_null()
+        && unsafe { (*snap).magic == SNAPSHOT_MAGIC && (*snap).owner == owner_of(&inst.guid) }
+}
+
+/// The serialised form: a sealed envelope ([`crate::bytes::seal`]) with the FMU's GUID as its
+/// identity (another FMU, or the same FMU of another scene, has another GUID), the runtime's
+/// version and a checksum over every byte; its body holds the model's format version, the
+/// machine state, the terminated flag, the last successful time and the model's own bytes.
 fn serialize<M: Model>(inst: &Instance<M>, s: &Snapshot<M::State>) -> Vec<u8> {
-    let body = M::serialize_state(&s.model);
-    let mut out = Vec::with_capacity(body.len() + 80);
-    out.extend_from_slice(SERIAL_MAGIC);
-    out.extend_from_slice(&SERIAL_RUNTIME_VERSION.to_le_bytes());
-    out.extend_from_slice(&M::STATE_FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&(inst.guid.len() as u32).to_le_bytes());
-    out.extend_from_slice(inst.guid.as_bytes());
-    out.push(machine_to_u8(s.machine));
-    out.push(s.terminated as u8);
-    out.extend_from_slice(&s.last_successful_time.to_le_bytes());
-    out.extend_from_slice(&(body.len() as u64).to_le_bytes());
-    out.extend_from_slice(&body);
-    out
+    let mut w = crate::bytes::Writer::new();
+    w.u32(M::STATE_FORMAT_VERSION)
+        .u8(machine_to_u8(s.machine))
+        .put(&s.terminated)
+        .f64(s.last_successful_time)
+        .blob(&M::serialize_state(&s.model));
+    crate::bytes::seal(&inst.guid, SERIAL_RUNTIME_VERSION, &w.buf)
 }
 
 fn machine_to_u8(m: MachineState) -> u8 {
@@ -123,17 +138,14 @@ fn machine_from_u8(b: u8) -> Option<MachineState> {
 }
 
 fn deserialize<M: Model>(inst: &Instance<M>, b: &[u8]) -> Result<Snapshot<M::State>, String> {
-    let mut r = crate::bytes::Reader::new(b);
-    let magic = r.take(8)?;
-    if magic != SERIAL_MAGIC {
-        return Err("not a serialised state of a bubble-cosim FMU".into());
-    }
-    let rv = r.u32()?;
-    if rv != SERIAL_RUNTIME_VERSION {
-        return Err(format!(
-            "runtime format version {rv}, expected {SERIAL_RUNTIME_VERSION}"
-        ));
-    }
+    let body = crate::bytes::open(&inst.guid, SERIAL_RUNTIME_VERSION, b).map_err(|e| {
+        if e.starts_with("a state of model") {
+            format!("a state of another FMU or of another scene ({e})")
+        } else {
+            e
+        }
+    })?;
+    let mut r = crate::bytes::Reader::new(body);
     let mv = r.u32()?;
     if mv != M::STATE_FORMAT_VERSION {
         return Err(format!(
@@ -141,24 +153,22 @@ fn deserialize<M: Model>(inst: &Instance<M>, b: &[u8]) -> Result<Snapshot<M::Sta
             M::STATE_FORMAT_VERSION
         ));
     }
-    let n = r.u32()? as usize;
-    let guid = r.take(n)?;
-    if guid != inst.guid.as_bytes() {
+    let m = r.u8()?;
+    let machine = machine_from_u8(m).ok_or_else(|| format!("bad machine state byte {m}"))?;
+    let terminated = r.get::<bool>()?;
+    let last_successful_time = r.f64()?;
+    if !last_successful_time.is_finite() {
         return Err(format!(
-            "state of another FMU (GUID {}), this one is {}",
-            String::from_utf8_lossy(guid),
-            inst.guid
+            "last successful time {last_successful_time} is not finite"
         ));
     }
-    let machine = machine_from_u8(r.u8()?).ok_or("bad machine state byte")?;
-    let terminated = r.u8()? != 0;
-    let last_successful_time = r.f64()?;
-    let len = r.u64()? as usize;
-    let body = r.take(len)?;
+    let model_bytes = r.blob()?;
     r.finish()?;
-    let model = M::deserialize_state(body).map_err(|e| e.message)?;
+    let model = M::deserialize_state(model_bytes).map_err(|e| e.message)?;
+    inst.model.check_state(&model).map_err(|e| e.message)?;
     Ok(Snapshot {
         magic: SNAPSHOT_MAGIC,
+        owner: owner_of(&inst.guid),
         model,
         machine,
         last_successful_time,
@@ -180,7 +190,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     unsafe {
         with_instance::<M>(c, F, Call::SerializeFmuState, |inst| {
             let snap = state as *const Snapshot<M::State>;
-            if snap.is_null() || (*snap).magic != SNAPSHOT_MAGIC || size.is_null() {
+            if !ours(inst, snap) || size.is_null() {
                 return inst.error(F, "FMUstate is not a state of this FMU, or size is null");
             }
             *size = serialize(inst, &*snap).len();
@@ -204,7 +214,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     unsafe {
         with_instance::<M>(c, F, Call::SerializeFmuState, |inst| {
             let snap = state as *const Snapshot<M::State>;
-            if snap.is_null() || (*snap).magic != SNAPSHOT_MAGIC || bytes.is_null() {
+            if !ours(inst, snap) || bytes.is_null() {
                 return inst.error(
                     F,
                     "FMUstate is not a state of this FMU, or the buffer is null",
@@ -246,7 +256,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 Err(m) => return inst.error(F, &format!("cannot read the state: {m}")),
             };
             let existing = *state as *mut Snapshot<M::State>;
-            if !existing.is_null() && (*existing).magic == SNAPSHOT_MAGIC {
+            if ours(inst, existing) {
                 *existing = snap;
             } else {
                 *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;

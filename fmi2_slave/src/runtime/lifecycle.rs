@@ -231,7 +231,16 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
     // SAFETY: forwarded contract.
     unsafe {
         with_instance::<M>(c, F, Call::ExitInitializationMode, |inst| {
-            match inst.model.exit_initialization_mode(&inst.logger) {
+            let result =
+                inst.model
+                    .exit_initialization_mode(&inst.logger)
+                    .and_then(|()| match inst.model.non_finite() {
+                        Some(bad) => Err(ModelError::new(format!(
+                            "{bad}: the initial state is not finite"
+                        ))),
+                        None => Ok(()),
+                    });
+            match result {
                 Ok(()) => {
                     inst.state = MachineState::StepComplete;
                     inst.last_successful_time = inst.model.time();

@@ -20,8 +20,9 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const INSTANCE_MAGIC: u64 = 0x4243_4f53_494d_4632; // "BCOSIMF2"
 const SNAPSHOT_MAGIC: u64 = 0x4243_534e_4150_5332;
-const SERIAL_MAGIC: &[u8; 8] = b"BCFMUST\0";
-const SERIAL_RUNTIME_VERSION: u32 = 1;
+/// Version of the runtime's part of a serialised FMU state (2: sealed with the GUID as identity
+/// and a checksum over every byte).
+const SERIAL_RUNTIME_VERSION: u32 = 2;
 
 /// The host's logger plus the categories it enabled.
 pub struct HostLogger {
@@ -139,9 +140,14 @@ pub struct Instance<M: Model> {
     last_step_status: fmi2Status,
 }
 
-/// The FMU state handed to the host by fmi2GetFMUstate.
+/// The FMU state handed to the host by fmi2GetFMUstate. `repr(C)` with the magic and the owner
+/// first: those two fields are at the same place in the snapshot of any model, so a pointer to
+/// another FMU's state (or another instance's) is recognised before anything else is read.
+#[repr(C)]
 struct Snapshot<S> {
     magic: u64,
+    /// [`owner_of`] the GUID of the FMU that made it.
+    owner: u64,
     model: S,
     machine: MachineState,
     last_successful_time: f64,
@@ -206,6 +212,11 @@ impl<M: Model> Instance<M> {
         self.state = MachineState::Error;
         self.error(function, &e.message)
     }
+}
+
+/// The owner tag of snapshots of an FMU with this GUID.
+fn owner_of(guid: &str) -> u64 {
+    crate::bytes::checksum(guid.as_bytes())
 }
 
 /// Panic payload as text.

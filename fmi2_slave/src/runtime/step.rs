@@ -106,7 +106,17 @@ pub unsafe fn do_step<M: Model>(
                     &format!("currentCommunicationPoint {t} does not match the FMU time {now} (tolerance {tol:.3e})"),
                 );
             }
-            let status = match inst.model.do_step(t, h, &inst.logger) {
+            let outcome = inst.model.do_step(t, h, &inst.logger).map(|o| match o {
+                StepOutcome::Complete => match inst.model.non_finite() {
+                    Some(bad) => StepOutcome::Discard {
+                        last_time: inst.model.time(),
+                        reason: format!("{bad}: the state became non-finite"),
+                    },
+                    None => StepOutcome::Complete,
+                },
+                discard => discard,
+            });
+            let status = match outcome {
                 Ok(StepOutcome::Complete) => {
                     inst.last_successful_time = t + h;
                     fmi2Status_fmi2OK

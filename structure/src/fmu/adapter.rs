@@ -1,6 +1,7 @@
 //! [`StructureAdapter`]: the model behind the FMU interface and its FMU state ([`FmuState`]).
 
 use super::*;
+use fmi2_slave::adapter::{check_array, first_non_finite};
 
 /// The structure model of kind `K` behind the FMU interface (the model-specific part of
 /// [`FeStructureFmu`] and [`MembraneFmu`]).
@@ -16,6 +17,8 @@ pub struct StructureAdapter<K> {
     z_if: Vec<f64>,
     m_if: Vec<f64>,
     preload_north: f64,
+    /// Degrees of freedom of the solver's state (known once a state was computed).
+    dofs: Option<usize>,
     vn: Vec<f64>,
     un: Vec<f64>,
 }
@@ -60,6 +63,17 @@ impl Decode for FmuState {
             b => return Err(format!("bad structure state tag {b}")),
         };
         Ok(FmuState { t, s, p_in, p_prev })
+    }
+}
+
+/// The ambient pressure rule of every FMU (the fluid's `p_inf` rule): > 0 and finite.
+fn check_ambient(p_inf: f64) -> Result<(), ModelError> {
+    if p_inf.is_finite() && p_inf > 0.0 {
+        Ok(())
+    } else {
+        Err(ModelError::new(format!(
+            "p_inf = {p_inf}: must be > 0 and finite (the ambient pressure)"
+        )))
     }
 }
 
@@ -113,14 +127,83 @@ impl<K: StructureKind> StructureAdapter<K> {
 }
 
 impl<K: StructureKind> Adapter for StructureAdapter<K> {
-    const STATE_FORMAT_VERSION: u32 = 2;
+    // 3: inside the export layer's Saved (the parameters before the state)
+    const STATE_FORMAT_VERSION: u32 = 3;
     const IDENTIFIER: &'static str = K::IDENTIFIER;
     type State = FmuState;
     type Config = StructureConfig<K>;
 
-    fn restore(&mut self, s: &FmuState) {
+    fn check_state(&self, s: &FmuState) -> Result<(), String> {
+        let n = self.cfg.n_if;
+        check_array("t", &[s.t], 1)?;
+        check_array("p", &s.p_in, n)?;
+        check_array("p_prev", &s.p_prev, n)?;
+        if let Some(st) = &s.s {
+            let dofs = self.dofs.unwrap_or(st.u.len());
+            check_array("the structure's t", &[st.t], 1)?;
+            check_array("u", &st.u, dofs)?;
+            check_array("v", &st.v, dofs)?;
+            check_array("a", &st.a, dofs)?;
+        }
+        Ok(())
+    }
+
+    /// Restore; a fresh instance (or one whose parameters the state changed) first does what
+    /// fmi2ExitInitializationMode does: build the solver with the state's parameters and its
+    /// static preload (which also sets the solver's reference pressure).
+    fn restore(&mut self, s: &FmuState) -> Result<(), ModelError> {
+        if s.s.is_some() && (!self.initialised || self.tun != self.built_with) {
+            check_ambient(self.tun.p_inf)?;
+            let mut rebuilt = if self.tun != self.built_with {
+                Some(self.cfg.build(&self.tun)?)
+            } else {
+                None
+            };
+            let solver = match &mut rebuilt {
+                Some(r) => r,
+                None => &mut self.solver,
+            };
+            let st0 = solver
+                .get_mut()
+                .initial_state(self.tun.p_inf)
+                .map_err(err)?;
+            let dofs = st0.u.len();
+            if let Some(st) = &s.s {
+                if st.u.len() != dofs {
+                    return Err(ModelError::new(format!(
+                        "the state has {} degrees of freedom, this structure {dofs}",
+                        st.u.len()
+                    )));
+                }
+            }
+            let mut un = vec![0.0; self.cfg.n_if];
+            solver.get().normal_displacement(&st0, &mut un);
+            if let Some(r) = rebuilt {
+                self.solver = r;
+                self.built_with = self.tun.clone();
+                self.take_interface();
+            }
+            self.initialised = true;
+            self.dofs = Some(dofs);
+            self.preload_north = un[0];
+        }
         self.st.clone_from(s);
         self.refresh_outputs();
+        Ok(())
+    }
+
+    fn non_finite(&self) -> Option<String> {
+        let st = self.st.s.as_ref()?;
+        let (e, k) = self.solver.get().energies(st);
+        first_non_finite([
+            ("u", st.u.as_slice()),
+            ("v", st.v.as_slice()),
+            ("a", st.a.as_slice()),
+            ("vn", self.vn.as_slice()),
+            ("un", self.un.as_slice()),
+            ("strain_energy", &[e][..]),
+            ("kinetic_energy", &[k][..]),
+        ])
     }
 
     fn state(&self) -> &FmuState {
@@ -152,6 +235,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             z_if: Vec::new(),
             m_if: Vec::new(),
             preload_north: 0.0,
+            dofs: None,
             vn: vec![0.0; n],
             un: vec![0.0; n],
             cfg: cfg.clone(),
@@ -193,12 +277,14 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             self.built_with = self.tun.clone();
             self.take_interface();
         }
+        check_ambient(self.tun.p_inf)?;
         self.initialised = true;
         let mut st = self
             .solver
             .get_mut()
             .initial_state(self.tun.p_inf)
             .map_err(err)?;
+        self.dofs = Some(st.u.len());
         st.t = self.st.t;
         self.st.s = Some(st);
         self.st.p_prev.clone_from(&self.st.p_in);
@@ -219,12 +305,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         self.st.t = t + h;
         self.st.p_prev.clone_from(&self.st.p_in);
         self.refresh_outputs();
-        if let Some(bad) = self.vn.iter().chain(&self.un).find(|x| !x.is_finite()) {
-            return Err(ModelError::new(format!(
-                "the structural response became non-finite ({bad}) at t = {}",
-                t + h
-            )));
-        }
+        // A non-finite response is discarded by the export layer (Adapter::non_finite).
         Ok(StepOutcome::Complete)
     }
 }

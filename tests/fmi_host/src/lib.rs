@@ -125,6 +125,105 @@ pub fn pack_benchmarks(dir: &Path) -> Vec<PathBuf> {
     ]
 }
 
+/// One product FMU of a scene, packed and unpacked: its identifier, unpacked folder and the
+/// variable table it reports.
+pub struct ProductFmu {
+    pub id: String,
+    pub unpacked: PathBuf,
+    pub desc: fmi2_slave::ModelDescription,
+}
+
+impl ProductFmu {
+    /// Load the unpacked FMU's library.
+    pub fn load(&self) -> Library {
+        Library::load(&self.unpacked, &self.id)
+    }
+
+    /// Value references of the Real variables of `causality`.
+    pub fn reals(&self, causality: fmi2_slave::Causality) -> Vec<u32> {
+        self.desc
+            .variables
+            .iter()
+            .filter(|v| v.causality == causality && v.ty == fmi2_slave::VarType::Real)
+            .map(|v| v.vr)
+            .collect()
+    }
+
+    /// Value references of the Real array `base[1..]`.
+    pub fn array(&self, base: &str) -> Vec<u32> {
+        let prefix = format!("{base}[");
+        self.desc
+            .variables
+            .iter()
+            .filter(|v| v.name.starts_with(&prefix) && v.ty == fmi2_slave::VarType::Real)
+            .map(|v| v.vr)
+            .collect()
+    }
+
+    /// The value reference of the variable `name`.
+    pub fn vr(&self, name: &str) -> u32 {
+        self.desc
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("{}: no variable {name}", self.id))
+            .vr
+    }
+}
+
+/// Pack the product FMUs of the shipped scene `scene_name` with `--set` style overrides into
+/// `dir/<label>/` (as `bubble-cosim pack` does: the effective scene in `resources/scene.toml`) and
+/// unpack them: the fluid first, then the structure or membrane if the scene has one.
+pub fn pack_scene(dir: &Path, label: &str, scene_name: &str, sets: &[&str]) -> Vec<ProductFmu> {
+    let path = fmu_pack::workspace_root()
+        .join("scenes")
+        .join(format!("{scene_name}.toml"));
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let sc = scene::load_with_overrides(path, &sets).expect("scene");
+    let mut plans = vec![(
+        "fluid_fmu",
+        fluid::fmu::describe_scene(&sc).expect("fluid description"),
+        fluid::fmu::DOCUMENTATION,
+    )];
+    if let Ok(kind) = structure::fmu::kind_of(&sc) {
+        let krate = match kind {
+            structure::fmu::Kind::Fe => "structure_fmu",
+            structure::fmu::Kind::Membrane => "membrane_fmu",
+        };
+        plans.push((
+            krate,
+            structure::fmu::describe_scene(kind, &sc).expect("structure description"),
+            structure::fmu::documentation(kind),
+        ));
+    }
+    let text = sc.to_toml_string();
+    let out = dir.join(label);
+    std::fs::create_dir_all(&out).unwrap();
+    plans
+        .into_iter()
+        .map(|(krate, desc, doc)| {
+            let lib =
+                fmu_pack::build_cdylib(krate).unwrap_or_else(|e| panic!("build {krate}: {e}"));
+            let id = desc.model_identifier.clone();
+            let fmu = out.join(format!("{id}.fmu"));
+            fmu_pack::write_fmu(
+                &fmu_pack::FmuSpec {
+                    model_identifier: &id,
+                    library: &lib,
+                    model_description_xml: &fmi2_slave::description::to_xml(&desc),
+                    resources: vec![(scene::RESOURCE_FILE.into(), text.as_bytes().to_vec())],
+                    documentation_html: fmu_pack::documentation_page(&id, doc),
+                },
+                &fmu,
+            )
+            .unwrap_or_else(|e| panic!("pack {id}: {e}"));
+            let unpacked = out.join(&id);
+            unzip(&fmu, &unpacked);
+            ProductFmu { id, unpacked, desc }
+        })
+        .collect()
+}
+
 /// Extract a zip into `dir`.
 pub fn unzip(zip_path: &Path, dir: &Path) {
     let f = std::fs::File::open(zip_path).unwrap();

@@ -365,6 +365,15 @@ impl Model for Oscillator {
         Ok(StepOutcome::Complete)
     }
 
+    fn non_finite(&self) -> Option<String> {
+        let s = &self.state;
+        fmi2_slave::adapter::first_non_finite([
+            ("x", &[s.x][..]),
+            ("v", &[s.v][..]),
+            ("energy", &[self.energy()][..]),
+        ])
+    }
+
     fn reset(&mut self) -> Result<(), ModelError> {
         *self = Oscillator::fresh();
         Ok(())
