@@ -77,6 +77,12 @@ mod tests {
             "file:/tmp/a%20b/resources",
             "file://localhost/tmp/a%20b/resources/",
             "file:////tmp/a%20b/resources",
+            // percent-encoded slashes (issue 13, item 11): a path, not a host named "/tmp/a b/..."
+            "file://%2Ftmp%2Fa%20b%2Fresources",
+            "file://%2ftmp/a%20b/resources/",
+            "file:%2Ftmp%2Fa%20b%2Fresources",
+            "file:///tmp%2Fa%20b%2Fresources",
+            "file://LOCALHOST/tmp/a%20b/resources",
         ] {
             assert_eq!(
                 resource_path_from_uri(u).unwrap(),
@@ -87,25 +93,9 @@ mod tests {
     }
 
     #[test]
-    fn percent_encoded_slashes_are_a_path_not_a_host() {
-        for u in [
-            "file://%2Ftmp%2Fa%20b%2Fresources",
-            "file://%2ftmp/a%20b/resources/",
-            "file:%2Ftmp%2Fa%20b%2Fresources",
-            "file:///tmp%2Fa%20b%2Fresources",
-        ] {
-            assert_eq!(
-                resource_path_from_uri(u).unwrap(),
-                PathBuf::from("/tmp/a b/resources"),
-                "{u}"
-            );
-        }
+    fn a_remote_host_is_named() {
         let e = resource_path_from_uri("file://server/share").unwrap_err();
         assert!(e.contains("remote host \"server\""), "{e}");
-        assert_eq!(
-            resource_path_from_uri("file://LOCALHOST/tmp").unwrap(),
-            PathBuf::from("/tmp")
-        );
     }
 
     #[test]

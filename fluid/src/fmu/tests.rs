@@ -69,3 +69,30 @@ fn documented_diagnostics_before_the_collapse() {
     assert_eq!(scene::StepRule::default(), scene::StepRule::Limited);
     assert!(DOCUMENTATION.contains("by default\n(step_rule = limited)"));
 }
+
+#[test]
+fn a_state_of_another_shape_is_refused_not_a_panic() {
+    let (_, mut a) = from_scene(&scene("rigid_wall")).unwrap();
+    a.exit_initialization_mode(&NullLog).unwrap();
+    a.do_step(0.0, 1e-3, &NullLog).unwrap();
+    let s = a.get_state();
+    // Another scene: other bubble and interface node counts.
+    let (_, mut b) = from_scene(&scene("membrane_dz")).unwrap();
+    b.exit_initialization_mode(&NullLog).unwrap();
+    let e = b.restore_state(&s).unwrap_err();
+    assert!(e.message.contains("does not fit"), "{e}");
+    b.do_step(0.0, 1e-3, &NullLog).unwrap();
+    // A non-finite value in an otherwise fitting state.
+    // (the body: the parameters as a length-prefixed array, then the snapshot's time)
+    let sealed = FluidFmu::serialize_state(&s);
+    let mut body = fmi2_slave::bytes::open(MODEL_IDENTIFIER, 4, &sealed)
+        .unwrap()
+        .to_vec();
+    let at = 8 + 8 * s.params.len();
+    body[at..at + 8].copy_from_slice(&f64::INFINITY.to_le_bytes());
+    let bad = fmi2_slave::bytes::seal(MODEL_IDENTIFIER, 4, &body);
+    let back = FluidFmu::deserialize_state(&bad).unwrap();
+    let e = a.restore_state(&back).unwrap_err();
+    assert!(e.message.contains("not finite"), "{e}");
+    a.do_step(1e-3, 1e-3, &NullLog).unwrap();
+}

@@ -51,3 +51,33 @@ fn states_of_another_model_or_corrupted_ones_are_refused() {
     *bad.last_mut().unwrap() ^= 4;
     assert!(MembraneFmu::deserialize_state(&bad).is_err());
 }
+
+#[test]
+fn a_state_of_another_shape_is_refused_not_a_panic() {
+    let (_, mut fe) = from_scene::<FeKind>(&scene("membrane_dz")).unwrap();
+    fe.exit_initialization_mode(&NullLog).unwrap();
+    fe.do_step(0.0, 1e-3, &NullLog).unwrap();
+    let (_, mut mem) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
+    mem.exit_initialization_mode(&NullLog).unwrap();
+    // The same state type, another model: other parameters and degrees of freedom.
+    let e = mem.restore_state(&fe.get_state()).unwrap_err();
+    assert!(e.message.contains("does not fit"), "{e}");
+    mem.do_step(0.0, 1e-3, &NullLog).unwrap();
+    let (_, mut sphere) = from_scene::<FeKind>(&scene("compliant_sphere")).unwrap();
+    sphere.exit_initialization_mode(&NullLog).unwrap();
+    let e = sphere.restore_state(&fe.get_state()).unwrap_err();
+    assert!(e.message.contains("does not fit"), "{e}");
+    // A fresh instance learns the degrees of freedom from its own preload before accepting.
+    let (_, mut fresh) = from_scene::<FeKind>(&scene("compliant_sphere")).unwrap();
+    assert!(fresh.restore_state(&fe.get_state()).is_err());
+    let (_, mut fresh) = from_scene::<FeKind>(&scene("membrane_dz")).unwrap();
+    fresh.restore_state(&fe.get_state()).unwrap();
+    let (mut a, mut b) = (fe, fresh);
+    a.do_step(1e-3, 1e-3, &NullLog).unwrap();
+    b.do_step(1e-3, 1e-3, &NullLog).unwrap();
+    let (sa, sb) = (a.get_state(), b.get_state());
+    assert_eq!(
+        FeStructureFmu::serialize_state(&sa),
+        FeStructureFmu::serialize_state(&sb)
+    );
+}

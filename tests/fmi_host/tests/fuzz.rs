@@ -438,7 +438,7 @@ fn fuzz(tg: &Target, cases: u32, max_ops: usize) {
     let calls = std::cell::Cell::new(0usize);
     let stats = std::cell::Cell::new([0usize; 3]);
     // Most sequences start the way a host does (setup, enter, exit), so that steps are reached.
-    let init = vec![Op::Setup(0.0), Op::EnterInit, Op::ExitInit];
+    let init = [Op::Setup(0.0), Op::EnterInit, Op::ExitInit];
     let sequences = (
         proptest::bool::weighted(0.8),
         proptest::collection::vec(op(), 1..max_ops),

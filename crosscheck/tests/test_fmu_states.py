@@ -1,0 +1,101 @@
+"""FMU states through fmpy, an independent host (issue 13, items 8 and 10): a state serialised by one
+instance restores into a fresh instance (instantiate, fmi2DeSerializeFMUstate, fmi2SetFMUstate,
+fmi2DoStep, as fmusim --initial-fmu-state-file does) and the continued run equals the uninterrupted
+one bit for bit; a corrupted state is refused with an error."""
+import os
+import pathlib
+import shutil
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+PACKED = pathlib.Path(os.environ.get("BCOSIM_PACKED_FMUS", ROOT / "out" / "fmus"))
+
+# (scene folder, FMU): every FMU kind, the fluid alone and coupled.
+CASES = [
+    ("rigid_wall", "bubble_fluid"),
+    ("compliant_sphere", "bubble_fluid"),
+    ("compliant_sphere", "bubble_structure"),
+    ("membrane_dz", "bubble_structure"),
+    ("membrane_dz", "bubble_membrane"),
+]
+H = 1e-3
+
+
+class Fmu:
+    def __init__(self, path):
+        self.md = read_model_description(str(path))
+        self.dir = extract(str(path))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+
+    def instance(self, name):
+        s = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                      modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        s.instantiate()
+        return s
+
+    def array(self, base):
+        return [v.valueReference for v in self.md.modelVariables if v.name.startswith(base + "[")]
+
+    def outputs(self):
+        return [v.valueReference for v in self.md.modelVariables
+                if v.causality == "output" and v.type == "Real"]
+
+
+def inputs(fmu, k):
+    """The inputs of step k: a pressure above ambient for a structure, a small vn for the fluid."""
+    if fmu.md.coSimulation.modelIdentifier == "bubble_fluid":
+        vr = fmu.array("vn")
+        return vr, [1e-3 * (k + 1) * (1 + i / 10) for i in range(len(vr))]
+    vr = fmu.array("p")
+    return vr, [1.0 + 0.05 * (k + 1) * (1 - i / len(vr)) for i in range(len(vr))]
+
+
+def run(fmu, s, first, last):
+    out = []
+    for k in range(first, last):
+        vr, v = inputs(fmu, k)
+        if vr:
+            s.setReal(vr, v)
+        s.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+        out.append(s.getReal(fmu.outputs()))
+    return out
+
+
+@pytest.mark.parametrize("scene,ident", CASES, ids=lambda x: x)
+def test_a_state_continues_bit_for_bit_in_a_fresh_instance(scene, ident):
+    path = PACKED / scene / f"{ident}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} missing: scripts/test.sh packs every scene into {PACKED}")
+    fmu = Fmu(path)
+    try:
+        a = fmu.instance("uninterrupted")
+        a.setupExperiment(startTime=0.0)
+        a.enterInitializationMode()
+        a.exitInitializationMode()
+        run(fmu, a, 0, 3)
+        state = a.getFMUstate()
+        data = a.serializeFMUstate(state)
+        a.freeFMUstate(state)
+        reference = run(fmu, a, 3, 6)
+
+        b = fmu.instance("restored")
+        state = b.deSerializeFMUstate(data)
+        b.setFMUstate(state)
+        b.freeFMUstate(state)
+        continued = run(fmu, b, 3, 6)
+        assert continued == reference  # exact: the same floating-point operations
+
+        # One corrupted byte (here: in the middle of the model's data) is refused.
+        bad = bytearray(data)
+        bad[len(bad) // 2] ^= 0x01
+        with pytest.raises(FMICallException):
+            b.deSerializeFMUstate(bytes(bad))
+        for s in (a, b):
+            s.terminate()
+            s.freeInstance()
+    finally:
+        shutil.rmtree(fmu.dir, ignore_errors=True)
