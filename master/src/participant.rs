@@ -256,8 +256,13 @@ impl<M: Model> Participant for Local<M> {
         Ok(())
     }
     fn restore_state(&mut self, s: SavedState) -> Result<(), ParticipantError> {
-        self.model.set_state(&self.states[s.0]);
-        Ok(())
+        self.model
+            .restore_state(&self.states[s.0])
+            .map_err(|e| ParticipantError::Call {
+                participant: self.name.clone(),
+                call: "restore_state",
+                message: e.to_string(),
+            })
     }
     fn terminate(&mut self) -> Result<(), ParticipantError> {
         Ok(())

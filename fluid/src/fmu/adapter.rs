@@ -220,6 +220,10 @@ impl Adapter for FluidAdapter {
     }
 
     fn step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
+        // A host's communication step longer than the step rule is sub-stepped; this bounds the
+        // work of one call (a whole run is about 1e3 steps), so that a host asking for h = 1e300
+        // gets a discard, not an endless call.
+        const MAX_SUBSTEPS: usize = 100_000;
         if self.collapsed() {
             return Ok(StepOutcome::Discard {
                 last_time: self.st.t,
@@ -235,6 +239,17 @@ impl Adapter for FluidAdapter {
             let remaining = t_end - s.t;
             if remaining <= 1e-12 * t_end.abs().max(1.0) {
                 break;
+            }
+            if sub >= MAX_SUBSTEPS {
+                let last = s.t;
+                self.st.t = last;
+                self.refresh();
+                return Ok(StepOutcome::Discard {
+                    last_time: last,
+                    reason: format!(
+                        "the communication step h = {h} needs more than {MAX_SUBSTEPS} sub-steps of the bubble's step rule (stopped at t = {last}); use a communication step near dt_next"
+                    ),
+                });
             }
             let rule = m.dt_next(s);
             // A host that follows dt_next asks for exactly one step (up to the rounding of t + h);
