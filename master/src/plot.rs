@@ -10,6 +10,9 @@ use structure::fmu::StructureOutput;
 
 type Series = (String, Vec<(f64, f64)>);
 
+/// A sweep plot's series: its label and `(x, y, measured)` points.
+pub(crate) type MarkedSeries = (String, Vec<(f64, f64, bool)>);
+
 fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::MAX, f64::MIN);
     for v in vals.filter(|v| v.is_finite()) {
@@ -74,7 +77,7 @@ pub(crate) fn sweep_plot(
     title: &str,
     xl: &str,
     yl: &str,
-    series: &[(String, Vec<(f64, f64, bool)>)],
+    series: &[MarkedSeries],
 ) -> Result<(), String> {
     let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;

@@ -505,7 +505,7 @@ pub fn gather(plan: &Plan, out: &Path) -> std::io::Result<Vec<String>> {
         for (ai, axis) in plan.axis_keys.iter().enumerate() {
             // series by the value of the next axis (if any)
             let other = (ai + 1) % plan.axis_keys.len().max(1);
-            let mut series: Vec<(String, Vec<(f64, f64, bool)>)> = Vec::new();
+            let mut series: Vec<crate::plot::MarkedSeries> = Vec::new();
             for (c, r) in plan.cases.iter().zip(&recs) {
                 let sm = r.as_ref().and_then(|r| r.summary.as_ref());
                 let (Some(x), Some(y)) = (
