@@ -393,6 +393,9 @@ fn a_discard_through_the_fmus_names_the_fmus_reason() {
     let model_reason = rb.split_once(": ").unwrap().1;
     assert!(ra.ends_with(model_reason), "FMU: {ra}\nin-process: {rb}");
     assert!(!ra.contains("the FMU's log says why"));
+    // its last steps sit at dt_min, longer than the step rule asks for: a warning says so
+    let w = summary(&b)["warnings"].to_string();
+    assert!(w.contains("numerics.dt_min"), "{w}");
     assert!(String::from_utf8_lossy(&oa.stderr).contains(model_reason));
 }
 

@@ -264,6 +264,13 @@ fn mutated_scenes_are_refused_by_key_or_run() {
     let mut runner = TestRunner::new(Config {
         cases: CASES,
         failure_persistence: None,
+        // a fixed seed in CI (the same cases every run); PROPTEST_RNG_SEED=N explores others
+        rng_seed: proptest::test_runner::RngSeed::Fixed(
+            std::env::var("PROPTEST_RNG_SEED")
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(0x5ce7_5eed),
+        ),
         ..Config::default()
     });
     let (ran, refused) = (std::cell::Cell::new(0), std::cell::Cell::new(0));

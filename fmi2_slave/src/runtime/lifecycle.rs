@@ -234,7 +234,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
             let result =
                 inst.model
                     .exit_initialization_mode(&inst.logger)
-                    .and_then(|()| match inst.model.non_finite() {
+                    .and_then(|()| match inst.first_non_finite() {
                         Some(bad) => Err(ModelError::new(format!(
                             "{bad}: the initial state is not finite"
                         ))),

@@ -155,6 +155,29 @@ struct Snapshot<S> {
 }
 
 impl<M: Model> Instance<M> {
+    /// The first non-finite value a host could read, named: the model's own check
+    /// ([`Model::non_finite`]: its state), then every Real output and calculated parameter of the
+    /// description (what a model's list might miss, e.g. a frequency of extreme parameters).
+    fn first_non_finite(&self) -> Option<String> {
+        use crate::model::{Causality, VarType};
+        self.model.non_finite().or_else(|| {
+            self.desc
+                .variables
+                .iter()
+                .filter(|v| {
+                    v.ty == VarType::Real
+                        && matches!(
+                            v.causality,
+                            Causality::Output | Causality::CalculatedParameter
+                        )
+                })
+                .find_map(|v| match self.model.get_real(v.vr) {
+                    Ok(x) if !x.is_finite() => Some(format!("{} = {x}", v.name)),
+                    _ => None,
+                })
+        })
+    }
+
     fn error(&self, function: &str, message: &str) -> fmi2Status {
         self.logger.send(
             fmi2Status_fmi2Error,

@@ -107,7 +107,7 @@ pub unsafe fn do_step<M: Model>(
                 );
             }
             let outcome = inst.model.do_step(t, h, &inst.logger).map(|o| match o {
-                StepOutcome::Complete => match inst.model.non_finite() {
+                StepOutcome::Complete => match inst.first_non_finite() {
                     Some(bad) => StepOutcome::Discard {
                         last_time: inst.model.time(),
                         reason: format!("{bad}: the state became non-finite"),

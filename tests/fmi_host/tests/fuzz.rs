@@ -163,11 +163,13 @@ impl Target {
     }
 }
 
-/// A saved FMU state with the machine state and time it was taken in.
+/// A saved FMU state with the machine state, time and experiment start it was taken in (a state
+/// restored in Initialization Mode exits it at its own start time).
 struct Saved {
     s: FmuState,
     st: St,
     t: f64,
+    start: f64,
 }
 
 struct Host<'l> {
@@ -346,6 +348,7 @@ impl Host<'_> {
                         s: st,
                         st: s,
                         t: self.t,
+                        start: self.start,
                     });
                 }
             }
@@ -358,6 +361,7 @@ impl Host<'_> {
                 expect(op, status, true, &[OK])?;
                 self.st = sv.st;
                 self.t = sv.t;
+                self.start = sv.start;
             }
             Op::RoundTrip { k, at, flip } => {
                 if self.saved.is_empty() {
@@ -367,7 +371,7 @@ impl Host<'_> {
                 let mut bytes = inst.serialize(sv.s);
                 let i = at % bytes.len();
                 bytes[i] ^= flip;
-                let (sst, st_t) = (sv.st, sv.t);
+                let (sst, st_t, st_start) = (sv.st, sv.t, sv.start);
                 match inst.deserialize(&bytes) {
                     Ok(d) => {
                         check(flip == 0, || {
@@ -378,6 +382,7 @@ impl Host<'_> {
                         expect(op, status, true, &[OK])?;
                         self.st = sst;
                         self.t = st_t;
+                        self.start = st_start;
                     }
                     Err(status) => {
                         expect(op, status, true, &[ERR])?;
@@ -432,6 +437,13 @@ fn fuzz(tg: &Target, cases: u32, max_ops: usize) {
         cases,
         failure_persistence: Some(Box::new(FileFailurePersistence::Off)),
         max_shrink_iters: 64,
+        // a fixed seed in CI (the same cases every run); PROPTEST_RNG_SEED=N explores others
+        rng_seed: proptest::test_runner::RngSeed::Fixed(
+            std::env::var("PROPTEST_RNG_SEED")
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(0x00f0_5eed),
+        ),
         ..Config::default()
     });
     let t0 = std::time::Instant::now();
