@@ -1,5 +1,10 @@
 #!/usr/bin/env python3
-"""Issue 6 items 4 and 5: the explicit stability limit, the implicit iteration counts (compliant_sphere)
+"""(The Shima sweep and the implicit M* series are sweep files now: studies/shima_zc_mstar.toml,
+studies/sphere_mstar_implicit.toml, run by `bubble-cosim sweep`; this script keeps the explicit
+stability bisection, the rigid-wall and B-bar companions and the markdown tables of
+docs/COUPLING.md.)
+
+Issue 6 items 4 and 5: the explicit stability limit, the implicit iteration counts (compliant_sphere)
 and the Shima composite-wall sweep, run one simulation at a time through `bubble-cosim run`.
 
     python3 scripts/study_coupling.py explicit   # B: explicit schemes over M*
