@@ -35,38 +35,11 @@ fn line_plot(
     yl: &str,
     series: &[Series],
 ) -> Result<(), String> {
-    let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let (x0, x1) = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
-    let (y0, y1) = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 24))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(|e| e.to_string())?;
-    chart
-        .configure_mesh()
-        .x_desc(xl)
-        .y_desc(yl)
-        .draw()
-        .map_err(|e| e.to_string())?;
-    for (k, (name, pts)) in series.iter().enumerate() {
-        let c = COLORS[k % COLORS.len()];
-        chart
-            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
-            .map_err(|e| e.to_string())?
-            .label(name.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| e.to_string())?;
-    root.present().map_err(|e| e.to_string())
+    let marked: Vec<MarkedSeries> = series
+        .iter()
+        .map(|(n, pts)| (n.clone(), pts.iter().map(|&(x, y)| (x, y, true)).collect()))
+        .collect();
+    series_plot(path, title, xl, yl, &marked, false)
 }
 
 /// A sweep's field against an axis: one line with markers per series, a filled marker for a
@@ -78,6 +51,18 @@ pub(crate) fn sweep_plot(
     xl: &str,
     yl: &str,
     series: &[MarkedSeries],
+) -> Result<(), String> {
+    series_plot(path, title, xl, yl, series, true)
+}
+
+/// Line series in one PNG, with markers (filled: measured, hollow: projected) when `markers`.
+fn series_plot(
+    path: &Path,
+    title: &str,
+    xl: &str,
+    yl: &str,
+    series: &[MarkedSeries],
+    markers: bool,
 ) -> Result<(), String> {
     let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
@@ -106,16 +91,18 @@ pub(crate) fn sweep_plot(
             .map_err(|e| e.to_string())?
             .label(name.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-        chart
-            .draw_series(pts.iter().map(|&(x, y, measured)| {
-                let style = if measured {
-                    c.filled()
-                } else {
-                    c.stroke_width(2)
-                };
-                Circle::new((x, y), 5, style)
-            }))
-            .map_err(|e| e.to_string())?;
+        if markers {
+            chart
+                .draw_series(pts.iter().map(|&(x, y, measured)| {
+                    let style = if measured {
+                        c.filled()
+                    } else {
+                        c.stroke_width(2)
+                    };
+                    Circle::new((x, y), 5, style)
+                }))
+                .map_err(|e| e.to_string())?;
+        }
     }
     chart
         .configure_series_labels()

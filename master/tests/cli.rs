@@ -2,23 +2,9 @@
 //! written; the FMU path and the in-process path give the same history to the last bit; the
 //! golden modelDescription files match what the code generates.
 
+mod common;
+use common::{cosim, root};
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_owned()
-}
-
-fn cosim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run bubble-cosim")
-}
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("bcosim-{name}-{}", std::process::id()));

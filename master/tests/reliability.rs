@@ -3,24 +3,11 @@
 //! SIGINT / SIGTERM stop at a step boundary with everything written, `--fmus` refuses FMUs
 //! packed for another scene, and a discard through the FMUs carries the FMU's reason.
 
+mod common;
+use common::{cosim, fresh_dir, root};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_owned()
-}
-
-fn cosim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run bubble-cosim")
-}
 
 /// Run with a private temporary folder (where the FMUs are unpacked), to check it is emptied.
 fn cosim_tmp(args: &[&str], tmpdir: &Path) -> std::process::Output {
@@ -48,10 +35,7 @@ fn spawn(args: &[&str], tmpdir: &Path) -> Child {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("bcosim-rel-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    fresh_dir("bcosim-rel", name)
 }
 
 fn s(p: &Path) -> &str {

@@ -1,30 +1,14 @@
 //! `bubble-cosim sweep`: a 4-case sweep runs, an interrupted sweep resumes without rerunning
 //! finished cases, an extended grid runs only its new cases, a bad case refuses the whole sweep.
 
+mod common;
+use common::{cosim, fresh_dir, root};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_owned()
-}
-
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("bcosim-sweep-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn cosim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run bubble-cosim")
+    fresh_dir("bcosim-sweep", name)
 }
 
 /// A sweep file over rigid_wall (coarse, short) with the given z0 values.

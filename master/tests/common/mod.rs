@@ -1,0 +1,30 @@
+//! Helpers shared by the end-to-end tests of `bubble-cosim` (each test file includes this module).
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The workspace root (the scenes are under it).
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_owned()
+}
+
+/// Run `bubble-cosim` in the workspace root.
+pub fn cosim(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .expect("run bubble-cosim")
+}
+
+/// A fresh, empty folder under the temporary folder, named after the test and the process.
+pub fn fresh_dir(prefix: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("{prefix}-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
