@@ -4,7 +4,7 @@
 //! packed for another scene, and a discard through the FMUs carries the FMU's reason.
 
 mod common;
-use common::{cosim, fresh_dir, root};
+use common::{cosim, fresh_dir, root, send_signal};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -104,11 +104,7 @@ fn long_run(out: &Path, in_process: bool) -> Vec<String> {
 }
 
 fn signal(child: &Child, sig: &str) {
-    let st = Command::new("kill")
-        .args([sig, &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(st.success());
+    send_signal(child.id(), sig.trim_start_matches('-'));
 }
 
 #[test]

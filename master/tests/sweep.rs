@@ -2,7 +2,7 @@
 //! finished cases, an extended grid runs only its new cases, a bad case refuses the whole sweep.
 
 mod common;
-use common::{cosim, fresh_dir, root};
+use common::{cosim, fresh_dir, root, send_signal};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -129,11 +129,7 @@ fn an_interrupted_sweep_resumes_and_an_extended_grid_runs_only_new_cases() {
         assert!(child.try_wait().unwrap().is_none(), "the sweep ended early");
         std::thread::sleep(Duration::from_millis(20));
     }
-    let st = Command::new("kill")
-        .args(["-TERM", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(st.success());
+    send_signal(child.id(), "TERM");
     let o = child.wait_with_output().unwrap();
     assert_eq!(
         o.status.code(),

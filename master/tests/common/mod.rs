@@ -28,3 +28,13 @@ pub fn fresh_dir(prefix: &str, name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// Send `signal` ("TERM", "INT") to process `pid` with the shell's builtin `kill` (no procps
+/// needed on a minimal machine).
+pub fn send_signal(pid: u32, signal: &str) {
+    let st = Command::new("sh")
+        .args(["-c", &format!("kill -{signal} {pid}")])
+        .status()
+        .expect("run sh");
+    assert!(st.success(), "kill -{signal} {pid}");
+}
