@@ -64,11 +64,13 @@ pub enum SweepBackend {
     Fmu,
 }
 
-/// One axis: a scene key and its values, given as a list, a linear or a geometric range.
+/// One axis: a scene key and its values, given as a list, a linear or a geometric range; or
+/// several keys that vary together (`key = ["coupling.scheme", "coupling.acceleration"]`,
+/// `values = [["serial_implicit", "aitken"], ...]`: a variant axis inside a product).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Axis {
-    pub key: String,
+    pub key: AxisKeys,
     #[serde(default)]
     pub values: Option<Vec<toml::Value>>,
     /// `{ start, stop, num }`: `num` values evenly spaced, both ends included (interior values
@@ -79,6 +81,14 @@ pub struct Axis {
     /// (interior values rounded to 15 significant digits).
     #[serde(default)]
     pub geomspace: Option<Span>,
+}
+
+/// The key (or keys) of an axis.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum AxisKeys {
+    One(String),
+    Many(Vec<String>),
 }
 
 #[derive(Debug, Clone, Copy, Deserialize)]
@@ -106,8 +116,48 @@ pub const DEFAULT_FIELDS: [&str; 12] = [
 ];
 
 impl Axis {
-    /// The axis values, each as the TOML text of a `--set` value.
-    fn values(&self) -> Result<Vec<String>, String> {
+    /// The keys the axis sets.
+    pub fn keys(&self) -> Vec<String> {
+        match &self.key {
+            AxisKeys::One(k) => vec![k.clone()],
+            AxisKeys::Many(k) => k.clone(),
+        }
+    }
+
+    /// The axis values, each as the TOML text of a `--set` value per key.
+    fn values(&self) -> Result<Vec<Vec<String>>, String> {
+        let keys = self.keys();
+        let name = keys.join(" + ");
+        if keys.is_empty() {
+            return Err("an axis needs a key".into());
+        }
+        if keys.len() == 1 {
+            return Ok(self
+                .values_of(&name)?
+                .into_iter()
+                .map(|v| vec![v])
+                .collect());
+        }
+        let (None, None, Some(v)) = (&self.range, &self.geomspace, &self.values) else {
+            return Err(format!(
+                "axis {name}: several keys take values = [[...], ...]"
+            ));
+        };
+        v.iter()
+            .map(|x| match x {
+                toml::Value::Array(a) if a.len() == keys.len() => {
+                    Ok(a.iter().map(|e| e.to_string()).collect())
+                }
+                _ => Err(format!(
+                    "axis {name}: each value is an array of {} values, one per key (found {x})",
+                    keys.len()
+                )),
+            })
+            .collect()
+    }
+
+    /// The values of a one-key axis.
+    fn values_of(&self, key: &str) -> Result<Vec<String>, String> {
         let given = [
             self.values.is_some(),
             self.range.is_some(),
@@ -116,21 +166,15 @@ impl Axis {
         if given.iter().filter(|&&g| g).count() != 1 {
             return Err(format!(
                 "axis {}: give exactly one of values, range, geomspace",
-                self.key
+                key
             ));
         }
         let span = |s: &Span, geometric: bool| -> Result<Vec<String>, String> {
             if s.num == 0 || !s.start.is_finite() || !s.stop.is_finite() {
-                return Err(format!(
-                    "axis {}: num >= 1 and finite start, stop",
-                    self.key
-                ));
+                return Err(format!("axis {}: num >= 1 and finite start, stop", key));
             }
             if geometric && (s.start <= 0.0 || s.stop <= 0.0) {
-                return Err(format!(
-                    "axis {}: geomspace needs start, stop > 0",
-                    self.key
-                ));
+                return Err(format!("axis {}: geomspace needs start, stop > 0", key));
             }
             let f = |i: usize| {
                 let u = if s.num == 1 {
@@ -158,7 +202,7 @@ impl Axis {
                 .collect())
         };
         match (&self.values, &self.range, &self.geomspace) {
-            (Some(v), _, _) if v.is_empty() => Err(format!("axis {}: no values", self.key)),
+            (Some(v), _, _) if v.is_empty() => Err(format!("axis {}: no values", key)),
             (Some(v), _, _) => Ok(v.iter().map(|x| x.to_string()).collect()),
             (_, Some(s), _) => span(s, false),
             (_, _, Some(s)) => span(s, true),
@@ -174,7 +218,7 @@ pub struct Case {
     pub index: usize,
     /// Hash of the effective scene and the backend: the name of its record and run folder.
     pub id: String,
-    /// `(key, value)` of each axis, the value as TOML text.
+    /// `(key, value)` of each axis key, the value as TOML text.
     pub axes: Vec<(String, String)>,
     /// The arguments of `bubble-cosim run` after the scene path (overrides, backend), without
     /// `--out`.
@@ -187,7 +231,10 @@ pub struct Plan {
     pub name: String,
     pub scene: PathBuf,
     pub fields: Vec<String>,
+    /// Every axis key (the columns of sweep.csv).
     pub axis_keys: Vec<String>,
+    /// The keys of each axis, in order (an axis may set several).
+    pub axis_groups: Vec<Vec<String>>,
     pub cases: Vec<Case>,
 }
 
@@ -217,7 +264,7 @@ pub fn plan(path: &Path, file: &SweepFile, check: scene::Check<'_>) -> Result<Pl
         .into_iter()
         .map(|(k, v)| format!("{k}={v}"))
         .collect();
-    let values: Vec<Vec<String>> = file
+    let values: Vec<Vec<Vec<String>>> = file
         .axes
         .iter()
         .map(Axis::values)
@@ -228,7 +275,7 @@ pub fn plan(path: &Path, file: &SweepFile, check: scene::Check<'_>) -> Result<Pl
             if let Some(a) = file.axes.iter().zip(&values).find(|(_, v)| v.len() != n) {
                 return Err(format!(
                     "combine = \"zip\": axis {} has {} values, the first axis {n}",
-                    a.0.key,
+                    a.0.keys().join(" + "),
                     a.1.len()
                 ));
             }
@@ -255,7 +302,7 @@ pub fn plan(path: &Path, file: &SweepFile, check: scene::Check<'_>) -> Result<Pl
             .iter()
             .zip(&combo)
             .zip(&values)
-            .map(|((a, &i), v)| (a.key.clone(), v[i].clone()))
+            .flat_map(|((a, &i), v)| a.keys().into_iter().zip(v[i].clone()))
             .collect();
         let mut overrides = fixed.clone();
         overrides.extend(axes.iter().map(|(k, v)| format!("{k}={v}")));
@@ -292,7 +339,8 @@ pub fn plan(path: &Path, file: &SweepFile, check: scene::Check<'_>) -> Result<Pl
             .collect
             .clone()
             .unwrap_or_else(|| DEFAULT_FIELDS.iter().map(|s| s.to_string()).collect()),
-        axis_keys: file.axes.iter().map(|a| a.key.clone()).collect(),
+        axis_keys: file.axes.iter().flat_map(Axis::keys).collect(),
+        axis_groups: file.axes.iter().map(Axis::keys).collect(),
         cases,
     })
 }
@@ -502,14 +550,29 @@ pub fn gather(plan: &Plan, out: &Path) -> std::io::Result<Vec<String>> {
         if field == "wall_time_s" && plan.cases.len() < 2 {
             continue;
         }
-        for (ai, axis) in plan.axis_keys.iter().enumerate() {
+        // where each axis's keys start among a case's (key, value) pairs
+        let offsets: Vec<usize> = plan
+            .axis_groups
+            .iter()
+            .scan(0, |o, g| {
+                let start = *o;
+                *o += g.len();
+                Some(start)
+            })
+            .collect();
+        let naxes = plan.axis_groups.len();
+        for (ai, group) in plan.axis_groups.iter().enumerate() {
+            if group.len() != 1 {
+                continue; // a variant axis has no numeric x
+            }
+            let axis = &group[0];
             // series by the value of the next axis (if any)
-            let other = (ai + 1) % plan.axis_keys.len().max(1);
+            let other = (ai + 1) % naxes.max(1);
             let mut series: Vec<crate::plot::MarkedSeries> = Vec::new();
             for (c, r) in plan.cases.iter().zip(&recs) {
                 let sm = r.as_ref().and_then(|r| r.summary.as_ref());
                 let (Some(x), Some(y)) = (
-                    num(&c.axes[ai].1),
+                    num(&c.axes[offsets[ai]].1),
                     sm.and_then(|s| s.get(field)).and_then(|v| v.as_f64()),
                 ) else {
                     continue;
@@ -517,7 +580,12 @@ pub fn gather(plan: &Plan, out: &Path) -> std::io::Result<Vec<String>> {
                 let projected = field.starts_with("collapse_")
                     && sm.and_then(|s| s.get("collapse_projected")) == Some(&true.into());
                 let label = if other != ai {
-                    format!("{} = {}", c.axes[other].0, c.axes[other].1)
+                    let o = offsets[other];
+                    c.axes[o..o + plan.axis_groups[other].len()]
+                        .iter()
+                        .map(|(k, v)| format!("{k} = {v}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 } else {
                     field.clone()
                 };
@@ -558,7 +626,7 @@ mod tests {
     #[test]
     fn axes_expand_as_product_or_zip_with_exact_ends() {
         let a = Axis {
-            key: "k".into(),
+            key: AxisKeys::One("k".into()),
             values: None,
             range: None,
             geomspace: Some(Span {
@@ -567,10 +635,8 @@ mod tests {
                 num: 5,
             }),
         };
-        assert_eq!(
-            a.values().unwrap(),
-            ["0.1", "1.0", "10.0", "100.0", "1000.0"]
-        );
+        let v: Vec<String> = a.values().unwrap().into_iter().flatten().collect();
+        assert_eq!(v, ["0.1", "1.0", "10.0", "100.0", "1000.0"]);
         let f = file(
             r#"
             [sweep]
@@ -598,6 +664,43 @@ mod tests {
         assert!(plan(&here, &z, &crate::system::check)
             .unwrap_err()
             .contains("zip"));
+    }
+
+    #[test]
+    fn a_variant_axis_sets_several_keys_together_inside_a_product() {
+        let f = file(
+            r#"
+            [sweep]
+            name = "s"
+            scene = "../scenes/compliant_sphere.toml"
+            [[axis]]
+            key = ["coupling.scheme", "coupling.acceleration"]
+            values = [["serial_implicit", "aitken"], ["parallel_implicit", "iqn_ils"]]
+            [[axis]]
+            key = "structure.fe.mass_ratio"
+            values = [226.0, 56.0, 10.0]
+            "#,
+        );
+        let here = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweep.toml");
+        let p = plan(&here, &f, &crate::system::check).unwrap();
+        assert_eq!(p.cases.len(), 6);
+        assert_eq!(p.axis_keys.len(), 3);
+        assert_eq!(p.axis_groups[0].len(), 2);
+        let c = &p.cases[4];
+        assert_eq!(
+            c.axes[0],
+            ("coupling.scheme".into(), "\"parallel_implicit\"".into())
+        );
+        assert_eq!(
+            c.axes[1],
+            ("coupling.acceleration".into(), "\"iqn_ils\"".into())
+        );
+        assert_eq!(c.axes[2], ("structure.fe.mass_ratio".into(), "56.0".into()));
+        // a value that is not one entry per key is refused
+        let mut bad = f.clone();
+        bad.axes[0].values = Some(vec![toml::Value::String("serial_implicit".into())]);
+        let e = plan(&here, &bad, &crate::system::check).unwrap_err();
+        assert!(e.contains("one per key"), "{e}");
     }
 
     #[test]
