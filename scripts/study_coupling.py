@@ -9,8 +9,10 @@ and the Shima composite-wall sweep, run one simulation at a time through `bubble
 
     python3 scripts/study_coupling.py explicit   # B: explicit schemes over M*
     python3 scripts/study_coupling.py bisect     # B: bisection of the explicit limits
-    python3 scripts/study_coupling.py implicit   # C: serial_implicit aitken / iqn_ils over M*
-    python3 scripts/study_coupling.py shima      # D: z_c vs M* for Z0 = 1.14, 1.43, 1.71 (+ rigid, + bbar)
+    bubble-cosim sweep studies/sphere_mstar_implicit.toml   # C (was: study_coupling.py implicit)
+    bubble-cosim sweep studies/shima_zc_mstar.toml          # D (was: study_coupling.py shima)
+    bubble-cosim sweep studies/shima_bbar.toml              # D, B-bar
+    python3 scripts/study_coupling.py rigid      # D: the rigid-wall companions (a scene copy)
     python3 scripts/study_coupling.py tables     # print the markdown tables of everything run so far
 
 Environment: B (the bubble-cosim binary, default $CARGO_TARGET_DIR/release/bubble-cosim),
@@ -18,6 +20,7 @@ OUT (output root, default out/study). Runs are cached: a case whose summary.json
 same command is not run again. Every run is `nice -n 10 B run SCENE --in-process --no-plots --out
 DIR --set ...`; results are collected into OUT/results.json.
 """
+import csv
 import json
 import os
 import subprocess
@@ -182,12 +185,8 @@ def bisect(n=3):
 
 
 def implicit(mstars=None):
-    only = [k for k in os.environ.get("VARIANTS", "").split(",") if k]
-    for key, _, scene, extra in implicit_variants():
-        if only and key not in only:
-            continue
-        for ms in mstars or MSTARS:
-            sphere_case(key, scene, extra, ms)
+    raise SystemExit("the implicit M* series is a sweep file now: "
+                     "bubble-cosim sweep studies/sphere_mstar_implicit.toml")
 
 
 # Shima composite: M* = 1.39 t_r + 0.137
@@ -203,13 +202,8 @@ def mstar_shima(tr):
 
 
 def shima(z0s=None, trs=None, integration="full"):
-    for z0 in z0s or SHIMA_Z0:
-        rigid_shima(z0)
-        for tr in trs or SHIMA_TR:
-            sets = SHIMA_COARSE + SHIMA_SCHEME + [f"bubble.z0={z0}", f"structure.fe.layers[0].thickness={tr}"]
-            if integration != "full":
-                sets.append(f"structure.fe.integration={integration}")
-            run(f"shima_{integration}_z{z0}_tr{tr}", SHIMA, sets)
+    raise SystemExit("the Shima study is a sweep file now: bubble-cosim sweep studies/shima_zc_mstar.toml "
+                     "(and studies/shima_bbar.toml); the rigid walls: study_coupling.py rigid")
 
 
 def rigid_scene():
@@ -233,9 +227,51 @@ def rigid_shima(z0):
     return run(f"shima_rigid_z{z0}", rigid_scene(), sets)
 
 
+# The runs of the sweep files, under the names this script gives its own runs, so that the tables
+# and study_plots.py read both (SWEEPS: the folder holding the sweeps' output folders, default out/).
+SWEEPS = os.environ.get("SWEEPS", os.path.join(ROOT, "out"))
+VARIANT_KEYS = {("serial_implicit", "aitken", "8"): "si_aitken", ("serial_implicit", "iqn_ils", "8"): "si_iqn8",
+                ("serial_implicit", "iqn_ils", "0"): "si_iqn0", ("parallel_implicit", "iqn_ils", "8"): "pi_iqn8"}
+
+
+def sweep_runs():
+    """{name: case folder} of the cases run by `bubble-cosim sweep studies/...` (a sweep not run
+    is absent)."""
+    runs = {}
+
+    def cases(sweep):
+        path = os.path.join(SWEEPS, sweep, "sweep.csv")
+        if not os.path.exists(path):
+            return []
+        return [(r, os.path.join(SWEEPS, sweep, "cases", r["case"])) for r in csv.DictReader(open(path))
+                if r["exit_code"] != ""]
+
+    for r, d in cases("sphere_mstar_implicit"):
+        v = tuple(r[k].strip('"') for k in ("coupling.scheme", "coupling.acceleration", "coupling.reuse"))
+        if v in VARIANT_KEYS:
+            runs[f"sphere_{VARIANT_KEYS[v]}_M{float(r['structure.fe.mass_ratio']):g}"] = d
+    for r, d in cases("shima_zc_mstar"):
+        runs[f"shima_full_z{r['bubble.z0']}_tr{float(r['structure.fe.layers[0].thickness'])}"] = d
+    for r, d in cases("shima_bbar"):
+        integ = r["structure.fe.integration"].strip('"')
+        runs[f"shima_{integ}_z1.43_tr{float(r['structure.fe.layers[0].thickness'])}"] = d
+    return runs
+
+
+def names():
+    """Every run name: this script's own runs and the sweeps' cases."""
+    own = [n[:-len(".meta.json")] for n in os.listdir(OUT) if n.endswith(".meta.json")] \
+        if os.path.isdir(OUT) else []
+    return sorted(set(own) | set(sweep_runs()))
+
+
+def run_dir(name):
+    return sweep_runs().get(name) or os.path.join(OUT, name)
+
+
 def pole_gap(name):
     """z_north - z_south at the last valid state (how far the projection of z_c reaches)."""
-    path = os.path.join(OUT, name, "history.csv")
+    path = os.path.join(run_dir(name), "history.csv")
     if not os.path.exists(path):
         return None
     with open(path) as f:
@@ -250,8 +286,20 @@ def pole_gap(name):
 
 
 def load(name):
+    """A run's meta: this script's own, or one made from a sweep case's record and history."""
     meta = os.path.join(OUT, name) + ".meta.json"
-    return json.load(open(meta)) if os.path.exists(meta) else None
+    if os.path.exists(meta):
+        return json.load(open(meta))
+    d = sweep_runs().get(name)
+    if d is None or not os.path.exists(d + ".json"):
+        return None
+    rec = json.load(open(d + ".json"))
+    m = {"name": name, "rc": rec["exit_code"], "wall": rec["wall_s"], "stderr": rec["stderr_tail"],
+         "summary": rec.get("summary") or {}}
+    hist = os.path.join(d, "history.csv")
+    if os.path.exists(hist):
+        m.update(history_stats(hist, []))
+    return m
 
 
 def fmt(x, f="{:.5f}"):
@@ -286,7 +334,7 @@ def cell(m):
 def explicit_matrix():
     """B as one table: M* rows, scheme columns."""
     var = explicit_variants()
-    ms_all = sorted({float(n.split("_M")[1]) for n in os.listdir(OUT) for k, *_ in var
+    ms_all = sorted({float(n.split("_M")[1]) for n in names() for k, *_ in var
                      if n.startswith(f"sphere_{k}_M")}, reverse=True)
     lam = float(os.environ.get("LAMBDA226", "0.8091"))
     print("| M* | lambda | " + " | ".join(v[1] for v in var) + " |")
@@ -325,7 +373,7 @@ def tables():
     print("| scheme | M* | outcome | steps | z_c | t_c | wall s |")
     print("|---|---|---|---|---|---|---|")
     for key, label, _, _ in explicit_variants():
-        ms_all = sorted({float(n.split("_M")[1]) for n in os.listdir(OUT) if n.startswith(f"sphere_{key}_M")},
+        ms_all = sorted({float(n.split("_M")[1]) for n in names() if n.startswith(f"sphere_{key}_M")},
                         reverse=True)
         for ms in ms_all:
             m = load(f"sphere_{key}_M{ms:g}")
@@ -339,7 +387,7 @@ def tables():
     print("| scheme | M* | outcome | it/step mean / max | unconverged steps | z_c | last pole gap | t_c | peak vn / un north | wall s |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for key, label, _, _ in implicit_variants():
-        ms_all = sorted({float(n.split("_M")[1]) for n in os.listdir(OUT) if n.startswith(f"sphere_{key}_M")},
+        ms_all = sorted({float(n.split("_M")[1]) for n in names() if n.startswith(f"sphere_{key}_M")},
                         reverse=True)
         for ms in ms_all:
             m = load(f"sphere_{key}_M{ms:g}")
@@ -355,8 +403,7 @@ def tables():
     print("\n## D shima\n")
     print("| integration | Z0 | t_r | M* | outcome | z_c | last pole gap | t_c | it/step mean / max | unconv. | peak vn / un axis | wall s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    names = sorted(n for n in os.listdir(OUT) if n.startswith("shima_"))
-    for n in names:
+    for n in (n for n in names() if n.startswith("shima_")):
         m = load(n)
         if not m:
             continue

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""Plots of the coupling study (docs/COUPLING.md) from the runs of scripts/study_coupling.py.
+"""Plots of the coupling study (docs/COUPLING.md) from the sweeps of studies/ (their sweep.csv,
+records and case folders under SWEEPS, default out/) and the runs of scripts/study_coupling.py.
 
+    bubble-cosim sweep studies/sphere_mstar_implicit.toml   # and shima_zc_mstar, shima_bbar
     OUT=out/study python scripts/study_plots.py     # needs matplotlib (a venv of your own)
 
 Writes docs/img/implicit_iterations.png (C) and docs/img/shima_zc.png, docs/img/shima_bbar.png (D).
@@ -24,9 +26,7 @@ IMG = os.path.join(sc.ROOT, "docs", "img")
 
 def metas(prefix):
     out = []
-    if not os.path.isdir(sc.OUT):
-        return out
-    for n in os.listdir(sc.OUT):
+    for n in sc.names():
         if n.startswith(prefix):
             m = sc.load(n)
             if m:
