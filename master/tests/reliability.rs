@@ -267,76 +267,62 @@ fn outputs_never_leave_the_chosen_folder() {
 #[test]
 fn fmus_of_another_scene_are_refused_naming_the_key() {
     let root = tmp("fmus");
-    let fmus = root.join("fmus");
-    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&fmus)]);
-    assert_eq!(o.status.code(), Some(0));
-    let out = root.join("run");
-    for (extra, key) in [
-        (vec!["--set", "bubble.z0=2.0"], "bubble.z0"),
-        (vec!["--set", "bubble.panels=24"], "bubble.panels"),
+    let (fmus, ff, out) = (root.join("fmus"), root.join("ff"), root.join("run"));
+    for (scene, dir) in [
+        ("scenes/rigid_wall.toml", &fmus),
+        ("scenes/free_field.toml", &ff),
     ] {
-        let mut args = vec![
-            "run",
-            "scenes/rigid_wall.toml",
-            "--fmus",
-            s(&fmus),
-            "--out",
-            s(&out),
-        ];
-        args.extend(extra);
+        assert_eq!(
+            cosim(&["pack", scene, "--out", s(dir)]).status.code(),
+            Some(0)
+        );
+    }
+    // `run SCENE --fmus DIR --out OUT EXTRA...`: its status and stderr
+    let run = |scene: &str, dir: &Path, extra: &[&str]| {
+        let mut args = vec!["run", scene, "--fmus", s(dir), "--out", s(&out)];
+        args.extend_from_slice(extra);
         let o = cosim(&args);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{err}");
-        assert!(err.contains(key), "{err}");
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let cases: [(&str, &Path, &[&str], &str); 4] = [
+        (
+            "scenes/rigid_wall.toml",
+            &fmus,
+            &["--set", "bubble.z0=2.0"],
+            "bubble.z0",
+        ),
+        (
+            "scenes/rigid_wall.toml",
+            &fmus,
+            &["--set", "bubble.panels=24"],
+            "bubble.panels",
+        ),
+        // free-field FMUs for a rigid-wall scene
+        ("scenes/rigid_wall.toml", &ff, &[], "boundary"),
+        // a missing FMU the scene needs
+        (
+            "scenes/compliant_sphere.toml",
+            &fmus,
+            &[],
+            "bubble_structure.fmu",
+        ),
+    ];
+    for (scene, dir, extra, key) in cases {
+        let (code, err) = run(scene, dir, extra);
+        assert_eq!(code, Some(2), "{extra:?}: {err}");
+        assert!(err.contains(key), "{extra:?}: {err}");
         assert!(!out.exists(), "nothing may be written");
     }
-    // another boundary (free field FMUs for a rigid-wall scene)
-    let ff = root.join("ff");
-    assert_eq!(
-        cosim(&["pack", "scenes/free_field.toml", "--out", s(&ff)])
-            .status
-            .code(),
-        Some(0)
-    );
-    let o = cosim(&[
-        "run",
-        "scenes/rigid_wall.toml",
-        "--fmus",
-        s(&ff),
-        "--out",
-        s(&out),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("boundary"));
-    // a missing FMU the scene needs
-    let o = cosim(&[
-        "run",
-        "scenes/compliant_sphere.toml",
-        "--fmus",
-        s(&fmus),
-        "--out",
-        s(&out),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("bubble_structure.fmu"));
     // master-only keys may differ: the same FMUs run a shorter run
-    let o = cosim(&[
-        "run",
+    let (code, err) = run(
         "scenes/rigid_wall.toml",
-        "--fmus",
-        s(&fmus),
-        "--out",
-        s(&out),
-        "--no-plots",
-        "--set",
-        "time.max_steps=3",
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
+        &fmus,
+        &["--no-plots", "--set", "time.max_steps=3"],
     );
+    assert_eq!(code, Some(0), "{err}");
 }
 
 #[test]
