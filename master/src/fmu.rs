@@ -281,8 +281,9 @@ impl Participant for FmuParticipant {
         self.check("fmi2SetRealInputDerivatives", s)
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError> {
-        take_message(&self.name); // a warning of an earlier call is not this step's reason
-                                  // SAFETY: valid component.
+        // a warning of an earlier call is not this step's reason
+        take_message(&self.name);
+        // SAFETY: valid component.
         let s = unsafe { self.binding.fmi2DoStep(self.component, t, h, 1) };
         if s == fmi2Status_fmi2Discard {
             let mut last = t;

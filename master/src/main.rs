@@ -105,6 +105,16 @@ enum Failure {
     Run(anyhow::Error),
 }
 
+/// An output folder that may not be used is the user's to change (exit 2); an I/O failure is not.
+impl From<run_dir::RunDirError> for Failure {
+    fn from(e: run_dir::RunDirError) -> Self {
+        match e {
+            run_dir::RunDirError::Io(_) => Failure::Run(e.into()),
+            _ => Failure::Scene(e.to_string()),
+        }
+    }
+}
+
 impl From<anyhow::Error> for Failure {
     fn from(e: anyhow::Error) -> Self {
         Failure::Run(e)
@@ -303,10 +313,7 @@ fn run(
         }
     }
     let interrupt = Interrupt::install().context("installing the SIGINT / SIGTERM handlers")?;
-    let dir = RunDir::create(&out).map_err(|e| match e {
-        run_dir::RunDirError::Io(_) => Failure::Run(e.into()),
-        _ => Failure::Scene(e.to_string()),
-    })?;
+    let dir = RunDir::create(&out)?;
     let order = Scheme::from_coupling(&scene.coupling);
     let (backend, label) = backend_for(&scene, in_process, fmus, &dir)?;
     let mut sys = system::build(&scene, &backend).map_err(|e| Failure::Run(e.into()))?;
@@ -423,10 +430,11 @@ impl master::sweep::SweepProgress for SweepBar<'_> {
     fn case_done(&self, case: &master::sweep::Case, rec: &master::sweep::Record) {
         use std::sync::atomic::Ordering::Relaxed;
         let d = self.done.fetch_add(1, Relaxed) + 1;
-        let f = self.failed.load(Relaxed) + usize::from(rec.exit_code != 0);
-        if rec.exit_code != 0 {
-            self.failed.fetch_add(1, Relaxed);
-        }
+        let f = if rec.exit_code != 0 {
+            self.failed.fetch_add(1, Relaxed) + 1
+        } else {
+            self.failed.load(Relaxed)
+        };
         let axes: Vec<String> = case.axes.iter().map(|(k, v)| format!("{k}={v}")).collect();
         let line = format!(
             "case {} [{}] exit {} in {:.1} s",
@@ -478,20 +486,17 @@ fn sweep(
         let jobs = jobs.unwrap_or(cores).max(1);
         let threads = (cores / jobs).max(1);
         let interrupt = Interrupt::install().context("installing the SIGINT / SIGTERM handlers")?;
-        let todo = plan
-            .cases
-            .iter()
-            .filter(|c| sweep::read_record(&out, &c.id).is_none())
-            .count();
+        let todo = sweep::pending(&plan, &out);
         eprintln!(
-            "{}: {} cases, {} already run, {todo} to run with {jobs} jobs ({threads} assembly threads each) into {}",
+            "{}: {} cases, {} already run, {} to run with {jobs} jobs ({threads} assembly threads each) into {}",
             plan.name,
             plan.cases.len(),
-            plan.cases.len() - todo,
+            plan.cases.len() - todo.len(),
+            todo.len(),
             out.display()
         );
         let bar = std::io::stderr().is_terminal().then(|| {
-            let b = indicatif::ProgressBar::new(todo as u64);
+            let b = indicatif::ProgressBar::new(todo.len() as u64);
             b.set_style(
                 indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} (eta {eta})")
                     .expect("valid template"),
@@ -500,33 +505,29 @@ fn sweep(
         });
         let progress = SweepBar {
             bar,
-            total: todo,
+            total: todo.len(),
             done: Default::default(),
             failed: Default::default(),
             interrupt: &interrupt,
         };
         let exe = std::env::current_exe().context("locating bubble-cosim")?;
-        sweep::run_cases(&exe, &plan, &out, jobs, threads, &progress)
+        sweep::run_cases(&exe, &plan, &todo, &out, jobs, threads, &progress)
             .context("writing a case record")?;
         if let Some(b) = &progress.bar {
             b.finish_and_clear();
         }
         interrupted = interrupt.received();
     }
-    let problems = sweep::gather(&plan, &out).context("writing sweep.csv")?;
-    for p in problems {
+    let gathered = sweep::gather(&plan, &out).context("writing sweep.csv")?;
+    for p in gathered.problems {
         eprintln!("warning: plot not written: {p}");
     }
-    let missing = plan
-        .cases
-        .iter()
-        .filter(|c| sweep::read_record(&out, &c.id).is_none())
-        .count();
     println!(
-        "{}: wrote {}/sweep.csv ({} cases, {missing} not run yet) and plots",
+        "{}: wrote {}/sweep.csv ({} cases, {} not run yet) and plots",
         plan.name,
         out.display(),
-        plan.cases.len()
+        plan.cases.len(),
+        gathered.missing
     );
     match interrupted {
         Some(sig) => {
@@ -553,10 +554,7 @@ fn couple(
             run_dir::default_out(&cfg.name).map_err(|e| Failure::Scene(format!("name: {e}")))?
         }
     };
-    let dir = RunDir::create(&out).map_err(|e| match e {
-        run_dir::RunDirError::Io(_) => Failure::Run(e.into()),
-        _ => Failure::Scene(e.to_string()),
-    })?;
+    let dir = RunDir::create(&out)?;
     let start = Instant::now();
     let res = master::pair::run_file(&cfg).map_err(|e| Failure::Run(e.into()))?;
     let wall = start.elapsed().as_secs_f64();

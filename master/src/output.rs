@@ -68,16 +68,6 @@ fn history_line(r: &Row) -> String {
     line.join(",") + "\n"
 }
 
-/// Write history.csv at once (the initial state is the first row): what [`HistoryWriter`]
-/// streams, for callers that hold a whole [`RunResult`].
-pub fn write_history(path: &Path, res: &RunResult) -> std::io::Result<()> {
-    let mut w = HistoryWriter::create(path, &res.initial)?;
-    for r in &res.rows {
-        w.append(r)?;
-    }
-    w.finish()
-}
-
 /// history.csv streamed row by row as the steps finish: each row reaches the file (is written
 /// to the operating system) before the next step starts, so a run that is killed keeps every
 /// finished step; [`finish`](Self::finish) syncs the file to disk.

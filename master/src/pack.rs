@@ -122,13 +122,12 @@ pub fn check_packed(scene: &scene::Scene, dir: &Path) -> Result<Vec<String>, Str
             .collect();
         for table in tables {
             let (a, b) = (ours.get(table), theirs.get(table));
-            if let Some(key) = first_difference(table, a, b) {
+            if let Some((key, va, vb)) = first_difference(table, a, b) {
                 let show = |v: Option<&toml::Value>| match v {
                     Some(toml::Value::Table(_)) => "a table".to_string(),
                     Some(v) => v.to_string(),
                     None => "absent".to_string(),
                 };
-                let (va, vb) = (lookup(&ours, &key), lookup(&theirs, &key));
                 return Err(format!(
                     "--fmus {}: {}.fmu was packed for another scene: {key} is {} there and {} in this scene (pack the FMUs of this scene, or run without --fmus)",
                     dir.display(),
@@ -157,13 +156,15 @@ fn embedded_scene(fmu: &Path) -> Result<Option<String>, String> {
     Ok(Some(text))
 }
 
-/// The dotted key path of the first difference between two TOML values (tables by sorted key,
-/// arrays by index), or `None` when they are equal.
-fn first_difference(
+/// The first difference between two TOML values (tables by sorted key, arrays by index): its
+/// dotted key path and the two values there (`None`: absent), or `None` when they are equal.
+type Difference<'v> = (String, Option<&'v toml::Value>, Option<&'v toml::Value>);
+
+fn first_difference<'v>(
     path: &str,
-    a: Option<&toml::Value>,
-    b: Option<&toml::Value>,
-) -> Option<String> {
+    a: Option<&'v toml::Value>,
+    b: Option<&'v toml::Value>,
+) -> Option<Difference<'v>> {
     use toml::Value::{Array, Table};
     match (a, b) {
         (Some(Table(x)), Some(Table(y))) => {
@@ -177,24 +178,8 @@ fn first_difference(
             .enumerate()
             .find_map(|(i, (u, v))| first_difference(&format!("{path}[{i}]"), Some(u), Some(v))),
         (x, y) if x == y => None,
-        _ => Some(path.to_owned()),
+        (x, y) => Some((path.to_owned(), x, y)),
     }
-}
-
-/// The value at a dotted key path written by [`first_difference`].
-fn lookup<'v>(v: &'v toml::Value, path: &str) -> Option<&'v toml::Value> {
-    let mut cur = v;
-    for part in path.split('.') {
-        let (key, index) = match part.split_once('[') {
-            Some((k, i)) => (k, i.trim_end_matches(']').parse::<usize>().ok()),
-            None => (part, None),
-        };
-        cur = cur.get(key)?;
-        if let Some(i) = index {
-            cur = cur.get(i)?;
-        }
-    }
-    Some(cur)
 }
 
 fn write_one(p: &FmuPlan, scene_text: &str, path: &Path) -> anyhow::Result<()> {

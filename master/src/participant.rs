@@ -258,11 +258,7 @@ impl<M: Model> Participant for Local<M> {
     fn restore_state(&mut self, s: SavedState) -> Result<(), ParticipantError> {
         self.model
             .restore_state(&self.states[s.0])
-            .map_err(|e| ParticipantError::Call {
-                participant: self.name.clone(),
-                call: "restore_state",
-                message: e.to_string(),
-            })
+            .map_err(|e| self.fail("restore_state", e))
     }
     fn terminate(&mut self) -> Result<(), ParticipantError> {
         Ok(())

@@ -1,0 +1,121 @@
+use super::*;
+
+fn file(text: &str) -> SweepFile {
+    toml::from_str(text).unwrap()
+}
+
+#[test]
+fn axes_expand_as_product_or_zip_with_exact_ends() {
+    let a = Axis {
+        key: AxisKeys::One("k".into()),
+        values: None,
+        range: None,
+        geomspace: Some(Span {
+            start: 0.1,
+            stop: 1000.0,
+            num: 5,
+        }),
+    };
+    let v: Vec<String> = a.values().unwrap().into_iter().flatten().collect();
+    assert_eq!(v, ["0.1", "1.0", "10.0", "100.0", "1000.0"]);
+    let f = file(
+        r#"
+        [sweep]
+        name = "s"
+        scene = "../scenes/rigid_wall.toml"
+        [set]
+        "time.max_steps" = 2
+        [[axis]]
+        key = "bubble.z0"
+        range = { start = 1.5, stop = 2.5, num = 3 }
+        [[axis]]
+        key = "bubble.panels"
+        values = [16, 20]
+        "#,
+    );
+    let here = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweep.toml");
+    let p = plan(&here, &f, &crate::system::check).unwrap();
+    assert_eq!(p.cases.len(), 6);
+    assert_eq!(p.cases[1].axes[0].1, "1.5");
+    assert_eq!(p.cases[1].axes[1].1, "20");
+    let ids: std::collections::BTreeSet<_> = p.cases.iter().map(|c| &c.id).collect();
+    assert_eq!(ids.len(), 6);
+    let mut z = f.clone();
+    z.sweep.combine = Combine::Zip;
+    assert!(plan(&here, &z, &crate::system::check)
+        .unwrap_err()
+        .contains("zip"));
+}
+
+#[test]
+fn a_variant_axis_sets_several_keys_together_inside_a_product() {
+    let f = file(
+        r#"
+        [sweep]
+        name = "s"
+        scene = "../scenes/compliant_sphere.toml"
+        [[axis]]
+        key = ["coupling.scheme", "coupling.acceleration"]
+        values = [["serial_implicit", "aitken"], ["parallel_implicit", "iqn_ils"]]
+        [[axis]]
+        key = "structure.fe.mass_ratio"
+        values = [226.0, 56.0, 10.0]
+        "#,
+    );
+    let here = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweep.toml");
+    let p = plan(&here, &f, &crate::system::check).unwrap();
+    assert_eq!(p.cases.len(), 6);
+    assert_eq!(p.axis_keys().count(), 3);
+    assert_eq!(p.axis_groups[0].len(), 2);
+    let c = &p.cases[4];
+    assert_eq!(
+        c.axes[0],
+        ("coupling.scheme".into(), "\"parallel_implicit\"".into())
+    );
+    assert_eq!(
+        c.axes[1],
+        ("coupling.acceleration".into(), "\"iqn_ils\"".into())
+    );
+    assert_eq!(c.axes[2], ("structure.fe.mass_ratio".into(), "56.0".into()));
+    // a value that is not one entry per key is refused
+    let mut bad = f.clone();
+    bad.axes[0].values = Some(vec![toml::Value::String("serial_implicit".into())]);
+    let e = plan(&here, &bad, &crate::system::check).unwrap_err();
+    assert!(e.contains("one per key"), "{e}");
+}
+
+#[test]
+fn one_bad_case_refuses_the_sweep_naming_case_and_key() {
+    let f = file(
+        r#"
+        [sweep]
+        name = "s"
+        scene = "../scenes/rigid_wall.toml"
+        [[axis]]
+        key = "bubble.r0"
+        values = [0.4, 5.0]
+        "#,
+    );
+    let here = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweep.toml");
+    let e = plan(&here, &f, &crate::system::check).unwrap_err();
+    assert!(e.contains("case 2") && e.contains("bubble.r0"), "{e}");
+}
+
+#[test]
+fn the_id_is_the_effective_scene() {
+    // the same scene written twice (a fixed key equal to its default) has one id
+    let here = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweep.toml");
+    let f = |extra: &str| {
+        file(&format!(
+            "[sweep]\nname = \"s\"\nscene = \"../scenes/rigid_wall.toml\"\n{extra}[[axis]]\nkey = \"bubble.z0\"\nvalues = [1.5]\n"
+        ))
+    };
+    let a = plan(&here, &f(""), &crate::system::check).unwrap();
+    let b = plan(
+        &here,
+        &f("[set]\n\"bubble.panels\" = 30\n"),
+        &crate::system::check,
+    )
+    .unwrap();
+    assert_eq!(a.cases[0].id, b.cases[0].id);
+}
