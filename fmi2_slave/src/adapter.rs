@@ -138,8 +138,9 @@ pub trait Adapter: Sized + Send + 'static {
     /// set to the state's: rebuild what the state needs (the solver of a fresh instance, or of
     /// other parameters), so that the next step continues exactly.
     fn restore(&mut self, s: &Self::State) -> Result<(), ModelError>;
-    /// The first non-finite value of the state or of an output after a completed step, named
-    /// (see [`first_non_finite`]); see [`Model::non_finite`].
+    /// The first non-finite value of the state after a completed step, named (see
+    /// [`first_non_finite`]); the declared outputs are checked by the runtime itself, see
+    /// [`Model::non_finite`].
     fn non_finite(&self) -> Option<String>;
 }
 

@@ -602,9 +602,10 @@ pub trait Model: Sized + Send + 'static {
     fn exit_initialization_mode(&mut self, log: &dyn Log) -> Result<(), ModelError>;
     /// fmi2DoStep: advance from `t` to `t + h` (sub-stepping as the model needs).
     fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError>;
-    /// The first non-finite value of the state or of an output, named (`None`: all finite). The
-    /// runtime asks after every completed step and discards a step that left one (fmi2Discard
-    /// with it as the reason): never a non-finite state behind fmi2OK.
+    /// The first non-finite value of the state that the declared variables do not show, named
+    /// (`None`: all finite). The runtime asks after every completed step, then reads every Real
+    /// output and calculated parameter itself, and discards a step that left a non-finite value
+    /// (fmi2Discard with it as the reason): never a non-finite state behind fmi2OK.
     fn non_finite(&self) -> Option<String> {
         None
     }

@@ -386,10 +386,6 @@ impl Adapter for FluidAdapter {
             ("dphi/dn", f.dphidn.as_slice()),
             ("phi_struct", f.phi_struct.as_slice()),
             ("p", f.p_if.as_slice()),
-            (
-                "volume",
-                &[self.diag.as_ref().map_or(0.0, |d| d.volume)][..],
-            ),
         ])
     }
 }

@@ -194,15 +194,12 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
 
     fn non_finite(&self) -> Option<String> {
         let st = self.st.s.as_ref()?;
-        let (e, k) = self.solver.get().energies(st);
         first_non_finite([
             ("u", st.u.as_slice()),
             ("v", st.v.as_slice()),
             ("a", st.a.as_slice()),
             ("vn", self.vn.as_slice()),
             ("un", self.un.as_slice()),
-            ("strain_energy", &[e][..]),
-            ("kinetic_energy", &[k][..]),
         ])
     }
 

@@ -367,11 +367,7 @@ impl Model for Oscillator {
 
     fn non_finite(&self) -> Option<String> {
         let s = &self.state;
-        fmi2_slave::adapter::first_non_finite([
-            ("x", &[s.x][..]),
-            ("v", &[s.v][..]),
-            ("energy", &[self.energy()][..]),
-        ])
+        fmi2_slave::adapter::first_non_finite([("x", &[s.x][..]), ("v", &[s.v][..])])
     }
 
     fn reset(&mut self) -> Result<(), ModelError> {
