@@ -71,6 +71,32 @@ fn main() {
         "free_field_remesh" => p.remesh = true,
         _ => panic!("unknown case"),
     }
+    // optional overrides after the positional arguments: key=value
+    for kv in args.iter().skip(5) {
+        let (k, v) = kv.split_once('=').expect("key=value");
+        match k {
+            "dt_min_ratio" => p.dt_min_ratio = v.parse().expect("number"),
+            "dt_max" => p.dt_max = v.parse().expect("number"),
+            "remesh" => p.remesh = v == "true",
+            "sph" => p.sphere_smoothing = v.parse().ok().filter(|&x: &f64| x > 0.0),
+            "r_eq_end" => p.r_eq_end = v.parse().expect("number"),
+            "smooth" => p.smoothing_interval = v.parse().ok().filter(|&n: &usize| n > 0),
+            "spline" => {
+                if v == "true" {
+                    p.tangential = TangentialDerivative::Spline
+                }
+            }
+            "gamma" => {
+                if let GasModel::Polytropic { p_g0, .. } = p.gas {
+                    p.gas = GasModel::Polytropic {
+                        p_g0,
+                        gamma: v.parse().expect("number"),
+                    }
+                }
+            }
+            _ => panic!("unknown override {k}"),
+        }
+    }
     let t0 = std::time::Instant::now();
     let res = run_uncoupled(p, t_end, 200000).expect("run");
     if std::env::var("DUMP").is_ok() {

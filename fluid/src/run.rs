@@ -96,7 +96,17 @@ pub fn run_uncoupled(
         }
         match model.step(&mut st, dt, &[], &[]) {
             Ok(rep) if rep.collapsed => {
-                end = "collapse".into();
+                end = match st.status {
+                    Status::MinimumVolume => "minimum volume",
+                    Status::Contact => "contact",
+                    _ => "collapse",
+                }
+                .into();
+                let d = model.diagnostics(&st);
+                drift = drift.max(((d.energy - e0) / e0).abs());
+                if st.status == Status::MinimumVolume {
+                    history.push(row(&d, st.t, rep.dt));
+                }
                 break;
             }
             Ok(rep) => {
@@ -114,20 +124,33 @@ pub fn run_uncoupled(
     }
     debug_assert!(matches!(
         st.status,
-        Status::Running | Status::Collapsed | Status::Failed(_)
+        Status::Running
+            | Status::Collapsed
+            | Status::MinimumVolume
+            | Status::Contact
+            | Status::Failed(_)
     ));
-    // extrema of the equivalent radius from the history
+    // Extrema of the equivalent radius from the history: the first maximum is the largest radius
+    // before the radius first falls 0.1 % below the largest so far, the first minimum after it
+    // the smallest before the radius first rises 0.1 % above the smallest so far; the slight
+    // volume change of a smoothing step (2e-5 relative) is not an extremum.
+    let req: Vec<f64> = history.iter().map(|h| h.r_eq).collect();
     let mut first_max = (f64::NAN, f64::NAN);
     let mut first_min = (f64::NAN, f64::NAN);
-    for w in history.windows(3) {
-        if first_max.0.is_nan() && w[1].r_eq >= w[0].r_eq && w[1].r_eq > w[2].r_eq {
-            first_max = parabola_peak(&w[0], &w[1], &w[2]);
-        } else if !first_max.0.is_nan()
-            && first_min.0.is_nan()
-            && w[1].r_eq <= w[0].r_eq
-            && w[1].r_eq < w[2].r_eq
-        {
-            first_min = parabola_peak(&w[0], &w[1], &w[2]);
+    if let Some(imax) = phase_extremum(
+        &req,
+        0,
+        |v, best| v > best,
+        |v, best| v < (1.0 - 1e-3) * best,
+    ) {
+        first_max = parabola_peak_at(&history, imax);
+        if let Some(imin) = phase_extremum(
+            &req,
+            imax,
+            |v, best| v < best,
+            |v, best| v > (1.0 + 1e-3) * best,
+        ) {
+            first_min = parabola_peak_at(&history, imin);
         }
     }
     let diagnostics = model.diagnostics(&st);
@@ -162,4 +185,33 @@ fn parabola_peak(a: &HistoryRow, b: &HistoryRow, c: &HistoryRow) -> (f64, f64) {
     }
     let yv = y0 + d01 * (tv - x0) + a2 * (tv - x0) * (tv - x1);
     (tv, yv)
+}
+
+/// The index of the extremum of `v[from..]` in one phase: the best value by `better`, up to the
+/// first value for which `ended(value, best so far)` holds; `None` when the phase does not end
+/// within the history (the extremum is not yet known).
+fn phase_extremum(
+    v: &[f64],
+    from: usize,
+    better: impl Fn(f64, f64) -> bool,
+    ended: impl Fn(f64, f64) -> bool,
+) -> Option<usize> {
+    let mut best = from;
+    for (i, &x) in v.iter().enumerate().skip(from) {
+        if ended(x, v[best]) {
+            return Some(best);
+        }
+        if better(x, v[best]) {
+            best = i;
+        }
+    }
+    None
+}
+
+/// [`parabola_peak`] through the rows around `i` (the row itself at either end).
+fn parabola_peak_at(h: &[HistoryRow], i: usize) -> (f64, f64) {
+    if i == 0 || i + 1 >= h.len() {
+        return (h[i].t, h[i].r_eq);
+    }
+    parabola_peak(&h[i - 1], &h[i], &h[i + 1])
 }

@@ -77,7 +77,8 @@ pub struct Profile {
 /// Why the run ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EndReason {
-    Collapsed,
+    /// The bubble reached a named end (the fluid's `collapsed` flag, its kind from `end_state`).
+    Collapsed(BubbleEnd),
     EndTime,
     MaxSteps,
     Discarded {
@@ -106,10 +107,40 @@ pub enum EndReason {
     },
 }
 
+/// The bubble's named ends, as the fluid's `end_state` output codes them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BubbleEnd {
+    /// 1 (and a fluid FMU without `end_state`): the poles met.
+    PolesMet,
+    /// 2: the equivalent radius fell below `numerics.r_eq_end` of `r_max`.
+    MinimumVolume,
+    /// 3, 4, 5: the bubble reached the wall, the sphere, the structure.
+    Contact(&'static str),
+}
+
+impl BubbleEnd {
+    /// From the fluid's `end_state` output (`None`: an FMU without it, whose end is the poles').
+    pub fn from_code(code: Option<f64>) -> Self {
+        match code.map(|c| c.round() as i64) {
+            Some(2) => BubbleEnd::MinimumVolume,
+            Some(3) => BubbleEnd::Contact("wall"),
+            Some(4) => BubbleEnd::Contact("sphere"),
+            Some(5) => BubbleEnd::Contact("structure"),
+            _ => BubbleEnd::PolesMet,
+        }
+    }
+}
+
 impl EndReason {
     pub fn describe(&self) -> String {
         match self {
-            EndReason::Collapsed => "collapsed: the poles met".into(),
+            EndReason::Collapsed(BubbleEnd::PolesMet) => "collapsed: the poles met".into(),
+            EndReason::Collapsed(BubbleEnd::MinimumVolume) => {
+                "collapsed: minimum volume reached".into()
+            }
+            EndReason::Collapsed(BubbleEnd::Contact(what)) => {
+                format!("contact: the bubble reached the {what}")
+            }
             EndReason::EndTime => "reached time.t_end".into(),
             EndReason::MaxSteps => "reached time.max_steps".into(),
             EndReason::Interrupted { .. } => "interrupted".into(),
@@ -132,6 +163,11 @@ impl EndReason {
             ),
         }
     }
+}
+
+/// The named end the fluid reports in `row` (its `end_state` output).
+fn bubble_end(row: &Row) -> BubbleEnd {
+    BubbleEnd::from_code(Some(row.fluid_value(FluidOutput::EndState)))
 }
 
 /// Everything a run produced.
@@ -447,8 +483,9 @@ pub fn run(
                     t = last_time;
                     let row = record(sys, t, used, 1)?;
                     progress.step(&row);
+                    let end = bubble_end(&row);
                     rows.push(row);
-                    break EndReason::Collapsed;
+                    break EndReason::Collapsed(end);
                 }
                 break EndReason::Discarded {
                     by: sys.fluid.name().into(),
@@ -492,6 +529,7 @@ pub fn run(
             Some(vr) => sys.fluid.get_boolean(vr)?,
             None => false,
         };
+        let end = bubble_end(&row);
         last = row.clone();
         rows.push(row);
         // Energy check (before the collapse test: a blow-up can end in a spurious "poles met"):
@@ -510,7 +548,7 @@ pub fn run(
             };
         }
         if collapsed {
-            break EndReason::Collapsed;
+            break EndReason::Collapsed(end);
         }
     };
     profiles.push(profile(pair.sys, t)?);

@@ -154,6 +154,18 @@ pub struct Summary {
     pub r_eq_min: f64,
     pub t_r_eq_min: f64,
     pub volume_min: f64,
+    /// Local minima `[t, r_eq]` of the equivalent radius, in time order (a gas bubble's
+    /// rebounds: the second is the second cycle's minimum).
+    pub r_eq_minima: Vec<[f64; 2]>,
+    /// When the poles met just after the surface's last valid state (the jet reaching the far
+    /// side, where rim nodes cross first): the time over which the meeting was extrapolated from
+    /// that state's pole velocities (at most 1e-3 of the elapsed time).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub collapse_extrapolated: Option<f64>,
+    /// Largest relative change of the fluid's energy, `max |E - E0| / |E0|`; only without a
+    /// structure (with one, work crosses the interface).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub energy_drift: Option<f64>,
     pub steps: usize,
     pub t_end: f64,
     pub wall_time_s: f64,
@@ -202,12 +214,34 @@ impl Summary {
             vmin = vmin.min(r.fluid_value(FluidOutput::Volume));
         }
         let last = all.last().expect("at least the initial row");
-        let met = res.end == EndReason::Collapsed;
+        let met = res.end == EndReason::Collapsed(crate::coupling::BubbleEnd::PolesMet);
         let projected = matches!(
             res.end,
             EndReason::Discarded { .. } | EndReason::Unstable { .. } | EndReason::Diverged { .. }
         );
+        let ended = matches!(res.end, EndReason::Collapsed(_));
         let jet = last.fluid_value(FluidOutput::JetDirection);
+        // local minima of the equivalent radius (the rebounds of a gas bubble) and, without a
+        // structure (where no work crosses the boundary), the fluid's energy drift
+        let req: Vec<(f64, f64)> = all
+            .iter()
+            .map(|r| (r.t, r.fluid_value(FluidOutput::REq)))
+            .collect();
+        let r_eq_minima: Vec<[f64; 2]> = req
+            .windows(3)
+            .filter(|w| w[1].1 < w[0].1 && w[1].1 < w[2].1)
+            .map(|w| [w[1].0, w[1].1])
+            .collect();
+        let e0 = res.initial.fluid_value(FluidOutput::Energy);
+        let energy_drift = res
+            .initial
+            .structure_value(StructureOutput::UnNorth)
+            .is_none()
+            .then(|| {
+                all.iter()
+                    .map(|r| ((r.fluid_value(FluidOutput::Energy) - e0) / e0).abs())
+                    .fold(0.0, f64::max)
+            });
         let jet_direction = if jet > 0.5 {
             "up"
         } else if jet < -0.5 {
@@ -234,9 +268,9 @@ impl Summary {
             end_reason: res.end.describe(),
             poles_met: met,
             collapse_projected: projected,
-            collapse_time: (met || projected)
+            collapse_time: (ended || projected)
                 .then_some(last.fluid_value(FluidOutput::CollapseTime)),
-            collapse_height: (met || projected)
+            collapse_height: (ended || projected)
                 .then_some(last.fluid_value(FluidOutput::CollapseHeight)),
             jet_direction: jet_direction.into(),
             r_eq_max: rmax,
@@ -244,6 +278,11 @@ impl Summary {
             r_eq_min: rmin,
             t_r_eq_min: tmin,
             volume_min: vmin,
+            r_eq_minima,
+            energy_drift,
+            collapse_extrapolated: (ended
+                && last.fluid_value(FluidOutput::CollapseExtrapolated) > 0.0)
+                .then(|| last.fluid_value(FluidOutput::CollapseExtrapolated)),
             steps,
             t_end: last.t,
             wall_time_s: wall,

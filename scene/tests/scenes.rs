@@ -242,8 +242,8 @@ fn defaults_are_applied() {
     assert_eq!(s.numerics, scene::Numerics::default());
     assert_eq!(s.numerics.dphi_max, 0.01);
     assert_eq!(s.numerics.dt_max, 0.01);
-    assert_eq!(s.numerics.dt_min_ratio, 200.0);
-    assert_eq!(s.numerics.dt_min(), 0.01 / 200.0);
+    assert_eq!(s.numerics.dt_min_ratio, 1e5);
+    assert_eq!(s.numerics.dt_min(), 0.01 / 1e5);
     assert_eq!(s.numerics.tangential, scene::Tangential::Central);
     assert_eq!(s.numerics.smoothing_interval, 0);
     assert!(!s.numerics.remesh);
@@ -306,7 +306,7 @@ fn round_trip_of_a_scene_with_every_section() {
     let again = scene::from_str(&out, "again").unwrap_or_else(|e| panic!("{e}\n{out}"));
     assert_eq!(s, again);
     // Defaults are written out: the text is the effective scene.
-    assert!(out.contains("dt_min_ratio = 200.0"), "{out}");
+    assert!(out.contains("dt_min_ratio = 100000.0"), "{out}");
     assert!(out.contains("panels = 30"), "{out}");
     // And the written text is stable.
     assert_eq!(again.to_toml_string(), out);

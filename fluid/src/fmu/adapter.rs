@@ -85,7 +85,12 @@ impl FluidAdapter {
             (Some(m), Some(s)) if o == FluidOutput::DtNext => m.dt_next(s),
             _ => 0.0,
         };
-        let v = o.of(d, dt_next);
+        let end_state = self
+            .model
+            .as_ref()
+            .and_then(|m| m.end_of(d.status))
+            .map_or(0, |(code, _)| code);
+        let v = o.of(d, dt_next, end_state);
         if v.is_finite() {
             v
         } else {
@@ -104,7 +109,7 @@ impl Adapter for FluidAdapter {
     const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     // 3: the fluid state's fields directly in the one format (2 held its own FLST blob);
     // 4: inside the export layer's Saved (the parameters before the state)
-    const STATE_FORMAT_VERSION: u32 = 4;
+    const STATE_FORMAT_VERSION: u32 = 5;
 
     fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
         let (n_if, n_b) = (cfg.n_if, cfg.n_b);
@@ -275,24 +280,20 @@ impl Adapter for FluidAdapter {
                 });
             }
             sub += 1;
-            if m.diagnostics(s).collapsed {
+            if let Some((_, end)) = m.end_of(s.status) {
                 let last = s.t;
                 let final_sub = last_sub;
                 self.st.t = if final_sub { t_end } else { last };
                 self.refresh();
                 if log.enabled("logFluid") {
-                    log.log(
-                        LogLevel::Info,
-                        "logFluid",
-                        &format!("poles met at t = {last}"),
-                    );
+                    log.log(LogLevel::Info, "logFluid", &format!("{end} at t = {last}"));
                 }
                 return Ok(if final_sub {
                     StepOutcome::Complete
                 } else {
                     StepOutcome::Discard {
                         last_time: last,
-                        reason: format!("collapsed: the poles met at t = {last}"),
+                        reason: format!("{end} at t = {last}"),
                     }
                 });
             }

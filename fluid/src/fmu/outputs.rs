@@ -28,11 +28,17 @@ fmi2_slave::outputs! {
         ZCentroid,
         /// +1 jet upward, -1 downward, 0 none yet
         JetDirection,
+        /// how the bubble's run ended: 0 running or failed, 1 poles met, 2 minimum volume reached, 3 contact with the wall, 4 with the sphere, 5 with the structure
+        EndState,
+        /// total energy of bubble and fluid, KE + p_inf V + gas energy (- the hydrostatic work with gravity); conserved without a structure
+        Energy,
+        /// time over which the collapse time and height were extrapolated from the last valid state (0 when measured)
+        CollapseExtrapolated,
     }
 }
 
 impl FluidOutput {
-    pub(super) fn of(self, d: &Diagnostics, dt_next: f64) -> f64 {
+    pub(super) fn of(self, d: &Diagnostics, dt_next: f64, end_state: u8) -> f64 {
         match self {
             FluidOutput::ZNorth => d.z_north,
             FluidOutput::ZSouth => d.z_south,
@@ -49,6 +55,9 @@ impl FluidOutput {
                 JetDirection::Down => -1.0,
                 JetDirection::None => 0.0,
             },
+            FluidOutput::EndState => f64::from(end_state),
+            FluidOutput::Energy => d.energy,
+            FluidOutput::CollapseExtrapolated => d.collapse_extrapolated,
         }
     }
 }

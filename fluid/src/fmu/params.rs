@@ -158,6 +158,9 @@ pub(super) fn start_values(sc: &scene::Scene) -> Tunables {
         smoothing_interval: (sc.numerics.smoothing_interval > 0)
             .then_some(sc.numerics.smoothing_interval as usize),
         remesh: sc.numerics.remesh,
+        sphere_smoothing: (sc.numerics.sphere_smoothing > 0.0)
+            .then_some(sc.numerics.sphere_smoothing),
+        r_eq_end: sc.numerics.r_eq_end,
         pressure: match sc.numerics.pressure {
             scene::Pressure::Difference => PressureMethod::FiniteDifference,
             scene::Pressure::DphidtSolve => PressureMethod::DphiDtSolve,

@@ -39,6 +39,8 @@ pub fn scene_key(field: &str, b: &scene::Boundary) -> &'static str {
         "dt_max" => "numerics.dt_max",
         "dt_min_ratio" => "numerics.dt_min_ratio",
         "smoothing_interval" => "numerics.smoothing_interval",
+        "sphere_smoothing" => "numerics.sphere_smoothing",
+        "r_eq_end" => "numerics.r_eq_end",
         "threads" => "numerics.threads",
         "quadrature_tol" => "numerics.quadrature_tol",
         _ => "fluid",

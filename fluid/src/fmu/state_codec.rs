@@ -39,6 +39,8 @@ impl Encode for FluidState {
                 let k = FAILURES.iter().position(|x| *x == f).unwrap_or(0);
                 w.u8(2).u8(k as u8)
             }
+            Status::MinimumVolume => w.u8(3),
+            Status::Contact => w.u8(4),
         };
         let h = &self.history;
         match h.collapse {
@@ -57,7 +59,8 @@ impl Encode for FluidState {
         w.f64(h.r_eq_max.0)
             .f64(h.r_eq_max.1)
             .f64(h.r_eq_min.0)
-            .f64(h.r_eq_min.1);
+            .f64(h.r_eq_min.1)
+            .u64(h.smoothings);
     }
 }
 
@@ -76,6 +79,8 @@ impl Decode for FluidState {
                 let k = r.u8()? as usize;
                 Status::Failed(*FAILURES.get(k).ok_or(format!("bad surface failure {k}"))?)
             }
+            3 => Status::MinimumVolume,
+            4 => Status::Contact,
             b => return Err(format!("bad status {b}")),
         };
         let collapse = match r.u8()? {
@@ -103,6 +108,7 @@ impl Decode for FluidState {
             k => return Err(format!("bad collapse tag {k}")),
         };
         let e = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
+        let smoothings = r.u64()?;
         let [rr, z, phi, dphidn, phi_struct, phi_if_prev, p_if, vn] = arrs;
         let n = rr.len();
         if z.len() != n
@@ -131,6 +137,7 @@ impl Decode for FluidState {
                 collapse,
                 r_eq_max: (e[0], e[1]),
                 r_eq_min: (e[2], e[3]),
+                smoothings,
             },
         })
     }
@@ -177,6 +184,7 @@ mod tests {
                 collapse,
                 r_eq_max: (0.99, 0.9),
                 r_eq_min: (0.088, 1.86),
+                smoothings: u64::MAX - 3,
             },
         }
     }
@@ -204,7 +212,12 @@ mod tests {
                 projected: true,
             }),
         ];
-        let mut statuses = vec![Status::Running, Status::Collapsed];
+        let mut statuses = vec![
+            Status::Running,
+            Status::Collapsed,
+            Status::MinimumVolume,
+            Status::Contact,
+        ];
         statuses.extend(
             [
                 SurfaceFailure::NonFinite,

@@ -85,12 +85,12 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
     // A non-finite value in an otherwise fitting state.
     // (the body: the parameters as a length-prefixed array, then the snapshot's time)
     let sealed = FluidFmu::serialize_state(&s);
-    let mut body = fmi2_slave::bytes::open(MODEL_IDENTIFIER, 4, &sealed)
+    let mut body = fmi2_slave::bytes::open(MODEL_IDENTIFIER, 5, &sealed)
         .unwrap()
         .to_vec();
     let at = 8 + 8 * s.params.len();
     body[at..at + 8].copy_from_slice(&f64::INFINITY.to_le_bytes());
-    let bad = fmi2_slave::bytes::seal(MODEL_IDENTIFIER, 4, &body);
+    let bad = fmi2_slave::bytes::seal(MODEL_IDENTIFIER, 5, &body);
     let back = FluidFmu::deserialize_state(&bad).unwrap();
     let e = a.restore_state(&back).unwrap_err();
     assert!(e.message.contains("not finite"), "{e}");

@@ -6,6 +6,10 @@ use super::stepper::StepReport;
 use super::{Boundary, FluidModel};
 use crate::error::{FluidError, SurfaceFailure};
 
+/// A surface failure within this fraction of the elapsed time before the projected pole meeting
+/// is the jet's impact on the far side, not a failure ([`FluidModel::fail`]).
+pub const IMMINENT: f64 = 1e-3;
+
 /// Direction of the re-entrant jet at collapse.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum JetDirection {
@@ -81,6 +85,25 @@ pub(super) fn check_surface(
 }
 
 impl FluidModel {
+    /// The named end of `status` (`None` while running or after a failure), as the FMU and the
+    /// master report it, and its code for the `end_state` output: 1 the poles met, 2 the minimum
+    /// volume, 3 contact with a wall, 4 contact with a sphere, 5 contact with the structure.
+    pub fn end_of(&self, status: Status) -> Option<(u8, &'static str)> {
+        Some(match status {
+            Status::Collapsed => (1, "collapsed: the poles met"),
+            Status::MinimumVolume => (2, "collapsed: minimum volume reached"),
+            Status::Contact => match self.params.boundary {
+                Boundary::RigidWall { .. } => (3, "contact: the bubble reached the wall"),
+                Boundary::RigidSphere { .. } => (4, "contact: the bubble reached the sphere"),
+                Boundary::CompliantPatch { .. } | Boundary::CompliantSphere { .. } => {
+                    (5, "contact: the bubble reached the structure")
+                }
+                Boundary::FreeField => (3, "contact"),
+            },
+            Status::Running | Status::Failed(_) => return None,
+        })
+    }
+
     /// The step failed on `reason`: back to the last valid state, status `Failed`, the collapse
     /// projected from the pole velocities.
     pub(super) fn fail(
@@ -89,8 +112,23 @@ impl FluidModel {
         reason: SurfaceFailure,
     ) -> Result<StepReport, FluidError> {
         self.restore(state);
+        let projected = project_collapse(state.t, &state.z, &state.dphidn);
+        state.history.collapse = projected;
+        if let Some(c) = projected.filter(|c| c.t_c - state.t <= IMMINENT * state.t) {
+            // The jet is about to reach the far side: the poles meet within a sliver of the run
+            // (the last valid state's pole velocities carry them there in 1e-3 of the elapsed
+            // time), where the nodes of the rim and the jet cross first. A named end, the
+            // meeting extrapolated over that sliver (`projected` stays true).
+            state.status = Status::Collapsed;
+            return Ok(StepReport {
+                t: state.t,
+                dt: c.t_c - state.t,
+                speed_max: self.speed_max_of(state),
+                solves: 0,
+                collapsed: true,
+            });
+        }
         state.status = Status::Failed(reason);
-        state.history.collapse = project_collapse(state.t, &state.z, &state.dphidn);
         Err(FluidError::InvalidSurface { reason, t: state.t })
     }
 
@@ -112,6 +150,21 @@ impl FluidModel {
         }
         if pzn <= pzs && pzn.is_finite() && pzs.is_finite() && reason != SurfaceFailure::NonFinite {
             return Ok(self.record_collapse(state, dt, zn_old, zs_old, pzn, pzs));
+        }
+        if matches!(
+            reason,
+            SurfaceFailure::WallCrossing | SurfaceFailure::SphereCrossing
+        ) {
+            // the bubble reached the boundary within the step: a physical end, not a failure
+            self.restore(state);
+            state.status = Status::Contact;
+            return Ok(StepReport {
+                t: state.t,
+                dt,
+                speed_max: self.speed_max_of(state),
+                solves: 0,
+                collapsed: true,
+            });
         }
         self.fail(state, reason)
     }

@@ -33,13 +33,17 @@ pub struct Diagnostics {
     /// `KE + p_inf V + gas energy - rho g V (z_centroid - z0)`; the last term (work against the
     /// hydrostatic ambient pressure `p_inf - rho g (z - z0)`) only with gravity on.
     pub energy: f64,
-    /// The poles met.
+    /// The run reached a named end ([`Status::is_end`]: the poles met, the minimum volume, a
+    /// contact); further steps are refused.
     pub collapsed: bool,
     /// Meeting height (projected after a surface failure; before any collapse the mid-point of
     /// the poles, so that the output is never NaN).
     pub collapse_height: f64,
     /// Meeting time (projected after a surface failure; before any collapse the current time).
     pub collapse_time: f64,
+    /// Time over which the collapse record was extrapolated from the last valid state's pole
+    /// velocities (0 for a measured meeting; see [`super::collapse::IMMINENT`]).
+    pub collapse_extrapolated: f64,
     /// Smallest volume so far, `4/3 pi r_eq_min^3`.
     pub volume_min: f64,
     /// Jet direction at collapse.
@@ -96,10 +100,10 @@ impl FluidModel {
         }
         ke *= 0.5 * p.rho;
         let (collapsed, ch, ct, jet) = match state.history.collapse {
-            Some(c) => (!c.projected, c.z_c, c.t_c, c.jet),
+            Some(c) => (state.status.is_end(), c.z_c, c.t_c, c.jet),
             // no NaN in outputs: before a collapse, the pole mid-point and the current time
             None => (
-                false,
+                state.status.is_end(),
                 0.5 * (state.z[0] + state.z[n - 1]),
                 state.t,
                 JetDirection::None,
@@ -121,6 +125,10 @@ impl FluidModel {
             collapsed,
             collapse_height: ch,
             collapse_time: ct,
+            collapse_extrapolated: match state.history.collapse {
+                Some(c) if c.projected => (c.t_c - state.t).max(0.0),
+                _ => 0.0,
+            },
             volume_min: 4.0 / 3.0 * PI * state.history.r_eq_min.0.powi(3),
             jet,
             status: state.status,

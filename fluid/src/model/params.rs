@@ -106,7 +106,8 @@ pub struct FluidParams {
     pub dphi_max: f64,
     /// Largest step (default 0.01).
     pub dt_max: f64,
-    /// Smallest step is `dt_max / dt_min_ratio` (default as the report: 200).
+    /// Smallest step is `dt_max / dt_min_ratio` (default [`DT_MIN_RATIO`]; the report's 200 forces
+    /// steps up to 100 times longer than the step rule asks near a collapse's minimum).
     pub dt_min_ratio: f64,
     /// Tangential derivative method (default [`TangentialDerivative::CentralDifference`]).
     pub tangential: TangentialDerivative,
@@ -114,6 +115,17 @@ pub struct FluidParams {
     pub smoothing_interval: Option<usize>,
     /// Redistribute nodes to equal arc length after every step (default `false`).
     pub remesh: bool,
+    /// Smoothing where it is needed: while the bubble is within this relative deviation of a
+    /// sphere about its centroid and below half its largest equivalent radius so far, the
+    /// five-point smoothing is applied every [`SPHERE_SMOOTHING_EVERY`] steps (`None` = never;
+    /// default [`SPHERE_SMOOTHING`]). There, near the minimum of a nearly spherical collapse, the
+    /// surface's shape modes are unstable and, without surface tension or viscosity, the shortest
+    /// (node-to-node) grow fastest; a jetting bubble is far from spherical and is left alone.
+    pub sphere_smoothing: Option<f64>,
+    /// The collapse has reached its minimum volume when the equivalent radius falls below
+    /// `r_eq_end * r_max` (default 0.01; 0 = never): the run ends in
+    /// [`Status::MinimumVolume`](super::Status::MinimumVolume).
+    pub r_eq_end: f64,
     /// Interface pressure method (default [`PressureMethod::FiniteDifference`]).
     pub pressure: PressureMethod,
     /// The step rule: the report's `dPhi_max / (p_inf/rho + q_max^2/2)` alone (`false`), or with
@@ -127,6 +139,21 @@ pub struct FluidParams {
     /// Target relative error of the regular panel rules (default 1e-10, within [1e-10, 1e-4]).
     pub quadrature_tol: f64,
 }
+
+/// Default [`FluidParams::sphere_smoothing`]: within 2 % of a sphere (docs/STABILITY.md:
+/// at 5 % the smoothing reaches the rigid-wall jet and moves its z_c by 5e-4).
+pub const SPHERE_SMOOTHING: f64 = 0.02;
+
+/// Steps between two smoothings of [`FluidParams::sphere_smoothing`].
+pub const SPHERE_SMOOTHING_EVERY: u64 = 5;
+
+/// Default [`FluidParams::dt_min_ratio`]: dt_min = 1e-7 T0 at the default dt_max. The report's
+/// 200 (5e-5 T0) clamps the last steps of a Rayleigh collapse at 150 times the rule's step and the
+/// surface fails at R_eq = 0.022 (docs/STABILITY.md).
+pub const DT_MIN_RATIO: f64 = 1e5;
+
+/// Default [`FluidParams::r_eq_end`]: the collapse ends at 1 % of `r_max`.
+pub const R_EQ_END: f64 = 0.01;
 
 impl Default for FluidParams {
     /// The `free_field` case of PHYSICS.md sec. 7 (gas, R0 = 0.4, P_g0 = 1.5, gamma = 1.25,
@@ -148,10 +175,12 @@ impl Default for FluidParams {
             boundary: Boundary::FreeField,
             dphi_max: 0.01,
             dt_max: 0.01,
-            dt_min_ratio: 200.0,
+            dt_min_ratio: DT_MIN_RATIO,
             tangential: TangentialDerivative::CentralDifference,
             smoothing_interval: None,
             remesh: false,
+            sphere_smoothing: Some(SPHERE_SMOOTHING),
+            r_eq_end: R_EQ_END,
             pressure: PressureMethod::FiniteDifference,
             step_limits: true,
             threads: None,
@@ -406,6 +435,22 @@ impl FluidParams {
         if self.smoothing_interval == Some(0) {
             return Err(bad("smoothing_interval", 0, "must be None or >= 1"));
         }
+        if let Some(l) = self.sphere_smoothing {
+            if !(l.is_finite() && l > 0.0 && l <= 0.5) {
+                return Err(bad(
+                    "sphere_smoothing",
+                    l,
+                    "must be in (0, 0.5] (a relative deviation from a sphere), or off",
+                ));
+            }
+        }
+        if !(self.r_eq_end.is_finite() && (0.0..0.5).contains(&self.r_eq_end)) {
+            return Err(bad(
+                "r_eq_end",
+                self.r_eq_end,
+                "must be in [0, 0.5) (a fraction of r_max; 0 = never)",
+            ));
+        }
         let clear = |what: &str, gap: f64| -> Result<(), FluidError> {
             if gap > 0.0 {
                 Ok(())
@@ -525,7 +570,7 @@ impl FluidParams {
                     "gives dt_min = `dt_max` / dt_min_ratio = {}, which must be within [{:e}, \
                      {:e}] T0 = [{}, {}] (no step is shorter than dt_min, and the step rule \
                      needs shorter ones near a collapse; steps below {:e} T0 are lost in the \
-                     rounding of t; {scale}; the default is 5e-5 T0)",
+                     rounding of t; {scale}; the default is 1e-7 T0)",
                     sig(dt_min),
                     STEP.2,
                     STEP.1,

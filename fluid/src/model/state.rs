@@ -12,8 +12,25 @@ pub enum Status {
     Running,
     /// The poles met (see [`Collapse`]).
     Collapsed,
+    /// The equivalent radius fell below `r_eq_end * r_max`: the collapse reached its minimum
+    /// volume (a vapour bubble, or a gas bubble compressed that far); measured, not projected.
+    MinimumVolume,
+    /// A node of the bubble reached the wall, the sphere or the structure (which one:
+    /// the boundary); the state is the last one before the contact.
+    Contact,
     /// The surface became invalid; the state is the last valid one.
     Failed(SurfaceFailure),
+}
+
+impl Status {
+    /// A named end of the run (the poles met, minimum volume, contact): further steps are
+    /// refused, the outputs are measured values.
+    pub fn is_end(self) -> bool {
+        matches!(
+            self,
+            Status::Collapsed | Status::MinimumVolume | Status::Contact
+        )
+    }
 }
 
 /// What a run has seen so far, beside the integrated state: the extrema of the equivalent radius
@@ -27,6 +44,8 @@ pub struct RunHistory {
     pub r_eq_max: (f64, f64),
     /// Smallest equivalent radius so far (the start included) and its time.
     pub r_eq_min: (f64, f64),
+    /// Steps after which the surface was smoothed (scheduled or for a saw-tooth).
+    pub smoothings: u64,
 }
 
 impl RunHistory {
@@ -36,6 +55,7 @@ impl RunHistory {
             collapse: None,
             r_eq_max: (r_eq0, t0),
             r_eq_min: (r_eq0, t0),
+            smoothings: 0,
         }
     }
 

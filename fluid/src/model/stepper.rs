@@ -1,13 +1,16 @@
 //! The Heun time step (Eqs. 14-15), the step rule, the rates and the workspace.
 
 use super::collapse::check_surface;
-use super::params::{FluidParams, PressureMethod, TangentialDerivative};
+use super::collapse::{Collapse, JetDirection};
+use super::params::{FluidParams, PressureMethod, TangentialDerivative, SPHERE_SMOOTHING_EVERY};
 use super::state::{FluidState, Status};
 use super::FluidModel;
 use crate::bem::Bem;
 use crate::error::{FluidError, SurfaceFailure};
 use crate::gas::dphi_dt;
-use crate::geometry::{arc_lengths, central_derivative, smooth5, volume, Parity, SplineWork};
+use crate::geometry::{
+    arc_lengths, central_derivative, centroid_z, smooth5, volume, Parity, SplineWork,
+};
 use std::f64::consts::PI;
 
 /// Largest ratio of consecutive steps proposed by [`FluidModel::dt_next`].
@@ -269,6 +272,14 @@ impl FluidModel {
         match state.status {
             Status::Running => {}
             Status::Collapsed => return Err(FluidError::Terminated("the poles met")),
+            Status::MinimumVolume => {
+                return Err(FluidError::Terminated(
+                    "the collapse reached its minimum volume",
+                ))
+            }
+            Status::Contact => {
+                return Err(FluidError::Terminated("the bubble touched the boundary"))
+            }
             Status::Failed(r) => return Err(FluidError::Terminated(r.name())),
         }
         let nif = self.n_interface();
@@ -368,13 +379,16 @@ impl FluidModel {
         if zn <= zs {
             return Ok(self.record_collapse(state, dt, zn_old, zs_old, zn, zs));
         }
-        if let Some(every) = self.params.smoothing_interval {
-            if (state.steps + 1).is_multiple_of(every as u64) {
-                let t = &mut self.work.tmp;
-                smooth5(&mut state.r, Parity::Odd, t);
-                smooth5(&mut state.z, Parity::Even, t);
-                smooth5(&mut state.phi, Parity::Even, t);
-            }
+        let scheduled = self
+            .params
+            .smoothing_interval
+            .is_some_and(|every| (state.steps + 1).is_multiple_of(every as u64));
+        if scheduled || self.sphere_smoothing_due(state) {
+            let t = &mut self.work.tmp;
+            smooth5(&mut state.r, Parity::Odd, t);
+            smooth5(&mut state.z, Parity::Even, t);
+            smooth5(&mut state.phi, Parity::Even, t);
+            state.history.smoothings += 1;
         }
         if self.params.remesh {
             remesh(&mut self.work.rates.tan, &mut self.work.y, state);
@@ -442,13 +456,47 @@ impl FluidModel {
         state.dt_last = dt;
         let req = (3.0 * volume(&state.r, &state.z) / (4.0 * PI)).cbrt();
         state.history.record_r_eq(req, t_new);
+        if req < self.params.r_eq_end * self.params.r_max {
+            // the collapse reached its minimum volume: a measured end, the state kept
+            state.status = Status::MinimumVolume;
+            state.history.collapse = Some(Collapse {
+                t_c: t_new,
+                z_c: centroid_z(&state.r, &state.z),
+                jet: JetDirection::None,
+                projected: false,
+            });
+        }
         Ok(StepReport {
             t: t_new,
             dt,
             speed_max: self.speed_max_of(state),
             solves,
-            collapsed: false,
+            collapsed: state.status == Status::MinimumVolume,
         })
+    }
+
+    /// Whether [`FluidParams::sphere_smoothing`] smooths after this step: every
+    /// [`SPHERE_SMOOTHING_EVERY`] steps while `state` is within the deviation of a sphere about
+    /// its centroid and below half its largest equivalent radius.
+    fn sphere_smoothing_due(&self, state: &FluidState) -> bool {
+        let Some(tol) = self.params.sphere_smoothing else {
+            return false;
+        };
+        if !(state.steps + 1).is_multiple_of(SPHERE_SMOOTHING_EVERY) {
+            return false;
+        }
+        let req = (3.0 * volume(&state.r, &state.z) / (4.0 * PI)).cbrt();
+        if req >= 0.5 * state.history.r_eq_max.0 {
+            return false;
+        }
+        let zc = centroid_z(&state.r, &state.z);
+        let dev = state
+            .r
+            .iter()
+            .zip(&state.z)
+            .map(|(&r, &z)| (r.hypot(z - zc) - req).abs())
+            .fold(0.0, f64::max);
+        dev <= tol * req
     }
 
     /// Solve at `state` with `work.q_s` on the structure: `dphi/dn` into the state, the structure
@@ -496,7 +544,8 @@ mod tests {
         let rdot0 = p.gas.energy_start_speed(p.rho, p.p_inf, p.r0, p.r_max);
         let mut dt_prev = st.dt_last;
         let mut samples = vec![];
-        for _ in 0..40 {
+        // from dt_min the steps grow by DT_GROWTH per step to the rule's: 80 steps to t ~ 0.09
+        for _ in 0..80 {
             let dt = m.dt_next(&st);
             assert!(dt <= DT_GROWTH * dt_prev * (1.0 + 1e-15) && dt <= p.dt_max);
             let rep = m.step(&mut st, dt, &[], &[]).unwrap();
@@ -506,7 +555,7 @@ mod tests {
             dt_prev = dt;
             samples.push((st.t, radius_stats(&st.r, &st.z, p.z0)));
         }
-        assert_eq!(st.steps, 40);
+        assert_eq!(st.steps, 80);
         assert_eq!(st.status, Status::Running);
         let t_end = st.t;
         assert!(t_end > 0.05, "t_end {t_end}");

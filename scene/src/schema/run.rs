@@ -34,8 +34,9 @@ pub struct Numerics {
     /// Largest step (default 0.01, > 0).
     #[serde(default = "d_001")]
     pub dt_max: f64,
-    /// Smallest step is `dt_max / dt_min_ratio` (default 200, >= 1).
-    #[serde(default = "d_200")]
+    /// Smallest step is `dt_max / dt_min_ratio` (default 1e5, >= 1; the report's 200 clamps the
+    /// last steps of a collapse far above what the step rule asks).
+    #[serde(default = "d_dt_min_ratio")]
     pub dt_min_ratio: f64,
     /// Default `"central"`.
     #[serde(default)]
@@ -46,6 +47,15 @@ pub struct Numerics {
     /// Arc-length remeshing of the bubble each step (default false).
     #[serde(default)]
     pub remesh: bool,
+    /// Smoothing where it is needed: five-point smoothing every 5 steps while the bubble is within
+    /// this relative deviation of a sphere and below half its largest radius (default 0.02;
+    /// 0 = never).
+    #[serde(default = "d_sphere_smoothing")]
+    pub sphere_smoothing: f64,
+    /// The collapse ends, "minimum volume reached", when the equivalent radius falls below this
+    /// fraction of `bubble.r_max` (default 0.01; 0 = never).
+    #[serde(default = "d_r_eq_end")]
+    pub r_eq_end: f64,
     /// Default `"difference"`.
     #[serde(default)]
     pub pressure: Pressure,
@@ -62,6 +72,18 @@ pub struct Numerics {
     /// this (fluid::kernel).
     #[serde(default = "d_quadrature_tol")]
     pub quadrature_tol: f64,
+}
+
+fn d_sphere_smoothing() -> f64 {
+    0.02
+}
+
+fn d_dt_min_ratio() -> f64 {
+    1e5
+}
+
+fn d_r_eq_end() -> f64 {
+    0.01
 }
 
 fn d_quadrature_tol() -> f64 {
@@ -84,10 +106,12 @@ impl Default for Numerics {
         Numerics {
             dphi_max: d_001(),
             dt_max: d_001(),
-            dt_min_ratio: d_200(),
+            dt_min_ratio: d_dt_min_ratio(),
             tangential: Tangential::default(),
             smoothing_interval: 0,
             remesh: false,
+            sphere_smoothing: d_sphere_smoothing(),
+            r_eq_end: d_r_eq_end(),
             pressure: Pressure::default(),
             step_rule: StepRule::default(),
             threads: 0,

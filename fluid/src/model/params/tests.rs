@@ -25,7 +25,7 @@ fn default_is_the_free_field_case_and_valid() {
     );
     assert_eq!(p.bubble_panels, 24);
     assert_eq!(p.boundary, Boundary::FreeField);
-    assert_eq!(p.dt_min(), 0.01 / 200.0);
+    assert_eq!(p.dt_min(), 0.01 / 1e5);
 }
 
 #[test]
