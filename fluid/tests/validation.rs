@@ -212,18 +212,93 @@ fn vapour_wall(standoff: f64, n: usize) -> (f64, f64) {
         ..rayleigh_params(n)
     };
     let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+    // a named end: the jet reaches the far side (the poles meet within 1e-3 of the elapsed time
+    // after the last valid surface, where the rim's nodes cross first)
+    assert_eq!(res.end, "collapse", "standoff {standoff}");
+    assert_eq!(res.state.status, Status::Collapsed);
     let c = res
         .collapse
         .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let extrapolated = res.diagnostics.collapse_extrapolated;
+    assert!(
+        extrapolated <= 1e-3 * c.t_c,
+        "extrapolated over {extrapolated}"
+    );
     (c.t_c, 0.914681 * (1.0 + 0.2032 / standoff))
 }
 
+/// Measured at N = 24: t_c 0.974239 (standoff 3, -0.245 %) and 0.950371 (standoff 5, -0.156 %)
+/// against the image model's second-order expansion; the jet impact extrapolated over
+/// 1.6e-4 / 3.7e-5.
 #[test]
 fn vapour_near_wall_standoff_3_and_5() {
     for s in [3.0, 5.0] {
         let (tc, model) = vapour_wall(s, 24);
         assert!(rel(tc, model) < 0.01, "standoff {s}: t_c {tc} vs {model}");
     }
+}
+
+/// The vapour collapses end at their minimum volume (R_eq < 1 % of R_max), measured, and a gas
+/// bubble runs through its rebound into the second cycle (issue 14).
+#[test]
+fn collapses_end_in_named_states() {
+    let res = run_uncoupled(rayleigh_params(24), 3.0, 100_000).unwrap();
+    assert_eq!(res.end, "minimum volume");
+    assert_eq!(res.state.status, Status::MinimumVolume);
+    let c = res.collapse.unwrap();
+    assert!(!c.projected);
+    assert!(
+        res.diagnostics.r_eq < 0.01 && rel(c.t_c, 0.914681) < 2e-3,
+        "{c:?}"
+    );
+    // the gas bubble: through the minimum and the second cycle, energy kept
+    let res = run_uncoupled(FluidParams::default(), 4.0, 100_000).unwrap();
+    assert_eq!(res.end, "t_end");
+    assert_eq!(res.state.status, Status::Running);
+    assert!(res.state.history.smoothings > 0);
+    // measured 2.0e-3 at N = 24 (without the smoothing the surface fails at t = 1.864)
+    assert!(res.energy_drift < 5e-3, "drift {}", res.energy_drift);
+    // the second minimum is as deep as the first (no damping in the model)
+    let (t1, r1) = res.first_min_after_max;
+    let (r2, t2) = res.state.history.r_eq_min;
+    assert!(
+        rel(t1, 1.8591) < 5e-3 && rel(r1, 0.0883) < 5e-3,
+        "{t1} {r1}"
+    );
+    assert!(
+        t2 > 3.7 && rel(r2, r1) < 5e-3,
+        "second minimum {r2} at {t2}"
+    );
+    // without the smoothing it fails after the first minimum: the instability is real
+    let p = FluidParams {
+        sphere_smoothing: None,
+        ..FluidParams::default()
+    };
+    let res = run_uncoupled(p, 4.0, 100_000).unwrap();
+    assert!(matches!(res.state.status, Status::Failed(_)), "{}", res.end);
+    assert!(res.state.t < 1.9, "failed at {}", res.state.t);
+}
+
+/// A bubble that grows into the wall ends in contact (a physical end, not a failure).
+#[test]
+fn a_bubble_growing_into_the_wall_ends_in_contact() {
+    // 0.05 between the bubble and the wall at the start
+    let p = FluidParams {
+        z0: 0.45,
+        boundary: Boundary::RigidWall {
+            model: WallModel::Image,
+        },
+        ..FluidParams::default()
+    };
+    let model = FluidModel::new(p.clone()).unwrap();
+    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+    assert_eq!(res.end, "contact");
+    assert_eq!(res.state.status, Status::Contact);
+    assert_eq!(
+        model.end_of(res.state.status).unwrap().1,
+        "contact: the bubble reached the wall"
+    );
+    assert!(res.state.z.iter().all(|&z| z > 0.0));
 }
 
 #[test]

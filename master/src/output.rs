@@ -219,7 +219,13 @@ impl Summary {
             res.end,
             EndReason::Discarded { .. } | EndReason::Unstable { .. } | EndReason::Diverged { .. }
         );
-        let ended = matches!(res.end, EndReason::Collapsed(_));
+        // a collapse's end: its time and height (a contact has neither)
+        let ended = matches!(
+            res.end,
+            EndReason::Collapsed(
+                crate::coupling::BubbleEnd::PolesMet | crate::coupling::BubbleEnd::MinimumVolume
+            )
+        );
         let jet = last.fluid_value(FluidOutput::JetDirection);
         // local minima of the equivalent radius (the rebounds of a gas bubble) and, without a
         // structure (where no work crosses the boundary), the fluid's energy drift

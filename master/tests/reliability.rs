@@ -327,28 +327,44 @@ fn fmus_of_another_scene_are_refused_naming_the_key() {
 
 #[test]
 fn a_discard_through_the_fmus_names_the_fmus_reason() {
-    // The Rayleigh collapse stops on an invalid surface (a known gap, issue 14: when it finishes,
-    // choose another case that discards); through the FMUs the reason must be the model's, as
-    // in-process.
+    // The Rayleigh collapse with the report's numerics (dt_min = dt_max / 200, no smoothing, no
+    // minimum-volume end) stops on an invalid surface ("node crossed the axis" at R_eq = 0.022);
+    // through the FMUs the reason must be the model's, as in-process.
     let root = tmp("reason");
     let (a, b, tmpdir) = (root.join("fmu"), root.join("inproc"), root.join("tmp"));
     std::fs::create_dir_all(&tmpdir).unwrap();
-    let oa = cosim_tmp(
-        &["run", "scenes/rayleigh.toml", "--no-plots", "--out", s(&a)],
-        &tmpdir,
-    );
+    let report = [
+        "--set",
+        "numerics.dt_min_ratio=200",
+        "--set",
+        "numerics.r_eq_end=0",
+        "--set",
+        "numerics.sphere_smoothing=0",
+    ];
+    let (fa, fb) = (s(&a), s(&b));
+    let args_a = [
+        &["run", "scenes/rayleigh.toml", "--no-plots", "--out", fa],
+        &report[..],
+    ]
+    .concat();
+    let oa = cosim_tmp(&args_a, &tmpdir);
     assert!(
         empty(&tmpdir),
         "unpacked FMU folders left behind after exit 3"
     );
-    let ob = cosim(&[
-        "run",
-        "scenes/rayleigh.toml",
-        "--no-plots",
-        "--in-process",
-        "--out",
-        s(&b),
-    ]);
+    let args_b = [
+        &[
+            "run",
+            "scenes/rayleigh.toml",
+            "--no-plots",
+            "--in-process",
+            "--out",
+            fb,
+        ],
+        &report[..],
+    ]
+    .concat();
+    let ob = cosim(&args_b);
     assert_eq!(ob.status.code(), Some(3), "the case must discard");
     assert_eq!(oa.status.code(), Some(3));
     let (ra, rb) = (
@@ -378,7 +394,7 @@ fn a_step_limit_that_decides_most_steps_is_a_warning() {
             "--set",
             &set,
             "--set",
-            "time.max_steps=100",
+            "time.max_steps=300",
             "--out",
             s(out),
         ]);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (compliant_sphere)" guid="{665fbe7a-da15-a31d-31de-9e2f461c03a1}" description="Axisymmetric boundary-element bubble model; scene compliant_sphere" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (compliant_sphere)" guid="{7a9b1d09-6abb-58a4-2725-eae45ed27cba}" description="Axisymmetric boundary-element bubble model; scene compliant_sphere" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -52,7 +52,7 @@
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="dt_min_ratio" valueReference="10" description="dt_min = dt_max / dt_min_ratio" causality="parameter" variability="fixed">
-      <Real unit="1" start="200.0"/>
+      <Real unit="1" start="100000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="m_if[1]" valueReference="700000" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
@@ -831,742 +831,754 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="end_state" valueReference="1011" description="how the bubble&apos;s run ended: 0 running or failed, 1 poles met, 2 minimum volume reached, 3 contact with the wall, 4 with the sphere, 5 with the structure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy" valueReference="1012" description="total energy of bubble and fluid, KE + p_inf V + gas energy (- the hydrostatic work with gravity); conserved without a structure" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="collapse_extrapolated" valueReference="1013" description="time over which the collapse time and height were extrapolated from the last valid state (0 when measured)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="r_b[22]" valueReference="300021" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="r_b[23]" valueReference="300022" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="r_b[24]" valueReference="300023" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="r_b[25]" valueReference="300024" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[22]" valueReference="300021" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="r_b[26]" valueReference="300025" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[23]" valueReference="300022" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="r_b[27]" valueReference="300026" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[24]" valueReference="300023" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="r_b[28]" valueReference="300027" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[25]" valueReference="300024" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="r_b[29]" valueReference="300028" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[26]" valueReference="300025" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="r_b[30]" valueReference="300029" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[27]" valueReference="300026" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="r_b[31]" valueReference="300030" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[28]" valueReference="300027" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[29]" valueReference="300028" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[30]" valueReference="300029" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[31]" valueReference="300030" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="z_b[22]" valueReference="400021" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="z_b[23]" valueReference="400022" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="z_b[24]" valueReference="400023" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="z_b[25]" valueReference="400024" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[22]" valueReference="400021" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="z_b[26]" valueReference="400025" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[23]" valueReference="400022" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="z_b[27]" valueReference="400026" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[24]" valueReference="400023" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="z_b[28]" valueReference="400027" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[25]" valueReference="400024" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="z_b[29]" valueReference="400028" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[26]" valueReference="400025" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="z_b[30]" valueReference="400029" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[27]" valueReference="400026" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="z_b[31]" valueReference="400030" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[28]" valueReference="400027" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[29]" valueReference="400028" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[30]" valueReference="400029" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[31]" valueReference="400030" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="r_if[22]" valueReference="500021" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="r_if[23]" valueReference="500022" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="r_if[24]" valueReference="500023" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="r_if[25]" valueReference="500024" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[22]" valueReference="500021" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="r_if[26]" valueReference="500025" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[23]" valueReference="500022" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="r_if[27]" valueReference="500026" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[24]" valueReference="500023" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="r_if[28]" valueReference="500027" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[25]" valueReference="500024" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="r_if[29]" valueReference="500028" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[26]" valueReference="500025" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="r_if[30]" valueReference="500029" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[27]" valueReference="500026" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="r_if[31]" valueReference="500030" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[28]" valueReference="500027" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="r_if[32]" valueReference="500031" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[29]" valueReference="500028" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="r_if[33]" valueReference="500032" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[30]" valueReference="500029" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="r_if[34]" valueReference="500033" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[31]" valueReference="500030" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="r_if[35]" valueReference="500034" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[32]" valueReference="500031" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="r_if[36]" valueReference="500035" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[33]" valueReference="500032" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="r_if[37]" valueReference="500036" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[34]" valueReference="500033" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="r_if[38]" valueReference="500037" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[35]" valueReference="500034" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="r_if[39]" valueReference="500038" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[36]" valueReference="500035" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="r_if[40]" valueReference="500039" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[37]" valueReference="500036" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="r_if[41]" valueReference="500040" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[38]" valueReference="500037" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="r_if[42]" valueReference="500041" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[39]" valueReference="500038" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="r_if[43]" valueReference="500042" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[40]" valueReference="500039" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="r_if[44]" valueReference="500043" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[41]" valueReference="500040" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="r_if[45]" valueReference="500044" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[42]" valueReference="500041" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="r_if[46]" valueReference="500045" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[43]" valueReference="500042" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="r_if[47]" valueReference="500046" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[44]" valueReference="500043" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="r_if[48]" valueReference="500047" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[45]" valueReference="500044" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="r_if[49]" valueReference="500048" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[46]" valueReference="500045" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="r_if[50]" valueReference="500049" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[47]" valueReference="500046" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="r_if[51]" valueReference="500050" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[48]" valueReference="500047" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="r_if[52]" valueReference="500051" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[49]" valueReference="500048" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="r_if[53]" valueReference="500052" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[50]" valueReference="500049" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="r_if[54]" valueReference="500053" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[51]" valueReference="500050" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="r_if[55]" valueReference="500054" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[52]" valueReference="500051" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="r_if[56]" valueReference="500055" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[53]" valueReference="500052" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="r_if[57]" valueReference="500056" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[54]" valueReference="500053" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="r_if[58]" valueReference="500057" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[55]" valueReference="500054" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="r_if[59]" valueReference="500058" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[56]" valueReference="500055" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="r_if[60]" valueReference="500059" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[57]" valueReference="500056" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="r_if[61]" valueReference="500060" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[58]" valueReference="500057" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[59]" valueReference="500058" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[60]" valueReference="500059" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[61]" valueReference="500060" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 345 -->
-    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 346 -->
-    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="z_if[22]" valueReference="600021" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 351 -->
-    <ScalarVariable name="z_if[23]" valueReference="600022" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="z_if[24]" valueReference="600023" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="z_if[25]" valueReference="600024" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[22]" valueReference="600021" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="z_if[26]" valueReference="600025" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[23]" valueReference="600022" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="z_if[27]" valueReference="600026" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[24]" valueReference="600023" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="z_if[28]" valueReference="600027" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[25]" valueReference="600024" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="z_if[29]" valueReference="600028" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[26]" valueReference="600025" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="z_if[30]" valueReference="600029" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[27]" valueReference="600026" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="z_if[31]" valueReference="600030" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[28]" valueReference="600027" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="z_if[32]" valueReference="600031" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[29]" valueReference="600028" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="z_if[33]" valueReference="600032" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[30]" valueReference="600029" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="z_if[34]" valueReference="600033" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[31]" valueReference="600030" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="z_if[35]" valueReference="600034" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[32]" valueReference="600031" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="z_if[36]" valueReference="600035" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[33]" valueReference="600032" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="z_if[37]" valueReference="600036" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[34]" valueReference="600033" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 366 -->
-    <ScalarVariable name="z_if[38]" valueReference="600037" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[35]" valueReference="600034" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="z_if[39]" valueReference="600038" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[36]" valueReference="600035" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="z_if[40]" valueReference="600039" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[37]" valueReference="600036" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 369 -->
-    <ScalarVariable name="z_if[41]" valueReference="600040" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[38]" valueReference="600037" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="z_if[42]" valueReference="600041" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[39]" valueReference="600038" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="z_if[43]" valueReference="600042" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[40]" valueReference="600039" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="z_if[44]" valueReference="600043" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[41]" valueReference="600040" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="z_if[45]" valueReference="600044" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[42]" valueReference="600041" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="z_if[46]" valueReference="600045" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[43]" valueReference="600042" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="z_if[47]" valueReference="600046" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[44]" valueReference="600043" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="z_if[48]" valueReference="600047" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[45]" valueReference="600044" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="z_if[49]" valueReference="600048" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[46]" valueReference="600045" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="z_if[50]" valueReference="600049" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[47]" valueReference="600046" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="z_if[51]" valueReference="600050" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[48]" valueReference="600047" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="z_if[52]" valueReference="600051" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[49]" valueReference="600048" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="z_if[53]" valueReference="600052" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[50]" valueReference="600049" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="z_if[54]" valueReference="600053" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[51]" valueReference="600050" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="z_if[55]" valueReference="600054" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[52]" valueReference="600051" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="z_if[56]" valueReference="600055" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[53]" valueReference="600052" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="z_if[57]" valueReference="600056" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[54]" valueReference="600053" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="z_if[58]" valueReference="600057" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[55]" valueReference="600054" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="z_if[59]" valueReference="600058" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[56]" valueReference="600055" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="z_if[60]" valueReference="600059" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[57]" valueReference="600056" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 389 -->
+    <ScalarVariable name="z_if[58]" valueReference="600057" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 390 -->
+    <ScalarVariable name="z_if[59]" valueReference="600058" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 391 -->
+    <ScalarVariable name="z_if[60]" valueReference="600059" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 392 -->
     <ScalarVariable name="z_if[61]" valueReference="600060" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
@@ -1708,6 +1720,9 @@
       <Unknown index="265" dependencies=""/>
       <Unknown index="266" dependencies=""/>
       <Unknown index="267" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="133"/>
@@ -1967,6 +1982,9 @@
       <Unknown index="387"/>
       <Unknown index="388"/>
       <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

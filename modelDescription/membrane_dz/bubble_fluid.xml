@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (membrane_dz)" guid="{5452ce42-1b41-a524-787b-3536d7d669b6}" description="Axisymmetric boundary-element bubble model; scene membrane_dz" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (membrane_dz)" guid="{a4c1e47a-1a59-d9bb-96a7-b6837a0ac089}" description="Axisymmetric boundary-element bubble model; scene membrane_dz" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -48,7 +48,7 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="dt_min_ratio" valueReference="9" description="dt_min = dt_max / dt_min_ratio" causality="parameter" variability="fixed">
-      <Real unit="1" start="200.0"/>
+      <Real unit="1" start="100000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="m_if[1]" valueReference="700000" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
@@ -347,342 +347,354 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="end_state" valueReference="1011" description="how the bubble&apos;s run ended: 0 running or failed, 1 poles met, 2 minimum volume reached, 3 contact with the wall, 4 with the sphere, 5 with the structure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy" valueReference="1012" description="total energy of bubble and fluid, KE + p_inf V + gas energy (- the hydrostatic work with gravity); conserved without a structure" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="collapse_extrapolated" valueReference="1013" description="time over which the collapse time and height were extrapolated from the last valid state (0 when measured)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 168 -->
+    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 171 -->
     <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
@@ -764,6 +776,9 @@
       <Unknown index="124" dependencies=""/>
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="52"/>
@@ -883,6 +898,9 @@
       <Unknown index="166"/>
       <Unknown index="167"/>
       <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (shima_composite)" guid="{75a3fa96-bfd5-8a0c-58f4-9321b1fc892a}" description="Axisymmetric boundary-element bubble model; scene shima_composite" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (shima_composite)" guid="{b7fdf0c4-cb08-540a-1589-06e5e38eb44d}" description="Axisymmetric boundary-element bubble model; scene shima_composite" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -48,7 +48,7 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="dt_min_ratio" valueReference="9" description="dt_min = dt_max / dt_min_ratio" causality="parameter" variability="fixed">
-      <Real unit="1" start="200.0"/>
+      <Real unit="1" start="100000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="m_if[1]" valueReference="700000" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
@@ -587,550 +587,562 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="end_state" valueReference="1011" description="how the bubble&apos;s run ended: 0 running or failed, 1 poles met, 2 minimum volume reached, 3 contact with the wall, 4 with the sphere, 5 with the structure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy" valueReference="1012" description="total energy of bubble and fluid, KE + p_inf V + gas energy (- the hydrostatic work with gravity); conserved without a structure" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="collapse_extrapolated" valueReference="1013" description="time over which the collapse time and height were extrapolated from the last valid state (0 when measured)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="r_b[22]" valueReference="300021" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="r_b[23]" valueReference="300022" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="r_b[24]" valueReference="300023" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="r_b[25]" valueReference="300024" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[22]" valueReference="300021" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="r_b[26]" valueReference="300025" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[23]" valueReference="300022" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="r_b[27]" valueReference="300026" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[24]" valueReference="300023" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[25]" valueReference="300024" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[26]" valueReference="300025" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[27]" valueReference="300026" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="z_b[22]" valueReference="400021" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="z_b[23]" valueReference="400022" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="z_b[24]" valueReference="400023" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="z_b[25]" valueReference="400024" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[22]" valueReference="400021" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="z_b[26]" valueReference="400025" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[23]" valueReference="400022" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="z_b[27]" valueReference="400026" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[24]" valueReference="400023" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[25]" valueReference="400024" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 200 -->
-    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[26]" valueReference="400025" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[27]" valueReference="400026" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="r_if[22]" valueReference="500021" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="r_if[23]" valueReference="500022" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="r_if[24]" valueReference="500023" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="r_if[25]" valueReference="500024" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[22]" valueReference="500021" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="r_if[26]" valueReference="500025" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[23]" valueReference="500022" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="r_if[27]" valueReference="500026" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[24]" valueReference="500023" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="r_if[28]" valueReference="500027" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[25]" valueReference="500024" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="r_if[29]" valueReference="500028" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[26]" valueReference="500025" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="r_if[30]" valueReference="500029" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[27]" valueReference="500026" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="r_if[31]" valueReference="500030" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[28]" valueReference="500027" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="r_if[32]" valueReference="500031" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[29]" valueReference="500028" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="r_if[33]" valueReference="500032" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[30]" valueReference="500029" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="r_if[34]" valueReference="500033" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[31]" valueReference="500030" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="r_if[35]" valueReference="500034" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[32]" valueReference="500031" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="r_if[36]" valueReference="500035" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[33]" valueReference="500032" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="r_if[37]" valueReference="500036" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[34]" valueReference="500033" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="r_if[38]" valueReference="500037" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[35]" valueReference="500034" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="r_if[39]" valueReference="500038" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[36]" valueReference="500035" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="r_if[40]" valueReference="500039" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[37]" valueReference="500036" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="r_if[41]" valueReference="500040" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[38]" valueReference="500037" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[39]" valueReference="500038" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[40]" valueReference="500039" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[41]" valueReference="500040" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="z_if[22]" valueReference="600021" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="z_if[23]" valueReference="600022" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="z_if[24]" valueReference="600023" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="z_if[25]" valueReference="600024" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[22]" valueReference="600021" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="z_if[26]" valueReference="600025" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[23]" valueReference="600022" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="z_if[27]" valueReference="600026" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[24]" valueReference="600023" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="z_if[28]" valueReference="600027" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[25]" valueReference="600024" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="z_if[29]" valueReference="600028" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[26]" valueReference="600025" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="z_if[30]" valueReference="600029" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[27]" valueReference="600026" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="z_if[31]" valueReference="600030" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[28]" valueReference="600027" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="z_if[32]" valueReference="600031" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[29]" valueReference="600028" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="z_if[33]" valueReference="600032" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[30]" valueReference="600029" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="z_if[34]" valueReference="600033" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[31]" valueReference="600030" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="z_if[35]" valueReference="600034" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[32]" valueReference="600031" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="z_if[36]" valueReference="600035" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[33]" valueReference="600032" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="z_if[37]" valueReference="600036" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[34]" valueReference="600033" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="z_if[38]" valueReference="600037" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[35]" valueReference="600034" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="z_if[39]" valueReference="600038" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[36]" valueReference="600035" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="z_if[40]" valueReference="600039" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[37]" valueReference="600036" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 280 -->
+    <ScalarVariable name="z_if[38]" valueReference="600037" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 281 -->
+    <ScalarVariable name="z_if[39]" valueReference="600038" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 282 -->
+    <ScalarVariable name="z_if[40]" valueReference="600039" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 283 -->
     <ScalarVariable name="z_if[41]" valueReference="600040" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
@@ -1244,6 +1256,9 @@
       <Unknown index="196" dependencies=""/>
       <Unknown index="197" dependencies=""/>
       <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="92"/>
@@ -1435,6 +1450,9 @@
       <Unknown index="278"/>
       <Unknown index="279"/>
       <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -32,7 +32,10 @@ def default_exe():
     return os.environ.get("BCOSIM_EXE", os.path.join(target, "release", "bubble-cosim"))
 
 
-def run_case(case, exe, scene, out, threads):
+TIMED_OUT = 124  # master::sweep::TIMED_OUT
+
+
+def run_case(case, exe, scene, out, threads, timeout_s=None):
     """One case on a worker: `bubble-cosim run` into OUT/cases/<id>/; returns its record (the
     schema of master::sweep::Record)."""
     d = os.path.join(out, "cases", case["id"])
@@ -40,8 +43,13 @@ def run_case(case, exe, scene, out, threads):
     t0 = time.perf_counter()
     try:
         p = subprocess.run([exe, "run", scene, *case["run_args"], "--out", d], env=env,
-                           stdin=subprocess.DEVNULL, capture_output=True, text=True)
+                           stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                           timeout=timeout_s)
         code, err = p.returncode, p.stderr
+    except subprocess.TimeoutExpired as e:
+        err = e.stderr.decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or "")
+        code = TIMED_OUT
+        err += f"\nstopped: the case ran longer than sweep.timeout_s = {timeout_s} s"
     except OSError as e:
         code, err = -1, f"could not start {exe}: {e}"
     wall = time.perf_counter() - t0
@@ -56,8 +64,9 @@ def run_case(case, exe, scene, out, threads):
 
 
 def is_final(code):
-    """A run that ended (not interrupted or killed): recorded, never run again."""
-    return 0 <= code <= 3
+    """A run that ended (not interrupted or killed; a case stopped at its time bound too): recorded,
+    never run again."""
+    return 0 <= code <= 3 or code == TIMED_OUT
 
 
 def record_path(out, case_id):
@@ -111,7 +120,8 @@ def main(argv=None):
                                    dashboard_address=None)
             client = Client(cluster)
         try:
-            futures = [client.submit(run_case, c, exe, scene, out, a.threads, key=f"case-{c['id']}",
+            futures = [client.submit(run_case, c, exe, scene, out, a.threads, plan.get("timeout_s"),
+                                     key=f"case-{c['id']}",
                                      pure=False) for c in todo]
             done = failed = 0
             for fut in as_completed(futures):

@@ -10,6 +10,10 @@ use crate::error::{FluidError, SurfaceFailure};
 /// is the jet's impact on the far side, not a failure ([`FluidModel::fail`]).
 pub const IMMINENT: f64 = 1e-3;
 
+/// The leading pole of a jet moves at least this many times faster than the other one (at the
+/// vapour wall collapses' last valid surfaces: 2.6); see [`IMMINENT`].
+pub const JET_RATIO: f64 = 2.0;
+
 /// Direction of the re-entrant jet at collapse.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum JetDirection {
@@ -114,11 +118,15 @@ impl FluidModel {
         self.restore(state);
         let projected = project_collapse(state.t, &state.z, &state.dphidn);
         state.history.collapse = projected;
-        if let Some(c) = projected.filter(|c| c.t_c - state.t <= IMMINENT * state.t) {
+        let n = state.z.len();
+        let (wn, ws) = (state.dphidn[0].abs(), state.dphidn[n - 1].abs());
+        let jet = wn.max(ws) >= JET_RATIO * wn.min(ws);
+        if let Some(c) = projected.filter(|c| jet && c.t_c - state.t <= IMMINENT * state.t) {
             // The jet is about to reach the far side: the poles meet within a sliver of the run
             // (the last valid state's pole velocities carry them there in 1e-3 of the elapsed
             // time), where the nodes of the rim and the jet cross first. A named end, the
-            // meeting extrapolated over that sliver (`projected` stays true).
+            // meeting extrapolated over that sliver (`projected` stays true). Poles closing at
+            // similar speeds are no jet but a failing nearly spherical surface: a failure.
             state.status = Status::Collapsed;
             return Ok(StepReport {
                 t: state.t,

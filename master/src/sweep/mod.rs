@@ -50,7 +50,14 @@ pub struct SweepHead {
     /// `"in-process"` (default) or `"fmu"` (every case packs and runs its FMUs).
     #[serde(default)]
     pub backend: SweepBackend,
+    /// Longest wall time of one case in seconds (default: none): a case still running then is
+    /// stopped and recorded with exit code [`TIMED_OUT`] (the bound of a stability matrix).
+    #[serde(default)]
+    pub timeout_s: Option<f64>,
 }
+
+/// The exit code recorded for a case stopped at `[sweep] timeout_s` (as `timeout(1)`).
+pub const TIMED_OUT: i32 = 124;
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -234,6 +241,8 @@ pub struct Case {
 #[derive(Debug, Clone, Serialize)]
 pub struct Plan {
     pub name: String,
+    /// `[sweep] timeout_s`.
+    pub timeout_s: Option<f64>,
     pub scene: PathBuf,
     pub fields: Vec<String>,
     /// The keys of each axis, in order (an axis may set several).
@@ -341,8 +350,17 @@ pub fn plan(path: &Path, file: &SweepFile, check: scene::Check<'_>) -> Result<Pl
             run_args,
         });
     }
+    if let Some(t) = file.sweep.timeout_s {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(format!(
+                "{}: sweep.timeout_s = {t}: must be > 0 seconds",
+                path.display()
+            ));
+        }
+    }
     Ok(Plan {
         name: file.sweep.name.clone(),
+        timeout_s: file.sweep.timeout_s,
         scene: base,
         fields: file
             .sweep

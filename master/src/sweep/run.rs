@@ -3,8 +3,9 @@
 
 use super::{Case, Plan};
 use serde::{Deserialize, Serialize};
+use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -25,33 +26,33 @@ pub fn record_path(out: &Path, id: &str) -> PathBuf {
     out.join("cases").join(format!("{id}.json"))
 }
 
-/// A run ended in a way worth keeping (not interrupted, not killed): its record is written and
-/// the case is not run again.
+/// A run ended in a way worth keeping (not interrupted, not killed; a case stopped at its time
+/// bound is kept: it would take as long again): its record is written and the case is not run
+/// again.
 pub fn is_final(exit_code: i32) -> bool {
-    matches!(exit_code, 0..=3)
+    matches!(exit_code, 0..=3 | super::TIMED_OUT)
 }
 
 /// Run one case: `bubble-cosim run` as a child process into `out/cases/<id>/`, then its record.
 pub fn run_case(exe: &Path, plan: &Plan, case: &Case, out: &Path, threads: usize) -> Record {
     let dir = out.join("cases").join(&case.id);
     let start = std::time::Instant::now();
-    let o = Command::new(exe)
+    let child = Command::new(exe)
         .arg("run")
         .arg(&plan.scene)
         .args(&case.run_args)
         .arg("--out")
         .arg(&dir)
         .env("BUBBLE_COSIM_THREADS", threads.to_string())
-        .stdin(std::process::Stdio::null())
-        .output();
-    let wall_s = start.elapsed().as_secs_f64();
-    let (exit_code, stderr) = match o {
-        Ok(o) => (
-            o.status.code().unwrap_or(-1),
-            String::from_utf8_lossy(&o.stderr).into_owned(),
-        ),
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn();
+    let (exit_code, stderr) = match child {
+        Ok(child) => wait_bounded(child, plan.timeout_s),
         Err(e) => (-1, format!("could not start {}: {e}", exe.display())),
     };
+    let wall_s = start.elapsed().as_secs_f64();
     let summary = std::fs::read_to_string(dir.join("summary.json"))
         .ok()
         .and_then(|t| serde_json::from_str(&t).ok());
@@ -63,6 +64,40 @@ pub fn run_case(exe: &Path, plan: &Plan, case: &Case, out: &Path, threads: usize
         summary,
         stderr_tail: lines[lines.len().saturating_sub(5)..].join("\n"),
     }
+}
+
+/// Wait for a case's child, at most `timeout_s` (then it is killed: exit code
+/// [`super::TIMED_OUT`]); its exit code and stderr. stderr is drained by a thread meanwhile, so a
+/// talkative child never blocks on a full pipe.
+fn wait_bounded(mut child: Child, timeout_s: Option<f64>) -> (i32, String) {
+    use wait_timeout::ChildExt;
+    let mut pipe = child.stderr.take();
+    let reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        if let Some(p) = pipe.as_mut() {
+            let mut bytes = Vec::new();
+            let _ = p.read_to_end(&mut bytes);
+            text = String::from_utf8_lossy(&bytes).into_owned();
+        }
+        text
+    });
+    let status = match timeout_s {
+        None => child.wait().ok(),
+        Some(t) => match child.wait_timeout(std::time::Duration::from_secs_f64(t)) {
+            Ok(Some(status)) => Some(status),
+            Ok(None) | Err(_) => {
+                let _ = child.kill();
+                let _ = child.wait();
+                let mut text = reader.join().unwrap_or_default();
+                text.push_str(&format!(
+                    "\nstopped: the case ran longer than sweep.timeout_s = {t} s"
+                ));
+                return (super::TIMED_OUT, text);
+            }
+        },
+    };
+    let text = reader.join().unwrap_or_default();
+    (status.and_then(|s| s.code()).unwrap_or(-1), text)
 }
 
 /// Write a record (atomically: a record exists only for a case that ended).

@@ -1,0 +1,139 @@
+//! The named ends of a run through the FMUs (issue 14, docs/STABILITY.md): the canonical
+//! collapses finish with exit 0 and measured values; a gas bubble runs through its rebound; a
+//! bubble that reaches the wall stops with its own reason; a sweep case past its time bound is
+//! stopped and recorded.
+
+mod common;
+use common::{cosim, fresh_dir};
+use std::path::Path;
+
+fn summary(dir: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
+    serde_json::from_str(&text).unwrap()
+}
+
+fn run(name: &str, scene: &str, extra: &[&str]) -> (i32, serde_json::Value) {
+    let out = fresh_dir("end_states", name);
+    let o = out.to_str().unwrap();
+    let args = [&["run", scene, "--no-plots", "--out", o], extra].concat();
+    let r = cosim(&args);
+    let code = r.status.code().unwrap_or(-1);
+    assert!(
+        out.join("summary.json").exists(),
+        "{name}: no summary (exit {code})\n{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    (code, summary(&out))
+}
+
+fn num(s: &serde_json::Value, key: &str) -> f64 {
+    s[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing: {s}"))
+}
+
+#[test]
+fn the_rayleigh_collapse_ends_at_its_minimum_volume_measured() {
+    let (code, s) = run("rayleigh", "scenes/rayleigh.toml", &[]);
+    assert_eq!(code, 0, "{s}");
+    assert_eq!(s["end_reason"], "collapsed: minimum volume reached");
+    assert_eq!(s["collapse_projected"], false);
+    assert!(s.get("collapse_extrapolated").is_none(), "{s}");
+    // measured 0.914189 at N = 30 (R_eq = 0.00995): -0.054 % from Rayleigh's 0.914681
+    let tc = num(&s, "collapse_time");
+    assert!((tc / 0.914681 - 1.0).abs() < 1e-3, "t_c {tc}");
+    assert!(num(&s, "r_eq_min") < 0.01);
+    assert!(num(&s, "energy_drift") < 1e-2, "{s}");
+}
+
+#[test]
+fn a_gas_bubble_runs_through_its_rebound_into_the_second_cycle() {
+    let (code, s) = run("free_field", "scenes/free_field.toml", &[]);
+    assert_eq!(code, 0, "{s}");
+    assert_eq!(s["end_reason"], "reached time.t_end");
+    assert_eq!(num(&s, "t_end"), 4.0);
+    let minima = s["r_eq_minima"].as_array().expect("r_eq_minima").clone();
+    assert_eq!(minima.len(), 2, "{minima:?}");
+    let (t1, r1) = (
+        minima[0][0].as_f64().unwrap(),
+        minima[0][1].as_f64().unwrap(),
+    );
+    let (t2, r2) = (
+        minima[1][0].as_f64().unwrap(),
+        minima[1][1].as_f64().unwrap(),
+    );
+    // Rayleigh-Plesset with the same data: R_min 0.0883 at 1.8591, periodic (no damping);
+    // measured at N = 30: 0.08807 at 1.85822 and 0.08805 at 3.77997
+    assert!(
+        (t1 / 1.8591 - 1.0).abs() < 5e-3 && (r1 / 0.0883 - 1.0).abs() < 5e-3,
+        "{t1} {r1}"
+    );
+    assert!(
+        (r2 / r1 - 1.0).abs() < 5e-3,
+        "second minimum {r2} against {r1}"
+    );
+    assert!(t2 > 3.7 && t2 < 3.8, "second minimum at {t2}");
+    // measured 1.3e-3
+    assert!(num(&s, "energy_drift") < 5e-3, "{s}");
+}
+
+#[test]
+fn a_bubble_that_grows_into_the_wall_stops_at_the_contact() {
+    // 0.05 between the bubble (R0 = 0.4) and the wall: it reaches the wall while it grows (from
+    // z0 = 0.6 on, the wall's stagnation flattens it and the jet forms first)
+    let (code, s) = run(
+        "contact",
+        "scenes/rigid_wall.toml",
+        &["--set", "bubble.z0=0.45"],
+    );
+    assert_eq!(code, 0, "{s}");
+    assert_eq!(s["end_reason"], "contact: the bubble reached the wall");
+    assert_eq!(s["poles_met"], false);
+    assert!(s["collapse_time"].is_null(), "{s}");
+    // measured: t = 1.7315, after the maximum, as the bubble spreads along the wall
+    assert!(num(&s, "t_end") > 1.0 && num(&s, "t_end") < 2.0, "{s}");
+}
+
+#[test]
+fn a_sweep_case_past_its_time_bound_is_stopped_and_recorded() {
+    let dir = fresh_dir("end_states", "timeout");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("slow.toml");
+    let scene = common::root().join("scenes/rigid_wall.toml");
+    std::fs::write(
+        &file,
+        format!(
+            "[sweep]\nname = \"slow\"\nscene = \"{}\"\ntimeout_s = 1.0\n\n[[axis]]\nkey = \"numerics.dphi_max\"\nvalues = [1e-5]\n",
+            scene.display()
+        ),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let started = std::time::Instant::now();
+    let r = cosim(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        started.elapsed().as_secs_f64() < 30.0,
+        "the bound did not stop the case"
+    );
+    let cases: Vec<_> = std::fs::read_dir(out.join("cases"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().extension().is_some_and(|x| x == "json"))
+        .collect();
+    assert_eq!(cases.len(), 1, "{}", String::from_utf8_lossy(&r.stderr));
+    let rec: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(cases[0].path()).unwrap()).unwrap();
+    assert_eq!(rec["exit_code"], 124, "{rec}");
+    assert!(
+        rec["stderr_tail"]
+            .as_str()
+            .unwrap()
+            .contains("sweep.timeout_s"),
+        "{rec}"
+    );
+}
