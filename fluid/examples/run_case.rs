@@ -86,6 +86,14 @@ fn main() {
                     p.tangential = TangentialDerivative::Spline
                 }
             }
+            "p_g0" => {
+                if let GasModel::Polytropic { gamma, .. } = p.gas {
+                    p.gas = GasModel::Polytropic {
+                        p_g0: v.parse().expect("number"),
+                        gamma,
+                    }
+                }
+            }
             "gamma" => {
                 if let GasModel::Polytropic { p_g0, .. } = p.gas {
                     p.gas = GasModel::Polytropic {
