@@ -28,6 +28,14 @@ fmi2_slave::outputs! {
         ZCentroid,
         /// +1 jet upward, -1 downward, 0 none yet
         JetDirection,
+        /// axial velocity of the north pole (positive up)
+        WNorth,
+        /// axial velocity of the south pole (positive up)
+        WSouth,
+        /// speed of the pole leading the collapse, max(-w_north, w_south, 0): at the last state before the poles meet, the jet speed at impact
+        JetSpeed,
+        /// axial Kelvin impulse of the bubble, rho * integral(phi n_z dS), n out of the fluid (into the bubble); positive up
+        KelvinImpulseZ,
     }
 }
 
@@ -49,6 +57,10 @@ impl FluidOutput {
                 JetDirection::Down => -1.0,
                 JetDirection::None => 0.0,
             },
+            FluidOutput::WNorth => d.w_north,
+            FluidOutput::WSouth => d.w_south,
+            FluidOutput::JetSpeed => d.jet_speed,
+            FluidOutput::KelvinImpulseZ => d.kelvin_impulse_z,
         }
     }
 }

@@ -44,8 +44,38 @@ pub struct Diagnostics {
     pub volume_min: f64,
     /// Jet direction at collapse.
     pub jet: JetDirection,
+    /// Axial velocity of the north pole, `-dphi/dn` there (positive up).
+    pub w_north: f64,
+    /// Axial velocity of the south pole, `+dphi/dn` there (positive up).
+    pub w_south: f64,
+    /// Speed of the pole that leads the collapse: the larger of the two poles' speeds toward
+    /// each other, `max(-w_north, w_south, 0)`; at the last state before the poles meet, the
+    /// jet speed at impact.
+    pub jet_speed: f64,
+    /// Axial Kelvin impulse of the bubble, [`kelvin_impulse_z`]: positive when it points up
+    /// (+z). The radial component vanishes by symmetry.
+    pub kelvin_impulse_z: f64,
     /// Run status.
     pub status: Status,
+}
+
+/// Axial Kelvin impulse of the bubble surface with node radii `r` (north to south pole) and
+/// potential `phi`: `I = rho * integral(phi n dS)` over the bubble, n pointing out of the fluid (into the
+/// bubble, the normal of the integral equation), Blake's convention: a bubble translating with
+/// velocity U (no volume change) has `I = (2/3) pi rho a^3 U` (its added mass times U), so `I`
+/// points where the fluid's momentum, the bubble's migration and its jet go. On the meridian
+/// `n_z dS = -2 pi r dr` (going from north to south), hence `I_z = -2 pi rho integral(phi r dr)`,
+/// exact for phi and the panel linear between nodes; a uniform phi gives exactly 0.
+pub fn kelvin_impulse_z(rho: f64, r: &[f64], phi: &[f64]) -> f64 {
+    debug_assert_eq!(r.len(), phi.len());
+    let mut s = 0.0;
+    for k in 0..r.len().saturating_sub(1) {
+        let (ra, dr) = (r[k], r[k + 1] - r[k]);
+        let (fa, df) = (phi[k], phi[k + 1] - phi[k]);
+        // integral over t in [0, 1] of (fa + t df)(ra + t dr) dr
+        s += dr * (fa * ra + 0.5 * (fa * dr + ra * df) + df * dr / 3.0);
+    }
+    -2.0 * PI * rho * s
 }
 
 impl FluidModel {
@@ -123,6 +153,10 @@ impl FluidModel {
             collapse_time: ct,
             volume_min: 4.0 / 3.0 * PI * state.history.r_eq_min.0.powi(3),
             jet,
+            w_north: -state.dphidn[0],
+            w_south: state.dphidn[n - 1],
+            jet_speed: state.dphidn[0].max(state.dphidn[n - 1]).max(0.0),
+            kelvin_impulse_z: kelvin_impulse_z(p.rho, &state.r, &state.phi),
             status: state.status,
         }
     }
@@ -140,26 +174,109 @@ impl FluidModel {
         let mut rmax = 0.0f64;
         for i in 0..n {
             let pn = st.dphidn[i];
-            let mut ps = 0.0;
-            if i > 0 && i < n - 1 {
-                let hm = (st.r[i] - st.r[i - 1]).hypot(st.z[i] - st.z[i - 1]);
-                let hp = (st.r[i + 1] - st.r[i]).hypot(st.z[i + 1] - st.z[i]);
-                ps = (hm * hm * st.phi[i + 1] - hp * hp * st.phi[i - 1]
-                    + (hp * hp - hm * hm) * st.phi[i])
-                    / (hm * hp * (hm + hp));
-            }
+            let ps = if i > 0 && i < n - 1 {
+                central_dfds(&st.r, &st.z, &st.phi, i)
+            } else {
+                0.0
+            };
             let s2 = ps * ps + pn * pn;
             qmax = qmax.max(s2.sqrt());
             rmax = rmax.max(dphi_dt(s2, p.p_inf, pg, p.rho, p.gravity, st.z[i], p.z0).abs());
         }
         (qmax, rmax)
     }
+
+    /// Fluid speed `|grad phi|` at bubble node `i`: `dphi/ds` by central differences in arc
+    /// length (0 at the poles, by symmetry) and `dphi/dn`, as the step rule sees it.
+    pub fn bubble_speed(&self, st: &FluidState, i: usize) -> f64 {
+        let n = st.r.len();
+        let ps = if i > 0 && i < n - 1 {
+            central_dfds(&st.r, &st.z, &st.phi, i)
+        } else {
+            0.0
+        };
+        ps.hypot(st.dphidn[i])
+    }
+
+    /// Fluid speed `|grad phi|` at interface node `i` (0 without an interface): `dphi/ds` along
+    /// the undisturbed interface (central differences; on the axis 0 by symmetry, at an outer
+    /// edge one-sided) and the normal velocity `vn` of the last solve.
+    pub fn interface_speed(&self, st: &FluidState, i: usize) -> f64 {
+        let n = self.n_interface();
+        if i >= n {
+            return 0.0;
+        }
+        let (r, z, f) = (&self.rs, &self.zs, &st.phi_struct);
+        let ps = if i > 0 && i < n - 1 {
+            central_dfds(r, z, f, i)
+        } else if r[i] == 0.0 || n < 2 {
+            0.0
+        } else {
+            let j = if i == 0 { 1 } else { i - 1 };
+            (f[j] - f[i]) / (r[j] - r[i]).hypot(z[j] - z[i]) * if j > i { 1.0 } else { -1.0 }
+        };
+        ps.hypot(st.vn[i])
+    }
+}
+
+/// `df/ds` at interior node `i` of the polyline `(r, z)` by the three-point formula on the
+/// unequal arc-length spacings (second order).
+fn central_dfds(r: &[f64], z: &[f64], f: &[f64], i: usize) -> f64 {
+    let hm = (r[i] - r[i - 1]).hypot(z[i] - z[i - 1]);
+    let hp = (r[i + 1] - r[i]).hypot(z[i + 1] - z[i]);
+    (hm * hm * f[i + 1] - hp * hp * f[i - 1] + (hp * hp - hm * hm) * f[i]) / (hm * hp * (hm + hp))
 }
 
 #[cfg(test)]
 mod tests {
+    use super::kelvin_impulse_z;
     use crate::model::{FluidModel, FluidParams, JetDirection, Status};
     use std::f64::consts::PI;
+
+    /// Nodes of a circle of radius `a` about `(0, zc)`, north to south, and their polar angles.
+    fn circle(a: f64, zc: f64, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let th: Vec<f64> = (0..=n).map(|k| PI * k as f64 / n as f64).collect();
+        let r = th
+            .iter()
+            .enumerate()
+            .map(|(k, t)| if k == 0 || k == n { 0.0 } else { a * t.sin() })
+            .collect();
+        let z = th.iter().map(|t| zc + a * t.cos()).collect();
+        (r, z, th)
+    }
+
+    #[test]
+    fn kelvin_impulse_of_a_uniform_potential_vanishes() {
+        for n in [4, 17, 64] {
+            let (r, _, _) = circle(0.7, 1.5, n);
+            let i = kelvin_impulse_z(1.3, &r, &vec![-0.25; n + 1]);
+            assert!(i.abs() < 1e-15, "n = {n}: {i}");
+        }
+    }
+
+    /// A sphere translating with velocity U along +z: phi = -U a cos(theta) / 2 on its surface,
+    /// I = (2/3) pi rho a^3 U (the added mass times U), to second order in the panel size.
+    #[test]
+    fn kelvin_impulse_of_a_translating_sphere_is_its_added_momentum() {
+        let (rho, a, u) = (1.3, 0.7f64, 2.0);
+        let exact = 2.0 / 3.0 * PI * rho * a.powi(3) * u;
+        let mut errs = Vec::new();
+        for n in [16, 32, 64] {
+            let (r, _, th) = circle(a, 1.5, n);
+            let phi: Vec<f64> = th.iter().map(|t| -u * a * t.cos() / 2.0).collect();
+            let i = kelvin_impulse_z(rho, &r, &phi);
+            assert!(i > 0.0, "points along the motion: {i}");
+            errs.push((i - exact).abs() / exact);
+            // moving down: the opposite impulse
+            let neg: Vec<f64> = phi.iter().map(|f| -f).collect();
+            assert_eq!(kelvin_impulse_z(rho, &r, &neg), -i);
+        }
+        assert!(errs[0] < 1e-2, "{errs:?}");
+        assert!(
+            errs[0] / errs[1] > 3.9 && errs[1] / errs[2] > 3.9,
+            "{errs:?}"
+        );
+    }
 
     #[test]
     fn spherical_start_state() {
@@ -201,6 +318,48 @@ mod tests {
         assert_eq!(d.collapse_time, 0.0);
         assert_eq!(d.jet, JetDirection::None);
         assert_eq!(d.status, Status::Running);
+        // a spherical start: the poles move apart at the start speed, no impulse
+        assert!((d.w_north - rdot).abs() < 1e-2 * rdot, "{}", d.w_north);
+        assert!((d.w_south + rdot).abs() < 1e-2 * rdot, "{}", d.w_south);
+        assert_eq!(d.jet_speed, 0.0);
+        assert!(d.kelvin_impulse_z.abs() < 1e-15, "{}", d.kelvin_impulse_z);
+        // the node speeds: the start speed everywhere, their largest the diagnostic's
+        let q: Vec<f64> = (0..st.r.len()).map(|i| m.bubble_speed(&st, i)).collect();
+        assert!(q.iter().all(|v| (v - rdot).abs() < 1e-2 * rdot), "{q:?}");
+        assert_eq!(q.iter().copied().fold(0.0, f64::max), d.speed_max);
+        // no interface
+        assert_eq!(m.interface_speed(&st, 0), 0.0);
+    }
+
+    /// The interface speed of a patch: the tangential derivative of the interface potential
+    /// (zero on the axis, one-sided at the edge) with the normal velocity.
+    #[test]
+    fn interface_speed_of_a_patch() {
+        let p = FluidParams {
+            bubble_panels: 12,
+            z0: 1.0,
+            boundary: crate::model::Boundary::CompliantPatch {
+                radius: 1.0,
+                panels: 4,
+            },
+            ..FluidParams::default()
+        };
+        let mut m = FluidModel::new(p).unwrap();
+        let mut st = m.initial_state(None).unwrap();
+        st.vn = vec![0.3; 5];
+        let (r, f) = (m.interface_nodes().0.to_vec(), st.phi_struct.clone());
+        assert_eq!(r, [0.0, 0.25, 0.5, 0.75, 1.0]);
+        // equal spacing: the central difference is (f[i+1] - f[i-1]) / (2 h)
+        let ps = (f[3] - f[1]) / 0.5;
+        assert!((m.interface_speed(&st, 2) - ps.hypot(0.3)).abs() < 1e-12);
+        assert_eq!(m.interface_speed(&st, 0), 0.3);
+        let edge = (f[4] - f[3]) / 0.25;
+        assert!((m.interface_speed(&st, 4) - edge.hypot(0.3)).abs() < 1e-12);
+        assert!(
+            ps.abs() > 1e-3,
+            "the potential varies along the patch: {f:?}"
+        );
+        assert_eq!(m.interface_speed(&st, 5), 0.0);
     }
 
     #[test]

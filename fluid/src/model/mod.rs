@@ -14,7 +14,7 @@ mod stepper;
 
 pub use boundaries::{graded_wall, interface_nodes};
 pub use collapse::{Collapse, JetDirection};
-pub use diagnostics::Diagnostics;
+pub use diagnostics::{kelvin_impulse_z, Diagnostics};
 pub use params::{
     Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel, LENGTH,
     MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, STEP,
