@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_structure (compliant_sphere)" guid="{72b37881-2033-03df-b885-bc77005b4f24}" description="Axisymmetric linear-elastic finite elements (4-node quads, consistent mass, Newmark): M u&apos;&apos; + K u = R(p); scene compliant_sphere" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_structure (compliant_sphere)" guid="{798003f8-3860-3edd-dbe5-73d461a36ed6}" description="Axisymmetric linear-elastic finite elements (4-node quads, consistent mass, Newmark): M u&apos;&apos; + K u = R(p); scene compliant_sphere" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_structure" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -1530,6 +1530,1222 @@
     <ScalarVariable name="m_if[61]" valueReference="600060" description="mass per unit area behind the wetted node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 380 -->
+    <ScalarVariable name="von_mises[1]" valueReference="700000" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 381 -->
+    <ScalarVariable name="von_mises[2]" valueReference="700001" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 382 -->
+    <ScalarVariable name="von_mises[3]" valueReference="700002" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 383 -->
+    <ScalarVariable name="von_mises[4]" valueReference="700003" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 384 -->
+    <ScalarVariable name="von_mises[5]" valueReference="700004" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 385 -->
+    <ScalarVariable name="von_mises[6]" valueReference="700005" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 386 -->
+    <ScalarVariable name="von_mises[7]" valueReference="700006" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 387 -->
+    <ScalarVariable name="von_mises[8]" valueReference="700007" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 388 -->
+    <ScalarVariable name="von_mises[9]" valueReference="700008" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 389 -->
+    <ScalarVariable name="von_mises[10]" valueReference="700009" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 390 -->
+    <ScalarVariable name="von_mises[11]" valueReference="700010" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 391 -->
+    <ScalarVariable name="von_mises[12]" valueReference="700011" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 392 -->
+    <ScalarVariable name="von_mises[13]" valueReference="700012" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 393 -->
+    <ScalarVariable name="von_mises[14]" valueReference="700013" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 394 -->
+    <ScalarVariable name="von_mises[15]" valueReference="700014" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 395 -->
+    <ScalarVariable name="von_mises[16]" valueReference="700015" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 396 -->
+    <ScalarVariable name="von_mises[17]" valueReference="700016" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 397 -->
+    <ScalarVariable name="von_mises[18]" valueReference="700017" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 398 -->
+    <ScalarVariable name="von_mises[19]" valueReference="700018" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 399 -->
+    <ScalarVariable name="von_mises[20]" valueReference="700019" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 400 -->
+    <ScalarVariable name="von_mises[21]" valueReference="700020" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 401 -->
+    <ScalarVariable name="von_mises[22]" valueReference="700021" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 402 -->
+    <ScalarVariable name="von_mises[23]" valueReference="700022" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 403 -->
+    <ScalarVariable name="von_mises[24]" valueReference="700023" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 404 -->
+    <ScalarVariable name="von_mises[25]" valueReference="700024" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 405 -->
+    <ScalarVariable name="von_mises[26]" valueReference="700025" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 406 -->
+    <ScalarVariable name="von_mises[27]" valueReference="700026" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 407 -->
+    <ScalarVariable name="von_mises[28]" valueReference="700027" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 408 -->
+    <ScalarVariable name="von_mises[29]" valueReference="700028" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 409 -->
+    <ScalarVariable name="von_mises[30]" valueReference="700029" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 410 -->
+    <ScalarVariable name="von_mises[31]" valueReference="700030" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 411 -->
+    <ScalarVariable name="von_mises[32]" valueReference="700031" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 412 -->
+    <ScalarVariable name="von_mises[33]" valueReference="700032" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 413 -->
+    <ScalarVariable name="von_mises[34]" valueReference="700033" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 414 -->
+    <ScalarVariable name="von_mises[35]" valueReference="700034" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 415 -->
+    <ScalarVariable name="von_mises[36]" valueReference="700035" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 416 -->
+    <ScalarVariable name="von_mises[37]" valueReference="700036" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 417 -->
+    <ScalarVariable name="von_mises[38]" valueReference="700037" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 418 -->
+    <ScalarVariable name="von_mises[39]" valueReference="700038" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 419 -->
+    <ScalarVariable name="von_mises[40]" valueReference="700039" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 420 -->
+    <ScalarVariable name="von_mises[41]" valueReference="700040" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 421 -->
+    <ScalarVariable name="von_mises[42]" valueReference="700041" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 422 -->
+    <ScalarVariable name="von_mises[43]" valueReference="700042" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 423 -->
+    <ScalarVariable name="von_mises[44]" valueReference="700043" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 424 -->
+    <ScalarVariable name="von_mises[45]" valueReference="700044" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 425 -->
+    <ScalarVariable name="von_mises[46]" valueReference="700045" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 426 -->
+    <ScalarVariable name="von_mises[47]" valueReference="700046" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 427 -->
+    <ScalarVariable name="von_mises[48]" valueReference="700047" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 428 -->
+    <ScalarVariable name="von_mises[49]" valueReference="700048" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 429 -->
+    <ScalarVariable name="von_mises[50]" valueReference="700049" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 430 -->
+    <ScalarVariable name="von_mises[51]" valueReference="700050" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 431 -->
+    <ScalarVariable name="von_mises[52]" valueReference="700051" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 432 -->
+    <ScalarVariable name="von_mises[53]" valueReference="700052" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 433 -->
+    <ScalarVariable name="von_mises[54]" valueReference="700053" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 434 -->
+    <ScalarVariable name="von_mises[55]" valueReference="700054" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 435 -->
+    <ScalarVariable name="von_mises[56]" valueReference="700055" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 436 -->
+    <ScalarVariable name="von_mises[57]" valueReference="700056" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 437 -->
+    <ScalarVariable name="von_mises[58]" valueReference="700057" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 438 -->
+    <ScalarVariable name="von_mises[59]" valueReference="700058" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 439 -->
+    <ScalarVariable name="von_mises[60]" valueReference="700059" description="von Mises stress at the element&apos;s centroid (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 440 -->
+    <ScalarVariable name="u_r[1]" valueReference="800000" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 441 -->
+    <ScalarVariable name="u_r[2]" valueReference="800001" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 442 -->
+    <ScalarVariable name="u_r[3]" valueReference="800002" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 443 -->
+    <ScalarVariable name="u_r[4]" valueReference="800003" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 444 -->
+    <ScalarVariable name="u_r[5]" valueReference="800004" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 445 -->
+    <ScalarVariable name="u_r[6]" valueReference="800005" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 446 -->
+    <ScalarVariable name="u_r[7]" valueReference="800006" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 447 -->
+    <ScalarVariable name="u_r[8]" valueReference="800007" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 448 -->
+    <ScalarVariable name="u_r[9]" valueReference="800008" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 449 -->
+    <ScalarVariable name="u_r[10]" valueReference="800009" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 450 -->
+    <ScalarVariable name="u_r[11]" valueReference="800010" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 451 -->
+    <ScalarVariable name="u_r[12]" valueReference="800011" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 452 -->
+    <ScalarVariable name="u_r[13]" valueReference="800012" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 453 -->
+    <ScalarVariable name="u_r[14]" valueReference="800013" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 454 -->
+    <ScalarVariable name="u_r[15]" valueReference="800014" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 455 -->
+    <ScalarVariable name="u_r[16]" valueReference="800015" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 456 -->
+    <ScalarVariable name="u_r[17]" valueReference="800016" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 457 -->
+    <ScalarVariable name="u_r[18]" valueReference="800017" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 458 -->
+    <ScalarVariable name="u_r[19]" valueReference="800018" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 459 -->
+    <ScalarVariable name="u_r[20]" valueReference="800019" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 460 -->
+    <ScalarVariable name="u_r[21]" valueReference="800020" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 461 -->
+    <ScalarVariable name="u_r[22]" valueReference="800021" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 462 -->
+    <ScalarVariable name="u_r[23]" valueReference="800022" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 463 -->
+    <ScalarVariable name="u_r[24]" valueReference="800023" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 464 -->
+    <ScalarVariable name="u_r[25]" valueReference="800024" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 465 -->
+    <ScalarVariable name="u_r[26]" valueReference="800025" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 466 -->
+    <ScalarVariable name="u_r[27]" valueReference="800026" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 467 -->
+    <ScalarVariable name="u_r[28]" valueReference="800027" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 468 -->
+    <ScalarVariable name="u_r[29]" valueReference="800028" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 469 -->
+    <ScalarVariable name="u_r[30]" valueReference="800029" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 470 -->
+    <ScalarVariable name="u_r[31]" valueReference="800030" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 471 -->
+    <ScalarVariable name="u_r[32]" valueReference="800031" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 472 -->
+    <ScalarVariable name="u_r[33]" valueReference="800032" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 473 -->
+    <ScalarVariable name="u_r[34]" valueReference="800033" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 474 -->
+    <ScalarVariable name="u_r[35]" valueReference="800034" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 475 -->
+    <ScalarVariable name="u_r[36]" valueReference="800035" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 476 -->
+    <ScalarVariable name="u_r[37]" valueReference="800036" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 477 -->
+    <ScalarVariable name="u_r[38]" valueReference="800037" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 478 -->
+    <ScalarVariable name="u_r[39]" valueReference="800038" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 479 -->
+    <ScalarVariable name="u_r[40]" valueReference="800039" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 480 -->
+    <ScalarVariable name="u_r[41]" valueReference="800040" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 481 -->
+    <ScalarVariable name="u_r[42]" valueReference="800041" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 482 -->
+    <ScalarVariable name="u_r[43]" valueReference="800042" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 483 -->
+    <ScalarVariable name="u_r[44]" valueReference="800043" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 484 -->
+    <ScalarVariable name="u_r[45]" valueReference="800044" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 485 -->
+    <ScalarVariable name="u_r[46]" valueReference="800045" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 486 -->
+    <ScalarVariable name="u_r[47]" valueReference="800046" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 487 -->
+    <ScalarVariable name="u_r[48]" valueReference="800047" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 488 -->
+    <ScalarVariable name="u_r[49]" valueReference="800048" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 489 -->
+    <ScalarVariable name="u_r[50]" valueReference="800049" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 490 -->
+    <ScalarVariable name="u_r[51]" valueReference="800050" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 491 -->
+    <ScalarVariable name="u_r[52]" valueReference="800051" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 492 -->
+    <ScalarVariable name="u_r[53]" valueReference="800052" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 493 -->
+    <ScalarVariable name="u_r[54]" valueReference="800053" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 494 -->
+    <ScalarVariable name="u_r[55]" valueReference="800054" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 495 -->
+    <ScalarVariable name="u_r[56]" valueReference="800055" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 496 -->
+    <ScalarVariable name="u_r[57]" valueReference="800056" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 497 -->
+    <ScalarVariable name="u_r[58]" valueReference="800057" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 498 -->
+    <ScalarVariable name="u_r[59]" valueReference="800058" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 499 -->
+    <ScalarVariable name="u_r[60]" valueReference="800059" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 500 -->
+    <ScalarVariable name="u_r[61]" valueReference="800060" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 501 -->
+    <ScalarVariable name="u_r[62]" valueReference="800061" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 502 -->
+    <ScalarVariable name="u_r[63]" valueReference="800062" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 503 -->
+    <ScalarVariable name="u_r[64]" valueReference="800063" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 504 -->
+    <ScalarVariable name="u_r[65]" valueReference="800064" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 505 -->
+    <ScalarVariable name="u_r[66]" valueReference="800065" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 506 -->
+    <ScalarVariable name="u_r[67]" valueReference="800066" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 507 -->
+    <ScalarVariable name="u_r[68]" valueReference="800067" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 508 -->
+    <ScalarVariable name="u_r[69]" valueReference="800068" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 509 -->
+    <ScalarVariable name="u_r[70]" valueReference="800069" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 510 -->
+    <ScalarVariable name="u_r[71]" valueReference="800070" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 511 -->
+    <ScalarVariable name="u_r[72]" valueReference="800071" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 512 -->
+    <ScalarVariable name="u_r[73]" valueReference="800072" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 513 -->
+    <ScalarVariable name="u_r[74]" valueReference="800073" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 514 -->
+    <ScalarVariable name="u_r[75]" valueReference="800074" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 515 -->
+    <ScalarVariable name="u_r[76]" valueReference="800075" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 516 -->
+    <ScalarVariable name="u_r[77]" valueReference="800076" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 517 -->
+    <ScalarVariable name="u_r[78]" valueReference="800077" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 518 -->
+    <ScalarVariable name="u_r[79]" valueReference="800078" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 519 -->
+    <ScalarVariable name="u_r[80]" valueReference="800079" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 520 -->
+    <ScalarVariable name="u_r[81]" valueReference="800080" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 521 -->
+    <ScalarVariable name="u_r[82]" valueReference="800081" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 522 -->
+    <ScalarVariable name="u_r[83]" valueReference="800082" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 523 -->
+    <ScalarVariable name="u_r[84]" valueReference="800083" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 524 -->
+    <ScalarVariable name="u_r[85]" valueReference="800084" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 525 -->
+    <ScalarVariable name="u_r[86]" valueReference="800085" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 526 -->
+    <ScalarVariable name="u_r[87]" valueReference="800086" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 527 -->
+    <ScalarVariable name="u_r[88]" valueReference="800087" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 528 -->
+    <ScalarVariable name="u_r[89]" valueReference="800088" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 529 -->
+    <ScalarVariable name="u_r[90]" valueReference="800089" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 530 -->
+    <ScalarVariable name="u_r[91]" valueReference="800090" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 531 -->
+    <ScalarVariable name="u_r[92]" valueReference="800091" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 532 -->
+    <ScalarVariable name="u_r[93]" valueReference="800092" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 533 -->
+    <ScalarVariable name="u_r[94]" valueReference="800093" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 534 -->
+    <ScalarVariable name="u_r[95]" valueReference="800094" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 535 -->
+    <ScalarVariable name="u_r[96]" valueReference="800095" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 536 -->
+    <ScalarVariable name="u_r[97]" valueReference="800096" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 537 -->
+    <ScalarVariable name="u_r[98]" valueReference="800097" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 538 -->
+    <ScalarVariable name="u_r[99]" valueReference="800098" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 539 -->
+    <ScalarVariable name="u_r[100]" valueReference="800099" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 540 -->
+    <ScalarVariable name="u_r[101]" valueReference="800100" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 541 -->
+    <ScalarVariable name="u_r[102]" valueReference="800101" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 542 -->
+    <ScalarVariable name="u_r[103]" valueReference="800102" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 543 -->
+    <ScalarVariable name="u_r[104]" valueReference="800103" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 544 -->
+    <ScalarVariable name="u_r[105]" valueReference="800104" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 545 -->
+    <ScalarVariable name="u_r[106]" valueReference="800105" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 546 -->
+    <ScalarVariable name="u_r[107]" valueReference="800106" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 547 -->
+    <ScalarVariable name="u_r[108]" valueReference="800107" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 548 -->
+    <ScalarVariable name="u_r[109]" valueReference="800108" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 549 -->
+    <ScalarVariable name="u_r[110]" valueReference="800109" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 550 -->
+    <ScalarVariable name="u_r[111]" valueReference="800110" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 551 -->
+    <ScalarVariable name="u_r[112]" valueReference="800111" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 552 -->
+    <ScalarVariable name="u_r[113]" valueReference="800112" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 553 -->
+    <ScalarVariable name="u_r[114]" valueReference="800113" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 554 -->
+    <ScalarVariable name="u_r[115]" valueReference="800114" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 555 -->
+    <ScalarVariable name="u_r[116]" valueReference="800115" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 556 -->
+    <ScalarVariable name="u_r[117]" valueReference="800116" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 557 -->
+    <ScalarVariable name="u_r[118]" valueReference="800117" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 558 -->
+    <ScalarVariable name="u_r[119]" valueReference="800118" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 559 -->
+    <ScalarVariable name="u_r[120]" valueReference="800119" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 560 -->
+    <ScalarVariable name="u_r[121]" valueReference="800120" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 561 -->
+    <ScalarVariable name="u_r[122]" valueReference="800121" description="radial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 562 -->
+    <ScalarVariable name="u_z[1]" valueReference="900000" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 563 -->
+    <ScalarVariable name="u_z[2]" valueReference="900001" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 564 -->
+    <ScalarVariable name="u_z[3]" valueReference="900002" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 565 -->
+    <ScalarVariable name="u_z[4]" valueReference="900003" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 566 -->
+    <ScalarVariable name="u_z[5]" valueReference="900004" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 567 -->
+    <ScalarVariable name="u_z[6]" valueReference="900005" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 568 -->
+    <ScalarVariable name="u_z[7]" valueReference="900006" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 569 -->
+    <ScalarVariable name="u_z[8]" valueReference="900007" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 570 -->
+    <ScalarVariable name="u_z[9]" valueReference="900008" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 571 -->
+    <ScalarVariable name="u_z[10]" valueReference="900009" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 572 -->
+    <ScalarVariable name="u_z[11]" valueReference="900010" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 573 -->
+    <ScalarVariable name="u_z[12]" valueReference="900011" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 574 -->
+    <ScalarVariable name="u_z[13]" valueReference="900012" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 575 -->
+    <ScalarVariable name="u_z[14]" valueReference="900013" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 576 -->
+    <ScalarVariable name="u_z[15]" valueReference="900014" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 577 -->
+    <ScalarVariable name="u_z[16]" valueReference="900015" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 578 -->
+    <ScalarVariable name="u_z[17]" valueReference="900016" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 579 -->
+    <ScalarVariable name="u_z[18]" valueReference="900017" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 580 -->
+    <ScalarVariable name="u_z[19]" valueReference="900018" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 581 -->
+    <ScalarVariable name="u_z[20]" valueReference="900019" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 582 -->
+    <ScalarVariable name="u_z[21]" valueReference="900020" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 583 -->
+    <ScalarVariable name="u_z[22]" valueReference="900021" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 584 -->
+    <ScalarVariable name="u_z[23]" valueReference="900022" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 585 -->
+    <ScalarVariable name="u_z[24]" valueReference="900023" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 586 -->
+    <ScalarVariable name="u_z[25]" valueReference="900024" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 587 -->
+    <ScalarVariable name="u_z[26]" valueReference="900025" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 588 -->
+    <ScalarVariable name="u_z[27]" valueReference="900026" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 589 -->
+    <ScalarVariable name="u_z[28]" valueReference="900027" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 590 -->
+    <ScalarVariable name="u_z[29]" valueReference="900028" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 591 -->
+    <ScalarVariable name="u_z[30]" valueReference="900029" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 592 -->
+    <ScalarVariable name="u_z[31]" valueReference="900030" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 593 -->
+    <ScalarVariable name="u_z[32]" valueReference="900031" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 594 -->
+    <ScalarVariable name="u_z[33]" valueReference="900032" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 595 -->
+    <ScalarVariable name="u_z[34]" valueReference="900033" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 596 -->
+    <ScalarVariable name="u_z[35]" valueReference="900034" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 597 -->
+    <ScalarVariable name="u_z[36]" valueReference="900035" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 598 -->
+    <ScalarVariable name="u_z[37]" valueReference="900036" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 599 -->
+    <ScalarVariable name="u_z[38]" valueReference="900037" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 600 -->
+    <ScalarVariable name="u_z[39]" valueReference="900038" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 601 -->
+    <ScalarVariable name="u_z[40]" valueReference="900039" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 602 -->
+    <ScalarVariable name="u_z[41]" valueReference="900040" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 603 -->
+    <ScalarVariable name="u_z[42]" valueReference="900041" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 604 -->
+    <ScalarVariable name="u_z[43]" valueReference="900042" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 605 -->
+    <ScalarVariable name="u_z[44]" valueReference="900043" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 606 -->
+    <ScalarVariable name="u_z[45]" valueReference="900044" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 607 -->
+    <ScalarVariable name="u_z[46]" valueReference="900045" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 608 -->
+    <ScalarVariable name="u_z[47]" valueReference="900046" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 609 -->
+    <ScalarVariable name="u_z[48]" valueReference="900047" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 610 -->
+    <ScalarVariable name="u_z[49]" valueReference="900048" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 611 -->
+    <ScalarVariable name="u_z[50]" valueReference="900049" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 612 -->
+    <ScalarVariable name="u_z[51]" valueReference="900050" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 613 -->
+    <ScalarVariable name="u_z[52]" valueReference="900051" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 614 -->
+    <ScalarVariable name="u_z[53]" valueReference="900052" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 615 -->
+    <ScalarVariable name="u_z[54]" valueReference="900053" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 616 -->
+    <ScalarVariable name="u_z[55]" valueReference="900054" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 617 -->
+    <ScalarVariable name="u_z[56]" valueReference="900055" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 618 -->
+    <ScalarVariable name="u_z[57]" valueReference="900056" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 619 -->
+    <ScalarVariable name="u_z[58]" valueReference="900057" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 620 -->
+    <ScalarVariable name="u_z[59]" valueReference="900058" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 621 -->
+    <ScalarVariable name="u_z[60]" valueReference="900059" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 622 -->
+    <ScalarVariable name="u_z[61]" valueReference="900060" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 623 -->
+    <ScalarVariable name="u_z[62]" valueReference="900061" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 624 -->
+    <ScalarVariable name="u_z[63]" valueReference="900062" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 625 -->
+    <ScalarVariable name="u_z[64]" valueReference="900063" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 626 -->
+    <ScalarVariable name="u_z[65]" valueReference="900064" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 627 -->
+    <ScalarVariable name="u_z[66]" valueReference="900065" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 628 -->
+    <ScalarVariable name="u_z[67]" valueReference="900066" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 629 -->
+    <ScalarVariable name="u_z[68]" valueReference="900067" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 630 -->
+    <ScalarVariable name="u_z[69]" valueReference="900068" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 631 -->
+    <ScalarVariable name="u_z[70]" valueReference="900069" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 632 -->
+    <ScalarVariable name="u_z[71]" valueReference="900070" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 633 -->
+    <ScalarVariable name="u_z[72]" valueReference="900071" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 634 -->
+    <ScalarVariable name="u_z[73]" valueReference="900072" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 635 -->
+    <ScalarVariable name="u_z[74]" valueReference="900073" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 636 -->
+    <ScalarVariable name="u_z[75]" valueReference="900074" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 637 -->
+    <ScalarVariable name="u_z[76]" valueReference="900075" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 638 -->
+    <ScalarVariable name="u_z[77]" valueReference="900076" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 639 -->
+    <ScalarVariable name="u_z[78]" valueReference="900077" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 640 -->
+    <ScalarVariable name="u_z[79]" valueReference="900078" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 641 -->
+    <ScalarVariable name="u_z[80]" valueReference="900079" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 642 -->
+    <ScalarVariable name="u_z[81]" valueReference="900080" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 643 -->
+    <ScalarVariable name="u_z[82]" valueReference="900081" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 644 -->
+    <ScalarVariable name="u_z[83]" valueReference="900082" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 645 -->
+    <ScalarVariable name="u_z[84]" valueReference="900083" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 646 -->
+    <ScalarVariable name="u_z[85]" valueReference="900084" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 647 -->
+    <ScalarVariable name="u_z[86]" valueReference="900085" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 648 -->
+    <ScalarVariable name="u_z[87]" valueReference="900086" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 649 -->
+    <ScalarVariable name="u_z[88]" valueReference="900087" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 650 -->
+    <ScalarVariable name="u_z[89]" valueReference="900088" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 651 -->
+    <ScalarVariable name="u_z[90]" valueReference="900089" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 652 -->
+    <ScalarVariable name="u_z[91]" valueReference="900090" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 653 -->
+    <ScalarVariable name="u_z[92]" valueReference="900091" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 654 -->
+    <ScalarVariable name="u_z[93]" valueReference="900092" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 655 -->
+    <ScalarVariable name="u_z[94]" valueReference="900093" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 656 -->
+    <ScalarVariable name="u_z[95]" valueReference="900094" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 657 -->
+    <ScalarVariable name="u_z[96]" valueReference="900095" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 658 -->
+    <ScalarVariable name="u_z[97]" valueReference="900096" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 659 -->
+    <ScalarVariable name="u_z[98]" valueReference="900097" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 660 -->
+    <ScalarVariable name="u_z[99]" valueReference="900098" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 661 -->
+    <ScalarVariable name="u_z[100]" valueReference="900099" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 662 -->
+    <ScalarVariable name="u_z[101]" valueReference="900100" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 663 -->
+    <ScalarVariable name="u_z[102]" valueReference="900101" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 664 -->
+    <ScalarVariable name="u_z[103]" valueReference="900102" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 665 -->
+    <ScalarVariable name="u_z[104]" valueReference="900103" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 666 -->
+    <ScalarVariable name="u_z[105]" valueReference="900104" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 667 -->
+    <ScalarVariable name="u_z[106]" valueReference="900105" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 668 -->
+    <ScalarVariable name="u_z[107]" valueReference="900106" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 669 -->
+    <ScalarVariable name="u_z[108]" valueReference="900107" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 670 -->
+    <ScalarVariable name="u_z[109]" valueReference="900108" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 671 -->
+    <ScalarVariable name="u_z[110]" valueReference="900109" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 672 -->
+    <ScalarVariable name="u_z[111]" valueReference="900110" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 673 -->
+    <ScalarVariable name="u_z[112]" valueReference="900111" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 674 -->
+    <ScalarVariable name="u_z[113]" valueReference="900112" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 675 -->
+    <ScalarVariable name="u_z[114]" valueReference="900113" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 676 -->
+    <ScalarVariable name="u_z[115]" valueReference="900114" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 677 -->
+    <ScalarVariable name="u_z[116]" valueReference="900115" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 678 -->
+    <ScalarVariable name="u_z[117]" valueReference="900116" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 679 -->
+    <ScalarVariable name="u_z[118]" valueReference="900117" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 680 -->
+    <ScalarVariable name="u_z[119]" valueReference="900118" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 681 -->
+    <ScalarVariable name="u_z[120]" valueReference="900119" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 682 -->
+    <ScalarVariable name="u_z[121]" valueReference="900120" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 683 -->
+    <ScalarVariable name="u_z[122]" valueReference="900121" description="axial displacement of the mesh node (preload included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1663,6 +2879,310 @@
       <Unknown index="194" dependencies=""/>
       <Unknown index="195" dependencies=""/>
       <Unknown index="196" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies=""/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies=""/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies=""/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies=""/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies=""/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies=""/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
+      <Unknown index="423" dependencies=""/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies=""/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies=""/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies=""/>
+      <Unknown index="430" dependencies=""/>
+      <Unknown index="431" dependencies=""/>
+      <Unknown index="432" dependencies=""/>
+      <Unknown index="433" dependencies=""/>
+      <Unknown index="434" dependencies=""/>
+      <Unknown index="435" dependencies=""/>
+      <Unknown index="436" dependencies=""/>
+      <Unknown index="437" dependencies=""/>
+      <Unknown index="438" dependencies=""/>
+      <Unknown index="439" dependencies=""/>
+      <Unknown index="440" dependencies=""/>
+      <Unknown index="441" dependencies=""/>
+      <Unknown index="442" dependencies=""/>
+      <Unknown index="443" dependencies=""/>
+      <Unknown index="444" dependencies=""/>
+      <Unknown index="445" dependencies=""/>
+      <Unknown index="446" dependencies=""/>
+      <Unknown index="447" dependencies=""/>
+      <Unknown index="448" dependencies=""/>
+      <Unknown index="449" dependencies=""/>
+      <Unknown index="450" dependencies=""/>
+      <Unknown index="451" dependencies=""/>
+      <Unknown index="452" dependencies=""/>
+      <Unknown index="453" dependencies=""/>
+      <Unknown index="454" dependencies=""/>
+      <Unknown index="455" dependencies=""/>
+      <Unknown index="456" dependencies=""/>
+      <Unknown index="457" dependencies=""/>
+      <Unknown index="458" dependencies=""/>
+      <Unknown index="459" dependencies=""/>
+      <Unknown index="460" dependencies=""/>
+      <Unknown index="461" dependencies=""/>
+      <Unknown index="462" dependencies=""/>
+      <Unknown index="463" dependencies=""/>
+      <Unknown index="464" dependencies=""/>
+      <Unknown index="465" dependencies=""/>
+      <Unknown index="466" dependencies=""/>
+      <Unknown index="467" dependencies=""/>
+      <Unknown index="468" dependencies=""/>
+      <Unknown index="469" dependencies=""/>
+      <Unknown index="470" dependencies=""/>
+      <Unknown index="471" dependencies=""/>
+      <Unknown index="472" dependencies=""/>
+      <Unknown index="473" dependencies=""/>
+      <Unknown index="474" dependencies=""/>
+      <Unknown index="475" dependencies=""/>
+      <Unknown index="476" dependencies=""/>
+      <Unknown index="477" dependencies=""/>
+      <Unknown index="478" dependencies=""/>
+      <Unknown index="479" dependencies=""/>
+      <Unknown index="480" dependencies=""/>
+      <Unknown index="481" dependencies=""/>
+      <Unknown index="482" dependencies=""/>
+      <Unknown index="483" dependencies=""/>
+      <Unknown index="484" dependencies=""/>
+      <Unknown index="485" dependencies=""/>
+      <Unknown index="486" dependencies=""/>
+      <Unknown index="487" dependencies=""/>
+      <Unknown index="488" dependencies=""/>
+      <Unknown index="489" dependencies=""/>
+      <Unknown index="490" dependencies=""/>
+      <Unknown index="491" dependencies=""/>
+      <Unknown index="492" dependencies=""/>
+      <Unknown index="493" dependencies=""/>
+      <Unknown index="494" dependencies=""/>
+      <Unknown index="495" dependencies=""/>
+      <Unknown index="496" dependencies=""/>
+      <Unknown index="497" dependencies=""/>
+      <Unknown index="498" dependencies=""/>
+      <Unknown index="499" dependencies=""/>
+      <Unknown index="500" dependencies=""/>
+      <Unknown index="501" dependencies=""/>
+      <Unknown index="502" dependencies=""/>
+      <Unknown index="503" dependencies=""/>
+      <Unknown index="504" dependencies=""/>
+      <Unknown index="505" dependencies=""/>
+      <Unknown index="506" dependencies=""/>
+      <Unknown index="507" dependencies=""/>
+      <Unknown index="508" dependencies=""/>
+      <Unknown index="509" dependencies=""/>
+      <Unknown index="510" dependencies=""/>
+      <Unknown index="511" dependencies=""/>
+      <Unknown index="512" dependencies=""/>
+      <Unknown index="513" dependencies=""/>
+      <Unknown index="514" dependencies=""/>
+      <Unknown index="515" dependencies=""/>
+      <Unknown index="516" dependencies=""/>
+      <Unknown index="517" dependencies=""/>
+      <Unknown index="518" dependencies=""/>
+      <Unknown index="519" dependencies=""/>
+      <Unknown index="520" dependencies=""/>
+      <Unknown index="521" dependencies=""/>
+      <Unknown index="522" dependencies=""/>
+      <Unknown index="523" dependencies=""/>
+      <Unknown index="524" dependencies=""/>
+      <Unknown index="525" dependencies=""/>
+      <Unknown index="526" dependencies=""/>
+      <Unknown index="527" dependencies=""/>
+      <Unknown index="528" dependencies=""/>
+      <Unknown index="529" dependencies=""/>
+      <Unknown index="530" dependencies=""/>
+      <Unknown index="531" dependencies=""/>
+      <Unknown index="532" dependencies=""/>
+      <Unknown index="533" dependencies=""/>
+      <Unknown index="534" dependencies=""/>
+      <Unknown index="535" dependencies=""/>
+      <Unknown index="536" dependencies=""/>
+      <Unknown index="537" dependencies=""/>
+      <Unknown index="538" dependencies=""/>
+      <Unknown index="539" dependencies=""/>
+      <Unknown index="540" dependencies=""/>
+      <Unknown index="541" dependencies=""/>
+      <Unknown index="542" dependencies=""/>
+      <Unknown index="543" dependencies=""/>
+      <Unknown index="544" dependencies=""/>
+      <Unknown index="545" dependencies=""/>
+      <Unknown index="546" dependencies=""/>
+      <Unknown index="547" dependencies=""/>
+      <Unknown index="548" dependencies=""/>
+      <Unknown index="549" dependencies=""/>
+      <Unknown index="550" dependencies=""/>
+      <Unknown index="551" dependencies=""/>
+      <Unknown index="552" dependencies=""/>
+      <Unknown index="553" dependencies=""/>
+      <Unknown index="554" dependencies=""/>
+      <Unknown index="555" dependencies=""/>
+      <Unknown index="556" dependencies=""/>
+      <Unknown index="557" dependencies=""/>
+      <Unknown index="558" dependencies=""/>
+      <Unknown index="559" dependencies=""/>
+      <Unknown index="560" dependencies=""/>
+      <Unknown index="561" dependencies=""/>
+      <Unknown index="562" dependencies=""/>
+      <Unknown index="563" dependencies=""/>
+      <Unknown index="564" dependencies=""/>
+      <Unknown index="565" dependencies=""/>
+      <Unknown index="566" dependencies=""/>
+      <Unknown index="567" dependencies=""/>
+      <Unknown index="568" dependencies=""/>
+      <Unknown index="569" dependencies=""/>
+      <Unknown index="570" dependencies=""/>
+      <Unknown index="571" dependencies=""/>
+      <Unknown index="572" dependencies=""/>
+      <Unknown index="573" dependencies=""/>
+      <Unknown index="574" dependencies=""/>
+      <Unknown index="575" dependencies=""/>
+      <Unknown index="576" dependencies=""/>
+      <Unknown index="577" dependencies=""/>
+      <Unknown index="578" dependencies=""/>
+      <Unknown index="579" dependencies=""/>
+      <Unknown index="580" dependencies=""/>
+      <Unknown index="581" dependencies=""/>
+      <Unknown index="582" dependencies=""/>
+      <Unknown index="583" dependencies=""/>
+      <Unknown index="584" dependencies=""/>
+      <Unknown index="585" dependencies=""/>
+      <Unknown index="586" dependencies=""/>
+      <Unknown index="587" dependencies=""/>
+      <Unknown index="588" dependencies=""/>
+      <Unknown index="589" dependencies=""/>
+      <Unknown index="590" dependencies=""/>
+      <Unknown index="591" dependencies=""/>
+      <Unknown index="592" dependencies=""/>
+      <Unknown index="593" dependencies=""/>
+      <Unknown index="594" dependencies=""/>
+      <Unknown index="595" dependencies=""/>
+      <Unknown index="596" dependencies=""/>
+      <Unknown index="597" dependencies=""/>
+      <Unknown index="598" dependencies=""/>
+      <Unknown index="599" dependencies=""/>
+      <Unknown index="600" dependencies=""/>
+      <Unknown index="601" dependencies=""/>
+      <Unknown index="602" dependencies=""/>
+      <Unknown index="603" dependencies=""/>
+      <Unknown index="604" dependencies=""/>
+      <Unknown index="605" dependencies=""/>
+      <Unknown index="606" dependencies=""/>
+      <Unknown index="607" dependencies=""/>
+      <Unknown index="608" dependencies=""/>
+      <Unknown index="609" dependencies=""/>
+      <Unknown index="610" dependencies=""/>
+      <Unknown index="611" dependencies=""/>
+      <Unknown index="612" dependencies=""/>
+      <Unknown index="613" dependencies=""/>
+      <Unknown index="614" dependencies=""/>
+      <Unknown index="615" dependencies=""/>
+      <Unknown index="616" dependencies=""/>
+      <Unknown index="617" dependencies=""/>
+      <Unknown index="618" dependencies=""/>
+      <Unknown index="619" dependencies=""/>
+      <Unknown index="620" dependencies=""/>
+      <Unknown index="621" dependencies=""/>
+      <Unknown index="622" dependencies=""/>
+      <Unknown index="623" dependencies=""/>
+      <Unknown index="624" dependencies=""/>
+      <Unknown index="625" dependencies=""/>
+      <Unknown index="626" dependencies=""/>
+      <Unknown index="627" dependencies=""/>
+      <Unknown index="628" dependencies=""/>
+      <Unknown index="629" dependencies=""/>
+      <Unknown index="630" dependencies=""/>
+      <Unknown index="631" dependencies=""/>
+      <Unknown index="632" dependencies=""/>
+      <Unknown index="633" dependencies=""/>
+      <Unknown index="634" dependencies=""/>
+      <Unknown index="635" dependencies=""/>
+      <Unknown index="636" dependencies=""/>
+      <Unknown index="637" dependencies=""/>
+      <Unknown index="638" dependencies=""/>
+      <Unknown index="639" dependencies=""/>
+      <Unknown index="640" dependencies=""/>
+      <Unknown index="641" dependencies=""/>
+      <Unknown index="642" dependencies=""/>
+      <Unknown index="643" dependencies=""/>
+      <Unknown index="644" dependencies=""/>
+      <Unknown index="645" dependencies=""/>
+      <Unknown index="646" dependencies=""/>
+      <Unknown index="647" dependencies=""/>
+      <Unknown index="648" dependencies=""/>
+      <Unknown index="649" dependencies=""/>
+      <Unknown index="650" dependencies=""/>
+      <Unknown index="651" dependencies=""/>
+      <Unknown index="652" dependencies=""/>
+      <Unknown index="653" dependencies=""/>
+      <Unknown index="654" dependencies=""/>
+      <Unknown index="655" dependencies=""/>
+      <Unknown index="656" dependencies=""/>
+      <Unknown index="657" dependencies=""/>
+      <Unknown index="658" dependencies=""/>
+      <Unknown index="659" dependencies=""/>
+      <Unknown index="660" dependencies=""/>
+      <Unknown index="661" dependencies=""/>
+      <Unknown index="662" dependencies=""/>
+      <Unknown index="663" dependencies=""/>
+      <Unknown index="664" dependencies=""/>
+      <Unknown index="665" dependencies=""/>
+      <Unknown index="666" dependencies=""/>
+      <Unknown index="667" dependencies=""/>
+      <Unknown index="668" dependencies=""/>
+      <Unknown index="669" dependencies=""/>
+      <Unknown index="670" dependencies=""/>
+      <Unknown index="671" dependencies=""/>
+      <Unknown index="672" dependencies=""/>
+      <Unknown index="673" dependencies=""/>
+      <Unknown index="674" dependencies=""/>
+      <Unknown index="675" dependencies=""/>
+      <Unknown index="676" dependencies=""/>
+      <Unknown index="677" dependencies=""/>
+      <Unknown index="678" dependencies=""/>
+      <Unknown index="679" dependencies=""/>
+      <Unknown index="680" dependencies=""/>
+      <Unknown index="681" dependencies=""/>
+      <Unknown index="682" dependencies=""/>
+      <Unknown index="683" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="67"/>
@@ -1978,6 +3498,310 @@
       <Unknown index="377"/>
       <Unknown index="378"/>
       <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+      <Unknown index="598"/>
+      <Unknown index="599"/>
+      <Unknown index="600"/>
+      <Unknown index="601"/>
+      <Unknown index="602"/>
+      <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="655"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="658"/>
+      <Unknown index="659"/>
+      <Unknown index="660"/>
+      <Unknown index="661"/>
+      <Unknown index="662"/>
+      <Unknown index="663"/>
+      <Unknown index="664"/>
+      <Unknown index="665"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -57,6 +57,7 @@ pub mod membrane;
 pub mod mesh;
 pub mod newmark;
 pub mod skyline;
+pub mod stress;
 
 pub use element::Integration;
 pub use error::StructureError;

@@ -93,6 +93,21 @@ impl FluidAdapter {
         }
     }
 
+    /// A node field of the state (0 before initialisation).
+    fn field(&self, key: Var, i: usize) -> f64 {
+        let (Some(m), Some(s)) = (&self.model, &self.st.state) else {
+            return 0.0;
+        };
+        match key {
+            Var::PhiB => s.phi[i],
+            Var::VnB => -s.dphidn[i],
+            Var::SpeedB => m.bubble_speed(s, i),
+            Var::PhiIf => m.interface_phi(s)[i],
+            Var::SpeedIf => m.interface_speed(s, i),
+            _ => 0.0,
+        }
+    }
+
     fn collapsed(&self) -> bool {
         self.diag.as_ref().is_some_and(|d| d.collapsed)
     }
@@ -146,6 +161,7 @@ impl Adapter for FluidAdapter {
             Var::Zb => self.zb[i],
             Var::RIf => self.cfg.r_if[i],
             Var::Zif => self.cfg.z_if[i],
+            Var::PhiB | Var::VnB | Var::SpeedB | Var::PhiIf | Var::SpeedIf => self.field(key, i),
             Var::Collapsed => return None,
         })
     }

@@ -26,6 +26,16 @@ pub enum Var {
     RIf,
     /// Calculated parameters `z_if[i]`.
     Zif,
+    /// Outputs `phi_b[j]`: the potential at the bubble nodes.
+    PhiB,
+    /// Outputs `vn_b[j]`: the bubble surface's normal velocity, positive out of the bubble.
+    VnB,
+    /// Outputs `speed_b[j]`: the fluid speed at the bubble nodes.
+    SpeedB,
+    /// Outputs `phi_if[i]`: the potential at the interface nodes.
+    PhiIf,
+    /// Outputs `speed_if[i]`: the fluid speed at the interface nodes.
+    SpeedIf,
 }
 
 /// The validated configuration of one fluid FMU: start values, node counts, interface geometry
@@ -140,6 +150,41 @@ impl FluidConfig {
             600_000,
             n_if,
             "axial coordinate of the interface node",
+        );
+        t.output_array(
+            Var::PhiB,
+            "phi_b",
+            800_000,
+            n_b,
+            "velocity potential at the bubble node",
+        );
+        t.output_array(
+            Var::VnB,
+            "vn_b",
+            900_000,
+            n_b,
+            "normal velocity of the bubble surface at the node, positive out of the bubble",
+        );
+        t.output_array(
+            Var::SpeedB,
+            "speed_b",
+            1_000_000,
+            n_b,
+            "fluid speed |grad phi| at the bubble node",
+        );
+        t.output_array(
+            Var::PhiIf,
+            "phi_if",
+            1_100_000,
+            n_if,
+            "velocity potential at the interface node",
+        );
+        t.output_array(
+            Var::SpeedIf,
+            "speed_if",
+            1_200_000,
+            n_if,
+            "fluid speed |grad phi| at the interface node",
         );
         let description = ModelDescription {
             model_name: format!("{MODEL_IDENTIFIER} ({})", sc.case.name),

@@ -21,6 +21,10 @@ pub struct StructureAdapter<K> {
     dofs: Option<usize>,
     vn: Vec<f64>,
     un: Vec<f64>,
+    /// Von Mises stress per element and nodal displacements (finite elements only).
+    vm: Vec<f64>,
+    ur: Vec<f64>,
+    uz: Vec<f64>,
 }
 
 /// FMU state: the structural state plus the inputs as set.
@@ -90,6 +94,16 @@ impl<K: StructureKind> StructureAdapter<K> {
         if let Some(st) = &self.st.s {
             self.solver.get().normal_velocity(st, &mut self.vn);
             self.solver.get().normal_displacement(st, &mut self.un);
+            if let Solver::Fe(m) = &self.solver {
+                if self.vm.len() == m.mesh().elements.len() {
+                    m.von_mises_into(&st.u, &mut self.vm);
+                }
+                if self.ur.len() == m.mesh().n_nodes() {
+                    for (k, [ur, uz]) in m.nodal_displacement(&st.u).into_iter().enumerate() {
+                        (self.ur[k], self.uz[k]) = (ur, uz);
+                    }
+                }
+            }
         }
     }
 
@@ -235,6 +249,9 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             dofs: None,
             vn: vec![0.0; n],
             un: vec![0.0; n],
+            vm: vec![0.0; cfg.n_elem],
+            ur: vec![0.0; cfg.n_nodes],
+            uz: vec![0.0; cfg.n_nodes],
             cfg: cfg.clone(),
         };
         fmu.take_interface();
@@ -251,6 +268,9 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             Var::RIf => self.r_if[i],
             Var::ZIf => self.z_if[i],
             Var::MIf => self.m_if[i],
+            Var::VonMises => self.vm[i],
+            Var::Ur => self.ur[i],
+            Var::Uz => self.uz[i],
         })
     }
 

@@ -22,6 +22,12 @@ pub enum Var {
     ZIf,
     /// Calculated parameters `m_if[i]`.
     MIf,
+    /// Outputs `von_mises[e]` (finite elements only).
+    VonMises,
+    /// Outputs `u_r[k]` of every mesh node (finite elements only).
+    Ur,
+    /// Outputs `u_z[k]` of every mesh node (finite elements only).
+    Uz,
 }
 
 /// The body geometry and discretisation, validated against the scene's boundary.
@@ -59,6 +65,9 @@ pub struct StructureConfig<K> {
     pub(super) geometry: Geometry,
     pub(super) start: Tunables,
     pub(super) n_if: usize,
+    /// Mesh nodes and elements (0 for the membrane).
+    pub(super) n_nodes: usize,
+    pub(super) n_elem: usize,
     pub(super) table: Table<Var>,
     pub(super) description: ModelDescription,
 }
@@ -172,10 +181,13 @@ impl<K: StructureKind> StructureConfig<K> {
             membrane,
             scheme,
         };
-        let n_if = match &geometry {
-            Geometry::Membrane { n, .. } => n + 1,
-            // The mesh generators are cheap (no assembly): the node count without a model.
-            g => mesh(g, &start, &material_names)?.0.wetted.len(),
+        let (n_if, n_nodes, n_elem) = match &geometry {
+            Geometry::Membrane { n, .. } => (n + 1, 0, 0),
+            // The mesh generators are cheap (no assembly): the node counts without a model.
+            g => {
+                let m = mesh(g, &start, &material_names)?.0;
+                (m.wetted.len(), m.n_nodes(), m.elements.len())
+            }
         };
         let mut cfg = StructureConfig {
             kind,
@@ -184,6 +196,8 @@ impl<K: StructureKind> StructureConfig<K> {
             geometry,
             start,
             n_if,
+            n_nodes,
+            n_elem,
             table: Table::new(Some("1")),
             description: ModelDescription {
                 model_name: format!("{} ({})", kind.model_identifier(), sc.case.name),
@@ -307,6 +321,29 @@ impl<K: StructureKind> StructureConfig<K> {
             n,
             "mass per unit area behind the wetted node",
         );
+        if self.n_elem > 0 {
+            t.output_array(
+                Var::VonMises,
+                "von_mises",
+                700_000,
+                self.n_elem,
+                "von Mises stress at the element's centroid (preload included)",
+            );
+            t.output_array(
+                Var::Ur,
+                "u_r",
+                800_000,
+                self.n_nodes,
+                "radial displacement of the mesh node (preload included)",
+            );
+            t.output_array(
+                Var::Uz,
+                "u_z",
+                900_000,
+                self.n_nodes,
+                "axial displacement of the mesh node (preload included)",
+            );
+        }
         let (what, eq) = match self.kind {
             Kind::Fe => (
                 "Axisymmetric linear-elastic finite elements (4-node quads, consistent mass, Newmark)",
@@ -354,6 +391,21 @@ impl<K: StructureKind> StructureConfig<K> {
                 Ok(Solver::Fe(Box::new(m)))
             }
         }
+    }
+}
+
+/// The finite-element mesh a scene's structure FMU builds (`None` for the membrane or a scene
+/// without a structure): the geometry of the `u_r`, `u_z` and `von_mises` outputs, for writers
+/// of the whole body (VTK). Node and element order are the FMU's.
+pub fn fe_mesh(sc: &scene::Scene) -> Result<Option<crate::Mesh>, ModelError> {
+    match sc.structure.as_ref().map(|s| s.model) {
+        Some(scene::StructureModel::Fe) => {
+            let cfg = StructureConfig::<FeKind>::new(sc)?;
+            Ok(Some(
+                mesh(&cfg.geometry, &cfg.start, &cfg.material_names)?.0,
+            ))
+        }
+        _ => Ok(None),
     }
 }
 

@@ -118,7 +118,7 @@ mod tests;
 
 pub use adapter::{FmuState, StructureAdapter};
 use config::Geometry;
-pub use config::{StructureConfig, Var};
+pub use config::{fe_mesh, StructureConfig, Var};
 pub use outputs::StructureOutput;
 pub use params::Param;
 use params::Tunables;
