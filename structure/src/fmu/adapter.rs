@@ -99,8 +99,10 @@ impl<K: StructureKind> StructureAdapter<K> {
                     m.von_mises_into(&st.u, &mut self.vm);
                 }
                 if self.ur.len() == m.mesh().n_nodes() {
-                    for (k, [ur, uz]) in m.nodal_displacement(&st.u).into_iter().enumerate() {
-                        (self.ur[k], self.uz[k]) = (ur, uz);
+                    // in place (no allocation per step)
+                    for k in 0..self.ur.len() {
+                        let u = |c: usize| m.eq_of(k, c).map_or(0.0, |e| st.u[e]);
+                        (self.ur[k], self.uz[k]) = (u(0), u(1));
                     }
                 }
             }

@@ -81,3 +81,47 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
         FeStructureFmu::serialize_state(&sb)
     );
 }
+
+/// The whole-field outputs of the FE structure: `u_r`, `u_z` of every node agree with the
+/// normal displacement `un` on the wetted nodes, and after the static preload `von_mises[e]`
+/// of the thin sphere (R = 4, t = 0.075, p_inf = 1) is Lame's `|s_theta - s_r| =
+/// (3/2) p b^3 a^3 / (r^3 (b^3 - a^3))` at the mid-surface in every element, within 3 %.
+#[test]
+fn displacement_and_von_mises_outputs_of_the_preloaded_sphere() {
+    let sc = scene("compliant_sphere");
+    let (desc, mut m) = from_scene::<FeKind>(&sc).unwrap();
+    m.exit_initialization_mode(&NullLog).unwrap();
+    let vr = |name: &str| desc.variables.iter().find(|v| v.name == name).unwrap().vr;
+    let mesh = fe_mesh(&sc).unwrap().unwrap();
+    let (n, ne) = (mesh.n_nodes(), mesh.elements.len());
+    assert!(desc
+        .variables
+        .iter()
+        .all(|v| v.name != format!("u_r[{}]", n + 1)));
+    let (b, t) = (4.0f64, 0.075);
+    let a = b - t;
+    let rm = b - 0.5 * t;
+    let lame = 1.5 * b.powi(3) * a.powi(3) / (rm.powi(3) * (b.powi(3) - a.powi(3)));
+    for e in 1..=ne {
+        let s = m.get_real(vr(&format!("von_mises[{e}]"))).unwrap();
+        assert!(
+            (s - lame).abs() < 0.03 * lame,
+            "element {e}: {s} vs Lame {lame}"
+        );
+    }
+    for (i, &v) in mesh.wetted.iter().enumerate() {
+        let ur = m.get_real(vr(&format!("u_r[{}]", v + 1))).unwrap();
+        let uz = m.get_real(vr(&format!("u_z[{}]", v + 1))).unwrap();
+        let un = m.get_real(vr(&format!("un[{}]", i + 1))).unwrap();
+        // the outward normal of the sphere about (0, -4)
+        let (nr, nz) = (mesh.r[v] / b, (mesh.z[v] + b) / b);
+        assert!((ur * nr + uz * nz - un).abs() < 1e-9 * un.abs(), "node {i}");
+    }
+    // the membrane has none of them
+    let (desc, _) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
+    assert!(desc
+        .variables
+        .iter()
+        .all(|v| !v.name.starts_with("von_mises")));
+    assert_eq!(fe_mesh(&scene("rigid_wall")).unwrap(), None);
+}
