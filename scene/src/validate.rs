@@ -317,6 +317,16 @@ pub fn coupling_problem(c: &Coupling) -> Option<(&'static str, String)> {
 fn output(s: &Scene, ctx: &Ctx<'_>) -> R {
     let o = &s.output;
     at_least(ctx, "output.every", o.every.into(), 1)?;
+    at_least(ctx, "output.vtk_segments", o.vtk_segments.into(), 3)?;
+    if o.vtk_segments > 720 {
+        return Err(ctx.invalid(
+            "output.vtk_segments",
+            format!(
+                "output.vtk_segments = {}: must be <= 720 (segments of a surface of revolution)",
+                o.vtk_segments
+            ),
+        ));
+    }
     let mut last = f64::NEG_INFINITY;
     for (i, &t) in o.profile_times.iter().enumerate() {
         let key = format!("output.profile_times[{i}]");

@@ -306,6 +306,24 @@ pub struct Output {
     /// Write every n-th step to the history (default 1, >= 1).
     #[serde(default = "d_one_u32")]
     pub every: u32,
+    /// Write VTK files (ParaView) at the profile times: the bubble and the wetted boundary as
+    /// surfaces of revolution, the structure's mesh, one .pvd collection each (default false).
+    #[serde(default)]
+    pub vtk: bool,
+    /// Azimuthal segments of the VTK surfaces of revolution (default 48, 3 to 720).
+    #[serde(default = "d_vtk_segments")]
+    pub vtk_segments: u32,
+    /// Also write the structure revolved into a solid (hexahedra) beside its section (default
+    /// false).
+    #[serde(default)]
+    pub vtk_revolve: bool,
+    /// Write animation.gif of the bubble profiles and the deformed structure (default false).
+    #[serde(default)]
+    pub animation: bool,
+}
+
+fn d_vtk_segments() -> u32 {
+    48
 }
 
 impl Default for Output {
@@ -314,6 +332,10 @@ impl Default for Output {
             profile_times: Vec::new(),
             plots: true,
             every: 1,
+            vtk: false,
+            vtk_segments: d_vtk_segments(),
+            vtk_revolve: false,
+            animation: false,
         }
     }
 }
