@@ -52,6 +52,9 @@ pub struct Row {
     /// velocity it was given) and on the structure (the pressure it was given, its velocity).
     pub work_fluid: f64,
     pub work_structure: f64,
+    /// The interface fields (pressure, structure displacement and velocity on the fluid's
+    /// interface nodes) for interface_loads.csv; `None` without a structure.
+    pub interface: Option<crate::loads::InterfaceSample>,
 }
 
 impl Row {
@@ -155,6 +158,10 @@ pub trait Progress {
     fn interrupted(&self) -> Option<String> {
         None
     }
+    /// The participants hold the state of time `t` (the start, after every step, the end), for
+    /// readers of whole fields; `output_time` at the start, the profile times and the end
+    /// (VTK frames), every call for an animation's frames.
+    fn fields(&mut self, _sys: &mut System, _t: f64, _output_time: bool) {}
 }
 
 impl Progress for () {
@@ -220,6 +227,7 @@ fn record(sys: &mut System, t: f64, dt: f64, iterations: u32) -> Result<Row, Par
         }
         None => Vec::new(),
     };
+    let interface = crate::loads::sample(sys)?;
     Ok(Row {
         t,
         dt,
@@ -231,6 +239,7 @@ fn record(sys: &mut System, t: f64, dt: f64, iterations: u32) -> Result<Row, Par
         relaxation: 1.0,
         work_fluid: 0.0,
         work_structure: 0.0,
+        interface,
     })
 }
 
@@ -380,6 +389,7 @@ pub fn run(
     progress.start(&initial);
     let mut rows = Vec::new();
     let mut profiles = vec![profile(sys, 0.0)?];
+    progress.fields(sys, 0.0, true);
     let mut next_profile = profile_times
         .iter()
         .copied()
@@ -484,6 +494,7 @@ pub fn run(
         row.work_fluid = work_f;
         row.work_structure = work_s;
         progress.step(&row);
+        progress.fields(sys, t, np < next_profile.len() && t >= next_profile[np]);
         while np < next_profile.len() && t >= next_profile[np] {
             profiles.push(profile(sys, t)?);
             np += 1;
@@ -514,6 +525,7 @@ pub fn run(
         }
     };
     profiles.push(profile(pair.sys, t)?);
+    progress.fields(pair.sys, t, true);
     Ok(RunResult {
         rows,
         profiles,

@@ -7,10 +7,12 @@
 //! written once for any pair of participants; [`coupling`] runs them on the bubble system.
 #![deny(unsafe_code)]
 
+pub mod animate;
 pub mod coupling;
 // FMU loading calls the FMI C functions of a loaded library: the master's only unsafe code.
 #[allow(unsafe_code)]
 pub mod fmu;
+pub mod loads;
 pub mod mapping;
 pub mod output;
 pub mod pack;
@@ -21,4 +23,5 @@ pub mod run_dir;
 pub mod scheme;
 pub mod sweep;
 pub mod system;
+pub mod vtk;
 pub mod xcheck;

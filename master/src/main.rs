@@ -43,6 +43,9 @@ enum Cmd {
         /// No plots.
         #[arg(long)]
         no_plots: bool,
+        /// Write the ParaView time series into OUT/vtk/ (as `output.vtk = true`).
+        #[arg(long)]
+        vtk: bool,
     },
     /// Write the scene's FMUs (and an SSP file of the coupled system) into a folder.
     Pack {
@@ -84,6 +87,9 @@ enum Cmd {
         #[arg(long)]
         gather: bool,
     },
+    /// Draw OUTDIR/animation.gif (bubble profiles and the deformed structure over time) from
+    /// the OUTDIR/frames.csv of a run with `output.animation = true`.
+    Animate { dir: PathBuf },
     /// Validate a scene and print what a run would instantiate.
     Check {
         scene: PathBuf,
@@ -177,6 +183,13 @@ struct Observer<'a> {
     history: Option<master::output::HistoryWriter>,
     history_error: Option<std::io::Error>,
     interrupt: &'a Interrupt,
+    /// The VTK series (`output.vtk`) and its first error.
+    vtk: Option<master::vtk::VtkSeries>,
+    /// The animation's recorder (`output.animation`); its error goes to `vtk_error` too.
+    frames: Option<master::animate::Recorder>,
+    /// Peak von Mises stress per element (finite-element structures); its error too.
+    stress: Option<master::loads::StressPeaks>,
+    vtk_error: Option<anyhow::Error>,
 }
 
 impl Observer<'_> {
@@ -217,6 +230,33 @@ impl coupling::Progress for Observer<'_> {
 
     fn interrupted(&self) -> Option<String> {
         self.interrupt.received().map(signal_name)
+    }
+
+    fn fields(&mut self, sys: &mut system::System, t: f64, output_time: bool) {
+        if let Some(p) = self.stress.as_mut() {
+            if let Err(e) = p.record(sys, t) {
+                self.stress = None;
+                self.vtk_error
+                    .get_or_insert(anyhow::Error::new(e).context("reading the element stresses"));
+            }
+        }
+        if let Some(a) = self.frames.as_mut() {
+            if let Err(e) = a.record(sys, t) {
+                self.frames = None;
+                self.vtk_error
+                    .get_or_insert(anyhow::Error::new(e).context("recording the animation"));
+            }
+        }
+        if !output_time {
+            return;
+        }
+        if let Some(v) = self.vtk.as_mut() {
+            if let Err(e) = v.frame(sys, t) {
+                self.vtk = None;
+                self.vtk_error
+                    .get_or_insert(e.context(format!("writing the VTK frame of t = {t}")));
+            }
+        }
     }
 }
 
@@ -299,6 +339,7 @@ fn run(
     in_process: bool,
     fmus: Option<PathBuf>,
     no_plots: bool,
+    vtk: bool,
 ) -> Result<(), Failure> {
     let scene = load(scene_path, set)?;
     let out = match out {
@@ -320,6 +361,15 @@ fn run(
     let t_end = scene.time.t_end;
     let start = Instant::now();
     coupling::initialise(&mut sys, t_end).map_err(|e| Failure::Run(e.into()))?;
+    let vtk = if vtk || scene.output.vtk {
+        Some(master::vtk::VtkSeries::new(
+            &dir.path().join("vtk"),
+            &scene,
+            &mut sys,
+        )?)
+    } else {
+        None
+    };
     let bar = if std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new(1000);
         b.set_style(
@@ -338,6 +388,13 @@ fn run(
         history: None,
         history_error: None,
         interrupt: &interrupt,
+        vtk,
+        frames: scene
+            .output
+            .animation
+            .then(|| master::animate::Recorder::new(&sys)),
+        stress: master::loads::StressPeaks::new(&scene, &sys)?,
+        vtk_error: None,
     };
     let res = coupling::run(
         &mut sys,
@@ -360,6 +417,28 @@ fn run(
     if let Some(w) = observer.history.take() {
         w.finish().context("writing history.csv")?;
     }
+    if let Some(e) = observer.vtk_error.take() {
+        return Err(Failure::Run(e));
+    }
+    if let Some(v) = observer.vtk.take() {
+        v.finish().context("writing the VTK collections")?;
+    }
+    if let Some(p) = observer.stress.take() {
+        p.write_csv(&dir.path().join("element_stress.csv"))
+            .context("writing element_stress.csv")?;
+    }
+    if let Some(a) = observer.frames.take() {
+        let frames = a.finish();
+        master::animate::write_frames(&dir.path().join("frames.csv"), &frames)
+            .context("writing frames.csv")?;
+        let scale =
+            master::animate::render(&dir.path().join("animation.gif"), &scene.case.name, &frames)
+                .map_err(|e| anyhow::anyhow!("writing animation.gif: {e}"))?;
+        eprintln!(
+            "animation.gif: {} frames, structure displacement scaled by {scale:.4e}",
+            frames.len()
+        );
+    }
     let staging = dir.path();
     master::output::write_profiles(&staging.join("profiles.csv"), &res)
         .context("writing profiles.csv")?;
@@ -372,17 +451,23 @@ fn run(
     summary
         .write(&staging.join("summary.json"))
         .context("writing summary.json")?;
-    if scene.output.plots && !no_plots {
+    let want_plots = scene.output.plots && !no_plots;
+    if want_plots {
         let (_, problems) =
             master::plot::write_all(staging, &scene.case.name, &res, &sys.interface_outline);
         for p in problems {
             eprintln!("warning: plot not written: {p}");
         }
     }
+    let (loads, problem) =
+        master::loads::write_all(staging, &scene.case.name, &res, &mut sys, want_plots)?;
+    if let Some(p) = problem {
+        eprintln!("warning: plot not written: {p}");
+    }
     drop(sys); // the FMU instances and their unpacked folders go before the folder moves
     let out = dir.commit().map_err(|e| Failure::Run(e.into()))?;
     println!(
-        "{}: {} after {} steps ({:.2} s, {:.0} steps/s); collapse time {}, height {}, jet {}; R_eq max {:.5} at t = {:.5}, min {:.5} at t = {:.5}",
+        "{}: {} after {} steps ({:.2} s, {:.0} steps/s); collapse time {}, height {}, jet {} at speed {}; R_eq max {:.5} at t = {:.5}, min {:.5} at t = {:.5}",
         scene.case.name,
         summary.end_reason,
         summary.steps,
@@ -391,18 +476,20 @@ fn run(
         summary.collapse_time.map(|x| format!("{x:.5}")).unwrap_or_else(|| "-".into()),
         summary.collapse_height.map(|x| format!("{x:.5}")).unwrap_or_else(|| "-".into()),
         summary.jet_direction,
+        summary.jet_speed.map(|x| format!("{x:.4}")).unwrap_or_else(|| "-".into()),
         summary.r_eq_max,
         summary.t_r_eq_max,
         summary.r_eq_min,
         summary.t_r_eq_min,
     );
-    let plots = if scene.output.plots && !no_plots {
-        " and plots"
-    } else {
+    let plots = if want_plots { " and plots" } else { "" };
+    let loads = if loads.is_empty() {
         ""
+    } else {
+        ", interface_loads.csv, element_stress.csv"
     };
     println!(
-        "wrote {}/summary.json, history.csv, profiles.csv{plots}",
+        "wrote {}/summary.json, history.csv, profiles.csv{loads}{plots}",
         out.display()
     );
     match &res.end {
@@ -625,7 +712,18 @@ fn main() -> ExitCode {
             in_process,
             fmus,
             no_plots,
-        } => run(&scene, &set, out, in_process, fmus, no_plots),
+            vtk,
+        } => run(&scene, &set, out, in_process, fmus, no_plots, vtk),
+        Cmd::Animate { dir } => match master::animate::animate_dir(&dir) {
+            Ok((n, scale)) => {
+                println!(
+                    "wrote {}: {n} frames, structure displacement scaled by {scale:.4e}",
+                    dir.join("animation.gif").display()
+                );
+                Ok(())
+            }
+            Err(e) => Err(Failure::Scene(e)),
+        },
         Cmd::Pack { scene, set, out } => load(&scene, &set).and_then(|s| {
             let files = master::pack::pack(&s, &out)?;
             for f in files {

@@ -149,6 +149,23 @@ pub struct Summary {
     pub collapse_height: Option<f64>,
     /// "up", "down" or "none" (spherical).
     pub jet_direction: String,
+    /// Speed of the pole leading the collapse in the last state before the poles met (the jet
+    /// speed at impact; `FluidOutput::JetSpeed`); with `collapse_projected`, in the last valid
+    /// state.
+    pub jet_speed: Option<f64>,
+    /// Time and height at which the jet hit the far side of the bubble (the poles met): only
+    /// when measured (`poles_met`), never projected.
+    pub impact_time: Option<f64>,
+    pub impact_height: Option<f64>,
+    /// Axial Kelvin impulse of the bubble, `rho * integral(phi n_z dS)` with n out of the
+    /// fluid (into the bubble): positive up, the direction the bubble's fluid momentum and its
+    /// jet take. At the end of the run (at impact when the poles met), and its largest and
+    /// smallest values over the run with their times.
+    pub kelvin_impulse_z: f64,
+    pub kelvin_impulse_z_max: f64,
+    pub t_kelvin_impulse_z_max: f64,
+    pub kelvin_impulse_z_min: f64,
+    pub t_kelvin_impulse_z_min: f64,
     pub r_eq_max: f64,
     pub t_r_eq_max: f64,
     pub r_eq_min: f64,
@@ -202,6 +219,13 @@ impl Summary {
             vmin = vmin.min(r.fluid_value(FluidOutput::Volume));
         }
         let last = all.last().expect("at least the initial row");
+        let ki = |r: &&Row| r.fluid_value(FluidOutput::KelvinImpulseZ);
+        let ki_max = all.iter().max_by(|a, b| ki(a).total_cmp(&ki(b)));
+        let ki_min = all.iter().min_by(|a, b| ki(a).total_cmp(&ki(b)));
+        let (ki_max, ki_min) = (
+            ki_max.expect("at least the initial row"),
+            ki_min.expect("at least the initial row"),
+        );
         let met = res.end == EndReason::Collapsed;
         let projected = matches!(
             res.end,
@@ -239,6 +263,14 @@ impl Summary {
             collapse_height: (met || projected)
                 .then_some(last.fluid_value(FluidOutput::CollapseHeight)),
             jet_direction: jet_direction.into(),
+            jet_speed: (met || projected).then_some(last.fluid_value(FluidOutput::JetSpeed)),
+            impact_time: met.then_some(last.fluid_value(FluidOutput::CollapseTime)),
+            impact_height: met.then_some(last.fluid_value(FluidOutput::CollapseHeight)),
+            kelvin_impulse_z: ki(last),
+            kelvin_impulse_z_max: ki(ki_max),
+            t_kelvin_impulse_z_max: ki_max.t,
+            kelvin_impulse_z_min: ki(ki_min),
+            t_kelvin_impulse_z_min: ki_min.t,
             r_eq_max: rmax,
             t_r_eq_max: tmax,
             r_eq_min: rmin,

@@ -305,3 +305,74 @@ pub fn write_all(
     }
     (written, problems)
 }
+
+/// `interface_loads.png`: the peak (and lowest) pressure and the pressure impulse of each
+/// interface node against its arc length from the first node (the axis of a patch, the north
+/// pole of a sphere), one chart above the other.
+pub fn interface_loads(
+    path: &Path,
+    case: &str,
+    loads: &[crate::loads::NodeLoad],
+    p_inf: f64,
+) -> Result<(), String> {
+    let root = BitMapBackend::new(path, (900, 900)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let (top, bottom) = root.split_vertically(450);
+    let s_of = |f: fn(&crate::loads::NodeLoad) -> f64| -> Vec<(f64, f64)> {
+        loads.iter().map(|l| (l.s, f(l))).collect()
+    };
+    let panels: [(&_, String, &str, Vec<Series>); 2] = [
+        (
+            &top,
+            format!("{case}: pressure on the structure (p_inf = {p_inf})"),
+            "p",
+            vec![
+                ("peak pressure".into(), s_of(|l| l.p_peak)),
+                ("lowest pressure".into(), s_of(|l| l.p_min)),
+            ],
+        ),
+        (
+            &bottom,
+            format!("{case}: pressure impulse"),
+            "integral (p - p_inf) dt",
+            vec![("pressure impulse".into(), s_of(|l| l.impulse))],
+        ),
+    ];
+    for (area, title, yl, series) in panels {
+        let (x0, x1) = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
+        let (y0, y1) = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
+        let mut chart = ChartBuilder::on(area)
+            .caption(title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc("arc length from the first interface node (axis / north pole)")
+            .y_desc(yl)
+            .draw()
+            .map_err(|e| e.to_string())?;
+        for (k, (name, pts)) in series.iter().enumerate() {
+            let c = COLORS[k % COLORS.len()];
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label(name.as_str())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                });
+            chart
+                .draw_series(pts.iter().map(|&p| Circle::new(p, 3, c.filled())))
+                .map_err(|e| e.to_string())?;
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
+    root.present().map_err(|e| e.to_string())
+}

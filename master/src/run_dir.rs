@@ -36,11 +36,18 @@ pub fn plain_name(name: &str) -> Result<&str, String> {
 /// Whether an entry of an existing output folder is something a run writes (and may replace).
 pub fn is_run_output(name: &str, is_dir: bool) -> bool {
     if is_dir {
-        return name == "fmus";
+        return name == "fmus" || name == "vtk";
     }
     matches!(
         name,
-        MARKER | "summary.json" | "history.csv" | "profiles.csv"
+        MARKER
+            | "summary.json"
+            | "history.csv"
+            | "profiles.csv"
+            | "interface_loads.csv"
+            | "element_stress.csv"
+            | "frames.csv"
+            | "animation.gif"
     ) || name.ends_with(".png")
         || name.ends_with(".tmp")
 }
