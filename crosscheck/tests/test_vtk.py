@@ -12,8 +12,8 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-vtk = pytest.importorskip("vtk", reason="the vtk package (crosscheck/requirements.txt)")
-from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
+import vtk  # crosscheck/requirements.txt (scripts/setup.sh installs it)
+from vtk.util.numpy_support import vtk_to_numpy
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 EXE = os.environ.get("BCOSIM_EXE", str(ROOT / "target" / "release" / "bubble-cosim"))

@@ -241,7 +241,7 @@ pub fn render(path: &Path, case: &str, frames: &[Frame]) -> Result<f64, String> 
         .flat_map(|f| f.un.iter().map(|u| u.abs()))
         .fold(0.0f64, f64::max);
     let scale = if umax > 0.0 {
-        0.04 * 2.0 * half / umax
+        0.04 * 2.25 * half / umax
     } else {
         1.0
     };
@@ -263,7 +263,8 @@ pub fn render(path: &Path, case: &str, frames: &[Frame]) -> Result<f64, String> 
             .margin(12)
             .x_label_area_size(35)
             .y_label_area_size(45)
-            .build_cartesian_2d(-half..half, zc - half..zc + half)
+            // equal scales, with room above the bubble for the legend
+            .build_cartesian_2d(-1.125 * half..1.125 * half, zc - half..zc + 1.25 * half)
             .map_err(|e| e.to_string())?;
         chart
             .configure_mesh()
@@ -417,10 +418,11 @@ mod tests {
         let err = animate_dir(&dir.join("nowhere")).unwrap_err();
         assert!(err.contains("output.animation = true"), "{err}");
         // the GIF: the largest displacement (7.5e-4) drawn as 4 % of the window (its height:
-        // 1.1 times the span from 0.15 below the structure's top at z = 0 to the bubble's top)
+        // 2.25 x 0.55 times the span from 0.15 below the structure's top at z = 0 to the
+        // bubble's top)
         let (n, scale) = animate_dir(&dir).unwrap();
         assert_eq!(n, 4);
-        let window = 2.0 * 0.55 * 2.15;
+        let window = 2.25 * 0.55 * 2.15;
         assert!((scale * 7.5e-4 - 0.04 * window).abs() < 1e-12, "{scale}");
         let gif = std::fs::read(dir.join("animation.gif")).unwrap();
         assert_eq!(&gif[..6], b"GIF89a");
