@@ -1,4 +1,5 @@
-//! PNG plots of a run (plotters): pole heights against time (the report's Fig. 15), bubble
+//! PNG plots of a run (plotters): pole heights against time (the report's Fig. 15), the Kelvin
+//! impulse and the jet speed against time, bubble
 //! profiles with the structure outline (Fig. 16), structure pole velocity and displacement
 //! (Figs. 17-19), interface velocity and pressure at r = 0 against pole separation (Figs. 6-7).
 
@@ -221,6 +222,30 @@ pub fn write_all(
                 series(&rows, "north pole", |r| r.fluid[zn]),
                 series(&rows, "south pole", |r| r.fluid[zs]),
             ],
+        ),
+    );
+    let (ki, js) = (
+        FluidOutput::KelvinImpulseZ.index(),
+        FluidOutput::JetSpeed.index(),
+    );
+    emit(
+        "kelvin_impulse.png",
+        line_plot(
+            &dir.join("kelvin_impulse.png"),
+            &format!("{case}: Kelvin impulse of the bubble (positive up)"),
+            "t",
+            "I_z = rho int phi n_z dS",
+            &[series(&rows, "Kelvin impulse I_z", |r| r.fluid[ki])],
+        ),
+    );
+    emit(
+        "jet_speed.png",
+        line_plot(
+            &dir.join("jet_speed.png"),
+            &format!("{case}: speed of the pole leading the collapse"),
+            "t",
+            "max(-w_north, w_south, 0)",
+            &[series(&rows, "jet speed", |r| r.fluid[js])],
         ),
     );
     let re = FluidOutput::REq.index();
