@@ -34,6 +34,14 @@ fmi2_slave::outputs! {
         Energy,
         /// time over which the collapse time and height were extrapolated from the last valid state (0 when measured)
         CollapseExtrapolated,
+        /// axial velocity of the north pole (positive up)
+        WNorth,
+        /// axial velocity of the south pole (positive up)
+        WSouth,
+        /// speed of the pole leading the collapse, max(-w_north, w_south, 0): at the last state before the poles meet, the jet speed at impact
+        JetSpeed,
+        /// axial Kelvin impulse of the bubble, rho * integral(phi n_z dS), n out of the fluid (into the bubble); positive up
+        KelvinImpulseZ,
     }
 }
 
@@ -58,6 +66,10 @@ impl FluidOutput {
             FluidOutput::EndState => f64::from(end_state),
             FluidOutput::Energy => d.energy,
             FluidOutput::CollapseExtrapolated => d.collapse_extrapolated,
+            FluidOutput::WNorth => d.w_north,
+            FluidOutput::WSouth => d.w_south,
+            FluidOutput::JetSpeed => d.jet_speed,
+            FluidOutput::KelvinImpulseZ => d.kelvin_impulse_z,
         }
     }
 }
