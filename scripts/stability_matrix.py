@@ -223,9 +223,20 @@ def main():
         name = f[:-5]
         path = os.path.join(STUDIES, f)
         out = os.path.join(OUT, name)
+        saved = os.path.join(out, "plan.json")
         if not a.no_run:
             run_sweep(path, out, a.jobs)
-        plan = plan_of(path)
+            plan = plan_of(path)
+            os.makedirs(out, exist_ok=True)
+            with open(saved, "w") as fh:
+                json.dump(plan, fh)
+        elif os.path.exists(saved):
+            # the plan the cases ran under (case ids hash the effective scene: a later version
+            # with new scene keys names the same cases differently)
+            with open(saved) as fh:
+                plan = json.load(fh)
+        else:
+            plan = plan_of(path)
         with open(path) as fh:
             intro = [l[2:].rstrip() for l in fh if l.startswith("# ")]
         lines, keys, defects, failing = block_table(name, plan, out)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (compliant_sphere)" guid="{a2bc60c1-6b27-9b2e-87f8-9d26728758dd}" description="Axisymmetric boundary-element bubble model; scene compliant_sphere" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (compliant_sphere)" guid="{6cde2c76-6a01-2320-8dd5-3d029ac7630e}" description="Axisymmetric boundary-element bubble model; scene compliant_sphere" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -52,7 +52,7 @@
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="dt_min_ratio" valueReference="10" description="dt_min = dt_max / dt_min_ratio" causality="parameter" variability="fixed">
-      <Real unit="1" start="200.0"/>
+      <Real unit="1" start="100000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="m_if[1]" valueReference="700000" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
@@ -831,1618 +831,1630 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="w_north" valueReference="1011" description="axial velocity of the north pole (positive up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="end_state" valueReference="1011" description="how the bubble&apos;s run ended: 0 running or failed, 1 poles met, 2 minimum volume reached, 3 contact with the wall, 4 with the sphere, 5 with the structure" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="w_south" valueReference="1012" description="axial velocity of the south pole (positive up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy" valueReference="1012" description="total energy of bubble and fluid, KE + p_inf V + gas energy (- the hydrostatic work with gravity); conserved without a structure" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="jet_speed" valueReference="1013" description="speed of the pole leading the collapse, max(-w_north, w_south, 0): at the last state before the poles meet, the jet speed at impact" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="collapse_extrapolated" valueReference="1013" description="time over which the collapse time and height were extrapolated from the last valid state (0 when measured)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="kelvin_impulse_z" valueReference="1014" description="axial Kelvin impulse of the bubble, rho * integral(phi n_z dS), n out of the fluid (into the bubble); positive up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_north" valueReference="1014" description="axial velocity of the north pole (positive up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="w_south" valueReference="1015" description="axial velocity of the south pole (positive up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="jet_speed" valueReference="1016" description="speed of the pole leading the collapse, max(-w_north, w_south, 0): at the last state before the poles meet, the jet speed at impact" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kelvin_impulse_z" valueReference="1017" description="axial Kelvin impulse of the bubble, rho * integral(phi n_z dS), n out of the fluid (into the bubble); positive up" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="r_b[22]" valueReference="300021" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="r_b[23]" valueReference="300022" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="r_b[24]" valueReference="300023" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="r_b[25]" valueReference="300024" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[22]" valueReference="300021" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="r_b[26]" valueReference="300025" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[23]" valueReference="300022" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="r_b[27]" valueReference="300026" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[24]" valueReference="300023" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="r_b[28]" valueReference="300027" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[25]" valueReference="300024" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="r_b[29]" valueReference="300028" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[26]" valueReference="300025" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="r_b[30]" valueReference="300029" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[27]" valueReference="300026" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="r_b[31]" valueReference="300030" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[28]" valueReference="300027" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[29]" valueReference="300028" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[30]" valueReference="300029" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r_b[31]" valueReference="300030" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="z_b[22]" valueReference="400021" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="z_b[23]" valueReference="400022" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="z_b[24]" valueReference="400023" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="z_b[25]" valueReference="400024" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[22]" valueReference="400021" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="z_b[26]" valueReference="400025" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[23]" valueReference="400022" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="z_b[27]" valueReference="400026" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[24]" valueReference="400023" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="z_b[28]" valueReference="400027" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[25]" valueReference="400024" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="z_b[29]" valueReference="400028" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[26]" valueReference="400025" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="z_b[30]" valueReference="400029" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[27]" valueReference="400026" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="z_b[31]" valueReference="400030" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_b[28]" valueReference="400027" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[29]" valueReference="400028" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[30]" valueReference="400029" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_b[31]" valueReference="400030" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="r_if[22]" valueReference="500021" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="r_if[23]" valueReference="500022" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="r_if[24]" valueReference="500023" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="r_if[25]" valueReference="500024" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[22]" valueReference="500021" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="r_if[26]" valueReference="500025" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[23]" valueReference="500022" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="r_if[27]" valueReference="500026" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[24]" valueReference="500023" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="r_if[28]" valueReference="500027" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[25]" valueReference="500024" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="r_if[29]" valueReference="500028" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[26]" valueReference="500025" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="r_if[30]" valueReference="500029" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[27]" valueReference="500026" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="r_if[31]" valueReference="500030" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[28]" valueReference="500027" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="r_if[32]" valueReference="500031" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[29]" valueReference="500028" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="r_if[33]" valueReference="500032" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[30]" valueReference="500029" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="r_if[34]" valueReference="500033" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[31]" valueReference="500030" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="r_if[35]" valueReference="500034" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[32]" valueReference="500031" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="r_if[36]" valueReference="500035" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[33]" valueReference="500032" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="r_if[37]" valueReference="500036" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[34]" valueReference="500033" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="r_if[38]" valueReference="500037" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[35]" valueReference="500034" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="r_if[39]" valueReference="500038" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[36]" valueReference="500035" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="r_if[40]" valueReference="500039" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[37]" valueReference="500036" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="r_if[41]" valueReference="500040" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[38]" valueReference="500037" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="r_if[42]" valueReference="500041" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[39]" valueReference="500038" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="r_if[43]" valueReference="500042" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[40]" valueReference="500039" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="r_if[44]" valueReference="500043" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[41]" valueReference="500040" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="r_if[45]" valueReference="500044" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[42]" valueReference="500041" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="r_if[46]" valueReference="500045" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[43]" valueReference="500042" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="r_if[47]" valueReference="500046" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[44]" valueReference="500043" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="r_if[48]" valueReference="500047" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[45]" valueReference="500044" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="r_if[49]" valueReference="500048" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[46]" valueReference="500045" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="r_if[50]" valueReference="500049" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[47]" valueReference="500046" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="r_if[51]" valueReference="500050" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[48]" valueReference="500047" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="r_if[52]" valueReference="500051" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[49]" valueReference="500048" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="r_if[53]" valueReference="500052" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[50]" valueReference="500049" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="r_if[54]" valueReference="500053" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[51]" valueReference="500050" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="r_if[55]" valueReference="500054" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[52]" valueReference="500051" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="r_if[56]" valueReference="500055" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[53]" valueReference="500052" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="r_if[57]" valueReference="500056" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[54]" valueReference="500053" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="r_if[58]" valueReference="500057" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[55]" valueReference="500054" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="r_if[59]" valueReference="500058" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[56]" valueReference="500055" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="r_if[60]" valueReference="500059" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[57]" valueReference="500056" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="r_if[61]" valueReference="500060" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[58]" valueReference="500057" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[59]" valueReference="500058" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[60]" valueReference="500059" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="r_if[61]" valueReference="500060" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 345 -->
-    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 346 -->
-    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 351 -->
-    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="z_if[22]" valueReference="600021" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="z_if[23]" valueReference="600022" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="z_if[24]" valueReference="600023" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="z_if[25]" valueReference="600024" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[22]" valueReference="600021" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="z_if[26]" valueReference="600025" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[23]" valueReference="600022" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="z_if[27]" valueReference="600026" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[24]" valueReference="600023" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="z_if[28]" valueReference="600027" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[25]" valueReference="600024" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="z_if[29]" valueReference="600028" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[26]" valueReference="600025" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="z_if[30]" valueReference="600029" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[27]" valueReference="600026" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="z_if[31]" valueReference="600030" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[28]" valueReference="600027" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="z_if[32]" valueReference="600031" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[29]" valueReference="600028" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="z_if[33]" valueReference="600032" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[30]" valueReference="600029" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 366 -->
-    <ScalarVariable name="z_if[34]" valueReference="600033" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[31]" valueReference="600030" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="z_if[35]" valueReference="600034" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[32]" valueReference="600031" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="z_if[36]" valueReference="600035" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[33]" valueReference="600032" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 369 -->
-    <ScalarVariable name="z_if[37]" valueReference="600036" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[34]" valueReference="600033" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="z_if[38]" valueReference="600037" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[35]" valueReference="600034" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="z_if[39]" valueReference="600038" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[36]" valueReference="600035" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="z_if[40]" valueReference="600039" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[37]" valueReference="600036" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="z_if[41]" valueReference="600040" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[38]" valueReference="600037" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="z_if[42]" valueReference="600041" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[39]" valueReference="600038" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="z_if[43]" valueReference="600042" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[40]" valueReference="600039" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="z_if[44]" valueReference="600043" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[41]" valueReference="600040" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="z_if[45]" valueReference="600044" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[42]" valueReference="600041" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="z_if[46]" valueReference="600045" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[43]" valueReference="600042" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="z_if[47]" valueReference="600046" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[44]" valueReference="600043" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="z_if[48]" valueReference="600047" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[45]" valueReference="600044" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="z_if[49]" valueReference="600048" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[46]" valueReference="600045" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="z_if[50]" valueReference="600049" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[47]" valueReference="600046" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="z_if[51]" valueReference="600050" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[48]" valueReference="600047" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="z_if[52]" valueReference="600051" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[49]" valueReference="600048" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="z_if[53]" valueReference="600052" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[50]" valueReference="600049" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="z_if[54]" valueReference="600053" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[51]" valueReference="600050" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="z_if[55]" valueReference="600054" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[52]" valueReference="600051" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="z_if[56]" valueReference="600055" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[53]" valueReference="600052" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="z_if[57]" valueReference="600056" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[54]" valueReference="600053" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 390 -->
-    <ScalarVariable name="z_if[58]" valueReference="600057" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[55]" valueReference="600054" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="z_if[59]" valueReference="600058" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[56]" valueReference="600055" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="z_if[60]" valueReference="600059" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[57]" valueReference="600056" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 393 -->
-    <ScalarVariable name="z_if[61]" valueReference="600060" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="z_if[58]" valueReference="600057" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 394 -->
-    <ScalarVariable name="phi_b[1]" valueReference="800000" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_if[59]" valueReference="600058" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 395 -->
-    <ScalarVariable name="phi_b[2]" valueReference="800001" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_if[60]" valueReference="600059" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 396 -->
-    <ScalarVariable name="phi_b[3]" valueReference="800002" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_if[61]" valueReference="600060" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 397 -->
-    <ScalarVariable name="phi_b[4]" valueReference="800003" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[1]" valueReference="800000" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 398 -->
-    <ScalarVariable name="phi_b[5]" valueReference="800004" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[2]" valueReference="800001" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 399 -->
-    <ScalarVariable name="phi_b[6]" valueReference="800005" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[3]" valueReference="800002" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 400 -->
-    <ScalarVariable name="phi_b[7]" valueReference="800006" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[4]" valueReference="800003" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 401 -->
-    <ScalarVariable name="phi_b[8]" valueReference="800007" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[5]" valueReference="800004" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 402 -->
-    <ScalarVariable name="phi_b[9]" valueReference="800008" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[6]" valueReference="800005" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 403 -->
-    <ScalarVariable name="phi_b[10]" valueReference="800009" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[7]" valueReference="800006" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 404 -->
-    <ScalarVariable name="phi_b[11]" valueReference="800010" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[8]" valueReference="800007" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 405 -->
-    <ScalarVariable name="phi_b[12]" valueReference="800011" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[9]" valueReference="800008" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 406 -->
-    <ScalarVariable name="phi_b[13]" valueReference="800012" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[10]" valueReference="800009" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 407 -->
-    <ScalarVariable name="phi_b[14]" valueReference="800013" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[11]" valueReference="800010" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 408 -->
-    <ScalarVariable name="phi_b[15]" valueReference="800014" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[12]" valueReference="800011" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 409 -->
-    <ScalarVariable name="phi_b[16]" valueReference="800015" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[13]" valueReference="800012" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 410 -->
-    <ScalarVariable name="phi_b[17]" valueReference="800016" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[14]" valueReference="800013" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 411 -->
-    <ScalarVariable name="phi_b[18]" valueReference="800017" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[15]" valueReference="800014" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 412 -->
-    <ScalarVariable name="phi_b[19]" valueReference="800018" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[16]" valueReference="800015" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 413 -->
-    <ScalarVariable name="phi_b[20]" valueReference="800019" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[17]" valueReference="800016" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 414 -->
-    <ScalarVariable name="phi_b[21]" valueReference="800020" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[18]" valueReference="800017" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 415 -->
-    <ScalarVariable name="phi_b[22]" valueReference="800021" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[19]" valueReference="800018" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 416 -->
-    <ScalarVariable name="phi_b[23]" valueReference="800022" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[20]" valueReference="800019" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 417 -->
-    <ScalarVariable name="phi_b[24]" valueReference="800023" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[21]" valueReference="800020" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 418 -->
-    <ScalarVariable name="phi_b[25]" valueReference="800024" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[22]" valueReference="800021" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 419 -->
-    <ScalarVariable name="phi_b[26]" valueReference="800025" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[23]" valueReference="800022" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 420 -->
-    <ScalarVariable name="phi_b[27]" valueReference="800026" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[24]" valueReference="800023" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 421 -->
-    <ScalarVariable name="phi_b[28]" valueReference="800027" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[25]" valueReference="800024" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 422 -->
-    <ScalarVariable name="phi_b[29]" valueReference="800028" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[26]" valueReference="800025" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 423 -->
-    <ScalarVariable name="phi_b[30]" valueReference="800029" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[27]" valueReference="800026" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 424 -->
-    <ScalarVariable name="phi_b[31]" valueReference="800030" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[28]" valueReference="800027" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 425 -->
-    <ScalarVariable name="vn_b[1]" valueReference="900000" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[29]" valueReference="800028" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 426 -->
-    <ScalarVariable name="vn_b[2]" valueReference="900001" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[30]" valueReference="800029" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 427 -->
-    <ScalarVariable name="vn_b[3]" valueReference="900002" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_b[31]" valueReference="800030" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 428 -->
-    <ScalarVariable name="vn_b[4]" valueReference="900003" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[1]" valueReference="900000" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 429 -->
-    <ScalarVariable name="vn_b[5]" valueReference="900004" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[2]" valueReference="900001" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 430 -->
-    <ScalarVariable name="vn_b[6]" valueReference="900005" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[3]" valueReference="900002" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 431 -->
-    <ScalarVariable name="vn_b[7]" valueReference="900006" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[4]" valueReference="900003" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 432 -->
-    <ScalarVariable name="vn_b[8]" valueReference="900007" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[5]" valueReference="900004" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 433 -->
-    <ScalarVariable name="vn_b[9]" valueReference="900008" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[6]" valueReference="900005" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 434 -->
-    <ScalarVariable name="vn_b[10]" valueReference="900009" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[7]" valueReference="900006" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 435 -->
-    <ScalarVariable name="vn_b[11]" valueReference="900010" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[8]" valueReference="900007" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 436 -->
-    <ScalarVariable name="vn_b[12]" valueReference="900011" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[9]" valueReference="900008" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 437 -->
-    <ScalarVariable name="vn_b[13]" valueReference="900012" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[10]" valueReference="900009" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 438 -->
-    <ScalarVariable name="vn_b[14]" valueReference="900013" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[11]" valueReference="900010" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 439 -->
-    <ScalarVariable name="vn_b[15]" valueReference="900014" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[12]" valueReference="900011" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 440 -->
-    <ScalarVariable name="vn_b[16]" valueReference="900015" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[13]" valueReference="900012" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 441 -->
-    <ScalarVariable name="vn_b[17]" valueReference="900016" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[14]" valueReference="900013" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 442 -->
-    <ScalarVariable name="vn_b[18]" valueReference="900017" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[15]" valueReference="900014" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 443 -->
-    <ScalarVariable name="vn_b[19]" valueReference="900018" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[16]" valueReference="900015" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 444 -->
-    <ScalarVariable name="vn_b[20]" valueReference="900019" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[17]" valueReference="900016" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 445 -->
-    <ScalarVariable name="vn_b[21]" valueReference="900020" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[18]" valueReference="900017" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 446 -->
-    <ScalarVariable name="vn_b[22]" valueReference="900021" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[19]" valueReference="900018" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 447 -->
-    <ScalarVariable name="vn_b[23]" valueReference="900022" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[20]" valueReference="900019" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 448 -->
-    <ScalarVariable name="vn_b[24]" valueReference="900023" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[21]" valueReference="900020" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 449 -->
-    <ScalarVariable name="vn_b[25]" valueReference="900024" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[22]" valueReference="900021" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 450 -->
-    <ScalarVariable name="vn_b[26]" valueReference="900025" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[23]" valueReference="900022" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 451 -->
-    <ScalarVariable name="vn_b[27]" valueReference="900026" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[24]" valueReference="900023" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 452 -->
-    <ScalarVariable name="vn_b[28]" valueReference="900027" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[25]" valueReference="900024" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 453 -->
-    <ScalarVariable name="vn_b[29]" valueReference="900028" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[26]" valueReference="900025" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 454 -->
-    <ScalarVariable name="vn_b[30]" valueReference="900029" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[27]" valueReference="900026" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 455 -->
-    <ScalarVariable name="vn_b[31]" valueReference="900030" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[28]" valueReference="900027" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 456 -->
-    <ScalarVariable name="speed_b[1]" valueReference="1000000" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[29]" valueReference="900028" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 457 -->
-    <ScalarVariable name="speed_b[2]" valueReference="1000001" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[30]" valueReference="900029" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 458 -->
-    <ScalarVariable name="speed_b[3]" valueReference="1000002" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vn_b[31]" valueReference="900030" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 459 -->
-    <ScalarVariable name="speed_b[4]" valueReference="1000003" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[1]" valueReference="1000000" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 460 -->
-    <ScalarVariable name="speed_b[5]" valueReference="1000004" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[2]" valueReference="1000001" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 461 -->
-    <ScalarVariable name="speed_b[6]" valueReference="1000005" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[3]" valueReference="1000002" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 462 -->
-    <ScalarVariable name="speed_b[7]" valueReference="1000006" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[4]" valueReference="1000003" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 463 -->
-    <ScalarVariable name="speed_b[8]" valueReference="1000007" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[5]" valueReference="1000004" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 464 -->
-    <ScalarVariable name="speed_b[9]" valueReference="1000008" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[6]" valueReference="1000005" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 465 -->
-    <ScalarVariable name="speed_b[10]" valueReference="1000009" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[7]" valueReference="1000006" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 466 -->
-    <ScalarVariable name="speed_b[11]" valueReference="1000010" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[8]" valueReference="1000007" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 467 -->
-    <ScalarVariable name="speed_b[12]" valueReference="1000011" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[9]" valueReference="1000008" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 468 -->
-    <ScalarVariable name="speed_b[13]" valueReference="1000012" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[10]" valueReference="1000009" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 469 -->
-    <ScalarVariable name="speed_b[14]" valueReference="1000013" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[11]" valueReference="1000010" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 470 -->
-    <ScalarVariable name="speed_b[15]" valueReference="1000014" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[12]" valueReference="1000011" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 471 -->
-    <ScalarVariable name="speed_b[16]" valueReference="1000015" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[13]" valueReference="1000012" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 472 -->
-    <ScalarVariable name="speed_b[17]" valueReference="1000016" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[14]" valueReference="1000013" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 473 -->
-    <ScalarVariable name="speed_b[18]" valueReference="1000017" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[15]" valueReference="1000014" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 474 -->
-    <ScalarVariable name="speed_b[19]" valueReference="1000018" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[16]" valueReference="1000015" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 475 -->
-    <ScalarVariable name="speed_b[20]" valueReference="1000019" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[17]" valueReference="1000016" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 476 -->
-    <ScalarVariable name="speed_b[21]" valueReference="1000020" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[18]" valueReference="1000017" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 477 -->
-    <ScalarVariable name="speed_b[22]" valueReference="1000021" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[19]" valueReference="1000018" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 478 -->
-    <ScalarVariable name="speed_b[23]" valueReference="1000022" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[20]" valueReference="1000019" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 479 -->
-    <ScalarVariable name="speed_b[24]" valueReference="1000023" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[21]" valueReference="1000020" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 480 -->
-    <ScalarVariable name="speed_b[25]" valueReference="1000024" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[22]" valueReference="1000021" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 481 -->
-    <ScalarVariable name="speed_b[26]" valueReference="1000025" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[23]" valueReference="1000022" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 482 -->
-    <ScalarVariable name="speed_b[27]" valueReference="1000026" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[24]" valueReference="1000023" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 483 -->
-    <ScalarVariable name="speed_b[28]" valueReference="1000027" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[25]" valueReference="1000024" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 484 -->
-    <ScalarVariable name="speed_b[29]" valueReference="1000028" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[26]" valueReference="1000025" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 485 -->
-    <ScalarVariable name="speed_b[30]" valueReference="1000029" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[27]" valueReference="1000026" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 486 -->
-    <ScalarVariable name="speed_b[31]" valueReference="1000030" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[28]" valueReference="1000027" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 487 -->
-    <ScalarVariable name="phi_if[1]" valueReference="1100000" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[29]" valueReference="1000028" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 488 -->
-    <ScalarVariable name="phi_if[2]" valueReference="1100001" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[30]" valueReference="1000029" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 489 -->
-    <ScalarVariable name="phi_if[3]" valueReference="1100002" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_b[31]" valueReference="1000030" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 490 -->
-    <ScalarVariable name="phi_if[4]" valueReference="1100003" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[1]" valueReference="1100000" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 491 -->
-    <ScalarVariable name="phi_if[5]" valueReference="1100004" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[2]" valueReference="1100001" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 492 -->
-    <ScalarVariable name="phi_if[6]" valueReference="1100005" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[3]" valueReference="1100002" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 493 -->
-    <ScalarVariable name="phi_if[7]" valueReference="1100006" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[4]" valueReference="1100003" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 494 -->
-    <ScalarVariable name="phi_if[8]" valueReference="1100007" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[5]" valueReference="1100004" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 495 -->
-    <ScalarVariable name="phi_if[9]" valueReference="1100008" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[6]" valueReference="1100005" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 496 -->
-    <ScalarVariable name="phi_if[10]" valueReference="1100009" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[7]" valueReference="1100006" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 497 -->
-    <ScalarVariable name="phi_if[11]" valueReference="1100010" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[8]" valueReference="1100007" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 498 -->
-    <ScalarVariable name="phi_if[12]" valueReference="1100011" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[9]" valueReference="1100008" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 499 -->
-    <ScalarVariable name="phi_if[13]" valueReference="1100012" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[10]" valueReference="1100009" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 500 -->
-    <ScalarVariable name="phi_if[14]" valueReference="1100013" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[11]" valueReference="1100010" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 501 -->
-    <ScalarVariable name="phi_if[15]" valueReference="1100014" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[12]" valueReference="1100011" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 502 -->
-    <ScalarVariable name="phi_if[16]" valueReference="1100015" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[13]" valueReference="1100012" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 503 -->
-    <ScalarVariable name="phi_if[17]" valueReference="1100016" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[14]" valueReference="1100013" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 504 -->
-    <ScalarVariable name="phi_if[18]" valueReference="1100017" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[15]" valueReference="1100014" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 505 -->
-    <ScalarVariable name="phi_if[19]" valueReference="1100018" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[16]" valueReference="1100015" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 506 -->
-    <ScalarVariable name="phi_if[20]" valueReference="1100019" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[17]" valueReference="1100016" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 507 -->
-    <ScalarVariable name="phi_if[21]" valueReference="1100020" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[18]" valueReference="1100017" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 508 -->
-    <ScalarVariable name="phi_if[22]" valueReference="1100021" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[19]" valueReference="1100018" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 509 -->
-    <ScalarVariable name="phi_if[23]" valueReference="1100022" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[20]" valueReference="1100019" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 510 -->
-    <ScalarVariable name="phi_if[24]" valueReference="1100023" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[21]" valueReference="1100020" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 511 -->
-    <ScalarVariable name="phi_if[25]" valueReference="1100024" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[22]" valueReference="1100021" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 512 -->
-    <ScalarVariable name="phi_if[26]" valueReference="1100025" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[23]" valueReference="1100022" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 513 -->
-    <ScalarVariable name="phi_if[27]" valueReference="1100026" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[24]" valueReference="1100023" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 514 -->
-    <ScalarVariable name="phi_if[28]" valueReference="1100027" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[25]" valueReference="1100024" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 515 -->
-    <ScalarVariable name="phi_if[29]" valueReference="1100028" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[26]" valueReference="1100025" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 516 -->
-    <ScalarVariable name="phi_if[30]" valueReference="1100029" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[27]" valueReference="1100026" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 517 -->
-    <ScalarVariable name="phi_if[31]" valueReference="1100030" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[28]" valueReference="1100027" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 518 -->
-    <ScalarVariable name="phi_if[32]" valueReference="1100031" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[29]" valueReference="1100028" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 519 -->
-    <ScalarVariable name="phi_if[33]" valueReference="1100032" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[30]" valueReference="1100029" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 520 -->
-    <ScalarVariable name="phi_if[34]" valueReference="1100033" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[31]" valueReference="1100030" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 521 -->
-    <ScalarVariable name="phi_if[35]" valueReference="1100034" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[32]" valueReference="1100031" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 522 -->
-    <ScalarVariable name="phi_if[36]" valueReference="1100035" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[33]" valueReference="1100032" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 523 -->
-    <ScalarVariable name="phi_if[37]" valueReference="1100036" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[34]" valueReference="1100033" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 524 -->
-    <ScalarVariable name="phi_if[38]" valueReference="1100037" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[35]" valueReference="1100034" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 525 -->
-    <ScalarVariable name="phi_if[39]" valueReference="1100038" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[36]" valueReference="1100035" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 526 -->
-    <ScalarVariable name="phi_if[40]" valueReference="1100039" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[37]" valueReference="1100036" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 527 -->
-    <ScalarVariable name="phi_if[41]" valueReference="1100040" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[38]" valueReference="1100037" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 528 -->
-    <ScalarVariable name="phi_if[42]" valueReference="1100041" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[39]" valueReference="1100038" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 529 -->
-    <ScalarVariable name="phi_if[43]" valueReference="1100042" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[40]" valueReference="1100039" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 530 -->
-    <ScalarVariable name="phi_if[44]" valueReference="1100043" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[41]" valueReference="1100040" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 531 -->
-    <ScalarVariable name="phi_if[45]" valueReference="1100044" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[42]" valueReference="1100041" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 532 -->
-    <ScalarVariable name="phi_if[46]" valueReference="1100045" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[43]" valueReference="1100042" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 533 -->
-    <ScalarVariable name="phi_if[47]" valueReference="1100046" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[44]" valueReference="1100043" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 534 -->
-    <ScalarVariable name="phi_if[48]" valueReference="1100047" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[45]" valueReference="1100044" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 535 -->
-    <ScalarVariable name="phi_if[49]" valueReference="1100048" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[46]" valueReference="1100045" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 536 -->
-    <ScalarVariable name="phi_if[50]" valueReference="1100049" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[47]" valueReference="1100046" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 537 -->
-    <ScalarVariable name="phi_if[51]" valueReference="1100050" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[48]" valueReference="1100047" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 538 -->
-    <ScalarVariable name="phi_if[52]" valueReference="1100051" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[49]" valueReference="1100048" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 539 -->
-    <ScalarVariable name="phi_if[53]" valueReference="1100052" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[50]" valueReference="1100049" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 540 -->
-    <ScalarVariable name="phi_if[54]" valueReference="1100053" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[51]" valueReference="1100050" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 541 -->
-    <ScalarVariable name="phi_if[55]" valueReference="1100054" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[52]" valueReference="1100051" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 542 -->
-    <ScalarVariable name="phi_if[56]" valueReference="1100055" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[53]" valueReference="1100052" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 543 -->
-    <ScalarVariable name="phi_if[57]" valueReference="1100056" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[54]" valueReference="1100053" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 544 -->
-    <ScalarVariable name="phi_if[58]" valueReference="1100057" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[55]" valueReference="1100054" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 545 -->
-    <ScalarVariable name="phi_if[59]" valueReference="1100058" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[56]" valueReference="1100055" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 546 -->
-    <ScalarVariable name="phi_if[60]" valueReference="1100059" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[57]" valueReference="1100056" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 547 -->
-    <ScalarVariable name="phi_if[61]" valueReference="1100060" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[58]" valueReference="1100057" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 548 -->
-    <ScalarVariable name="speed_if[1]" valueReference="1200000" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[59]" valueReference="1100058" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 549 -->
-    <ScalarVariable name="speed_if[2]" valueReference="1200001" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[60]" valueReference="1100059" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 550 -->
-    <ScalarVariable name="speed_if[3]" valueReference="1200002" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_if[61]" valueReference="1100060" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 551 -->
-    <ScalarVariable name="speed_if[4]" valueReference="1200003" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[1]" valueReference="1200000" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 552 -->
-    <ScalarVariable name="speed_if[5]" valueReference="1200004" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[2]" valueReference="1200001" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 553 -->
-    <ScalarVariable name="speed_if[6]" valueReference="1200005" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[3]" valueReference="1200002" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 554 -->
-    <ScalarVariable name="speed_if[7]" valueReference="1200006" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[4]" valueReference="1200003" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 555 -->
-    <ScalarVariable name="speed_if[8]" valueReference="1200007" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[5]" valueReference="1200004" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 556 -->
-    <ScalarVariable name="speed_if[9]" valueReference="1200008" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[6]" valueReference="1200005" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 557 -->
-    <ScalarVariable name="speed_if[10]" valueReference="1200009" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[7]" valueReference="1200006" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 558 -->
-    <ScalarVariable name="speed_if[11]" valueReference="1200010" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[8]" valueReference="1200007" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 559 -->
-    <ScalarVariable name="speed_if[12]" valueReference="1200011" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[9]" valueReference="1200008" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 560 -->
-    <ScalarVariable name="speed_if[13]" valueReference="1200012" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[10]" valueReference="1200009" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 561 -->
-    <ScalarVariable name="speed_if[14]" valueReference="1200013" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[11]" valueReference="1200010" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 562 -->
-    <ScalarVariable name="speed_if[15]" valueReference="1200014" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[12]" valueReference="1200011" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 563 -->
-    <ScalarVariable name="speed_if[16]" valueReference="1200015" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[13]" valueReference="1200012" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 564 -->
-    <ScalarVariable name="speed_if[17]" valueReference="1200016" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[14]" valueReference="1200013" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 565 -->
-    <ScalarVariable name="speed_if[18]" valueReference="1200017" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[15]" valueReference="1200014" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 566 -->
-    <ScalarVariable name="speed_if[19]" valueReference="1200018" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[16]" valueReference="1200015" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 567 -->
-    <ScalarVariable name="speed_if[20]" valueReference="1200019" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[17]" valueReference="1200016" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 568 -->
-    <ScalarVariable name="speed_if[21]" valueReference="1200020" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[18]" valueReference="1200017" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 569 -->
-    <ScalarVariable name="speed_if[22]" valueReference="1200021" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[19]" valueReference="1200018" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 570 -->
-    <ScalarVariable name="speed_if[23]" valueReference="1200022" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[20]" valueReference="1200019" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 571 -->
-    <ScalarVariable name="speed_if[24]" valueReference="1200023" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[21]" valueReference="1200020" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 572 -->
-    <ScalarVariable name="speed_if[25]" valueReference="1200024" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[22]" valueReference="1200021" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 573 -->
-    <ScalarVariable name="speed_if[26]" valueReference="1200025" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[23]" valueReference="1200022" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 574 -->
-    <ScalarVariable name="speed_if[27]" valueReference="1200026" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[24]" valueReference="1200023" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 575 -->
-    <ScalarVariable name="speed_if[28]" valueReference="1200027" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[25]" valueReference="1200024" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 576 -->
-    <ScalarVariable name="speed_if[29]" valueReference="1200028" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[26]" valueReference="1200025" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 577 -->
-    <ScalarVariable name="speed_if[30]" valueReference="1200029" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[27]" valueReference="1200026" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 578 -->
-    <ScalarVariable name="speed_if[31]" valueReference="1200030" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[28]" valueReference="1200027" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 579 -->
-    <ScalarVariable name="speed_if[32]" valueReference="1200031" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[29]" valueReference="1200028" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 580 -->
-    <ScalarVariable name="speed_if[33]" valueReference="1200032" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[30]" valueReference="1200029" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 581 -->
-    <ScalarVariable name="speed_if[34]" valueReference="1200033" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[31]" valueReference="1200030" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 582 -->
-    <ScalarVariable name="speed_if[35]" valueReference="1200034" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[32]" valueReference="1200031" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 583 -->
-    <ScalarVariable name="speed_if[36]" valueReference="1200035" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[33]" valueReference="1200032" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 584 -->
-    <ScalarVariable name="speed_if[37]" valueReference="1200036" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[34]" valueReference="1200033" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 585 -->
-    <ScalarVariable name="speed_if[38]" valueReference="1200037" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[35]" valueReference="1200034" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 586 -->
-    <ScalarVariable name="speed_if[39]" valueReference="1200038" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[36]" valueReference="1200035" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 587 -->
-    <ScalarVariable name="speed_if[40]" valueReference="1200039" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[37]" valueReference="1200036" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 588 -->
-    <ScalarVariable name="speed_if[41]" valueReference="1200040" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[38]" valueReference="1200037" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 589 -->
-    <ScalarVariable name="speed_if[42]" valueReference="1200041" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[39]" valueReference="1200038" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 590 -->
-    <ScalarVariable name="speed_if[43]" valueReference="1200042" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[40]" valueReference="1200039" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 591 -->
-    <ScalarVariable name="speed_if[44]" valueReference="1200043" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[41]" valueReference="1200040" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 592 -->
-    <ScalarVariable name="speed_if[45]" valueReference="1200044" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[42]" valueReference="1200041" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 593 -->
-    <ScalarVariable name="speed_if[46]" valueReference="1200045" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[43]" valueReference="1200042" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 594 -->
-    <ScalarVariable name="speed_if[47]" valueReference="1200046" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[44]" valueReference="1200043" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 595 -->
-    <ScalarVariable name="speed_if[48]" valueReference="1200047" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[45]" valueReference="1200044" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 596 -->
-    <ScalarVariable name="speed_if[49]" valueReference="1200048" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[46]" valueReference="1200045" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 597 -->
-    <ScalarVariable name="speed_if[50]" valueReference="1200049" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[47]" valueReference="1200046" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 598 -->
-    <ScalarVariable name="speed_if[51]" valueReference="1200050" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[48]" valueReference="1200047" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 599 -->
-    <ScalarVariable name="speed_if[52]" valueReference="1200051" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[49]" valueReference="1200048" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 600 -->
-    <ScalarVariable name="speed_if[53]" valueReference="1200052" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[50]" valueReference="1200049" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 601 -->
-    <ScalarVariable name="speed_if[54]" valueReference="1200053" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[51]" valueReference="1200050" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 602 -->
-    <ScalarVariable name="speed_if[55]" valueReference="1200054" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[52]" valueReference="1200051" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 603 -->
-    <ScalarVariable name="speed_if[56]" valueReference="1200055" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[53]" valueReference="1200052" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 604 -->
-    <ScalarVariable name="speed_if[57]" valueReference="1200056" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[54]" valueReference="1200053" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 605 -->
-    <ScalarVariable name="speed_if[58]" valueReference="1200057" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[55]" valueReference="1200054" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 606 -->
-    <ScalarVariable name="speed_if[59]" valueReference="1200058" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[56]" valueReference="1200055" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 607 -->
-    <ScalarVariable name="speed_if[60]" valueReference="1200059" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="speed_if[57]" valueReference="1200056" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 608 -->
+    <ScalarVariable name="speed_if[58]" valueReference="1200057" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 609 -->
+    <ScalarVariable name="speed_if[59]" valueReference="1200058" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 610 -->
+    <ScalarVariable name="speed_if[60]" valueReference="1200059" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 611 -->
     <ScalarVariable name="speed_if[61]" valueReference="1200060" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
@@ -2588,9 +2600,9 @@
       <Unknown index="269" dependencies=""/>
       <Unknown index="270" dependencies=""/>
       <Unknown index="271" dependencies=""/>
-      <Unknown index="394" dependencies=""/>
-      <Unknown index="395" dependencies=""/>
-      <Unknown index="396" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
       <Unknown index="397" dependencies=""/>
       <Unknown index="398" dependencies=""/>
       <Unknown index="399" dependencies=""/>
@@ -2803,6 +2815,9 @@
       <Unknown index="606" dependencies=""/>
       <Unknown index="607" dependencies=""/>
       <Unknown index="608" dependencies=""/>
+      <Unknown index="609" dependencies=""/>
+      <Unknown index="610" dependencies=""/>
+      <Unknown index="611" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="133"/>
@@ -3281,6 +3296,9 @@
       <Unknown index="606"/>
       <Unknown index="607"/>
       <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
