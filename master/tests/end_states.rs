@@ -137,3 +137,105 @@ fn a_sweep_case_past_its_time_bound_is_stopped_and_recorded() {
         "{rec}"
     );
 }
+
+/// Every value of a run's history.csv is finite (a NaN or inf never reaches an output).
+fn history_is_finite(dir: &Path) -> bool {
+    let text = std::fs::read_to_string(dir.join("history.csv")).expect("history.csv");
+    text.lines().skip(1).all(|l| {
+        l.split(',')
+            .all(|x| x.trim().parse::<f64>().map_or(true, f64::is_finite))
+    })
+}
+
+/// Representative rows of the stability matrix (docs/STABILITY.md; the whole matrix is
+/// `scripts/stability_matrix.py`), coarse and in-process: each ends as measured there, with exit
+/// 0 for a named end or t_end and 3 for a stop, finite outputs and no panic.
+#[test]
+fn representative_rows_of_the_stability_matrix() {
+    let coarse_sphere = [
+        "--set",
+        "bubble.panels=16",
+        "--set",
+        "boundary.sphere_panels=24",
+        "--set",
+        "structure.fe.meridional_elements=24",
+    ];
+    let rows: [(&str, &str, Vec<&str>, i32, &str); 6] = [
+        (
+            "light_shell_explicit",
+            "scenes/compliant_sphere.toml",
+            [
+                &coarse_sphere[..],
+                &["--set", "structure.fe.mass_ratio=0.05"],
+            ]
+            .concat(),
+            3,
+            "coupling instability",
+        ),
+        (
+            "heavy_shell_explicit",
+            "scenes/compliant_sphere.toml",
+            [
+                &coarse_sphere[..],
+                &["--set", "structure.fe.mass_ratio=10000"],
+            ]
+            .concat(),
+            0,
+            "collapsed: the poles met",
+        ),
+        (
+            "eight_panels",
+            "scenes/rigid_wall.toml",
+            vec!["--set", "bubble.panels=8"],
+            3,
+            "bubble surface invalid",
+        ),
+        (
+            "strong_stiff_gas",
+            "scenes/explosion_eps100.toml",
+            vec![
+                "--set",
+                "bubble.panels=16",
+                "--set",
+                "gas.p_g0=1000",
+                "--set",
+                "gas.gamma=3",
+            ],
+            0,
+            "reached time.t_end",
+        ),
+        (
+            "vapour_from_a_hundredth",
+            "scenes/vapour_growth.toml",
+            vec!["--set", "bubble.r0=0.01", "--set", "bubble.panels=16"],
+            0,
+            "collapsed: minimum volume reached",
+        ),
+        (
+            "membrane_at_1_02",
+            "scenes/membrane_dz.toml",
+            vec!["--set", "bubble.z0=1.02"],
+            0,
+            "collapsed: the poles met",
+        ),
+    ];
+    for (name, scene, extra, code, end) in rows {
+        let out = fresh_dir("matrix", name);
+        let o = out.to_str().unwrap();
+        let args = [
+            &["run", scene, "--in-process", "--no-plots", "--out", o][..],
+            &extra,
+        ]
+        .concat();
+        let r = cosim(&args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(code), "{name}: {err}");
+        let s = summary(&out);
+        let reason = s["end_reason"].as_str().unwrap();
+        assert!(reason.contains(end), "{name}: {reason}");
+        assert!(
+            history_is_finite(&out),
+            "{name}: a non-finite value in history.csv"
+        );
+    }
+}
