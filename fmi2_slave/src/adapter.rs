@@ -123,6 +123,22 @@ pub trait Adapter: Sized + Send + 'static {
             "input derivatives of order {order} are not supported"
         )))
     }
+    /// The directional derivative of the step just taken (see [`Model::directional_derivative`]):
+    /// `dz = (d unknowns / d knowns) dv`, the variables as table keys. Only called when the
+    /// description declares `provides_directional_derivative`.
+    #[allow(clippy::type_complexity)]
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[(<Self::Config as Config>::Key, usize)],
+        knowns: &[(<Self::Config as Config>::Key, usize)],
+        dv: &[f64],
+        dz: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let _ = (unknowns, knowns, dv, dz);
+        Err(ModelError::new(
+            "directional derivatives are not provided by this model",
+        ))
+    }
     /// The experiment's start time.
     fn start_at(&mut self, t: f64);
     /// Compute the initial state.
@@ -244,6 +260,20 @@ impl<A: Adapter> Model for Fmu<A> {
             .find(vr, VarType::Real)
             .map_err(|_| ModelError::new(format!("vr {vr} is not an input")))?;
         self.model.set_input_derivative(key, i, order, value)
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[ValueRef],
+        knowns: &[ValueRef],
+        dv: &[f64],
+        dz: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let keys = |vrs: &[ValueRef]| -> Result<Vec<_>, ModelError> {
+            vrs.iter().map(|&vr| self.find(vr, VarType::Real)).collect()
+        };
+        let (u, k) = (keys(unknowns)?, keys(knowns)?);
+        self.model.directional_derivative(&u, &k, dv, dz)
     }
 
     fn setup_experiment(&mut self, start: f64, _stop: Option<f64>, _tolerance: Option<f64>) {

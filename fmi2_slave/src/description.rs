@@ -59,7 +59,14 @@ pub fn to_xml(d: &ModelDescription) -> String {
     cs.push_attribute(("canNotUseMemoryManagementFunctions", "true"));
     cs.push_attribute(("canGetAndSetFMUstate", "true"));
     cs.push_attribute(("canSerializeFMUstate", "true"));
-    cs.push_attribute(("providesDirectionalDerivative", "false"));
+    cs.push_attribute((
+        "providesDirectionalDerivative",
+        if d.provides_directional_derivative {
+            "true"
+        } else {
+            "false"
+        },
+    ));
     io(w.write_event(Event::Empty(cs)));
 
     let units = d.units();

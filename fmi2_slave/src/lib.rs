@@ -325,14 +325,14 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _z: *const fmi2ValueReference,
-                _nz: usize,
-                _dv: *const fmi2Real,
-                _dz: *mut fmi2Real,
+                u: *const fmi2ValueReference,
+                nu: usize,
+                z: *const fmi2ValueReference,
+                nz: usize,
+                dv: *const fmi2Real,
+                dz: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { rt::get_directional_derivative::<M>(c) }
+                unsafe { rt::get_directional_derivative::<M>(c, u, nu, z, nz, dv, dz) }
             }
             check_abi!(
                 fmi2GetDirectionalDerivative,

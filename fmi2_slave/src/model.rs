@@ -301,6 +301,9 @@ pub struct ModelDescription {
     pub version: String,
     /// canInterpolateInputs: the model uses input derivatives.
     pub can_interpolate_inputs: bool,
+    /// providesDirectionalDerivative: the model answers fmi2GetDirectionalDerivative
+    /// ([`Model::directional_derivative`]).
+    pub provides_directional_derivative: bool,
     /// Model-defined log categories (name, description), in addition to the standard ones.
     pub log_categories: Vec<(String, String)>,
     /// DefaultExperiment.
@@ -318,6 +321,32 @@ impl ModelDescription {
         ("logStatusFatal", "Fatal errors: the instance is unusable"),
         ("logAll", "Everything, including per-call tracing"),
     ];
+
+    /// Declare the directional derivatives of the Real output array `output` (variables named
+    /// `output[i]`) with respect to the Real input array `input`: every element of the one
+    /// depends on every element of the other (`<ModelStructure>` dependencies), and the model
+    /// answers fmi2GetDirectionalDerivative (`providesDirectionalDerivative`).
+    pub fn provide_derivatives(&mut self, output: &str, input: &str) {
+        let in_array = |v: &Variable, base: &str, c: Causality| {
+            v.ty == VarType::Real
+                && v.causality == c
+                && v.name
+                    .strip_prefix(base)
+                    .is_some_and(|r| r.starts_with('['))
+        };
+        let knowns: Vec<ValueRef> = self
+            .variables
+            .iter()
+            .filter(|v| in_array(v, input, Causality::Input))
+            .map(|v| v.vr)
+            .collect();
+        for v in self.variables.iter_mut() {
+            if in_array(v, output, Causality::Output) {
+                v.dependencies = Some(knowns.clone());
+            }
+        }
+        self.provides_directional_derivative = true;
+    }
 
     /// All declared log categories: standard ones first, then the model's.
     pub fn all_log_categories(&self) -> Vec<(String, String)> {
@@ -589,6 +618,24 @@ pub trait Model: Sized + Send + 'static {
         Err(ModelError::new(format!(
             "input derivatives of order {order} are not supported (vr {vr})"
         )))
+    }
+
+    /// fmi2GetDirectionalDerivative: `dz = (d unknowns / d knowns) dv` of the step just taken
+    /// (the linearised response of the last completed communication step to its inputs, the
+    /// other inputs and the state at the step's start held). Only called when the description
+    /// declares `provides_directional_derivative`; the runtime has checked that `unknowns` are
+    /// Real outputs, `knowns` Real inputs and `dv` finite (`dv.len() == knowns.len()`,
+    /// `dz.len() == unknowns.len()`).
+    fn directional_derivative(
+        &mut self,
+        _unknowns: &[ValueRef],
+        _knowns: &[ValueRef],
+        _dv: &[f64],
+        _dz: &mut [f64],
+    ) -> Result<(), ModelError> {
+        Err(ModelError::new(
+            "directional derivatives are not provided by this model",
+        ))
     }
 
     /// fmi2SetupExperiment: start time, stop time and tolerance if defined.

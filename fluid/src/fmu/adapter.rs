@@ -17,6 +17,12 @@ pub struct FluidAdapter {
     rb: Vec<f64>,
     zb: Vec<f64>,
     vn_now: Vec<f64>,
+    /// Fluid steps of the last communication step (0 after a restore or initialisation: no step
+    /// to linearise).
+    substeps_last: usize,
+    /// `dp_i / dvn_j` of the last communication step, column-major, computed at the first
+    /// fmi2GetDirectionalDerivative after it.
+    jacobian: Option<Vec<f64>>,
 }
 
 /// The time-varying part (FMU state).
@@ -124,6 +130,8 @@ impl Adapter for FluidAdapter {
             rb: vec![0.0; n_b],
             zb: vec![0.0; n_b],
             vn_now: vec![0.0; n_if],
+            substeps_last: 0,
+            jacobian: None,
             cfg: cfg.clone(),
         })
     }
@@ -197,6 +205,62 @@ impl Adapter for FluidAdapter {
         }
     }
 
+    /// `dp / dvn` of the last communication step (`FluidModel::pressure_jacobian`, the
+    /// linearised step; exact up to the bubble's own response), the input held over the step.
+    /// Provided after a communication step of one fluid step (a host that follows `dt_next`, as
+    /// bubble-cosim does); a step split into sub-steps, or none since a restore, is refused.
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[(Var, usize)],
+        knowns: &[(Var, usize)],
+        dv: &[f64],
+        dz: &mut [f64],
+    ) -> Result<(), ModelError> {
+        if let Some(&(k, _)) = unknowns.iter().find(|(k, _)| *k != Var::P) {
+            return Err(ModelError::new(format!(
+                "only the derivatives of p[i] are provided, not of {k:?}"
+            )));
+        }
+        if let Some(&(k, _)) = knowns.iter().find(|(k, _)| *k != Var::Vn) {
+            return Err(ModelError::new(format!(
+                "only derivatives with respect to vn[j] are provided, not to {k:?}"
+            )));
+        }
+        if self.jacobian.is_none() {
+            match self.substeps_last {
+                1 => {}
+                0 => {
+                    return Err(ModelError::new(
+                        "no communication step since initialisation or the last fmi2SetFMUstate: nothing to linearise",
+                    ))
+                }
+                k => {
+                    return Err(ModelError::new(format!(
+                        "the last communication step took {k} fluid steps: the derivative is provided for a step of one (h <= dt_next)"
+                    )))
+                }
+            }
+            let (Some(m), Some(s)) = (self.model.as_mut(), self.st.state.as_ref()) else {
+                return Err(ModelError::new("not initialised"));
+            };
+            let n = self.cfg.n_if;
+            let mut jac = vec![0.0; n * n];
+            m.pressure_jacobian(s, &mut jac).map_err(err)?;
+            self.jacobian = Some(jac);
+        }
+        let (Some(jac), n) = (self.jacobian.as_ref(), self.cfg.n_if) else {
+            return Err(ModelError::new("no Jacobian"));
+        };
+        for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
+            *z = knowns
+                .iter()
+                .zip(dv)
+                .map(|(&(_, j), &d)| jac[j * n + i] * d)
+                .sum();
+        }
+        Ok(())
+    }
+
     fn start_at(&mut self, start: f64) {
         self.st.t = start;
         self.st.t_set = start;
@@ -215,6 +279,8 @@ impl Adapter for FluidAdapter {
         self.model = Some(m);
         self.built_with = Some(self.tun.clone());
         self.st.state = Some(s);
+        self.substeps_last = 0;
+        self.jacobian = None;
         self.refresh();
         Ok(())
     }
@@ -224,6 +290,8 @@ impl Adapter for FluidAdapter {
         // work of one call (a whole run is about 1e3 steps), so that a host asking for h = 1e300
         // gets a discard, not an endless call.
         const MAX_SUBSTEPS: usize = 100_000;
+        self.substeps_last = 0;
+        self.jacobian = None;
         if self.collapsed() {
             return Ok(StepOutcome::Discard {
                 last_time: self.st.t,
@@ -297,6 +365,7 @@ impl Adapter for FluidAdapter {
                 });
             }
         }
+        self.substeps_last = sub;
         // The host's time is authoritative (no drift from summing sub-steps).
         s.t = t_end;
         self.st.t = t_end;
@@ -373,6 +442,8 @@ impl Adapter for FluidAdapter {
             }
         }
         self.st = s.clone();
+        self.substeps_last = 0;
+        self.jacobian = None;
         self.refresh();
         Ok(())
     }

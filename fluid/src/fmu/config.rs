@@ -141,7 +141,7 @@ impl FluidConfig {
             n_if,
             "axial coordinate of the interface node",
         );
-        let description = ModelDescription {
+        let mut description = ModelDescription {
             model_name: format!("{MODEL_IDENTIFIER} ({})", sc.case.name),
             model_identifier: MODEL_IDENTIFIER.into(),
             description: format!(
@@ -151,6 +151,7 @@ impl FluidConfig {
             generation_tool: format!("bubble-cosim {}", env!("CARGO_PKG_VERSION")),
             version: env!("CARGO_PKG_VERSION").into(),
             can_interpolate_inputs: true,
+            provides_directional_derivative: false,
             log_categories: vec![(
                 "logFluid".into(),
                 "Bubble model messages (sub-steps, collapse)".into(),
@@ -163,6 +164,10 @@ impl FluidConfig {
             },
             variables: t.variables(),
         };
+        if n_if > 0 {
+            // The linearised step (fluid::model::linearise, adapter.rs): d p / d vn.
+            description.provide_derivatives("p", "vn");
+        }
         description.check()?;
         Ok(FluidConfig {
             start,

@@ -96,3 +96,79 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
     assert!(e.message.contains("not finite"), "{e}");
     a.do_step(1e-3, 1e-3, &NullLog).unwrap();
 }
+
+/// dp/dvn through the model interface (fmi2GetDirectionalDerivative's body) against central
+/// differences of the same communication step from the saved start state (compliant sphere, 16
+/// bubble panels), and the refusals: before a step, after a restore, of a step of several fluid
+/// steps, of another variable.
+#[test]
+fn the_directional_derivative_of_p_matches_differences_of_a_step() {
+    let (desc, mut m) = from_scene(&scene("compliant_sphere")).unwrap();
+    assert!(desc.provides_directional_derivative);
+    let vrs = |base: &str| -> Vec<u32> {
+        desc.variables
+            .iter()
+            .filter(|v| v.name.starts_with(&format!("{base}[")))
+            .map(|v| v.vr)
+            .collect()
+    };
+    let (vn, p) = (vrs("vn"), vrs("p"));
+    let n = vn.len();
+    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
+    let mut dz = vec![0.0; n];
+    assert!(m.directional_derivative(&p, &vn, &seed, &mut dz).is_err());
+    let v0: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 / n as f64)).collect();
+    let set = |m: &mut FluidFmu, extra: &[f64]| {
+        for (i, &r) in vn.iter().enumerate() {
+            m.set_real(r, v0[i] + extra[i]).unwrap();
+        }
+    };
+    let mut t = 0.0;
+    for _ in 0..3 {
+        let h = m.get_real(dt_next).unwrap();
+        set(&mut m, &vec![0.0; n]);
+        m.do_step(t, h, &NullLog).unwrap();
+        t += h;
+    }
+    let start = m.get_state();
+    let h = m.get_real(dt_next).unwrap();
+    set(&mut m, &vec![0.0; n]);
+    m.do_step(t, h, &NullLog).unwrap();
+    m.directional_derivative(&p, &vn, &seed, &mut dz).unwrap();
+    let eps = 1e-6;
+    let mut ends = [vec![0.0; n], vec![0.0; n]];
+    for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+        m.restore_state(&start).unwrap();
+        let extra: Vec<f64> = seed.iter().map(|s| sign * eps * s).collect();
+        set(&mut m, &extra);
+        m.do_step(t, h, &NullLog).unwrap();
+        for (i, &r) in p.iter().enumerate() {
+            ends[k][i] = m.get_real(r).unwrap();
+        }
+    }
+    let largest = dz.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let worst = (0..n)
+        .map(|i| ((ends[0][i] - ends[1][i]) / (2.0 * eps) - dz[i]).abs())
+        .fold(0.0f64, f64::max);
+    // the linearisation leaves out the bubble's own O(dt) response (fluid::model::linearise)
+    assert!(
+        largest > 1.0 && worst < 1e-5 * largest,
+        "{worst:e} of {largest:e}"
+    );
+    m.restore_state(&start).unwrap();
+    assert!(m.directional_derivative(&p, &vn, &seed, &mut dz).is_err());
+    // one communication step of several fluid steps is not linearised
+    set(&mut m, &vec![0.0; n]);
+    m.do_step(t, 4.0 * h, &NullLog).unwrap();
+    let e = m
+        .directional_derivative(&p, &vn, &seed, &mut dz)
+        .unwrap_err();
+    assert!(e.message.contains("fluid steps"), "{e}");
+    m.restore_state(&start).unwrap();
+    m.do_step(t, h, &NullLog).unwrap();
+    assert!(m.directional_derivative(&vn, &vn, &seed, &mut dz).is_err());
+    assert!(m.directional_derivative(&p, &p, &seed, &mut dz).is_err());
+}

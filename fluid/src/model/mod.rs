@@ -8,6 +8,7 @@
 mod boundaries;
 mod collapse;
 mod diagnostics;
+mod linearise;
 mod params;
 mod state;
 mod stepper;

@@ -2,16 +2,83 @@
 
 use super::*;
 
-/// `fmi2GetDirectionalDerivative`: not provided (providesDirectionalDerivative = false).
+/// `fmi2GetDirectionalDerivative`: `dv_unknown = (d unknowns / d knowns) dv_known` for the step
+/// just taken, from [`Model::directional_derivative`], when the description declares
+/// `providesDirectionalDerivative`; otherwise an error, as before. Unknowns must be Real outputs,
+/// knowns Real inputs, the seed finite; a non-finite answer is an error, never passed on.
 ///
 /// # Safety
-/// `c` as for [`free_instance`].
-pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
+/// `c` as for [`free_instance`]; `unknown` and `dv_unknown` arrays of `n_unknown` elements,
+/// `known` and `dv_known` of `n_known`, or null when the count is 0.
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
     const F: &str = "fmi2GetDirectionalDerivative";
     // SAFETY: forwarded contract.
     unsafe {
         with_instance::<M>(c, F, Call::GetDirectionalDerivative, |inst| {
-            inst.error(F, "directional derivatives are not provided by this FMU")
+            if !inst.desc.provides_directional_derivative {
+                return inst.error(F, "directional derivatives are not provided by this FMU");
+            }
+            if n_unknown == 0 {
+                return fmi2Status_fmi2OK;
+            }
+            if unknown.is_null()
+                || dv_unknown.is_null()
+                || (n_known > 0 && (known.is_null() || dv_known.is_null()))
+            {
+                return inst.error(F, "a value reference or value array is a null pointer");
+            }
+            let unknowns = std::slice::from_raw_parts(unknown, n_unknown);
+            let (knowns, seed): (&[fmi2ValueReference], &[fmi2Real]) = if n_known == 0 {
+                (&[], &[])
+            } else {
+                (
+                    std::slice::from_raw_parts(known, n_known),
+                    std::slice::from_raw_parts(dv_known, n_known),
+                )
+            };
+            for &r in unknowns {
+                match inst.variable_index(r, VarType::Real) {
+                    Some(k) if inst.desc.variables[k].causality == Causality::Output => {}
+                    _ => {
+                        return inst.error(F, &format!("value reference {r} is not a Real output"))
+                    }
+                }
+            }
+            for (&r, &x) in knowns.iter().zip(seed) {
+                match inst.variable_index(r, VarType::Real) {
+                    Some(k) if inst.desc.variables[k].causality == Causality::Input => {}
+                    _ => return inst.error(F, &format!("value reference {r} is not a Real input")),
+                }
+                if !x.is_finite() {
+                    return inst.error(F, &format!("the seed of {r} is {x}: must be finite"));
+                }
+            }
+            let mut out = vec![0.0; n_unknown];
+            if let Err(e) = inst
+                .model
+                .directional_derivative(unknowns, knowns, seed, &mut out)
+            {
+                return inst.error(F, &e.message);
+            }
+            if let Some(i) = out.iter().position(|x| !x.is_finite()) {
+                return inst.error(
+                    F,
+                    &format!(
+                        "the derivative of value reference {} is {}",
+                        unknowns[i], out[i]
+                    ),
+                );
+            }
+            std::slice::from_raw_parts_mut(dv_unknown, n_unknown).copy_from_slice(&out);
+            fmi2Status_fmi2OK
         })
     }
 }

@@ -21,6 +21,9 @@ pub struct StructureAdapter<K> {
     dofs: Option<usize>,
     vn: Vec<f64>,
     un: Vec<f64>,
+    /// The last communication step, for its derivative: the state it started from, its size and
+    /// the loads it used (start, end). `None` after a restore or initialisation.
+    last_step: Option<(StructureState, f64, Vec<f64>, Vec<f64>)>,
 }
 
 /// FMU state: the structural state plus the inputs as set.
@@ -188,6 +191,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             self.preload_north = un[0];
         }
         self.st.clone_from(s);
+        self.last_step = None;
         self.refresh_outputs();
         Ok(())
     }
@@ -235,6 +239,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             dofs: None,
             vn: vec![0.0; n],
             un: vec![0.0; n],
+            last_step: None,
             cfg: cfg.clone(),
         };
         fmu.take_interface();
@@ -263,6 +268,56 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         Ok(slot.map(|x| *x = value).is_some())
     }
 
+    /// `dvn / dp` of the last communication step. The step is linear in its end load (Newmark
+    /// and generalised-alpha on a linear model), so the derivative is the difference of two
+    /// steps from the same start, the second with the load moved along `dv`, scaled so that the
+    /// difference is of the order of the state (round-off only): exact.
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[(Var, usize)],
+        knowns: &[(Var, usize)],
+        dv: &[f64],
+        dz: &mut [f64],
+    ) -> Result<(), ModelError> {
+        if let Some(&(k, _)) = unknowns.iter().find(|(k, _)| *k != Var::Vn) {
+            return Err(ModelError::new(format!(
+                "only the derivatives of vn[i] are provided, not of {k:?}"
+            )));
+        }
+        if let Some(&(k, _)) = knowns.iter().find(|(k, _)| *k != Var::P) {
+            return Err(ModelError::new(format!(
+                "only derivatives with respect to p[j] are provided, not to {k:?}"
+            )));
+        }
+        let Some((start, h, p_start, p_end)) = self.last_step.as_ref() else {
+            return Err(ModelError::new(
+                "no communication step since initialisation or the last fmi2SetFMUstate: nothing to linearise",
+            ));
+        };
+        let size = dv.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if size == 0.0 {
+            dz.fill(0.0);
+            return Ok(());
+        }
+        let level = p_end.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        let s = level / size;
+        let mut p = p_end.clone();
+        for (&(_, j), &d) in knowns.iter().zip(dv) {
+            p[j] += s * d;
+        }
+        let mut moved = start.clone();
+        self.solver
+            .get_mut()
+            .step(&mut moved, *h, p_start, &p)
+            .map_err(err)?;
+        let mut vn = vec![0.0; self.cfg.n_if];
+        self.solver.get().normal_velocity(&moved, &mut vn);
+        for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
+            *z = (vn[i] - self.vn[i]) / s;
+        }
+        Ok(())
+    }
+
     fn start_at(&mut self, start: f64) {
         self.st.t = start;
     }
@@ -285,6 +340,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         st.t = self.st.t;
         self.st.s = Some(st);
         self.st.p_prev.clone_from(&self.st.p_in);
+        self.last_step = None;
         self.refresh_outputs();
         self.preload_north = self.un[0];
         Ok(())
@@ -294,11 +350,14 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         let Some(st) = self.st.s.as_mut() else {
             return Err(ModelError::new("not initialised"));
         };
+        self.last_step = None;
+        let start = st.clone();
         self.solver
             .get_mut()
             .step(st, h, &self.st.p_prev, &self.st.p_in)
             .map_err(err)?;
         st.t = t + h;
+        self.last_step = Some((start, h, self.st.p_prev.clone(), self.st.p_in.clone()));
         self.st.t = t + h;
         self.st.p_prev.clone_from(&self.st.p_in);
         self.refresh_outputs();

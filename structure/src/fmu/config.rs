@@ -192,6 +192,7 @@ impl<K: StructureKind> StructureConfig<K> {
                 generation_tool: format!("bubble-cosim {}", env!("CARGO_PKG_VERSION")),
                 version: env!("CARGO_PKG_VERSION").into(),
                 can_interpolate_inputs: false,
+                provides_directional_derivative: false,
                 log_categories: vec![("logStructure".into(), "Structure model messages".into())],
                 default_experiment: DefaultExperiment {
                     start_time: 0.0,
@@ -319,6 +320,8 @@ impl<K: StructureKind> StructureConfig<K> {
         };
         self.description.description = format!("{what}: {eq}; scene {}", sc.case.name);
         self.description.variables = t.variables();
+        // The step is linear in the end-of-step load: d vn / d p exact (adapter.rs).
+        self.description.provide_derivatives("vn", "p");
     }
 
     /// Build the solver with the parameter values `tun` (the one place a model is assembled).

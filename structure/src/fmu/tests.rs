@@ -81,3 +81,75 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
         FeStructureFmu::serialize_state(&sb)
     );
 }
+
+/// dvn/dp through the model interface (fmi2GetDirectionalDerivative's body) against central
+/// differences of the same step from the saved start state, for both structure kinds, and the
+/// refusals: before any step, after a restore, of another variable.
+#[test]
+fn the_directional_derivative_of_vn_matches_differences_of_a_step() {
+    fn check<M: Model>(desc: &fmi2_slave::ModelDescription, mut m: M) {
+        assert!(desc.provides_directional_derivative);
+        let vrs = |base: &str| -> Vec<u32> {
+            desc.variables
+                .iter()
+                .filter(|v| v.name.starts_with(&format!("{base}[")))
+                .map(|v| v.vr)
+                .collect()
+        };
+        let (p, vn) = (vrs("p"), vrs("vn"));
+        let n = p.len();
+        m.exit_initialization_mode(&NullLog).unwrap();
+        let mut dz = vec![0.0; n];
+        let seed = vec![1.0; n];
+        assert!(m.directional_derivative(&vn, &p, &seed, &mut dz).is_err());
+        let p0 = m.get_real(p[0]).unwrap();
+        let h = 1e-3;
+        let load = |m: &mut M, extra: &[f64]| {
+            for (i, &r) in p.iter().enumerate() {
+                let x = p0 * (1.0 + 0.3 * (i as f64 / n as f64)) + extra[i];
+                m.set_real(r, x).unwrap();
+            }
+        };
+        load(&mut m, &vec![0.0; n]);
+        m.do_step(0.0, h, &NullLog).unwrap();
+        let start = m.get_state();
+        load(&mut m, &vec![0.0; n]);
+        m.do_step(h, h, &NullLog).unwrap();
+        let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
+        m.directional_derivative(&vn, &p, &seed, &mut dz).unwrap();
+        let eps = 1e-3 * p0;
+        let mut ends = [vec![0.0; n], vec![0.0; n]];
+        for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+            m.restore_state(&start).unwrap();
+            let extra: Vec<f64> = seed.iter().map(|s| sign * eps * s).collect();
+            load(&mut m, &extra);
+            m.do_step(h, h, &NullLog).unwrap();
+            for (i, &r) in vn.iter().enumerate() {
+                ends[k][i] = m.get_real(r).unwrap();
+            }
+        }
+        let largest = dz.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        assert!(largest > 0.0);
+        for i in 0..n {
+            let fd = (ends[0][i] - ends[1][i]) / (2.0 * eps);
+            // linear: differences agree to round-off of the state over eps
+            assert!(
+                (fd - dz[i]).abs() <= 1e-7 * largest,
+                "vn[{i}]: {fd:e} against {:e}",
+                dz[i]
+            );
+        }
+        // after a restore there is no step to linearise; p has no derivative here
+        m.restore_state(&start).unwrap();
+        assert!(m.directional_derivative(&vn, &p, &seed, &mut dz).is_err());
+        m.do_step(h, h, &NullLog).unwrap();
+        assert!(m
+            .directional_derivative(&p[..1], &p, &seed, &mut dz[..1])
+            .is_err());
+        assert!(m.directional_derivative(&vn, &vn, &seed, &mut dz).is_err());
+    }
+    let (desc, fe) = from_scene::<FeKind>(&scene("compliant_sphere")).unwrap();
+    check(&desc, fe);
+    let (desc, mem) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
+    check(&desc, mem);
+}

@@ -650,6 +650,7 @@ fn model_description(
         generation_tool: "bubble-cosim fmi2_slave".into(),
         version: env!("CARGO_PKG_VERSION").into(),
         can_interpolate_inputs: false,
+        provides_directional_derivative: false,
         log_categories: vec![("logStep".into(), "Per-step messages".into())],
         default_experiment: experiment(),
         variables,

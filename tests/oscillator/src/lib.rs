@@ -181,6 +181,7 @@ impl Model for Oscillator {
             generation_tool: "bubble-cosim fmi2_slave".into(),
             version: env!("CARGO_PKG_VERSION").into(),
             can_interpolate_inputs: true,
+            provides_directional_derivative: false,
             log_categories: vec![("logStep".into(), "Per-step messages".into())],
             default_experiment: DefaultExperiment {
                 start_time: 0.0,
