@@ -72,6 +72,7 @@ pub struct FmuParticipant {
     reals: HashMap<String, u32>,
     bools: HashMap<String, u32>,
     can_interpolate: bool,
+    derivatives: bool,
     states: Vec<fmi2FMUstate>,
     _import: Fmi2Import,
 }
@@ -118,6 +119,7 @@ impl FmuParticipant {
             .filter_map(|c| CString::new(c.name.as_str()).ok())
             .collect();
         let can_interpolate = cs.can_interpolate_inputs.unwrap_or(false);
+        let derivatives = cs.provides_directional_derivative.unwrap_or(false);
         let mut reals = HashMap::new();
         let mut bools = HashMap::new();
         for v in md.get_model_variables() {
@@ -175,6 +177,7 @@ impl FmuParticipant {
             reals,
             bools,
             can_interpolate,
+            derivatives,
             states: Vec::new(),
             _import: import,
         })
@@ -328,6 +331,31 @@ impl Participant for FmuParticipant {
                 .fmi2SetFMUstate(self.component, self.states[h.0])
         };
         self.check("fmi2SetFMUstate", s)
+    }
+    fn provides_directional_derivative(&self) -> bool {
+        self.derivatives
+    }
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv: &[f64],
+        dz: &mut [f64],
+    ) -> Result<(), ParticipantError> {
+        assert!(knowns.len() == dv.len() && unknowns.len() == dz.len());
+        // SAFETY: arrays of the lengths passed.
+        let s = unsafe {
+            self.binding.fmi2GetDirectionalDerivative(
+                self.component,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                dv.as_ptr(),
+                dz.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetDirectionalDerivative", s)
     }
     fn terminate(&mut self) -> Result<(), ParticipantError> {
         // SAFETY: valid component.

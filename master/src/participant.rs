@@ -62,6 +62,24 @@ pub trait Participant {
     fn update_state(&mut self, s: SavedState) -> Result<(), ParticipantError>;
     fn restore_state(&mut self, s: SavedState) -> Result<(), ParticipantError>;
     fn terminate(&mut self) -> Result<(), ParticipantError>;
+    /// Does it declare `providesDirectionalDerivative`?
+    fn provides_directional_derivative(&self) -> bool {
+        false
+    }
+    /// fmi2GetDirectionalDerivative: `dz = (d unknowns / d knowns) dv` of the step just taken.
+    fn directional_derivative(
+        &mut self,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _dv: &[f64],
+        _dz: &mut [f64],
+    ) -> Result<(), ParticipantError> {
+        Err(ParticipantError::Call {
+            participant: self.name().to_owned(),
+            call: "fmi2GetDirectionalDerivative",
+            message: "directional derivatives are not provided".into(),
+        })
+    }
 }
 
 /// Save a participant's state into `slot`: a new snapshot the first time, overwriting it after
@@ -120,6 +138,7 @@ pub struct Local<M: Model> {
     reals: HashMap<String, u32>,
     bools: HashMap<String, u32>,
     can_interpolate: bool,
+    derivatives: bool,
     states: Vec<M::State>,
 }
 
@@ -133,6 +152,7 @@ impl<M: Model> Local<M> {
             reals,
             bools,
             can_interpolate: desc.can_interpolate_inputs,
+            derivatives: desc.provides_directional_derivative,
             states: Vec::new(),
         }
     }
@@ -262,5 +282,26 @@ impl<M: Model> Participant for Local<M> {
     }
     fn terminate(&mut self) -> Result<(), ParticipantError> {
         Ok(())
+    }
+    fn provides_directional_derivative(&self) -> bool {
+        self.derivatives
+    }
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv: &[f64],
+        dz: &mut [f64],
+    ) -> Result<(), ParticipantError> {
+        let call = "fmi2GetDirectionalDerivative";
+        if !self.derivatives {
+            return Err(self.fail(
+                call,
+                fmi2_slave::ModelError::new("directional derivatives are not provided"),
+            ));
+        }
+        self.model
+            .directional_derivative(unknowns, knowns, dv, dz)
+            .map_err(|e| self.fail(call, e))
     }
 }

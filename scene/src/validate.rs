@@ -257,6 +257,16 @@ pub fn coupling_problem(c: &Coupling) -> Option<(&'static str, String)> {
             ),
         ));
     }
+    if c.acceleration_in_effect() == Acceleration::IqnJacobian
+        && c.scheme != crate::Scheme::SerialImplicit
+    {
+        return Some((
+            "coupling.acceleration",
+            "coupling.acceleration = \"iqn_jacobian\": needs coupling.scheme = \"serial_implicit\" \
+             (the Jacobian of the serial iteration x = B(A(x)) is the product of the participants')"
+                .to_owned(),
+        ));
+    }
     if !(c.relaxation > 0.0 && c.relaxation <= 1.0) {
         return Some((
             "coupling.relaxation",

@@ -18,12 +18,18 @@ trait Form {
     fn image(&mut self, io: &Interface, z: &mut [f64], zt: &mut [f64], acc: &mut dyn Acceleration);
     /// The norms of x and y at this iteration, r = zt - z.
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field);
+    /// dH/dz of the evaluation just made, column-major into `j` (n x n); false when the
+    /// participants provide no Jacobians.
+    fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<bool, Halt>;
 }
 
 /// Gauss-Seidel: z = x; y is A's answer, its change tracked for the pressure measure.
 struct Serial {
     interpolation: u8,
     y_iter_old: Vec<f64>,
+    /// dy/dx of A (ny x nx) and dx/dy of B (nx x ny), column-major, for `jacobian`.
+    ja: Vec<f64>,
+    jb: Vec<f64>,
 }
 
 impl Form for Serial {
@@ -54,6 +60,40 @@ impl Form for Serial {
             .sqrt();
         self.y_iter_old.copy_from_slice(&io.y_new);
         fields(norm(r), ry, io)
+    }
+
+    /// H = B(A(x)): dH/dx = (dx/dy) (dy/dx), both of the steps just taken. A participant that
+    /// cannot linearise this step (the fluid's collapse step) leaves the window without one.
+    fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<bool, Halt> {
+        let got = w
+            .c
+            .jacobian_a(&mut self.ja)
+            .and_then(|a| Ok(a && w.c.jacobian_b(&mut self.jb)?));
+        match got {
+            Ok(true) => {}
+            Ok(false) => return Ok(false),
+            Err(e) => {
+                log::warn!(
+                    "implicit coupling: no interface Jacobian at t = {} ({e}); the step iterates on secants",
+                    w.t
+                );
+                return Ok(false);
+            }
+        }
+        let nx = j.len().isqrt();
+        let ny = self.y_iter_old.len();
+        for c in 0..nx {
+            let a = &self.ja[c * ny..(c + 1) * ny];
+            let out = &mut j[c * nx..(c + 1) * nx];
+            out.fill(0.0);
+            for (k, &ak) in a.iter().enumerate() {
+                let b = &self.jb[k * nx..(k + 1) * nx];
+                for (o, &bk) in out.iter_mut().zip(b) {
+                    *o += bk * ak;
+                }
+            }
+        }
+        Ok(true)
     }
 }
 
@@ -132,6 +172,11 @@ impl Form for Parallel {
         scale_into(&mut zt[nx..], &io.y_new, self.scale.1);
     }
 
+    /// Not provided for the stacked unknown (the scene rules keep iqn_jacobian serial).
+    fn jacobian(&mut self, _: &mut Window<'_>, _: &mut [f64]) -> Result<bool, Halt> {
+        Ok(false)
+    }
+
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field) {
         let rx = norm(&r[..self.nx]) / self.scale.0;
         let ry = norm(&r[self.nx..]) / self.scale.1;
@@ -167,6 +212,10 @@ pub(super) struct Iterations {
     z: Vec<f64>,
     zt: Vec<f64>,
     r: Vec<f64>,
+    /// dH/dz of the window (empty unless the acceleration uses it).
+    jac: Vec<f64>,
+    /// A missing Jacobian was reported once.
+    warned: bool,
 }
 
 impl Iterations {
@@ -189,18 +238,26 @@ impl Iterations {
                 Box::new(Serial {
                     interpolation,
                     y_iter_old: vec![0.0; ny],
+                    ja: vec![0.0; nx * ny],
+                    jb: vec![0.0; nx * ny],
                 }),
                 nx,
             ),
         };
-        Iterations {
+        let mut it = Iterations {
             form,
             acc: acceleration::new(&s.implicit, n),
             criterion: Criterion::new(&s.implicit),
             z: vec![0.0; n],
             zt: vec![0.0; n],
             r: vec![0.0; n],
+            jac: Vec::new(),
+            warned: false,
+        };
+        if it.acc.wants_jacobian() {
+            it.jac = vec![0.0; n * n];
         }
+        it
     }
 
     fn begin(&mut self, io: &Interface) {
@@ -239,6 +296,14 @@ impl Iterations {
         let (verdict, res) = self.criterion.judge(k, fx, fy);
         Ok(match verdict {
             Verdict::Iterate => {
+                if k == 1 && self.acc.wants_jacobian() {
+                    let got = self.form.jacobian(w, &mut self.jac)?;
+                    if !got && !self.warned {
+                        self.warned = true;
+                        log::warn!("implicit coupling: no interface Jacobian at t = {} (a participant provides no directional derivatives or could not linearise its step); iqn_jacobian iterates on secants from relaxation", w.t);
+                    }
+                    self.acc.set_jacobian(got.then_some(self.jac.as_slice()));
+                }
                 self.acc.update(k, &mut self.z, &self.zt, &self.r);
                 Next::Iterate
             }

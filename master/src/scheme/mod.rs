@@ -60,6 +60,30 @@ pub trait Coupled {
     fn save(&mut self) -> Result<(), ParticipantError>;
     /// Restore both participants to the last snapshot.
     fn restore(&mut self) -> Result<(), ParticipantError>;
+    /// dy/dx of A's last step (y = A(x) linearised, fmi2GetDirectionalDerivative), column-major
+    /// ny x nx into `j`; false when A provides none.
+    fn jacobian_a(&mut self, _j: &mut [f64]) -> Result<bool, ParticipantError> {
+        Ok(false)
+    }
+    /// dx/dy of B's last step, column-major nx x ny into `j`; false when B provides none.
+    fn jacobian_b(&mut self, _j: &mut [f64]) -> Result<bool, ParticipantError> {
+        Ok(false)
+    }
+}
+
+/// The full Jacobian `d unknowns / d knowns` of a participant's last step, column-major
+/// (`unknowns.len()` rows) into `j`, one fmi2GetDirectionalDerivative per known.
+pub fn jacobian_of(
+    p: &mut dyn Participant,
+    unknowns: &[u32],
+    knowns: &[u32],
+    j: &mut [f64],
+) -> Result<(), ParticipantError> {
+    let m = unknowns.len();
+    for (c, &k) in knowns.iter().enumerate() {
+        p.directional_derivative(unknowns, &[k], &[1.0], &mut j[c * m..(c + 1) * m])?;
+    }
+    Ok(())
 }
 
 /// An input over one step.
@@ -416,6 +440,8 @@ mod tests {
         y: f64,
         calls: u32,
         pub reject: &'static [u32],
+        /// Does it answer jacobian_a / jacobian_b?
+        pub jacobians: bool,
     }
 
     impl Linear {
@@ -428,6 +454,7 @@ mod tests {
                 y: 0.0,
                 calls: 0,
                 reject: &[],
+                jacobians: true,
             }
         }
     }
@@ -470,6 +497,14 @@ mod tests {
         }
         fn restore(&mut self) -> Result<(), ParticipantError> {
             Ok(())
+        }
+        fn jacobian_a(&mut self, j: &mut [f64]) -> Result<bool, ParticipantError> {
+            j[0] = self.a;
+            Ok(self.jacobians)
+        }
+        fn jacobian_b(&mut self, j: &mut [f64]) -> Result<bool, ParticipantError> {
+            j[0] = self.b;
+            Ok(self.jacobians)
         }
     }
 
@@ -530,6 +565,30 @@ mod tests {
                 assert!(st.iterations < limit, "{kind:?} {acc:?}: {}", st.iterations);
             }
         }
+    }
+
+    /// iqn_jacobian with the exact Jacobians of a linear pair: the Newton step lands on the
+    /// fixed point, the second evaluation confirms it (two iterations, where IQN-ILS needs
+    /// more); without Jacobians it still converges on its secants.
+    #[test]
+    fn iqn_jacobian_solves_a_linear_pair_in_two_iterations() {
+        use scene::Acceleration::{IqnIls, IqnJacobian};
+        let mut its = vec![];
+        for (acc, jacobians) in [(IqnJacobian, true), (IqnJacobian, false), (IqnIls, false)] {
+            let mut p = Linear::new(-3.0, 1.0, 2.0);
+            p.jacobians = jacobians;
+            let mut sch = scheme(Kind::SerialImplicit, acc);
+            sch.implicit.relaxation = 0.25;
+            let mut e = Engine::new(sch, 1, 1);
+            e.start(&mut p).unwrap();
+            let Outcome::Complete(st) = e.advance(&mut p, 0.0, 0.1).unwrap() else {
+                panic!("discard")
+            };
+            assert!((e.x()[0] - 0.5).abs() < 1e-10, "{acc:?}: x = {}", e.x()[0]);
+            its.push(st.iterations);
+        }
+        assert_eq!(its[0], 2, "{its:?}");
+        assert!(its[1] > 2 && its[2] > 2, "{its:?}");
     }
 
     /// Plain iteration on a contraction converges; on a divergent pair it stops at

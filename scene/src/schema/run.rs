@@ -162,6 +162,10 @@ pub enum Acceleration {
     Aitken,
     /// Interface quasi-Newton, inverse least squares (`reuse`, `filter`).
     IqnIls,
+    /// Interface quasi-Newton on the participants' Jacobians (fmi2GetDirectionalDerivative):
+    /// Newton with the linearised interface, multi-secant corrections from the window's
+    /// iterations (`reuse`, `filter`) for what the linearisation misses.
+    IqnJacobian,
 }
 
 /// Convergence measure of implicit coupling.

@@ -89,19 +89,20 @@ impl Acceleration for IqnIls {
 /// The work space of the filtered QR decomposition of V, sized for the columns of the settings:
 /// at most n of them are independent, so n are kept and an (n + 1)-th tried in practice; the
 /// vectors would grow once if round-off kept more (a filter near 0).
-struct Qr {
+pub(super) struct Qr {
     n: usize,
     /// The kept orthonormal columns, flat.
     q: Vec<f64>,
     /// R packed by columns: column m (of the kept) has m + 1 entries from m (m + 1) / 2.
     r: Vec<f64>,
     /// The index in V of each kept column.
-    kept: Vec<usize>,
-    c: Vec<f64>,
+    pub(super) kept: Vec<usize>,
+    /// The least-squares coefficients of the kept columns, c = argmin |V c + r|.
+    pub(super) c: Vec<f64>,
 }
 
 impl Qr {
-    fn new(n: usize, columns: usize) -> Qr {
+    pub(super) fn new(n: usize, columns: usize) -> Qr {
         let m = columns.min(n + 1);
         Qr {
             n,
@@ -115,7 +116,7 @@ impl Qr {
     /// Modified Gram-Schmidt over V newest first, dropping a column whose part orthogonal to the
     /// kept newer ones is below `filter` times its norm; then c from R c = -Q^T r and
     /// z = zt + W c. Returns false, leaving z alone, when no column is kept.
-    fn update(
+    pub(super) fn update(
         &mut self,
         cols: &Columns,
         res: &[f64],

@@ -9,12 +9,14 @@ mod aitken;
 mod columns;
 mod constant;
 mod iqn_ils;
+mod iqn_jacobian;
 
 use super::Implicit;
 
 pub use aitken::Aitken;
 pub use constant::Constant;
 pub use iqn_ils::IqnIls;
+pub use iqn_jacobian::IqnJacobian;
 
 /// One acceleration method of the implicit iterations.
 pub trait Acceleration {
@@ -36,6 +38,13 @@ pub trait Acceleration {
     /// The parallel scheme rescaled its stacked unknown: by `ratio.0` on `[..split]` and by
     /// `ratio.1` on `[split..]`; stored differences must follow.
     fn rescale(&mut self, _split: usize, _ratio: (f64, f64)) {}
+    /// Does it use the Jacobian of H (column-major dH/dz at the window's first guess)?
+    fn wants_jacobian(&self) -> bool {
+        false
+    }
+    /// The Jacobian of H for this window, given before the window's first update (None: the
+    /// participants provide none).
+    fn set_jacobian(&mut self, _j: Option<&[f64]>) {}
 }
 
 /// The acceleration a scheme's settings ask for, sized for an unknown of length n.
@@ -47,6 +56,7 @@ pub fn new(s: &Implicit, n: usize) -> Box<dyn Acceleration> {
         scene::Acceleration::Constant => Box::new(Constant::new(s.relaxation, s.relaxation)),
         scene::Acceleration::Aitken => Box::new(Aitken::new(s.relaxation, n)),
         scene::Acceleration::IqnIls => Box::new(IqnIls::new(s, n)),
+        scene::Acceleration::IqnJacobian => Box::new(IqnJacobian::new(s, n)),
     }
 }
 

@@ -1,0 +1,233 @@
+//! Interface quasi-Newton on the participants' Jacobians (issue 19): Newton on the interface
+//! residual R(z) = H(z) - z with the Jacobian J of H that the participants provide
+//! (fmi2GetDirectionalDerivative), corrected by multi-secant least squares for what the
+//! linearisation misses.
+//!
+//! The inverse Jacobian of R is modelled as `B = B0 + (W - B0 V)(V^T V)^-1 V^T` with
+//! `B0 = (J - I)^-1` and the window's differences V of residuals and W of guesses z (the
+//! multi-vector update of IQN-IMVJ, Lindner et al. 2015, started from a known Jacobian instead of
+//! 0, as the "IQN with an approximate Jacobian" of Degroote et al. 2010 / Haelterman et al. 2016):
+//! the secant condition `B V = W` holds exactly, and on directions the iterations have not seen
+//! B is Newton's `B0`. The next guess `z - B r` is, with `c = argmin |V c + r|` (the filtered QR
+//! of IQN-ILS),
+//!
+//! `z_new = z + W c - B0 (r + V c)`,
+//!
+//! so the first iteration of a window is a Newton step; on a linear pair with an exact Jacobian
+//! it is the solution (two evaluations per window: the guess and the check). Only the window's
+//! own columns are used (`reuse` is IQN-ILS's): the Jacobian already carries what past windows
+//! would teach, and their secants, taken about other states, spoil the Newton step (compliant
+//! sphere, M* = 226, t <= 0.3: 2.34 iterations per step without them, 3.30 reusing 2 windows,
+//! 3.35 reusing 8). Without a Jacobian (a participant that provides none, or a
+//! step it cannot linearise) `B0 = -relaxation I`: IQN-IMVJ's multi-secant update on relaxation.
+
+use super::columns::Columns;
+use super::iqn_ils::Qr;
+use super::{relax, Acceleration};
+use crate::scheme::Implicit;
+use faer::linalg::solvers::{PartialPivLu, Solve};
+use faer::Mat;
+
+pub struct IqnJacobian {
+    n: usize,
+    initial: f64,
+    reuse: usize,
+    filter: f64,
+    columns: Columns,
+    r_old: Vec<f64>,
+    z_old: Vec<f64>,
+    qr: Qr,
+    /// The LU factors of J - I of this window, if a Jacobian was given.
+    lu: Option<PartialPivLu<f64>>,
+    /// r + V c, then B0 applied to it.
+    rhs: Mat<f64>,
+    /// The last update used a Jacobian and/or columns (relaxation 1) or neither.
+    omega: f64,
+}
+
+impl IqnJacobian {
+    pub fn new(s: &Implicit, n: usize) -> IqnJacobian {
+        let per_window = s.max_iterations.saturating_sub(1) as usize;
+        let reuse = 0;
+        IqnJacobian {
+            n,
+            initial: s.relaxation,
+            reuse,
+            filter: s.filter,
+            columns: Columns::new(n, reuse, per_window),
+            qr: Qr::new(n, (reuse + 1) * per_window),
+            r_old: vec![0.0; n],
+            z_old: vec![0.0; n],
+            lu: None,
+            rhs: Mat::zeros(n, 1),
+            omega: s.relaxation,
+        }
+    }
+}
+
+impl Acceleration for IqnJacobian {
+    fn begin_window(&mut self) {
+        self.columns.drop_current();
+        self.lu = None;
+        self.omega = self.initial;
+    }
+
+    fn wants_jacobian(&self) -> bool {
+        true
+    }
+
+    /// `j` column-major n x n (dH/dz); None: no Jacobian for this window. A factorisation that
+    /// is not finite (J - I singular) is dropped.
+    fn set_jacobian(&mut self, j: Option<&[f64]>) {
+        self.lu = j.and_then(|j| {
+            let n = self.n;
+            let a = Mat::from_fn(n, n, |r, c| j[c * n + r] - if r == c { 1.0 } else { 0.0 });
+            let lu = a.partial_piv_lu();
+            let mut probe = Mat::<f64>::from_fn(n, 1, |_, _| 1.0);
+            lu.solve_in_place(probe.as_mut());
+            (0..n).all(|i| probe[(i, 0)].is_finite()).then_some(lu)
+        });
+    }
+
+    fn update(&mut self, k: u32, z: &mut [f64], _zt: &[f64], r: &[f64]) {
+        let n = self.n;
+        if k > 1 {
+            let (dv, dw) = self.columns.push();
+            for ((d, a), b) in dv.iter_mut().zip(r).zip(&self.r_old) {
+                *d = a - b;
+            }
+            for ((d, a), b) in dw.iter_mut().zip(z.iter()).zip(&self.z_old) {
+                *d = a - b;
+            }
+        }
+        self.r_old.copy_from_slice(r);
+        self.z_old.copy_from_slice(z);
+        // z + W c (z itself when no column is kept), and r + V c into rhs.
+        let secant = self
+            .qr
+            .update(&self.columns, r, &self.z_old, self.filter, z);
+        for i in 0..n {
+            self.rhs[(i, 0)] = r[i];
+        }
+        if secant {
+            for (&c, &j) in self.qr.c.iter().zip(&self.qr.kept) {
+                let v = self.columns.get(j).0;
+                for i in 0..n {
+                    self.rhs[(i, 0)] += c * v[i];
+                }
+            }
+        }
+        match &self.lu {
+            Some(lu) => {
+                lu.solve_in_place(self.rhs.as_mut());
+                for i in 0..n {
+                    z[i] -= self.rhs[(i, 0)];
+                }
+                self.omega = 1.0;
+            }
+            None => {
+                // B0 = -relaxation I
+                self.omega = if secant { 1.0 } else { self.initial };
+                let u = self.rhs.col_as_slice(0);
+                relax(z, self.initial, u);
+            }
+        }
+    }
+
+    fn relaxation(&self) -> f64 {
+        self.omega
+    }
+
+    fn end_window(&mut self) {
+        self.columns.end_window(self.reuse);
+    }
+
+    fn forget(&mut self) -> bool {
+        self.columns.clear();
+        true
+    }
+
+    fn rescale(&mut self, split: usize, ratio: (f64, f64)) {
+        self.columns.scale(split, ratio);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn settings(reuse: u32) -> Implicit {
+        let c = scene::Coupling {
+            scheme: scene::Scheme::SerialImplicit,
+            acceleration: Some(scene::Acceleration::IqnJacobian),
+            relaxation: 0.5,
+            max_iterations: 30,
+            reuse,
+            filter: 1e-8,
+            ..Default::default()
+        };
+        crate::scheme::Scheme::from_coupling(&c).implicit
+    }
+
+    /// z = H(z) = M z + f + eps g(z): solved by the acceleration with the Jacobian `jac` (of the
+    /// affine part) given at the first iteration; returns the evaluations of H to |r| < 1e-12.
+    fn solve(
+        acc: &mut dyn Acceleration,
+        m: [[f64; 3]; 3],
+        f: [f64; 3],
+        eps: f64,
+        jac: Option<&[f64]>,
+    ) -> u32 {
+        let mut z = [0.0; 3];
+        acc.begin_window();
+        for k in 1..=30 {
+            let mut zt = f;
+            for (i, row) in m.iter().enumerate() {
+                zt[i] += row.iter().zip(&z).map(|(a, b)| a * b).sum::<f64>() + eps * z[i] * z[i];
+            }
+            let r: Vec<f64> = zt.iter().zip(&z).map(|(a, b)| a - b).collect();
+            if r.iter().map(|x| x * x).sum::<f64>().sqrt() < 1e-12 {
+                return k;
+            }
+            if k == 1 && acc.wants_jacobian() {
+                acc.set_jacobian(jac);
+            }
+            acc.update(k, &mut z, &zt, &r);
+        }
+        31
+    }
+
+    const M: [[f64; 3]; 3] = [[-2.0, 1.0, 0.5], [0.3, -1.5, 0.2], [1.0, 0.0, 0.4]];
+    const F: [f64; 3] = [1.0, -2.0, 3.0];
+
+    fn column_major(m: [[f64; 3]; 3]) -> Vec<f64> {
+        (0..9).map(|k| m[k % 3][k / 3]).collect()
+    }
+
+    /// With the exact Jacobian of an affine map, one Newton step: the solution at the second
+    /// evaluation. Without one it is IQN-IMVJ from relaxation (size n + 2 on an affine map).
+    #[test]
+    fn an_exact_jacobian_solves_an_affine_map_in_one_step() {
+        let j = column_major(M);
+        let mut acc = IqnJacobian::new(&settings(0), 3);
+        assert_eq!(solve(&mut acc, M, F, 0.0, Some(&j)), 2);
+        let mut acc = IqnJacobian::new(&settings(0), 3);
+        assert_eq!(solve(&mut acc, M, F, 0.0, None), 3 + 2);
+    }
+
+    /// A Jacobian that misses part of the map (a 20 % error, and a quadratic term): the secant
+    /// corrections converge faster than IQN-ILS, and faster than Newton with the wrong
+    /// Jacobian alone would (linear convergence at the rate of the error).
+    #[test]
+    fn secant_corrections_fix_an_approximate_jacobian() {
+        let approx: Vec<f64> = column_major(M).iter().map(|x| 0.8 * x).collect();
+        let mut acc = IqnJacobian::new(&settings(0), 3);
+        let k = solve(&mut acc, M, F, 0.01, Some(&approx));
+        let mut ils = super::super::IqnIls::new(&settings(0), 3);
+        let k_ils = solve(&mut ils, M, F, 0.01, None);
+        assert!(
+            k <= 5 && k < k_ils,
+            "{k} evaluations against IQN-ILS {k_ils}"
+        );
+    }
+}
