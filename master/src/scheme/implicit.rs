@@ -65,10 +65,9 @@ impl Form for Serial {
     /// H = B(A(x)): dH/dx = (dx/dy) (dy/dx), both of the steps just taken. A participant that
     /// cannot linearise this step (the fluid's collapse step) leaves the window without one.
     fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<bool, Halt> {
-        let got = w
-            .c
-            .jacobian_a(&mut self.ja)
-            .and_then(|a| Ok(a && w.c.jacobian_b(&mut self.jb)?));
+        let got =
+            w.c.jacobian_a(&mut self.ja)
+                .and_then(|a| Ok(a && w.c.jacobian_b(&mut self.jb)?));
         match got {
             Ok(true) => {}
             Ok(false) => return Ok(false),

@@ -578,7 +578,8 @@ mod tests {
             let mut p = Linear::new(-3.0, 1.0, 2.0);
             p.jacobians = jacobians;
             let mut sch = scheme(Kind::SerialImplicit, acc);
-            sch.implicit.relaxation = 0.25;
+            // (0.25 would land on the fixed point by relaxation alone here)
+            sch.implicit.relaxation = 0.1;
             let mut e = Engine::new(sch, 1, 1);
             e.start(&mut p).unwrap();
             let Outcome::Complete(st) = e.advance(&mut p, 0.0, 0.1).unwrap() else {

@@ -359,6 +359,43 @@ impl Instance<'_> {
                 .fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
         }
     }
+    /// fmi2GetDirectionalDerivative of `unknowns` along `seed` on `knowns`; `null` passes null
+    /// pointers with the counts (the refusal of a broken call).
+    pub fn directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        null: bool,
+    ) -> Result<Vec<f64>, fmi2Status> {
+        assert_eq!(knowns.len(), seed.len());
+        let mut dz = vec![0.0; unknowns.len()];
+        let (u, k, d, z) = if null {
+            (
+                std::ptr::null(),
+                std::ptr::null(),
+                std::ptr::null(),
+                std::ptr::null_mut(),
+            )
+        } else {
+            (
+                unknowns.as_ptr(),
+                knowns.as_ptr(),
+                seed.as_ptr(),
+                dz.as_mut_ptr(),
+            )
+        };
+        // SAFETY: arrays of the counts passed, or null (which the FMU must refuse).
+        let s = unsafe {
+            self.b()
+                .fmi2GetDirectionalDerivative(self.c, u, unknowns.len(), k, knowns.len(), d, z)
+        };
+        if s == fmi2Status_fmi2OK {
+            Ok(dz)
+        } else {
+            Err(s)
+        }
+    }
     /// fmi2SetRealInputDerivatives with one order per value reference.
     pub fn set_real_input_derivatives(&self, vr: &[u32], order: &[i32], v: &[f64]) -> fmi2Status {
         assert!(vr.len() == order.len() && vr.len() == v.len());

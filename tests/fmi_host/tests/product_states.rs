@@ -344,3 +344,89 @@ fn a_non_positive_ambient_pressure_is_refused_by_every_fmu() {
         }
     }
 }
+
+/// fmi2GetDirectionalDerivative through the raw binding: the FMUs with an interface answer it
+/// after a step (finite, the same column by column as along a seed), a broken call (null
+/// pointers, an input as unknown, an output as known, a non-finite seed) is an fmi2Error that
+/// leaves the instance stepping on; the rigid-wall fluid, which declares no derivatives, refuses.
+#[test]
+fn directional_derivatives_are_answered_or_refused_with_an_error() {
+    for (label, fmu) in cases() {
+        let lib = fmu.load();
+        let a = lib.instance("dd");
+        a.initialise();
+        let (unknowns, knowns) = if fmu.id == "bubble_fluid" {
+            (fmu.array("p"), fmu.array("vn"))
+        } else {
+            (fmu.array("vn"), fmu.array("p"))
+        };
+        assert_eq!(
+            fmu.desc.provides_directional_derivative,
+            !knowns.is_empty(),
+            "{label}"
+        );
+        if knowns.is_empty() {
+            let out = fmu.reals(Causality::Output);
+            assert_eq!(
+                a.directional_derivative(&out[..1], &[], &[], false),
+                Err(fmi2Status_fmi2Error),
+                "{label}"
+            );
+            continue;
+        }
+        let n = knowns.len();
+        let h = if fmu.id == "bubble_fluid" {
+            a.get_real(&[fmu.vr("dt_next")]).unwrap()[0]
+        } else {
+            H
+        };
+        let (vr, v) = inputs(fmu, 0);
+        assert_eq!(a.set_real(&vr, &v), fmi2Status_fmi2OK);
+        assert_eq!(
+            a.do_step(0.0, h),
+            fmi2Status_fmi2OK,
+            "{label}: {:?}",
+            take_log()
+        );
+        let seed: Vec<f64> = (0..n).map(|i| 1.0 + i as f64 / n as f64).collect();
+        let dz = a
+            .directional_derivative(&unknowns, &knowns, &seed, false)
+            .unwrap_or_else(|s| panic!("{label}: status {s}: {:?}", take_log()));
+        assert!(
+            dz.iter().all(|x| x.is_finite()) && dz.iter().any(|&x| x != 0.0),
+            "{label}"
+        );
+        let mut by_columns = vec![0.0; unknowns.len()];
+        for (j, &k) in knowns.iter().enumerate() {
+            let col = a
+                .directional_derivative(&unknowns, &[k], &[1.0], false)
+                .unwrap();
+            for (b, c) in by_columns.iter_mut().zip(col) {
+                *b += c * seed[j];
+            }
+        }
+        let largest = dz.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for (x, y) in dz.iter().zip(&by_columns) {
+            assert!((x - y).abs() <= 1e-9 * largest, "{label}: {x} against {y}");
+        }
+        let bad: [(&[u32], &[u32], &[f64], bool); 4] = [
+            (&unknowns, &knowns, &seed, true),
+            (&knowns[..1], &knowns[..1], &[1.0], false),
+            (&unknowns[..1], &unknowns[..1], &[1.0], false),
+            (&unknowns[..1], &knowns[..1], &[f64::NAN], false),
+        ];
+        for (i, (u, k, d, null)) in bad.into_iter().enumerate() {
+            assert_eq!(
+                a.directional_derivative(u, k, d, null),
+                Err(fmi2Status_fmi2Error),
+                "{label}: broken call {i}"
+            );
+        }
+        assert_eq!(
+            a.do_step(h, h),
+            fmi2Status_fmi2OK,
+            "{label}: {:?}",
+            take_log()
+        );
+    }
+}
