@@ -409,7 +409,8 @@ fn directional_derivatives_are_answered_or_refused_with_an_error() {
         for (x, y) in dz.iter().zip(&by_columns) {
             assert!((x - y).abs() <= 1e-9 * largest, "{label}: {x} against {y}");
         }
-        let bad: [(&[u32], &[u32], &[f64], bool); 4] = [
+        type Call<'a> = (&'a [u32], &'a [u32], &'a [f64], bool);
+        let bad: [Call<'_>; 4] = [
             (&unknowns, &knowns, &seed, true),
             (&knowns[..1], &knowns[..1], &[1.0], false),
             (&unknowns[..1], &unknowns[..1], &[1.0], false),

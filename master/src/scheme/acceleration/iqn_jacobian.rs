@@ -90,7 +90,6 @@ impl Acceleration for IqnJacobian {
     }
 
     fn update(&mut self, k: u32, z: &mut [f64], _zt: &[f64], r: &[f64]) {
-        let n = self.n;
         if k > 1 {
             let (dv, dw) = self.columns.push();
             for ((d, a), b) in dv.iter_mut().zip(r).zip(&self.r_old) {
@@ -106,22 +105,20 @@ impl Acceleration for IqnJacobian {
         let secant = self
             .qr
             .update(&self.columns, r, &self.z_old, self.filter, z);
-        for i in 0..n {
-            self.rhs[(i, 0)] = r[i];
-        }
+        let rhs = self.rhs.col_as_slice_mut(0);
+        rhs.copy_from_slice(r);
         if secant {
             for (&c, &j) in self.qr.c.iter().zip(&self.qr.kept) {
-                let v = self.columns.get(j).0;
-                for i in 0..n {
-                    self.rhs[(i, 0)] += c * v[i];
+                for (u, v) in rhs.iter_mut().zip(self.columns.get(j).0) {
+                    *u += c * v;
                 }
             }
         }
         match &self.lu {
             Some(lu) => {
                 lu.solve_in_place(self.rhs.as_mut());
-                for i in 0..n {
-                    z[i] -= self.rhs[(i, 0)];
+                for (z, u) in z.iter_mut().zip(self.rhs.col_as_slice(0)) {
+                    *z -= u;
                 }
                 self.omega = 1.0;
             }
