@@ -39,6 +39,15 @@ fn bad_scenes_exit_2_and_write_nothing() {
             "boundary.wall_panels",
         ),
         (&["--set", "time.t_end=-1"], "time.t_end"),
+        (
+            &[
+                "--set",
+                "coupling.scheme=parallel_implicit",
+                "--set",
+                "coupling.acceleration=iqn_jacobian",
+            ],
+            "coupling.acceleration",
+        ),
     ];
     for (extra, key) in cases {
         let out = tmp("bad");
@@ -105,6 +114,16 @@ fn fmu_and_in_process_paths_agree_bit_for_bit() {
             &["--set", "structure.model=membrane"][..],
         ),
         ("scenes/rigid_wall.toml", &[][..]),
+        // the Jacobians through fmi2GetDirectionalDerivative and in-process alike
+        (
+            "scenes/membrane_dz.toml",
+            &[
+                "--set",
+                "coupling.scheme=serial_implicit",
+                "--set",
+                "coupling.acceleration=iqn_jacobian",
+            ][..],
+        ),
     ] {
         let a = tmp("fmu");
         let b = tmp("local");
