@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (membrane_dz)" guid="{e0299ccf-2aa2-1756-c1ba-1aba78edbe30}" description="Axisymmetric boundary-element bubble model; scene membrane_dz" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (membrane_dz)" guid="{22c5c33d-f7ba-7fc1-45af-af86c6bceef1}" description="Axisymmetric boundary-element bubble model; scene membrane_dz" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>
   </UnitDefinitions>
@@ -48,7 +48,7 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="dt_min_ratio" valueReference="9" description="dt_min = dt_max / dt_min_ratio" causality="parameter" variability="fixed">
-      <Real unit="1" start="100000.0"/>
+      <Real unit="1" start="200.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="m_if[1]" valueReference="700000" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
@@ -1137,27 +1137,27 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
+      <Unknown index="52" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="53" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="54" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="55" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="56" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="57" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="58" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="59" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="60" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="61" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="62" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="63" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="64" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="65" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="66" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="67" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="68" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="69" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="70" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="71" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="72" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
