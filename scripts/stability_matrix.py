@@ -35,40 +35,58 @@ CONVERGED = 0.01  # relative change of the row's figure under refinement
 # Why a row ends as it does and what a user should do, by block and outcome (the matrix's
 # reading; docs/STABILITY.md). Matched in order: the first (block, substring) that fits.
 NOTES = [
-    ("gas", "surface",
+    # (block, a substring of the row's "key = value" list, a substring of the outcome, the note)
+    ("gas", "", "surface",
      "a gas bubble that oscillates mildly (P_g0 = 10 from R0 = 0.149: R_max / R_min = 2.6, several "
      "cycles) carries shape modes that the Heun step amplifies a little every step (its stability "
      "region touches the imaginary axis only at 0: growth (omega dt)^4 / 8 per step), over many "
      "cycles; neither more panels (N = 40 fails at t = 2.58), remeshing nor smoothing every 5 steps "
      "help, a smaller step does: numerics.dphi_max = 0.001 runs P_g0 = 10, gamma = 1.4 to t = 4 "
      "(energy drift 1.2e-2, N = 20, measured)."),
-    ("mstar_schemes", "coupling instability",
+    ("mstar_schemes", "aitken", "coupling instability",
+     "Aitken's scalar relaxation cannot follow an added-mass ratio of 3700 (182.8 / M*): its "
+     "iterations leave a residual that the energy check stops at t = 0.006. Use "
+     "coupling.acceleration = \"iqn_ils\" (or \"iqn_jacobian\"), which converges at every M* here."),
+    ("mstar_schemes", "", "coupling instability",
      "the explicit schemes are unstable once the added-mass ratio 182.8 / M* passes about 1 "
-     "(docs/COUPLING.md); the energy check stops the run. Use coupling.scheme = \"serial_implicit\" "
-     "with coupling.acceleration = \"iqn_ils\"."),
-    ("mstar_schemes", "diverged",
-     "the implicit iterations did not converge within coupling.max_iterations; IQN-ILS "
-     "(coupling.acceleration = \"iqn_ils\") converges where Aitken does not; a smaller numerics.dt_max "
-     "helps too."),
-    ("", "timeout",
+     "(docs/COUPLING.md; the parallel scheme's limit is lower, so M* = 226 is past it); the energy "
+     "check stops the run within the first steps. Use coupling.scheme = \"serial_implicit\" with "
+     "coupling.acceleration = \"iqn_ils\"."),
+    ("mstar_schemes", "", "surface",
+     "a light shell (M* <= 5): the collapse is nearly spherical at its end (the report stopped its "
+     "series at M* = 56 for this) and the last stage is not converged: at M* = 5, N = 16 meets at "
+     "t = 1.8219, N = 24 fails at 1.8244 (self-intersection; dphi_max 0.01 or 0.005, smoothing within "
+     "2 % alike), N = 24 with numerics.remesh = true meets at 1.8318 (extrapolated 1.5e-6). Use "
+     "numerics.remesh = true for light shells and read t_c to about 0.5 %."),
+    ("standoff_patch", "", "coupling instability",
+     "membrane_dz's explicit coupling of a light wall (M* = 2) is past its added-mass limit: at "
+     "z0 <= 1.5 the collapse ends before the instability grows, with a distant bubble it has the "
+     "time. Use coupling.scheme = \"serial_implicit\" with coupling.acceleration = \"iqn_ils\"."),
+    ("froude", "1.0", "",
+     "gravity as strong as the pressure difference over one radius (Fr = 1): the bubble rises and "
+     "its lower surface jets upward; the surface fails before the poles meet at every resolution "
+     "tried (N = 16: t = 2.0726; N = 24, half dphi_max: 2.1285; N = 30: 2.2028; remeshing: 1.8317), "
+     "so the end is not converged and the projected values are guesses: a limit of the model as it "
+     "stands (a jet through a strongly migrating bubble needs a toroidal or remeshed surface)."),
+    ("panels", "8", "",
+     "8 panels cannot carry the jet (energy drift 3.8 by the end); 16 is the fewest that reach the "
+     "pole meeting here, and t_c converges from 32 on (docs/VALIDATION.md)."),
+    ("", "", "timeout",
      "the case ran past the matrix's time bound (sweep.timeout_s): not a hang of the code (every "
      "loop is bounded) but more work than the bound allows; a coarser setting, or the implicit "
      "scheme's IQN-ILS acceleration, is cheaper."),
-    ("", "node crossed the axis",
-     "the surface became invalid near the axis before a named end; refine (bubble.panels) or keep "
-     "numerics.sphere_smoothing on."),
-    ("", "self-intersection",
+    ("", "", "node crossed the axis",
+     "the surface became invalid near the axis before a named end; refine (bubble.panels) or try "
+     "numerics.remesh = true."),
+    ("", "", "self-intersection",
      "two panels of the surface crossed before the poles met: the jet's rim under-resolved; more "
      "bubble.panels or numerics.remesh = true."),
-    ("", "contact",
-     "the bubble reached the boundary: a physical end (exit 0), the standoff is within the bubble's "
-     "maximum radius."),
 ]
 
 
-def note_for(block, outcome):
-    for b, key, text in NOTES:
-        if (not b or b == block) and key in outcome:
+def note_for(block, row, outcome):
+    for b, key, out, text in NOTES:
+        if (not b or b == block) and key in row and out in outcome:
             return text
     return ""
 
@@ -143,6 +161,10 @@ def outcome(rec):
         if r.startswith("fluid stopped at t = ") and ": bubble surface invalid at t = " in r:
             t = r[len("fluid stopped at t = "):].split(":")[0]
             r = f"{r.rsplit(': ', 1)[1]} at t = {float(t):.4f}"
+        for stop in ("coupling instability at t = ", "implicit coupling diverged at t = "):
+            if r.startswith(stop):
+                t = r[len(stop):].split(" ")[0].rstrip(":")
+                r = f"{stop}{float(t):.4g}"
         return r
     tail = rec.get("stderr_tail", "").strip().splitlines()
     return tail[-1] if tail else f"exit {rec['exit_code']}"
@@ -163,7 +185,7 @@ def block_table(name, plan, out):
     rows = {}
     for c in cases:
         axes = dict(c["axes"])
-        rkey = tuple(axes[k] for k in keys)
+        rkey = tuple(axes[k].strip('"') for k in keys)
         rows.setdefault(rkey, []).append(c)
     lines = []
     head = keys + ["outcome", "exit", "steps", "wall s", "energy drift", "finite", "figure",
@@ -183,6 +205,8 @@ def block_table(name, plan, out):
             change = (ff[1] - fc[1]) / abs(fc[1])
         fin = (rc is None or all_finite(out, coarse["id"], rc)) and (rf is None or all_finite(out, fine["id"], rf))
         conv = "yes" if change is not None and abs(change) < CONVERGED and outcome(rf) == oc else ("no" if rf else "")
+        if rc and rc["exit_code"] != 0:
+            conv = ""  # a stop: its figure is projected, not a result to converge
         code = rc["exit_code"] if rc else None
         if code in (101, 124) or not fin or (rf and rf["exit_code"] in (101, 124)):
             defects.append((rkey, oc, code))
@@ -191,7 +215,7 @@ def block_table(name, plan, out):
         lines.append("| " + " | ".join([*rkey, oc, fmt(code), fmt(sc and sc.get("steps")),
                                         fmt(rc and rc["wall_s"], 3), fmt(sc and sc.get("energy_drift"), 2),
                                         ("yes" if fin else "**no**") if rc else "",
-                                        f"{fc[0]} {fc[1]:.5f}" if fc and fc[1] is not None else "",
+                                        (f"{fc[0]} {fc[1]:.5f}" + (" (proj.)" if code else "")) if fc and fc[1] is not None else "",
                                         outcome(rf) if outcome(rf) != oc else "same end",
                                         fmt(change, 2), conv]) + " |")
     return lines, keys, defects, failing
@@ -246,7 +270,8 @@ def main():
             doc.append("Rows that do not end cleanly:")
             doc.append("")
             for rkey, oc in failing:
-                doc.append(f"- {', '.join(f'{k} = {v}' for k, v in zip(keys, rkey))}: {oc}. {note_for(name, oc)}")
+                row = ", ".join(f"{k} = {v}" for k, v in zip(keys, rkey))
+                doc.append(f"- {row}: {oc}. {note_for(name, row, oc)}")
             doc.append("")
         all_defects += [(name, *d) for d in defects]
         all_failing += [(name, *x) for x in failing]

@@ -140,10 +140,11 @@ pub struct FluidParams {
     pub quadrature_tol: f64,
 }
 
-/// Default [`FluidParams::sphere_smoothing`]: within 0.5 % of a sphere (docs/STABILITY.md:
-/// at 5 % the smoothing reaches the rigid-wall jet and moves its z_c by 5e-4, at 2 % the
-/// membrane_dz collapse's z_c by 1.6e-3; at 0.5 % the gas bubbles still run through their rebound).
-pub const SPHERE_SMOOTHING: f64 = 0.005;
+/// Default [`FluidParams::sphere_smoothing`]: within 1 % of a sphere (docs/STABILITY.md: at 5 %
+/// the smoothing reaches the rigid-wall jet and moves its z_c by 5e-4, at 2 % the membrane_dz
+/// collapse's z_c by 1.6e-3 (at 1 %: 2.6e-4); at 0.5 % the free-field gas bubble fails in its
+/// second cycle at N = 20 and 24).
+pub const SPHERE_SMOOTHING: f64 = 0.01;
 
 /// Steps between two smoothings of [`FluidParams::sphere_smoothing`].
 pub const SPHERE_SMOOTHING_EVERY: u64 = 5;

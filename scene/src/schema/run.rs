@@ -48,7 +48,7 @@ pub struct Numerics {
     #[serde(default)]
     pub remesh: bool,
     /// Smoothing where it is needed: five-point smoothing every 5 steps while the bubble is within
-    /// this relative deviation of a sphere and below half its largest radius (default 0.005;
+    /// this relative deviation of a sphere and below half its largest radius (default 0.01;
     /// 0 = never).
     #[serde(default = "d_sphere_smoothing")]
     pub sphere_smoothing: f64,
@@ -75,7 +75,7 @@ pub struct Numerics {
 }
 
 fn d_sphere_smoothing() -> f64 {
-    0.005
+    0.01
 }
 
 fn d_dt_min_ratio() -> f64 {
