@@ -36,7 +36,7 @@ CONVERGED = 0.01  # relative change of the row's figure under refinement
 # reading; docs/STABILITY.md). Matched in order: the first (block, substring) that fits.
 NOTES = [
     # (block, a substring of the row's "key = value" list, a substring of the outcome, the note)
-    ("gas", "", "surface",
+    ("gas", "", "",
      "a gas bubble that oscillates mildly (P_g0 = 10 from R0 = 0.149: R_max / R_min = 2.6, several "
      "cycles) carries shape modes that the Heun step amplifies a little every step (its stability "
      "region touches the imaginary axis only at 0: growth (omega dt)^4 / 8 per step), over many "
@@ -193,7 +193,7 @@ def block_table(name, plan, out):
                    "change", "converges"]
     lines.append("| " + " | ".join(head) + " |")
     lines.append("|" + "---|" * len(head))
-    defects, failing = [], []
+    defects, failing, unconverged = [], [], []
     for rkey, cs in rows.items():
         coarse, fine = cs[0], cs[-1]
         rc, rf = record(out, coarse["id"]), record(out, fine["id"])
@@ -212,13 +212,15 @@ def block_table(name, plan, out):
             defects.append((rkey, oc, code))
         if code not in (0, None):
             failing.append((rkey, oc))
+        elif conv == "no":
+            unconverged.append((rkey, outcome(rf)))
         lines.append("| " + " | ".join([*rkey, oc, fmt(code), fmt(sc and sc.get("steps")),
                                         fmt(rc and rc["wall_s"], 3), fmt(sc and sc.get("energy_drift"), 2),
                                         ("yes" if fin else "**no**") if rc else "",
                                         (f"{fc[0]} {fc[1]:.5f}" + (" (proj.)" if code else "")) if fc and fc[1] is not None else "",
                                         outcome(rf) if outcome(rf) != oc else "same end",
                                         fmt(change, 2), conv]) + " |")
-    return lines, keys, defects, failing
+    return lines, keys, defects, failing, unconverged
 
 
 def main():
@@ -263,7 +265,7 @@ def main():
             plan = plan_of(path)
         with open(path) as fh:
             intro = [l[2:].rstrip() for l in fh if l.startswith("# ")]
-        lines, keys, defects, failing = block_table(name, plan, out)
+        lines, keys, defects, failing, unconverged = block_table(name, plan, out)
         doc += [f"### {name}", "", " ".join(intro), "", f"`bubble-cosim sweep studies/stability/{f}`", ""]
         doc += lines + [""]
         if failing:
@@ -272,6 +274,13 @@ def main():
             for rkey, oc in failing:
                 row = ", ".join(f"{k} = {v}" for k, v in zip(keys, rkey))
                 doc.append(f"- {row}: {oc}. {note_for(name, row, oc)}")
+            doc.append("")
+        if unconverged:
+            doc.append("Rows that end cleanly but whose refined run ends otherwise (not converged):")
+            doc.append("")
+            for rkey, orf in unconverged:
+                row = ", ".join(f"{k} = {v}" for k, v in zip(keys, rkey))
+                doc.append(f"- {row}: refined, {orf}. {note_for(name, row, orf)}")
             doc.append("")
         all_defects += [(name, *d) for d in defects]
         all_failing += [(name, *x) for x in failing]
