@@ -78,7 +78,7 @@ fn a_gas_bubble_runs_through_its_rebound_into_the_second_cycle() {
 }
 
 #[test]
-fn a_bubble_that_grows_into_the_wall_stops_at_the_contact() {
+fn a_bubble_that_reaches_the_wall_or_the_structure_stops_at_the_contact() {
     // 0.05 between the bubble (R0 = 0.4) and the wall: it reaches the wall while it grows (from
     // z0 = 0.6 on, the wall's stagnation flattens it and the jet forms first)
     let (code, s) = run(
@@ -92,6 +92,24 @@ fn a_bubble_that_grows_into_the_wall_stops_at_the_contact() {
     assert!(s["collapse_time"].is_null(), "{s}");
     // measured: t = 1.7315, after the maximum, as the bubble spreads along the wall
     assert!(num(&s, "t_end") > 1.0 && num(&s, "t_end") < 2.0, "{s}");
+    // the compliant sphere through both FMUs: its own reason (measured: t = 0.244, 96 steps)
+    let (code, s) = run(
+        "contact_structure",
+        "scenes/compliant_sphere.toml",
+        &[
+            "--set",
+            "bubble.z0=0.45",
+            "--set",
+            "bubble.panels=16",
+            "--set",
+            "boundary.sphere_panels=24",
+            "--set",
+            "structure.fe.meridional_elements=24",
+        ],
+    );
+    assert_eq!(code, 0, "{s}");
+    assert_eq!(s["end_reason"], "contact: the bubble reached the structure");
+    assert!(s["collapse_time"].is_null(), "{s}");
 }
 
 #[test]
