@@ -7,7 +7,7 @@ use super::{Boundary, FluidModel};
 use crate::error::{FluidError, SurfaceFailure};
 
 /// A surface failure within this fraction of the elapsed time before the projected pole meeting
-/// is the jet's impact on the far side, not a failure ([`FluidModel::fail`]).
+/// is the jet's impact on the far side, not a failure (see `FluidModel::fail`).
 pub const IMMINENT: f64 = 1e-3;
 
 /// The leading pole of a jet moves at least this many times faster than the other one (at the

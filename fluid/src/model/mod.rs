@@ -14,11 +14,12 @@ mod state;
 mod stepper;
 
 pub use boundaries::{graded_wall, interface_nodes};
-pub use collapse::{Collapse, JetDirection};
+pub use collapse::{Collapse, JetDirection, IMMINENT, JET_RATIO};
 pub use diagnostics::{kelvin_impulse_z, Diagnostics};
 pub use params::{
-    Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel, LENGTH,
-    MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, STEP,
+    Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel,
+    DT_MIN_RATIO, LENGTH, MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, R_EQ_END,
+    SPHERE_SMOOTHING, SPHERE_SMOOTHING_EVERY, STEP,
 };
 pub use state::{FluidState, RunHistory, Status};
 pub use stepper::{StepReport, DT_GROWTH};
