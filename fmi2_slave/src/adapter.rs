@@ -33,6 +33,30 @@ pub fn first_non_finite<'a>(
     })
 }
 
+/// Refuse a directional derivative other than of the `of` array with respect to the `wrt` array
+/// (each adapter's derivative covers its one interface pair); `of` and `wrt` carry the keys and
+/// their names for the message.
+pub fn check_derivative_pair<K: Copy + PartialEq + std::fmt::Debug>(
+    unknowns: &[(K, usize)],
+    knowns: &[(K, usize)],
+    of: (K, &str),
+    wrt: (K, &str),
+) -> Result<(), ModelError> {
+    if let Some(&(k, _)) = unknowns.iter().find(|(k, _)| *k != of.0) {
+        return Err(ModelError::new(format!(
+            "only the derivatives of {}[i] are provided, not of {k:?}",
+            of.1
+        )));
+    }
+    if let Some(&(k, _)) = knowns.iter().find(|(k, _)| *k != wrt.0) {
+        return Err(ModelError::new(format!(
+            "only derivatives with respect to {}[j] are provided, not to {k:?}",
+            wrt.1
+        )));
+    }
+    Ok(())
+}
+
 /// Check that the array `name` has `n` elements, all finite (a state read back from bytes or
 /// taken from another instance).
 pub fn check_array(name: &str, xs: &[f64], n: usize) -> Result<(), String> {

@@ -24,7 +24,7 @@ pub mod state_machine;
 pub mod table;
 pub mod uri;
 
-pub use adapter::{Adapter, AdapterState, Config, Fmu};
+pub use adapter::{check_derivative_pair, Adapter, AdapterState, Config, Fmu};
 pub use model::{
     array_index, Causality, DefaultExperiment, Initial, InstantiateContext, Log, LogLevel, Model,
     ModelDescription, ModelError, NullLog, StepOutcome, Value, ValueRef, VarType, Variability,

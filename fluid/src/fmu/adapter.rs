@@ -237,16 +237,7 @@ impl Adapter for FluidAdapter {
         dv: &[f64],
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
-        if let Some(&(k, _)) = unknowns.iter().find(|(k, _)| *k != Var::P) {
-            return Err(ModelError::new(format!(
-                "only the derivatives of p[i] are provided, not of {k:?}"
-            )));
-        }
-        if let Some(&(k, _)) = knowns.iter().find(|(k, _)| *k != Var::Vn) {
-            return Err(ModelError::new(format!(
-                "only derivatives with respect to vn[j] are provided, not to {k:?}"
-            )));
-        }
+        fmi2_slave::check_derivative_pair(unknowns, knowns, (Var::P, "p"), (Var::Vn, "vn"))?;
         if self.jacobian.is_none() {
             match self.substeps_last {
                 1 => {}

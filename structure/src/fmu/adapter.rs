@@ -301,16 +301,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         dv: &[f64],
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
-        if let Some(&(k, _)) = unknowns.iter().find(|(k, _)| *k != Var::Vn) {
-            return Err(ModelError::new(format!(
-                "only the derivatives of vn[i] are provided, not of {k:?}"
-            )));
-        }
-        if let Some(&(k, _)) = knowns.iter().find(|(k, _)| *k != Var::P) {
-            return Err(ModelError::new(format!(
-                "only derivatives with respect to p[j] are provided, not to {k:?}"
-            )));
-        }
+        fmi2_slave::check_derivative_pair(unknowns, knowns, (Var::Vn, "vn"), (Var::P, "p"))?;
         let Some((start, h, p_start, p_end)) = self.last_step.as_ref() else {
             return Err(ModelError::new(
                 "no communication step since initialisation or the last fmi2SetFMUstate: nothing to linearise",
