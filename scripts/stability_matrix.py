@@ -223,6 +223,17 @@ def block_table(name, plan, out):
     return lines, keys, defects, failing, unconverged
 
 
+def noted_rows(title, block, keys, rows, prefix):
+    """A list of `rows` (row key, outcome) under `title`, each with its note; empty without rows."""
+    if not rows:
+        return []
+    out = [title, ""]
+    for rkey, oc in rows:
+        row = ", ".join(f"{k} = {v}" for k, v in zip(keys, rkey))
+        out.append(f"- {row}: {prefix}{oc}. {note_for(block, row, oc)}")
+    return out + [""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=2)
@@ -268,20 +279,9 @@ def main():
         lines, keys, defects, failing, unconverged = block_table(name, plan, out)
         doc += [f"### {name}", "", " ".join(intro), "", f"`bubble-cosim sweep studies/stability/{f}`", ""]
         doc += lines + [""]
-        if failing:
-            doc.append("Rows that do not end cleanly:")
-            doc.append("")
-            for rkey, oc in failing:
-                row = ", ".join(f"{k} = {v}" for k, v in zip(keys, rkey))
-                doc.append(f"- {row}: {oc}. {note_for(name, row, oc)}")
-            doc.append("")
-        if unconverged:
-            doc.append("Rows that end cleanly but whose refined run ends otherwise (not converged):")
-            doc.append("")
-            for rkey, orf in unconverged:
-                row = ", ".join(f"{k} = {v}" for k, v in zip(keys, rkey))
-                doc.append(f"- {row}: refined, {orf}. {note_for(name, row, orf)}")
-            doc.append("")
+        doc += noted_rows("Rows that do not end cleanly:", name, keys, failing, "")
+        doc += noted_rows("Rows that end cleanly but whose refined run ends otherwise (not converged):",
+                          name, keys, unconverged, "refined, ")
         all_defects += [(name, *d) for d in defects]
         all_failing += [(name, *x) for x in failing]
     doc += ["### Defects", "",

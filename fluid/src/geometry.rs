@@ -2,6 +2,11 @@
 //! axis) to the south pole (on the axis). Normal convention: `n = (dz/ds, -dr/ds)` for the
 //! node order, which points out of the fluid (into the bubble, into a sphere, down into a wall).
 
+/// The radius of the sphere of volume `v`, `(3 v / (4 pi))^(1/3)`.
+pub fn equivalent_radius(v: f64) -> f64 {
+    (3.0 * v / (4.0 * std::f64::consts::PI)).cbrt()
+}
+
 /// Volume `pi int r^2 dz` of the body of revolution bounded by straight panels (exact for the
 /// polygon), nodes north to south.
 pub fn volume(r: &[f64], z: &[f64]) -> f64 {

@@ -582,7 +582,6 @@ pub fn run(
             Some(vr) => sys.fluid.get_boolean(vr)?,
             None => false,
         };
-        let end = bubble_end(&row);
         last = row.clone();
         rows.push(row);
         // Energy check (before the collapse test: a blow-up can end in a spurious "poles met"):
@@ -601,7 +600,7 @@ pub fn run(
             };
         }
         if collapsed {
-            break EndReason::Collapsed(end);
+            break EndReason::Collapsed(bubble_end(&last));
         }
     };
     profiles.push(profile(pair.sys, t)?);

@@ -299,39 +299,6 @@ fn backend_for(
     }
 }
 
-/// Steps decided by a step limit rather than the step rule, as warnings: `dt_min` forcing
-/// steps longer than the rule asks for (that part of the run is under-resolved), and `dt_max`
-/// deciding most steps (the results then depend on it).
-fn step_limit_warnings(scene: &scene::Scene, res: &coupling::RunResult) -> Vec<String> {
-    let n = res.rows.len();
-    let (dt_max, dt_min) = (scene.numerics.dt_max, scene.numerics.dt_min());
-    let near = |dt: f64, limit: f64| (dt - limit).abs() <= 1e-9 * limit;
-    let at_max = res
-        .rows
-        .iter()
-        .filter(|r| r.dt >= dt_max * (1.0 - 1e-9))
-        .count();
-    let at_min: Vec<f64> = res
-        .rows
-        .iter()
-        .filter(|r| near(r.dt, dt_min) && dt_min < dt_max)
-        .map(|r| r.t)
-        .collect();
-    let mut w = Vec::new();
-    if let (Some(first), Some(last)) = (at_min.first(), at_min.last()) {
-        w.push(format!(
-            "numerics.dt_min = {dt_min} (dt_max / dt_min_ratio) set {} of {n} steps, between t = {first:.6} and {last:.6}: the step rule asked for shorter ones there, so that part is under-resolved (raise numerics.dt_min_ratio)",
-            at_min.len()
-        ));
-    }
-    if n >= 10 && 2 * at_max > n {
-        w.push(format!(
-            "numerics.dt_max = {dt_max} decided {at_max} of {n} steps (the step rule asked for longer ones): the results depend on dt_max"
-        ));
-    }
-    w
-}
-
 fn run(
     scene_path: &std::path::Path,
     set: &[String],
@@ -444,7 +411,7 @@ fn run(
         .context("writing profiles.csv")?;
     let mut summary =
         master::output::Summary::from_run(&scene.case.name, label, &order.name(), &res, wall);
-    summary.warnings = step_limit_warnings(&scene, &res);
+    summary.warnings = master::output::step_limit_warnings(&scene, &res);
     for w in &summary.warnings {
         eprintln!("warning: {w}");
     }

@@ -128,13 +128,7 @@ impl FluidModel {
             // meeting extrapolated over that sliver (`projected` stays true). Poles closing at
             // similar speeds are no jet but a failing nearly spherical surface: a failure.
             state.status = Status::Collapsed;
-            return Ok(StepReport {
-                t: state.t,
-                dt: c.t_c - state.t,
-                speed_max: self.speed_max_of(state),
-                solves: 0,
-                collapsed: true,
-            });
+            return Ok(self.end_report(state, c.t_c - state.t));
         }
         state.status = Status::Failed(reason);
         Err(FluidError::InvalidSurface { reason, t: state.t })
@@ -166,13 +160,7 @@ impl FluidModel {
             // the bubble reached the boundary within the step: a physical end, not a failure
             self.restore(state);
             state.status = Status::Contact;
-            return Ok(StepReport {
-                t: state.t,
-                dt,
-                speed_max: self.speed_max_of(state),
-                solves: 0,
-                collapsed: true,
-            });
+            return Ok(self.end_report(state, dt));
         }
         self.fail(state, reason)
     }
@@ -191,6 +179,12 @@ impl FluidModel {
         self.restore(state);
         state.status = Status::Collapsed;
         state.history.collapse = Some(pole_meeting(state.t, dt, zn_old, zs_old, zn, zs));
+        self.end_report(state, dt)
+    }
+
+    /// The report of a step that ended the run at `state` (back at the step's start; `dt` the
+    /// step that reached the end).
+    fn end_report(&self, state: &FluidState, dt: f64) -> StepReport {
         StepReport {
             t: state.t,
             dt,

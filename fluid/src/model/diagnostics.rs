@@ -129,11 +129,10 @@ impl FluidModel {
             }
         }
         ke *= 0.5 * p.rho;
-        let (collapsed, ch, ct, jet) = match state.history.collapse {
-            Some(c) => (state.status.is_end(), c.z_c, c.t_c, c.jet),
+        let (ch, ct, jet) = match state.history.collapse {
+            Some(c) => (c.z_c, c.t_c, c.jet),
             // no NaN in outputs: before a collapse, the pole mid-point and the current time
             None => (
-                state.status.is_end(),
                 0.5 * (state.z[0] + state.z[n - 1]),
                 state.t,
                 JetDirection::None,
@@ -146,13 +145,13 @@ impl FluidModel {
             centroid_z: cz,
             p_gas: pg,
             speed_max: self.speed_max_of(state),
-            r_eq: (3.0 * v / (4.0 * PI)).cbrt(),
+            r_eq: crate::geometry::equivalent_radius(v),
             r_eq_max: state.history.r_eq_max,
             r_eq_min: state.history.r_eq_min,
             kinetic_energy: ke,
             energy: ke + p.p_inf * v + p.gas.energy(v, state.v0)
                 - p.gravity.map_or(0.0, |g| p.rho * g * v * (cz - p.z0)),
-            collapsed,
+            collapsed: state.status.is_end(),
             collapse_height: ch,
             collapse_time: ct,
             collapse_extrapolated: match state.history.collapse {

@@ -146,16 +146,7 @@ mod tests {
 
     #[test]
     fn the_pressure_jacobian_needs_a_step() {
-        let mut m = FluidModel::new(FluidParams {
-            bubble_panels: 12,
-            z0: 1.0,
-            boundary: Boundary::CompliantPatch {
-                radius: 1.0,
-                panels: 6,
-            },
-            ..FluidParams::default()
-        })
-        .unwrap();
+        let mut m = crate::model::tests::patch_model();
         let st = m.initial_state(None).unwrap();
         let mut jac = vec![0.0; 49];
         assert!(m.pressure_jacobian(&st, &mut jac).is_err());

@@ -140,7 +140,7 @@ impl FluidModel {
         };
         let phi = vec![phi0; n + 1];
         let v0 = volume(&r, &z);
-        let req0 = (3.0 * v0 / (4.0 * PI)).cbrt();
+        let req0 = crate::geometry::equivalent_radius(v0);
         let ns = self.rs.len();
         let mut st = FluidState {
             t: 0.0,
@@ -238,7 +238,8 @@ impl FluidModel {
 mod tests {
     use super::*;
 
-    fn patch_model() -> FluidModel {
+    /// A 12-panel bubble over a 6-panel compliant patch (also the linearisation's fixture).
+    pub(super) fn patch_model() -> FluidModel {
         FluidModel::new(FluidParams {
             bubble_panels: 12,
             z0: 1.0,

@@ -9,9 +9,9 @@ use crate::bem::Bem;
 use crate::error::{FluidError, SurfaceFailure};
 use crate::gas::dphi_dt;
 use crate::geometry::{
-    arc_lengths, central_derivative, centroid_z, smooth5, volume, Parity, SplineWork,
+    arc_lengths, central_derivative, centroid_z, equivalent_radius, smooth5, volume, Parity,
+    SplineWork,
 };
-use std::f64::consts::PI;
 
 /// Largest ratio of consecutive steps proposed by [`FluidModel::dt_next`].
 pub const DT_GROWTH: f64 = 1.25;
@@ -271,16 +271,11 @@ impl FluidModel {
     ) -> Result<StepReport, FluidError> {
         match state.status {
             Status::Running => {}
-            Status::Collapsed => return Err(FluidError::Terminated("the poles met")),
-            Status::MinimumVolume => {
-                return Err(FluidError::Terminated(
-                    "the collapse reached its minimum volume",
-                ))
-            }
-            Status::Contact => {
-                return Err(FluidError::Terminated("the bubble touched the boundary"))
-            }
             Status::Failed(r) => return Err(FluidError::Terminated(r.name())),
+            ended => {
+                let name = self.end_of(ended).map_or("ended", |(_, name)| name);
+                return Err(FluidError::Terminated(name));
+            }
         }
         let nif = self.n_interface();
         if vn_value.len() != nif || vn_slope.len() != nif {
@@ -454,7 +449,7 @@ impl FluidModel {
         state.t = t_new;
         state.steps += 1;
         state.dt_last = dt;
-        let req = (3.0 * volume(&state.r, &state.z) / (4.0 * PI)).cbrt();
+        let req = equivalent_radius(volume(&state.r, &state.z));
         state.history.record_r_eq(req, t_new);
         if req < self.params.r_eq_end * self.params.r_max {
             // the collapse reached its minimum volume: a measured end, the state kept
@@ -485,7 +480,7 @@ impl FluidModel {
         if !(state.steps + 1).is_multiple_of(SPHERE_SMOOTHING_EVERY) {
             return false;
         }
-        let req = (3.0 * volume(&state.r, &state.z) / (4.0 * PI)).cbrt();
+        let req = equivalent_radius(volume(&state.r, &state.z));
         if req >= 0.5 * state.history.r_eq_max.0 {
             return false;
         }
