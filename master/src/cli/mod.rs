@@ -1,0 +1,43 @@
+//! The commands of `bubble-cosim`, one file each, and the failure type whose variants are the
+//! exit statuses of the CLI contract.
+
+pub(crate) mod couple;
+pub(crate) mod run;
+mod signals;
+pub(crate) mod sweep;
+
+use master::run_dir;
+use master::system;
+
+/// Errors with the exit status of the user-facing contract: 2 for a bad scene, 3 for a run that
+/// stopped before its end (a participant discarded a step: the outputs hold the last valid state,
+/// with projected collapse values), 1 for anything else.
+pub(crate) enum Failure {
+    Scene(String),
+    NotConverged(String),
+    /// Stopped by this signal (SIGINT, SIGTERM): exit status 128 + signal, after writing.
+    Interrupted(i32),
+    Run(anyhow::Error),
+}
+
+/// An output folder that may not be used is the user's to change (exit 2); an I/O failure is not.
+impl From<run_dir::RunDirError> for Failure {
+    fn from(e: run_dir::RunDirError) -> Self {
+        match e {
+            run_dir::RunDirError::Io(_) => Failure::Run(e.into()),
+            _ => Failure::Scene(e.to_string()),
+        }
+    }
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(e: anyhow::Error) -> Self {
+        Failure::Run(e)
+    }
+}
+
+/// Parse and validate a scene: its own checks and the numerics' rules of the participants it
+/// instantiates ([`system::check`]), before anything is written.
+pub(crate) fn load(scene: &std::path::Path, set: &[String]) -> Result<scene::Scene, Failure> {
+    scene::load_checked(scene, set, &system::check).map_err(|e| Failure::Scene(e.to_string()))
+}

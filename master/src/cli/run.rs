@@ -1,0 +1,310 @@
+//! `bubble-cosim run`: one scene, its FMUs (or in-process models), every output file.
+
+use super::signals::{signal_name, Interrupt};
+use super::{load, Failure};
+use anyhow::Context;
+use master::coupling::{self, Row};
+use master::run_dir::{self, RunDir};
+use master::scheme::Scheme;
+use master::system::{self, Backend};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+/// What a run's loop reports to: the progress bar, history.csv streamed row by row, and the
+/// interrupt flag it is asked about before every step.
+struct Observer<'a> {
+    bar: Option<indicatif::ProgressBar>,
+    t_end: f64,
+    start: Instant,
+    steps: u64,
+    history_path: PathBuf,
+    history: Option<master::output::HistoryWriter>,
+    history_error: Option<std::io::Error>,
+    interrupt: &'a Interrupt,
+    /// The VTK series (`output.vtk`) and its first error.
+    vtk: Option<master::vtk::VtkSeries>,
+    /// The animation's recorder (`output.animation`); its error goes to `vtk_error` too.
+    frames: Option<master::animate::Recorder>,
+    /// Peak von Mises stress per element (finite-element structures); its error too.
+    stress: Option<master::loads::StressPeaks>,
+    vtk_error: Option<anyhow::Error>,
+}
+
+impl Observer<'_> {
+    fn keep(&mut self, r: std::io::Result<()>) {
+        if let Err(e) = r {
+            self.history = None;
+            self.history_error.get_or_insert(e);
+        }
+    }
+}
+
+impl coupling::Progress for Observer<'_> {
+    fn start(&mut self, initial: &Row) {
+        match master::output::HistoryWriter::create(&self.history_path, initial) {
+            Ok(w) => self.history = Some(w),
+            Err(e) => self.keep(Err(e)),
+        }
+    }
+
+    fn step(&mut self, row: &Row) {
+        if let Some(w) = self.history.as_mut() {
+            let r = w.append(row);
+            self.keep(r);
+        }
+        self.steps += 1;
+        if let Some(b) = &self.bar {
+            if self.steps.is_multiple_of(10) || row.t >= self.t_end {
+                let rate = self.steps as f64 / self.start.elapsed().as_secs_f64().max(1e-9);
+                let vol = row.fluid_value(fluid::fmu::FluidOutput::Volume);
+                b.set_position((row.t / self.t_end * 1000.0) as u64);
+                b.set_message(format!(
+                    "t = {:.4}  dt = {:.2e}  V = {:.4}  {:.0} steps/s",
+                    row.t, row.dt, vol, rate
+                ));
+            }
+        }
+    }
+
+    fn interrupted(&self) -> Option<String> {
+        self.interrupt.received().map(signal_name)
+    }
+
+    fn fields(&mut self, sys: &mut system::System, t: f64, output_time: bool) {
+        if let Some(p) = self.stress.as_mut() {
+            if let Err(e) = p.record(sys, t) {
+                self.stress = None;
+                self.vtk_error
+                    .get_or_insert(anyhow::Error::new(e).context("reading the element stresses"));
+            }
+        }
+        if let Some(a) = self.frames.as_mut() {
+            if let Err(e) = a.record(sys, t) {
+                self.frames = None;
+                self.vtk_error
+                    .get_or_insert(anyhow::Error::new(e).context("recording the animation"));
+            }
+        }
+        if !output_time {
+            return;
+        }
+        if let Some(v) = self.vtk.as_mut() {
+            if let Err(e) = v.frame(sys, t) {
+                self.vtk = None;
+                self.vtk_error
+                    .get_or_insert(e.context(format!("writing the VTK frame of t = {t}")));
+            }
+        }
+    }
+}
+
+/// The FMUs of a run: packed into the run folder, or `--fmus DIR` (checked against the scene
+/// first). FMUs inside the output folder that the run replaces are copied into the new one.
+fn backend_for(
+    scene: &scene::Scene,
+    in_process: bool,
+    fmus: Option<PathBuf>,
+    dir: &RunDir,
+) -> Result<(Backend, &'static str), Failure> {
+    let into = dir.path().join("fmus");
+    match fmus {
+        _ if in_process => Ok((Backend::InProcess, "in-process")),
+        Some(d) => {
+            let inside_old = std::path::absolute(&d)
+                .map(|a| a.starts_with(dir.out()))
+                .unwrap_or(false);
+            if !inside_old {
+                return Ok((Backend::Fmu(d), "fmu"));
+            }
+            std::fs::create_dir_all(&into)
+                .with_context(|| format!("creating {}", into.display()))?;
+            for p in master::pack::plan(scene).map_err(|e| Failure::Run(e.into()))? {
+                let file = format!("{}.fmu", p.model_identifier);
+                std::fs::copy(d.join(&file), into.join(&file))
+                    .with_context(|| format!("copying {}", d.join(&file).display()))?;
+            }
+            Ok((Backend::Fmu(into), "fmu"))
+        }
+        None => {
+            eprintln!(
+                "packing the FMUs of {} into {}",
+                scene.case.name,
+                dir.out().join("fmus").display()
+            );
+            master::pack::pack(scene, &into)?;
+            Ok((Backend::Fmu(into), "fmu"))
+        }
+    }
+}
+
+pub(crate) fn run(
+    scene_path: &std::path::Path,
+    set: &[String],
+    out: Option<PathBuf>,
+    in_process: bool,
+    fmus: Option<PathBuf>,
+    no_plots: bool,
+    vtk: bool,
+) -> Result<(), Failure> {
+    let scene = load(scene_path, set)?;
+    let out = match out {
+        Some(o) => o,
+        None => run_dir::default_out(&scene.case.name)
+            .map_err(|e| Failure::Scene(format!("case.name: {e}")))?,
+    };
+    if let Some(d) = &fmus {
+        let unchecked = master::pack::check_packed(&scene, d).map_err(Failure::Scene)?;
+        for u in unchecked {
+            eprintln!("warning: {u} carries no scene: it cannot be checked against this one");
+        }
+    }
+    let interrupt = Interrupt::install().context("installing the SIGINT / SIGTERM handlers")?;
+    let dir = RunDir::create(&out)?;
+    let order = Scheme::from_coupling(&scene.coupling);
+    let (backend, label) = backend_for(&scene, in_process, fmus, &dir)?;
+    let mut sys = system::build(&scene, &backend).map_err(|e| Failure::Run(e.into()))?;
+    let t_end = scene.time.t_end;
+    let start = Instant::now();
+    coupling::initialise(&mut sys, t_end).map_err(|e| Failure::Run(e.into()))?;
+    let vtk = if vtk || scene.output.vtk {
+        Some(master::vtk::VtkSeries::new(
+            &dir.path().join("vtk"),
+            &scene,
+            &mut sys,
+        )?)
+    } else {
+        None
+    };
+    let bar = if std::io::stderr().is_terminal() {
+        let b = indicatif::ProgressBar::new(1000);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:30} {msg}").expect("valid template"),
+        );
+        Some(b)
+    } else {
+        None
+    };
+    let mut observer = Observer {
+        bar,
+        t_end,
+        start,
+        steps: 0,
+        history_path: dir.path().join("history.csv"),
+        history: None,
+        history_error: None,
+        interrupt: &interrupt,
+        vtk,
+        frames: scene
+            .output
+            .animation
+            .then(|| master::animate::Recorder::new(&sys)),
+        stress: master::loads::StressPeaks::new(&scene, &sys)?,
+        vtk_error: None,
+    };
+    let res = coupling::run(
+        &mut sys,
+        order,
+        t_end,
+        scene.time.max_steps,
+        &scene.output.profile_times,
+        &mut observer,
+    )
+    .map_err(|e| Failure::Run(e.into()))?;
+    let wall = start.elapsed().as_secs_f64();
+    if let Some(b) = &observer.bar {
+        b.finish_and_clear();
+    }
+    if let Some(e) = observer.history_error.take() {
+        return Err(Failure::Run(
+            anyhow::Error::new(e).context("writing history.csv"),
+        ));
+    }
+    if let Some(w) = observer.history.take() {
+        w.finish().context("writing history.csv")?;
+    }
+    if let Some(e) = observer.vtk_error.take() {
+        return Err(Failure::Run(e));
+    }
+    if let Some(v) = observer.vtk.take() {
+        v.finish().context("writing the VTK collections")?;
+    }
+    if let Some(p) = observer.stress.take() {
+        p.write_csv(&dir.path().join("element_stress.csv"))
+            .context("writing element_stress.csv")?;
+    }
+    if let Some(a) = observer.frames.take() {
+        let frames = a.finish();
+        master::animate::write_frames(&dir.path().join("frames.csv"), &frames)
+            .context("writing frames.csv")?;
+        let scale =
+            master::animate::render(&dir.path().join("animation.gif"), &scene.case.name, &frames)
+                .map_err(|e| anyhow::anyhow!("writing animation.gif: {e}"))?;
+        eprintln!(
+            "animation.gif: {} frames, structure displacement scaled by {scale:.4e}",
+            frames.len()
+        );
+    }
+    let staging = dir.path();
+    master::output::write_profiles(&staging.join("profiles.csv"), &res)
+        .context("writing profiles.csv")?;
+    let mut summary =
+        master::output::Summary::from_run(&scene.case.name, label, &order.name(), &res, wall);
+    summary.warnings = master::output::step_limit_warnings(&scene, &res);
+    for w in &summary.warnings {
+        eprintln!("warning: {w}");
+    }
+    summary
+        .write(&staging.join("summary.json"))
+        .context("writing summary.json")?;
+    let want_plots = scene.output.plots && !no_plots;
+    if want_plots {
+        let (_, problems) =
+            master::plot::write_all(staging, &scene.case.name, &res, &sys.interface_outline);
+        for p in problems {
+            eprintln!("warning: plot not written: {p}");
+        }
+    }
+    let (loads, problem) =
+        master::loads::write_all(staging, &scene.case.name, &res, &mut sys, want_plots)?;
+    if let Some(p) = problem {
+        eprintln!("warning: plot not written: {p}");
+    }
+    drop(sys); // the FMU instances and their unpacked folders go before the folder moves
+    let out = dir.commit().map_err(|e| Failure::Run(e.into()))?;
+    println!(
+        "{}: {} after {} steps ({:.2} s, {:.0} steps/s); collapse time {}, height {}, jet {} at speed {}; R_eq max {:.5} at t = {:.5}, min {:.5} at t = {:.5}",
+        scene.case.name,
+        summary.end_reason,
+        summary.steps,
+        wall,
+        summary.steps_per_second,
+        summary.collapse_time.map(|x| format!("{x:.5}")).unwrap_or_else(|| "-".into()),
+        summary.collapse_height.map(|x| format!("{x:.5}")).unwrap_or_else(|| "-".into()),
+        summary.jet_direction,
+        summary.jet_speed.map(|x| format!("{x:.4}")).unwrap_or_else(|| "-".into()),
+        summary.r_eq_max,
+        summary.t_r_eq_max,
+        summary.r_eq_min,
+        summary.t_r_eq_min,
+    );
+    let plots = if want_plots { " and plots" } else { "" };
+    let loads = if loads.is_empty() {
+        ""
+    } else {
+        ", interface_loads.csv, element_stress.csv"
+    };
+    println!(
+        "wrote {}/summary.json, history.csv, profiles.csv{loads}{plots}",
+        out.display()
+    );
+    match &res.end {
+        coupling::EndReason::Discarded { .. }
+        | coupling::EndReason::Unstable { .. }
+        | coupling::EndReason::Diverged { .. } => Err(Failure::NotConverged(res.end.describe())),
+        coupling::EndReason::Interrupted { at, signal } => {
+            eprintln!("interrupted by {signal} at t = {at}: the outputs hold every step before it");
+            Err(Failure::Interrupted(interrupt.received().unwrap_or(2)))
+        }
+        _ => Ok(()),
+    }
+}
