@@ -27,6 +27,10 @@ enum Cmd {
         /// Override any scene key: --set bubble.z0=2.0 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// A named resolution: draft, standard or fine (as `--set numerics.preset=NAME`; keys in the
+        /// scene or given by --set win over it; docs/ACCURACY.md).
+        #[arg(long, value_name = "NAME")]
+        preset: Option<String>,
         /// Output folder (default `out/<case name>`).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -48,6 +52,10 @@ enum Cmd {
         scene: PathBuf,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// A named resolution: draft, standard or fine (as `--set numerics.preset=NAME`; keys in the
+        /// scene or given by --set win over it; docs/ACCURACY.md).
+        #[arg(long, value_name = "NAME")]
+        preset: Option<String>,
         #[arg(long)]
         out: PathBuf,
     },
@@ -91,6 +99,10 @@ enum Cmd {
         scene: PathBuf,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// A named resolution: draft, standard or fine (as `--set numerics.preset=NAME`; keys in the
+        /// scene or given by --set win over it; docs/ACCURACY.md).
+        #[arg(long, value_name = "NAME")]
+        preset: Option<String>,
     },
     /// Write the FMI Cross-Check layout of our FMUs into `OUT/fmus/2.0/cs/linux64/bubble-cosim/VERSION/`.
     CrosscheckLayout { out: PathBuf },
@@ -118,13 +130,17 @@ fn main() -> ExitCode {
     let result = match cli.cmd {
         Cmd::Run {
             scene,
-            set,
+            mut set,
+            preset,
             out,
             in_process,
             fmus,
             no_plots,
             vtk,
-        } => cli::run::run(&scene, &set, out, in_process, fmus, no_plots, vtk),
+        } => {
+            let set = cli::with_preset(&mut set, preset);
+            cli::run::run(&scene, set, out, in_process, fmus, no_plots, vtk)
+        }
         Cmd::Animate { dir } => match master::animate::animate_dir(&dir) {
             Ok((n, scale)) => {
                 println!(
@@ -135,7 +151,12 @@ fn main() -> ExitCode {
             }
             Err(e) => Err(Failure::Scene(e)),
         },
-        Cmd::Pack { scene, set, out } => load(&scene, &set).and_then(|s| {
+        Cmd::Pack {
+            scene,
+            mut set,
+            preset,
+            out,
+        } => load(&scene, cli::with_preset(&mut set, preset)).and_then(|s| {
             let files = master::pack::pack(&s, &out)?;
             for f in files {
                 println!("{}", f.display());
@@ -155,7 +176,11 @@ fn main() -> ExitCode {
             plan,
             gather,
         } => cli::sweep::sweep(&file, out, jobs, plan, gather),
-        Cmd::Check { scene, set } => load(&scene, &set).map(|s| {
+        Cmd::Check {
+            scene,
+            mut set,
+            preset,
+        } => load(&scene, cli::with_preset(&mut set, preset)).map(|s| {
             println!("{}", s.summary());
         }),
         Cmd::CrosscheckLayout { out } => master::xcheck::write_layout(&out)

@@ -55,6 +55,7 @@
 
 mod error;
 mod overrides;
+mod presets;
 mod rules;
 mod schema;
 mod summary;
@@ -65,6 +66,7 @@ pub use validate::{case_name_problem, coupling_problem, MAX_NAME};
 use std::path::Path;
 
 pub use error::SceneError;
+pub use presets::Preset;
 pub use schema::*;
 
 /// The scene file inside an FMU's `resources/` folder (written by `bubble-cosim pack`).
@@ -241,6 +243,7 @@ pub fn from_str_checked(
     for spec in overrides {
         applied.push(overrides::apply(&mut table, spec, origin)?);
     }
+    presets::apply(&mut table);
     let ctx = Ctx {
         origin,
         text,

@@ -41,3 +41,12 @@ impl From<anyhow::Error> for Failure {
 pub(crate) fn load(scene: &std::path::Path, set: &[String]) -> Result<scene::Scene, Failure> {
     scene::load_checked(scene, set, &system::check).map_err(|e| Failure::Scene(e.to_string()))
 }
+
+/// `--preset NAME` as the first override (`numerics.preset=NAME`), so that a `--set` of the same
+/// key, given explicitly, still wins.
+pub(crate) fn with_preset(set: &mut Vec<String>, preset: Option<String>) -> &[String] {
+    if let Some(p) = preset {
+        set.insert(0, format!("numerics.preset={p}"));
+    }
+    set
+}

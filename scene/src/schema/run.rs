@@ -28,6 +28,11 @@ pub enum Pressure {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Numerics {
+    /// A named resolution, `"draft"`, `"standard"` or `"fine"` (default none: the defaults, as
+    /// `"standard"`). It fills in the fluid's resolution and step keys the scene leaves out
+    /// (`scene::Preset`, docs/ACCURACY.md); keys written in the scene or set by `--set` win.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<crate::Preset>,
     /// `dPhi_max` of the step rule `dt = dPhi_max / (1 + q_max^2/2)` (default 0.01, > 0).
     #[serde(default = "d_001")]
     pub dphi_max: f64,
@@ -104,6 +109,7 @@ pub enum StepRule {
 impl Default for Numerics {
     fn default() -> Self {
         Numerics {
+            preset: None,
             dphi_max: d_001(),
             dt_max: d_001(),
             dt_min_ratio: d_dt_min_ratio(),

@@ -1,0 +1,232 @@
+//! `numerics.preset`: three named resolutions of the fluid, chosen from the measured
+//! speed/accuracy front (docs/ACCURACY.md, "Presets"). A preset fills in keys the scene leaves
+//! out, before the scene is deserialised: every key written in the file or given by `--set` wins
+//! over the preset, and a scene read back from its effective text (an FMU's resources) carries the
+//! values themselves, so the FMUs never need to know presets.
+//!
+//! A preset sets only the fluid's resolution and step control (bubble panels, the panels of a
+//! paneled sphere or patch, `dphi_max`, `dt_max`): the structure's mesh is the scene's own.
+
+use serde::{Deserialize, Serialize};
+
+/// A named resolution (`numerics.preset`, also `bubble-cosim run --preset`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Preset {
+    /// About ten times cheaper than `standard`, collapse times within 1 % (measured).
+    Draft,
+    /// The defaults (what a scene without a preset runs).
+    Standard,
+    /// Refined in space and time toward 1e-4 on the collapse time where the references allow.
+    Fine,
+}
+
+/// One key a preset fills in: its path inside `[section]` and, for a tagged section, the tags
+/// (`boundary.kind`) under which the key exists.
+struct Setting {
+    section: &'static str,
+    key: &'static str,
+    tags: &'static [&'static str],
+    value: Value,
+}
+
+#[derive(Clone, Copy)]
+enum Value {
+    Int(i64),
+    Float(f64),
+}
+
+const SPHERES: &[&str] = &["rigid_sphere", "compliant_sphere"];
+const PATCHES: &[&str] = &["compliant_patch"];
+
+impl Preset {
+    /// Every preset's name, for messages and documentation.
+    pub const ALL: [Preset; 3] = [Preset::Draft, Preset::Standard, Preset::Fine];
+
+    /// The name as written in a scene.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Draft => "draft",
+            Preset::Standard => "standard",
+            Preset::Fine => "fine",
+        }
+    }
+
+    fn settings(self) -> &'static [Setting] {
+        use Value::{Float, Int};
+        const fn s(
+            section: &'static str,
+            key: &'static str,
+            tags: &'static [&'static str],
+            value: Value,
+        ) -> Setting {
+            Setting {
+                section,
+                key,
+                tags,
+                value,
+            }
+        }
+        const DRAFT: &[Setting] = &[
+            s("bubble", "panels", &[], Int(16)),
+            s("boundary", "sphere_panels", SPHERES, Int(30)),
+            s("boundary", "patch_panels", PATCHES, Int(12)),
+            s("numerics", "dphi_max", &[], Float(0.05)),
+            s("numerics", "dt_max", &[], Float(0.05)),
+        ];
+        const STANDARD: &[Setting] = &[
+            s("bubble", "panels", &[], Int(30)),
+            s("boundary", "sphere_panels", SPHERES, Int(60)),
+            s("boundary", "patch_panels", PATCHES, Int(20)),
+            s("numerics", "dphi_max", &[], Float(0.01)),
+            s("numerics", "dt_max", &[], Float(0.01)),
+        ];
+        const FINE: &[Setting] = &[
+            s("bubble", "panels", &[], Int(64)),
+            s("boundary", "sphere_panels", SPHERES, Int(120)),
+            s("boundary", "patch_panels", PATCHES, Int(40)),
+            s("numerics", "dphi_max", &[], Float(0.0025)),
+            s("numerics", "dt_max", &[], Float(0.0025)),
+        ];
+        match self {
+            Preset::Draft => DRAFT,
+            Preset::Standard => STANDARD,
+            Preset::Fine => FINE,
+        }
+    }
+
+    /// `(key path, value)` of every key this preset sets on a scene with this `boundary.kind`.
+    pub fn values(self, boundary_kind: &str) -> Vec<(String, String)> {
+        self.settings()
+            .iter()
+            .filter(|s| s.tags.is_empty() || s.tags.contains(&boundary_kind))
+            .map(|s| {
+                let v = match s.value {
+                    Value::Int(i) => i.to_string(),
+                    Value::Float(x) => x.to_string(),
+                };
+                (format!("{}.{}", s.section, s.key), v)
+            })
+            .collect()
+    }
+}
+
+/// Fill in the keys of the tree's `numerics.preset` that the tree does not hold. A preset name
+/// that is not one of [`Preset::ALL`] is left for the schema to refuse at its key path.
+pub(crate) fn apply(tree: &mut toml::Table) {
+    let Some(name) = tree
+        .get("numerics")
+        .and_then(|n| n.get("preset"))
+        .and_then(|p| p.as_str())
+    else {
+        return;
+    };
+    let Some(preset) = Preset::ALL.into_iter().find(|p| p.name() == name) else {
+        return;
+    };
+    let kind = tree
+        .get("boundary")
+        .and_then(|b| b.get("kind"))
+        .and_then(|k| k.as_str())
+        .unwrap_or("")
+        .to_string();
+    for s in preset.settings() {
+        if !(s.tags.is_empty() || s.tags.contains(&kind.as_str())) {
+            continue;
+        }
+        let Some(section) = tree
+            .entry(s.section)
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+            .as_table_mut()
+        else {
+            continue; // not a table: the schema names it
+        };
+        section.entry(s.key).or_insert(match s.value {
+            Value::Int(i) => toml::Value::Integer(i),
+            Value::Float(x) => toml::Value::Float(x),
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const WALL: &str = r#"
+[case]
+name = "p"
+[fluid]
+rho = 1.0
+p_inf = 1.0
+[bubble]
+r0 = 0.4
+z0 = 1.5
+r_max = 1.0
+start = "energy"
+[gas]
+model = "polytropic"
+p_g0 = 1.5
+gamma = 1.25
+[boundary]
+kind = "rigid_wall"
+"#;
+
+    fn with(extra: &str, set: &[&str]) -> crate::Scene {
+        let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+        crate::from_str_with_overrides(&format!("{WALL}{extra}"), "p.toml", &set).unwrap()
+    }
+
+    #[test]
+    fn standard_is_the_defaults() {
+        let plain = with("", &[]);
+        let std = with("[numerics]\npreset = \"standard\"\n", &[]);
+        assert_eq!(std.numerics.preset, Some(Preset::Standard));
+        let mut a = std.clone();
+        a.numerics.preset = None;
+        assert_eq!(a, plain);
+    }
+
+    #[test]
+    fn a_preset_fills_in_only_what_the_scene_leaves_out() {
+        let d = with("", &["numerics.preset=draft"]);
+        assert_eq!(d.bubble.panels, 16);
+        assert_eq!((d.numerics.dphi_max, d.numerics.dt_max), (0.05, 0.05));
+        // a key in the file wins
+        let d = with("[numerics]\npreset = \"fine\"\ndphi_max = 0.007\n", &[]);
+        assert_eq!((d.bubble.panels, d.numerics.dphi_max), (64, 0.007));
+        assert_eq!(d.numerics.dt_max, 0.0025);
+        // and so does --set
+        let d = with("", &["numerics.preset=fine", "bubble.panels=40"]);
+        assert_eq!(d.bubble.panels, 40);
+    }
+
+    #[test]
+    fn the_effective_scene_carries_the_values() {
+        let d = with("", &["numerics.preset=draft"]);
+        let again = crate::from_str(&d.to_toml_string(), "again").unwrap();
+        assert_eq!(again, d);
+        assert_eq!(again.bubble.panels, 16);
+    }
+
+    #[test]
+    fn keys_of_other_boundaries_are_not_set() {
+        // a rigid wall has no sphere_panels: the preset must not add it (it would be refused)
+        let d = with("", &["numerics.preset=fine"]);
+        assert!(matches!(d.boundary, crate::Boundary::RigidWall { .. }));
+        assert!(Preset::Fine
+            .values("rigid_wall")
+            .iter()
+            .all(|(k, _)| !k.contains("sphere_panels")));
+        assert!(Preset::Fine
+            .values("compliant_sphere")
+            .iter()
+            .any(|(k, v)| k == "boundary.sphere_panels" && v == "120"));
+    }
+
+    #[test]
+    fn an_unknown_preset_is_refused_at_its_key() {
+        let e = crate::from_str_with_overrides(WALL, "p.toml", &["numerics.preset=rough".into()])
+            .unwrap_err();
+        assert_eq!(e.key(), Some("numerics.preset"));
+    }
+}
