@@ -9,6 +9,7 @@
 
 pub mod animate;
 pub mod coupling;
+pub mod error_estimate;
 // FMU loading calls the FMI C functions of a loaded library: the master's only unsafe code.
 #[allow(unsafe_code)]
 pub mod fmu;

@@ -46,6 +46,11 @@ enum Cmd {
         /// Write the ParaView time series into OUT/vtk/ (as `output.vtk = true`).
         #[arg(long)]
         vtk: bool,
+        /// Also run two coarser levels (panels / sqrt 2, steps x sqrt 2, each) into
+        /// OUT/error_estimate/ and write Richardson estimates of the error of the collapse
+        /// time and height and of R_max and R_min into summary.json.
+        #[arg(long)]
+        estimate_error: bool,
     },
     /// Write the scene's FMUs (and an SSP file of the coupled system) into a folder.
     Pack {
@@ -137,9 +142,21 @@ fn main() -> ExitCode {
             fmus,
             no_plots,
             vtk,
+            estimate_error,
         } => {
             let set = cli::with_preset(&mut set, preset);
-            cli::run::run(&scene, set, out, in_process, fmus, no_plots, vtk)
+            cli::run::run(
+                &scene,
+                set,
+                cli::run::RunOptions {
+                    out,
+                    in_process,
+                    fmus,
+                    no_plots,
+                    vtk,
+                    estimate_error,
+                },
+            )
         }
         Cmd::Animate { dir } => match master::animate::animate_dir(&dir) {
             Ok((n, scale)) => {

@@ -205,6 +205,23 @@ pub struct Summary {
     pub signal: Option<String>,
     /// What the user should know about the results (a step limit that decided most steps).
     pub warnings: Vec<String>,
+    /// `--estimate-error`: the estimated |error| of the headline figures (Richardson over two
+    /// coarser runs, `crate::error_estimate`), and the levels they came from.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub collapse_time_error_estimate: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub collapse_height_error_estimate: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub r_eq_max_error_estimate: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub r_eq_min_error_estimate: Option<f64>,
+    /// Of `r_eq_minima[0]`, the first minimum's time and radius.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub first_minimum_time_error_estimate: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub first_minimum_radius_error_estimate: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error_estimate: Option<crate::error_estimate::Report>,
 }
 
 impl Summary {
@@ -344,6 +361,13 @@ impl Summary {
                 _ => None,
             },
             warnings: Vec::new(),
+            collapse_time_error_estimate: None,
+            collapse_height_error_estimate: None,
+            r_eq_max_error_estimate: None,
+            r_eq_min_error_estimate: None,
+            first_minimum_time_error_estimate: None,
+            first_minimum_radius_error_estimate: None,
+            error_estimate: None,
             structure_peak_vn_north: pv,
             structure_peak_un_north: pu,
             mean_iterations_per_step: if steps > 0 {

@@ -137,15 +137,29 @@ fn backend_for(
     }
 }
 
+/// How `bubble-cosim run` runs a scene (its flags).
+pub(crate) struct RunOptions {
+    pub out: Option<PathBuf>,
+    pub in_process: bool,
+    pub fmus: Option<PathBuf>,
+    pub no_plots: bool,
+    pub vtk: bool,
+    pub estimate_error: bool,
+}
+
 pub(crate) fn run(
     scene_path: &std::path::Path,
     set: &[String],
-    out: Option<PathBuf>,
-    in_process: bool,
-    fmus: Option<PathBuf>,
-    no_plots: bool,
-    vtk: bool,
+    opts: RunOptions,
 ) -> Result<(), Failure> {
+    let RunOptions {
+        out,
+        in_process,
+        fmus,
+        no_plots,
+        vtk,
+        estimate_error,
+    } = opts;
     let scene = load(scene_path, set)?;
     let out = match out {
         Some(o) => o,
@@ -253,6 +267,31 @@ pub(crate) fn run(
     for w in &summary.warnings {
         eprintln!("warning: {w}");
     }
+    if estimate_error {
+        let report = estimate(
+            scene_path,
+            set,
+            &scene,
+            in_process,
+            &summary,
+            &staging.join("error_estimate"),
+            &interrupt,
+        )?;
+        let est = |name: &str| {
+            report
+                .estimates
+                .iter()
+                .find(|(n, _)| n == name)
+                .and_then(|(_, e)| e.map(|e| e.error))
+        };
+        summary.collapse_time_error_estimate = est("collapse_time");
+        summary.collapse_height_error_estimate = est("collapse_height");
+        summary.r_eq_max_error_estimate = est("r_eq_max");
+        summary.r_eq_min_error_estimate = est("r_eq_min");
+        summary.first_minimum_time_error_estimate = est("first_minimum_time");
+        summary.first_minimum_radius_error_estimate = est("first_minimum_radius");
+        summary.error_estimate = Some(report);
+    }
     summary
         .write(&staging.join("summary.json"))
         .context("writing summary.json")?;
@@ -307,4 +346,92 @@ pub(crate) fn run(
         }
         _ => Ok(()),
     }
+}
+
+/// `--estimate-error`: the two coarse levels of [`master::error_estimate`] as child runs of this
+/// executable into `dir/level1`, `dir/level2` (same backend; FMUs packed for each level's scene),
+/// and the report over the three levels. A coarse level that fails is recorded with its exit
+/// code: the figures it lacks get no estimate.
+fn estimate(
+    scene_path: &std::path::Path,
+    set: &[String],
+    scene: &scene::Scene,
+    in_process: bool,
+    summary: &master::output::Summary,
+    dir: &std::path::Path,
+    interrupt: &Interrupt,
+) -> Result<master::error_estimate::Report, Failure> {
+    use master::error_estimate::{figures, level_overrides, Level};
+    let own = serde_json::to_value(summary).expect("summary serialises");
+    let mut levels = vec![Level {
+        bubble_panels: scene.bubble.panels,
+        overrides: Vec::new(),
+        end_reason: summary.end_reason.clone(),
+        exit_code: 0,
+        wall_time_s: summary.wall_time_s,
+        values: figures(&own),
+    }];
+    let exe = std::env::current_exe().context("locating bubble-cosim")?;
+    for k in 1..=2 {
+        if interrupt.received().is_some() {
+            break;
+        }
+        let (extra, nb) = level_overrides(scene, k);
+        let out = dir.join(format!("level{k}"));
+        eprintln!(
+            "error estimate: level {k} ({nb} bubble panels, {}) into {}",
+            extra[1..].join(" "),
+            out.display()
+        );
+        let mut cmd = std::process::Command::new(&exe);
+        cmd.arg("run")
+            .arg(scene_path)
+            .arg("--no-plots")
+            .arg("--out")
+            .arg(&out);
+        if in_process {
+            cmd.arg("--in-process");
+        }
+        for s in set.iter().chain(&extra) {
+            cmd.arg("--set").arg(s);
+        }
+        let status = cmd
+            .stdout(std::process::Stdio::null())
+            .status()
+            .context("starting a coarse level of the error estimate")?;
+        let exit_code = status.code().unwrap_or(-1);
+        let sj: serde_json::Value = std::fs::read(out.join("summary.json"))
+            .ok()
+            .and_then(|b| serde_json::from_slice(&b).ok())
+            .unwrap_or(serde_json::Value::Null);
+        levels.push(Level {
+            bubble_panels: nb,
+            overrides: extra,
+            end_reason: sj
+                .get("end_reason")
+                .and_then(|v| v.as_str())
+                .unwrap_or("no summary")
+                .to_string(),
+            exit_code,
+            wall_time_s: sj
+                .get("wall_time_s")
+                .and_then(|v| v.as_f64())
+                .unwrap_or(0.0),
+            values: figures(&sj),
+        });
+    }
+    let report = master::error_estimate::Report::new(levels);
+    for (name, e) in &report.estimates {
+        match e {
+            Some(e) => eprintln!(
+                "error estimate: {name} +- {:.2e}{}",
+                e.error,
+                e.order
+                    .map(|p| format!(" (observed order {p:.2})"))
+                    .unwrap_or_else(|| " (no observed order: the larger difference)".into())
+            ),
+            None => eprintln!("error estimate: {name}: none (a level lacks it or failed)"),
+        }
+    }
+    Ok(report)
 }
