@@ -99,6 +99,12 @@ enum Cmd {
     /// Draw OUTDIR/animation.gif (bubble profiles and the deformed structure over time) from
     /// the OUTDIR/frames.csv of a run with `output.animation = true`.
     Animate { dir: PathBuf },
+    /// Print the keys each `numerics.preset` fills in, for each boundary kind.
+    Presets {
+        /// As JSON: preset -> boundary kind -> [[key, value], ...].
+        #[arg(long)]
+        json: bool,
+    },
     /// Validate a scene and print what a run would instantiate.
     Check {
         scene: PathBuf,
@@ -200,6 +206,10 @@ fn main() -> ExitCode {
         } => load(&scene, cli::with_preset(&mut set, preset)).map(|s| {
             println!("{}", s.summary());
         }),
+        Cmd::Presets { json } => {
+            cli::print_presets(json);
+            Ok(())
+        }
         Cmd::CrosscheckLayout { out } => master::xcheck::write_layout(&out)
             .map(|dirs| dirs.iter().for_each(|d| println!("{}", d.display())))
             .map_err(Failure::Run),

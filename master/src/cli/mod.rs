@@ -50,3 +50,39 @@ pub(crate) fn with_preset(set: &mut Vec<String>, preset: Option<String>) -> &[St
     }
     set
 }
+
+/// `bubble-cosim presets`: what each preset fills in, per boundary kind.
+pub(crate) fn print_presets(json: bool) {
+    const KINDS: [&str; 5] = [
+        "free_field",
+        "rigid_wall",
+        "rigid_sphere",
+        "compliant_sphere",
+        "compliant_patch",
+    ];
+    if json {
+        let v: serde_json::Map<String, serde_json::Value> = scene::Preset::ALL
+            .iter()
+            .map(|p| {
+                let kinds: serde_json::Map<String, serde_json::Value> = KINDS
+                    .iter()
+                    .map(|k| (k.to_string(), serde_json::json!(p.values(k))))
+                    .collect();
+                (p.name().to_string(), kinds.into())
+            })
+            .collect();
+        println!("{}", serde_json::Value::Object(v));
+        return;
+    }
+    for p in scene::Preset::ALL {
+        println!("{}:", p.name());
+        for k in KINDS {
+            let vals: Vec<String> = p
+                .values(k)
+                .into_iter()
+                .map(|(key, v)| format!("{key}={v}"))
+                .collect();
+            println!("  {k:<17} {}", vals.join(" "));
+        }
+    }
+}
