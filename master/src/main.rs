@@ -4,7 +4,7 @@
 mod cli;
 
 use clap::{Parser, Subcommand};
-use cli::{load, Failure};
+use cli::{load, say, Failure};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -166,7 +166,7 @@ fn main() -> ExitCode {
         }
         Cmd::Animate { dir } => match master::animate::animate_dir(&dir) {
             Ok((n, scale)) => {
-                println!(
+                say!(
                     "wrote {}: {n} frames, structure displacement scaled by {scale:.4e}",
                     dir.join("animation.gif").display()
                 );
@@ -182,7 +182,7 @@ fn main() -> ExitCode {
         } => load(&scene, cli::with_preset(&mut set, preset)).and_then(|s| {
             let files = master::pack::pack(&s, &out)?;
             for f in files {
-                println!("{}", f.display());
+                say!("{}", f.display());
             }
             Ok(())
         }),
@@ -204,14 +204,14 @@ fn main() -> ExitCode {
             mut set,
             preset,
         } => load(&scene, cli::with_preset(&mut set, preset)).map(|s| {
-            println!("{}", s.summary());
+            say!("{}", s.summary());
         }),
         Cmd::Presets { json } => {
             cli::print_presets(json);
             Ok(())
         }
         Cmd::CrosscheckLayout { out } => master::xcheck::write_layout(&out)
-            .map(|dirs| dirs.iter().for_each(|d| println!("{}", d.display())))
+            .map(|dirs| dirs.iter().for_each(|d| say!("{}", d.display())))
             .map_err(Failure::Run),
     };
     match result {

@@ -478,3 +478,21 @@ fn bad_pair_files_exit_2() {
         assert!(!out.exists(), "{extra:?} wrote output");
     }
 }
+
+/// A reader that closes the pipe early (`bubble-cosim sweep --plan | head`) is no panic.
+#[test]
+fn a_closed_stdout_is_not_a_panic() {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+        .current_dir(common::root())
+        .args(["sweep", "studies/accuracy/rayleigh.sweep.toml", "--plan"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader is gone before the plan is printed
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(out.status.success(), "{:?} {err}", out.status);
+}

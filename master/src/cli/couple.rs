@@ -1,6 +1,6 @@
 //! `bubble-cosim couple`: any two FMUs by a pair file.
 
-use super::Failure;
+use super::{say, Failure};
 use anyhow::Context;
 use master::run_dir::{self, RunDir};
 use master::scheme::Scheme;
@@ -47,7 +47,7 @@ pub(crate) fn couple(
     )
     .context("writing summary.json")?;
     let out = dir.commit().map_err(|e| Failure::Run(e.into()))?;
-    println!(
+    say!(
         "{}: {} windows, {:.2} iterations per window (max {}), {} not converged; {:.2} s; wrote {}/history.csv, summary.json",
         cfg.name,
         res.windows,

@@ -1,6 +1,16 @@
 //! The commands of `bubble-cosim`, one file each, and the failure type whose variants are the
 //! exit statuses of the CLI contract.
 
+/// `println!` that does not panic when stdout is closed (`bubble-cosim sweep --plan | head`): a
+/// message the reader no longer wants is dropped, the command's files are what it reports on.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+pub(crate) use say;
+
 pub(crate) mod couple;
 pub(crate) mod run;
 mod signals;
@@ -71,18 +81,18 @@ pub(crate) fn print_presets(json: bool) {
                 (p.name().to_string(), kinds.into())
             })
             .collect();
-        println!("{}", serde_json::Value::Object(v));
+        say!("{}", serde_json::Value::Object(v));
         return;
     }
     for p in scene::Preset::ALL {
-        println!("{}:", p.name());
+        say!("{}:", p.name());
         for k in KINDS {
             let vals: Vec<String> = p
                 .values(k)
                 .into_iter()
                 .map(|(key, v)| format!("{key}={v}"))
                 .collect();
-            println!("  {k:<17} {}", vals.join(" "));
+            say!("  {k:<17} {}", vals.join(" "));
         }
     }
 }

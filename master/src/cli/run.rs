@@ -1,7 +1,7 @@
 //! `bubble-cosim run`: one scene, its FMUs (or in-process models), every output file.
 
 use super::signals::{signal_name, Interrupt};
-use super::{load, Failure};
+use super::{load, say, Failure};
 use anyhow::Context;
 use master::coupling::{self, Row};
 use master::run_dir::{self, RunDir};
@@ -310,7 +310,7 @@ pub(crate) fn run(
     }
     drop(sys); // the FMU instances and their unpacked folders go before the folder moves
     let out = dir.commit().map_err(|e| Failure::Run(e.into()))?;
-    println!(
+    say!(
         "{}: {} after {} steps ({:.2} s, {:.0} steps/s); collapse time {}, height {}, jet {} at speed {}; R_eq max {:.5} at t = {:.5}, min {:.5} at t = {:.5}",
         scene.case.name,
         summary.end_reason,
@@ -332,7 +332,7 @@ pub(crate) fn run(
     } else {
         ", interface_loads.csv, element_stress.csv"
     };
-    println!(
+    say!(
         "wrote {}/summary.json, history.csv, profiles.csv{loads}{plots}",
         out.display()
     );

@@ -1,7 +1,7 @@
 //! `bubble-cosim sweep`: the plan, the child runs and the gathered table.
 
 use super::signals::{signal_name, Interrupt};
-use super::Failure;
+use super::{say, Failure};
 use anyhow::Context;
 use master::run_dir;
 use master::system;
@@ -58,7 +58,7 @@ pub(crate) fn sweep(
     let sf = sweep::load(file).map_err(Failure::Scene)?;
     let plan = sweep::plan(file, &sf, &system::check).map_err(Failure::Scene)?;
     if plan_only {
-        println!(
+        say!(
             "{}",
             serde_json::to_string_pretty(&plan).expect("plan serialises")
         );
@@ -112,7 +112,7 @@ pub(crate) fn sweep(
     for p in gathered.problems {
         eprintln!("warning: plot not written: {p}");
     }
-    println!(
+    say!(
         "{}: wrote {}/sweep.csv ({} cases, {} not run yet) and plots",
         plan.name,
         out.display(),
