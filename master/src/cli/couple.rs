@@ -1,6 +1,6 @@
 //! `bubble-cosim couple`: any two FMUs by a pair file.
 
-use super::{say, Failure};
+use super::Failure;
 use anyhow::Context;
 use master::run_dir::{self, RunDir};
 use master::scheme::Scheme;

@@ -1,7 +1,7 @@
 //! `bubble-cosim run`: one scene, its FMUs (or in-process models), every output file.
 
 use super::signals::{signal_name, Interrupt};
-use super::{load, say, Failure};
+use super::{load, Failure};
 use anyhow::Context;
 use master::coupling::{self, Row};
 use master::run_dir::{self, RunDir};

@@ -1,7 +1,7 @@
 //! `bubble-cosim sweep`: the plan, the child runs and the gathered table.
 
 use super::signals::{signal_name, Interrupt};
-use super::{say, Failure};
+use super::Failure;
 use anyhow::Context;
 use master::run_dir;
 use master::system;
