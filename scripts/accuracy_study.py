@@ -187,7 +187,8 @@ def read_sweep(f):
     if not p.exists():
         return []
     with open(p) as fh:
-        return list(csv.DictReader(fh))
+        # a string axis value is written as TOML (`"spline"`): the bare word here
+        return [{k: (v[1:-1] if len(v) > 1 and v[0] == v[-1] == '"' else v) for k, v in r.items()} for r in csv.DictReader(fh)]
 
 
 def label_of(row):
@@ -200,7 +201,12 @@ def variant_of(row):
     parts = []
     for k in ("numerics.tangential", "numerics.quadrature_tol", "numerics.integrator", "numerics.surface"):
         if k in row and row[k] != "":
-            parts.append(f"{k.split('.')[-1]}={row[k]}")
+            v = row[k]
+            try:
+                v = format(float(v), "g")
+            except ValueError:
+                pass
+            parts.append(f"{k.split('.')[-1]}={v}")
     return ", ".join(parts) or "central, quadrature 1e-10 (defaults)"
 
 
