@@ -34,6 +34,134 @@ pub fn centroid_z(r: &[f64], z: &[f64]) -> f64 {
     std::f64::consts::PI * m / volume(r, z)
 }
 
+/// How the bubble surface is represented between its nodes (the structure and wall panels are
+/// always straight).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Surface {
+    /// Straight panels, `phi` and `dphi/dn` linear on each (report Eq. 16).
+    #[default]
+    Linear,
+    /// Cubic splines through the nodes in the chord arc length for the position, `phi` and
+    /// `dphi/dn`, with the poles' parities (`kernel::spline`; docs/PERFORMANCE.md
+    /// "Higher-order surfaces").
+    Spline,
+}
+
+/// The volume of the surface `(r, z)` as `surface` represents it: the polygon's for straight
+/// panels, [`volume_cubic`] for splines (the polygon's `O(h^2)` error would otherwise be the
+/// largest error of a gas bubble's pressure and of `R_min`).
+pub fn volume_on(surface: Surface, r: &[f64], z: &[f64]) -> f64 {
+    match surface {
+        Surface::Linear => volume(r, z),
+        Surface::Spline => volume_cubic(r, z).0,
+    }
+}
+
+/// The axial centroid as `surface` represents the surface (see [`volume_on`]).
+pub fn centroid_z_on(surface: Surface, r: &[f64], z: &[f64]) -> f64 {
+    match surface {
+        Surface::Linear => centroid_z(r, z),
+        Surface::Spline => {
+            let (v, m) = volume_cubic(r, z);
+            m / v
+        }
+    }
+}
+
+/// The 6-point Gauss-Legendre rule on [0, 1] as `(x, w)` (a table: the volume is computed in
+/// the step loop, which does not allocate).
+const GAUSS6: [(f64, f64); 6] = {
+    const X: [f64; 3] = [
+        0.238_619_186_083_196_9,
+        0.661_209_386_466_264_5,
+        0.932_469_514_203_152,
+    ];
+    const W: [f64; 3] = [
+        0.467_913_934_572_691,
+        0.360_761_573_048_138_6,
+        0.171_324_492_379_170_4,
+    ];
+    [
+        (0.5 * (1.0 - X[2]), 0.5 * W[2]),
+        (0.5 * (1.0 - X[1]), 0.5 * W[1]),
+        (0.5 * (1.0 - X[0]), 0.5 * W[0]),
+        (0.5 * (1.0 + X[0]), 0.5 * W[0]),
+        (0.5 * (1.0 + X[1]), 0.5 * W[1]),
+        (0.5 * (1.0 + X[2]), 0.5 * W[2]),
+    ]
+};
+
+/// `(V, int pi r^2 z dz)` of the body bounded by the local cubics: on each panel the cubic in
+/// chord arc length through the node before, its two nodes and the node after (mirror nodes
+/// through the axis at the poles: `r` odd, `z` even), integrated by the 6-point Gauss rule
+/// (exact: `r^2 z z'` has degree 11). `O(h^4)` like the spline, without its workspace.
+pub fn volume_cubic(r: &[f64], z: &[f64]) -> (f64, f64) {
+    let n = r.len() - 1;
+    if n < 2 {
+        return (volume(r, z), volume(r, z) * z[0]);
+    }
+    let chord = |k: usize| (r[k + 1] - r[k]).hypot(z[k + 1] - z[k]);
+    // node k of the stencil, with the mirror nodes -1 and n + 1
+    let node = |k: isize| -> (f64, f64) {
+        if k < 0 {
+            (-r[1], z[1])
+        } else if k as usize > n {
+            (-r[n - 1], z[n - 1])
+        } else {
+            (r[k as usize], z[k as usize])
+        }
+    };
+    let (mut v, mut m) = (0.0, 0.0);
+    for j in 0..n {
+        let hj = chord(j);
+        // stencil abscissae relative to node j
+        let hm = if j == 0 { chord(0) } else { chord(j - 1) };
+        let hp = if j + 1 == n {
+            chord(n - 1)
+        } else {
+            chord(j + 1)
+        };
+        let xs = [-hm, 0.0, hj, hj + hp];
+        let ps = [
+            node(j as isize - 1),
+            node(j as isize),
+            node(j as isize + 1),
+            node(j as isize + 2),
+        ];
+        for (x, w) in GAUSS6 {
+            let s = x * hj;
+            // Lagrange basis and its derivative at s
+            let (mut fr, mut fz, mut dz) = (0.0, 0.0, 0.0);
+            for a in 0..4 {
+                let mut la = 1.0;
+                let mut da = 0.0;
+                for b in 0..4 {
+                    if b == a {
+                        continue;
+                    }
+                    let den = xs[a] - xs[b];
+                    // product rule for the derivative
+                    let mut term = 1.0 / den;
+                    for c in 0..4 {
+                        if c != a && c != b {
+                            term *= (s - xs[c]) / (xs[a] - xs[c]);
+                        }
+                    }
+                    da += term;
+                    la *= (s - xs[b]) / den;
+                }
+                fr += la * ps[a].0;
+                fz += la * ps[a].1;
+                dz += da * ps[a].1;
+            }
+            let f = -w * hj * fr * fr * dz;
+            v += f;
+            m += f * fz;
+        }
+    }
+    (std::f64::consts::PI * v, std::f64::consts::PI * m)
+}
+
 /// Cumulative chord arc length, `s[0] = 0`.
 pub fn arc_lengths(r: &[f64], z: &[f64], s: &mut [f64]) {
     s[0] = 0.0;
@@ -270,6 +398,33 @@ mod tests {
             let exact = 4.0 / 3.0 * PI * 0.343;
             assert!((v - exact).abs() / exact < 5.0 / (n * n) as f64);
             assert!((centroid_z(&r, &z) - 1.5).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn cubic_volume_converges_at_fourth_order() {
+        // graded nodes on a sphere and on an oblate spheroid (semi-axes 0.7 and 0.5)
+        let exact = [4.0 / 3.0 * PI * 0.343, 4.0 / 3.0 * PI * 0.49 * 0.5];
+        for (case, (a, c)) in [(0.7, 0.7), (0.7, 0.5)].into_iter().enumerate() {
+            let mut prev = None;
+            for n in [8usize, 16, 32, 64] {
+                let th: Vec<f64> = (0..=n)
+                    .map(|k| {
+                        let u = k as f64 / n as f64;
+                        PI * u + 0.3 * (PI * u).sin()
+                    })
+                    .collect();
+                let r: Vec<f64> = th.iter().map(|t| a * t.sin()).collect();
+                let z: Vec<f64> = th.iter().map(|t| 1.5 + c * t.cos()).collect();
+                let (v, m) = volume_cubic(&r, &z);
+                let e = (v - exact[case]).abs() / exact[case];
+                assert!((m / v - 1.5).abs() < 1e-3, "centroid {}", m / v);
+                if let Some(p) = prev {
+                    let o = f64::log2(p / e);
+                    assert!(o > 3.5, "case {case}, n {n}: order {o} ({p} -> {e})");
+                }
+                prev = Some(e);
+            }
         }
     }
 

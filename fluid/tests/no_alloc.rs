@@ -123,6 +123,15 @@ fn cases() -> Vec<FluidParams> {
             ..base.clone()
         },
         FluidParams {
+            boundary: Boundary::CompliantPatch {
+                radius: 2.0,
+                panels: 10,
+            },
+            surface: Surface::Spline,
+            tangential: TangentialDerivative::Spline,
+            ..base.clone()
+        },
+        FluidParams {
             boundary: Boundary::CompliantSphere {
                 radius: 4.0,
                 panels: 20,

@@ -623,3 +623,37 @@ fn energy_with_gravity_is_conserved() {
         free.energy_drift
     );
 }
+
+/// The spline surface's Rayleigh collapse converges faster in N: the error of t_c falls as
+/// N^-4 from 8 to 16 panels (measured 1.8e-3 -> 1.1e-4, order 4.0) and is within 1e-5 at
+/// N = 32 (measured -1.9e-6), where the linear panels' is -4.7e-4 (order 2.1 from 16); the
+/// time-step error (dphi_max 0.01) takes over beyond (docs/PERFORMANCE.md "Higher-order
+/// surfaces").
+#[test]
+fn spline_surface_rayleigh_collapse_converges_faster() {
+    let t_c = |n: usize, surface: Surface| {
+        let p = FluidParams {
+            surface,
+            tangential: match surface {
+                Surface::Linear => TangentialDerivative::CentralDifference,
+                Surface::Spline => TangentialDerivative::Spline,
+            },
+            ..rayleigh_params(n)
+        };
+        let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+        let c = res.collapse.expect("collapse");
+        assert!(!c.projected, "N = {n} {surface:?}: {}", res.end);
+        (c.t_c - 0.914681) / 0.914681
+    };
+    let s: Vec<f64> = [8, 16, 32]
+        .iter()
+        .map(|&n| t_c(n, Surface::Spline))
+        .collect();
+    let l: Vec<f64> = [16, 32].iter().map(|&n| t_c(n, Surface::Linear)).collect();
+    println!("spline N = 8, 16, 32: {s:?}; linear N = 16, 32: {l:?}");
+    let order = (s[0] / s[1]).abs().log2();
+    assert!(order > 3.5, "spline order {order} ({s:?})");
+    assert!(s[2].abs() < 1e-5, "spline N = 32: {}", s[2]);
+    let lin_order = (l[0] / l[1]).abs().log2();
+    assert!(lin_order < 2.5 && l[1].abs() > 1e-4, "linear {l:?}");
+}

@@ -87,9 +87,10 @@ pub(crate) fn summary(s: &Scene) -> String {
     let _ = writeln!(w, "  boundary: {boundary}");
     let _ = writeln!(
         w,
-        "  total fluid panels {}; tangential {}, pressure {}, smoothing {}, remesh {}",
+        "  total fluid panels {}; surface {}, tangential {}, pressure {}, smoothing {}, remesh {}",
         b.panels + s.boundary.panels(),
-        enum_name(&s.numerics.tangential),
+        enum_name(&s.numerics.surface),
+        enum_name(&s.numerics.tangential()),
         enum_name(&s.numerics.pressure),
         match s.numerics.smoothing_interval {
             0 => "off".to_string(),

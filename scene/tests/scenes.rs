@@ -244,7 +244,8 @@ fn defaults_are_applied() {
     assert_eq!(s.numerics.dt_max, 0.01);
     assert_eq!(s.numerics.dt_min_ratio, 1e5);
     assert_eq!(s.numerics.dt_min(), 0.01 / 1e5);
-    assert_eq!(s.numerics.tangential, scene::Tangential::Central);
+    assert_eq!(s.numerics.tangential(), scene::Tangential::Central);
+    assert_eq!(s.numerics.surface, scene::SurfaceKind::Linear);
     assert_eq!(s.numerics.smoothing_interval, 0);
     assert!(!s.numerics.remesh);
     assert_eq!(s.numerics.pressure, scene::Pressure::Difference);

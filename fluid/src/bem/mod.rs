@@ -22,7 +22,8 @@
 //! window restarting from t_i) costs a back-substitution, not an assembly; the dense LU is faer's
 //! partial-pivoting LU in place with a workspace allocated once.
 
-use crate::kernel::{Panel, PanelQuadrature};
+pub use crate::geometry::Surface;
+use crate::kernel::{CurvePoint, Panel, PanelQuadrature, Segment, SplineFit};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::lu::partial_pivoting::{factor as lu, solve as lu_solve};
 use faer::perm::PermRef;
@@ -151,6 +152,10 @@ struct RowContext<'a> {
     rs: &'a [f64],
     zs: &'a [f64],
     bubble_panels: &'a [Panel],
+    /// The spline segments and fit (empty / `None` for straight panels).
+    segments: &'a [Segment],
+    points: &'a [CurvePoint],
+    fit: Option<&'a SplineFit>,
     structure_panels: &'a [Panel],
     g_ss: &'a [f64],
     h_ss: &'a [f64],
@@ -160,8 +165,9 @@ struct RowContext<'a> {
 }
 
 impl RowContext<'_> {
-    /// Row `i` of `G` and `H` (zeroed first) and its `alpha`.
-    fn row(&self, i: usize, grow: &mut [f64], hrow: &mut [f64]) -> f64 {
+    /// Row `i` of `G` and `H` (zeroed first) and its `alpha`; `curv` (`2 nb` values, empty for
+    /// straight panels) is the spline's scratch.
+    fn row(&self, i: usize, grow: &mut [f64], hrow: &mut [f64], curv: &mut [f64]) -> f64 {
         let (nb, ns) = (self.nb, self.ns);
         grow.fill(0.0);
         hrow.fill(0.0);
@@ -170,8 +176,28 @@ impl RowContext<'_> {
         } else {
             (self.rs[i - nb], self.zs[i - nb])
         };
-        self.quad
-            .add_chain(self.bubble_panels, rp, zp, self.image, 0, grow, hrow);
+        match self.fit {
+            None => self
+                .quad
+                .add_chain(self.bubble_panels, rp, zp, self.image, 0, grow, hrow),
+            Some(fit) => {
+                curv.fill(0.0);
+                let (gm, hm) = curv.split_at_mut(nb);
+                self.quad.add_spline_chain(
+                    self.segments,
+                    self.points,
+                    rp,
+                    zp,
+                    self.image,
+                    &mut grow[..nb],
+                    &mut hrow[..nb],
+                    gm,
+                    hm,
+                );
+                fit.fold(gm, &mut grow[..nb]);
+                fit.fold(hm, &mut hrow[..nb]);
+            }
+        }
         if i < nb {
             self.quad
                 .add_chain(self.structure_panels, rp, zp, self.image, nb, grow, hrow);
@@ -190,41 +216,70 @@ impl RowContext<'_> {
     }
 }
 
-/// Rows `first ..` of `G`, `H` and `alpha` (the slices hold whole rows of width `nt`).
-fn assemble_rows(
-    ctx: &RowContext<'_>,
-    first: usize,
-    g: &mut [f64],
-    h: &mut [f64],
-    alpha: &mut [f64],
+/// The rows of one block: `G`, `H` (width `nt`), `alpha` and the spline scratch (width `cw`).
+struct Rows<'a> {
+    g: &'a mut [f64],
+    h: &'a mut [f64],
+    alpha: &'a mut [f64],
+    curv: &'a mut [f64],
     nt: usize,
-) {
-    for (l, ((grow, hrow), a)) in g
-        .chunks_exact_mut(nt)
-        .zip(h.chunks_exact_mut(nt))
-        .zip(alpha.iter_mut())
+    cw: usize,
+}
+
+impl<'a> Rows<'a> {
+    fn split_at(self, k: usize) -> (Rows<'a>, Rows<'a>) {
+        let (g0, g1) = self.g.split_at_mut(k * self.nt);
+        let (h0, h1) = self.h.split_at_mut(k * self.nt);
+        let (a0, a1) = self.alpha.split_at_mut(k);
+        let (c0, c1) = self.curv.split_at_mut(k * self.cw);
+        let (nt, cw) = (self.nt, self.cw);
+        (
+            Rows {
+                g: g0,
+                h: h0,
+                alpha: a0,
+                curv: c0,
+                nt,
+                cw,
+            },
+            Rows {
+                g: g1,
+                h: h1,
+                alpha: a1,
+                curv: c1,
+                nt,
+                cw,
+            },
+        )
+    }
+}
+
+/// Rows `first ..` of `G`, `H` and `alpha` (the slices hold whole rows of width `nt`).
+fn assemble_rows(ctx: &RowContext<'_>, first: usize, rows: Rows<'_>) {
+    let cw = rows.cw;
+    for (l, (grow, hrow)) in rows
+        .g
+        .chunks_exact_mut(rows.nt)
+        .zip(rows.h.chunks_exact_mut(rows.nt))
         .enumerate()
     {
-        *a = ctx.row(first + l, grow, hrow);
+        let curv = &mut rows.curv[..cw];
+        rows.alpha[l] = ctx.row(first + l, grow, hrow, curv);
     }
 }
 
 /// Split the rows `first ..` into `blocks` contiguous blocks of about equal `cost` and assemble
 /// them in parallel (`rayon::join`, halving: no allocation, any block count).
-#[allow(clippy::too_many_arguments)]
 fn split_rows(
     ctx: &RowContext<'_>,
     cost: &(dyn Fn(usize) -> f64 + Sync),
     first: usize,
     blocks: usize,
-    g: &mut [f64],
-    h: &mut [f64],
-    alpha: &mut [f64],
-    nt: usize,
+    block: Rows<'_>,
 ) {
-    let rows = alpha.len();
+    let rows = block.alpha.len();
     if blocks <= 1 || rows <= 1 {
-        assemble_rows(ctx, first, g, h, alpha, nt);
+        assemble_rows(ctx, first, block);
         return;
     }
     let left_blocks = blocks / 2;
@@ -236,23 +291,10 @@ fn split_rows(
         split += 1;
     }
     let split = split.max(1);
-    let (g0, g1) = g.split_at_mut(split * nt);
-    let (h0, h1) = h.split_at_mut(split * nt);
-    let (a0, a1) = alpha.split_at_mut(split);
+    let (b0, b1) = block.split_at(split);
     rayon::join(
-        || split_rows(ctx, cost, first, left_blocks, g0, h0, a0, nt),
-        || {
-            split_rows(
-                ctx,
-                cost,
-                first + split,
-                blocks - left_blocks,
-                g1,
-                h1,
-                a1,
-                nt,
-            )
-        },
+        || split_rows(ctx, cost, first, left_blocks, b0),
+        || split_rows(ctx, cost, first + split, blocks - left_blocks, b1),
     );
 }
 
@@ -268,6 +310,13 @@ pub struct Bem {
     quad: PanelQuadrature,
     structure_panels: Vec<Panel>,
     bubble_panels: Vec<Panel>,
+    surface: Surface,
+    segments: Vec<Segment>,
+    /// The regular rules' points on the segments ([`PanelQuadrature::tabulate`]).
+    points: Vec<CurvePoint>,
+    fit: Option<SplineFit>,
+    /// One block of the spline's row scratch per thread (`2 nb` per row, all rows at once).
+    curv: Vec<f64>,
     g_ss: Vec<f64>,
     h_ss: Vec<f64>,
     slots: Vec<Slot>,
@@ -305,6 +354,11 @@ impl Clone for Bem {
             quad: self.quad.clone(),
             structure_panels: self.structure_panels.clone(),
             bubble_panels: self.bubble_panels.clone(),
+            surface: self.surface,
+            segments: self.segments.clone(),
+            points: self.points.clone(),
+            fit: self.fit.clone(),
+            curv: self.curv.clone(),
             g_ss: self.g_ss.clone(),
             h_ss: self.h_ss.clone(),
             slots: self.slots.clone(),
@@ -362,6 +416,11 @@ impl Bem {
             quad,
             structure_panels,
             bubble_panels: vec![Panel::default(); nb.saturating_sub(1)],
+            surface: Surface::Linear,
+            segments: Vec::new(),
+            points: Vec::new(),
+            fit: None,
+            curv: Vec::new(),
             g_ss,
             h_ss,
             slots: (0..SLOTS).map(|_| Slot::new(nb, nt)).collect(),
@@ -372,6 +431,36 @@ impl Bem {
             threads: default_threads(),
             stats: BemStats::default(),
         }
+    }
+
+    /// Represent the bubble by `surface` from the next assembly on (allocates the spline's
+    /// workspace; the cached geometries are dropped).
+    pub fn set_surface(&mut self, surface: Surface) {
+        self.surface = surface;
+        let (nb, nt) = (self.nb, self.nb + self.ns);
+        match surface {
+            Surface::Linear => {
+                self.segments = Vec::new();
+                self.points = Vec::new();
+                self.fit = None;
+                self.curv = Vec::new();
+            }
+            Surface::Spline => {
+                self.segments = vec![Segment::default(); nb.saturating_sub(1)];
+                self.points =
+                    vec![CurvePoint::default(); nb.saturating_sub(1) * self.quad.tier_points()];
+                self.fit = Some(SplineFit::new(nb));
+                self.curv = vec![0.0; nt * 2 * nb];
+            }
+        }
+        for s in &mut self.slots {
+            s.state = SlotState::Empty;
+        }
+    }
+
+    /// The bubble surface representation.
+    pub fn surface(&self) -> Surface {
+        self.surface
     }
 
     /// Cap the threads of one assembly (at least 1; the pool itself is shared per process).
@@ -420,6 +509,10 @@ impl Bem {
         for (k, pan) in self.bubble_panels.iter_mut().enumerate() {
             *pan = Panel::new((rb[k], zb[k]), (rb[k + 1], zb[k + 1]));
         }
+        if let Some(fit) = self.fit.as_mut() {
+            fit.fit(rb, zb, &mut self.segments);
+            self.quad.tabulate(&self.segments, &mut self.points);
+        }
         let nt = self.nb + self.ns;
         let slot = &mut self.slots[i];
         slot.last_use = self.clock;
@@ -433,6 +526,9 @@ impl Bem {
             rs: &self.rs,
             zs: &self.zs,
             bubble_panels: &self.bubble_panels,
+            segments: &self.segments,
+            points: &self.points,
+            fit: self.fit.as_ref(),
             structure_panels: &self.structure_panels,
             g_ss: &self.g_ss,
             h_ss: &self.h_ss,
@@ -446,20 +542,20 @@ impl Bem {
         let blocks = self.threads.min(nt).max(1);
         let (nb, ns) = (self.nb, self.ns);
         let cost = |i: usize| (nb - 1 + if i < nb { ns.saturating_sub(1) } else { 0 }) as f64;
+        let cw = if self.fit.is_some() { 2 * nb } else { 0 };
+        let rows = Rows {
+            g: &mut slot.g,
+            h: &mut slot.h,
+            alpha: &mut slot.alpha,
+            curv: &mut self.curv,
+            nt,
+            cw,
+        };
         if blocks == 1 {
-            assemble_rows(&ctx, 0, &mut slot.g, &mut slot.h, &mut slot.alpha, nt);
+            assemble_rows(&ctx, 0, rows);
         } else {
             pool_ready();
-            split_rows(
-                &ctx,
-                &cost,
-                0,
-                blocks,
-                &mut slot.g,
-                &mut slot.h,
-                &mut slot.alpha,
-                nt,
-            );
+            split_rows(&ctx, &cost, 0, blocks, rows);
         }
         slot.state = SlotState::Assembled;
     }

@@ -15,6 +15,11 @@ fn sphere(n: usize, r0: f64, z0: f64) -> (Vec<f64>, Vec<f64>) {
 
 /// Max error of dphi/dn on a sphere of radius `rad` for phi = 1 and phi = cos(theta).
 pub(crate) fn sphere_errors(n: usize, rad: f64) -> (f64, f64) {
+    sphere_errors_on(n, rad, Surface::Linear)
+}
+
+/// [`sphere_errors`] with the bubble surface `surface`.
+pub(crate) fn sphere_errors_on(n: usize, rad: f64, surface: Surface) -> (f64, f64) {
     let (r, z) = sphere(n, rad, 0.3);
     let mut bem = Bem::new(
         n + 1,
@@ -24,6 +29,7 @@ pub(crate) fn sphere_errors(n: usize, rad: f64) -> (f64, f64) {
         Closure::FullSpace,
         PanelQuadrature::default(),
     );
+    bem.set_surface(surface);
     bem.assemble(&r, &z);
     bem.factor(None).unwrap();
     let mut q = vec![0.0; n + 1];
@@ -113,8 +119,22 @@ fn mixed_error(
     closure: Closure,
     cs: &[(f64, f64)],
 ) -> (f64, f64) {
+    mixed_error_on(n_b, rs, zs, image, closure, cs, Surface::Linear)
+}
+
+/// [`mixed_error`] with the bubble surface `surface`.
+fn mixed_error_on(
+    n_b: usize,
+    rs: &[f64],
+    zs: &[f64],
+    image: bool,
+    closure: Closure,
+    cs: &[(f64, f64)],
+    surface: Surface,
+) -> (f64, f64) {
     let (rb, zb) = sphere(n_b, 0.5, 1.5);
     let mut bem = Bem::new(n_b + 1, rs, zs, image, closure, PanelQuadrature::default());
+    bem.set_surface(surface);
     bem.assemble(&rb, &zb);
     bem.factor(None).unwrap();
     let nbv = normals(&rb, &zb);
@@ -296,4 +316,193 @@ fn cached_geometries_are_reused() {
     bem.factor(Some(&beta)).unwrap();
     bem.factor(None).unwrap();
     assert_eq!(bem.stats().factorizations, 9);
+}
+
+/// A bubble of radius 0.5 at z = 1.5 with nodes graded toward the south pole (`theta_k = pi
+/// (u + 0.15 sin(pi u))`, `u = k/n`) and the exact normals.
+fn graded_sphere(n: usize) -> (Vec<f64>, Vec<f64>, Vec<(f64, f64)>) {
+    let th: Vec<f64> = (0..=n)
+        .map(|k| {
+            let u = k as f64 / n as f64;
+            PI * (u + 0.15 * (PI * u).sin() / PI * 2.0)
+        })
+        .map(|t: f64| t.min(PI))
+        .collect();
+    let r = th.iter().map(|t| 0.5 * t.sin()).collect();
+    let z = th.iter().map(|t| 1.5 + 0.5 * t.cos()).collect();
+    let nv = th.iter().map(|t| (-t.sin(), -t.cos())).collect();
+    (r, z, nv)
+}
+
+/// Max relative error of dphi/dn on the graded bubble for the field of unit sources `cs`,
+/// with the image wall when `image`.
+fn graded_error(n: usize, surface: Surface, image: bool, cs: &[(f64, f64)]) -> f64 {
+    let (rb, zb, nv) = graded_sphere(n);
+    let closure = if image {
+        Closure::ImageHalfSpace
+    } else {
+        Closure::FullSpace
+    };
+    let mut bem = Bem::new(n + 1, &[], &[], image, closure, PanelQuadrature::default());
+    bem.set_surface(surface);
+    bem.assemble(&rb, &zb);
+    bem.factor(None).unwrap();
+    let phi: Vec<f64> = rb
+        .iter()
+        .zip(&zb)
+        .map(|(&r, &z)| sources(r, z, cs).0)
+        .collect();
+    let mut q = vec![0.0; n + 1];
+    bem.solve(&phi, &[], &mut q, &mut []);
+    let (mut e, mut qmax) = (0.0f64, 0.0f64);
+    for i in 0..=n {
+        let f = sources(rb[i], zb[i], cs);
+        let exact = f.1 * nv[i].0 + f.2 * nv[i].1;
+        e = e.max((q[i] - exact).abs());
+        qmax = qmax.max(exact.abs());
+    }
+    e / qmax
+}
+
+/// The observed orders `log2(e(N/2) / e(N))` of a list of errors at doubling `N`.
+fn orders(e: &[f64]) -> Vec<f64> {
+    e.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
+}
+
+/// The spline surface's sphere potentials converge at fourth order (measured 3.99 - 4.02 for
+/// N = 8 .. 64; 1.6e-8 and 3.3e-8 at N = 64) where the linear panels' do at second (2.00):
+/// `cargo test -p fluid --release --lib -- --nocapture spline_sphere_potentials`
+#[test]
+fn spline_sphere_potentials_converge_at_fourth_order() {
+    let ns = [8usize, 16, 32, 64];
+    let lin: Vec<(f64, f64)> = ns.iter().map(|&n| sphere_errors(n, 0.8)).collect();
+    let spl: Vec<(f64, f64)> = ns
+        .iter()
+        .map(|&n| sphere_errors_on(n, 0.8, Surface::Spline))
+        .collect();
+    println!("| N | linear phi=1 | linear phi=cos | spline phi=1 | spline phi=cos |");
+    for (k, n) in ns.iter().enumerate() {
+        println!(
+            "| {n} | {:.3e} | {:.3e} | {:.3e} | {:.3e} |",
+            lin[k].0, lin[k].1, spl[k].0, spl[k].1
+        );
+    }
+    for (pick, name) in [(0, "phi = 1"), (1, "phi = cos")] {
+        let get = |v: &[(f64, f64)]| -> Vec<f64> {
+            v.iter()
+                .map(|e| if pick == 0 { e.0 } else { e.1 })
+                .collect()
+        };
+        let (ol, os) = (orders(&get(&lin)), orders(&get(&spl)));
+        println!("{name}: linear orders {ol:.2?}, spline orders {os:.2?}");
+        assert!(
+            ol.iter().all(|&o| (1.9..2.2).contains(&o)),
+            "{name}: {ol:?}"
+        );
+        assert!(os.iter().all(|&o| o > 3.6), "{name}: {os:?}");
+    }
+    assert!(spl[3].0 < 5e-8 && spl[3].1 < 1e-7, "{:?}", spl[3]);
+}
+
+/// The same order on a bubble whose nodes are graded (panels 1.9 times longer at the north pole
+/// than at the south), for the field of a source and its image in the wall (measured 4.0 - 4.1):
+/// the order is not the symmetry of equal panels.
+#[test]
+fn spline_graded_bubble_over_a_wall_converges_at_fourth_order() {
+    let cs = [(1.0, 1.6), (1.0, -1.6)];
+    let ns = [8usize, 16, 32, 64];
+    let lin: Vec<f64> = ns
+        .iter()
+        .map(|&n| graded_error(n, Surface::Linear, true, &cs))
+        .collect();
+    let spl: Vec<f64> = ns
+        .iter()
+        .map(|&n| graded_error(n, Surface::Spline, true, &cs))
+        .collect();
+    let free: Vec<f64> = ns
+        .iter()
+        .map(|&n| graded_error(n, Surface::Spline, false, &cs[..1]))
+        .collect();
+    let show = |v: &[f64]| {
+        v.iter()
+            .map(|e| format!("{e:.3e}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    println!(
+        "linear {}\nspline {}\nspline, free field {}",
+        show(&lin),
+        show(&spl),
+        show(&free)
+    );
+    let (ol, os, of) = (orders(&lin), orders(&spl), orders(&free));
+    assert!(ol.iter().all(|&o| o < 2.2), "{ol:?}");
+    assert!(os.iter().all(|&o| o > 3.6), "{os:?}");
+    assert!(of.iter().all(|&o| o > 3.6), "{of:?}");
+}
+
+/// Structure rows integrate the curved bubble too: a bubble over a paneled sphere with sources
+/// inside both, the spline bubble's error no larger than the straight panels' (the structure's
+/// own straight panels then dominate).
+#[test]
+fn spline_bubble_with_a_structure_known_solution() {
+    let ns = 40;
+    let rs: Vec<f64> = (0..=ns)
+        .map(|k| (PI * k as f64 / ns as f64).sin())
+        .collect();
+    let zs: Vec<f64> = (0..=ns)
+        .map(|k| -1.0 + (PI * k as f64 / ns as f64).cos())
+        .collect();
+    let cs = [(1.0, 1.6), (0.5, -0.8)];
+    let (lq, lp) = mixed_error_on(
+        40,
+        &rs,
+        &zs,
+        false,
+        Closure::FullSpace,
+        &cs,
+        Surface::Linear,
+    );
+    let (sq, sp) = mixed_error_on(
+        40,
+        &rs,
+        &zs,
+        false,
+        Closure::FullSpace,
+        &cs,
+        Surface::Spline,
+    );
+    println!("linear {lq:.3e} {lp:.3e}, spline {sq:.3e} {sp:.3e}");
+    assert!(sq < lq && sp <= lp * 1.01, "{lq} {lp} {sq} {sp}");
+}
+
+#[test]
+fn spline_thread_count_does_not_change_bits() {
+    let (rb, zb) = sphere(23, 0.5, 1.5);
+    let ns = 17;
+    let (rs, zs) = sphere(ns, 1.0, -1.0);
+    let phi: Vec<f64> = zb.iter().map(|z| z * z).collect();
+    let qs: Vec<f64> = rs.iter().map(|r| 0.1 * r).collect();
+    let mut results = Vec::new();
+    for threads in [1, 2, 3] {
+        let mut bem = Bem::new(
+            24,
+            &rs,
+            &zs,
+            false,
+            Closure::FullSpace,
+            PanelQuadrature::default(),
+        );
+        bem.set_surface(Surface::Spline);
+        bem.set_threads(threads);
+        bem.assemble(&rb, &zb);
+        bem.factor(None).unwrap();
+        let mut qb = vec![0.0; 24];
+        let mut ps = vec![0.0; ns + 1];
+        bem.solve(&phi, &qs, &mut qb, &mut ps);
+        results.push((qb, ps, bem.alpha().to_vec()));
+    }
+    for r in &results[1..] {
+        assert!(r == &results[0], "results differ between thread counts");
+    }
 }

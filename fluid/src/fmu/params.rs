@@ -151,9 +151,13 @@ pub(super) fn start_values(sc: &scene::Scene) -> Tunables {
         dphi_max: sc.numerics.dphi_max,
         dt_max: sc.numerics.dt_max,
         dt_min_ratio: sc.numerics.dt_min_ratio,
-        tangential: match sc.numerics.tangential {
+        tangential: match sc.numerics.tangential() {
             scene::Tangential::Central => TangentialDerivative::CentralDifference,
             scene::Tangential::Spline => TangentialDerivative::Spline,
+        },
+        surface: match sc.numerics.surface {
+            scene::SurfaceKind::Linear => Surface::Linear,
+            scene::SurfaceKind::Spline => Surface::Spline,
         },
         smoothing_interval: (sc.numerics.smoothing_interval > 0)
             .then_some(sc.numerics.smoothing_interval as usize),

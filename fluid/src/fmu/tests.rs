@@ -172,3 +172,31 @@ fn the_directional_derivative_of_p_matches_differences_of_a_step() {
     assert!(m.directional_derivative(&vn, &vn, &seed, &mut dz).is_err());
     assert!(m.directional_derivative(&p, &p, &seed, &mut dz).is_err());
 }
+
+#[test]
+fn the_surface_key_reaches_the_model_and_the_tangential_follows_it() {
+    let path = format!("{}/../scenes/rigid_wall.toml", env!("CARGO_MANIFEST_DIR"));
+    let with = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let sc = scene::load_with_overrides(&path, &sets).unwrap();
+        let p = FluidConfig::new(&sc).unwrap().start.model_params();
+        (p.surface, p.tangential)
+    };
+    use TangentialDerivative::{CentralDifference, Spline};
+    assert_eq!(with(&[]), (Surface::Linear, CentralDifference));
+    assert_eq!(
+        with(&["numerics.surface=\"spline\""]),
+        (Surface::Spline, Spline)
+    );
+    assert_eq!(
+        with(&[
+            "numerics.surface=\"spline\"",
+            "numerics.tangential=\"central\""
+        ]),
+        (Surface::Spline, CentralDifference)
+    );
+    assert_eq!(
+        with(&["numerics.tangential=\"spline\""]),
+        (Surface::Linear, Spline)
+    );
+}

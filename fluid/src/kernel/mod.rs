@@ -33,6 +33,7 @@
 //!   no singularity (`m = 0`) and takes the plain rule.
 
 mod batch;
+mod spline;
 #[cfg(test)]
 mod tests;
 
@@ -40,6 +41,7 @@ use crate::elliptic::{ellip_ked_m1, KeSplit};
 use crate::quadrature::{GaussLegendre, GaussLog};
 use batch::Lanes;
 pub use batch::{ln_lanes, ring_parts_batch, LANES};
+pub use spline::{CurvePoint, Segment, SplineFit};
 
 /// Ring integrals of `G` and of `grad_q G` at one source ring.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -4,7 +4,7 @@ use super::collapse::JetDirection;
 use super::state::{FluidState, Status};
 use super::FluidModel;
 use crate::gas::dphi_dt;
-use crate::geometry::{centroid_z, volume};
+use crate::geometry::{centroid_z_on, volume_on};
 use std::f64::consts::PI;
 
 /// Diagnostics of a state.
@@ -86,10 +86,10 @@ impl FluidModel {
     /// Diagnostics of `state`.
     pub fn diagnostics(&self, state: &FluidState) -> Diagnostics {
         let n = state.r.len();
-        let v = volume(&state.r, &state.z);
+        let v = volume_on(self.params.surface, &state.r, &state.z);
         let p = &self.params;
         let pg = p.gas.pressure(v, state.v0);
-        let cz = centroid_z(&state.r, &state.z);
+        let cz = centroid_z_on(self.params.surface, &state.r, &state.z);
         let mut ke = 0.0;
         let g = 0.5 / 3f64.sqrt();
         let mut panel_ke =
@@ -176,7 +176,7 @@ impl FluidModel {
     pub(super) fn speed_and_rate_max(&self, st: &FluidState) -> (f64, f64) {
         let p = &self.params;
         let n = st.r.len();
-        let pg = p.gas.pressure(volume(&st.r, &st.z), st.v0);
+        let pg = p.gas.pressure(volume_on(p.surface, &st.r, &st.z), st.v0);
         let mut qmax = 0.0f64;
         let mut rmax = 0.0f64;
         for i in 0..n {

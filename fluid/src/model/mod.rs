@@ -17,8 +17,8 @@ pub use boundaries::{graded_wall, interface_nodes};
 pub use collapse::{Collapse, JetDirection, IMMINENT, JET_RATIO};
 pub use diagnostics::{kelvin_impulse_z, Diagnostics};
 pub use params::{
-    Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel,
-    DT_MIN_RATIO, LENGTH, MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, R_EQ_END,
+    Boundary, FluidParams, PressureMethod, StartCondition, Surface, TangentialDerivative,
+    WallModel, DT_MIN_RATIO, LENGTH, MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, R_EQ_END,
     SPHERE_SMOOTHING, SPHERE_SMOOTHING_EVERY, STEP,
 };
 pub use state::{FluidState, RunHistory, Status};
@@ -27,7 +27,7 @@ pub use stepper::{StepReport, DT_GROWTH};
 use crate::bem::Bem;
 use crate::error::{FluidError, SurfaceFailure};
 use crate::gas::dphi_dt;
-use crate::geometry::volume;
+use crate::geometry::volume_on;
 use crate::kernel::PanelQuadrature;
 use boundaries::structure_nodes;
 use std::f64::consts::PI;
@@ -56,6 +56,7 @@ impl FluidModel {
         if let Some(t) = params.threads {
             bem.set_threads(t);
         }
+        bem.set_surface(params.surface);
         let work = Workspace::new(nb, rs.len());
         Ok(FluidModel {
             params,
@@ -139,7 +140,7 @@ impl FluidModel {
             }
         };
         let phi = vec![phi0; n + 1];
-        let v0 = volume(&r, &z);
+        let v0 = volume_on(p.surface, &r, &z);
         let req0 = crate::geometry::equivalent_radius(v0);
         let ns = self.rs.len();
         let mut st = FluidState {

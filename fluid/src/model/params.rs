@@ -3,6 +3,7 @@
 
 use crate::error::FluidError;
 use crate::gas::GasModel;
+pub use crate::geometry::Surface;
 
 /// How the simulation starts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -111,6 +112,12 @@ pub struct FluidParams {
     pub dt_min_ratio: f64,
     /// Tangential derivative method (default [`TangentialDerivative::CentralDifference`]).
     pub tangential: TangentialDerivative,
+    /// The bubble surface between its nodes (default [`Surface::Linear`], the report's straight
+    /// panels; [`Surface::Spline`]: cubic splines, fourth order on the sphere potentials, with
+    /// the volume from [`crate::geometry::volume_cubic`]). Pair it with
+    /// [`TangentialDerivative::Spline`] for the node velocities of the same order (the scene's
+    /// `numerics.tangential` follows the surface when left out).
+    pub surface: Surface,
     /// Five-point smoothing every this many steps (`None` = off, the default).
     pub smoothing_interval: Option<usize>,
     /// Redistribute nodes to equal arc length after every step (default `false`).
@@ -179,6 +186,7 @@ impl Default for FluidParams {
             dt_max: 0.01,
             dt_min_ratio: DT_MIN_RATIO,
             tangential: TangentialDerivative::CentralDifference,
+            surface: Surface::Linear,
             smoothing_interval: None,
             remesh: false,
             sphere_smoothing: Some(SPHERE_SMOOTHING),

@@ -9,7 +9,7 @@ use crate::bem::Bem;
 use crate::error::{FluidError, SurfaceFailure};
 use crate::gas::dphi_dt;
 use crate::geometry::{
-    arc_lengths, central_derivative, centroid_z, equivalent_radius, smooth5, volume, Parity,
+    arc_lengths, central_derivative, centroid_z_on, equivalent_radius, smooth5, volume_on, Parity,
     SplineWork,
 };
 
@@ -98,7 +98,7 @@ impl Rates {
                 w.spline.derivative(&w.s, phi, Parity::Even, &mut w.phis);
             }
         }
-        let pg = p.gas.pressure(volume(r, z), v0);
+        let pg = p.gas.pressure(volume_on(p.surface, r, z), v0);
         let n = r.len();
         let mut qmax = 0.0f64;
         for i in 0..n {
@@ -449,14 +449,15 @@ impl FluidModel {
         state.t = t_new;
         state.steps += 1;
         state.dt_last = dt;
-        let req = equivalent_radius(volume(&state.r, &state.z));
+        let surface = self.params.surface;
+        let req = equivalent_radius(volume_on(surface, &state.r, &state.z));
         state.history.record_r_eq(req, t_new);
         if req < self.params.r_eq_end * self.params.r_max {
             // the collapse reached its minimum volume: a measured end, the state kept
             state.status = Status::MinimumVolume;
             state.history.collapse = Some(Collapse {
                 t_c: t_new,
-                z_c: centroid_z(&state.r, &state.z),
+                z_c: centroid_z_on(surface, &state.r, &state.z),
                 jet: JetDirection::None,
                 projected: false,
             });
@@ -480,11 +481,12 @@ impl FluidModel {
         if !(state.steps + 1).is_multiple_of(SPHERE_SMOOTHING_EVERY) {
             return false;
         }
-        let req = equivalent_radius(volume(&state.r, &state.z));
+        let surface = self.params.surface;
+        let req = equivalent_radius(volume_on(surface, &state.r, &state.z));
         if req >= 0.5 * state.history.r_eq_max.0 {
             return false;
         }
-        let zc = centroid_z(&state.r, &state.z);
+        let zc = centroid_z_on(surface, &state.r, &state.z);
         let dev = state
             .r
             .iter()

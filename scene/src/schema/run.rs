@@ -13,6 +13,17 @@ pub enum Tangential {
     Spline,
 }
 
+/// The bubble surface between its nodes (fluid::geometry::Surface).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SurfaceKind {
+    /// Straight panels, phi and dphi/dn linear on each, as in the report (default).
+    #[default]
+    Linear,
+    /// Cubic splines through the nodes for position, phi and dphi/dn (docs/PERFORMANCE.md).
+    Spline,
+}
+
 /// Structure pressure from the fluid (PHYSICS.md section 5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -38,9 +49,13 @@ pub struct Numerics {
     /// last steps of a collapse far above what the step rule asks).
     #[serde(default = "d_dt_min_ratio")]
     pub dt_min_ratio: f64,
-    /// Default `"central"`.
+    /// Left out: the surface's own, `"central"` for linear panels and `"spline"` for splines
+    /// ([`Numerics::tangential`]).
+    #[serde(default, rename = "tangential")]
+    pub tangential_key: Option<Tangential>,
+    /// Default `"linear"`.
     #[serde(default)]
-    pub tangential: Tangential,
+    pub surface: SurfaceKind,
     /// Five-point smoothing every this many steps, 0 = off (default 0).
     #[serde(default)]
     pub smoothing_interval: u32,
@@ -107,7 +122,8 @@ impl Default for Numerics {
             dphi_max: d_001(),
             dt_max: d_001(),
             dt_min_ratio: d_dt_min_ratio(),
-            tangential: Tangential::default(),
+            tangential_key: None,
+            surface: SurfaceKind::default(),
             smoothing_interval: 0,
             remesh: false,
             sphere_smoothing: d_sphere_smoothing(),
@@ -121,6 +137,16 @@ impl Default for Numerics {
 }
 
 impl Numerics {
+    /// The tangential derivative: the key's, or the surface's own (central differences beside
+    /// straight panels, the spline beside splines: the node velocities then have the surface's
+    /// order).
+    pub fn tangential(&self) -> Tangential {
+        self.tangential_key.unwrap_or(match self.surface {
+            SurfaceKind::Linear => Tangential::Central,
+            SurfaceKind::Spline => Tangential::Spline,
+        })
+    }
+
     /// Smallest step `dt_max / dt_min_ratio`.
     pub fn dt_min(&self) -> f64 {
         self.dt_max / self.dt_min_ratio
