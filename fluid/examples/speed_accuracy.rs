@@ -3,7 +3,9 @@
 //! whole run and per step, beside the published figures of an open axisymmetric spline-panel
 //! BEM code measured on this kind of machine (the table).
 //!
-//! `cargo run --release -p fluid --example speed_accuracy [rayleigh|explosion] [N ...]`
+//! `cargo run --release -p fluid --example speed_accuracy [rayleigh|explosion] [spline] [N ...]`
+//! (`spline`: the cubic-spline surface with its spline tangents, docs/PERFORMANCE.md
+//! "Higher-order surfaces").
 use fluid::*;
 use std::time::Instant;
 
@@ -12,11 +14,15 @@ const PEER_RAYLEIGH: [(f64, f64, f64); 2] = [(-3.7e-4, 29.5, 80.0), (-5.8e-5, 69
 const PEER_EXPLOSION: [(f64, f64, f64); 2] =
     [(-4.0e-4, f64::NAN, 82.0), (-8.4e-5, f64::NAN, 172.0)];
 
-fn params(case: &str, n: usize) -> FluidParams {
+fn params(case: &str, n: usize, spline: bool) -> FluidParams {
     let mut p = FluidParams {
         bubble_panels: n,
         ..FluidParams::default()
     };
+    if spline {
+        p.surface = Surface::Spline;
+        p.tangential = TangentialDerivative::Spline;
+    }
     match case {
         "rayleigh" => {
             p.gas = GasModel::Vapour { p_v: 0.0 };
@@ -42,11 +48,14 @@ fn main() {
         Some(c @ ("rayleigh" | "explosion")) => vec![c],
         _ => vec!["rayleigh", "explosion"],
     };
+    let spline = args.iter().any(|a| a == "spline");
     let ns: Vec<usize> = args.iter().filter_map(|a| a.parse().ok()).collect();
-    let ns = if ns.is_empty() {
-        vec![16, 24, 32, 48, 64, 96, 112, 120, 128]
-    } else {
+    let ns = if !ns.is_empty() {
         ns
+    } else if spline {
+        vec![8, 12, 16, 20, 24, 32, 48]
+    } else {
+        vec![16, 24, 32, 48, 64, 96, 112, 120, 128]
     };
     for case in cases {
         let (reference, t_end, peer) = match case {
@@ -54,7 +63,8 @@ fn main() {
             _ => (1.988_65, 2.2, PEER_EXPLOSION),
         };
         println!(
-            "{case} (reference {reference}; dphi_max 0.01, assembly threads {}):",
+            "{case} (reference {reference}; {} surface, dphi_max 0.01, assembly threads {}):",
+            if spline { "spline" } else { "linear" },
             fluid::bem::default_threads()
         );
         println!("| N | steps | wall (s) | ms/step | value | rel. error | end |");
@@ -62,7 +72,7 @@ fn main() {
         let mut rows = Vec::new();
         for &n in &ns {
             let t0 = Instant::now();
-            let res = run_uncoupled(params(case, n), t_end, 1_000_000).expect("run");
+            let res = run_uncoupled(params(case, n, spline), t_end, 1_000_000).expect("run");
             let wall = t0.elapsed().as_secs_f64();
             let value = match case {
                 "rayleigh" => res.collapse.map_or(f64::NAN, |c| c.t_c),

@@ -3,7 +3,7 @@
 //! rigid-wall collapse.
 //!
 //! `cargo run --release -p fluid --example surfaces -- CASE [linear|spline|both] [N ...]
-//! [dphi=X] [tangential=central|spline]`, CASE one of rayleigh (t_c against 0.914681),
+//! [dphi=X] [tangential=central|spline] [sphere_smoothing=X]`, CASE one of rayleigh (t_c against 0.914681),
 //! explosion (period against 1.98865), free_field (t_min and R_min against 1.859109 and
 //! 0.08829), rigid_wall (t_c and z_c, printed; the reference is a fine run); or
 //! `-- assembly [N ...]`: one assembly + LU + solve, one thread, both surfaces alternating.
@@ -129,6 +129,8 @@ fn main() {
     };
     let dphi: Option<f64> = opt("dphi").map(|v| v.parse().expect("dphi=number"));
     let tangential = opt("tangential");
+    // sphere_smoothing=0 switches the default smoothing near a spherical minimum off
+    let sphere_smoothing: Option<f64> = opt("sphere_smoothing").map(|v| v.parse().expect("number"));
     let (t_end, reference): (f64, &[f64]) = match case {
         "rayleigh" => (1.2, &[0.914_681]),
         "explosion" => (2.2, &[1.988_65]),
@@ -147,6 +149,9 @@ fn main() {
             let mut p = params(case, n, surface);
             if let Some(d) = dphi {
                 p.dphi_max = d;
+            }
+            if let Some(v) = sphere_smoothing {
+                p.sphere_smoothing = (v > 0.0).then_some(v);
             }
             match tangential.as_deref() {
                 Some("central") => p.tangential = TangentialDerivative::CentralDifference,
@@ -168,7 +173,7 @@ fn main() {
                 .zip(reference)
                 .map(|(v, r)| format!("{:+.2e}", (v - r) / r))
                 .collect();
-            let shown: Vec<String> = values.iter().map(|v| format!("{v:.6}")).collect();
+            let shown: Vec<String> = values.iter().map(|v| format!("{v:.7}")).collect();
             let projected = c.is_some_and(|c| c.projected);
             println!(
                 "| {surface:?} | {n} | {} | {wall:.3} | {:.2} | {}{} | {} | {} |",

@@ -624,36 +624,65 @@ fn energy_with_gravity_is_conserved() {
     );
 }
 
-/// The spline surface's Rayleigh collapse converges faster in N: the error of t_c falls as
-/// N^-4 from 8 to 16 panels (measured 1.8e-3 -> 1.1e-4, order 4.0) and is within 1e-5 at
-/// N = 32 (measured -1.9e-6), where the linear panels' is -4.7e-4 (order 2.1 from 16); the
-/// time-step error (dphi_max 0.01) takes over beyond (docs/PERFORMANCE.md "Higher-order
-/// surfaces").
+/// The Rayleigh collapse time on `n` panels of `surface` (with its own tangents), relative
+/// error against 0.914681; `smoothing` keeps the default sphere smoothing.
+fn rayleigh_error(n: usize, surface: Surface, smoothing: bool) -> f64 {
+    let p = FluidParams {
+        surface,
+        tangential: match surface {
+            Surface::Linear => TangentialDerivative::CentralDifference,
+            Surface::Spline => TangentialDerivative::Spline,
+        },
+        sphere_smoothing: if smoothing {
+            FluidParams::default().sphere_smoothing
+        } else {
+            None
+        },
+        ..rayleigh_params(n)
+    };
+    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+    let c = res.collapse.expect("collapse");
+    assert!(!c.projected, "N = {n} {surface:?}: {}", res.end);
+    (c.t_c - 0.914681) / 0.914681
+}
+
+/// The spline surface's Rayleigh collapse converges faster in N. With the default sphere
+/// smoothing (whose own error then dominates) the error of t_c falls as N^-4 from 8 to 16 panels
+/// (measured -1.8e-3 -> -1.1e-4) and is -1.9e-6 at N = 32, where the linear panels' is -4.7e-4
+/// (order 2.1 from 16). Without the smoothing the spline is within 2.4e-5 at N = 8 and 3.8e-6
+/// at N = 16 (the step's error, dphi_max 0.01), and its self-convergence against N = 32 is of
+/// order 4.1; the linear panels' error is the same with or without it (docs/PERFORMANCE.md
+/// "Higher-order surfaces").
 #[test]
 fn spline_surface_rayleigh_collapse_converges_faster() {
-    let t_c = |n: usize, surface: Surface| {
-        let p = FluidParams {
-            surface,
-            tangential: match surface {
-                Surface::Linear => TangentialDerivative::CentralDifference,
-                Surface::Spline => TangentialDerivative::Spline,
-            },
-            ..rayleigh_params(n)
-        };
-        let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-        let c = res.collapse.expect("collapse");
-        assert!(!c.projected, "N = {n} {surface:?}: {}", res.end);
-        (c.t_c - 0.914681) / 0.914681
-    };
     let s: Vec<f64> = [8, 16, 32]
         .iter()
-        .map(|&n| t_c(n, Surface::Spline))
+        .map(|&n| rayleigh_error(n, Surface::Spline, true))
         .collect();
-    let l: Vec<f64> = [16, 32].iter().map(|&n| t_c(n, Surface::Linear)).collect();
-    println!("spline N = 8, 16, 32: {s:?}; linear N = 16, 32: {l:?}");
+    let l: Vec<f64> = [16, 32]
+        .iter()
+        .map(|&n| rayleigh_error(n, Surface::Linear, true))
+        .collect();
+    println!("smoothed: spline N = 8, 16, 32: {s:?}; linear N = 16, 32: {l:?}");
     let order = (s[0] / s[1]).abs().log2();
     assert!(order > 3.5, "spline order {order} ({s:?})");
     assert!(s[2].abs() < 1e-5, "spline N = 32: {}", s[2]);
     let lin_order = (l[0] / l[1]).abs().log2();
     assert!(lin_order < 2.5 && l[1].abs() > 1e-4, "linear {l:?}");
+    let u: Vec<f64> = [8, 16, 32]
+        .iter()
+        .map(|&n| rayleigh_error(n, Surface::Spline, false))
+        .collect();
+    println!("unsmoothed spline N = 8, 16, 32: {u:?}");
+    assert!(u[0].abs() < 5e-5 && u[1].abs() < 1e-5, "{u:?}");
+    let self_order = ((u[0] - u[2]) / (u[1] - u[2])).abs().log2();
+    assert!(
+        self_order > 3.5,
+        "self-convergence order {self_order} ({u:?})"
+    );
+    let lin16 = rayleigh_error(16, Surface::Linear, false);
+    assert!(
+        lin16.abs() > 1e-3,
+        "linear N = 16 without smoothing: {lin16}"
+    );
 }
