@@ -3,7 +3,7 @@
 //! rigid-wall collapse.
 //!
 //! `cargo run --release -p fluid --example surfaces -- CASE [linear|spline|both] [N ...]
-//! [dphi=X] [tangential=central|spline] [sphere_smoothing=X]`, CASE one of rayleigh (t_c against 0.914681),
+//! [dphi=X] [tangential=central|spline] [sphere_smoothing=X] [t_end=X]`, CASE one of rayleigh (t_c against 0.914681),
 //! explosion (period against 1.98865), free_field (t_min and R_min against 1.859109 and
 //! 0.08829), rigid_wall (t_c and z_c, printed; the reference is a fine run); or
 //! `-- assembly [N ...]`: one assembly + LU + solve, one thread, both surfaces alternating.
@@ -131,12 +131,14 @@ fn main() {
     let tangential = opt("tangential");
     // sphere_smoothing=0 switches the default smoothing near a spherical minimum off
     let sphere_smoothing: Option<f64> = opt("sphere_smoothing").map(|v| v.parse().expect("number"));
+    let t_end_key: Option<f64> = opt("t_end").map(|v| v.parse().expect("number"));
     let (t_end, reference): (f64, &[f64]) = match case {
         "rayleigh" => (1.2, &[0.914_681]),
         "explosion" => (2.2, &[1.988_65]),
         "free_field" => (2.2, &[1.859_109, 0.088_29]),
         _ => (2.4, &[]),
     };
+    let t_end = t_end_key.unwrap_or(t_end);
     println!(
         "{case} (references {reference:?}; dphi_max {}, assembly threads {})",
         dphi.unwrap_or(0.01),
