@@ -248,8 +248,10 @@ pub fn from_str_checked(
         overrides: &applied,
     };
     let tree = toml::Value::Table(table);
-    let scene: Scene =
+    let mut scene: Scene =
         serde_path_to_error::deserialize(tree.clone()).map_err(|e| ctx.serde_error(&e, &tree))?;
+    // the tangential derivative left out follows the surface: written out from here on
+    scene.numerics.tangential_key = Some(scene.numerics.tangential());
     validate::validate(&scene, &ctx)?;
     check(&scene).map_err(|v| ctx.invalid(&v.key, v.message(&scene)))?;
     Ok(scene)

@@ -1134,3 +1134,22 @@ fn values_the_models_cannot_run_are_refused_at_their_key() {
         assert!(e.to_string().len() < 700, "{e}");
     }
 }
+
+#[test]
+fn the_surface_key_and_the_tangential_that_follows_it_round_trip() {
+    let path = format!("{}/../scenes/rigid_wall.toml", env!("CARGO_MANIFEST_DIR"));
+    let plain = scene::load(&path).unwrap();
+    let text = plain.to_toml_string();
+    // a linear scene's effective text is what it was before the key existed
+    assert!(!text.contains("surface"), "{text}");
+    assert!(text.contains("tangential = \"central\""), "{text}");
+    let sets = ["numerics.surface=\"spline\"".to_owned()];
+    let spline = scene::load_with_overrides(&path, &sets).unwrap();
+    assert_eq!(spline.numerics.surface, scene::SurfaceKind::Spline);
+    assert_eq!(spline.numerics.tangential(), scene::Tangential::Spline);
+    let again = scene::from_str(&spline.to_toml_string(), "effective").unwrap();
+    assert_eq!(again, spline);
+    let bad = ["numerics.surface=\"cubic\"".to_owned()];
+    let e = scene::load_with_overrides(&path, &bad).unwrap_err().to_string();
+    assert!(e.contains("numerics.surface"), "{e}");
+}

@@ -24,6 +24,13 @@ pub enum SurfaceKind {
     Spline,
 }
 
+impl SurfaceKind {
+    /// True for the default, straight panels.
+    pub fn is_linear(&self) -> bool {
+        *self == SurfaceKind::Linear
+    }
+}
+
 /// Structure pressure from the fluid (PHYSICS.md section 5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -50,11 +57,12 @@ pub struct Numerics {
     #[serde(default = "d_dt_min_ratio")]
     pub dt_min_ratio: f64,
     /// Left out: the surface's own, `"central"` for linear panels and `"spline"` for splines
-    /// ([`Numerics::tangential`]).
-    #[serde(default, rename = "tangential")]
+    /// ([`Numerics::tangential`]; a loaded scene has it resolved, so its effective TOML names it).
+    #[serde(default, rename = "tangential", skip_serializing_if = "Option::is_none")]
     pub tangential_key: Option<Tangential>,
-    /// Default `"linear"`.
-    #[serde(default)]
+    /// Default `"linear"` (not written out when linear, so that the effective scenes of linear
+    /// runs, and the sweep case ids hashed from them, are those from before the key).
+    #[serde(default, skip_serializing_if = "SurfaceKind::is_linear")]
     pub surface: SurfaceKind,
     /// Five-point smoothing every this many steps, 0 = off (default 0).
     #[serde(default)]
@@ -122,7 +130,7 @@ impl Default for Numerics {
             dphi_max: d_001(),
             dt_max: d_001(),
             dt_min_ratio: d_dt_min_ratio(),
-            tangential_key: None,
+            tangential_key: Some(Tangential::Central),
             surface: SurfaceKind::default(),
             smoothing_interval: 0,
             remesh: false,
