@@ -9,7 +9,9 @@
 //! # Conventions (one place; referenced by the modules)
 //! - Cylindrical `(r, z)`, axisymmetric about z; **z points up**, gravity acts in **-z**.
 //! - The bubble surface is a chain of nodes from the **north pole** (on the axis, top) to the
-//!   **south pole**; straight panels between nodes; `phi` and `dphi/dn` linear on each panel.
+//!   **south pole**; straight panels between nodes; `phi` and `dphi/dn` linear on each panel
+//!   (or, with [`Surface::Spline`], cubic splines through the nodes for all three; the
+//!   structure and wall panels are always straight).
 //! - The normal `n` points **out of the fluid** everywhere: into the bubble, into a sphere, down
 //!   into a wall. For a chain ordered as above, `n = (dz/ds, -dr/ds)`.
 //! - Structure normal velocity `vn` is **positive into the fluid**, so `dphi/dn = -vn` on the
@@ -29,6 +31,7 @@
 //!   closed with the analytic solid angle of the missing wall); rigid sphere; compliant patch in a
 //!   rigid wall (image + patch panels); compliant sphere (dphi/dn = -vn from the caller).
 //! - Polytropic gas or constant vapour pressure; energy-integral start or start at rest.
+//! - Straight panels (the report) or cubic-spline bubble surfaces (fourth order; `kernel::spline`).
 //! - Heun predictor-corrector with the report's step rule; central-difference or periodic-spline
 //!   tangential derivatives; optional 5-point smoothing and arc-length remeshing (off by default).
 //! - Interface pressure by the corrected finite difference or by a `dphi/dt` solve (same LU).

@@ -1150,6 +1150,8 @@ fn the_surface_key_and_the_tangential_that_follows_it_round_trip() {
     let again = scene::from_str(&spline.to_toml_string(), "effective").unwrap();
     assert_eq!(again, spline);
     let bad = ["numerics.surface=\"cubic\"".to_owned()];
-    let e = scene::load_with_overrides(&path, &bad).unwrap_err().to_string();
+    let e = scene::load_with_overrides(&path, &bad)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("numerics.surface"), "{e}");
 }

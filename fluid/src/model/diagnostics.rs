@@ -14,7 +14,7 @@ pub struct Diagnostics {
     pub z_north: f64,
     /// Height of the south pole.
     pub z_south: f64,
-    /// Bubble volume (polygonal body of revolution).
+    /// Bubble volume (the polygon's, or the local cubics' with the spline surface).
     pub volume: f64,
     /// Axial centroid of the bubble.
     pub centroid_z: f64,

@@ -58,7 +58,11 @@ pub struct Numerics {
     pub dt_min_ratio: f64,
     /// Left out: the surface's own, `"central"` for linear panels and `"spline"` for splines
     /// ([`Numerics::tangential`]; a loaded scene has it resolved, so its effective TOML names it).
-    #[serde(default, rename = "tangential", skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        rename = "tangential",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub tangential_key: Option<Tangential>,
     /// Default `"linear"` (not written out when linear, so that the effective scenes of linear
     /// runs, and the sweep case ids hashed from them, are those from before the key).
