@@ -394,3 +394,146 @@ fn a_degenerate_panel_ends() {
     let _ = q.panel(0.5, 1.0, nan, (0.6, 1.1), false);
     let _ = q.panel(f64::NAN, f64::NAN, (0.5, 1.0), (0.6, 1.1), false);
 }
+
+/// The curved segments' integrals (regular, near-singular at 1e-3 of the segment length on
+/// either side, singular at either node, a pole) against a brute-force reference: 40 pieces
+/// graded geometrically toward the closest point, 16 Gauss points each, the ring kernel as it is.
+#[test]
+fn spline_segment_integrals_match_brute_force() {
+    use crate::quadrature::GaussLegendre;
+    let n = 8;
+    let th: Vec<f64> = (0..=n)
+        .map(|k| {
+            let u = k as f64 / n as f64;
+            PI * u + 0.3 * (PI * u).sin()
+        })
+        .collect();
+    // an oblate bubble, so that the segments' curvature varies
+    let r: Vec<f64> = th.iter().map(|t| 0.7 * t.sin()).collect();
+    let z: Vec<f64> = th.iter().map(|t| 1.5 + 0.5 * t.cos()).collect();
+    let mut fit = SplineFit::new(n + 1);
+    let mut segs = vec![Segment::default(); n];
+    fit.fit(&r, &z, &mut segs);
+    let quad = PanelQuadrature::default();
+    let per = quad.tier_points();
+    let mut pts = vec![CurvePoint::default(); n * per];
+    quad.tabulate(&segs, &mut pts);
+    let fine = GaussLegendre::new(16);
+    // the brute force integrates in the distance u from tc along the parameter and, when tc is
+    // a node, forms the offsets from the Taylor coefficients at that node (so that no offset is
+    // lost to rounding near the node)
+    let brute = |seg: &Segment, rp: f64, zp: f64, tc: f64| -> [f64; 8] {
+        let mut acc = [0.0; 8];
+        let c6 = seg.len * seg.len / 6.0;
+        let (cr, cz) = (seg.r, seg.z);
+        // x(1 - u) = x(1) - u x'(1) + u^2 x''(1)/2 - u^3 c3
+        let back = |c: [f64; 4]| [c[1] + 2.0 * c[2] + 3.0 * c[3], c[2] + 3.0 * c[3], c[3]];
+        let (br, bz) = (back(cr), back(cz));
+        let mut point = |u: f64, side: f64, wt: f64| {
+            let t = tc + side * u;
+            let (rq, _, r1, z1) = seg.at(t);
+            let jac = (r1 * r1 + z1 * z1).sqrt();
+            let (dr, dz) = if tc == 0.0 {
+                (
+                    (rp - cr[0]) - u * (cr[1] + u * (cr[2] + u * cr[3])),
+                    (zp - cz[0]) - u * (cz[1] + u * (cz[2] + u * cz[3])),
+                )
+            } else if tc == 1.0 {
+                // rp is the node: rp - x(1 - u) = u (x'(1) - u (x''(1)/2 - u c3))
+                (
+                    u * (br[0] - u * (br[1] - u * br[2])),
+                    u * (bz[0] - u * (bz[1] - u * bz[2])),
+                )
+            } else {
+                (rp - rq, zp - seg.at(t).1)
+            };
+            let (i1, i3, c) = ring_parts(rp, rq, dr, dz);
+            let (nr, nz) = (z1 / jac, -r1 / jac);
+            let w = wt * jac * rq;
+            let (g, h) = (w * i1, w * ((dr * nr + dz * nz) * i3 - nr * c));
+            let v = 1.0 - t;
+            let sh = [v, t, c6 * (v * v * v - v), c6 * (t * t * t - t)];
+            for j in 0..4 {
+                acc[j] += sh[j] * g;
+                acc[4 + j] += sh[j] * h;
+            }
+        };
+        for (side, ell) in [(-1.0, tc), (1.0, 1.0 - tc)] {
+            if ell <= 0.0 {
+                continue;
+            }
+            // 40 pieces from tc, each half the next (the last 1e-12 of a log-singular
+            // integrand is below the tolerance)
+            let mut u: Vec<f64> = (0..40).map(|i| ell * 0.5f64.powi(i)).collect();
+            u.push(0.0);
+            u.reverse();
+            for e in u.windows(2) {
+                for (x, w) in fine.x.iter().zip(&fine.w) {
+                    point(e[0] + (e[1] - e[0]) * x, side, w * (e[1] - e[0]));
+                }
+            }
+        }
+        acc
+    };
+    let k = 3;
+    let seg = segs[k];
+    let (rm, zm, r1, z1) = seg.at(0.5);
+    let jm = (r1 * r1 + z1 * z1).sqrt();
+    let (nr, nz) = (z1 / jm, -r1 / jm);
+    let eps = 1e-3 * seg.len;
+    let (r0, z0, _, _) = seg.at(0.0);
+    // node b as the segment's own end (the sum of its coefficients, as the fit wrote it)
+    let (rb, zb) = (seg.r.iter().sum::<f64>(), seg.z.iter().sum::<f64>());
+    let cases = [
+        ("far", rm + 0.8 * nr, zm + 0.8 * nz, 0.5),
+        ("near inside", rm + eps * nr, zm + eps * nz, 0.5),
+        ("near outside", rm - eps * nr, zm - eps * nz, 0.5),
+        ("node a", r0, z0, 0.0),
+        ("node b", rb, zb, 1.0),
+    ];
+    for (name, rp, zp, tc) in cases {
+        let mut out = [[0.0; 2]; 4];
+        let [g, h, gm, hm] = &mut out;
+        quad.add_spline_chain(
+            &segs[k..k + 1],
+            &pts[k * per..(k + 1) * per],
+            rp,
+            zp,
+            false,
+            g,
+            h,
+            gm,
+            hm,
+        );
+        let got = [
+            out[0][0], out[0][1], out[2][0], out[2][1], out[1][0], out[1][1], out[3][0], out[3][1],
+        ];
+        let want = brute(&seg, rp, zp, tc);
+        let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for j in 0..8 {
+            assert!(
+                (got[j] - want[j]).abs() < 1e-9 * scale,
+                "{name} [{j}]: {} vs {} (scale {scale})",
+                got[j],
+                want[j]
+            );
+        }
+    }
+    // the pole segment seen from the pole: no singularity, one plain rule
+    let mut out = [[0.0; 2]; 4];
+    let [g, h, gm, hm] = &mut out;
+    quad.add_spline_chain(&segs[..1], &pts[..per], r[0], z[0], false, g, h, gm, hm);
+    let want = brute(&segs[0], r[0], z[0], 0.0);
+    let got = [
+        out[0][0], out[0][1], out[2][0], out[2][1], out[1][0], out[1][1], out[3][0], out[3][1],
+    ];
+    let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for j in 0..8 {
+        assert!(
+            (got[j] - want[j]).abs() < 1e-9 * scale,
+            "pole [{j}]: {} vs {}",
+            got[j],
+            want[j]
+        );
+    }
+}
