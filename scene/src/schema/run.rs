@@ -13,6 +13,24 @@ pub enum Tangential {
     Spline,
 }
 
+/// The bubble surface between its nodes (fluid::geometry::Surface).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SurfaceKind {
+    /// Straight panels, phi and dphi/dn linear on each, as in the report (default).
+    #[default]
+    Linear,
+    /// Cubic splines through the nodes for position, phi and dphi/dn (docs/PERFORMANCE.md).
+    Spline,
+}
+
+impl SurfaceKind {
+    /// True for the default, straight panels.
+    pub fn is_linear(&self) -> bool {
+        *self == SurfaceKind::Linear
+    }
+}
+
 /// Structure pressure from the fluid (PHYSICS.md section 5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -43,9 +61,18 @@ pub struct Numerics {
     /// last steps of a collapse far above what the step rule asks).
     #[serde(default = "d_dt_min_ratio")]
     pub dt_min_ratio: f64,
-    /// Default `"central"`.
-    #[serde(default)]
-    pub tangential: Tangential,
+    /// Left out: the surface's own, `"central"` for linear panels and `"spline"` for splines
+    /// ([`Numerics::tangential`]; a loaded scene has it resolved, so its effective TOML names it).
+    #[serde(
+        default,
+        rename = "tangential",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub tangential_key: Option<Tangential>,
+    /// Default `"linear"` (not written out when linear, so that the effective scenes of linear
+    /// runs, and the sweep case ids hashed from them, are those from before the key).
+    #[serde(default, skip_serializing_if = "SurfaceKind::is_linear")]
+    pub surface: SurfaceKind,
     /// Five-point smoothing every this many steps, 0 = off (default 0).
     #[serde(default)]
     pub smoothing_interval: u32,
@@ -113,7 +140,8 @@ impl Default for Numerics {
             dphi_max: d_001(),
             dt_max: d_001(),
             dt_min_ratio: d_dt_min_ratio(),
-            tangential: Tangential::default(),
+            tangential_key: Some(Tangential::Central),
+            surface: SurfaceKind::default(),
             smoothing_interval: 0,
             remesh: false,
             sphere_smoothing: d_sphere_smoothing(),
@@ -127,6 +155,16 @@ impl Default for Numerics {
 }
 
 impl Numerics {
+    /// The tangential derivative: the key's, or the surface's own (central differences beside
+    /// straight panels, the spline beside splines: the node velocities then have the surface's
+    /// order).
+    pub fn tangential(&self) -> Tangential {
+        self.tangential_key.unwrap_or(match self.surface {
+            SurfaceKind::Linear => Tangential::Central,
+            SurfaceKind::Spline => Tangential::Spline,
+        })
+    }
+
     /// Smallest step `dt_max / dt_min_ratio`.
     pub fn dt_min(&self) -> f64 {
         self.dt_max / self.dt_min_ratio
