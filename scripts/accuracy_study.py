@@ -105,49 +105,50 @@ def load_reference(name):
 # name -> (sweep files, error of a row, what the error is, reference run or None)
 CASES = {
     "rayleigh": (
-        ["rayleigh.sweep.toml", "rayleigh.options.sweep.toml"],
+        ["rayleigh.sweep.toml", "rayleigh.options.sweep.toml", "rayleigh.spline.sweep.toml"],
         err_collapse_time(T_RAYLEIGH),
         "collapse time against Rayleigh's 0.914681",
         None,
     ),
     "free_field": (
-        ["free_field.sweep.toml", "free_field.options.sweep.toml"],
+        ["free_field.sweep.toml", "free_field.options.sweep.toml", "free_field.spline.sweep.toml"],
         err_free_field,
         "the larger of the first minimum's time (1.859109) and radius (0.08829) errors, Rayleigh-Plesset",
         None,
     ),
     "explosion_eps100": (
-        ["explosion_eps100.sweep.toml", "explosion_eps100.options.sweep.toml"],
+        ["explosion_eps100.sweep.toml", "explosion_eps100.options.sweep.toml", "explosion_eps100.spline.sweep.toml"],
         err_explosion,
         "period (the first minimum's time) against 1.98865",
         None,
     ),
     "vapour_wall3": (
-        ["vapour_wall3.sweep.toml", "vapour_wall3.options.sweep.toml"],
+        ["vapour_wall3.sweep.toml", "vapour_wall3.options.sweep.toml", "vapour_wall3.spline.sweep.toml"],
         err_collapse_time(image_model(3.0)),
         "collapse time against the image model 0.976635 (itself O(1/gamma^2) = O(0.1) off: a floor, see below)",
         None,
     ),
     "vapour_wall5": (
-        ["vapour_wall5.sweep.toml", "vapour_wall5.options.sweep.toml"],
+        ["vapour_wall5.sweep.toml", "vapour_wall5.options.sweep.toml", "vapour_wall5.spline.sweep.toml"],
         err_collapse_time(image_model(5.0)),
         "collapse time against the image model 0.951853 (a floor, as above)",
         None,
     ),
     "rigid_wall": (
-        ["rigid_wall.sweep.toml", "rigid_wall.options.sweep.toml"],
+        ["rigid_wall.sweep.toml", "rigid_wall.options.sweep.toml", "rigid_wall.spline.sweep.toml"],
         err_against(lambda: load_reference("rigid_wall")),
         "the larger of the collapse time and height errors against the converged fine run",
-        ("scenes/rigid_wall.toml", ["bubble.panels=160", "numerics.dphi_max=0.00125", "numerics.dt_max=0.00125"]),
+        ("scenes/rigid_wall.toml", ["numerics.surface=spline", "bubble.panels=96", "numerics.dphi_max=0.00125", "numerics.dt_max=0.00125"]),
     ),
     "compliant_sphere": (
-        ["compliant_sphere.sweep.toml"],
+        ["compliant_sphere.sweep.toml", "compliant_sphere.spline.sweep.toml"],
         err_against(lambda: load_reference("compliant_sphere")),
         "the larger of the collapse time and height errors against the converged fine run",
         (
             "scenes/compliant_sphere.toml",
             [
-                "bubble.panels=64",
+                "numerics.surface=spline",
+                "bubble.panels=48",
                 "boundary.sphere_panels=120",
                 "structure.fe.meridional_elements=120",
                 "numerics.dphi_max=0.0025",
@@ -196,9 +197,13 @@ def label_of(row):
     return " ".join(f"{k.split('.')[-1]}={row[k]}" for k in keys)
 
 
-def variant_of(row):
+# What a sweep file sets for all its cases (not an axis column of its sweep.csv).
+FILE_VARIANT = {".spline.": "surface=spline", ".bs.": "integrator=bogacki_shampine"}
+
+
+def variant_of(row, file=""):
     """The options a point was run with (its colour in the plot)."""
-    parts = []
+    parts = [v for k, v in FILE_VARIANT.items() if k in file]
     for k in ("numerics.tangential", "numerics.quadrature_tol", "numerics.integrator", "numerics.surface"):
         if k in row and row[k] != "":
             v = row[k]
@@ -229,7 +234,7 @@ def points(name):
             e, w = err(row), num(row, "wall_time_s")
             if e is None or w is None or e == 0.0:
                 continue
-            pts.append({"err": e, "wall": w, "label": label_of(row), "variant": variant_of(row), "row": row})
+            pts.append({"err": e, "wall": w, "label": label_of(row), "variant": variant_of(row, f), "row": row})
     return pts
 
 
