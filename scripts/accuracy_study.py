@@ -95,6 +95,14 @@ def err_against(reference):
     return f
 
 
+def err_collapse_time_against(reference):
+    def f(row):
+        ref = reference()
+        return None if ref is None else rel(num(row, "collapse_time"), ref["collapse_time"])
+
+    return f
+
+
 def load_reference(name):
     p = OUT / f"reference_{name}" / "summary.json"
     if not p.exists():
@@ -142,8 +150,9 @@ CASES = {
     ),
     "compliant_sphere": (
         ["compliant_sphere.sweep.toml", "compliant_sphere.spline.sweep.toml"],
-        err_against(lambda: load_reference("compliant_sphere")),
-        "the larger of the collapse time and height errors against the converged fine run",
+        err_collapse_time_against(lambda: load_reference("compliant_sphere")),
+        "the collapse time against the converged fine run (its height is not converged to better than 1.6e-3"
+        " even there, see the reference: it is left out of the error)",
         (
             "scenes/compliant_sphere.toml",
             [
@@ -281,39 +290,45 @@ def slope(xs, ys):
     return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sxx if sxx > 0 else float("nan")
 
 
-def orders(name):
-    """Observed orders: in space, the error against the reference over N (>= 16) at the finest
-    step; in time, the change from the finest step over dphi_max at N = 48 (self-convergence: it
+def orders(name, file, n_time=48, self_convergence=False):
+    """Observed orders of one sweep (panels x step): in space, the error against the reference
+    over N (>= 16, or >= 8 for a spline sweep) at the finest step, or with `self_convergence` the
+    change from the finest N (where the reference has an error of its own, the image model's);
+    in time, the change from the finest step over dphi_max at N = `n_time` (self-convergence: it
     leaves the spatial error out)."""
-    files, err, _, _ = CASES[name]
-    rows = [r for r in read_sweep(files[0]) if r.get("exit_code") == "0"]
+    _, err, _, _ = CASES[name]
+    rows = [r for r in read_sweep(file) if r.get("exit_code") == "0"]
     if not rows:
         return None, None, "", ""
     steps = sorted({float(r["numerics.dphi_max"]) for r in rows})
     finest = steps[0]
-    sp = sorted(
-        (int(r["bubble.panels"]), err(r)) for r in rows if float(r["numerics.dphi_max"]) == finest and int(r["bubble.panels"]) >= 16
-    )
-    sp = [(n, e) for n, e in sp if e]
-    p_space = -slope([n for n, _ in sp], [e for _, e in sp]) if len(sp) >= 3 else None
-    fig = "collapse_time"
-    at = {float(r["numerics.dphi_max"]): r for r in rows if r["bubble.panels"] == "48"}
+    n_min = 8 if ".spline." in file else 16
 
     def val(r):
         if name in ("free_field", "explosion_eps100"):
             m = first_minimum(r)
             return None if m is None else m[0]
-        return num(r, fig)
+        return num(r, "collapse_time")
 
+    at_finest = {int(r["bubble.panels"]): r for r in rows if float(r["numerics.dphi_max"]) == finest}
+    if self_convergence:
+        n_top = max(at_finest)
+        f_top = val(at_finest[n_top])
+        sp = [(n, abs(val(r) - f_top) / abs(f_top)) for n, r in sorted(at_finest.items()) if n >= n_min and n < n_top and val(r) is not None]
+    else:
+        sp = [(n, err(r)) for n, r in sorted(at_finest.items()) if n >= n_min]
+    sp = [(n, e) for n, e in sp if e]
+    p_space = -slope([n for n, _ in sp], [e for _, e in sp]) if len(sp) >= 3 else None
+    at = {float(r["numerics.dphi_max"]): r for r in rows if int(r["bubble.panels"]) == n_time}
     t = []
     if finest in at and val(at[finest]) is not None:
         f0 = val(at[finest])
-        for s in steps[1:]:
-            if s in at and val(at[s]) is not None and val(at[s]) != f0:
-                t.append((s, abs(val(at[s]) - f0)))
-    p_time = slope([s for s, _ in t], [d for _, d in t]) if len(t) >= 2 else None
+        for st in steps[1:]:
+            if st in at and val(at[st]) is not None and val(at[st]) != f0:
+                t.append((st, abs(val(at[st]) - f0)))
+    p_time = slope([st for st, _ in t], [d for _, d in t]) if len(t) >= 2 else None
     sp_txt = ", ".join(f"{n}: {e:.2e}" for n, e in sp)
-    t_txt = ", ".join(f"{s}: {d:.2e}" for s, d in t)
+    t_txt = ", ".join(f"{st}: {d:.2e}" for st, d in t)
     return p_space, p_time, sp_txt, t_txt
 
 
@@ -408,11 +423,24 @@ def write_doc(cases):
         w("|---|---|---|---|")
         for p in fr:
             w(f"| {p['wall']:.3f} | {p['err']:.2e} | {p['label']} | {p['variant']} |")
-        ps, pt, sp_txt, t_txt = orders(name)
+        w("")
+        w("Observed orders (fitted slopes of the log-log error):")
+        w("")
+        w("| surface | in space | errors at the finest step, by N | in time | changes from the finest step, by dphi_max |")
+        w("|---|---|---|---|---|")
+        selfc = name.startswith("vapour_wall")
+        for f in files:
+            if ".options." in f:
+                continue
+            surf = "spline" if ".spline." in f else "linear"
+            ps, pt, sp_txt, t_txt = orders(name, f, n_time=24 if surf == "spline" else 48, self_convergence=selfc)
+            w(f"| {surf} | **{fmt(ps, '.2f')}** | {sp_txt} | **{fmt(pt, '.2f')}** | {t_txt} |")
         w("")
         w(
-            f"Observed order in space (error against the reference over N at the finest step): **{fmt(ps, '.2f')}** "
-            f"({sp_txt}); in time (change from the finest step over dphi_max at N = 48): **{fmt(pt, '.2f')}** ({t_txt})."
+            "In space: the error against the reference"
+            + (" (here: the change from the finest N, since the image model's own O(1/gamma^2) error is the floor)" if selfc else "")
+            + " over N at the finest step; in time: the change from the finest step over dphi_max at N = 48"
+            " (linear) or 24 (spline), which leaves the spatial error out."
         )
         w("")
     w("## Presets")
