@@ -73,7 +73,7 @@ pub use error::{FluidError, SurfaceFailure};
 pub use gas::GasModel;
 pub use model::{
     interface_nodes, Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState,
-    JetDirection, PressureMethod, RunHistory, StartCondition, Status, StepReport,
+    Integrator, JetDirection, PressureMethod, RunHistory, StartCondition, Status, StepReport,
     TangentialDerivative, WallModel,
 };
 pub use run::{run_uncoupled, HistoryRow, RunResult};

@@ -48,6 +48,8 @@ pub struct RunResult {
     pub energy_drift: f64,
     /// Steps at which the step rule hit its lower clamp.
     pub steps_at_dt_min: usize,
+    /// The boundary-element work of the run (its solves are the cost of a step).
+    pub bem: crate::bem::BemStats,
 }
 
 /// Step until the poles meet, the surface fails, `t_end` or `max_steps`. A surface failure ends
@@ -165,6 +167,7 @@ pub fn run_uncoupled(
         first_min_after_max: first_min,
         energy_drift: drift,
         steps_at_dt_min: at_min,
+        bem: model.bem_stats(),
     })
 }
 

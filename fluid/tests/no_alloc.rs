@@ -51,7 +51,8 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn count_steps(params: FluidParams, steps: usize) -> usize {
+/// Allocations and assemblies of `steps` steps after a warm-up step.
+fn count_steps(params: FluidParams, steps: usize) -> (usize, u64) {
     let mut model = FluidModel::new(params).unwrap();
     let mut st = model.initial_state(None).unwrap();
     let n = model.n_interface();
@@ -60,9 +61,15 @@ fn count_steps(params: FluidParams, steps: usize) -> usize {
     // one warm-up step outside the count
     let dt = model.dt_next(&st);
     model.step(&mut st, dt, &vn, &slope).unwrap();
+    let a0 = model.bem_stats().assemblies;
     ALLOCS.store(0, Ordering::Relaxed);
     COUNTING.with(|c| c.set(true));
+    let bs = model.params().integrator == Integrator::BogackiShampine;
     for k in 0..steps {
+        if bs && k % 3 == 0 {
+            // an optimistic proposal: the step rejects it and retries shorter
+            st.dt_proposal *= 50.0;
+        }
         let dt = model.dt_next(&st);
         // a changing input forces the extra start-of-step solve as well
         let v = if k % 2 == 0 { &vn } else { &slope };
@@ -71,7 +78,8 @@ fn count_steps(params: FluidParams, steps: usize) -> usize {
         std::hint::black_box(d);
     }
     COUNTING.with(|c| c.set(false));
-    ALLOCS.load(Ordering::Relaxed)
+    let allocs = ALLOCS.load(Ordering::Relaxed);
+    (allocs, model.bem_stats().assemblies - a0)
 }
 
 #[test]
@@ -81,7 +89,7 @@ fn step_loop_does_not_allocate() {
     for p in cases() {
         let b = p.boundary;
         assert_eq!(
-            count_steps(p, 10),
+            count_steps(p, 10).0,
             0,
             "allocations in the step loop for {b:?}"
         );
@@ -89,9 +97,13 @@ fn step_loop_does_not_allocate() {
     std::env::set_var("BUBBLE_COSIM_THREADS", "2");
     for p in cases() {
         let b = p.boundary;
-        // 10 steps, at most 3 assemblies each: rayon's queue blocks only
-        let n = count_steps(p, 10);
-        assert!(n <= 1, "{n} allocations in 10 parallel steps for {b:?}");
+        // rayon's queue blocks only: one per 63 assemblies (10 Heun steps: at most 30)
+        let (n, assemblies) = count_steps(p, 10);
+        let bound = assemblies.div_ceil(63) as usize;
+        assert!(
+            n <= bound,
+            "{n} allocations in 10 parallel steps ({assemblies} assemblies) for {b:?}"
+        );
     }
 }
 
@@ -100,7 +112,7 @@ fn cases() -> Vec<FluidParams> {
         bubble_panels: 16,
         ..FluidParams::default()
     };
-    vec![
+    let heun = vec![
         base.clone(),
         FluidParams {
             boundary: Boundary::RigidWall {
@@ -133,5 +145,14 @@ fn cases() -> Vec<FluidParams> {
             remesh: true,
             ..base
         },
-    ]
+    ];
+    // each case under the error-controlled integrator too
+    let bs: Vec<FluidParams> = heun
+        .iter()
+        .map(|p| FluidParams {
+            integrator: Integrator::BogackiShampine,
+            ..p.clone()
+        })
+        .collect();
+    heun.into_iter().chain(bs).collect()
 }

@@ -129,8 +129,9 @@ impl Adapter for FluidAdapter {
     type State = Snapshot;
     const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     // 3: the fluid state's fields directly in the one format (2 held its own FLST blob);
-    // 4: inside the export layer's Saved (the parameters before the state)
-    const STATE_FORMAT_VERSION: u32 = 5;
+    // 4: inside the export layer's Saved (the parameters before the state); 6: the error
+    // controller's proposal and rejection count
+    const STATE_FORMAT_VERSION: u32 = 6;
 
     fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
         let (n_if, n_b) = (cfg.n_if, cfg.n_b);
@@ -403,6 +404,7 @@ impl Adapter for FluidAdapter {
             f.t,
             f.v0,
             f.dt_last,
+            f.dt_proposal,
             h.r_eq_max.0,
             h.r_eq_max.1,
             h.r_eq_min.0,

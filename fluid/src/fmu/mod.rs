@@ -21,7 +21,7 @@
 
 use super::{
     interface_nodes, Boundary, Diagnostics, FluidModel, FluidParams, FluidState, GasModel,
-    JetDirection, PressureMethod, StartCondition, TangentialDerivative, WallModel,
+    Integrator, JetDirection, PressureMethod, StartCondition, TangentialDerivative, WallModel,
 };
 use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
 use fmi2_slave::{

@@ -150,6 +150,11 @@ pub(super) fn start_values(sc: &scene::Scene) -> Tunables {
         boundary,
         dphi_max: sc.numerics.dphi_max,
         dt_max: sc.numerics.dt_max,
+        integrator: match sc.numerics.integrator {
+            scene::Integrator::Heun => Integrator::Heun,
+            scene::Integrator::BogackiShampine => Integrator::BogackiShampine,
+        },
+        tolerance: sc.numerics.tolerance,
         dt_min_ratio: sc.numerics.dt_min_ratio,
         tangential: match sc.numerics.tangential {
             scene::Tangential::Central => TangentialDerivative::CentralDifference,

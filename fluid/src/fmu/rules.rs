@@ -37,6 +37,7 @@ pub fn scene_key(field: &str, b: &scene::Boundary) -> &'static str {
         },
         "dphi_max" => "numerics.dphi_max",
         "dt_max" => "numerics.dt_max",
+        "tolerance" => "numerics.tolerance",
         "dt_min_ratio" => "numerics.dt_min_ratio",
         "smoothing_interval" => "numerics.smoothing_interval",
         "sphere_smoothing" => "numerics.sphere_smoothing",

@@ -31,7 +31,10 @@ impl Encode for FluidState {
         ] {
             w.f64s(a);
         }
-        w.f64(self.v0).u64(self.steps).f64(self.dt_last);
+        w.f64(self.v0)
+            .u64(self.steps)
+            .f64(self.dt_last)
+            .f64(self.dt_proposal);
         match self.status {
             Status::Running => w.u8(0),
             Status::Collapsed => w.u8(1),
@@ -60,7 +63,8 @@ impl Encode for FluidState {
             .f64(h.r_eq_max.1)
             .f64(h.r_eq_min.0)
             .f64(h.r_eq_min.1)
-            .u64(h.smoothings);
+            .u64(h.smoothings)
+            .u64(h.rejected);
     }
 }
 
@@ -71,7 +75,7 @@ impl Decode for FluidState {
         for a in arrs.iter_mut() {
             *a = r.f64s()?;
         }
-        let (v0, steps, dt_last) = (r.f64()?, r.u64()?, r.f64()?);
+        let (v0, steps, dt_last, dt_proposal) = (r.f64()?, r.u64()?, r.f64()?, r.f64()?);
         let status = match r.u8()? {
             0 => Status::Running,
             1 => Status::Collapsed,
@@ -108,7 +112,7 @@ impl Decode for FluidState {
             k => return Err(format!("bad collapse tag {k}")),
         };
         let e = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
-        let smoothings = r.u64()?;
+        let (smoothings, rejected) = (r.u64()?, r.u64()?);
         let [rr, z, phi, dphidn, phi_struct, phi_if_prev, p_if, vn] = arrs;
         let n = rr.len();
         if z.len() != n
@@ -132,12 +136,14 @@ impl Decode for FluidState {
             v0,
             steps,
             dt_last,
+            dt_proposal,
             status,
             history: RunHistory {
                 collapse,
                 r_eq_max: (e[0], e[1]),
                 r_eq_min: (e[2], e[3]),
                 smoothings,
+                rejected,
             },
         })
     }
@@ -179,12 +185,14 @@ mod tests {
             v0: 0.268,
             steps: u64::MAX - 7,
             dt_last: 3.5e-5,
+            dt_proposal: 4.25e-5,
             status,
             history: RunHistory {
                 collapse,
                 r_eq_max: (0.99, 0.9),
                 r_eq_min: (0.088, 1.86),
                 smoothings: u64::MAX - 3,
+                rejected: u64::MAX - 11,
             },
         }
     }
@@ -262,9 +270,9 @@ mod tests {
         let mut v = b.clone();
         v.push(0);
         assert!(err(&v).contains("trailing"), "{}", err(&v));
-        // the status byte follows t, 8 arrays, v0, steps and dt_last
+        // the status byte follows t, 8 arrays, v0, steps, dt_last and dt_proposal
         let arrays = 8 * 8 + 8 * (3 * 4 + 4 + 3 * 2);
-        let at = 8 + arrays + 24;
+        let at = 8 + arrays + 32;
         assert_eq!(b[at], 1);
         let mut v = b.clone();
         v[at] = 7;

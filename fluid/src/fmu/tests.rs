@@ -85,12 +85,12 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
     // A non-finite value in an otherwise fitting state.
     // (the body: the parameters as a length-prefixed array, then the snapshot's time)
     let sealed = FluidFmu::serialize_state(&s);
-    let mut body = fmi2_slave::bytes::open(MODEL_IDENTIFIER, 5, &sealed)
+    let mut body = fmi2_slave::bytes::open(MODEL_IDENTIFIER, 6, &sealed)
         .unwrap()
         .to_vec();
     let at = 8 + 8 * s.params.len();
     body[at..at + 8].copy_from_slice(&f64::INFINITY.to_le_bytes());
-    let bad = fmi2_slave::bytes::seal(MODEL_IDENTIFIER, 5, &body);
+    let bad = fmi2_slave::bytes::seal(MODEL_IDENTIFIER, 6, &body);
     let back = FluidFmu::deserialize_state(&bad).unwrap();
     let e = a.restore_state(&back).unwrap_err();
     assert!(e.message.contains("not finite"), "{e}");
@@ -171,4 +171,61 @@ fn the_directional_derivative_of_p_matches_differences_of_a_step() {
     m.do_step(t, h, &NullLog).unwrap();
     assert!(m.directional_derivative(&vn, &vn, &seed, &mut dz).is_err());
     assert!(m.directional_derivative(&p, &p, &seed, &mut dz).is_err());
+}
+
+/// Under the error-controlled integrator the controller's proposal and the last stage (the
+/// state's dphi/dn) travel in the FMU state: a run continued from a serialised state in a fresh
+/// instance repeats the original bit for bit (compliant sphere, 16 bubble panels, a changing vn).
+#[test]
+fn an_error_controlled_run_continues_bit_for_bit_from_its_fmu_state() {
+    let path = format!(
+        "{}/../scenes/compliant_sphere.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let sets = [
+        "bubble.panels=16".to_owned(),
+        "numerics.integrator=bogacki_shampine".to_owned(),
+        "numerics.tolerance=1e-5".to_owned(),
+    ];
+    let sc = scene::load_with_overrides(path, &sets).unwrap();
+    let (desc, mut m) = from_scene(&sc).unwrap();
+    let vn: Vec<u32> = desc
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("vn["))
+        .map(|v| v.vr)
+        .collect();
+    let p: Vec<u32> = desc
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("p["))
+        .map(|v| v.vr)
+        .collect();
+    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    // k steps from t with vn ramping in time; returns the new t and every dt_next and p read
+    let run = |m: &mut FluidFmu, mut t: f64, k: usize| -> (f64, Vec<u64>) {
+        let mut seen = vec![];
+        for _ in 0..k {
+            let h = m.get_real(dt_next).unwrap();
+            for (i, &r) in vn.iter().enumerate() {
+                m.set_real(r, 1e-3 * (1.0 + i as f64) * t).unwrap();
+            }
+            m.do_step(t, h, &NullLog).unwrap();
+            t += h;
+            seen.push(h.to_bits());
+            seen.extend(p.iter().map(|&r| m.get_real(r).unwrap().to_bits()));
+        }
+        (t, seen)
+    };
+    let (t, _) = run(&mut m, 0.0, 6);
+    let bytes = FluidFmu::serialize_state(&m.get_state());
+    let (_, a) = run(&mut m, t, 6);
+    let (_, mut fresh) = from_scene(&sc).unwrap();
+    fresh.setup_experiment(0.0, None, None);
+    let back = FluidFmu::deserialize_state(&bytes).unwrap();
+    fresh.restore_state(&back).unwrap();
+    let (_, b) = run(&mut fresh, t, 6);
+    assert_eq!(a, b);
 }

@@ -190,6 +190,7 @@ impl FluidModel {
             dt,
             speed_max: self.speed_max_of(state),
             solves: 0,
+            rejected: 0,
             collapsed: true,
         }
     }

@@ -1,7 +1,7 @@
 //! The bubble model, one concern per file (private modules; the public items are re-exported
 //! here): `params` (parameters, defaults, validation), `state` (the integrated state, the run
 //! history beside it, the FMU bytes), `stepper` (Heun time stepping, Eqs. 14-15, the step rule
-//! and the workspace), `collapse` (surface checks, pole meeting, projection), `diagnostics`,
+//! and the workspace), `rk` (the error-controlled Bogacki-Shampine 3(2) step), `collapse` (surface checks, pole meeting, projection), `diagnostics`,
 //! `boundaries` (structure nodes); here the model itself: setup, the initial state and the
 //! interface outputs.
 
@@ -10,6 +10,7 @@ mod collapse;
 mod diagnostics;
 mod linearise;
 mod params;
+mod rk;
 mod state;
 mod stepper;
 
@@ -17,10 +18,11 @@ pub use boundaries::{graded_wall, interface_nodes};
 pub use collapse::{Collapse, JetDirection, IMMINENT, JET_RATIO};
 pub use diagnostics::{kelvin_impulse_z, Diagnostics};
 pub use params::{
-    Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel,
-    DT_MIN_RATIO, LENGTH, MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, R_EQ_END,
-    SPHERE_SMOOTHING, SPHERE_SMOOTHING_EVERY, STEP,
+    Boundary, FluidParams, Integrator, PressureMethod, StartCondition, TangentialDerivative,
+    WallModel, DT_MIN_RATIO, LENGTH, MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, R_EQ_END,
+    SPHERE_SMOOTHING, SPHERE_SMOOTHING_EVERY, STEP, TOLERANCE, TOLERANCE_RANGE,
 };
+pub use rk::{FAC_MAX, FAC_MIN, SAFETY};
 pub use state::{FluidState, RunHistory, Status};
 pub use stepper::{StepReport, DT_GROWTH};
 
@@ -71,6 +73,11 @@ impl FluidModel {
     /// The parameters.
     pub fn params(&self) -> &FluidParams {
         &self.params
+    }
+
+    /// The boundary-element work so far (assemblies, factorisations, solves).
+    pub fn bem_stats(&self) -> crate::bem::BemStats {
+        self.bem.stats()
     }
 
     /// Number of interface nodes (0 for rigid boundaries and the free field).
@@ -157,6 +164,7 @@ impl FluidModel {
             // the step rule ramps up from the minimum step (a start at rest has zero speed but
             // the largest acceleration)
             dt_last: p.dt_min(),
+            dt_proposal: p.dt_min(),
             status: Status::Running,
             history: RunHistory::new(req0, 0.0),
         };
@@ -171,6 +179,9 @@ impl FluidModel {
             &mut st.phi_struct,
         )
         .map_err(|reason| FluidError::InvalidSurface { reason, t: 0.0 })?;
+        if p.integrator == Integrator::BogackiShampine {
+            st.dt_proposal = self.first_step(&st);
+        }
         if nif > 0 {
             st.phi_if_prev.copy_from_slice(&st.phi_struct);
             // phi_t on the bubble (Eq. 11 with gravity), Robin data on the interface

@@ -79,6 +79,16 @@ pub enum PressureMethod {
     DphiDtSolve,
 }
 
+/// The time integrator of the bubble surface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Integrator {
+    /// Heun predictor-corrector (Eqs. 14-15) with the step rule of `dphi_max` (the report).
+    Heun,
+    /// Bogacki-Shampine 3(2), first same as last, with the local error held below
+    /// [`FluidParams::tolerance`] (model/rk.rs).
+    BogackiShampine,
+}
+
 /// Parameters of the fluid model (consistent units; see the crate docs for conventions).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FluidParams {
@@ -106,6 +116,12 @@ pub struct FluidParams {
     pub dphi_max: f64,
     /// Largest step (default 0.01).
     pub dt_max: f64,
+    /// Time integrator (default [`Integrator::Heun`]).
+    pub integrator: Integrator,
+    /// Local error tolerance of [`Integrator::BogackiShampine`] (default [`TOLERANCE`], within
+    /// [`TOLERANCE_RANGE`]): node positions relative to the bubble's equivalent radius, the
+    /// potential relative to its largest magnitude on the bubble (model/rk.rs).
+    pub tolerance: f64,
     /// Smallest step is `dt_max / dt_min_ratio` (default [`DT_MIN_RATIO`]; the report's 200 forces
     /// steps up to 100 times longer than the step rule asks near a collapse's minimum).
     pub dt_min_ratio: f64,
@@ -149,6 +165,15 @@ pub const SPHERE_SMOOTHING: f64 = 0.01;
 /// Steps between two smoothings of [`FluidParams::sphere_smoothing`].
 pub const SPHERE_SMOOTHING_EVERY: u64 = 5;
 
+/// Default [`FluidParams::tolerance`].
+pub const TOLERANCE: f64 = 1e-4;
+
+/// Range of [`FluidParams::tolerance`]: above 0.1 the error estimate (the leading term of an
+/// expansion in the step) no longer describes the error and the steps are those of `dt_max`;
+/// below 1e-8 the estimate of a step approaches the rounding of the node coordinates (1e-16 of
+/// `z0`) and the step count grows as tol^(-1/3) into the hundreds of thousands.
+pub const TOLERANCE_RANGE: (f64, f64) = (1e-8, 0.1);
+
 /// Default [`FluidParams::dt_min_ratio`]: dt_min = 1e-7 T0 at the default dt_max. The report's
 /// 200 (5e-5 T0) clamps the last steps of a Rayleigh collapse at 150 times the rule's step and the
 /// surface fails at R_eq = 0.022 (docs/STABILITY.md).
@@ -177,6 +202,8 @@ impl Default for FluidParams {
             boundary: Boundary::FreeField,
             dphi_max: 0.01,
             dt_max: 0.01,
+            integrator: Integrator::Heun,
+            tolerance: TOLERANCE,
             dt_min_ratio: DT_MIN_RATIO,
             tangential: TangentialDerivative::CentralDifference,
             smoothing_interval: None,
@@ -426,6 +453,21 @@ impl FluidParams {
         count("bubble_panels", self.bubble_panels, 4)?;
         positive("dphi_max", self.dphi_max)?;
         positive("dt_max", self.dt_max)?;
+        if !(self.tolerance.is_finite()
+            && (TOLERANCE_RANGE.0..=TOLERANCE_RANGE.1).contains(&self.tolerance))
+        {
+            return Err(bad(
+                "tolerance",
+                self.tolerance,
+                format!(
+                    "must be within [{:e}, {:e}] (a local error relative to the bubble's size \
+                     and potential; above {:e} the error estimate no longer describes the error, \
+                     below {:e} it approaches the rounding of the coordinates; the default is \
+                     {TOLERANCE:e})",
+                    TOLERANCE_RANGE.0, TOLERANCE_RANGE.1, TOLERANCE_RANGE.1, TOLERANCE_RANGE.0
+                ),
+            ));
+        }
         if !(self.dt_min_ratio.is_finite() && self.dt_min_ratio >= 1.0) {
             return Err(bad(
                 "dt_min_ratio",

@@ -46,6 +46,8 @@ pub struct RunHistory {
     pub r_eq_min: (f64, f64),
     /// Steps after which the surface was smoothed (scheduled or for a saw-tooth).
     pub smoothings: u64,
+    /// Steps the error controller rejected and retried shorter (Bogacki-Shampine).
+    pub rejected: u64,
 }
 
 impl RunHistory {
@@ -56,6 +58,7 @@ impl RunHistory {
             r_eq_max: (r_eq0, t0),
             r_eq_min: (r_eq0, t0),
             smoothings: 0,
+            rejected: 0,
         }
     }
 
@@ -99,6 +102,8 @@ pub struct FluidState {
     pub steps: u64,
     /// Last step size.
     pub dt_last: f64,
+    /// The error controller's next step (Bogacki-Shampine; the start's `dt_min` under Heun).
+    pub dt_proposal: f64,
     /// Status.
     pub status: Status,
     /// The run's bookkeeping (not integrated).

@@ -2,7 +2,9 @@
 
 use super::collapse::check_surface;
 use super::collapse::{Collapse, JetDirection};
-use super::params::{FluidParams, PressureMethod, TangentialDerivative, SPHERE_SMOOTHING_EVERY};
+use super::params::{
+    FluidParams, Integrator, PressureMethod, TangentialDerivative, SPHERE_SMOOTHING_EVERY,
+};
 use super::state::{FluidState, Status};
 use super::FluidModel;
 use crate::bem::Bem;
@@ -27,6 +29,8 @@ pub struct StepReport {
     pub speed_max: f64,
     /// Integral-equation solves in this step.
     pub solves: u32,
+    /// Attempts the error controller rejected within this step (Bogacki-Shampine; 0 for Heun).
+    pub rejected: u32,
     /// True when the poles met in this step.
     pub collapsed: bool,
 }
@@ -147,6 +151,11 @@ pub(super) struct Workspace {
     pub(super) backup: [Vec<f64>; 4],
     /// Structure potential at the start of the step.
     pub(super) backup_struct: Vec<f64>,
+    /// Rates of the second and third Bogacki-Shampine stages.
+    pub(super) k2: [Vec<f64>; 3],
+    pub(super) k3: [Vec<f64>; 3],
+    /// Interface velocity at the start of the (sub-)step being finished.
+    pub(super) vn_start: Vec<f64>,
     tmp: Vec<f64>,
     tmp2: Vec<f64>,
     tmp3: Vec<f64>,
@@ -164,6 +173,9 @@ impl Workspace {
             q_s: v(ns),
             backup: [v(nb), v(nb), v(nb), v(nb)],
             backup_struct: v(ns),
+            k2: [v(nb), v(nb), v(nb)],
+            k3: [v(nb), v(nb), v(nb)],
+            vn_start: v(ns),
             tmp: v(nb.max(ns)),
             tmp2: v(nb),
             tmp3: v(nb),
@@ -244,8 +256,14 @@ impl FluidModel {
     /// near zero while the gas pressure, and so `Dphi/Dt`, is largest; the speed rule alone then
     /// takes steps that destroy the surface. Where `P_g <= P_inf` the report's rule is the binding
     /// one.
+    ///
+    /// Under [`Integrator::BogackiShampine`] the error controller's proposal instead, clamped
+    /// to the same bounds.
     pub fn dt_next(&self, state: &FluidState) -> f64 {
         let p = &self.params;
+        if p.integrator == Integrator::BogackiShampine {
+            return state.dt_proposal.clamp(p.dt_min(), p.dt_max);
+        }
         let (qmax, rate) = self.speed_and_rate_max(state);
         let mut dt = p.dphi_max / (p.p_inf / p.rho + 0.5 * qmax * qmax);
         if p.step_limits && rate > 0.0 {
@@ -257,11 +275,13 @@ impl FluidModel {
         dt.clamp(p.dt_min(), p.dt_max)
     }
 
-    /// Advance by `dt` (Heun, Eqs. 14-15). `vn(t) = vn_value + vn_slope (t - state.t)` on the
-    /// interface (positive into the fluid, so dphi/dn = -vn). On an invalid surface returns
-    /// `Err(InvalidSurface)` with `state` left at the last valid state (status `Failed`). When the
-    /// poles meet, the state is left at the last pre-collapse state, `collapse` is filled in and
-    /// the report says `collapsed`; further steps return `Err(Terminated)`.
+    /// Advance by `dt` (Heun, Eqs. 14-15, or Bogacki-Shampine in error-controlled sub-steps
+    /// that end at `t + dt`: [`FluidParams::integrator`]). `vn(t) = vn_value + vn_slope
+    /// (t - state.t)` on the interface (positive into the fluid, so dphi/dn = -vn). On an invalid
+    /// surface returns `Err(InvalidSurface)` with `state` left at the last valid state (status
+    /// `Failed`). When the poles meet, the state is left at the last pre-collapse state,
+    /// `collapse` is filled in and the report says `collapsed`; further steps return
+    /// `Err(Terminated)`.
     pub fn step(
         &mut self,
         state: &mut FluidState,
@@ -297,6 +317,9 @@ impl FluidModel {
             return Err(FluidError::InvalidInput(
                 "state does not belong to this model".into(),
             ));
+        }
+        if self.params.integrator == Integrator::BogackiShampine {
+            return self.step_bs(state, dt, vn_value, vn_slope);
         }
         let mut solves = 0u32;
         // backup of the last valid state (no allocation: copies into the workspace)
@@ -374,20 +397,7 @@ impl FluidModel {
         if zn <= zs {
             return Ok(self.record_collapse(state, dt, zn_old, zs_old, zn, zs));
         }
-        let scheduled = self
-            .params
-            .smoothing_interval
-            .is_some_and(|every| (state.steps + 1).is_multiple_of(every as u64));
-        if scheduled || self.sphere_smoothing_due(state) {
-            let t = &mut self.work.tmp;
-            smooth5(&mut state.r, Parity::Odd, t);
-            smooth5(&mut state.z, Parity::Even, t);
-            smooth5(&mut state.phi, Parity::Even, t);
-            state.history.smoothings += 1;
-        }
-        if self.params.remesh {
-            remesh(&mut self.work.rates.tan, &mut self.work.y, state);
-        }
+        self.smooth_and_remesh(state);
         if let Some(reason) = check_surface(&self.params.boundary, &state.r, &state.z, &state.phi) {
             return self.collapse_or_fail(state, dt, reason);
         }
@@ -402,12 +412,28 @@ impl FluidModel {
         {
             return self.fail(state, SurfaceFailure::NonFinite);
         }
+        self.work.vn_start[..nif].copy_from_slice(vn_value);
+        Ok(self.finish(state, dt, vn_slope, solves))
+    }
+
+    /// The end of an accepted step of `dt` from the interface velocity `work.vn_start` with
+    /// `vn_slope`, after the solve at the new surface (its structure potential in
+    /// `work.phi_s_tmp`): the interface outputs, time, counters, the equivalent radius and the
+    /// minimum-volume end.
+    pub(super) fn finish(
+        &mut self,
+        state: &mut FluidState,
+        dt: f64,
+        vn_slope: &[f64],
+        mut solves: u32,
+    ) -> StepReport {
+        let nif = self.n_interface();
         let t_new = state.t + dt;
         // interface outputs
         if nif > 0 {
             state.phi_if_prev.copy_from_slice(&state.phi_struct);
             for j in 0..nif {
-                state.vn[j] = vn_value[j] + vn_slope[j] * dt;
+                state.vn[j] = self.work.vn_start[j] + vn_slope[j] * dt;
             }
         }
         state.phi_struct.copy_from_slice(&self.work.phi_s_tmp);
@@ -461,13 +487,35 @@ impl FluidModel {
                 projected: false,
             });
         }
-        Ok(StepReport {
+        StepReport {
             t: t_new,
             dt,
             speed_max: self.speed_max_of(state),
             solves,
+            rejected: 0,
             collapsed: state.status == Status::MinimumVolume,
-        })
+        }
+    }
+
+    /// The scheduled and the sphere smoothing and the remesh after a step (before the solve at
+    /// the new surface); true when the surface was changed.
+    pub(super) fn smooth_and_remesh(&mut self, state: &mut FluidState) -> bool {
+        let scheduled = self
+            .params
+            .smoothing_interval
+            .is_some_and(|every| (state.steps + 1).is_multiple_of(every as u64));
+        let smooth = scheduled || self.sphere_smoothing_due(state);
+        if smooth {
+            let t = &mut self.work.tmp;
+            smooth5(&mut state.r, Parity::Odd, t);
+            smooth5(&mut state.z, Parity::Even, t);
+            smooth5(&mut state.phi, Parity::Even, t);
+            state.history.smoothings += 1;
+        }
+        if self.params.remesh {
+            remesh(&mut self.work.rates.tan, &mut self.work.y, state);
+        }
+        smooth || self.params.remesh
     }
 
     /// Whether [`FluidParams::sphere_smoothing`] smooths after this step: every
@@ -496,7 +544,7 @@ impl FluidModel {
 
     /// Solve at `state` with `work.q_s` on the structure: `dphi/dn` into the state, the structure
     /// potential into `work.phi_s_tmp`.
-    fn solve_at_state(&mut self, state: &mut FluidState) -> Result<(), FluidError> {
+    pub(super) fn solve_at_state(&mut self, state: &mut FluidState) -> Result<(), FluidError> {
         solve_into(
             &mut self.bem,
             &state.r,
@@ -600,5 +648,41 @@ mod tests {
         let rb = other.step(&mut b, dt, &[], &[]).unwrap();
         assert_eq!(ra, rb);
         assert_eq!(a, b);
+    }
+
+    /// FNV-1a over the bits of the node arrays after 150 Heun steps near a rigid wall with a
+    /// scheduled smoothing (16 panels).
+    fn heun_digest() -> u64 {
+        let mut m = FluidModel::new(FluidParams {
+            bubble_panels: 16,
+            boundary: crate::model::Boundary::RigidWall {
+                model: crate::model::WallModel::Image,
+            },
+            smoothing_interval: Some(7),
+            ..FluidParams::default()
+        })
+        .unwrap();
+        let mut st = m.initial_state(None).unwrap();
+        for _ in 0..150 {
+            let dt = m.dt_next(&st);
+            m.step(&mut st, dt, &[], &[]).unwrap();
+        }
+        let mut h = 0xcbf2_9ce4_8422_2325u64;
+        for a in [&st.r, &st.z, &st.phi, &st.dphidn] {
+            for v in a.iter() {
+                for b in v.to_bits().to_le_bytes() {
+                    h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+                }
+            }
+        }
+        h ^ st.t.to_bits()
+    }
+
+    /// Heun with the dPhi rule is the report's integrator, kept bit for bit beside the
+    /// error-controlled one: the digest was taken before Bogacki-Shampine was added (and the
+    /// shipped scenes' histories compared byte for byte against that build).
+    #[test]
+    fn heun_is_bit_identical_to_before_the_error_controlled_integrator() {
+        assert_eq!(heun_digest(), 3_473_117_430_315_446_698);
     }
 }

@@ -24,6 +24,17 @@ pub enum Pressure {
     DphidtSolve,
 }
 
+/// The fluid's time integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// Heun predictor-corrector with the step rule of `dphi_max` (the report; default).
+    #[default]
+    Heun,
+    /// Bogacki-Shampine 3(2) with the local error below `tolerance`.
+    BogackiShampine,
+}
+
 /// `[numerics]`: all defaulted.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -34,6 +45,13 @@ pub struct Numerics {
     /// Largest step (default 0.01, > 0).
     #[serde(default = "d_001")]
     pub dt_max: f64,
+    /// Default `"heun"` (with `dphi_max`); `"bogacki_shampine"` (with `tolerance`).
+    #[serde(default)]
+    pub integrator: Integrator,
+    /// Local error tolerance of `"bogacki_shampine"`, relative to the bubble's equivalent radius
+    /// and its largest potential (default 1e-4, within [1e-8, 0.1]).
+    #[serde(default = "d_tolerance")]
+    pub tolerance: f64,
     /// Smallest step is `dt_max / dt_min_ratio` (default 1e5, >= 1; the report's 200 clamps the
     /// last steps of a collapse far above what the step rule asks).
     #[serde(default = "d_dt_min_ratio")]
@@ -74,6 +92,10 @@ pub struct Numerics {
     pub quadrature_tol: f64,
 }
 
+fn d_tolerance() -> f64 {
+    1e-4
+}
+
 fn d_sphere_smoothing() -> f64 {
     0.01
 }
@@ -106,6 +128,8 @@ impl Default for Numerics {
         Numerics {
             dphi_max: d_001(),
             dt_max: d_001(),
+            integrator: Integrator::default(),
+            tolerance: d_tolerance(),
             dt_min_ratio: d_dt_min_ratio(),
             tangential: Tangential::default(),
             smoothing_interval: 0,

@@ -1,0 +1,165 @@
+//! Heun + dPhi rule against Bogacki-Shampine 3(2) + tolerance (docs/PERFORMANCE.md, "Error-
+//! controlled time stepping"): steps, rejected steps, integral-equation solves, wall time and
+//! error of each uncoupled reference case, over two decades of each step control.
+//!
+//! `cargo run --release -p fluid --example integrators [CASE ...] [N=24] [fine]`
+//! CASE: rayleigh, free_field, explosion, vwall3, vwall5, rigid_wall (default: all). The error is
+//! against the case's independent reference and, in the last column, against a fine run in time
+//! at the same panel count (Bogacki-Shampine at tolerance 1e-7: the time-stepping error alone).
+use fluid::*;
+use std::time::Instant;
+
+fn params(case: &str, n: usize) -> FluidParams {
+    let mut p = FluidParams {
+        bubble_panels: n,
+        ..FluidParams::default()
+    };
+    let vapour_rest = |p: &mut FluidParams| {
+        p.gas = GasModel::Vapour { p_v: 0.0 };
+        p.r0 = 1.0;
+        p.start = StartCondition::AtRest;
+    };
+    match case {
+        "rayleigh" => vapour_rest(&mut p),
+        "free_field" | "free_field_rmin" => {}
+        "explosion" => {
+            p.gas = GasModel::Polytropic {
+                p_g0: 100.0,
+                gamma: 1.25,
+            };
+            p.r0 = 0.148509;
+            p.start = StartCondition::AtRest;
+        }
+        "vwall3" | "vwall5" => {
+            vapour_rest(&mut p);
+            p.z0 = if case == "vwall3" { 3.0 } else { 5.0 };
+            p.boundary = Boundary::RigidWall {
+                model: WallModel::Image,
+            };
+        }
+        "rigid_wall" | "rigid_wall_zc" => {
+            p.boundary = Boundary::RigidWall {
+                model: WallModel::Image,
+            }
+        }
+        _ => panic!("unknown case {case}"),
+    }
+    p
+}
+
+/// (reference, t_end) of a case; NaN where the reference is a converged fine run.
+fn reference(case: &str) -> (f64, f64) {
+    let wall = |g: f64| image_model::vapour_collapse_time(image_model::k_flat_wall(g));
+    match case {
+        "rayleigh" => (0.914_681, 1.2),
+        "free_field" => (1.859_109, 2.2),
+        "free_field_rmin" => (0.088_29, 2.2),
+        "explosion" => (1.988_65, 2.2),
+        "vwall3" => (wall(3.0), 1.2),
+        "vwall5" => (wall(5.0), 1.2),
+        _ => (f64::NAN, 2.5),
+    }
+}
+
+/// The measured value of a case.
+fn value(case: &str, r: &RunResult) -> f64 {
+    match case {
+        "free_field" | "explosion" => r.first_min_after_max.0,
+        "free_field_rmin" => r.first_min_after_max.1,
+        "rigid_wall_zc" => r.collapse.map_or(f64::NAN, |c| c.z_c),
+        _ => r.collapse.map_or(f64::NAN, |c| c.t_c),
+    }
+}
+
+struct Row {
+    steps: u64,
+    rejected: u64,
+    solves: u64,
+    wall: f64,
+    value: f64,
+    end: String,
+}
+
+fn run(case: &str, n: usize, integ: Integrator, control: f64) -> Row {
+    let mut p = params(case, n);
+    p.integrator = integ;
+    match integ {
+        Integrator::Heun => p.dphi_max = control,
+        Integrator::BogackiShampine => p.tolerance = control,
+    }
+    let t_end = reference(case).1;
+    let t0 = Instant::now();
+    let res = run_uncoupled(p, t_end, 2_000_000).expect("run");
+    let wall = t0.elapsed().as_secs_f64();
+    Row {
+        steps: res.state.steps,
+        rejected: res.state.history.rejected,
+        solves: res.bem.solves,
+        wall,
+        value: value(case, &res),
+        end: res.end,
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let n: usize = args.iter().find_map(|a| a.parse().ok()).unwrap_or(24);
+    let all = [
+        "rayleigh",
+        "free_field",
+        "free_field_rmin",
+        "explosion",
+        "vwall3",
+        "vwall5",
+        "rigid_wall",
+        "rigid_wall_zc",
+    ];
+    let chosen: Vec<&str> = args
+        .iter()
+        .map(String::as_str)
+        .filter(|a| all.contains(a))
+        .collect();
+    let cases = if chosen.is_empty() {
+        all.to_vec()
+    } else {
+        chosen
+    };
+    for case in cases {
+        let (refv, _) = reference(case);
+        let fine = run(case, n, Integrator::BogackiShampine, 1e-7).value;
+        println!("\n{case}, N = {n} (reference {refv:.6}; fine in time {fine:.7}):");
+        println!("| integrator | control | steps | rejected | solves | wall (s) | value | error vs reference | error vs fine in time | end |");
+        println!("|---|---|---|---|---|---|---|---|---|---|");
+        let controls: [(Integrator, &[f64]); 2] = [
+            (
+                Integrator::Heun,
+                &[0.04, 0.02, 0.01, 0.005, 0.0025, 0.001, 0.0004],
+            ),
+            (Integrator::BogackiShampine, &[1e-2, 1e-3, 1e-4, 1e-5, 1e-6]),
+        ];
+        for (integ, list) in controls {
+            for &c in list {
+                let r = run(case, n, integ, c);
+                let name = match integ {
+                    Integrator::Heun => "heun dphi_max",
+                    Integrator::BogackiShampine => "bs tolerance",
+                };
+                println!(
+                    "| {name} | {c:e} | {} | {} | {} | {:.2} | {:.6} | {:+.2e} | {:+.2e} | {} |",
+                    r.steps,
+                    r.rejected,
+                    r.solves,
+                    r.wall,
+                    r.value,
+                    if refv.is_nan() {
+                        f64::NAN
+                    } else {
+                        (r.value - refv) / refv
+                    },
+                    (r.value - fine) / fine,
+                    r.end
+                );
+            }
+        }
+    }
+}

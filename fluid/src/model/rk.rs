@@ -1,0 +1,461 @@
+//! The error-controlled time step: Bogacki-Shampine 3(2) (Bogacki & Shampine 1989, the pair of
+//! MATLAB's ode23), first same as last, beside the report's Heun step (stepper.rs).
+//!
+//! Each step advances with the third-order solution and estimates its local error from the
+//! embedded second-order one. The last stage is the rate at the new surface, which needs the
+//! solve at that surface; the state keeps its `dphi/dn` for the next step's first stage (that is
+//! the "first same as last"), so an accepted step costs three integral-equation solves (Heun: two)
+//! and a rejected one three as well. Smoothing or a remesh changes the surface after the
+//! estimate, which then costs a fourth solve.
+//!
+//! The error norm is the largest over the nodes of
+//! `|e_r|, |e_z|` over `tolerance * R_eq` and `|e_phi|` over `tolerance * Phi`, with `R_eq` the
+//! bubble's equivalent radius and `Phi = max(max_i |phi_i|, R_eq U)`, `U = sqrt(p_scale / rho)`,
+//! at the start of the step. Relative to the bubble rather than to `r_max`, so that the shape of a
+//! collapsing bubble is held to the same relative accuracy when it is a tenth of its largest
+//! size (the collapse times, minimum radii and jets measured are decided there); the largest
+//! potential as the relative scale of `phi` (its gauge is fixed: phi -> 0 at infinity) with the
+//! floor `R_eq U` for a bubble at rest. The maximum over the nodes, not a mean, so a jet's few
+//! nodes are held as tightly as the rest.
+//!
+//! The controller: `h_new = h min(FAC_MAX, max(FAC_MIN, SAFETY err^(-1/3)))` (the exponent of the
+//! embedded order 2), no growth in the step after a rejection, within `[dt_min, dt_max]`. A
+//! step whose error exceeds the tolerance, or whose stage surface is invalid without a physical
+//! end (poles meeting, contact), is restored and retried shorter within the same call, so the
+//! call still ends at `t + dt`; at `dt_min` it is accepted (as Heun's clamped step is).
+
+use super::collapse::check_surface;
+use super::state::FluidState;
+use super::stepper::{solve_into, StepReport};
+use super::FluidModel;
+use crate::error::{FluidError, SurfaceFailure};
+use crate::geometry::{equivalent_radius, volume};
+
+/// Safety factor of the step-size controller.
+pub const SAFETY: f64 = 0.9;
+/// Largest growth of the step from one step to the next.
+pub const FAC_MAX: f64 = 4.0;
+/// Largest shrink of the step after a rejection.
+pub const FAC_MIN: f64 = 0.2;
+
+/// Stage times (c2, c3) and the weights of the third-order solution (b1, b2, b3; b4 = 0).
+const C: [f64; 2] = [0.5, 0.75];
+const B: [f64; 3] = [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0];
+/// Third- minus second-order weights (b - b*), b* = (7/24, 1/4, 1/3, 1/8).
+const E: [f64; 4] = [-5.0 / 72.0, 1.0 / 12.0, 1.0 / 9.0, -1.0 / 8.0];
+
+/// What one attempt of a step did.
+enum Attempt {
+    /// Accepted with this scaled error (<= 1, or > 1 at dt_min).
+    Accepted(f64),
+    /// Rejected and restored with this scaled error (infinite for an invalid stage surface).
+    Rejected(f64),
+    /// The run ended in the attempt (poles met, contact, or a projected jet impact).
+    Ended(StepReport),
+}
+
+/// The factor of the next step after an error `err`, growth capped at `grow`.
+fn factor(err: f64, grow: f64) -> f64 {
+    if err <= 0.0 {
+        return grow;
+    }
+    (SAFETY * err.powf(-1.0 / 3.0)).clamp(FAC_MIN, grow)
+}
+
+impl FluidModel {
+    /// The first step of a run (Hairer, Norsett & Wanner's starting step, without its second
+    /// evaluation): 1 % of the time in which the start's rates change the state by its error
+    /// scale, `0.01 / max(max|u| / R_eq, max|Dphi/Dt| / Phi)`, within `[dt_min, dt_max]`. A
+    /// step too long for the tolerance is rejected and retried as any other.
+    pub(super) fn first_step(&mut self, state: &FluidState) -> f64 {
+        let p = &self.params;
+        let ell = equivalent_radius(volume(&state.r, &state.z));
+        let u = (p.pressure_scale() / p.rho).sqrt();
+        let phi_scale = state.phi.iter().fold(ell * u, |a, &v| a.max(v.abs()));
+        let w = &mut self.work;
+        w.rates
+            .eval(p, &state.r, &state.z, &state.phi, &state.dphidn, state.v0);
+        let mut rate = 0.0f64;
+        for i in 0..self.nb {
+            let speed = w.rates.k[0][i].hypot(w.rates.k[1][i]);
+            rate = rate.max(speed / ell).max(w.rates.k[2][i].abs() / phi_scale);
+        }
+        let h = if rate > 0.0 { 0.01 / rate } else { p.dt_max };
+        h.clamp(p.dt_min(), p.dt_max)
+    }
+
+    /// [`FluidModel::step`] for [`super::Integrator::BogackiShampine`] (the arguments checked
+    /// there): error-controlled sub-steps from `state.t` to `state.t + dt`.
+    pub(super) fn step_bs(
+        &mut self,
+        state: &mut FluidState,
+        dt: f64,
+        vn_value: &[f64],
+        vn_slope: &[f64],
+    ) -> Result<StepReport, FluidError> {
+        let nif = self.n_interface();
+        let mut solves = 0u32;
+        // a changed input at t_i needs a fresh solve at the start state (as Heun)
+        if nif > 0 && vn_value != state.vn.as_slice() {
+            for j in 0..nif {
+                self.work.q_s[j] = -vn_value[j];
+            }
+            self.solve_at_state(state)?;
+            solves += 1;
+            state.vn.copy_from_slice(vn_value);
+        }
+        let (dt_min, dt_max) = (self.params.dt_min(), self.params.dt_max);
+        let t_end = state.t + dt;
+        let next = |remaining: f64, proposal: f64| {
+            // land on t_end without a sliver: the last two sub-steps split evenly
+            if remaining <= proposal * (1.0 + 1e-9) {
+                remaining
+            } else if remaining < 2.0 * proposal {
+                0.5 * remaining
+            } else {
+                proposal
+            }
+        };
+        let mut h = next(dt, self.dt_next(state));
+        let (mut rejected, mut after_rejection) = (0u32, false);
+        loop {
+            match self.attempt(state, h, vn_slope, &mut solves)? {
+                Attempt::Ended(mut rep) => {
+                    rep.rejected = rejected;
+                    return Ok(rep);
+                }
+                Attempt::Rejected(err) => {
+                    rejected += 1;
+                    state.history.rejected += 1;
+                    after_rejection = true;
+                    h = (h * factor(err, 1.0)).max(dt_min);
+                }
+                Attempt::Accepted(err) => {
+                    let mut rep = self.finish(state, h, vn_slope, solves);
+                    solves = rep.solves;
+                    let grow = if after_rejection { 1.0 } else { FAC_MAX };
+                    state.dt_proposal = (h * factor(err, grow)).clamp(dt_min, dt_max);
+                    after_rejection = false;
+                    let remaining = t_end - state.t;
+                    if rep.collapsed || remaining <= 1e-12 * t_end.abs().max(1.0) {
+                        if !rep.collapsed {
+                            state.t = t_end;
+                            rep.t = t_end;
+                        }
+                        rep.dt = if rep.collapsed { h } else { dt };
+                        rep.rejected = rejected;
+                        return Ok(rep);
+                    }
+                    h = next(remaining, state.dt_proposal);
+                }
+            }
+        }
+    }
+
+    /// One attempt of a step `h` from `state` (interface velocity `state.vn` at its start,
+    /// `vn_slope` over it); `solves` counts the integral-equation solves.
+    fn attempt(
+        &mut self,
+        state: &mut FluidState,
+        h: f64,
+        vn_slope: &[f64],
+        solves: &mut u32,
+    ) -> Result<Attempt, FluidError> {
+        let (nb, nif) = (self.nb, self.n_interface());
+        let w = &mut self.work;
+        w.backup[0].copy_from_slice(&state.r);
+        w.backup[1].copy_from_slice(&state.z);
+        w.backup[2].copy_from_slice(&state.phi);
+        w.backup[3].copy_from_slice(&state.dphidn);
+        w.backup_struct.copy_from_slice(&state.phi_struct);
+        w.vn_start[..nif].copy_from_slice(&state.vn);
+        let can_retry = h > self.params.dt_min() * (1.0 + 1e-9);
+        let tol = self.params.tolerance;
+        let ell = equivalent_radius(volume(&state.r, &state.z));
+        let u = (self.params.pressure_scale() / self.params.rho).sqrt();
+        let phi_scale = state.phi.iter().fold(ell * u, |a, &v| a.max(v.abs()));
+        // k1 from the state's dphi/dn (the last stage of the step before)
+        w.rates.eval(
+            &self.params,
+            &state.r,
+            &state.z,
+            &state.phi,
+            &state.dphidn,
+            state.v0,
+        );
+        std::mem::swap(&mut w.k1, &mut w.rates.k);
+        // stages 2 and 3 into work.y
+        for stage in 0..2 {
+            let (c, w) = (C[stage], &mut self.work);
+            for f in 0..3 {
+                let (k, x) = match (stage, f) {
+                    (0, 0) => (&w.k1[0], &state.r),
+                    (0, 1) => (&w.k1[1], &state.z),
+                    (0, _) => (&w.k1[2], &state.phi),
+                    (_, 0) => (&w.k2[0], &state.r),
+                    (_, 1) => (&w.k2[1], &state.z),
+                    (_, _) => (&w.k2[2], &state.phi),
+                };
+                for i in 0..nb {
+                    w.y[f][i] = x[i] + c * h * k[i];
+                }
+            }
+            if let Some(reason) = check_surface(&self.params.boundary, &w.y[0], &w.y[1], &w.y[2]) {
+                return self.defect(state, c * h, reason, can_retry);
+            }
+            for j in 0..nif {
+                w.q_s[j] = -(w.vn_start[j] + vn_slope[j] * c * h);
+            }
+            let res = solve_into(
+                &mut self.bem,
+                &w.y[0],
+                &w.y[1],
+                &w.y[2],
+                &w.q_s,
+                &mut w.q_pred,
+                &mut w.phi_s_tmp,
+            );
+            *solves += 1;
+            if let Err(reason) = res {
+                return self.defect(state, c * h, reason, can_retry);
+            }
+            w.rates
+                .eval(&self.params, &w.y[0], &w.y[1], &w.y[2], &w.q_pred, state.v0);
+            if stage == 0 {
+                std::mem::swap(&mut w.k2, &mut w.rates.k);
+            } else {
+                std::mem::swap(&mut w.k3, &mut w.rates.k);
+            }
+        }
+        // the third-order solution into the state
+        let w = &mut self.work;
+        for (f, x) in [&mut state.r, &mut state.z, &mut state.phi]
+            .into_iter()
+            .enumerate()
+        {
+            for i in 0..nb {
+                x[i] += h * (B[0] * w.k1[f][i] + B[1] * w.k2[f][i] + B[2] * w.k3[f][i]);
+            }
+        }
+        state.r[0] = 0.0;
+        state.r[nb - 1] = 0.0;
+        let (zn_old, zs_old) = (w.backup[1][0], w.backup[1][nb - 1]);
+        let (zn, zs) = (state.z[0], state.z[nb - 1]);
+        if zn <= zs {
+            return Ok(Attempt::Ended(
+                self.record_collapse(state, h, zn_old, zs_old, zn, zs),
+            ));
+        }
+        if let Some(reason) = check_surface(&self.params.boundary, &state.r, &state.z, &state.phi) {
+            return self.defect(state, h, reason, can_retry);
+        }
+        for j in 0..nif {
+            self.work.q_s[j] = -(self.work.vn_start[j] + vn_slope[j] * h);
+        }
+        let res = self.solve_at_state(state);
+        *solves += 1;
+        let res = match res {
+            Err(FluidError::InvalidSurface { reason, .. }) => Err(reason),
+            Err(e) => return Err(e),
+            Ok(()) if !self.solution_finite(state) => Err(SurfaceFailure::NonFinite),
+            Ok(()) => Ok(()),
+        };
+        if let Err(reason) = res {
+            return self.defect(state, h, reason, can_retry);
+        }
+        // k4 at the new surface, and the error of the embedded pair
+        let w = &mut self.work;
+        w.rates.eval(
+            &self.params,
+            &state.r,
+            &state.z,
+            &state.phi,
+            &state.dphidn,
+            state.v0,
+        );
+        let mut err = 0.0f64;
+        for f in 0..3 {
+            let scale = tol * if f == 2 { phi_scale } else { ell };
+            for i in 0..nb {
+                let e = h
+                    * (E[0] * w.k1[f][i]
+                        + E[1] * w.k2[f][i]
+                        + E[2] * w.k3[f][i]
+                        + E[3] * w.rates.k[f][i]);
+                err = err.max(e.abs() / scale);
+            }
+        }
+        if !err.is_finite() {
+            err = f64::INFINITY;
+        }
+        if err > 1.0 && can_retry {
+            self.restore(state);
+            return Ok(Attempt::Rejected(err));
+        }
+        // accepted: smoothing and remesh as after a Heun step, then the solve at that surface
+        if self.smooth_and_remesh(state) {
+            if let Some(reason) =
+                check_surface(&self.params.boundary, &state.r, &state.z, &state.phi)
+            {
+                return self.collapse_or_fail(state, h, reason).map(Attempt::Ended);
+            }
+            let res = self.solve_at_state(state);
+            *solves += 1;
+            if let Err(FluidError::InvalidSurface { reason, .. }) = res {
+                return self.fail(state, reason).map(Attempt::Ended);
+            }
+            if !self.solution_finite(state) {
+                return self
+                    .fail(state, SurfaceFailure::NonFinite)
+                    .map(Attempt::Ended);
+            }
+        }
+        Ok(Attempt::Accepted(err))
+    }
+
+    /// The solve at `state` left finite values (its `dphi/dn`, the structure potential).
+    fn solution_finite(&self, state: &FluidState) -> bool {
+        state.dphidn.iter().all(|v| v.is_finite())
+            && self.work.phi_s_tmp.iter().all(|v| v.is_finite())
+    }
+
+    /// An invalid surface `reason` at a stage reached in `dt` from the step's start (its nodes
+    /// in `work.y`, or the new surface in `state`): the poles meeting and contact end the run as
+    /// in the Heun step; any other defect is a rejection while the step can shrink, and a
+    /// failure at `dt_min`.
+    fn defect(
+        &mut self,
+        state: &mut FluidState,
+        dt: f64,
+        reason: SurfaceFailure,
+        can_retry: bool,
+    ) -> Result<Attempt, FluidError> {
+        let n = self.nb;
+        let poles = |z: &[f64]| z[0] <= z[n - 1] && z[0].is_finite() && z[n - 1].is_finite();
+        let physical = poles(&state.z)
+            || (poles(&self.work.y[1]) && reason != SurfaceFailure::NonFinite)
+            || matches!(
+                reason,
+                SurfaceFailure::WallCrossing | SurfaceFailure::SphereCrossing
+            );
+        if physical || !can_retry {
+            return self.collapse_or_fail(state, dt, reason).map(Attempt::Ended);
+        }
+        self.restore(state);
+        Ok(Attempt::Rejected(f64::INFINITY))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Attempt;
+    use crate::geometry::{equivalent_radius, volume};
+    use crate::model::{Boundary, FluidModel, FluidParams, Integrator, Status};
+    use crate::rayleigh_plesset::{integrate, radius_at};
+
+    fn bs(n: usize, tol: f64) -> FluidModel {
+        FluidModel::new(FluidParams {
+            bubble_panels: n,
+            integrator: Integrator::BogackiShampine,
+            tolerance: tol,
+            dt_max: 0.1,
+            ..FluidParams::default()
+        })
+        .unwrap()
+    }
+
+    /// R_eq at `t_end` of the free-field bubble (the default parameters, `n` panels) under
+    /// Bogacki-Shampine at `tol`, and the steps taken.
+    fn free_field_radius(n: usize, tol: f64, t_end: f64) -> (f64, u64) {
+        let mut m = bs(n, tol);
+        let mut st = m.initial_state(None).unwrap();
+        while st.t < t_end {
+            let dt = m.dt_next(&st).min(t_end - st.t);
+            m.step(&mut st, dt, &[], &[]).unwrap();
+        }
+        (equivalent_radius(volume(&st.r, &st.z)), st.steps)
+    }
+
+    /// The pair's order on the free-field bubble against the Rayleigh-Plesset ODE (t = 0.6, the
+    /// growth from R = 0.4 to 0.98): the error is the panels' (falling as N^-2, independent of
+    /// the tolerance) plus the time stepping's; the latter, `err(tol) - err(1e-8)`, falls in
+    /// proportion to the tolerance (global error ~ tol for a local error held at tol per step
+    /// with the third-order solution carried), as steps^-3.
+    #[test]
+    fn the_pair_shows_its_order_on_the_free_field_bubble() {
+        let p = FluidParams::default();
+        let rdot0 = p.gas.energy_start_speed(p.rho, p.p_inf, p.r0, p.r_max);
+        let t_end = 0.6;
+        let rp = radius_at(&integrate(p.gas, p.rho, p.p_inf, p.r0, rdot0, t_end), t_end);
+        let err = |n, tol| {
+            let (r, steps) = free_field_radius(n, tol, t_end);
+            ((r - rp) / rp, steps as f64)
+        };
+        let (space24, _) = err(24, 1e-8);
+        let (space48, _) = err(48, 1e-8);
+        // measured: -1.182e-3 and -2.955e-4, ratio 4.00
+        let space_order = (space24 / space48).log2();
+        assert!((1.8..2.2).contains(&space_order), "{space24:e} {space48:e}");
+        let tols = [1e-4, 1e-5, 1e-6];
+        let runs: Vec<(f64, f64)> = tols.iter().map(|&t| err(24, t)).collect();
+        let time: Vec<f64> = runs.iter().map(|r| (r.0 - space24).abs()).collect();
+        // measured: 1.87e-5, 2.30e-6, 2.55e-7 (slope 0.93 per decade) in 16, 29, 58 steps
+        let per_decade = (time[0] / time[2]).log10() / 2.0;
+        assert!((0.8..1.2).contains(&per_decade), "{time:?}");
+        let in_steps = (time[0] / time[2]).ln() / (runs[2].1 / runs[0].1).ln();
+        assert!(in_steps > 2.7, "{in_steps} from {runs:?}");
+        // and the time error is below the panels' already at the default tolerance
+        assert!(time[0] < 0.05 * space24.abs(), "{time:?}");
+    }
+
+    /// A rejected attempt leaves the state as it was, bit for bit, and a step that starts with
+    /// a rejection retries shorter and still ends where it was asked to.
+    #[test]
+    fn a_rejected_step_restores_the_state() {
+        let mut m = bs(16, 1e-6);
+        let mut st = m.initial_state(None).unwrap();
+        for _ in 0..3 {
+            let dt = m.dt_next(&st);
+            m.step(&mut st, dt, &[], &[]).unwrap();
+        }
+        let before = st.clone();
+        let mut solves = 0;
+        // far beyond the proposal: the error is too large, or a stage surface invalid
+        let h = 200.0 * m.dt_next(&st);
+        match m.attempt(&mut st, h, &[], &mut solves).unwrap() {
+            Attempt::Rejected(err) => assert!(err > 1.0),
+            _ => panic!("a step of 200 proposals was accepted"),
+        }
+        assert_eq!(st, before);
+        // a proposal that optimistic: the step tries it, rejects and retries within the call
+        st.dt_proposal = h;
+        let rep = m.step(&mut st, h, &[], &[]).unwrap();
+        assert!(rep.rejected >= 1, "{rep:?}");
+        assert_eq!((st.status, st.t), (Status::Running, before.t + h));
+        assert_eq!(st.history.rejected, rep.rejected as u64);
+        assert!(st.steps > before.steps + 1);
+    }
+
+    /// A stage whose surface is invalid (a step long enough to turn the bubble inside out) is a
+    /// rejection, not a failure, while the step can still shrink.
+    #[test]
+    fn an_invalid_stage_is_retried_shorter() {
+        let mut m = FluidModel::new(FluidParams {
+            bubble_panels: 16,
+            integrator: Integrator::BogackiShampine,
+            boundary: Boundary::FreeField,
+            ..FluidParams::default()
+        })
+        .unwrap();
+        let mut st = m.initial_state(None).unwrap();
+        let before = st.clone();
+        let mut solves = 0;
+        // the start's speed (about 2) carries the poles through each other in 0.5
+        match m.attempt(&mut st, 0.5, &[], &mut solves).unwrap() {
+            Attempt::Rejected(err) => assert!(err > 1.0),
+            Attempt::Accepted(e) => panic!("accepted with {e}"),
+            Attempt::Ended(r) => panic!("ended: {r:?}"),
+        }
+        assert_eq!(st, before);
+    }
+}
