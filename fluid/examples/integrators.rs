@@ -2,7 +2,10 @@
 //! controlled time stepping"): steps, rejected steps, integral-equation solves, wall time and
 //! error of each uncoupled reference case, over two decades of each step control.
 //!
-//! `cargo run --release -p fluid --example integrators [CASE ...] [N=24] [fine]`
+//! `cargo run --release -p fluid --example integrators [CASE ...] [N] [dt_max=X] [smoothing=off]`
+//! (N = 24, dt_max = 0.01 and the default sphere smoothing unless given; `smoothing=off` shows
+//! the time stepping alone: the sphere smoothing acts every 5 steps, so its effect depends on
+//! the step count)
 //! CASE: rayleigh, free_field, explosion, vwall3, vwall5, rigid_wall (default: all). The error is
 //! against the case's independent reference and, in the last column, against a fine run in time
 //! at the same panel count (Bogacki-Shampine at tolerance 1e-7: the time-stepping error alone).
@@ -80,8 +83,12 @@ struct Row {
     end: String,
 }
 
-fn run(case: &str, n: usize, integ: Integrator, control: f64) -> Row {
+fn run(case: &str, n: usize, dt_max: f64, smooth: bool, integ: Integrator, control: f64) -> Row {
     let mut p = params(case, n);
+    p.dt_max = dt_max;
+    if !smooth {
+        p.sphere_smoothing = None;
+    }
     p.integrator = integ;
     match integ {
         Integrator::Heun => p.dphi_max = control,
@@ -104,6 +111,11 @@ fn run(case: &str, n: usize, integ: Integrator, control: f64) -> Row {
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let n: usize = args.iter().find_map(|a| a.parse().ok()).unwrap_or(24);
+    let dt_max: f64 = args
+        .iter()
+        .find_map(|a| a.strip_prefix("dt_max=")?.parse().ok())
+        .unwrap_or(0.01);
+    let smooth = !args.iter().any(|a| a == "smoothing=off");
     let all = [
         "rayleigh",
         "free_field",
@@ -126,20 +138,17 @@ fn main() {
     };
     for case in cases {
         let (refv, _) = reference(case);
-        let fine = run(case, n, Integrator::BogackiShampine, 1e-7).value;
-        println!("\n{case}, N = {n} (reference {refv:.6}; fine in time {fine:.7}):");
+        let fine = run(case, n, dt_max, smooth, Integrator::BogackiShampine, 1e-7).value;
+        println!("\n{case}, N = {n}, dt_max = {dt_max}, sphere smoothing {} (reference {refv:.6}; fine in time {fine:.7}):", if smooth { "on" } else { "off" });
         println!("| integrator | control | steps | rejected | solves | wall (s) | value | error vs reference | error vs fine in time | end |");
         println!("|---|---|---|---|---|---|---|---|---|---|");
         let controls: [(Integrator, &[f64]); 2] = [
-            (
-                Integrator::Heun,
-                &[0.04, 0.02, 0.01, 0.005, 0.0025, 0.001, 0.0004],
-            ),
+            (Integrator::Heun, &[0.04, 0.02, 0.01, 0.005, 0.0025, 0.001]),
             (Integrator::BogackiShampine, &[1e-2, 1e-3, 1e-4, 1e-5, 1e-6]),
         ];
         for (integ, list) in controls {
             for &c in list {
-                let r = run(case, n, integ, c);
+                let r = run(case, n, dt_max, smooth, integ, c);
                 let name = match integ {
                     Integrator::Heun => "heun dphi_max",
                     Integrator::BogackiShampine => "bs tolerance",

@@ -29,7 +29,8 @@
 //!   closed with the analytic solid angle of the missing wall); rigid sphere; compliant patch in a
 //!   rigid wall (image + patch panels); compliant sphere (dphi/dn = -vn from the caller).
 //! - Polytropic gas or constant vapour pressure; energy-integral start or start at rest.
-//! - Heun predictor-corrector with the report's step rule; central-difference or periodic-spline
+//! - Heun predictor-corrector with the report's step rule (the default), or Bogacki-Shampine
+//!   3(2) with local error control ([`Integrator`], model/rk.rs); central-difference or periodic-spline
 //!   tangential derivatives; optional 5-point smoothing and arc-length remeshing (off by default).
 //! - Interface pressure by the corrected finite difference or by a `dphi/dt` solve (same LU).
 //! - Initial interface pressure from the locally reacting condition `m d(phi_t)/dn = -rho phi_t`.
@@ -42,7 +43,10 @@
 //!   step), see docs/validation/fluid.md sec. 9.
 //! - Each step solves at the predicted and at the corrected state (plus one solve at the start
 //!   when the interface input `vn` changed since the last solve, and one back-substitution for the
-//!   `dphi/dt` pressure option). The step loop does not allocate (tested with a counting allocator).
+//!   `dphi/dt` pressure option). Bogacki-Shampine: three solves per attempt (two stages and the
+//!   new surface, whose `dphi/dn` is the next step's first stage), attempts rejected by the
+//!   error controller retried shorter within the call, which ends at `t + dt`; `dt_next` is
+//!   the controller's proposal. The step loop does not allocate (tested with a counting allocator).
 //! - When the poles meet, the state stays at the last pre-collapse state with
 //!   [`Collapse`] (`t_c`, `z_c` interpolated in the step, jet direction); on an invalid surface the
 //!   step returns [`FluidError::InvalidSurface`], the state stays at the last valid one and a

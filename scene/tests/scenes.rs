@@ -242,6 +242,8 @@ fn defaults_are_applied() {
     assert_eq!(s.numerics, scene::Numerics::default());
     assert_eq!(s.numerics.dphi_max, 0.01);
     assert_eq!(s.numerics.dt_max, 0.01);
+    assert_eq!(s.numerics.integrator, scene::Integrator::Heun);
+    assert_eq!(s.numerics.tolerance, 1e-4);
     assert_eq!(s.numerics.dt_min_ratio, 1e5);
     assert_eq!(s.numerics.dt_min(), 0.01 / 1e5);
     assert_eq!(s.numerics.tangential, scene::Tangential::Central);

@@ -346,16 +346,19 @@ impl Adapter for FluidAdapter {
             for i in 0..self.vn_now.len() {
                 self.vn_now[i] = self.st.vn_in[i] + self.st.vn_slope[i] * (s.t - self.st.t_set);
             }
-            if let Err(e) = m.step(s, dt, &self.vn_now, &self.st.vn_slope) {
-                let last = s.t;
-                self.st.t = last;
-                self.refresh();
-                return Ok(StepOutcome::Discard {
-                    last_time: last,
-                    reason: e.to_string(),
-                });
+            match m.step(s, dt, &self.vn_now, &self.st.vn_slope) {
+                // the error controller's retries are sub-steps too (for the Jacobian's refusal)
+                Ok(rep) => sub += rep.substeps as usize,
+                Err(e) => {
+                    let last = s.t;
+                    self.st.t = last;
+                    self.refresh();
+                    return Ok(StepOutcome::Discard {
+                        last_time: last,
+                        reason: e.to_string(),
+                    });
+                }
             }
-            sub += 1;
             if let Some((_, end)) = m.end_of(s.status) {
                 let last = s.t;
                 let final_sub = last_sub;

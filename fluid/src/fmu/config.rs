@@ -98,6 +98,12 @@ impl FluidConfig {
             "dt_min_ratio",
             "dt_min = dt_max / dt_min_ratio",
         );
+        param(
+            &mut t,
+            Param::Tolerance,
+            "tolerance",
+            "local error tolerance (integrator bogacki_shampine)",
+        );
         t.parameter_array(Var::MIf, "m_if", 700_000, n_if, RIGID_MASS,
             "structure mass per area behind the interface node (locally reacting start); 1e300 = rigid");
         t.input_array(

@@ -38,12 +38,16 @@ Axisymmetric potential-flow boundary-element model of a gas or vapour bubble (bu
 
 Laplace's equation in the fluid; on the bubble Dphi/Dt = |grad phi|^2/2 + (p_inf - p_gas)/rho - g (z - z0),
 Dx/Dt = grad phi; gas p_gas = p_g0 (V0/V)^gamma or constant vapour pressure. Linear panels,
-azimuthal integrals by complete elliptic integrals, Heun predictor-corrector.
+azimuthal integrals by complete elliptic integrals, Heun predictor-corrector (the default) or
+Bogacki-Shampine 3(2) with local error control (scene key numerics.integrator).
 
-Step rule (scene key numerics.step_rule): the report's dt = dphi_max / (1 + q_max^2 / 2)
+Step rule of Heun (scene key numerics.step_rule): the report's dt = dphi_max / (1 + q_max^2 / 2)
 clamped to [dt_max/dt_min_ratio, dt_max] (step_rule = report), and by default
 (step_rule = limited) in addition dt <= dphi_max / max|Dphi/Dt| and growth by at most a factor
-1.25 per step from dt_min at the start.
+1.25 per step from dt_min at the start. Bogacki-Shampine: dt_next is the error controller's
+proposal for a local error below tolerance (node positions relative to the bubble's equivalent
+radius, the potential relative to its largest value), within the same bounds; a step whose error
+is too large is retried shorter within the communication step.
 
 Inputs vn[i]: normal velocity of the structure (positive into the fluid), dphi/dn = -vn.
 Outputs p[i]: absolute pressure p_inf - rho dphi/dt on the interface (linearised at the undisturbed

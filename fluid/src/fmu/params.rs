@@ -30,6 +30,8 @@ pub enum Param {
     DtMax,
     /// `dt_min_ratio`: dt_max / dt_min.
     DtMinRatio,
+    /// `tolerance`: local error tolerance of the error-controlled integrator.
+    Tolerance,
 }
 
 /// What can be set before initialisation: the model parameters plus the Froude number (gravity
@@ -56,6 +58,7 @@ impl Tunables {
             (Param::DphiMax, _) => &mut m.dphi_max,
             (Param::DtMax, _) => &mut m.dt_max,
             (Param::DtMinRatio, _) => &mut m.dt_min_ratio,
+            (Param::Tolerance, _) => &mut m.tolerance,
             _ => return None,
         })
     }

@@ -191,6 +191,7 @@ impl FluidModel {
             speed_max: self.speed_max_of(state),
             solves: 0,
             rejected: 0,
+            substeps: 1,
             collapsed: true,
         }
     }

@@ -117,11 +117,12 @@ impl FluidModel {
             }
         };
         let mut h = next(dt, self.dt_next(state));
-        let (mut rejected, mut after_rejection) = (0u32, false);
+        let (mut rejected, mut after_rejection, mut accepted) = (0u32, false, 0u32);
         loop {
             match self.attempt(state, h, vn_slope, &mut solves)? {
                 Attempt::Ended(mut rep) => {
                     rep.rejected = rejected;
+                    rep.substeps = accepted + 1;
                     return Ok(rep);
                 }
                 Attempt::Rejected(err) => {
@@ -133,6 +134,7 @@ impl FluidModel {
                 Attempt::Accepted(err) => {
                     let mut rep = self.finish(state, h, vn_slope, solves);
                     solves = rep.solves;
+                    accepted += 1;
                     let grow = if after_rejection { 1.0 } else { FAC_MAX };
                     state.dt_proposal = (h * factor(err, grow)).clamp(dt_min, dt_max);
                     after_rejection = false;
@@ -144,6 +146,7 @@ impl FluidModel {
                         }
                         rep.dt = if rep.collapsed { h } else { dt };
                         rep.rejected = rejected;
+                        rep.substeps = accepted;
                         return Ok(rep);
                     }
                     h = next(remaining, state.dt_proposal);
@@ -430,10 +433,10 @@ mod tests {
         // a proposal that optimistic: the step tries it, rejects and retries within the call
         st.dt_proposal = h;
         let rep = m.step(&mut st, h, &[], &[]).unwrap();
-        assert!(rep.rejected >= 1, "{rep:?}");
+        assert!(rep.rejected >= 1 && rep.substeps > 1, "{rep:?}");
         assert_eq!((st.status, st.t), (Status::Running, before.t + h));
         assert_eq!(st.history.rejected, rep.rejected as u64);
-        assert!(st.steps > before.steps + 1);
+        assert_eq!(st.steps, before.steps + rep.substeps as u64);
     }
 
     /// A stage whose surface is invalid (a step long enough to turn the bubble inside out) is a

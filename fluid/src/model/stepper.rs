@@ -31,6 +31,8 @@ pub struct StepReport {
     pub solves: u32,
     /// Attempts the error controller rejected within this step (Bogacki-Shampine; 0 for Heun).
     pub rejected: u32,
+    /// Accepted steps within this call (Heun: 1; Bogacki-Shampine: more after a rejection).
+    pub substeps: u32,
     /// True when the poles met in this step.
     pub collapsed: bool,
 }
@@ -493,6 +495,7 @@ impl FluidModel {
             speed_max: self.speed_max_of(state),
             solves,
             rejected: 0,
+            substeps: 1,
             collapsed: state.status == Status::MinimumVolume,
         }
     }

@@ -180,6 +180,28 @@ fn a_bad_value_names_its_field() {
         ),
         (
             FluidParams {
+                tolerance: 0.2,
+                ..d()
+            },
+            "tolerance",
+        ),
+        (
+            FluidParams {
+                tolerance: 1e-9,
+                integrator: Integrator::BogackiShampine,
+                ..d()
+            },
+            "tolerance",
+        ),
+        (
+            FluidParams {
+                tolerance: f64::NAN,
+                ..d()
+            },
+            "tolerance",
+        ),
+        (
+            FluidParams {
                 dt_min_ratio: 0.5,
                 ..d()
             },
