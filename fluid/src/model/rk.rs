@@ -20,9 +20,12 @@
 //!
 //! The controller: `h_new = h min(FAC_MAX, max(FAC_MIN, SAFETY err^(-1/3)))` (the exponent of the
 //! embedded order 2), no growth in the step after a rejection, within `[dt_min, dt_max]`. A
-//! step whose error exceeds the tolerance, or whose stage surface is invalid without a physical
-//! end (poles meeting, contact), is restored and retried shorter within the same call, so the
-//! call still ends at `t + dt`; at `dt_min` it is accepted (as Heun's clamped step is).
+//! step whose error exceeds the tolerance, or one of whose stage surfaces is invalid, is restored
+//! and retried shorter within the same call, so the call still ends at `t + dt`; at `dt_min` it
+//! is accepted (as Heun's clamped step is). The poles meeting or contact in the new surface end
+//! the run as after a Heun step; a step that carries the poles far past each other (their
+//! meeting in its first half) is first retried shorter, so that the meeting interpolated in the
+//! step is that of a step ending just past it.
 
 use super::collapse::check_surface;
 use super::state::FluidState;
@@ -38,6 +41,9 @@ pub const FAC_MAX: f64 = 4.0;
 /// Largest shrink of the step after a rejection.
 pub const FAC_MIN: f64 = 0.2;
 
+/// Smallest shrink of a step retried to end just past the poles' meeting.
+const MEETING_SHRINK: f64 = 0.05;
+
 /// Stage times (c2, c3) and the weights of the third-order solution (b1, b2, b3; b4 = 0).
 const C: [f64; 2] = [0.5, 0.75];
 const B: [f64; 3] = [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0];
@@ -48,7 +54,7 @@ const E: [f64; 4] = [-5.0 / 72.0, 1.0 / 12.0, 1.0 / 9.0, -1.0 / 8.0];
 enum Attempt {
     /// Accepted with this scaled error (<= 1, or > 1 at dt_min).
     Accepted(f64),
-    /// Rejected and restored with this scaled error (infinite for an invalid stage surface).
+    /// Rejected and restored; retry with the step times this factor.
     Rejected(f64),
     /// The run ended in the attempt (poles met, contact, or a projected jet impact).
     Ended(StepReport),
@@ -125,11 +131,11 @@ impl FluidModel {
                     rep.substeps = accepted + 1;
                     return Ok(rep);
                 }
-                Attempt::Rejected(err) => {
+                Attempt::Rejected(shrink) => {
                     rejected += 1;
                     state.history.rejected += 1;
                     after_rejection = true;
-                    h = (h * factor(err, 1.0)).max(dt_min);
+                    h = (h * shrink).max(dt_min);
                 }
                 Attempt::Accepted(err) => {
                     let mut rep = self.finish(state, h, vn_slope, solves);
@@ -204,7 +210,7 @@ impl FluidModel {
                 }
             }
             if let Some(reason) = check_surface(&self.params.boundary, &w.y[0], &w.y[1], &w.y[2]) {
-                return self.defect(state, c * h, reason, can_retry);
+                return self.defect(state, c * h, reason, can_retry, true);
             }
             for j in 0..nif {
                 w.q_s[j] = -(w.vn_start[j] + vn_slope[j] * c * h);
@@ -220,7 +226,7 @@ impl FluidModel {
             );
             *solves += 1;
             if let Err(reason) = res {
-                return self.defect(state, c * h, reason, can_retry);
+                return self.defect(state, c * h, reason, can_retry, true);
             }
             w.rates
                 .eval(&self.params, &w.y[0], &w.y[1], &w.y[2], &w.q_pred, state.v0);
@@ -245,12 +251,19 @@ impl FluidModel {
         let (zn_old, zs_old) = (w.backup[1][0], w.backup[1][nb - 1]);
         let (zn, zs) = (state.z[0], state.z[nb - 1]);
         if zn <= zs {
+            // The meeting is interpolated within the step: a step that carries the poles far
+            // past each other (the meeting in its first half) is retried to end just past it.
+            let f = (zn_old - zs_old) / ((zn_old - zs_old) - (zn - zs));
+            if can_retry && f < 0.5 {
+                self.restore(state);
+                return Ok(Attempt::Rejected((1.2 * f).max(MEETING_SHRINK)));
+            }
             return Ok(Attempt::Ended(
                 self.record_collapse(state, h, zn_old, zs_old, zn, zs),
             ));
         }
         if let Some(reason) = check_surface(&self.params.boundary, &state.r, &state.z, &state.phi) {
-            return self.defect(state, h, reason, can_retry);
+            return self.defect(state, h, reason, can_retry, false);
         }
         for j in 0..nif {
             self.work.q_s[j] = -(self.work.vn_start[j] + vn_slope[j] * h);
@@ -264,7 +277,7 @@ impl FluidModel {
             Ok(()) => Ok(()),
         };
         if let Err(reason) = res {
-            return self.defect(state, h, reason, can_retry);
+            return self.defect(state, h, reason, can_retry, false);
         }
         // k4 at the new surface, and the error of the embedded pair
         let w = &mut self.work;
@@ -293,7 +306,7 @@ impl FluidModel {
         }
         if err > 1.0 && can_retry {
             self.restore(state);
-            return Ok(Attempt::Rejected(err));
+            return Ok(Attempt::Rejected(factor(err, 1.0)));
         }
         // accepted: smoothing and remesh as after a Heun step, then the solve at that surface
         if self.smooth_and_remesh(state) {
@@ -322,30 +335,32 @@ impl FluidModel {
             && self.work.phi_s_tmp.iter().all(|v| v.is_finite())
     }
 
-    /// An invalid surface `reason` at a stage reached in `dt` from the step's start (its nodes
-    /// in `work.y`, or the new surface in `state`): the poles meeting and contact end the run as
-    /// in the Heun step; any other defect is a rejection while the step can shrink, and a
-    /// failure at `dt_min`.
+    /// An invalid surface `reason` reached in `dt` from the step's start: at an intermediate
+    /// `stage` (its nodes in `work.y`) a rejection while the step can shrink (a stage of a long
+    /// step can overshoot a pole meeting or a wall that the step itself does not reach); on the
+    /// new surface (in `state`) the poles meeting and contact end the run as in the Heun step,
+    /// any other defect is a rejection; at `dt_min`, as Heun's corrector would.
     fn defect(
         &mut self,
         state: &mut FluidState,
         dt: f64,
         reason: SurfaceFailure,
         can_retry: bool,
+        stage: bool,
     ) -> Result<Attempt, FluidError> {
         let n = self.nb;
         let poles = |z: &[f64]| z[0] <= z[n - 1] && z[0].is_finite() && z[n - 1].is_finite();
-        let physical = poles(&state.z)
-            || (poles(&self.work.y[1]) && reason != SurfaceFailure::NonFinite)
-            || matches!(
-                reason,
-                SurfaceFailure::WallCrossing | SurfaceFailure::SphereCrossing
-            );
+        let physical = !stage
+            && (poles(&state.z)
+                || matches!(
+                    reason,
+                    SurfaceFailure::WallCrossing | SurfaceFailure::SphereCrossing
+                ));
         if physical || !can_retry {
             return self.collapse_or_fail(state, dt, reason).map(Attempt::Ended);
         }
         self.restore(state);
-        Ok(Attempt::Rejected(f64::INFINITY))
+        Ok(Attempt::Rejected(FAC_MIN))
     }
 }
 
@@ -426,7 +441,7 @@ mod tests {
         // far beyond the proposal: the error is too large, or a stage surface invalid
         let h = 200.0 * m.dt_next(&st);
         match m.attempt(&mut st, h, &[], &mut solves).unwrap() {
-            Attempt::Rejected(err) => assert!(err > 1.0),
+            Attempt::Rejected(shrink) => assert!(shrink < 1.0),
             _ => panic!("a step of 200 proposals was accepted"),
         }
         assert_eq!(st, before);
@@ -455,7 +470,7 @@ mod tests {
         let mut solves = 0;
         // the start's speed (about 2) carries the poles through each other in 0.5
         match m.attempt(&mut st, 0.5, &[], &mut solves).unwrap() {
-            Attempt::Rejected(err) => assert!(err > 1.0),
+            Attempt::Rejected(shrink) => assert_eq!(shrink, super::FAC_MIN),
             Attempt::Accepted(e) => panic!("accepted with {e}"),
             Attempt::Ended(r) => panic!("ended: {r:?}"),
         }
