@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (shima_composite)" guid="{79a121ac-f592-1e39-3b58-d2d9d3d79b11}" description="Axisymmetric boundary-element bubble model; scene shima_composite" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (shima_composite)" guid="{36fca24c-de2c-9e1e-31fc-576eee0955fd}" description="Axisymmetric boundary-element bubble model; scene shima_composite" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -51,1814 +51,1817 @@
       <Real unit="1" start="100000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
+    <ScalarVariable name="tolerance" valueReference="10" description="local error tolerance (integrator bogacki_shampine)" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 11 -->
     <ScalarVariable name="m_if[1]" valueReference="700000" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 12 -->
     <ScalarVariable name="m_if[2]" valueReference="700001" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 13 -->
     <ScalarVariable name="m_if[3]" valueReference="700002" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 14 -->
     <ScalarVariable name="m_if[4]" valueReference="700003" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 15 -->
     <ScalarVariable name="m_if[5]" valueReference="700004" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 16 -->
     <ScalarVariable name="m_if[6]" valueReference="700005" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 17 -->
     <ScalarVariable name="m_if[7]" valueReference="700006" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 18 -->
     <ScalarVariable name="m_if[8]" valueReference="700007" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 19 -->
     <ScalarVariable name="m_if[9]" valueReference="700008" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 20 -->
     <ScalarVariable name="m_if[10]" valueReference="700009" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 21 -->
     <ScalarVariable name="m_if[11]" valueReference="700010" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 22 -->
     <ScalarVariable name="m_if[12]" valueReference="700011" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 23 -->
     <ScalarVariable name="m_if[13]" valueReference="700012" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 24 -->
     <ScalarVariable name="m_if[14]" valueReference="700013" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 25 -->
     <ScalarVariable name="m_if[15]" valueReference="700014" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 26 -->
     <ScalarVariable name="m_if[16]" valueReference="700015" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 27 -->
     <ScalarVariable name="m_if[17]" valueReference="700016" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 28 -->
     <ScalarVariable name="m_if[18]" valueReference="700017" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 29 -->
     <ScalarVariable name="m_if[19]" valueReference="700018" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 30 -->
     <ScalarVariable name="m_if[20]" valueReference="700019" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="m_if[21]" valueReference="700020" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="m_if[22]" valueReference="700021" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="m_if[23]" valueReference="700022" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="m_if[24]" valueReference="700023" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="m_if[25]" valueReference="700024" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="m_if[26]" valueReference="700025" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="m_if[27]" valueReference="700026" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="m_if[28]" valueReference="700027" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="m_if[29]" valueReference="700028" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="m_if[30]" valueReference="700029" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="m_if[31]" valueReference="700030" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="m_if[32]" valueReference="700031" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="m_if[33]" valueReference="700032" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="m_if[34]" valueReference="700033" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="m_if[35]" valueReference="700034" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="m_if[36]" valueReference="700035" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="m_if[37]" valueReference="700036" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="m_if[38]" valueReference="700037" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="m_if[39]" valueReference="700038" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="m_if[40]" valueReference="700039" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="m_if[41]" valueReference="700040" description="structure mass per area behind the interface node (locally reacting start); 1e300 = rigid" causality="parameter" variability="fixed">
       <Real unit="1" start="1e300"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="vn[1]" valueReference="100000" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="vn[2]" valueReference="100001" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="vn[3]" valueReference="100002" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="vn[4]" valueReference="100003" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="vn[5]" valueReference="100004" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="vn[6]" valueReference="100005" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="vn[7]" valueReference="100006" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="vn[8]" valueReference="100007" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="vn[9]" valueReference="100008" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="vn[10]" valueReference="100009" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="vn[11]" valueReference="100010" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="vn[12]" valueReference="100011" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="vn[13]" valueReference="100012" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="vn[14]" valueReference="100013" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="vn[15]" valueReference="100014" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="vn[16]" valueReference="100015" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="vn[17]" valueReference="100016" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="vn[18]" valueReference="100017" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 70 -->
     <ScalarVariable name="vn[19]" valueReference="100018" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 71 -->
     <ScalarVariable name="vn[20]" valueReference="100019" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 72 -->
     <ScalarVariable name="vn[21]" valueReference="100020" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 73 -->
     <ScalarVariable name="vn[22]" valueReference="100021" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 74 -->
     <ScalarVariable name="vn[23]" valueReference="100022" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 75 -->
     <ScalarVariable name="vn[24]" valueReference="100023" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 76 -->
     <ScalarVariable name="vn[25]" valueReference="100024" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 77 -->
     <ScalarVariable name="vn[26]" valueReference="100025" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="vn[27]" valueReference="100026" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="vn[28]" valueReference="100027" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="vn[29]" valueReference="100028" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="vn[30]" valueReference="100029" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="vn[31]" valueReference="100030" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="vn[32]" valueReference="100031" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="vn[33]" valueReference="100032" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="vn[34]" valueReference="100033" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="vn[35]" valueReference="100034" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="vn[36]" valueReference="100035" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="vn[37]" valueReference="100036" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="vn[38]" valueReference="100037" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="vn[39]" valueReference="100038" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 91 -->
     <ScalarVariable name="vn[40]" valueReference="100039" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 92 -->
     <ScalarVariable name="vn[41]" valueReference="100040" description="structure normal velocity, positive into the fluid (dphi/dn = -vn)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 93 -->
     <ScalarVariable name="p[1]" valueReference="200000" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 94 -->
     <ScalarVariable name="p[2]" valueReference="200001" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 95 -->
     <ScalarVariable name="p[3]" valueReference="200002" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 96 -->
     <ScalarVariable name="p[4]" valueReference="200003" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 97 -->
     <ScalarVariable name="p[5]" valueReference="200004" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 98 -->
     <ScalarVariable name="p[6]" valueReference="200005" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 99 -->
     <ScalarVariable name="p[7]" valueReference="200006" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 100 -->
     <ScalarVariable name="p[8]" valueReference="200007" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 101 -->
     <ScalarVariable name="p[9]" valueReference="200008" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 102 -->
     <ScalarVariable name="p[10]" valueReference="200009" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 103 -->
     <ScalarVariable name="p[11]" valueReference="200010" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 104 -->
     <ScalarVariable name="p[12]" valueReference="200011" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 105 -->
     <ScalarVariable name="p[13]" valueReference="200012" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 106 -->
     <ScalarVariable name="p[14]" valueReference="200013" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 107 -->
     <ScalarVariable name="p[15]" valueReference="200014" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 108 -->
     <ScalarVariable name="p[16]" valueReference="200015" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 109 -->
     <ScalarVariable name="p[17]" valueReference="200016" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 110 -->
     <ScalarVariable name="p[18]" valueReference="200017" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 111 -->
     <ScalarVariable name="p[19]" valueReference="200018" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 112 -->
     <ScalarVariable name="p[20]" valueReference="200019" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 113 -->
     <ScalarVariable name="p[21]" valueReference="200020" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 114 -->
     <ScalarVariable name="p[22]" valueReference="200021" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 115 -->
     <ScalarVariable name="p[23]" valueReference="200022" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 116 -->
     <ScalarVariable name="p[24]" valueReference="200023" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 117 -->
     <ScalarVariable name="p[25]" valueReference="200024" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 118 -->
     <ScalarVariable name="p[26]" valueReference="200025" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 119 -->
     <ScalarVariable name="p[27]" valueReference="200026" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 120 -->
     <ScalarVariable name="p[28]" valueReference="200027" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 121 -->
     <ScalarVariable name="p[29]" valueReference="200028" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 122 -->
     <ScalarVariable name="p[30]" valueReference="200029" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 123 -->
     <ScalarVariable name="p[31]" valueReference="200030" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 124 -->
     <ScalarVariable name="p[32]" valueReference="200031" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 125 -->
     <ScalarVariable name="p[33]" valueReference="200032" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 126 -->
     <ScalarVariable name="p[34]" valueReference="200033" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 127 -->
     <ScalarVariable name="p[35]" valueReference="200034" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 128 -->
     <ScalarVariable name="p[36]" valueReference="200035" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 129 -->
     <ScalarVariable name="p[37]" valueReference="200036" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 130 -->
     <ScalarVariable name="p[38]" valueReference="200037" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 131 -->
     <ScalarVariable name="p[39]" valueReference="200038" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 132 -->
     <ScalarVariable name="p[40]" valueReference="200039" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 133 -->
     <ScalarVariable name="p[41]" valueReference="200040" description="absolute pressure on the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 134 -->
     <ScalarVariable name="z_north" valueReference="1000" description="height of the bubble&apos;s north pole" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 135 -->
     <ScalarVariable name="z_south" valueReference="1001" description="height of the bubble&apos;s south pole" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 136 -->
     <ScalarVariable name="volume" valueReference="1002" description="bubble volume" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 137 -->
     <ScalarVariable name="p_gas" valueReference="1003" description="pressure in the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 138 -->
     <ScalarVariable name="speed_max" valueReference="1004" description="largest fluid speed on the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 139 -->
     <ScalarVariable name="r_eq" valueReference="1005" description="equivalent radius (3V/(4 pi))^(1/3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 140 -->
     <ScalarVariable name="dt_next" valueReference="1006" description="the model&apos;s next step by its step rule" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 140 -->
+    <!-- index 141 -->
     <ScalarVariable name="collapse_height" valueReference="1007" description="height where the poles met (before the collapse: the mid-point of the poles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 142 -->
     <ScalarVariable name="collapse_time" valueReference="1008" description="time when the poles met (before the collapse: the current time)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 143 -->
     <ScalarVariable name="z_centroid" valueReference="1009" description="height of the bubble&apos;s centroid" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 143 -->
+    <!-- index 144 -->
     <ScalarVariable name="jet_direction" valueReference="1010" description="+1 jet upward, -1 downward, 0 none yet" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 144 -->
+    <!-- index 145 -->
     <ScalarVariable name="end_state" valueReference="1011" description="how the bubble&apos;s run ended: 0 running or failed, 1 poles met, 2 minimum volume reached, 3 contact with the wall, 4 with the sphere, 5 with the structure" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 146 -->
     <ScalarVariable name="energy" valueReference="1012" description="total energy of bubble and fluid, KE + p_inf V + gas energy (- the hydrostatic work with gravity); conserved without a structure" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 147 -->
     <ScalarVariable name="collapse_extrapolated" valueReference="1013" description="time over which the collapse time and height were extrapolated from the last valid state (0 when measured)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 148 -->
     <ScalarVariable name="w_north" valueReference="1014" description="axial velocity of the north pole (positive up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 148 -->
+    <!-- index 149 -->
     <ScalarVariable name="w_south" valueReference="1015" description="axial velocity of the south pole (positive up)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 149 -->
+    <!-- index 150 -->
     <ScalarVariable name="jet_speed" valueReference="1016" description="speed of the pole leading the collapse, max(-w_north, w_south, 0): at the last state before the poles meet, the jet speed at impact" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 150 -->
+    <!-- index 151 -->
     <ScalarVariable name="kelvin_impulse_z" valueReference="1017" description="axial Kelvin impulse of the bubble, rho * integral(phi n_z dS), n out of the fluid (into the bubble); positive up" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 151 -->
+    <!-- index 152 -->
     <ScalarVariable name="collapsed" valueReference="2000" description="the poles have met" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 152 -->
+    <!-- index 153 -->
     <ScalarVariable name="r_b[1]" valueReference="300000" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 153 -->
+    <!-- index 154 -->
     <ScalarVariable name="r_b[2]" valueReference="300001" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 154 -->
+    <!-- index 155 -->
     <ScalarVariable name="r_b[3]" valueReference="300002" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 155 -->
+    <!-- index 156 -->
     <ScalarVariable name="r_b[4]" valueReference="300003" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 156 -->
+    <!-- index 157 -->
     <ScalarVariable name="r_b[5]" valueReference="300004" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 157 -->
+    <!-- index 158 -->
     <ScalarVariable name="r_b[6]" valueReference="300005" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 158 -->
+    <!-- index 159 -->
     <ScalarVariable name="r_b[7]" valueReference="300006" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 159 -->
+    <!-- index 160 -->
     <ScalarVariable name="r_b[8]" valueReference="300007" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 160 -->
+    <!-- index 161 -->
     <ScalarVariable name="r_b[9]" valueReference="300008" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 161 -->
+    <!-- index 162 -->
     <ScalarVariable name="r_b[10]" valueReference="300009" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 162 -->
+    <!-- index 163 -->
     <ScalarVariable name="r_b[11]" valueReference="300010" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 163 -->
+    <!-- index 164 -->
     <ScalarVariable name="r_b[12]" valueReference="300011" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 164 -->
+    <!-- index 165 -->
     <ScalarVariable name="r_b[13]" valueReference="300012" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 165 -->
+    <!-- index 166 -->
     <ScalarVariable name="r_b[14]" valueReference="300013" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 166 -->
+    <!-- index 167 -->
     <ScalarVariable name="r_b[15]" valueReference="300014" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 167 -->
+    <!-- index 168 -->
     <ScalarVariable name="r_b[16]" valueReference="300015" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 168 -->
+    <!-- index 169 -->
     <ScalarVariable name="r_b[17]" valueReference="300016" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 169 -->
+    <!-- index 170 -->
     <ScalarVariable name="r_b[18]" valueReference="300017" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 170 -->
+    <!-- index 171 -->
     <ScalarVariable name="r_b[19]" valueReference="300018" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 171 -->
+    <!-- index 172 -->
     <ScalarVariable name="r_b[20]" valueReference="300019" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 172 -->
+    <!-- index 173 -->
     <ScalarVariable name="r_b[21]" valueReference="300020" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 173 -->
+    <!-- index 174 -->
     <ScalarVariable name="r_b[22]" valueReference="300021" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 174 -->
+    <!-- index 175 -->
     <ScalarVariable name="r_b[23]" valueReference="300022" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 175 -->
+    <!-- index 176 -->
     <ScalarVariable name="r_b[24]" valueReference="300023" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 176 -->
+    <!-- index 177 -->
     <ScalarVariable name="r_b[25]" valueReference="300024" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 177 -->
+    <!-- index 178 -->
     <ScalarVariable name="r_b[26]" valueReference="300025" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 178 -->
+    <!-- index 179 -->
     <ScalarVariable name="r_b[27]" valueReference="300026" description="radial coordinate of bubble node (north to south)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 179 -->
+    <!-- index 180 -->
     <ScalarVariable name="z_b[1]" valueReference="400000" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 180 -->
+    <!-- index 181 -->
     <ScalarVariable name="z_b[2]" valueReference="400001" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 181 -->
+    <!-- index 182 -->
     <ScalarVariable name="z_b[3]" valueReference="400002" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 182 -->
+    <!-- index 183 -->
     <ScalarVariable name="z_b[4]" valueReference="400003" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 183 -->
+    <!-- index 184 -->
     <ScalarVariable name="z_b[5]" valueReference="400004" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 184 -->
+    <!-- index 185 -->
     <ScalarVariable name="z_b[6]" valueReference="400005" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 185 -->
+    <!-- index 186 -->
     <ScalarVariable name="z_b[7]" valueReference="400006" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 186 -->
+    <!-- index 187 -->
     <ScalarVariable name="z_b[8]" valueReference="400007" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 187 -->
+    <!-- index 188 -->
     <ScalarVariable name="z_b[9]" valueReference="400008" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 188 -->
+    <!-- index 189 -->
     <ScalarVariable name="z_b[10]" valueReference="400009" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 189 -->
+    <!-- index 190 -->
     <ScalarVariable name="z_b[11]" valueReference="400010" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 190 -->
+    <!-- index 191 -->
     <ScalarVariable name="z_b[12]" valueReference="400011" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 191 -->
+    <!-- index 192 -->
     <ScalarVariable name="z_b[13]" valueReference="400012" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 192 -->
+    <!-- index 193 -->
     <ScalarVariable name="z_b[14]" valueReference="400013" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 193 -->
+    <!-- index 194 -->
     <ScalarVariable name="z_b[15]" valueReference="400014" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 194 -->
+    <!-- index 195 -->
     <ScalarVariable name="z_b[16]" valueReference="400015" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 195 -->
+    <!-- index 196 -->
     <ScalarVariable name="z_b[17]" valueReference="400016" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 196 -->
+    <!-- index 197 -->
     <ScalarVariable name="z_b[18]" valueReference="400017" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 197 -->
+    <!-- index 198 -->
     <ScalarVariable name="z_b[19]" valueReference="400018" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 198 -->
+    <!-- index 199 -->
     <ScalarVariable name="z_b[20]" valueReference="400019" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 199 -->
+    <!-- index 200 -->
     <ScalarVariable name="z_b[21]" valueReference="400020" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 200 -->
+    <!-- index 201 -->
     <ScalarVariable name="z_b[22]" valueReference="400021" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 201 -->
+    <!-- index 202 -->
     <ScalarVariable name="z_b[23]" valueReference="400022" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 202 -->
+    <!-- index 203 -->
     <ScalarVariable name="z_b[24]" valueReference="400023" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 203 -->
+    <!-- index 204 -->
     <ScalarVariable name="z_b[25]" valueReference="400024" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 204 -->
+    <!-- index 205 -->
     <ScalarVariable name="z_b[26]" valueReference="400025" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 205 -->
+    <!-- index 206 -->
     <ScalarVariable name="z_b[27]" valueReference="400026" description="axial coordinate of bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 206 -->
+    <!-- index 207 -->
     <ScalarVariable name="r_if[1]" valueReference="500000" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 207 -->
+    <!-- index 208 -->
     <ScalarVariable name="r_if[2]" valueReference="500001" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 208 -->
+    <!-- index 209 -->
     <ScalarVariable name="r_if[3]" valueReference="500002" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 209 -->
+    <!-- index 210 -->
     <ScalarVariable name="r_if[4]" valueReference="500003" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 210 -->
+    <!-- index 211 -->
     <ScalarVariable name="r_if[5]" valueReference="500004" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 211 -->
+    <!-- index 212 -->
     <ScalarVariable name="r_if[6]" valueReference="500005" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 212 -->
+    <!-- index 213 -->
     <ScalarVariable name="r_if[7]" valueReference="500006" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 213 -->
+    <!-- index 214 -->
     <ScalarVariable name="r_if[8]" valueReference="500007" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 214 -->
+    <!-- index 215 -->
     <ScalarVariable name="r_if[9]" valueReference="500008" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 215 -->
+    <!-- index 216 -->
     <ScalarVariable name="r_if[10]" valueReference="500009" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 216 -->
+    <!-- index 217 -->
     <ScalarVariable name="r_if[11]" valueReference="500010" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 217 -->
+    <!-- index 218 -->
     <ScalarVariable name="r_if[12]" valueReference="500011" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 218 -->
+    <!-- index 219 -->
     <ScalarVariable name="r_if[13]" valueReference="500012" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 219 -->
+    <!-- index 220 -->
     <ScalarVariable name="r_if[14]" valueReference="500013" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 220 -->
+    <!-- index 221 -->
     <ScalarVariable name="r_if[15]" valueReference="500014" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 221 -->
+    <!-- index 222 -->
     <ScalarVariable name="r_if[16]" valueReference="500015" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 222 -->
+    <!-- index 223 -->
     <ScalarVariable name="r_if[17]" valueReference="500016" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 223 -->
+    <!-- index 224 -->
     <ScalarVariable name="r_if[18]" valueReference="500017" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 224 -->
+    <!-- index 225 -->
     <ScalarVariable name="r_if[19]" valueReference="500018" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 225 -->
+    <!-- index 226 -->
     <ScalarVariable name="r_if[20]" valueReference="500019" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 226 -->
+    <!-- index 227 -->
     <ScalarVariable name="r_if[21]" valueReference="500020" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 227 -->
+    <!-- index 228 -->
     <ScalarVariable name="r_if[22]" valueReference="500021" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 228 -->
+    <!-- index 229 -->
     <ScalarVariable name="r_if[23]" valueReference="500022" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 229 -->
+    <!-- index 230 -->
     <ScalarVariable name="r_if[24]" valueReference="500023" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 230 -->
+    <!-- index 231 -->
     <ScalarVariable name="r_if[25]" valueReference="500024" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 231 -->
+    <!-- index 232 -->
     <ScalarVariable name="r_if[26]" valueReference="500025" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 232 -->
+    <!-- index 233 -->
     <ScalarVariable name="r_if[27]" valueReference="500026" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 233 -->
+    <!-- index 234 -->
     <ScalarVariable name="r_if[28]" valueReference="500027" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 234 -->
+    <!-- index 235 -->
     <ScalarVariable name="r_if[29]" valueReference="500028" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 235 -->
+    <!-- index 236 -->
     <ScalarVariable name="r_if[30]" valueReference="500029" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 236 -->
+    <!-- index 237 -->
     <ScalarVariable name="r_if[31]" valueReference="500030" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 237 -->
+    <!-- index 238 -->
     <ScalarVariable name="r_if[32]" valueReference="500031" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 238 -->
+    <!-- index 239 -->
     <ScalarVariable name="r_if[33]" valueReference="500032" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 239 -->
+    <!-- index 240 -->
     <ScalarVariable name="r_if[34]" valueReference="500033" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 240 -->
+    <!-- index 241 -->
     <ScalarVariable name="r_if[35]" valueReference="500034" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 241 -->
+    <!-- index 242 -->
     <ScalarVariable name="r_if[36]" valueReference="500035" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 242 -->
+    <!-- index 243 -->
     <ScalarVariable name="r_if[37]" valueReference="500036" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 243 -->
+    <!-- index 244 -->
     <ScalarVariable name="r_if[38]" valueReference="500037" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 244 -->
+    <!-- index 245 -->
     <ScalarVariable name="r_if[39]" valueReference="500038" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 245 -->
+    <!-- index 246 -->
     <ScalarVariable name="r_if[40]" valueReference="500039" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 246 -->
+    <!-- index 247 -->
     <ScalarVariable name="r_if[41]" valueReference="500040" description="radial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 247 -->
+    <!-- index 248 -->
     <ScalarVariable name="z_if[1]" valueReference="600000" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 248 -->
+    <!-- index 249 -->
     <ScalarVariable name="z_if[2]" valueReference="600001" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 249 -->
+    <!-- index 250 -->
     <ScalarVariable name="z_if[3]" valueReference="600002" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 250 -->
+    <!-- index 251 -->
     <ScalarVariable name="z_if[4]" valueReference="600003" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 251 -->
+    <!-- index 252 -->
     <ScalarVariable name="z_if[5]" valueReference="600004" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 252 -->
+    <!-- index 253 -->
     <ScalarVariable name="z_if[6]" valueReference="600005" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 253 -->
+    <!-- index 254 -->
     <ScalarVariable name="z_if[7]" valueReference="600006" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 254 -->
+    <!-- index 255 -->
     <ScalarVariable name="z_if[8]" valueReference="600007" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 255 -->
+    <!-- index 256 -->
     <ScalarVariable name="z_if[9]" valueReference="600008" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 256 -->
+    <!-- index 257 -->
     <ScalarVariable name="z_if[10]" valueReference="600009" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 257 -->
+    <!-- index 258 -->
     <ScalarVariable name="z_if[11]" valueReference="600010" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 258 -->
+    <!-- index 259 -->
     <ScalarVariable name="z_if[12]" valueReference="600011" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 259 -->
+    <!-- index 260 -->
     <ScalarVariable name="z_if[13]" valueReference="600012" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 260 -->
+    <!-- index 261 -->
     <ScalarVariable name="z_if[14]" valueReference="600013" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 261 -->
+    <!-- index 262 -->
     <ScalarVariable name="z_if[15]" valueReference="600014" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 262 -->
+    <!-- index 263 -->
     <ScalarVariable name="z_if[16]" valueReference="600015" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 263 -->
+    <!-- index 264 -->
     <ScalarVariable name="z_if[17]" valueReference="600016" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 264 -->
+    <!-- index 265 -->
     <ScalarVariable name="z_if[18]" valueReference="600017" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 265 -->
+    <!-- index 266 -->
     <ScalarVariable name="z_if[19]" valueReference="600018" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 266 -->
+    <!-- index 267 -->
     <ScalarVariable name="z_if[20]" valueReference="600019" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 267 -->
+    <!-- index 268 -->
     <ScalarVariable name="z_if[21]" valueReference="600020" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 268 -->
+    <!-- index 269 -->
     <ScalarVariable name="z_if[22]" valueReference="600021" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 269 -->
+    <!-- index 270 -->
     <ScalarVariable name="z_if[23]" valueReference="600022" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 270 -->
+    <!-- index 271 -->
     <ScalarVariable name="z_if[24]" valueReference="600023" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 271 -->
+    <!-- index 272 -->
     <ScalarVariable name="z_if[25]" valueReference="600024" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 272 -->
+    <!-- index 273 -->
     <ScalarVariable name="z_if[26]" valueReference="600025" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 273 -->
+    <!-- index 274 -->
     <ScalarVariable name="z_if[27]" valueReference="600026" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 274 -->
+    <!-- index 275 -->
     <ScalarVariable name="z_if[28]" valueReference="600027" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 275 -->
+    <!-- index 276 -->
     <ScalarVariable name="z_if[29]" valueReference="600028" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 276 -->
+    <!-- index 277 -->
     <ScalarVariable name="z_if[30]" valueReference="600029" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 277 -->
+    <!-- index 278 -->
     <ScalarVariable name="z_if[31]" valueReference="600030" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 278 -->
+    <!-- index 279 -->
     <ScalarVariable name="z_if[32]" valueReference="600031" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 279 -->
+    <!-- index 280 -->
     <ScalarVariable name="z_if[33]" valueReference="600032" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 280 -->
+    <!-- index 281 -->
     <ScalarVariable name="z_if[34]" valueReference="600033" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 281 -->
+    <!-- index 282 -->
     <ScalarVariable name="z_if[35]" valueReference="600034" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 282 -->
+    <!-- index 283 -->
     <ScalarVariable name="z_if[36]" valueReference="600035" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 283 -->
+    <!-- index 284 -->
     <ScalarVariable name="z_if[37]" valueReference="600036" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 284 -->
+    <!-- index 285 -->
     <ScalarVariable name="z_if[38]" valueReference="600037" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 285 -->
+    <!-- index 286 -->
     <ScalarVariable name="z_if[39]" valueReference="600038" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 286 -->
+    <!-- index 287 -->
     <ScalarVariable name="z_if[40]" valueReference="600039" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 287 -->
+    <!-- index 288 -->
     <ScalarVariable name="z_if[41]" valueReference="600040" description="axial coordinate of the interface node" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 288 -->
+    <!-- index 289 -->
     <ScalarVariable name="phi_b[1]" valueReference="800000" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 289 -->
+    <!-- index 290 -->
     <ScalarVariable name="phi_b[2]" valueReference="800001" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 290 -->
+    <!-- index 291 -->
     <ScalarVariable name="phi_b[3]" valueReference="800002" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 291 -->
+    <!-- index 292 -->
     <ScalarVariable name="phi_b[4]" valueReference="800003" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 292 -->
+    <!-- index 293 -->
     <ScalarVariable name="phi_b[5]" valueReference="800004" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 293 -->
+    <!-- index 294 -->
     <ScalarVariable name="phi_b[6]" valueReference="800005" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 294 -->
+    <!-- index 295 -->
     <ScalarVariable name="phi_b[7]" valueReference="800006" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 295 -->
+    <!-- index 296 -->
     <ScalarVariable name="phi_b[8]" valueReference="800007" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 296 -->
+    <!-- index 297 -->
     <ScalarVariable name="phi_b[9]" valueReference="800008" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 297 -->
+    <!-- index 298 -->
     <ScalarVariable name="phi_b[10]" valueReference="800009" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 298 -->
+    <!-- index 299 -->
     <ScalarVariable name="phi_b[11]" valueReference="800010" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 299 -->
+    <!-- index 300 -->
     <ScalarVariable name="phi_b[12]" valueReference="800011" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 300 -->
+    <!-- index 301 -->
     <ScalarVariable name="phi_b[13]" valueReference="800012" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 301 -->
+    <!-- index 302 -->
     <ScalarVariable name="phi_b[14]" valueReference="800013" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 302 -->
+    <!-- index 303 -->
     <ScalarVariable name="phi_b[15]" valueReference="800014" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 303 -->
+    <!-- index 304 -->
     <ScalarVariable name="phi_b[16]" valueReference="800015" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 304 -->
+    <!-- index 305 -->
     <ScalarVariable name="phi_b[17]" valueReference="800016" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 305 -->
+    <!-- index 306 -->
     <ScalarVariable name="phi_b[18]" valueReference="800017" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 306 -->
+    <!-- index 307 -->
     <ScalarVariable name="phi_b[19]" valueReference="800018" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 307 -->
+    <!-- index 308 -->
     <ScalarVariable name="phi_b[20]" valueReference="800019" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 308 -->
+    <!-- index 309 -->
     <ScalarVariable name="phi_b[21]" valueReference="800020" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 309 -->
+    <!-- index 310 -->
     <ScalarVariable name="phi_b[22]" valueReference="800021" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 310 -->
+    <!-- index 311 -->
     <ScalarVariable name="phi_b[23]" valueReference="800022" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 311 -->
+    <!-- index 312 -->
     <ScalarVariable name="phi_b[24]" valueReference="800023" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 312 -->
+    <!-- index 313 -->
     <ScalarVariable name="phi_b[25]" valueReference="800024" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 313 -->
+    <!-- index 314 -->
     <ScalarVariable name="phi_b[26]" valueReference="800025" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 314 -->
+    <!-- index 315 -->
     <ScalarVariable name="phi_b[27]" valueReference="800026" description="velocity potential at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 315 -->
+    <!-- index 316 -->
     <ScalarVariable name="vn_b[1]" valueReference="900000" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 316 -->
+    <!-- index 317 -->
     <ScalarVariable name="vn_b[2]" valueReference="900001" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 317 -->
+    <!-- index 318 -->
     <ScalarVariable name="vn_b[3]" valueReference="900002" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 318 -->
+    <!-- index 319 -->
     <ScalarVariable name="vn_b[4]" valueReference="900003" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 319 -->
+    <!-- index 320 -->
     <ScalarVariable name="vn_b[5]" valueReference="900004" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 320 -->
+    <!-- index 321 -->
     <ScalarVariable name="vn_b[6]" valueReference="900005" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 321 -->
+    <!-- index 322 -->
     <ScalarVariable name="vn_b[7]" valueReference="900006" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 322 -->
+    <!-- index 323 -->
     <ScalarVariable name="vn_b[8]" valueReference="900007" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 323 -->
+    <!-- index 324 -->
     <ScalarVariable name="vn_b[9]" valueReference="900008" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 324 -->
+    <!-- index 325 -->
     <ScalarVariable name="vn_b[10]" valueReference="900009" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 325 -->
+    <!-- index 326 -->
     <ScalarVariable name="vn_b[11]" valueReference="900010" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 326 -->
+    <!-- index 327 -->
     <ScalarVariable name="vn_b[12]" valueReference="900011" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 327 -->
+    <!-- index 328 -->
     <ScalarVariable name="vn_b[13]" valueReference="900012" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 328 -->
+    <!-- index 329 -->
     <ScalarVariable name="vn_b[14]" valueReference="900013" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 329 -->
+    <!-- index 330 -->
     <ScalarVariable name="vn_b[15]" valueReference="900014" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 330 -->
+    <!-- index 331 -->
     <ScalarVariable name="vn_b[16]" valueReference="900015" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 331 -->
+    <!-- index 332 -->
     <ScalarVariable name="vn_b[17]" valueReference="900016" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 332 -->
+    <!-- index 333 -->
     <ScalarVariable name="vn_b[18]" valueReference="900017" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 333 -->
+    <!-- index 334 -->
     <ScalarVariable name="vn_b[19]" valueReference="900018" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 334 -->
+    <!-- index 335 -->
     <ScalarVariable name="vn_b[20]" valueReference="900019" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 335 -->
+    <!-- index 336 -->
     <ScalarVariable name="vn_b[21]" valueReference="900020" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 336 -->
+    <!-- index 337 -->
     <ScalarVariable name="vn_b[22]" valueReference="900021" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 337 -->
+    <!-- index 338 -->
     <ScalarVariable name="vn_b[23]" valueReference="900022" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 338 -->
+    <!-- index 339 -->
     <ScalarVariable name="vn_b[24]" valueReference="900023" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 339 -->
+    <!-- index 340 -->
     <ScalarVariable name="vn_b[25]" valueReference="900024" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 340 -->
+    <!-- index 341 -->
     <ScalarVariable name="vn_b[26]" valueReference="900025" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 341 -->
+    <!-- index 342 -->
     <ScalarVariable name="vn_b[27]" valueReference="900026" description="normal velocity of the bubble surface at the node, positive out of the bubble" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 342 -->
+    <!-- index 343 -->
     <ScalarVariable name="speed_b[1]" valueReference="1000000" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 343 -->
+    <!-- index 344 -->
     <ScalarVariable name="speed_b[2]" valueReference="1000001" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 344 -->
+    <!-- index 345 -->
     <ScalarVariable name="speed_b[3]" valueReference="1000002" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 345 -->
+    <!-- index 346 -->
     <ScalarVariable name="speed_b[4]" valueReference="1000003" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 346 -->
+    <!-- index 347 -->
     <ScalarVariable name="speed_b[5]" valueReference="1000004" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 347 -->
+    <!-- index 348 -->
     <ScalarVariable name="speed_b[6]" valueReference="1000005" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 348 -->
+    <!-- index 349 -->
     <ScalarVariable name="speed_b[7]" valueReference="1000006" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 349 -->
+    <!-- index 350 -->
     <ScalarVariable name="speed_b[8]" valueReference="1000007" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 350 -->
+    <!-- index 351 -->
     <ScalarVariable name="speed_b[9]" valueReference="1000008" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 351 -->
+    <!-- index 352 -->
     <ScalarVariable name="speed_b[10]" valueReference="1000009" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 352 -->
+    <!-- index 353 -->
     <ScalarVariable name="speed_b[11]" valueReference="1000010" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 353 -->
+    <!-- index 354 -->
     <ScalarVariable name="speed_b[12]" valueReference="1000011" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 354 -->
+    <!-- index 355 -->
     <ScalarVariable name="speed_b[13]" valueReference="1000012" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 355 -->
+    <!-- index 356 -->
     <ScalarVariable name="speed_b[14]" valueReference="1000013" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 356 -->
+    <!-- index 357 -->
     <ScalarVariable name="speed_b[15]" valueReference="1000014" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 357 -->
+    <!-- index 358 -->
     <ScalarVariable name="speed_b[16]" valueReference="1000015" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 358 -->
+    <!-- index 359 -->
     <ScalarVariable name="speed_b[17]" valueReference="1000016" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 359 -->
+    <!-- index 360 -->
     <ScalarVariable name="speed_b[18]" valueReference="1000017" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 360 -->
+    <!-- index 361 -->
     <ScalarVariable name="speed_b[19]" valueReference="1000018" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 361 -->
+    <!-- index 362 -->
     <ScalarVariable name="speed_b[20]" valueReference="1000019" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 362 -->
+    <!-- index 363 -->
     <ScalarVariable name="speed_b[21]" valueReference="1000020" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 363 -->
+    <!-- index 364 -->
     <ScalarVariable name="speed_b[22]" valueReference="1000021" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 364 -->
+    <!-- index 365 -->
     <ScalarVariable name="speed_b[23]" valueReference="1000022" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 365 -->
+    <!-- index 366 -->
     <ScalarVariable name="speed_b[24]" valueReference="1000023" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 366 -->
+    <!-- index 367 -->
     <ScalarVariable name="speed_b[25]" valueReference="1000024" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 367 -->
+    <!-- index 368 -->
     <ScalarVariable name="speed_b[26]" valueReference="1000025" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 368 -->
+    <!-- index 369 -->
     <ScalarVariable name="speed_b[27]" valueReference="1000026" description="fluid speed |grad phi| at the bubble node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 369 -->
+    <!-- index 370 -->
     <ScalarVariable name="phi_if[1]" valueReference="1100000" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 370 -->
+    <!-- index 371 -->
     <ScalarVariable name="phi_if[2]" valueReference="1100001" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 371 -->
+    <!-- index 372 -->
     <ScalarVariable name="phi_if[3]" valueReference="1100002" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 372 -->
+    <!-- index 373 -->
     <ScalarVariable name="phi_if[4]" valueReference="1100003" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 373 -->
+    <!-- index 374 -->
     <ScalarVariable name="phi_if[5]" valueReference="1100004" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 374 -->
+    <!-- index 375 -->
     <ScalarVariable name="phi_if[6]" valueReference="1100005" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 375 -->
+    <!-- index 376 -->
     <ScalarVariable name="phi_if[7]" valueReference="1100006" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 376 -->
+    <!-- index 377 -->
     <ScalarVariable name="phi_if[8]" valueReference="1100007" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 377 -->
+    <!-- index 378 -->
     <ScalarVariable name="phi_if[9]" valueReference="1100008" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 378 -->
+    <!-- index 379 -->
     <ScalarVariable name="phi_if[10]" valueReference="1100009" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 379 -->
+    <!-- index 380 -->
     <ScalarVariable name="phi_if[11]" valueReference="1100010" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 380 -->
+    <!-- index 381 -->
     <ScalarVariable name="phi_if[12]" valueReference="1100011" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 381 -->
+    <!-- index 382 -->
     <ScalarVariable name="phi_if[13]" valueReference="1100012" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 382 -->
+    <!-- index 383 -->
     <ScalarVariable name="phi_if[14]" valueReference="1100013" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 383 -->
+    <!-- index 384 -->
     <ScalarVariable name="phi_if[15]" valueReference="1100014" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 384 -->
+    <!-- index 385 -->
     <ScalarVariable name="phi_if[16]" valueReference="1100015" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 385 -->
+    <!-- index 386 -->
     <ScalarVariable name="phi_if[17]" valueReference="1100016" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 386 -->
+    <!-- index 387 -->
     <ScalarVariable name="phi_if[18]" valueReference="1100017" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 387 -->
+    <!-- index 388 -->
     <ScalarVariable name="phi_if[19]" valueReference="1100018" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 388 -->
+    <!-- index 389 -->
     <ScalarVariable name="phi_if[20]" valueReference="1100019" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 389 -->
+    <!-- index 390 -->
     <ScalarVariable name="phi_if[21]" valueReference="1100020" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 390 -->
+    <!-- index 391 -->
     <ScalarVariable name="phi_if[22]" valueReference="1100021" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 391 -->
+    <!-- index 392 -->
     <ScalarVariable name="phi_if[23]" valueReference="1100022" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 392 -->
+    <!-- index 393 -->
     <ScalarVariable name="phi_if[24]" valueReference="1100023" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 393 -->
+    <!-- index 394 -->
     <ScalarVariable name="phi_if[25]" valueReference="1100024" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 394 -->
+    <!-- index 395 -->
     <ScalarVariable name="phi_if[26]" valueReference="1100025" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 395 -->
+    <!-- index 396 -->
     <ScalarVariable name="phi_if[27]" valueReference="1100026" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 396 -->
+    <!-- index 397 -->
     <ScalarVariable name="phi_if[28]" valueReference="1100027" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 397 -->
+    <!-- index 398 -->
     <ScalarVariable name="phi_if[29]" valueReference="1100028" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 398 -->
+    <!-- index 399 -->
     <ScalarVariable name="phi_if[30]" valueReference="1100029" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 399 -->
+    <!-- index 400 -->
     <ScalarVariable name="phi_if[31]" valueReference="1100030" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 400 -->
+    <!-- index 401 -->
     <ScalarVariable name="phi_if[32]" valueReference="1100031" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 401 -->
+    <!-- index 402 -->
     <ScalarVariable name="phi_if[33]" valueReference="1100032" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 402 -->
+    <!-- index 403 -->
     <ScalarVariable name="phi_if[34]" valueReference="1100033" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 403 -->
+    <!-- index 404 -->
     <ScalarVariable name="phi_if[35]" valueReference="1100034" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 404 -->
+    <!-- index 405 -->
     <ScalarVariable name="phi_if[36]" valueReference="1100035" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 405 -->
+    <!-- index 406 -->
     <ScalarVariable name="phi_if[37]" valueReference="1100036" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 406 -->
+    <!-- index 407 -->
     <ScalarVariable name="phi_if[38]" valueReference="1100037" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 407 -->
+    <!-- index 408 -->
     <ScalarVariable name="phi_if[39]" valueReference="1100038" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 408 -->
+    <!-- index 409 -->
     <ScalarVariable name="phi_if[40]" valueReference="1100039" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 409 -->
+    <!-- index 410 -->
     <ScalarVariable name="phi_if[41]" valueReference="1100040" description="velocity potential at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 410 -->
+    <!-- index 411 -->
     <ScalarVariable name="speed_if[1]" valueReference="1200000" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 411 -->
+    <!-- index 412 -->
     <ScalarVariable name="speed_if[2]" valueReference="1200001" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 412 -->
+    <!-- index 413 -->
     <ScalarVariable name="speed_if[3]" valueReference="1200002" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 413 -->
+    <!-- index 414 -->
     <ScalarVariable name="speed_if[4]" valueReference="1200003" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 414 -->
+    <!-- index 415 -->
     <ScalarVariable name="speed_if[5]" valueReference="1200004" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 415 -->
+    <!-- index 416 -->
     <ScalarVariable name="speed_if[6]" valueReference="1200005" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 416 -->
+    <!-- index 417 -->
     <ScalarVariable name="speed_if[7]" valueReference="1200006" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 417 -->
+    <!-- index 418 -->
     <ScalarVariable name="speed_if[8]" valueReference="1200007" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 418 -->
+    <!-- index 419 -->
     <ScalarVariable name="speed_if[9]" valueReference="1200008" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 419 -->
+    <!-- index 420 -->
     <ScalarVariable name="speed_if[10]" valueReference="1200009" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 420 -->
+    <!-- index 421 -->
     <ScalarVariable name="speed_if[11]" valueReference="1200010" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 421 -->
+    <!-- index 422 -->
     <ScalarVariable name="speed_if[12]" valueReference="1200011" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 422 -->
+    <!-- index 423 -->
     <ScalarVariable name="speed_if[13]" valueReference="1200012" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 423 -->
+    <!-- index 424 -->
     <ScalarVariable name="speed_if[14]" valueReference="1200013" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 424 -->
+    <!-- index 425 -->
     <ScalarVariable name="speed_if[15]" valueReference="1200014" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 425 -->
+    <!-- index 426 -->
     <ScalarVariable name="speed_if[16]" valueReference="1200015" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 426 -->
+    <!-- index 427 -->
     <ScalarVariable name="speed_if[17]" valueReference="1200016" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 427 -->
+    <!-- index 428 -->
     <ScalarVariable name="speed_if[18]" valueReference="1200017" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 428 -->
+    <!-- index 429 -->
     <ScalarVariable name="speed_if[19]" valueReference="1200018" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 429 -->
+    <!-- index 430 -->
     <ScalarVariable name="speed_if[20]" valueReference="1200019" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 430 -->
+    <!-- index 431 -->
     <ScalarVariable name="speed_if[21]" valueReference="1200020" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 431 -->
+    <!-- index 432 -->
     <ScalarVariable name="speed_if[22]" valueReference="1200021" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 432 -->
+    <!-- index 433 -->
     <ScalarVariable name="speed_if[23]" valueReference="1200022" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 433 -->
+    <!-- index 434 -->
     <ScalarVariable name="speed_if[24]" valueReference="1200023" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 434 -->
+    <!-- index 435 -->
     <ScalarVariable name="speed_if[25]" valueReference="1200024" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 435 -->
+    <!-- index 436 -->
     <ScalarVariable name="speed_if[26]" valueReference="1200025" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 436 -->
+    <!-- index 437 -->
     <ScalarVariable name="speed_if[27]" valueReference="1200026" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 437 -->
+    <!-- index 438 -->
     <ScalarVariable name="speed_if[28]" valueReference="1200027" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 438 -->
+    <!-- index 439 -->
     <ScalarVariable name="speed_if[29]" valueReference="1200028" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 439 -->
+    <!-- index 440 -->
     <ScalarVariable name="speed_if[30]" valueReference="1200029" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 440 -->
+    <!-- index 441 -->
     <ScalarVariable name="speed_if[31]" valueReference="1200030" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 441 -->
+    <!-- index 442 -->
     <ScalarVariable name="speed_if[32]" valueReference="1200031" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 442 -->
+    <!-- index 443 -->
     <ScalarVariable name="speed_if[33]" valueReference="1200032" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 443 -->
+    <!-- index 444 -->
     <ScalarVariable name="speed_if[34]" valueReference="1200033" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 444 -->
+    <!-- index 445 -->
     <ScalarVariable name="speed_if[35]" valueReference="1200034" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 445 -->
+    <!-- index 446 -->
     <ScalarVariable name="speed_if[36]" valueReference="1200035" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 446 -->
+    <!-- index 447 -->
     <ScalarVariable name="speed_if[37]" valueReference="1200036" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 447 -->
+    <!-- index 448 -->
     <ScalarVariable name="speed_if[38]" valueReference="1200037" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 448 -->
+    <!-- index 449 -->
     <ScalarVariable name="speed_if[39]" valueReference="1200038" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 449 -->
+    <!-- index 450 -->
     <ScalarVariable name="speed_if[40]" valueReference="1200039" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 450 -->
+    <!-- index 451 -->
     <ScalarVariable name="speed_if[41]" valueReference="1200040" description="fluid speed |grad phi| at the interface node" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="92" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="93" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="94" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="95" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="96" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="97" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="98" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="99" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="100" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="101" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="102" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="103" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="104" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="105" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="106" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="107" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="108" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="109" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="110" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="111" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="112" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="113" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="114" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="115" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="116" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="117" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="118" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="119" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="120" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="121" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="122" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="123" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="124" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="125" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="126" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="127" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="128" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="129" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="130" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="131" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="132" dependencies="51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91"/>
-      <Unknown index="133" dependencies=""/>
+      <Unknown index="93" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="94" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="95" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="96" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="97" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="98" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="99" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="100" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="101" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="102" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="103" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="104" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="105" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="106" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="107" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="108" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="109" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="110" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="111" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="112" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="113" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="114" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="115" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="116" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="117" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="118" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="119" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="120" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="121" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="122" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="123" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="124" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="125" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="126" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="127" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="128" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="129" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="130" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="131" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="132" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
+      <Unknown index="133" dependencies="52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92"/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
       <Unknown index="136" dependencies=""/>
@@ -1931,7 +1934,7 @@
       <Unknown index="203" dependencies=""/>
       <Unknown index="204" dependencies=""/>
       <Unknown index="205" dependencies=""/>
-      <Unknown index="288" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
       <Unknown index="289" dependencies=""/>
       <Unknown index="290" dependencies=""/>
       <Unknown index="291" dependencies=""/>
@@ -2094,9 +2097,9 @@
       <Unknown index="448" dependencies=""/>
       <Unknown index="449" dependencies=""/>
       <Unknown index="450" dependencies=""/>
+      <Unknown index="451" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
@@ -2455,6 +2458,7 @@
       <Unknown index="448"/>
       <Unknown index="449"/>
       <Unknown index="450"/>
+      <Unknown index="451"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
