@@ -4,7 +4,7 @@ use std::fmt::Write;
 
 use crate::error::short as num;
 use crate::validate::enum_name;
-use crate::{Boundary, Fe, Gas, Scene, StructureModel, WallModel};
+use crate::{Boundary, Fe, Gas, Integrator, Scene, StructureModel, WallModel};
 
 pub(crate) fn summary(s: &Scene) -> String {
     let mut o = String::new();
@@ -217,14 +217,19 @@ pub(crate) fn summary(s: &Scene) -> String {
         }
     }
     let n = &s.numerics;
+    let control = match n.integrator {
+        Integrator::Heun => format!("dphi_max = {}", num(n.dphi_max)),
+        Integrator::BogackiShampine => {
+            format!("bogacki_shampine, tolerance = {}", num(n.tolerance))
+        }
+    };
     let _ = writeln!(
         w,
-        "time: t_end = {}, max_steps = {}, dt in [{}, {}], dphi_max = {}",
+        "time: t_end = {}, max_steps = {}, dt in [{}, {}], {control}",
         num(s.time.t_end),
         s.time.max_steps,
         num(n.dt_min()),
         num(n.dt_max),
-        num(n.dphi_max)
     );
     let _ = writeln!(
         w,
