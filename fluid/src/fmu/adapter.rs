@@ -129,8 +129,9 @@ impl Adapter for FluidAdapter {
     type State = Snapshot;
     const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     // 3: the fluid state's fields directly in the one format (2 held its own FLST blob);
-    // 4: inside the export layer's Saved (the parameters before the state)
-    const STATE_FORMAT_VERSION: u32 = 5;
+    // 4: inside the export layer's Saved (the parameters before the state); 6: the error
+    // controller's proposal and rejection count
+    const STATE_FORMAT_VERSION: u32 = 6;
 
     fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
         let (n_if, n_b) = (cfg.n_if, cfg.n_b);
@@ -345,16 +346,19 @@ impl Adapter for FluidAdapter {
             for i in 0..self.vn_now.len() {
                 self.vn_now[i] = self.st.vn_in[i] + self.st.vn_slope[i] * (s.t - self.st.t_set);
             }
-            if let Err(e) = m.step(s, dt, &self.vn_now, &self.st.vn_slope) {
-                let last = s.t;
-                self.st.t = last;
-                self.refresh();
-                return Ok(StepOutcome::Discard {
-                    last_time: last,
-                    reason: e.to_string(),
-                });
+            match m.step(s, dt, &self.vn_now, &self.st.vn_slope) {
+                // the error controller's retries are sub-steps too (for the Jacobian's refusal)
+                Ok(rep) => sub += rep.substeps as usize,
+                Err(e) => {
+                    let last = s.t;
+                    self.st.t = last;
+                    self.refresh();
+                    return Ok(StepOutcome::Discard {
+                        last_time: last,
+                        reason: e.to_string(),
+                    });
+                }
             }
-            sub += 1;
             if let Some((_, end)) = m.end_of(s.status) {
                 let last = s.t;
                 let final_sub = last_sub;
@@ -403,6 +407,7 @@ impl Adapter for FluidAdapter {
             f.t,
             f.v0,
             f.dt_last,
+            f.dt_proposal,
             h.r_eq_max.0,
             h.r_eq_max.1,
             h.r_eq_min.0,

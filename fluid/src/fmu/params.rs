@@ -30,6 +30,8 @@ pub enum Param {
     DtMax,
     /// `dt_min_ratio`: dt_max / dt_min.
     DtMinRatio,
+    /// `tolerance`: local error tolerance of the error-controlled integrator.
+    Tolerance,
 }
 
 /// What can be set before initialisation: the model parameters plus the Froude number (gravity
@@ -56,6 +58,7 @@ impl Tunables {
             (Param::DphiMax, _) => &mut m.dphi_max,
             (Param::DtMax, _) => &mut m.dt_max,
             (Param::DtMinRatio, _) => &mut m.dt_min_ratio,
+            (Param::Tolerance, _) => &mut m.tolerance,
             _ => return None,
         })
     }
@@ -150,6 +153,11 @@ pub(super) fn start_values(sc: &scene::Scene) -> Tunables {
         boundary,
         dphi_max: sc.numerics.dphi_max,
         dt_max: sc.numerics.dt_max,
+        integrator: match sc.numerics.integrator {
+            scene::Integrator::Heun => Integrator::Heun,
+            scene::Integrator::BogackiShampine => Integrator::BogackiShampine,
+        },
+        tolerance: sc.numerics.tolerance,
         dt_min_ratio: sc.numerics.dt_min_ratio,
         tangential: match sc.numerics.tangential() {
             scene::Tangential::Central => TangentialDerivative::CentralDifference,

@@ -190,6 +190,8 @@ impl FluidModel {
             dt,
             speed_max: self.speed_max_of(state),
             solves: 0,
+            rejected: 0,
+            substeps: 1,
             collapsed: true,
         }
     }

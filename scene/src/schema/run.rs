@@ -42,6 +42,23 @@ pub enum Pressure {
     DphidtSolve,
 }
 
+/// The fluid's time integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// Heun predictor-corrector with the step rule of `dphi_max` (the report; default).
+    #[default]
+    Heun,
+    /// Bogacki-Shampine 3(2) with the local error below `tolerance`.
+    BogackiShampine,
+}
+
+impl Integrator {
+    fn is_heun(&self) -> bool {
+        *self == Integrator::Heun
+    }
+}
+
 /// `[numerics]`: all defaulted.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -57,6 +74,16 @@ pub struct Numerics {
     /// Largest step (default 0.01, > 0).
     #[serde(default = "d_001")]
     pub dt_max: f64,
+    /// Default `"heun"` (with `dphi_max`); `"bogacki_shampine"` (with `tolerance`). Written
+    /// into the effective scene only when not the default, so that the scenes (and sweep case
+    /// ids) of Heun runs are those from before the key existed.
+    #[serde(default, skip_serializing_if = "Integrator::is_heun")]
+    pub integrator: Integrator,
+    /// Local error tolerance of `"bogacki_shampine"`, relative to the bubble's equivalent radius
+    /// and its largest potential (default 1e-4, within [1e-8, 0.1]; written out when not the
+    /// default).
+    #[serde(default = "d_tolerance", skip_serializing_if = "is_default_tolerance")]
+    pub tolerance: f64,
     /// Smallest step is `dt_max / dt_min_ratio` (default 1e5, >= 1; the report's 200 clamps the
     /// last steps of a collapse far above what the step rule asks).
     #[serde(default = "d_dt_min_ratio")]
@@ -106,6 +133,14 @@ pub struct Numerics {
     pub quadrature_tol: f64,
 }
 
+fn is_default_tolerance(t: &f64) -> bool {
+    *t == d_tolerance()
+}
+
+fn d_tolerance() -> f64 {
+    1e-4
+}
+
 fn d_sphere_smoothing() -> f64 {
     0.01
 }
@@ -139,6 +174,8 @@ impl Default for Numerics {
             preset: None,
             dphi_max: d_001(),
             dt_max: d_001(),
+            integrator: Integrator::default(),
+            tolerance: d_tolerance(),
             dt_min_ratio: d_dt_min_ratio(),
             tangential_key: Some(Tangential::Central),
             surface: SurfaceKind::default(),
