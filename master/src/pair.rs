@@ -4,7 +4,9 @@
 //! either side for a model of their own.
 //!
 //! A pair file names the two FMUs, the variables each reads and writes, a fixed coupling step and
-//! the scene's `[coupling]` table:
+//! the scene's `[coupling]` table. `acceleration = "iqn_jacobian"` takes each side's Jacobian of
+//! its outputs by its inputs through fmi2GetDirectionalDerivative where both declare
+//! providesDirectionalDerivative (otherwise it iterates on secants):
 //!
 //! ```toml
 //! name = "two_mass"
@@ -201,6 +203,15 @@ fn step(m: &mut Member, t: f64, h: f64, u: Input<'_>) -> Result<StepResult, Part
     m.p.do_step(t, h)
 }
 
+/// d outputs / d inputs of a member's last step, column-major, if it provides derivatives.
+fn jacobian(m: &mut Member, j: &mut [f64]) -> Result<bool, ParticipantError> {
+    if !m.p.provides_directional_derivative() {
+        return Ok(false);
+    }
+    crate::scheme::jacobian_of(m.p.as_mut(), &m.out_vr, &m.in_vr, j)?;
+    Ok(true)
+}
+
 impl Coupled for Pair {
     fn nx(&self) -> usize {
         self.a.in_vr.len()
@@ -226,6 +237,15 @@ impl Coupled for Pair {
     fn save(&mut self) -> Result<(), ParticipantError> {
         save_into(self.a.p.as_mut(), &mut self.a.state)?;
         save_into(self.b.p.as_mut(), &mut self.b.state)
+    }
+    /// dy/dx of A's last step through fmi2GetDirectionalDerivative (identity mapping), when A
+    /// declares providesDirectionalDerivative.
+    fn jacobian_a(&mut self, j: &mut [f64]) -> Result<bool, ParticipantError> {
+        jacobian(&mut self.a, j)
+    }
+    /// dx/dy of B's last step, likewise.
+    fn jacobian_b(&mut self, j: &mut [f64]) -> Result<bool, ParticipantError> {
+        jacobian(&mut self.b, j)
     }
     fn restore(&mut self) -> Result<(), ParticipantError> {
         for m in [&mut self.a, &mut self.b] {

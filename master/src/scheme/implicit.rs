@@ -211,7 +211,7 @@ pub(super) struct Iterations {
     z: Vec<f64>,
     zt: Vec<f64>,
     r: Vec<f64>,
-    /// dH/dz of the window (empty unless the acceleration uses it).
+    /// dH/dz of the last evaluation (empty unless the acceleration uses it).
     jac: Vec<f64>,
     /// A missing Jacobian was reported once.
     warned: bool,
@@ -295,13 +295,17 @@ impl Iterations {
         let (verdict, res) = self.criterion.judge(k, fx, fy);
         Ok(match verdict {
             Verdict::Iterate => {
-                if k == 1 && self.acc.wants_jacobian() {
+                // The Jacobian of every evaluation that does not end the window: Newton's own
+                // (a window's first only is a chord method, linear where the pair is nonlinear).
+                if self.acc.wants_jacobian() {
                     let got = self.form.jacobian(w, &mut self.jac)?;
-                    if !got && !self.warned {
+                    if !got && k == 1 && !self.warned {
                         self.warned = true;
                         log::warn!("implicit coupling: no interface Jacobian at t = {} (a participant provides no directional derivatives or could not linearise its step); iqn_jacobian iterates on secants from relaxation", w.t);
                     }
-                    self.acc.set_jacobian(got.then_some(self.jac.as_slice()));
+                    if got || k == 1 {
+                        self.acc.set_jacobian(got.then_some(self.jac.as_slice()));
+                    }
                 }
                 self.acc.update(k, &mut self.z, &self.zt, &self.r);
                 Next::Iterate

@@ -243,8 +243,17 @@ impl Band {
     /// Solve in place (the matrix is destroyed): partial pivoting within the kl rows below the
     /// diagonal, so the upper factor has bandwidth kl + ku.
     fn solve(&mut self, b: &mut [f64]) -> Result<(), String> {
+        self.solve_many(b)
+    }
+
+    /// [`Band::solve`] for several right-hand sides at once, `b` holding them one after the
+    /// other (`b.len()` a multiple of n): one elimination for all.
+    fn solve_many(&mut self, b: &mut [f64]) -> Result<(), String> {
         let (n, kl, ku) = (self.n, self.kl, self.ku);
         let a = &mut self.a;
+        // Factor, keeping each multiplier where it eliminated and the pivot rows, then the
+        // same operations on each right-hand side in turn (contiguous).
+        let mut pivots = vec![0usize; n];
         for k in 0..n {
             let last = (k + kl).min(n - 1);
             let mut piv = k;
@@ -256,31 +265,44 @@ impl Band {
             if a[piv * n + k] == 0.0 || !a[piv * n + k].is_finite() {
                 return Err(format!("singular Newton matrix (column {k})"));
             }
+            pivots[k] = piv;
             let right = (k + kl + ku).min(n - 1);
             if piv != k {
                 for j in k..=right {
                     a.swap(k * n + j, piv * n + j);
                 }
-                b.swap(k, piv);
             }
             let d = a[k * n + k];
             for i in k + 1..=last {
                 let l = a[i * n + k] / d;
                 if l != 0.0 {
-                    for j in k..=right {
+                    for j in k + 1..=right {
                         a[i * n + j] -= l * a[k * n + j];
                     }
-                    b[i] -= l * b[k];
                 }
+                a[i * n + k] = l;
             }
         }
-        for i in (0..n).rev() {
-            let right = (i + kl + ku).min(n - 1);
-            let mut s = b[i];
-            for j in i + 1..=right {
-                s -= a[i * n + j] * b[j];
+        for b in b.chunks_exact_mut(n) {
+            // Above its first non-zero entry (less the pivots' reach) a right-hand side stays 0.
+            let first = b.iter().position(|&x| x != 0.0).unwrap_or(n);
+            for k in first.saturating_sub(kl)..n {
+                b.swap(k, pivots[k]);
+                for i in k + 1..=(k + kl).min(n - 1) {
+                    let l = a[i * n + k];
+                    if l != 0.0 {
+                        b[i] -= l * b[k];
+                    }
+                }
             }
-            b[i] = s / a[i * n + i];
+            for i in (0..n).rev() {
+                let right = (i + kl + ku).min(n - 1);
+                let mut s = b[i];
+                for j in i + 1..=right {
+                    s -= a[i * n + j] * b[j];
+                }
+                b[i] = s / a[i * n + i];
+            }
         }
         Ok(())
     }
@@ -390,16 +412,7 @@ impl Window<'_> {
                     par.tube_law_dp(p0),
                     par.tube_law_dp(pp),
                 ];
-                let dm = [
-                    0.25 * (vm * v0 + vm * vm + pm - p0),
-                    -v0 * dx / tau + 0.25 * (-v0 * vp - v0 * v0 + vm * v0 + vm * vm + pm - pp),
-                    0.25 * (-v0 * vp - v0 * v0 + p0 - pp),
-                ];
-                let dc = [
-                    0.25 * (vm + v0),
-                    -dx / tau + 0.25 * (vm - vp),
-                    0.25 * (-v0 - vp),
-                ];
+                let (dm, dc) = self.area_rows(i, v, p);
                 for k in 0..3 {
                     j.add(rm, pc(i + k - 1), dm[k] * da[k]);
                     j.add(rc, pc(i + k - 1), dc[k] * da[k]);
@@ -431,6 +444,57 @@ impl Window<'_> {
             j.add(2 * n + 1, vc(n), tmp2);
         }
         Ok(())
+    }
+
+    /// d(momentum_i)/da_k and d(continuity_i)/da_k for k = i - 1, i, i + 1 (interior rows; no
+    /// other row depends on the cross section).
+    fn area_rows(&self, i: usize, v: &[f64], p: &[f64]) -> ([f64; 3], [f64; 3]) {
+        let (dx, tau) = (self.par.dx(), self.tau);
+        let (vm, v0, vp) = (v[i - 1], v[i], v[i + 1]);
+        let (pm, p0, pp) = (p[i - 1], p[i], p[i + 1]);
+        let dm = [
+            0.25 * (vm * v0 + vm * vm + pm - p0),
+            -v0 * dx / tau + 0.25 * (-v0 * vp - v0 * v0 + vm * v0 + vm * vm + pm - pp),
+            0.25 * (-v0 * vp - v0 * v0 + p0 - pp),
+        ];
+        let dc = [
+            0.25 * (vm + v0),
+            -dx / tau + 0.25 * (vm - vp),
+            0.25 * (-v0 - vp),
+        ];
+        (dm, dc)
+    }
+
+    /// The response of the converged window `(v, p)` to the given cross section: by the
+    /// implicit function theorem on R(v, p; a) = 0, `d(v, p)/da = -(dR/d(v, p))^-1 dR/da`, with
+    /// the Newton matrix at the solution (exact: the residual is the whole step). Returns
+    /// `(dv/da, dp/da)`, each (N + 1) x (N + 1) column-major (column k: d/da_k).
+    fn area_response(&self, v: &[f64], p: &[f64]) -> Result<(Vec<f64>, Vec<f64>), String> {
+        let n1 = self.par.nodes();
+        let m = 2 * n1;
+        let mut res = vec![0.0; m];
+        let mut jac = Band::new(m, 4, 4);
+        self.residual(v, p, &mut res, Some(&mut jac))?;
+        // right-hand sides -dR/da_k, one after the other
+        let mut b = vec![0.0; m * n1];
+        for i in 1..n1 - 1 {
+            let (dm, dc) = self.area_rows(i, v, p);
+            for k in 0..3 {
+                let col = &mut b[(i + k - 1) * m..(i + k) * m];
+                col[2 * i] = -dm[k];
+                col[2 * i + 1] = -dc[k];
+            }
+        }
+        jac.solve_many(&mut b)?;
+        let (mut dv, mut dp) = (vec![0.0; n1 * n1], vec![0.0; n1 * n1]);
+        for k in 0..n1 {
+            let col = &b[k * m..(k + 1) * m];
+            for i in 0..n1 {
+                dv[k * n1 + i] = col[vc(i)];
+                dp[k * n1 + i] = col[pc(i)];
+            }
+        }
+        Ok((dv, dp))
     }
 
     /// Newton's method from (v_old, p_old), stopping as the tutorial does.
@@ -529,6 +593,45 @@ pub fn fluid_step(
         tau,
     }
     .solve()
+}
+
+/// The derivatives `(dv/da, dp/da)` of the window [`fluid_step`] solved (same arguments, its
+/// converged `velocity` and `pressure`) with respect to the new cross section `a_new`, each
+/// (N + 1) x (N + 1) column-major: one factorisation of the Newton matrix at the solution, N + 1
+/// right-hand sides. Exact up to the Newton tolerance of the solution.
+#[allow(clippy::too_many_arguments)]
+pub fn fluid_step_jacobian(
+    par: &TubeParams,
+    v_old: &[f64],
+    p_old: &[f64],
+    a_old: &[f64],
+    a_new: &[f64],
+    t_new: f64,
+    tau: f64,
+    velocity: &[f64],
+    pressure: &[f64],
+) -> Result<(Vec<f64>, Vec<f64>), String> {
+    let n1 = par.nodes();
+    for (name, x) in [
+        ("v_old", v_old),
+        ("p_old", p_old),
+        ("a_old", a_old),
+        ("a_new", a_new),
+        ("velocity", velocity),
+        ("pressure", pressure),
+    ] {
+        check_len(name, x, n1)?;
+    }
+    Window {
+        par,
+        v_old,
+        p_old,
+        a_old,
+        area: Area::Given(a_new),
+        u_in: par.velocity_in(t_new),
+        tau,
+    }
+    .area_response(velocity, pressure)
 }
 
 /// One window of fluid and tube law solved together (joint Newton); returns the fluid solution
@@ -638,6 +741,8 @@ fn array_vars(
         .collect()
 }
 
+/// Both tube FMUs provide directional derivatives (the fluid's of its last window, the solid's
+/// of its tube law).
 fn model_description(
     id: &str,
     description: &str,
@@ -650,7 +755,7 @@ fn model_description(
         generation_tool: "bubble-cosim fmi2_slave".into(),
         version: env!("CARGO_PKG_VERSION").into(),
         can_interpolate_inputs: false,
-        provides_directional_derivative: false,
+        provides_directional_derivative: true,
         log_categories: vec![("logStep".into(), "Per-step messages".into())],
         default_experiment: experiment(),
         variables,
@@ -673,10 +778,26 @@ pub struct FluidState {
     pub iterations: u64,
 }
 
+/// The last completed window of the fluid, for its derivative: the start it stepped from, the
+/// input, the end time and the size.
+#[derive(Debug, Clone)]
+struct LastWindow {
+    v_old: Vec<f64>,
+    p_old: Vec<f64>,
+    a_old: Vec<f64>,
+    a_new: Vec<f64>,
+    t_new: f64,
+    tau: f64,
+}
+
 /// Participant A of the tube: the fluid.
 pub struct TubeFluid {
     params: TubeParams,
     state: FluidState,
+    /// `None` after initialisation, a restore or a failed step: nothing to linearise.
+    last: Option<LastWindow>,
+    /// `(dv/da, dp/da)` of `last`, computed at the first derivative asked for.
+    jacobian: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 impl TubeFluid {
@@ -694,6 +815,8 @@ impl TubeFluid {
                 iterations: 0,
             },
             params: p,
+            last: None,
+            jacobian: None,
         }
     }
 
@@ -760,11 +883,17 @@ impl Model for TubeFluid {
             Variable::input(n, r, Value::Real(p.a0()))
                 .with_description("cross section at the node (held over the step)")
         }));
+        // every node's pressure and velocity respond to every cross section of the window
+        let all_x: Vec<ValueRef> = (0..n1 as u32).map(|i| vr::X + i).collect();
         variables.extend(array_vars("y", vr::Y, n1, |n, r| {
-            Variable::output(n, r, VarType::Real).with_description("pressure at the node")
+            Variable::output(n, r, VarType::Real)
+                .with_description("pressure at the node")
+                .with_dependencies(Some(all_x.clone()))
         }));
         variables.extend(array_vars("v", vr::V, n1, |n, r| {
-            Variable::output(n, r, VarType::Real).with_description("velocity at the node")
+            Variable::output(n, r, VarType::Real)
+                .with_description("velocity at the node")
+                .with_dependencies(Some(all_x.clone()))
         }));
         model_description(
             "tube_fluid",
@@ -839,11 +968,22 @@ impl Model for TubeFluid {
         s.velocity = p.initial_velocity(&s.area_old, s.t);
         s.pressure = vec![p.p0; p.nodes()];
         s.iterations = 0;
+        self.last = None;
+        self.jacobian = None;
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
         let s = &mut self.state;
+        self.jacobian = None;
+        self.last = Some(LastWindow {
+            v_old: s.velocity.clone(),
+            p_old: s.pressure.clone(),
+            a_old: s.area_old.clone(),
+            a_new: s.area_in.clone(),
+            t_new: t + h,
+            tau: h,
+        });
         match fluid_step(
             &self.params,
             &s.velocity,
@@ -873,11 +1013,71 @@ impl Model for TubeFluid {
                 }
                 Ok(StepOutcome::Complete)
             }
-            Err(reason) => Ok(StepOutcome::Discard {
-                last_time: t,
-                reason,
-            }),
+            Err(reason) => {
+                self.last = None;
+                Ok(StepOutcome::Discard {
+                    last_time: t,
+                    reason,
+                })
+            }
         }
+    }
+
+    /// `dy/dx` and `dv/dx` of the last window ([`fluid_step_jacobian`]: exact, the window's
+    /// start held).
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[ValueRef],
+        knowns: &[ValueRef],
+        dv: &[f64],
+        dz: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let n1 = self.params.nodes();
+        let cols: Vec<usize> = knowns
+            .iter()
+            .map(|&k| {
+                array_index(k, vr::X, n1).ok_or_else(|| {
+                    ModelError::new(format!(
+                        "only derivatives with respect to x[..] are provided, not to vr {k}"
+                    ))
+                })
+            })
+            .collect::<Result<_, _>>()?;
+        let Some(w) = &self.last else {
+            return Err(ModelError::new(
+                "no completed step since initialisation or the last fmi2SetFMUstate: nothing to linearise",
+            ));
+        };
+        if self.jacobian.is_none() {
+            let s = &self.state;
+            let j = fluid_step_jacobian(
+                &self.params,
+                &w.v_old,
+                &w.p_old,
+                &w.a_old,
+                &w.a_new,
+                w.t_new,
+                w.tau,
+                &s.velocity,
+                &s.pressure,
+            )
+            .map_err(ModelError::new)?;
+            self.jacobian = Some(j);
+        }
+        let (jv, jp) = self.jacobian.as_ref().expect("computed above");
+        for (z, &u) in dz.iter_mut().zip(unknowns) {
+            let (m, i) = match (array_index(u, vr::Y, n1), array_index(u, vr::V, n1)) {
+                (Some(i), _) => (jp, i),
+                (_, Some(i)) => (jv, i),
+                _ => {
+                    return Err(ModelError::new(format!(
+                        "only the derivatives of y[..] and v[..] are provided, not of vr {u}"
+                    )))
+                }
+            };
+            *z = cols.iter().zip(dv).map(|(&k, &d)| m[k * n1 + i] * d).sum();
+        }
+        Ok(())
     }
 
     fn reset(&mut self) -> Result<(), ModelError> {
@@ -895,6 +1095,8 @@ impl Model for TubeFluid {
 
     fn set_state(&mut self, s: &FluidState) {
         self.state = s.clone();
+        self.last = None;
+        self.jacobian = None;
     }
 
     fn serialize_state(s: &FluidState) -> Vec<u8> {
@@ -1068,6 +1270,43 @@ impl Model for TubeSolid {
         }
         self.state.t = t + h;
         Ok(StepOutcome::Complete)
+    }
+
+    /// `dx/dy` of the tube law at the current input (diagonal, exact: the solid has no state).
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[ValueRef],
+        knowns: &[ValueRef],
+        dv: &[f64],
+        dz: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let n1 = self.params.nodes();
+        let cols: Vec<usize> = knowns
+            .iter()
+            .map(|&k| {
+                array_index(k, vr::Y, n1).ok_or_else(|| {
+                    ModelError::new(format!(
+                        "only derivatives with respect to y[..] are provided, not to vr {k}"
+                    ))
+                })
+            })
+            .collect::<Result<_, _>>()?;
+        for (z, &u) in dz.iter_mut().zip(unknowns) {
+            let Some(i) = array_index(u, vr::X, n1) else {
+                return Err(ModelError::new(format!(
+                    "only the derivatives of x[..] are provided, not of vr {u}"
+                )));
+            };
+            self.area(i)?;
+            let slope = self.params.tube_law_dp(self.state.pressure_in[i]);
+            *z = cols
+                .iter()
+                .zip(dv)
+                .filter(|(&k, _)| k == i)
+                .map(|(_, &d)| slope * d)
+                .sum();
+        }
+        Ok(())
     }
 
     fn reset(&mut self) -> Result<(), ModelError> {

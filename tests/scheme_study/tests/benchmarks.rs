@@ -90,6 +90,37 @@ fn elastic_tube_iqn_ils_needs_at_most_ten_iterations_per_window() {
     );
 }
 
+/// iqn_jacobian on the tube takes both FMUs' Jacobians (fmi2GetDirectionalDerivative: the
+/// fluid's exact linearisation of its window, the tube law's slope), refreshed at every
+/// iteration: Newton, 5.68 iterations per window (measured) against IQN-ILS's 8.68 and 28.66
+/// from relaxation without derivatives, to the same solution within the tolerance.
+#[test]
+fn elastic_tube_iqn_jacobian_is_newton_on_the_tube_derivatives() {
+    let jac = tube(&tube_coupling(scene::Acceleration::IqnJacobian, 0, 1e-3)).unwrap();
+    let ils = tube(&tube_coupling(scene::Acceleration::IqnIls, 8, 1e-3)).unwrap();
+    for r in [&jac, &ils] {
+        assert!(r.stopped.is_none(), "{:?}", r.stopped);
+        assert_eq!((r.windows, r.not_converged), (100, 0));
+    }
+    assert!(
+        jac.mean_iterations() <= 6.0 && jac.max_iterations <= 7,
+        "{} / {} iterations per window",
+        jac.mean_iterations(),
+        jac.max_iterations
+    );
+    assert!(jac.mean_iterations() < ils.mean_iterations());
+    for name in ["a.y[1]", "a.y[51]", "b.x[1]", "b.x[51]"] {
+        let (a, b) = (jac.column(name).unwrap(), ils.column(name).unwrap());
+        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let worst = a
+            .iter()
+            .zip(&b)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        // measured 1.1e-5 of the largest value: the tolerance's level (relative 1e-5)
+        assert!(worst < 3e-5 * scale, "{name}: {worst:.3e} of {scale:.3e}");
+    }
+}
+
 /// The benchmark pairs through their packed FMUs (the fmi crate import the master uses) give
 /// the in-process histories bit for bit.
 #[test]
@@ -108,6 +139,11 @@ fn fmu_pairs_equal_the_in_process_pairs() {
     let fmu = master::pair::run_file(&cfg).unwrap();
     let local = tube(&c).unwrap();
     assert_eq!(fmu.to_csv(), local.to_csv(), "elastic tube");
+    // the Jacobians through fmi2GetDirectionalDerivative too
+    cfg.coupling.acceleration = Some(scene::Acceleration::IqnJacobian);
+    let fmu = master::pair::run_file(&cfg).unwrap();
+    let local = tube(&cfg.coupling).unwrap();
+    assert_eq!(fmu.to_csv(), local.to_csv(), "elastic tube, iqn_jacobian");
 
     let p = Params::default();
     let c = order_cases()[7].coupling.clone();

@@ -14,7 +14,13 @@
 //! `z_new = z + W c - B0 (r + V c)`,
 //!
 //! so the first iteration of a window is a Newton step; on a linear pair with an exact Jacobian
-//! it is the solution (two evaluations per window: the guess and the check). Only the window's
+//! it is the solution (two evaluations per window: the guess and the check). The participants
+//! linearise every evaluation that does not end the window; a fresh Jacobian gives Newton's step
+//! from it, the window's secants dropped (they describe the map between iterates farther apart
+//! than the linearisation at the newest one: on the elastic tube, whose window is strongly
+//! nonlinear, 5.68 evaluations per window against 9.79 keeping the first Jacobian with secants,
+//! 7.84 with fresh Jacobians and secants). Secants are collected while no fresh Jacobian comes
+//! (a step a participant cannot linearise). Only the window's
 //! own columns are used (`reuse` is IQN-ILS's): the Jacobian already carries what past windows
 //! would teach, and their secants, taken about other states, spoil the Newton step (compliant
 //! sphere, M* = 226, t <= 0.3: 2.34 iterations per step without them, 3.30 reusing 2 windows,
@@ -43,6 +49,8 @@ pub struct IqnJacobian {
     rhs: Mat<f64>,
     /// The last update used a Jacobian and/or columns (relaxation 1) or neither.
     omega: f64,
+    /// A Jacobian was given since the last update: the next is Newton's step from it.
+    fresh: bool,
 }
 
 impl IqnJacobian {
@@ -61,6 +69,7 @@ impl IqnJacobian {
             lu: None,
             rhs: Mat::zeros(n, 1),
             omega: s.relaxation,
+            fresh: false,
         }
     }
 }
@@ -70,6 +79,7 @@ impl Acceleration for IqnJacobian {
         self.columns.drop_current();
         self.lu = None;
         self.omega = self.initial;
+        self.fresh = false;
     }
 
     fn wants_jacobian(&self) -> bool {
@@ -87,9 +97,27 @@ impl Acceleration for IqnJacobian {
             lu.solve_in_place(probe.as_mut());
             (0..n).all(|i| probe[(i, 0)].is_finite()).then_some(lu)
         });
+        self.fresh = self.lu.is_some();
     }
 
     fn update(&mut self, k: u32, z: &mut [f64], _zt: &[f64], r: &[f64]) {
+        if self.fresh {
+            // Newton from the Jacobian at z: the secants of earlier iterates describe the map
+            // between points farther away than the linearisation at z does.
+            self.columns.drop_current();
+            self.fresh = false;
+            self.r_old.copy_from_slice(r);
+            self.z_old.copy_from_slice(z);
+            self.rhs.col_as_slice_mut(0).copy_from_slice(r);
+            let lu = self.lu.as_ref().expect("fresh");
+            lu.solve_in_place(self.rhs.as_mut());
+            for (z, u) in z.iter_mut().zip(self.rhs.col_as_slice(0)) {
+                *z -= u;
+            }
+            self.omega = 1.0;
+            return;
+        }
+        self.fresh = false;
         if k > 1 {
             let (dv, dw) = self.columns.push();
             for ((d, a), b) in dv.iter_mut().zip(r).zip(&self.r_old) {
@@ -192,6 +220,58 @@ mod tests {
             acc.update(k, &mut z, &zt, &r);
         }
         31
+    }
+
+    /// A fresh Jacobian at every iterate is Newton's method: on a strongly nonlinear map it
+    /// converges quadratically, in fewer evaluations than the first Jacobian with secants.
+    #[test]
+    fn a_fresh_jacobian_at_every_iterate_is_newton() {
+        // H(z) = M z + F + 0.1 g(z) componentwise, g = z^3 / (1 + z^2) (the solution near
+        // z = (2.2, 0.3, 10.5), far from the first guess 0)
+        let g = |z: f64| z * z * z / (1.0 + z * z);
+        let dg = |z: f64| (3.0 * z * z + z.powi(4)) / (1.0 + z * z).powi(2);
+        let h = |z: &[f64; 3]| -> [f64; 3] {
+            let mut out = F;
+            for (i, row) in M.iter().enumerate() {
+                out[i] += row.iter().zip(z).map(|(a, b)| a * b).sum::<f64>() + 0.1 * g(z[i]);
+            }
+            out
+        };
+        let run = |fresh: bool| -> (u32, Vec<f64>) {
+            let mut acc = IqnJacobian::new(&settings(0), 3);
+            let mut z = [0.0; 3];
+            let mut norms = vec![];
+            acc.begin_window();
+            for k in 1..=30 {
+                let zt = h(&z);
+                let r: Vec<f64> = zt.iter().zip(&z).map(|(a, b)| a - b).collect();
+                let norm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
+                norms.push(norm);
+                if norm < 1e-12 {
+                    return (k, norms);
+                }
+                if k == 1 || fresh {
+                    let mut j = column_major(M);
+                    for i in 0..3 {
+                        j[i * 3 + i] += 0.1 * dg(z[i]);
+                    }
+                    acc.set_jacobian(Some(&j));
+                }
+                acc.update(k, &mut z, &zt, &r);
+            }
+            (31, norms)
+        };
+        let (k_newton, norms) = run(true);
+        let (k_chord, _) = run(false);
+        // measured: 5 evaluations against 8 (the first Jacobian with the window's secants)
+        assert!(
+            k_newton <= 6 && k_newton < k_chord,
+            "{k_newton} against {k_chord}"
+        );
+        // quadratic: each residual below the square of the last, once below 1
+        for w in norms.windows(2).filter(|w| w[0] < 0.1) {
+            assert!(w[1] < 10.0 * w[0] * w[0], "{norms:?}");
+        }
     }
 
     const M: [[f64; 3]; 3] = [[-2.0, 1.0, 0.5], [0.3, -1.5, 0.2], [1.0, 0.0, 0.4]];

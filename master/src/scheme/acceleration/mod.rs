@@ -38,12 +38,13 @@ pub trait Acceleration {
     /// The parallel scheme rescaled its stacked unknown: by `ratio.0` on `[..split]` and by
     /// `ratio.1` on `[split..]`; stored differences must follow.
     fn rescale(&mut self, _split: usize, _ratio: (f64, f64)) {}
-    /// Does it use the Jacobian of H (column-major dH/dz at the window's first guess)?
+    /// Does it use the Jacobian of H (column-major dH/dz at the current guess)?
     fn wants_jacobian(&self) -> bool {
         false
     }
-    /// The Jacobian of H for this window, given before the window's first update (None: the
-    /// participants provide none).
+    /// The Jacobian of H at the current guess, given before an update: at the window's first
+    /// (None: the participants provide none this window) and at every later one where the
+    /// participants could linearise their steps.
     fn set_jacobian(&mut self, _j: Option<&[f64]>) {}
 }
 

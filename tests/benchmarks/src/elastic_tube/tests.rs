@@ -443,3 +443,92 @@ fn descriptions_follow_the_naming_contract() {
     assert!(!df.variables.iter().any(|v| v.name == "x[102]"));
     assert!(!df.can_interpolate_inputs && !ds.can_interpolate_inputs);
 }
+
+/// fmi2GetDirectionalDerivative of the fluid (dy/dx, dv/dx of the last window) against central
+/// differences of whole windows restored to the same start, at a state two windows in; and the
+/// solid's dx/dy against differences of the tube law.
+#[test]
+fn directional_derivatives_match_differences_of_a_window() {
+    let n1 = N_CELLS + 1;
+    let dt = 0.01;
+    let mut fluid: TubeFluid = instance();
+    fluid.exit_initialization_mode(&NullLog).unwrap();
+    let wave = |i: usize, k: f64| 1.0 + 0.02 * (k * i as f64).sin();
+    let set_area = |f: &mut TubeFluid, k: f64, j: Option<(usize, f64)>| {
+        for i in 0..n1 {
+            let d = j.map_or(0.0, |(jj, d)| if jj == i { d } else { 0.0 });
+            f.set_real(vr::X + i as u32, wave(i, k) + d).unwrap();
+        }
+    };
+    for w in 0..2 {
+        set_area(&mut fluid, 0.3 + w as f64, None);
+        fluid.do_step(w as f64 * dt, dt, &NullLog).unwrap();
+    }
+    let (t, k) = (2.0 * dt, 0.7);
+    let start = fluid.get_state();
+    fluid.set_state(&start);
+    let no_step = fluid.directional_derivative(&[vr::Y], &[vr::X], &[1.0], &mut [0.0]);
+    assert!(no_step.is_err(), "nothing to linearise after a restore");
+    let read = |f: &TubeFluid, base: u32| -> Vec<f64> {
+        (0..n1)
+            .map(|i| f.get_real(base + i as u32).unwrap())
+            .collect()
+    };
+    let (mut worst, mut largest) = ([0.0f64; 2], [0.0f64; 2]);
+    for j in [0, 1, 17, 50, 99, 100] {
+        let mut ends = vec![];
+        for d in [1e-6, -1e-6] {
+            fluid.set_state(&start);
+            set_area(&mut fluid, k, Some((j, d)));
+            fluid.do_step(t, dt, &NullLog).unwrap();
+            ends.push((read(&fluid, vr::Y), read(&fluid, vr::V)));
+        }
+        fluid.set_state(&start);
+        set_area(&mut fluid, k, None);
+        fluid.do_step(t, dt, &NullLog).unwrap();
+        let unknowns: Vec<u32> = (0..n1 as u32)
+            .map(|i| vr::Y + i)
+            .chain((0..n1 as u32).map(|i| vr::V + i))
+            .collect();
+        let mut dz = vec![0.0; 2 * n1];
+        fluid
+            .directional_derivative(&unknowns, &[vr::X + j as u32], &[1.0], &mut dz)
+            .unwrap();
+        for i in 0..n1 {
+            for (f, (fd_p, fd_m)) in [(&ends[0].0, &ends[1].0), (&ends[0].1, &ends[1].1)]
+                .into_iter()
+                .enumerate()
+            {
+                let fd = (fd_p[i] - fd_m[i]) / 2e-6;
+                worst[f] = worst[f].max((fd - dz[f * n1 + i]).abs());
+                largest[f] = largest[f].max(fd.abs());
+            }
+        }
+    }
+    // measured: largest |dp/da| 3.7e4, |dv/da| 33; worst differences 5.9e-5 and 2.6e-8 (1.6e-9
+    // and 8e-10 of them: Newton's tolerance and the differences' round-off)
+    for f in 0..2 {
+        assert!(
+            worst[f] < 1e-7 * largest[f] && largest[f] > 1.0,
+            "field {f}: largest {:.3e}, worst difference {:.3e}",
+            largest[f],
+            worst[f]
+        );
+    }
+    assert!(fluid
+        .directional_derivative(&[vr::X], &[vr::X], &[1.0], &mut [0.0])
+        .is_err());
+
+    let mut solid: TubeSolid = instance();
+    solid.exit_initialization_mode(&NullLog).unwrap();
+    let p = 900.0;
+    solid.set_real(vr::Y + 3, p).unwrap();
+    let mut dz = [0.0; 2];
+    solid
+        .directional_derivative(&[vr::X + 3, vr::X + 4], &[vr::Y + 3], &[2.0], &mut dz)
+        .unwrap();
+    let par = TubeParams::default();
+    let fd = (par.tube_law(p + 1e-3) - par.tube_law(p - 1e-3)) / 2e-3;
+    assert!((dz[0] - 2.0 * fd).abs() < 1e-8 * fd.abs(), "{dz:?} vs {fd}");
+    assert_eq!(dz[1], 0.0, "the tube law is local");
+}

@@ -1,6 +1,6 @@
 //! Print the coupling-scheme tables of docs/COUPLING.md (two-mass order table, explicit stability
 //! limits against the mass ratio, elastic-tube iterations per window):
-//! `cargo run --release -p scheme_study [order|limits|tube]`.
+//! `cargo run --release -p scheme_study [order|limits|tube|jacobian [RUNS]]`.
 #![forbid(unsafe_code)]
 use benchmarks::two_mass::Params;
 use scheme_study::*;
@@ -125,8 +125,88 @@ fn tube_table() {
     }
 }
 
+/// iqn_jacobian (the tube FMUs' derivatives) against IQN-ILS and Aitken on the elastic tube:
+/// iterations, wall time (median of `runs` alternating in-process runs) and the largest
+/// difference of the recorded pressure and cross section from the IQN-ILS run.
+fn jacobian_table(runs: usize) {
+    use scene::Acceleration::*;
+    let cases = [
+        (IqnJacobian, 0, 0),
+        (IqnIls, 8, 0),
+        (IqnIls, 0, 0),
+        (Aitken, 0, 0),
+        (IqnJacobian, 0, 1),
+        (IqnIls, 8, 1),
+        (Aitken, 0, 1),
+    ];
+    let mut times = vec![Vec::new(); cases.len()];
+    let mut results = Vec::new();
+    for round in 0..runs {
+        for (k, &(acc, reuse, extrapolation)) in cases.iter().enumerate() {
+            let mut c = tube_coupling(acc, reuse, 1e-3);
+            c.extrapolation = extrapolation;
+            let t0 = std::time::Instant::now();
+            let r = tube(&c);
+            times[k].push(t0.elapsed().as_secs_f64());
+            if round == 0 {
+                results.push(r);
+            }
+        }
+    }
+    let reference = results[1].as_ref().ok().cloned();
+    println!("Elastic tube, serial implicit, relative 1e-5 on both fields, initial relaxation 0.01, filter 1e-3; wall time the median of {runs} alternating in-process runs:\n");
+    println!("| acceleration | reuse | extrapolation | iterations per window (mean / max) | windows not converged | wall s | largest difference from IQN-ILS reuse 8, extrapolation 0 (y[1], y[51], x[1], x[51]), relative |");
+    println!("|---|---|---|---|---|---|---|");
+    for (k, &(acc, reuse, e)) in cases.iter().enumerate() {
+        let mut t = times[k].clone();
+        t.sort_by(f64::total_cmp);
+        let wall = t[t.len() / 2];
+        let reuse = if matches!(acc, IqnIls) {
+            reuse.to_string()
+        } else {
+            "-".into()
+        };
+        match &results[k] {
+            Ok(r) if r.stopped.is_none() => {
+                let diff = reference.as_ref().map_or(f64::NAN, |q| {
+                    ["a.y[1]", "a.y[51]", "b.x[1]", "b.x[51]"]
+                        .iter()
+                        .map(|n| {
+                            let (a, b) = (r.column(n).unwrap(), q.column(n).unwrap());
+                            let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                            a.iter()
+                                .zip(&b)
+                                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+                                / scale
+                        })
+                        .fold(0.0, f64::max)
+                });
+                println!(
+                    "| {acc:?} | {reuse} | {e} | {:.2} / {} | {} | {wall:.3} | {diff:.1e} |",
+                    r.mean_iterations(),
+                    r.max_iterations,
+                    r.not_converged
+                )
+            }
+            Ok(r) => println!(
+                "| {acc:?} | {reuse} | {e} | stopped: {} | | {wall:.3} | |",
+                r.stopped.clone().unwrap()
+            ),
+            Err(err) => println!("| {acc:?} | {reuse} | {e} | failed: {err} | | | |"),
+        }
+    }
+}
+
 fn main() {
     let what = std::env::args().nth(1).unwrap_or_default();
+    if what == "jacobian" {
+        let runs = std::env::args()
+            .nth(2)
+            .and_then(|r| r.parse().ok())
+            .unwrap_or(5);
+        jacobian_table(runs);
+        return;
+    }
     if what.is_empty() || what == "order" {
         order_table();
         println!();
