@@ -391,6 +391,21 @@ impl StructureSolver for FeModel {
         Ok(())
     }
 
+    fn velocity_response(
+        &mut self,
+        dt: f64,
+        dp_end: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), StructureError> {
+        check_len("dp_end", dp_end.len(), self.wet_r.len())?;
+        check_finite("dp_end", dp_end)?;
+        let mut df = vec![0.0; self.n_eq];
+        self.load_vector(dp_end, &mut df);
+        self.integ.velocity_response(dt, &mut df)?;
+        self.project(&df, out);
+        Ok(())
+    }
+
     fn normal_velocity(&self, state: &StructureState, out: &mut [f64]) {
         self.project(&state.v, out);
     }

@@ -90,6 +90,15 @@ pub trait StructureSolver {
         p_start: &[f64],
         p_end: &[f64],
     ) -> Result<(), StructureError>;
+    /// The response of the wetted nodes' normal velocity at the end of a step of `dt` to a change
+    /// `dp_end` of its end pressure, the step's start held (the step is linear in its load, so
+    /// this is exact and the same for any start); `out.len() == n_interface()`.
+    fn velocity_response(
+        &mut self,
+        dt: f64,
+        dp_end: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), StructureError>;
     /// Normal velocity of the wetted nodes (positive into the fluid); `out.len() == n_interface()`.
     fn normal_velocity(&self, state: &StructureState, out: &mut [f64]);
     /// Total normal displacement of the wetted nodes, preload included (positive into the fluid).

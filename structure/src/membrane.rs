@@ -211,6 +211,23 @@ impl StructureSolver for MembraneModel {
         Ok(())
     }
 
+    fn velocity_response(
+        &mut self,
+        dt: f64,
+        dp_end: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), StructureError> {
+        check_len("dp_end", dp_end.len(), self.r.len())?;
+        check_finite("dp_end", dp_end)?;
+        let n = self.params.n;
+        // the load's linear part: -dp area
+        let mut df: Vec<f64> = (0..n).map(|i| -dp_end[i] * self.area[i]).collect();
+        self.integ.velocity_response(dt, &mut df)?;
+        out[..n].copy_from_slice(&df);
+        out[n] = 0.0;
+        Ok(())
+    }
+
     fn normal_velocity(&self, state: &StructureState, out: &mut [f64]) {
         out[..self.params.n].copy_from_slice(&state.v);
         out[self.params.n] = 0.0;

@@ -167,6 +167,56 @@ impl Integrator {
         (self.am, self.af, self.beta, self.gamma)
     }
 
+    /// The cache slot of the effective matrix for `dt`, factored on a miss (LRU).
+    fn slot_for(&mut self, dt: f64) -> Result<usize, StructureError> {
+        self.clock += 1;
+        let bits = dt.to_bits();
+        Ok(
+            match self.slots.iter().position(|s| s.valid && s.dt_bits == bits) {
+                Some(s) => s,
+                None => {
+                    let s = self
+                        .slots
+                        .iter()
+                        .enumerate()
+                        .min_by_key(|(_, s)| if s.valid { s.last_used } else { 0 })
+                        .map(|(i, _)| i)
+                        .unwrap();
+                    let ck = (1.0 - self.af) * self.beta * dt * dt;
+                    let cm = 1.0 - self.am;
+                    let sl = &mut self.slots[s];
+                    sl.valid = false;
+                    sl.lu.set_lin_comb(cm, &self.m, ck, &self.k);
+                    sl.lu.factor_ldlt(true, "Newmark effective matrix")?;
+                    sl.valid = true;
+                    sl.dt_bits = bits;
+                    self.stats.factorisations += 1;
+                    s
+                }
+            },
+        )
+    }
+
+    /// The response of the last step's velocity to a change `df1` of its end load, the start
+    /// held: `dv = gamma dt Keff^-1 (1 - af) df1` (the step is linear in its load: exact), one
+    /// solve with the factors of `dt`. `df1` is overwritten with `dv`.
+    pub fn velocity_response(&mut self, dt: f64, df1: &mut [f64]) -> Result<(), StructureError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(invalid("dt", dt, "> 0 and finite"));
+        }
+        let slot = self.slot_for(dt)?;
+        self.slots[slot].last_used = self.clock;
+        let (af, gamma) = (self.af, self.gamma);
+        for x in df1.iter_mut() {
+            *x *= 1.0 - af;
+        }
+        self.slots[slot].lu.solve_in_place(df1);
+        for x in df1.iter_mut() {
+            *x *= gamma * dt;
+        }
+        Ok(())
+    }
+
     /// Advance (u, v, a) by dt with loads f0 (start) and f1 (end). No allocation.
     #[allow(clippy::too_many_arguments)]
     pub fn step(
@@ -181,30 +231,7 @@ impl Integrator {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(invalid("dt", dt, "> 0 and finite"));
         }
-        self.clock += 1;
-        let bits = dt.to_bits();
-        let slot = match self.slots.iter().position(|s| s.valid && s.dt_bits == bits) {
-            Some(s) => s,
-            None => {
-                let s = self
-                    .slots
-                    .iter()
-                    .enumerate()
-                    .min_by_key(|(_, s)| if s.valid { s.last_used } else { 0 })
-                    .map(|(i, _)| i)
-                    .unwrap();
-                let ck = (1.0 - self.af) * self.beta * dt * dt;
-                let cm = 1.0 - self.am;
-                let sl = &mut self.slots[s];
-                sl.valid = false;
-                sl.lu.set_lin_comb(cm, &self.m, ck, &self.k);
-                sl.lu.factor_ldlt(true, "Newmark effective matrix")?;
-                sl.valid = true;
-                sl.dt_bits = bits;
-                self.stats.factorisations += 1;
-                s
-            }
-        };
+        let slot = self.slot_for(dt)?;
         self.slots[slot].last_used = self.clock;
         let (am, af, beta, gamma) = (self.am, self.af, self.beta, self.gamma);
         let h = dt * dt * (0.5 - beta);

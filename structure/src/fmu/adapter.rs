@@ -25,9 +25,9 @@ pub struct StructureAdapter<K> {
     vm: Vec<f64>,
     ur: Vec<f64>,
     uz: Vec<f64>,
-    /// The last communication step, for its derivative: the state it started from, its size and
-    /// the loads it used (start, end). `None` after a restore or initialisation.
-    last_step: Option<(StructureState, f64, Vec<f64>, Vec<f64>)>,
+    /// The size of the last communication step, for its derivative (the response to the load
+    /// does not depend on the start). `None` after a restore or initialisation.
+    last_step: Option<f64>,
 }
 
 /// FMU state: the structural state plus the inputs as set.
@@ -290,10 +290,10 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         Ok(slot.map(|x| *x = value).is_some())
     }
 
-    /// `dvn / dp` of the last communication step. The step is linear in its end load (Newmark
-    /// and generalised-alpha on a linear model), so the derivative is the difference of two
-    /// steps from the same start, the second with the load moved along `dv`, scaled so that the
-    /// difference is of the order of the state (round-off only): exact.
+    /// `dvn / dp` of the last communication step: the step is linear in its end load (Newmark
+    /// and generalised-alpha on a linear model), so the derivative is the response to the load
+    /// of `dv` alone, one solve with the step's factors (`StructureSolver::velocity_response`):
+    /// exact.
     fn directional_derivative(
         &mut self,
         unknowns: &[(Var, usize)],
@@ -302,31 +302,23 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
         fmi2_slave::check_derivative_pair(unknowns, knowns, (Var::Vn, "vn"), (Var::P, "p"))?;
-        let Some((start, h, p_start, p_end)) = self.last_step.as_ref() else {
+        let Some(h) = self.last_step else {
             return Err(ModelError::new(
                 "no communication step since initialisation or the last fmi2SetFMUstate: nothing to linearise",
             ));
         };
-        let size = dv.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        if size == 0.0 {
-            dz.fill(0.0);
-            return Ok(());
-        }
-        let level = p_end.iter().fold(1.0f64, |m, x| m.max(x.abs()));
-        let s = level / size;
-        let mut p = p_end.clone();
+        let n = self.cfg.n_if;
+        let mut dp = vec![0.0; n];
         for (&(_, j), &d) in knowns.iter().zip(dv) {
-            p[j] += s * d;
+            dp[j] += d;
         }
-        let mut moved = start.clone();
+        let mut dvn = vec![0.0; n];
         self.solver
             .get_mut()
-            .step(&mut moved, *h, p_start, &p)
+            .velocity_response(h, &dp, &mut dvn)
             .map_err(err)?;
-        let mut vn = vec![0.0; self.cfg.n_if];
-        self.solver.get().normal_velocity(&moved, &mut vn);
         for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
-            *z = (vn[i] - self.vn[i]) / s;
+            *z = dvn[i];
         }
         Ok(())
     }
@@ -364,13 +356,12 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             return Err(ModelError::new("not initialised"));
         };
         self.last_step = None;
-        let start = st.clone();
         self.solver
             .get_mut()
             .step(st, h, &self.st.p_prev, &self.st.p_in)
             .map_err(err)?;
         st.t = t + h;
-        self.last_step = Some((start, h, self.st.p_prev.clone(), self.st.p_in.clone()));
+        self.last_step = Some(h);
         self.st.t = t + h;
         self.st.p_prev.clone_from(&self.st.p_in);
         self.refresh_outputs();

@@ -1,0 +1,85 @@
+"""The elastic tube FMUs (tests/benchmarks, packed by `cargo run -p fmi_host --bin
+pack_benchmarks -- out/bench`) through fmpy: they validate with providesDirectionalDerivative,
+declare their outputs' dependencies, and fmi2GetDirectionalDerivative after a window agrees with
+central differences of the same window restored through fmi2SetFMUstate (the fluid's exact
+linearisation, the tube law's slope: within 1e-6 of the largest entry)."""
+import os
+import pathlib
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BENCH = pathlib.Path(os.environ.get("BCOSIM_BENCH_FMUS", ROOT / "out" / "bench"))
+
+# (FMU, output array, input array, input values at node i of 101)
+CASES = [
+    ("tube_fluid", "y", "x", lambda i: 1.0 + 0.02 * ((i * 37) % 11) / 11),
+    ("tube_solid", "x", "y", lambda i: 500.0 + 10.0 * i),
+]
+
+
+def path_of(ident):
+    path = BENCH / f"{ident}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} missing: scripts/test.sh packs the benchmark FMUs into {BENCH}")
+    return path
+
+
+def array(md, base):
+    return [v.valueReference for v in md.modelVariables if v.name.startswith(base + "[")]
+
+
+@pytest.mark.parametrize("ident,out,inp,values", CASES, ids=lambda x: str(x))
+def test_the_tube_derivative_of_a_window_matches_finite_differences(ident, out, inp, values):
+    path = path_of(ident)
+    assert validate_fmu(str(path)) == []
+    md = read_model_description(str(path))
+    assert md.coSimulation.providesDirectionalDerivative
+    knowns = array(md, inp)
+    outputs = [u for u in md.outputs if u.variable.name.startswith(out + "[")]
+    for u in outputs:
+        deps = {d.valueReference for d in u.dependencies}
+        # the fluid's outputs depend on every cross section, the tube law is local
+        assert deps == set(knowns) if ident == "tube_fluid" else len(deps) == 1
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dd")
+    s.instantiate()
+    try:
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        unknowns, n = array(md, out), len(knowns)
+        base = [values(i) for i in range(n)]
+        h, t = 0.01, 0.0
+        for _ in range(2):
+            s.setReal(knowns, base)
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+        start = s.getFMUstate()
+        s.setReal(knowns, base)
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        seed = [((i * 7) % 5 - 2) * 0.1 for i in range(n)]
+        dz = s.getDirectionalDerivative(unknowns, knowns, seed)
+        eps = 1e-6 * max(abs(b) for b in base)
+        ends = []
+        for sign in (1.0, -1.0):
+            s.setFMUstate(start)
+            s.setReal(knowns, [b + sign * eps * d for b, d in zip(base, seed)])
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            ends.append(s.getReal(unknowns))
+        fd = [(a - b) / (2 * eps) for a, b in zip(*ends)]
+        largest = max(abs(x) for x in dz)
+        assert largest > 0
+        worst = max(abs(a - b) for a, b in zip(fd, dz))
+        assert worst <= 1e-6 * largest, (worst, largest)
+        # an input is not an unknown
+        with pytest.raises(FMICallException):
+            s.getDirectionalDerivative(knowns[:1], knowns[:1], [1.0])
+        s.freeFMUstate(start)
+    finally:
+        s.terminate()
+        s.freeInstance()
