@@ -144,6 +144,56 @@ mod tests {
         assert!(largest > 1.0, "the response is the added mass over dt");
     }
 
+    /// What an implicit window's iteration costs the fluid (docs/COUPLING.md, the wall time at
+    /// M* = 226): repeated from the same start, a step whose input changes only in its slope (a
+    /// linearly interpolated iterate) reassembles only at the corrector, the predictor's
+    /// geometry depending on the start value alone; a changed start value (a held iterate)
+    /// moves the predictor too: two assemblies. The Jacobian's columns are back-substitutions.
+    #[test]
+    fn an_iterate_costs_one_assembly_with_a_linear_input_and_two_with_a_held_one() {
+        let mut m = crate::model::tests::patch_model();
+        let n = m.n_interface();
+        let mut st = m.initial_state(Some(&vec![2.0; n])).unwrap();
+        let vn = vec![0.01; n];
+        let zero = vec![0.0; n];
+        for _ in 0..3 {
+            let dt = m.dt_next(&st);
+            m.step(&mut st, dt, &vn, &zero).unwrap();
+        }
+        let start = st.clone();
+        let dt = m.dt_next(&start);
+        let assemblies = |m: &mut FluidModel, value: f64, slope: f64| {
+            let before = m.bem.stats();
+            let mut s = start.clone();
+            m.step(&mut s, dt, &vec![value; n], &vec![slope; n])
+                .unwrap();
+            let after = m.bem.stats();
+            (
+                after.assemblies - before.assemblies,
+                after.solves - before.solves,
+            )
+        };
+        // the window's first evaluation: the start value changed, predictor and corrector
+        assert_eq!(assemblies(&mut m, 0.02, 0.0).0, 2);
+        // later iterates with a linear input: the same start value, another slope
+        for slope in [0.5, 0.7, 0.8] {
+            assert_eq!(assemblies(&mut m, 0.02, slope).0, 1, "slope {slope}");
+        }
+        // held iterates: the start value is the iterate
+        for value in [0.03, 0.035] {
+            assert_eq!(assemblies(&mut m, value, 0.0).0, 2, "value {value}");
+        }
+        let mut s = start.clone();
+        m.step(&mut s, dt, &vn, &zero).unwrap();
+        let before = m.bem.stats();
+        let mut jac = vec![0.0; n * n];
+        m.pressure_jacobian(&s, &mut jac).unwrap();
+        let after = m.bem.stats();
+        assert_eq!(after.assemblies, before.assemblies);
+        assert_eq!(after.factorizations, before.factorizations);
+        assert_eq!(after.solves - before.solves, n as u64);
+    }
+
     #[test]
     fn the_pressure_jacobian_needs_a_step() {
         let mut m = crate::model::tests::patch_model();
