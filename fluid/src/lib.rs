@@ -68,12 +68,14 @@ pub mod model;
 pub mod quadrature;
 pub mod rayleigh_plesset;
 pub mod run;
+pub mod spherical;
 
 pub use error::{FluidError, SurfaceFailure};
 pub use gas::GasModel;
 pub use model::{
-    interface_nodes, Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState,
-    JetDirection, PressureMethod, RunHistory, StartCondition, Status, StepReport,
+    interface_nodes, Boundary, BubbleModel, Collapse, Diagnostics, FluidModel, FluidParams,
+    FluidState, JetDirection, PressureMethod, RunHistory, StartCondition, Status, StepReport,
     TangentialDerivative, WallModel,
 };
 pub use run::{run_uncoupled, HistoryRow, RunResult};
+pub use spherical::{SphericalModel, SphericalState};

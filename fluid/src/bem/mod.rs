@@ -256,6 +256,38 @@ fn split_rows(
     );
 }
 
+/// The panels of the chain of nodes `(r, z)`.
+pub fn chain_panels(r: &[f64], z: &[f64]) -> Vec<Panel> {
+    (0..r.len().saturating_sub(1))
+        .map(|k| Panel::new((r[k], z[k]), (r[k + 1], z[k + 1])))
+        .collect()
+}
+
+/// The structure-structure block `(G, H)` (row-major, `n x n` for the `n` nodes of one chain
+/// `(rs, zs)`): the part of the system a [`Bem`] computes once, also the whole system of a
+/// model that sees the structure alone (`crate::spherical`). Without the diagonal `alpha`.
+pub fn structure_block(
+    rs: &[f64],
+    zs: &[f64],
+    image: bool,
+    quad: &PanelQuadrature,
+) -> (Vec<f64>, Vec<f64>) {
+    let ns = rs.len();
+    let panels = chain_panels(rs, zs);
+    let mut g_ss = vec![0.0; ns * ns];
+    let mut h_ss = vec![0.0; ns * ns];
+    for i in 0..ns {
+        for (k, pan) in panels.iter().enumerate() {
+            let c = quad.panel_on(pan, rs[i], zs[i], image);
+            g_ss[i * ns + k] += c[0];
+            g_ss[i * ns + k + 1] += c[1];
+            h_ss[i * ns + k] += c[2];
+            h_ss[i * ns + k + 1] += c[3];
+        }
+    }
+    (g_ss, h_ss)
+}
+
 /// Dense BEM system with cached structure-structure block, the last geometries' systems, and
 /// preallocated workspace.
 pub struct Bem {
@@ -338,20 +370,8 @@ impl Bem {
     ) -> Self {
         let ns = rs.len();
         let nt = nb + ns;
-        let structure_panels: Vec<Panel> = (0..ns.saturating_sub(1))
-            .map(|k| Panel::new((rs[k], zs[k]), (rs[k + 1], zs[k + 1])))
-            .collect();
-        let mut g_ss = vec![0.0; ns * ns];
-        let mut h_ss = vec![0.0; ns * ns];
-        for i in 0..ns {
-            for (k, pan) in structure_panels.iter().enumerate() {
-                let c = quad.panel_on(pan, rs[i], zs[i], image);
-                g_ss[i * ns + k] += c[0];
-                g_ss[i * ns + k + 1] += c[1];
-                h_ss[i * ns + k] += c[2];
-                h_ss[i * ns + k + 1] += c[3];
-            }
-        }
+        let structure_panels = chain_panels(rs, zs);
+        let (g_ss, h_ss) = structure_block(rs, zs, image, &quad);
         Bem {
             nb,
             ns,

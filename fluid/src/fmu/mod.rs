@@ -20,8 +20,8 @@
 //! discarded. An invalid surface discards the step at the last valid state with the reason logged.
 
 use super::{
-    interface_nodes, Boundary, Diagnostics, FluidModel, FluidParams, FluidState, GasModel,
-    JetDirection, PressureMethod, StartCondition, TangentialDerivative, WallModel,
+    interface_nodes, Boundary, BubbleModel, Diagnostics, FluidModel, FluidParams, FluidState,
+    GasModel, JetDirection, PressureMethod, StartCondition, TangentialDerivative, WallModel,
 };
 use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
 use fmi2_slave::{

@@ -168,6 +168,11 @@ pub(super) fn start_values(sc: &scene::Scene) -> Tunables {
         step_limits: sc.numerics.step_rule == scene::StepRule::Limited,
         threads: (sc.numerics.threads > 0).then_some(sc.numerics.threads as usize),
         quadrature_tol: sc.numerics.quadrature_tol,
+        model: match sc.fluid.model {
+            scene::FluidKind::BoundaryElement => BubbleModel::BoundaryElement,
+            scene::FluidKind::Spherical => BubbleModel::Spherical,
+        },
+        ode_tol: sc.numerics.ode_tol,
     };
     Tunables {
         params,

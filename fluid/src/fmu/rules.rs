@@ -43,6 +43,8 @@ pub fn scene_key(field: &str, b: &scene::Boundary) -> &'static str {
         "r_eq_end" => "numerics.r_eq_end",
         "threads" => "numerics.threads",
         "quadrature_tol" => "numerics.quadrature_tol",
+        "ode_tol" => "numerics.ode_tol",
+        "model" => "fluid.model",
         _ => "fluid",
     }
 }

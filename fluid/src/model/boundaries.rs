@@ -17,7 +17,7 @@ pub fn interface_nodes(b: &Boundary, r_max: f64) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Structure nodes for a boundary: `(r, z, is_interface, image, closure)`.
-pub(super) fn structure_nodes(
+pub(crate) fn structure_nodes(
     b: &Boundary,
     r_max: f64,
 ) -> (Vec<f64>, Vec<f64>, bool, bool, Closure) {

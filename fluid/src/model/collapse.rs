@@ -88,24 +88,29 @@ pub(super) fn check_surface(
     None
 }
 
+/// [`FluidModel::end_of`] for a run near `boundary` (both fluid models).
+pub(crate) fn end_of(boundary: &Boundary, status: Status) -> Option<(u8, &'static str)> {
+    Some(match status {
+        Status::Collapsed => (1, "collapsed: the poles met"),
+        Status::MinimumVolume => (2, "collapsed: minimum volume reached"),
+        Status::Contact => match boundary {
+            Boundary::RigidWall { .. } => (3, "contact: the bubble reached the wall"),
+            Boundary::RigidSphere { .. } => (4, "contact: the bubble reached the sphere"),
+            Boundary::CompliantPatch { .. } | Boundary::CompliantSphere { .. } => {
+                (5, "contact: the bubble reached the structure")
+            }
+            Boundary::FreeField => (3, "contact"),
+        },
+        Status::Running | Status::Failed(_) => return None,
+    })
+}
+
 impl FluidModel {
     /// The named end of `status` (`None` while running or after a failure), as the FMU and the
     /// master report it, and its code for the `end_state` output: 1 the poles met, 2 the minimum
     /// volume, 3 contact with a wall, 4 contact with a sphere, 5 contact with the structure.
     pub fn end_of(&self, status: Status) -> Option<(u8, &'static str)> {
-        Some(match status {
-            Status::Collapsed => (1, "collapsed: the poles met"),
-            Status::MinimumVolume => (2, "collapsed: minimum volume reached"),
-            Status::Contact => match self.params.boundary {
-                Boundary::RigidWall { .. } => (3, "contact: the bubble reached the wall"),
-                Boundary::RigidSphere { .. } => (4, "contact: the bubble reached the sphere"),
-                Boundary::CompliantPatch { .. } | Boundary::CompliantSphere { .. } => {
-                    (5, "contact: the bubble reached the structure")
-                }
-                Boundary::FreeField => (3, "contact"),
-            },
-            Status::Running | Status::Failed(_) => return None,
-        })
+        end_of(&self.params.boundary, status)
     }
 
     /// The step failed on `reason`: back to the last valid state, status `Failed`, the collapse

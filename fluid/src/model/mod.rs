@@ -14,12 +14,13 @@ mod state;
 mod stepper;
 
 pub use boundaries::{graded_wall, interface_nodes};
+pub(crate) use collapse::end_of;
 pub use collapse::{Collapse, JetDirection, IMMINENT, JET_RATIO};
 pub use diagnostics::{kelvin_impulse_z, Diagnostics};
 pub use params::{
-    Boundary, FluidParams, PressureMethod, StartCondition, TangentialDerivative, WallModel,
-    DT_MIN_RATIO, LENGTH, MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, R_EQ_END,
-    SPHERE_SMOOTHING, SPHERE_SMOOTHING_EVERY, STEP,
+    Boundary, BubbleModel, FluidParams, PressureMethod, StartCondition, TangentialDerivative,
+    WallModel, DT_MIN_RATIO, LENGTH, MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS, MIN_FROUDE, ODE_TOL,
+    ODE_TOL_RANGE, R_EQ_END, SPHERE_SMOOTHING, SPHERE_SMOOTHING_EVERY, STEP,
 };
 pub use state::{FluidState, RunHistory, Status};
 pub use stepper::{StepReport, DT_GROWTH};
@@ -29,7 +30,7 @@ use crate::error::{FluidError, SurfaceFailure};
 use crate::gas::dphi_dt;
 use crate::geometry::volume;
 use crate::kernel::PanelQuadrature;
-use boundaries::structure_nodes;
+pub(crate) use boundaries::structure_nodes;
 use std::f64::consts::PI;
 use stepper::{solve_into, Workspace};
 

@@ -70,6 +70,15 @@ pub enum TangentialDerivative {
     Spline,
 }
 
+/// Which bubble model runs (`fluid.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BubbleModel {
+    /// The axisymmetric boundary-element bubble (the default).
+    BoundaryElement,
+    /// The spherical bubble with translation, [`crate::spherical`] (docs/SPHERICAL.md).
+    Spherical,
+}
+
 /// Interface pressure method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PressureMethod {
@@ -138,7 +147,20 @@ pub struct FluidParams {
     pub threads: Option<usize>,
     /// Target relative error of the regular panel rules (default 1e-10, within [1e-10, 1e-4]).
     pub quadrature_tol: f64,
+    /// The bubble model (default [`BubbleModel::BoundaryElement`]).
+    pub model: BubbleModel,
+    /// Relative error per step of the spherical model's Dormand-Prince integrator (default
+    /// [`ODE_TOL`], within [`ODE_TOL_RANGE`]).
+    pub ode_tol: f64,
 }
+
+/// Default [`FluidParams::ode_tol`]: the free-field radius within 1e-7 of the Rayleigh-Plesset
+/// reference over a whole cycle (docs/SPHERICAL.md).
+pub const ODE_TOL: f64 = 1e-9;
+
+/// Range of [`FluidParams::ode_tol`]: below 1e-12 the error estimate is rounding; above 1e-3
+/// the steps miss the gas bubble's minimum.
+pub const ODE_TOL_RANGE: (f64, f64) = (1e-12, 1e-3);
 
 /// Default [`FluidParams::sphere_smoothing`]: within 1 % of a sphere (docs/STABILITY.md: at 5 %
 /// the smoothing reaches the rigid-wall jet and moves its z_c by 5e-4, at 2 % the membrane_dz
@@ -187,6 +209,8 @@ impl Default for FluidParams {
             step_limits: true,
             threads: None,
             quadrature_tol: 1e-10,
+            model: BubbleModel::BoundaryElement,
+            ode_tol: ODE_TOL,
         }
     }
 }
@@ -306,6 +330,19 @@ impl FluidParams {
                 self.quadrature_tol,
                 "must be within [1e-10, 1e-4] (below 1e-10 the nearest regular rule cannot \
                  deliver it)",
+            ));
+        }
+        if !(self.ode_tol.is_finite()
+            && (ODE_TOL_RANGE.0..=ODE_TOL_RANGE.1).contains(&self.ode_tol))
+        {
+            return Err(bad(
+                "ode_tol",
+                self.ode_tol,
+                format!(
+                    "must be within [{:e}, {:e}] (below, the error estimate is rounding; above, \
+                     the steps miss the gas bubble's minimum)",
+                    ODE_TOL_RANGE.0, ODE_TOL_RANGE.1
+                ),
             ));
         }
         if self.threads == Some(0) {
@@ -507,7 +544,7 @@ impl FluidParams {
         Ok(())
     }
 
-    pub(super) fn dt_min(&self) -> f64 {
+    pub(crate) fn dt_min(&self) -> f64 {
         self.dt_max / self.dt_min_ratio
     }
 

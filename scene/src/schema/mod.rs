@@ -58,7 +58,7 @@ pub struct Case {
     pub description: String,
 }
 
-/// `[fluid]`: both keys required.
+/// `[fluid]`: `rho` and `p_inf` required.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Fluid {
@@ -66,6 +66,21 @@ pub struct Fluid {
     pub rho: f64,
     /// Ambient pressure at the depth of the bubble centre `P_inf` (> 0).
     pub p_inf: f64,
+    /// The bubble model (default `"boundary_element"`; docs/SPHERICAL.md for `"spherical"`).
+    #[serde(default)]
+    pub model: FluidKind,
+}
+
+/// Which fluid model a run uses (`fluid.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FluidKind {
+    /// The axisymmetric boundary-element bubble (default).
+    #[default]
+    BoundaryElement,
+    /// A spherical bubble with translation: Rayleigh-Plesset, images, the structure's panels
+    /// alone (docs/SPHERICAL.md).
+    Spherical,
 }
 
 /// How the bubble starts (PHYSICS.md section 5).

@@ -72,6 +72,10 @@ pub struct Numerics {
     /// this (fluid::kernel).
     #[serde(default = "d_quadrature_tol")]
     pub quadrature_tol: f64,
+    /// Relative error per step of the spherical fluid model's adaptive ODE integrator (default
+    /// 1e-9, within [1e-12, 1e-3]; the boundary-element model does not use it).
+    #[serde(default = "d_ode_tol")]
+    pub ode_tol: f64,
 }
 
 fn d_sphere_smoothing() -> f64 {
@@ -88,6 +92,10 @@ fn d_r_eq_end() -> f64 {
 
 fn d_quadrature_tol() -> f64 {
     1e-10
+}
+
+fn d_ode_tol() -> f64 {
+    1e-9
 }
 
 /// The fluid's step rule.
@@ -116,6 +124,7 @@ impl Default for Numerics {
             step_rule: StepRule::default(),
             threads: 0,
             quadrature_tol: d_quadrature_tol(),
+            ode_tol: d_ode_tol(),
         }
     }
 }

@@ -1,0 +1,243 @@
+use super::*;
+use crate::gas::GasModel;
+use crate::image_model::k_rigid_sphere;
+use crate::rayleigh_plesset;
+
+fn run_to(m: &SphericalModel, s: &mut SphericalState, t: f64) {
+    let n = m.n_interface();
+    while s.t < t && s.status == Status::Running {
+        let dt = m.dt_next(s).min(t - s.t);
+        m.step(s, dt, &vec![0.0; n], &vec![0.0; n]).unwrap();
+    }
+}
+
+/// PHYSICS.md section 7, free_field: the spherical model in the free field is the
+/// Rayleigh-Plesset equation; R at the reference's own sample times within 1e-6.
+#[test]
+fn free_field_is_rayleigh_plesset_to_1e_6() {
+    let p = FluidParams {
+        model: crate::BubbleModel::Spherical,
+        ..FluidParams::default()
+    };
+    let m = SphericalModel::new(p.clone()).unwrap();
+    let mut s = m.initial_state(None).unwrap();
+    let v0 = p.gas.energy_start_speed(1.0, 1.0, 0.4, 1.0);
+    let rp = rayleigh_plesset::integrate(p.gas, 1.0, 1.0, 0.4, v0, 5.0);
+    let mut worst = 0.0f64;
+    for &(t, r_ref, _) in rp.samples.iter().step_by(50) {
+        if t <= s.t || t > rp.t_min - 1e-3 {
+            continue;
+        }
+        run_to(&m, &mut s, t);
+        assert_eq!(s.status, Status::Running, "at t = {t}");
+        worst = worst.max((s.y[0] - r_ref).abs());
+    }
+    assert!(worst < 1e-6, "largest |R - R_RP| = {worst:e}");
+    run_to(&m, &mut s, 5.0);
+    assert_eq!(s.status, Status::MinimumVolume);
+    let c = s.history.collapse.unwrap();
+    assert!((c.t_c - rp.t_min).abs() < 1e-6, "{} {}", c.t_c, rp.t_min);
+    assert!((s.y[0] - rp.r_min).abs() < 1e-6, "{} {}", s.y[0], rp.r_min);
+    // the reference's maximum is its largest sample (steps of <= 5e-4 around it)
+    assert!(
+        (s.history.r_eq_max.0 - rp.r_max).abs() < 1e-6,
+        "{:?} {}",
+        s.history.r_eq_max,
+        rp.r_max
+    );
+    assert!(
+        (s.history.r_eq_max.1 - rp.t_max).abs() < 1e-5,
+        "{:?} {}",
+        s.history.r_eq_max,
+        rp.t_max
+    );
+    // PHYSICS.md's figures to their digits
+    assert!((c.t_c - 1.8591).abs() < 5e-5, "t_min {}", c.t_c);
+    assert!((s.y[0] - 0.0883).abs() < 5e-5, "R_min {}", s.y[0]);
+    assert!((s.history.r_eq_max.0 - 1.0).abs() < 5e-4);
+    assert!((s.history.r_eq_max.1 - 0.8978).abs() < 5e-4);
+    assert_eq!(c.z_c, 1.5);
+}
+
+/// Rayleigh's collapse time 0.914681 (vapour from rest), ended at R = 1e-3.
+#[test]
+fn rayleigh_collapse_time() {
+    let p = FluidParams {
+        gas: GasModel::Vapour { p_v: 0.0 },
+        r0: 1.0,
+        start: StartCondition::AtRest,
+        r_eq_end: 1e-3,
+        model: crate::BubbleModel::Spherical,
+        ..FluidParams::default()
+    };
+    let m = SphericalModel::new(p).unwrap();
+    let mut s = m.initial_state(None).unwrap();
+    run_to(&m, &mut s, 2.0);
+    assert_eq!(s.status, Status::MinimumVolume);
+    let t_c = s.history.collapse.unwrap().t_c;
+    assert!((s.y[0] - 1e-3).abs() < 1e-9, "R at the end {}", s.y[0]);
+    // the rest of the collapse from R = 1e-3: (2/5) R / |R'| = 1.5e-8
+    assert!((t_c - 0.914_681).abs() < 2e-6, "t_c = {t_c}");
+}
+
+/// With gravity the bubble rises and the energy KE + p_inf V + gas - rho g V (z - z0) is
+/// conserved (docs/SPHERICAL.md, eq. S7).
+#[test]
+fn gravity_lifts_and_energy_is_conserved() {
+    let p = FluidParams {
+        gravity: Some(0.1),
+        model: crate::BubbleModel::Spherical,
+        ..FluidParams::default()
+    };
+    let m = SphericalModel::new(p).unwrap();
+    let mut s = m.initial_state(None).unwrap();
+    let e0 = m.diagnostics(&s).energy;
+    let mut worst = 0.0f64;
+    while s.status == Status::Running {
+        let dt = m.dt_next(&s);
+        m.step(&mut s, dt, &[], &[]).unwrap();
+        worst = worst.max((m.diagnostics(&s).energy - e0).abs());
+    }
+    assert!(worst < 1e-7 * e0.abs(), "energy drift {worst:e} of {e0}");
+    let c = s.history.collapse.unwrap();
+    assert!(c.z_c > 1.5 + 0.05, "z_c = {}", c.z_c);
+    assert!(m.diagnostics(&s).kelvin_impulse_z > 0.0);
+}
+
+fn sphere_model(panels: usize, compliant: bool) -> SphericalModel {
+    let boundary = if compliant {
+        Boundary::CompliantSphere {
+            radius: 4.0,
+            panels,
+        }
+    } else {
+        Boundary::RigidSphere {
+            radius: 4.0,
+            panels,
+        }
+    };
+    SphericalModel::new(FluidParams {
+        boundary,
+        model: crate::BubbleModel::Spherical,
+        ..FluidParams::default()
+    })
+    .unwrap()
+}
+
+/// The panels' response to the bubble's source against the exact Neumann image of a sphere
+/// (PHYSICS.md sec. 8: source a/d at a^2/d plus a line sink): its potential and its axial
+/// velocity at the bubble centre, converging with the panel count.
+#[test]
+fn rigid_sphere_response_is_the_exact_image() {
+    let (a, d) = (4.0f64, 5.5f64);
+    let k_exact = k_rigid_sphere(a, d);
+    let xs = a * a / d;
+    // d/ds of the image potential on the axis at s = d (s from the sphere centre)
+    let dk_exact = -(a / d) / (d - xs).powi(2) - (1.0 / d - 1.0 / (d - xs)) / a;
+    let mut errs = vec![];
+    for n in [30, 60, 120] {
+        let m = sphere_model(n, false);
+        let r = m.response(1.5, &[]);
+        // source -q/r: the image potential is -k q, its velocity -q dk/ds (up = +s)
+        let (ek, eu) = (
+            (r.k[0] + k_exact).abs() / k_exact,
+            (r.u[0] + dk_exact).abs() / dk_exact.abs(),
+        );
+        errs.push((ek, eu));
+    }
+    // measured: 2.5e-3 and 5.4e-4 at 60 panels, second order
+    assert!(errs[1].0 < 3e-3 && errs[1].1 < 1e-3, "{errs:?}");
+    assert!(
+        errs[2].0 < errs[1].0 / 3.0 && errs[2].1 < errs[1].1 / 3.0,
+        "{errs:?}"
+    );
+}
+
+/// The flat wall's image: k = 1/(2h); the bubble is drawn to the wall (Bjerknes) and its
+/// period is longer than the free field's.
+#[test]
+fn rigid_wall_image_attracts_and_slows() {
+    let m = SphericalModel::new(FluidParams {
+        boundary: Boundary::RigidWall {
+            model: crate::WallModel::Image,
+        },
+        model: crate::BubbleModel::Spherical,
+        ..FluidParams::default()
+    })
+    .unwrap();
+    let r = m.response(1.5, &[]);
+    assert!((r.k[0] + 1.0 / 3.0).abs() < 1e-15);
+    let mut s = m.initial_state(None).unwrap();
+    run_to(&m, &mut s, 5.0);
+    let c = s.history.collapse.unwrap();
+    assert!(c.z_c < 1.4, "z_c = {}", c.z_c);
+    assert!(c.t_c > 1.9 && c.t_c < 2.2, "t_c = {}", c.t_c);
+}
+
+/// A compliant sphere held still is the rigid sphere (same path, bit for bit), the rigid start
+/// is the limit of a heavy structure, and a light structure lowers the start pressure's
+/// deviation from p_inf (m -> 0 gives p = p_inf).
+#[test]
+fn compliant_sphere_at_rest_is_the_rigid_sphere() {
+    let (mr, mc) = (sphere_model(30, false), sphere_model(30, true));
+    let (mut sr, mut sc) = (
+        mr.initial_state(None).unwrap(),
+        mc.initial_state(None).unwrap(),
+    );
+    let z = vec![0.0; 31];
+    for _ in 0..20 {
+        let dt = mr.dt_next(&sr);
+        mr.step(&mut sr, dt, &[], &[]).unwrap();
+        mc.step(&mut sc, dt, &z, &z).unwrap();
+    }
+    assert_eq!(sr.y, sc.y);
+    let rigid = mc.initial_state(None).unwrap();
+    let heavy = mc.initial_state(Some(&[1e12; 31])).unwrap();
+    let light = mc.initial_state(Some(&[1e-3; 31])).unwrap();
+    for j in 0..31 {
+        assert!((heavy.p_if[j] - rigid.p_if[j]).abs() < 1e-9);
+        assert!((light.p_if[j] - 1.0).abs() < (rigid.p_if[j] - 1.0).abs());
+    }
+    assert!(mc.initial_state(Some(&[1.0; 3])).is_err());
+}
+
+/// The interface pressure p = p_inf - rho dphi/dt against a difference of the node potential
+/// over steps (the analytic rate is the limit of the BEM's Eq. 18 corrected).
+#[test]
+fn interface_pressure_is_the_rate_of_the_node_potential() {
+    let m = sphere_model(30, true);
+    let mut s = m.initial_state(None).unwrap();
+    let vn = vec![1e-3; 31];
+    let slope = vec![2e-3; 31];
+    m.step(&mut s, 0.05, &vn, &slope).unwrap();
+    let before = s.clone();
+    let h = 1e-5;
+    let vn1: Vec<f64> = vn.iter().zip(&slope).map(|(a, b)| a + b * 0.05).collect();
+    let mut a = before.clone();
+    m.step(&mut a, h, &vn1, &slope).unwrap();
+    for j in [0, 10, 30] {
+        let fd = (a.phi_struct[j] - before.phi_struct[j]) / h;
+        let p_mid = 0.5 * (a.p_if[j] + before.p_if[j]);
+        assert!(
+            (p_mid - (1.0 - fd)).abs() < 1e-6 * (1.0 - fd).abs().max(1e-3),
+            "node {j}: {p_mid} vs {}",
+            1.0 - fd
+        );
+    }
+}
+
+#[test]
+fn bad_input_and_ended_runs_are_refused() {
+    let m = sphere_model(12, true);
+    let mut s = m.initial_state(None).unwrap();
+    let z = [0.0; 13];
+    assert!(m.step(&mut s, 1e-3, &z[..3], &z).is_err());
+    assert!(m.step(&mut s, 0.0, &z, &z).is_err());
+    assert!(m.step(&mut s, 1e-3, &[f64::NAN; 13], &z).is_err());
+    assert_eq!(s, m.initial_state(None).unwrap());
+    s.status = Status::MinimumVolume;
+    assert!(matches!(
+        m.step(&mut s, 1e-3, &z, &z),
+        Err(FluidError::Terminated(_))
+    ));
+}
