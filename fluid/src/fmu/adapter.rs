@@ -1,6 +1,7 @@
 //! [`FluidAdapter`]: the model behind the FMU interface, its FMU state ([`Snapshot`]) and the
 //! stepping (sub-steps, collapse, discards).
 
+use super::bubble::{check_state_values, Bubble, BubbleState};
 use super::*;
 use fmi2_slave::adapter::{check_array, first_non_finite};
 
@@ -8,7 +9,7 @@ use fmi2_slave::adapter::{check_array, first_non_finite};
 pub struct FluidAdapter {
     cfg: Arc<FluidConfig>,
     tun: Tunables,
-    model: Option<FluidModel>,
+    model: Option<Bubble>,
     /// The parameters `model` was built with.
     built_with: Option<Tunables>,
     st: Snapshot,
@@ -29,7 +30,7 @@ pub struct FluidAdapter {
 #[derive(Debug, Clone)]
 pub struct Snapshot {
     t: f64,
-    state: Option<FluidState>,
+    state: Option<BubbleState>,
     vn_in: Vec<f64>,
     vn_slope: Vec<f64>,
     t_set: f64,
@@ -41,8 +42,8 @@ impl AdapterState for Snapshot {
     }
 }
 
-/// The body of a serialised [`Snapshot`], the [`FluidState`] in the same format
-/// (`state_codec.rs`).
+/// The body of a serialised [`Snapshot`], the model's state in the same format
+/// (`state_codec.rs`): tag 0 none, 1 boundary-element, 2 spherical.
 impl Encode for Snapshot {
     fn encode(&self, w: &mut Writer) {
         w.f64(self.t)
@@ -51,7 +52,8 @@ impl Encode for Snapshot {
             .put(&self.vn_slope);
         match &self.state {
             None => w.u8(0),
-            Some(s) => w.u8(1).put(s),
+            Some(BubbleState::Boundary(s)) => w.u8(1).put(s),
+            Some(BubbleState::Spherical(s)) => w.u8(2).put(s),
         };
     }
 }
@@ -62,7 +64,8 @@ impl Decode for Snapshot {
         let (vn_in, vn_slope) = (r.get()?, r.get()?);
         let state = match r.u8()? {
             0 => None,
-            1 => Some(r.get()?),
+            1 => Some(BubbleState::Boundary(r.get()?)),
+            2 => Some(BubbleState::Spherical(r.get()?)),
             b => return Err(format!("bad fluid state tag {b}")),
         };
         Ok(Snapshot {
@@ -78,10 +81,11 @@ impl Decode for Snapshot {
 impl FluidAdapter {
     fn refresh(&mut self) {
         if let (Some(m), Some(s)) = (&self.model, &self.st.state) {
-            self.diag = Some(m.diagnostics(s));
-            let (r, z) = m.bubble_profile(s);
-            self.rb.copy_from_slice(&r);
-            self.zb.copy_from_slice(&z);
+            self.diag = m.diagnostics(s);
+            if let Some((r, z)) = m.bubble_profile(s) {
+                self.rb.copy_from_slice(&r);
+                self.zb.copy_from_slice(&z);
+            }
         }
     }
 
@@ -109,14 +113,7 @@ impl FluidAdapter {
         let (Some(m), Some(s)) = (&self.model, &self.st.state) else {
             return 0.0;
         };
-        match key {
-            Var::PhiB => s.phi[i],
-            Var::VnB => -s.dphidn[i],
-            Var::SpeedB => m.bubble_speed(s, i),
-            Var::PhiIf => m.interface_phi(s)[i],
-            Var::SpeedIf => m.interface_speed(s, i),
-            _ => 0.0,
-        }
+        m.field(s, key, i)
     }
 
     fn collapsed(&self) -> bool {
@@ -129,8 +126,9 @@ impl Adapter for FluidAdapter {
     type State = Snapshot;
     const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     // 3: the fluid state's fields directly in the one format (2 held its own FLST blob);
-    // 4: inside the export layer's Saved (the parameters before the state)
-    const STATE_FORMAT_VERSION: u32 = 5;
+    // 4: inside the export layer's Saved (the parameters before the state);
+    // 6: the model's state tagged (1 boundary-element, 2 spherical)
+    const STATE_FORMAT_VERSION: u32 = 6;
 
     fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
         let (n_if, n_b) = (cfg.n_if, cfg.n_b);
@@ -281,13 +279,13 @@ impl Adapter for FluidAdapter {
     fn initialise(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
         self.tun.validate().map_err(err)?;
         let p = self.tun.model_params();
-        let mut m = FluidModel::new(p).map_err(err)?;
+        let mut m = Bubble::new(p).map_err(err)?;
         MODEL_BUILDS.with(|c| c.set(c.get() + 1));
         let n_if = self.cfg.n_if;
         let mass =
             (n_if > 0 && self.m_if.iter().any(|&x| x < 1e100)).then_some(self.m_if.as_slice());
         let mut s = m.initial_state(mass).map_err(err)?;
-        s.t = self.st.t;
+        s.set_t(self.st.t);
         self.model = Some(m);
         self.built_with = Some(self.tun.clone());
         self.st.state = Some(s);
@@ -316,12 +314,12 @@ impl Adapter for FluidAdapter {
         let t_end = t + h;
         let mut sub = 0usize;
         loop {
-            let remaining = t_end - s.t;
+            let remaining = t_end - s.t();
             if remaining <= 1e-12 * t_end.abs().max(1.0) {
                 break;
             }
             if sub >= MAX_SUBSTEPS {
-                let last = s.t;
+                let last = s.t();
                 self.st.t = last;
                 self.refresh();
                 return Ok(StepOutcome::Discard {
@@ -343,10 +341,10 @@ impl Adapter for FluidAdapter {
                 rule
             };
             for i in 0..self.vn_now.len() {
-                self.vn_now[i] = self.st.vn_in[i] + self.st.vn_slope[i] * (s.t - self.st.t_set);
+                self.vn_now[i] = self.st.vn_in[i] + self.st.vn_slope[i] * (s.t() - self.st.t_set);
             }
             if let Err(e) = m.step(s, dt, &self.vn_now, &self.st.vn_slope) {
-                let last = s.t;
+                let last = s.t();
                 self.st.t = last;
                 self.refresh();
                 return Ok(StepOutcome::Discard {
@@ -355,8 +353,8 @@ impl Adapter for FluidAdapter {
                 });
             }
             sub += 1;
-            if let Some((_, end)) = m.end_of(s.status) {
-                let last = s.t;
+            if let Some((_, end)) = m.end_of(s.status()) {
+                let last = s.t();
                 let final_sub = last_sub;
                 self.st.t = if final_sub { t_end } else { last };
                 self.refresh();
@@ -375,7 +373,7 @@ impl Adapter for FluidAdapter {
         }
         self.substeps_last = sub;
         // The host's time is authoritative (no drift from summing sub-steps).
-        s.t = t_end;
+        s.set_t(t_end);
         self.st.t = t_end;
         if sub > 1 && log.enabled("logFluid") {
             log.log(
@@ -398,36 +396,10 @@ impl Adapter for FluidAdapter {
         check_array("vn", &s.vn_in, n_if)?;
         check_array("the derivatives of vn", &s.vn_slope, n_if)?;
         let Some(f) = &s.state else { return Ok(()) };
-        let h = &f.history;
-        let scalars = [
-            f.t,
-            f.v0,
-            f.dt_last,
-            h.r_eq_max.0,
-            h.r_eq_max.1,
-            h.r_eq_min.0,
-            h.r_eq_min.1,
-        ];
-        check_array("the fluid state's scalars", &scalars, scalars.len())?;
-        if let Some(c) = &h.collapse {
-            check_array("the collapse time and height", &[c.t_c, c.z_c], 2)?;
+        match &self.model {
+            Some(m) => m.check(f, n_b, n_if),
+            None => check_state_values(f, n_b, n_if, f.phi_struct().len()),
         }
-        for (name, xs, n) in [
-            ("r_b", &f.r, n_b),
-            ("z_b", &f.z, n_b),
-            ("phi", &f.phi, n_b),
-            ("dphi/dn", &f.dphidn, n_b),
-            ("the interface potential", &f.phi_if_prev, n_if),
-            ("p", &f.p_if, n_if),
-            ("the interface velocity", &f.vn, n_if),
-        ] {
-            check_array(name, xs, n)?;
-        }
-        let n_s = match &self.model {
-            Some(m) => m.structure_nodes().0.len(),
-            None => f.phi_struct.len(),
-        };
-        check_array("the structure potential", &f.phi_struct, n_s)
     }
 
     /// Restore; a fresh instance (or one whose parameters the state changed) first builds the
@@ -436,15 +408,10 @@ impl Adapter for FluidAdapter {
         if let Some(f) = &s.state {
             if self.model.is_none() || self.built_with.as_ref() != Some(&self.tun) {
                 self.tun.validate().map_err(err)?;
-                let m = FluidModel::new(self.tun.model_params()).map_err(err)?;
+                let m = Bubble::new(self.tun.model_params()).map_err(err)?;
                 MODEL_BUILDS.with(|c| c.set(c.get() + 1));
-                let n_s = m.structure_nodes().0.len();
-                if f.phi_struct.len() != n_s {
-                    return Err(ModelError::new(format!(
-                        "the state has {} structure nodes, this model {n_s}",
-                        f.phi_struct.len()
-                    )));
-                }
+                m.check(f, self.cfg.n_b, self.cfg.n_if)
+                    .map_err(ModelError::new)?;
                 self.model = Some(m);
                 self.built_with = Some(self.tun.clone());
             }
@@ -457,14 +424,20 @@ impl Adapter for FluidAdapter {
     }
 
     fn non_finite(&self) -> Option<String> {
-        let f = self.st.state.as_ref()?;
-        first_non_finite([
-            ("r_b", f.r.as_slice()),
-            ("z_b", f.z.as_slice()),
-            ("phi", f.phi.as_slice()),
-            ("dphi/dn", f.dphidn.as_slice()),
-            ("phi_struct", f.phi_struct.as_slice()),
-            ("p", f.p_if.as_slice()),
-        ])
+        match self.st.state.as_ref()? {
+            BubbleState::Boundary(f) => first_non_finite([
+                ("r_b", f.r.as_slice()),
+                ("z_b", f.z.as_slice()),
+                ("phi", f.phi.as_slice()),
+                ("dphi/dn", f.dphidn.as_slice()),
+                ("phi_struct", f.phi_struct.as_slice()),
+                ("p", f.p_if.as_slice()),
+            ]),
+            BubbleState::Spherical(f) => first_non_finite([
+                ("the spherical state", f.y.as_slice()),
+                ("phi_struct", f.phi_struct.as_slice()),
+                ("p", f.p_if.as_slice()),
+            ]),
+        }
     }
 }

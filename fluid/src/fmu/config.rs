@@ -189,10 +189,16 @@ impl FluidConfig {
         let mut description = ModelDescription {
             model_name: format!("{MODEL_IDENTIFIER} ({})", sc.case.name),
             model_identifier: MODEL_IDENTIFIER.into(),
-            description: format!(
-                "Axisymmetric boundary-element bubble model; scene {}",
-                sc.case.name
-            ),
+            description: match start.params.model {
+                BubbleModel::BoundaryElement => format!(
+                    "Axisymmetric boundary-element bubble model; scene {}",
+                    sc.case.name
+                ),
+                BubbleModel::Spherical => format!(
+                    "Spherical bubble model with translation (docs/SPHERICAL.md); scene {}",
+                    sc.case.name
+                ),
+            },
             generation_tool: format!("bubble-cosim {}", env!("CARGO_PKG_VERSION")),
             version: env!("CARGO_PKG_VERSION").into(),
             can_interpolate_inputs: true,
@@ -209,7 +215,7 @@ impl FluidConfig {
             },
             variables: t.variables(),
         };
-        if n_if > 0 {
+        if n_if > 0 && start.params.model == BubbleModel::BoundaryElement {
             // The linearised step (fluid::model::linearise, adapter.rs): d p / d vn.
             description.provide_derivatives("p", "vn");
         }

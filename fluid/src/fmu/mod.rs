@@ -51,6 +51,11 @@ position). Diagnostics: z_north, z_south, volume, p_gas, speed_max, r_eq, dt_nex
 collapse_height, collapse_time (before the collapse: the poles' mid-point and the current time),
 z_centroid, jet_direction (+1 up, -1 down, 0 none).
 The FMU sub-steps any communication step larger than dt_next.
+
+With fluid.model = \"spherical\" in the scene the same interface runs a spherical bubble of radius R and
+centre z_b (Rayleigh-Plesset with translation; the wall by its image, a structure by its panels
+alone; Dormand-Prince 5(4), numerics.ode_tol): z_north/z_south = z_b +- R, the run ends at the first
+volume minimum; no directional derivatives (docs/SPHERICAL.md).
 ";
 
 /// Mass per area meaning "rigid" (the start value of `m_if[i]`).
@@ -59,6 +64,7 @@ pub const RIGID_MASS: f64 = 1e300;
 pub const MODEL_IDENTIFIER: &str = "bubble_fluid";
 
 mod adapter;
+mod bubble;
 mod config;
 mod outputs;
 mod params;
@@ -68,6 +74,7 @@ mod state_codec;
 mod tests;
 
 pub use adapter::{FluidAdapter, Snapshot};
+pub use bubble::BubbleState;
 pub use config::{FluidConfig, Var};
 pub use outputs::FluidOutput;
 pub use params::{scene_params, Param};

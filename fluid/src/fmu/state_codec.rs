@@ -4,6 +4,7 @@
 
 use crate::error::SurfaceFailure;
 use crate::model::{Collapse, FluidState, JetDirection, RunHistory, Status};
+use crate::spherical::SphericalState;
 use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
 
 /// The surface failures in their byte order (append new ones at the end).
@@ -32,36 +33,91 @@ impl Encode for FluidState {
             w.f64s(a);
         }
         w.f64(self.v0).u64(self.steps).f64(self.dt_last);
-        match self.status {
-            Status::Running => w.u8(0),
-            Status::Collapsed => w.u8(1),
-            Status::Failed(f) => {
-                let k = FAILURES.iter().position(|x| *x == f).unwrap_or(0);
-                w.u8(2).u8(k as u8)
-            }
-            Status::MinimumVolume => w.u8(3),
-            Status::Contact => w.u8(4),
-        };
-        let h = &self.history;
-        match h.collapse {
-            None => w.u8(0),
-            Some(c) => w
-                .u8(1)
-                .f64(c.t_c)
-                .f64(c.z_c)
-                .u8(match c.jet {
-                    JetDirection::None => 0,
-                    JetDirection::Up => 1,
-                    JetDirection::Down => 2,
-                })
-                .u8(c.projected as u8),
-        };
-        w.f64(h.r_eq_max.0)
-            .f64(h.r_eq_max.1)
-            .f64(h.r_eq_min.0)
-            .f64(h.r_eq_min.1)
-            .u64(h.smoothings);
+        put_status(w, self.status);
+        put_history(w, &self.history);
     }
+}
+
+fn put_status(w: &mut Writer, status: Status) {
+    match status {
+        Status::Running => w.u8(0),
+        Status::Collapsed => w.u8(1),
+        Status::Failed(f) => {
+            let k = FAILURES.iter().position(|x| *x == f).unwrap_or(0);
+            w.u8(2).u8(k as u8)
+        }
+        Status::MinimumVolume => w.u8(3),
+        Status::Contact => w.u8(4),
+    };
+}
+
+fn put_history(w: &mut Writer, h: &RunHistory) {
+    match h.collapse {
+        None => w.u8(0),
+        Some(c) => w
+            .u8(1)
+            .f64(c.t_c)
+            .f64(c.z_c)
+            .u8(match c.jet {
+                JetDirection::None => 0,
+                JetDirection::Up => 1,
+                JetDirection::Down => 2,
+            })
+            .u8(c.projected as u8),
+    };
+    w.f64(h.r_eq_max.0)
+        .f64(h.r_eq_max.1)
+        .f64(h.r_eq_min.0)
+        .f64(h.r_eq_min.1)
+        .u64(h.smoothings);
+}
+
+fn get_status(r: &mut Reader<'_>) -> Result<Status, String> {
+    Ok(match r.u8()? {
+        0 => Status::Running,
+        1 => Status::Collapsed,
+        2 => {
+            let k = r.u8()? as usize;
+            Status::Failed(*FAILURES.get(k).ok_or(format!("bad surface failure {k}"))?)
+        }
+        3 => Status::MinimumVolume,
+        4 => Status::Contact,
+        b => return Err(format!("bad status {b}")),
+    })
+}
+
+fn get_history(r: &mut Reader<'_>) -> Result<RunHistory, String> {
+    let collapse = match r.u8()? {
+        0 => None,
+        1 => {
+            let (t_c, z_c) = (r.f64()?, r.f64()?);
+            let jet = match r.u8()? {
+                0 => JetDirection::None,
+                1 => JetDirection::Up,
+                2 => JetDirection::Down,
+                k => return Err(format!("bad jet tag {k}")),
+            };
+            let projected = match r.u8()? {
+                0 => false,
+                1 => true,
+                k => return Err(format!("bad projected flag {k}")),
+            };
+            Some(Collapse {
+                t_c,
+                z_c,
+                jet,
+                projected,
+            })
+        }
+        k => return Err(format!("bad collapse tag {k}")),
+    };
+    let e = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
+    Ok(RunHistory {
+        collapse,
+        r_eq_max: (e[0], e[1]),
+        r_eq_min: (e[2], e[3]),
+        smoothings: r.u64()?,
+    })
 }
 
 impl Decode for FluidState {
@@ -72,43 +128,8 @@ impl Decode for FluidState {
             *a = r.f64s()?;
         }
         let (v0, steps, dt_last) = (r.f64()?, r.u64()?, r.f64()?);
-        let status = match r.u8()? {
-            0 => Status::Running,
-            1 => Status::Collapsed,
-            2 => {
-                let k = r.u8()? as usize;
-                Status::Failed(*FAILURES.get(k).ok_or(format!("bad surface failure {k}"))?)
-            }
-            3 => Status::MinimumVolume,
-            4 => Status::Contact,
-            b => return Err(format!("bad status {b}")),
-        };
-        let collapse = match r.u8()? {
-            0 => None,
-            1 => {
-                let (t_c, z_c) = (r.f64()?, r.f64()?);
-                let jet = match r.u8()? {
-                    0 => JetDirection::None,
-                    1 => JetDirection::Up,
-                    2 => JetDirection::Down,
-                    k => return Err(format!("bad jet tag {k}")),
-                };
-                let projected = match r.u8()? {
-                    0 => false,
-                    1 => true,
-                    k => return Err(format!("bad projected flag {k}")),
-                };
-                Some(Collapse {
-                    t_c,
-                    z_c,
-                    jet,
-                    projected,
-                })
-            }
-            k => return Err(format!("bad collapse tag {k}")),
-        };
-        let e = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
-        let smoothings = r.u64()?;
+        let status = get_status(r)?;
+        let history = get_history(r)?;
         let [rr, z, phi, dphidn, phi_struct, phi_if_prev, p_if, vn] = arrs;
         let n = rr.len();
         if z.len() != n
@@ -133,12 +154,48 @@ impl Decode for FluidState {
             steps,
             dt_last,
             status,
-            history: RunHistory {
-                collapse,
-                r_eq_max: (e[0], e[1]),
-                r_eq_min: (e[2], e[3]),
-                smoothings,
-            },
+            history,
+        })
+    }
+}
+
+impl Encode for SphericalState {
+    fn encode(&self, w: &mut Writer) {
+        w.f64(self.t);
+        for x in self.y {
+            w.f64(x);
+        }
+        w.f64(self.v0).u64(self.steps).f64(self.dt_next);
+        put_status(w, self.status);
+        put_history(w, &self.history);
+        for a in [&self.phi_struct, &self.p_if, &self.vn] {
+            w.f64s(a);
+        }
+    }
+}
+
+impl Decode for SphericalState {
+    fn decode(r: &mut Reader<'_>) -> Result<Self, String> {
+        let t = r.f64()?;
+        let y = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
+        let (v0, steps, dt_next) = (r.f64()?, r.u64()?, r.f64()?);
+        let status = get_status(r)?;
+        let history = get_history(r)?;
+        let (phi_struct, p_if, vn) = (r.f64s()?, r.f64s()?, r.f64s()?);
+        if vn.len() != p_if.len() {
+            return Err("inconsistent array lengths in the spherical state".into());
+        }
+        Ok(SphericalState {
+            t,
+            y,
+            v0,
+            steps,
+            dt_next,
+            status,
+            history,
+            phi_struct,
+            p_if,
+            vn,
         })
     }
 }

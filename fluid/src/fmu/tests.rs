@@ -85,12 +85,13 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
     // A non-finite value in an otherwise fitting state.
     // (the body: the parameters as a length-prefixed array, then the snapshot's time)
     let sealed = FluidFmu::serialize_state(&s);
-    let mut body = fmi2_slave::bytes::open(MODEL_IDENTIFIER, 5, &sealed)
+    let version = <FluidAdapter as fmi2_slave::Adapter>::STATE_FORMAT_VERSION;
+    let mut body = fmi2_slave::bytes::open(MODEL_IDENTIFIER, version, &sealed)
         .unwrap()
         .to_vec();
     let at = 8 + 8 * s.params.len();
     body[at..at + 8].copy_from_slice(&f64::INFINITY.to_le_bytes());
-    let bad = fmi2_slave::bytes::seal(MODEL_IDENTIFIER, 5, &body);
+    let bad = fmi2_slave::bytes::seal(MODEL_IDENTIFIER, version, &body);
     let back = FluidFmu::deserialize_state(&bad).unwrap();
     let e = a.restore_state(&back).unwrap_err();
     assert!(e.message.contains("not finite"), "{e}");
@@ -171,4 +172,57 @@ fn the_directional_derivative_of_p_matches_differences_of_a_step() {
     m.do_step(t, h, &NullLog).unwrap();
     assert!(m.directional_derivative(&vn, &vn, &seed, &mut dz).is_err());
     assert!(m.directional_derivative(&p, &p, &seed, &mut dz).is_err());
+}
+
+fn spherical_scene(name: &str) -> scene::Scene {
+    let path = format!("{}/../scenes/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let sets = [
+        "bubble.panels=16".to_owned(),
+        "fluid.model=spherical".to_owned(),
+    ];
+    scene::load_with_overrides(path, &sets).unwrap()
+}
+
+/// `fluid.model = "spherical"` behind the same interface: the same interface nodes and
+/// variables, no directional derivatives, poles at z_b +- R, a state restored into a fresh
+/// instance continues bit for bit, and a state of the other model is refused.
+#[test]
+fn the_spherical_model_behind_the_same_interface() {
+    let bem = FluidConfig::new(&scene("compliant_sphere")).unwrap();
+    let sph = FluidConfig::new(&spherical_scene("compliant_sphere")).unwrap();
+    assert_eq!((&bem.r_if, &bem.z_if), (&sph.r_if, &sph.z_if));
+    let names = |c: &FluidConfig| -> Vec<String> {
+        c.description
+            .variables
+            .iter()
+            .map(|v| v.name.clone())
+            .collect()
+    };
+    assert_eq!(names(&bem), names(&sph));
+    assert!(!sph.description.provides_directional_derivative);
+    let (desc, mut a) = from_scene(&spherical_scene("compliant_sphere")).unwrap();
+    let vr = |name: &str| desc.variables.iter().find(|v| v.name == name).unwrap().vr;
+    a.exit_initialization_mode(&NullLog).unwrap();
+    for k in 0..5 {
+        let h = a.get_real(vr("dt_next")).unwrap();
+        assert!(h > 0.0);
+        a.do_step(f64::from(k) * 1e-3, 1e-3, &NullLog).unwrap();
+    }
+    let g = |m: &FluidFmu, n: &str| m.get_real(vr(n)).unwrap();
+    let (zn, zs, req) = (g(&a, "z_north"), g(&a, "z_south"), g(&a, "r_eq"));
+    assert!((0.5 * (zn - zs) - req).abs() < 1e-15 && req > 0.4);
+    assert!(g(&a, "p[1]") != 1.0);
+    let s = a.get_state();
+    let (_, mut b) = from_scene(&spherical_scene("compliant_sphere")).unwrap();
+    b.restore_state(&s).unwrap();
+    for m in [&mut a, &mut b] {
+        m.do_step(5e-3, 2e-3, &NullLog).unwrap();
+    }
+    for n in ["z_north", "r_eq", "p[1]", "p[61]", "energy", "speed_b[3]"] {
+        assert_eq!(g(&a, n).to_bits(), g(&b, n).to_bits(), "{n}");
+    }
+    let (_, mut other) = from_scene(&scene("compliant_sphere")).unwrap();
+    other.exit_initialization_mode(&NullLog).unwrap();
+    let e = other.restore_state(&s).unwrap_err();
+    assert!(e.message.contains("spherical"), "{e}");
 }
