@@ -23,7 +23,9 @@
 //!
 //! Interface pressure `p = p_inf - rho dphi/dt` at the fixed nodes (linearised, as the BEM),
 //! `dphi/dt` by a central difference of the node potential along the state's rate and the
-//! input's slope (the node potential is affine in `vn`).
+//! structure's acceleration over the step, `(vn(t + dt) - vn(t)) / dt` from the velocity the
+//! state last saw (the node potential is affine in `vn`): for a linear input its slope, for a
+//! held input the jump spread over the step, as the BEM's Eq. 18 does.
 
 use crate::bem::{chain_panels, structure_block};
 use crate::error::{FluidError, SurfaceFailure};
@@ -471,6 +473,7 @@ impl SphericalModel {
             vn: vn.clone(),
         };
         self.phi_nodes(&y, &vn, &mut st.phi_struct);
+        st.dt_next = self.first_step(&y, v0, &vn);
         if nif > 0 {
             let (_, m) = self.rates(&y, v0, &vn);
             let eps = self.rate_eps(&y, &m, p.dt_max);
@@ -513,6 +516,19 @@ impl SphericalModel {
             }
         }
         Ok(st)
+    }
+
+    /// The first step: 1e-3 of the start's shortest time scale (`R/|R'|`, `sqrt(R/|R''|)`,
+    /// `T0`); the error control takes over from there.
+    fn first_step(&self, y: &[f64; 4], v0: f64, vn: &[f64]) -> f64 {
+        let (f, m) = self.rates(y, v0, vn);
+        let r = y[0];
+        // dPhi/dt = -R R'' - R'^2 + (terms of the external field)
+        let acc = ((f[1] + m.rdot * m.rdot) / r).abs();
+        let tau = (r / (m.rdot.abs() + 1e-300))
+            .min((r / (acc + 1e-300)).sqrt())
+            .min(self.params.time_scale());
+        (1e-3 * tau).clamp(self.params.dt_min(), self.params.dt_max)
     }
 
     /// The step the integrator proposes, within `[dt_min, dt_max]`.
@@ -574,6 +590,15 @@ impl SphericalModel {
         }
         let p = &self.params;
         let (t0, t_end) = (s.t, s.t + dt);
+        // the structure's acceleration over the step for the pressure: from the velocity the
+        // state last saw, so that a held input's jump at t0 acts as in the BEM's Eq. 18
+        let vn_start = s.vn.clone();
+        let accel = |t1: f64, v1: &[f64]| -> Vec<f64> {
+            v1.iter()
+                .zip(&vn_start)
+                .map(|(b, a)| (b - a) / (t1 - t0))
+                .collect()
+        };
         let vn_at = |t: f64| -> Vec<f64> {
             vn.iter()
                 .zip(slope)
@@ -713,7 +738,8 @@ impl SphericalModel {
                 });
                 s.history.record_r_eq(ye[0], hi);
                 s.dt_next = h_prop;
-                self.finish(s, &vn_at(hi), slope, h_taken);
+                let v1 = vn_at(hi);
+                self.finish(s, &v1, &accel(hi, &v1), h_taken);
                 return Ok(());
             }
             t = t1;
@@ -726,12 +752,14 @@ impl SphericalModel {
         }
         s.t = t_end;
         s.y = y;
-        self.finish(s, &vn_at(t_end), slope, h_taken);
+        let v1 = vn_at(t_end);
+        self.finish(s, &v1, &accel(t_end, &v1), h_taken);
         Ok(())
     }
 
-    /// The node potential and interface pressure at the state's end.
-    fn finish(&self, s: &mut SphericalState, vn: &[f64], slope: &[f64], dt: f64) {
+    /// The node potential and interface pressure at the state's end (`an`: the structure's
+    /// acceleration).
+    fn finish(&self, s: &mut SphericalState, vn: &[f64], an: &[f64], dt: f64) {
         s.vn.copy_from_slice(vn);
         self.phi_nodes(&s.y, vn, &mut s.phi_struct);
         let nif = self.n_interface();
@@ -739,7 +767,7 @@ impl SphericalModel {
             let (_, m) = self.rates(&s.y, s.v0, vn);
             let eps = self.rate_eps(&s.y, &m, dt);
             let mut rate = vec![0.0; self.rs.len()];
-            self.phi_rate(&s.y, s.v0, vn, slope, eps, &mut rate);
+            self.phi_rate(&s.y, s.v0, vn, an, eps, &mut rate);
             for j in 0..nif {
                 s.p_if[j] = self.params.p_inf - self.params.rho * rate[j];
             }

@@ -56,7 +56,7 @@ fn free_field_is_rayleigh_plesset_to_1e_6() {
     assert!((s.y[0] - 0.0883).abs() < 5e-5, "R_min {}", s.y[0]);
     assert!((s.history.r_eq_max.0 - 1.0).abs() < 5e-4);
     assert!((s.history.r_eq_max.1 - 0.8978).abs() < 5e-4);
-    assert_eq!(c.z_c, 1.5);
+    assert!((c.z_c - 1.5).abs() < 1e-12, "z_c = {}", c.z_c);
 }
 
 /// Rayleigh's collapse time 0.914681 (vapour from rest), ended at R = 1e-3.
@@ -207,8 +207,9 @@ fn compliant_sphere_at_rest_is_the_rigid_sphere() {
 fn interface_pressure_is_the_rate_of_the_node_potential() {
     let m = sphere_model(30, true);
     let mut s = m.initial_state(None).unwrap();
-    let vn = vec![1e-3; 31];
-    let slope = vec![2e-3; 31];
+    // continuous from the start's vn = 0
+    let vn = vec![0.0; 31];
+    let slope = vec![2e-2; 31];
     m.step(&mut s, 0.05, &vn, &slope).unwrap();
     let before = s.clone();
     let h = 1e-5;
@@ -240,4 +241,33 @@ fn bad_input_and_ended_runs_are_refused() {
         m.step(&mut s, 1e-3, &z, &z),
         Err(FluidError::Terminated(_))
     ));
+}
+
+/// A held input (the implicit schemes' interpolation 0) acts through its jump from the velocity
+/// the state last saw, spread over the step as the BEM's Eq. 18 does: the same pressure as the
+/// linear input between the same end values, to the step's difference in the bubble's motion.
+/// (Before, a held input's acceleration was taken as 0 and a light structure lost its added
+/// mass: at M* = 10 the peak displacement was 2.7 times the BEM's.)
+#[test]
+fn a_held_input_acts_through_its_jump() {
+    let m = sphere_model(30, true);
+    let s0 = m.initial_state(None).unwrap();
+    let dt = 1e-3;
+    let v1 = vec![0.02; 31];
+    let (mut held, mut linear) = (s0.clone(), s0.clone());
+    m.step(&mut held, dt, &v1, &[0.0; 31]).unwrap();
+    let slope: Vec<f64> = v1.iter().map(|v| v / dt).collect();
+    m.step(&mut linear, dt, &[0.0; 31], &slope).unwrap();
+    let mut rigid = s0.clone();
+    m.step(&mut rigid, dt, &[0.0; 31], &[0.0; 31]).unwrap();
+    for j in [0, 15, 30] {
+        let added = held.p_if[j] - rigid.p_if[j];
+        assert!(added.abs() > 1.0, "node {j}: the jump's pressure {added}");
+        assert!(
+            (held.p_if[j] - linear.p_if[j]).abs() < 2e-2 * added.abs(),
+            "node {j}: held {} linear {}",
+            held.p_if[j],
+            linear.p_if[j]
+        );
+    }
 }
