@@ -4,7 +4,8 @@ section 9): each case run by `bubble-cosim run` with both fluid models, the summ
 (collapse time and height, R_eq extrema, the structure's peak north-pole velocity and displacement
 beyond the preload, steps and wall time) with the relative differences, as a markdown table.
 
-Usage: scripts/study_spherical.py [OUT_DIR] [CASE ...]   (default out/spherical, every case)
+Usage: scripts/study_spherical.py [--no-rerun] [OUT_DIR] [CASE ...]   (default out/spherical,
+every case; --no-rerun tabulates the runs already in OUT_DIR)
 The comparison plot of docs/img/spherical_vs_bem.png: scripts/study_spherical.py --plot OUT_DIR CASE
 """
 import csv
@@ -30,10 +31,6 @@ CASES = {
     "cs226_z4": ("compliant_sphere", ["bubble.z0=4"]),
 }
 MODELS = ["boundary_element", "spherical"]
-FIELDS = ["collapse_time", "collapse_height", "r_eq_max", "r_eq_min",
-          "structure_peak_vn_north", "structure_peak_un_north", "steps", "wall_time_s"]
-
-
 def run(out, label, model):
     scene, sets = CASES[label]
     d = out / f"{label}_{model}"
@@ -46,20 +43,54 @@ def run(out, label, model):
         return json.load(f)
 
 
-def table(out, labels):
-    head = "| case | model | t_c | z_c | R_eq max | R_eq min | peak vn_north | peak un_north | steps | wall s |"
+def measures(out, label, model, t_cut):
+    """The compared figures of one run: the first volume minimum (the poles' meeting for a jetting
+    BEM run), the centroid there, R_eq extrema, and the structure's peaks up to t_cut."""
+    d = out / f"{label}_{model}"
+    with open(d / "summary.json") as f:
+        s = json.load(f)
+    h = history(d)
+    t_c, z_c = s.get("collapse_time"), s.get("collapse_height")
+    if t_c is None and s.get("r_eq_minima"):
+        t_c = s["r_eq_minima"][0][0]
+    k = max(i for i, t in enumerate(h["t"]) if t_c is None or t <= t_c + 1e-12)
+    row = {"t_c": t_c, "z_c": z_c, "z_centroid": h["z_centroid"][k],
+           "r_eq_max": s["r_eq_max"], "r_eq_at_t_c": h["r_eq"][k]}
+    if "structure_vn_north" in h:
+        n = max(i for i, t in enumerate(h["t"]) if t <= t_cut + 1e-12)
+        un0 = h["structure_un_north"][0]
+        row["vn_peak"] = max(abs(v) for v in h["structure_vn_north"][: n + 1])
+        row["un_peak"] = max(abs(u - un0) for u in h["structure_un_north"][: n + 1])
+        row["vn_peak_all"] = s.get("structure_peak_vn_north")
+    row["steps"] = s["steps"]
+    row["wall"] = s["wall_time_s"]
+    return row
+
+
+KEYS = ["t_c", "z_c", "z_centroid", "r_eq_max", "r_eq_at_t_c", "vn_peak", "un_peak", "vn_peak_all"]
+
+
+def table(out, labels, rerun=True):
+    head = ("| case | model | t_c | z_c | z_centroid at t_c | R_eq max | R_eq at t_c | peak vn north "
+            "(t <= BEM end) | peak un north - preload (t <= BEM end) | peak vn north (whole run) "
+            "| steps | wall s |")
     print(head)
-    print("|---" * 10 + "|")
+    print("|---" * 12 + "|")
     for label in labels:
-        s = {m: run(out, label, m) for m in MODELS}
+        if rerun:
+            for m in MODELS:
+                run(out, label, m)
+        with open(out / f"{label}_boundary_element" / "summary.json") as f:
+            t_cut = json.load(f)["t_end"]
+        r = {m: measures(out, label, m, t_cut) for m in MODELS}
         for m in MODELS:
-            row = [label, m] + [fmt(s[m].get(k)) for k in FIELDS]
+            row = [label, m] + [fmt(r[m].get(k)) for k in KEYS + ["steps", "wall"]]
             print("| " + " | ".join(row) + " |")
         rel = []
-        for k in FIELDS[:-2]:
-            a, b = s["boundary_element"].get(k), s["spherical"].get(k)
+        for k in KEYS:
+            a, b = r["boundary_element"].get(k), r["spherical"].get(k)
             rel.append(f"{(b - a) / abs(a):+.2%}" if a and b is not None else "-")
-        ratio = s["boundary_element"]["wall_time_s"] / s["spherical"]["wall_time_s"]
+        ratio = r["boundary_element"]["wall"] / r["spherical"]["wall"]
         print(f"| {label} | difference | " + " | ".join(rel) + f" | | BEM/sph {ratio:.1f} |")
         sys.stdout.flush()
 
@@ -111,5 +142,7 @@ if __name__ == "__main__":
     if args and args[0] == "--plot":
         plot(pathlib.Path(args[1]), args[2])
     else:
+        rerun = "--no-rerun" not in args
+        args = [a for a in args if a != "--no-rerun"]
         out = pathlib.Path(args[0]) if args else ROOT / "out" / "spherical"
-        table(out, args[1:] or list(CASES))
+        table(out, args[1:] or list(CASES), rerun)

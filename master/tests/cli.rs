@@ -39,6 +39,8 @@ fn bad_scenes_exit_2_and_write_nothing() {
             "boundary.wall_panels",
         ),
         (&["--set", "time.t_end=-1"], "time.t_end"),
+        (&["--set", "fluid.model=magic"], "fluid.model"),
+        (&["--set", "numerics.ode_tol=1"], "numerics.ode_tol"),
         (
             &[
                 "--set",
@@ -114,6 +116,11 @@ fn fmu_and_in_process_paths_agree_bit_for_bit() {
             &["--set", "structure.model=membrane"][..],
         ),
         ("scenes/rigid_wall.toml", &[][..]),
+        // the spherical fluid model behind the same FMU (issue 17)
+        (
+            "scenes/compliant_sphere.toml",
+            &["--set", "fluid.model=spherical"][..],
+        ),
         // the Jacobians through fmi2GetDirectionalDerivative and in-process alike
         (
             "scenes/membrane_dz.toml",
