@@ -62,6 +62,7 @@ def measures(out, label, model, t_cut):
         row["vn_peak"] = max(abs(v) for v in h["structure_vn_north"][: n + 1])
         row["un_peak"] = max(abs(u - un0) for u in h["structure_un_north"][: n + 1])
         row["vn_peak_all"] = s.get("structure_peak_vn_north")
+        row["h"] = h
     row["steps"] = s["steps"]
     row["wall"] = s["wall_time_s"]
     return row
@@ -76,6 +77,7 @@ def table(out, labels, rerun=True):
             "| steps | wall s |")
     print(head)
     print("|---" * 12 + "|")
+    hist = []
     for label in labels:
         if rerun:
             for m in MODELS:
@@ -92,7 +94,36 @@ def table(out, labels, rerun=True):
             rel.append(f"{(b - a) / abs(a):+.2%}" if a and b is not None else "-")
         ratio = r["boundary_element"]["wall"] / r["spherical"]["wall"]
         print(f"| {label} | difference | " + " | ".join(rel) + f" | | BEM/sph {ratio:.1f} |")
+        if "h" in r["spherical"]:
+            hist.append((label, history_difference(r["boundary_element"]["h"], r["spherical"]["h"])))
         sys.stdout.flush()
+    if hist:
+        print()
+        print("| case | max difference / BEM peak for t <= 1.8: vn north | un north | vn south | un south |")
+        print("|---|---|---|---|---|")
+        for label, d in hist:
+            print(f"| {label} | " + " | ".join(f"{x:.2%}" for x in d) + " |")
+
+
+def history_difference(b, s, t_cut=1.8):
+    """Largest |BEM - spherical| over t <= t_cut relative to the BEM's peak (displacements beyond
+    the preload), the spherical history interpolated at the BEM's times."""
+    import bisect
+    out = []
+    for name in ["structure_vn_north", "structure_un_north", "structure_vn_south",
+                 "structure_un_south"]:
+        b0, s0 = (b[name][0], s[name][0]) if "_un_" in name else (0.0, 0.0)
+        peak = worst = 0.0
+        for t, x in zip(b["t"], b[name]):
+            if t > t_cut:
+                break
+            k = min(max(bisect.bisect_left(s["t"], t), 1), len(s["t"]) - 1)
+            f = (t - s["t"][k - 1]) / (s["t"][k] - s["t"][k - 1])
+            y = s[name][k - 1] + f * (s[name][k] - s[name][k - 1])
+            peak = max(peak, abs(x - b0))
+            worst = max(worst, abs((x - b0) - (y - s0)))
+        out.append(worst / peak)
+    return out
 
 
 def fmt(v):

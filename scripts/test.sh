@@ -25,6 +25,7 @@ for s in scenes/*.toml; do
   "$BCOSIM_EXE" pack "$s" --out "out/fmus/$name" >/dev/null
 done
 "$BCOSIM_EXE" pack scenes/membrane_dz.toml --set structure.model=membrane --out out/fmus/membrane_dz >/dev/null
+"$BCOSIM_EXE" pack scenes/compliant_sphere.toml --set fluid.model=spherical --out out/fmus/compliant_sphere_spherical >/dev/null
 echo "== benchmark pairs through their FMUs (bubble-cosim couple)"
 cargo run --release --quiet -p fmi_host --bin pack_benchmarks -- out/bench >/dev/null
 "$BCOSIM_EXE" couple examples/pairs/elastic_tube.toml --fmus out/bench --out out/pairs/elastic_tube

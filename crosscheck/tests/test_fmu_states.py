@@ -18,6 +18,7 @@ PACKED = pathlib.Path(os.environ.get("BCOSIM_PACKED_FMUS", ROOT / "out" / "fmus"
 CASES = [
     ("rigid_wall", "bubble_fluid"),
     ("compliant_sphere", "bubble_fluid"),
+    ("compliant_sphere_spherical", "bubble_fluid"),
     ("compliant_sphere", "bubble_structure"),
     ("membrane_dz", "bubble_structure"),
     ("membrane_dz", "bubble_membrane"),
