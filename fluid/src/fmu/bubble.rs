@@ -8,11 +8,11 @@ use crate::spherical::{SphericalModel, SphericalState};
 use crate::Status;
 use fmi2_slave::adapter::check_array;
 
-/// The model of one instance.
+/// The model of one instance (boxed: the models differ in size, the enum is held once).
 #[derive(Debug, Clone)]
 pub(super) enum Bubble {
-    Boundary(FluidModel),
-    Spherical(SphericalModel),
+    Boundary(Box<FluidModel>),
+    Spherical(Box<SphericalModel>),
 }
 
 /// The state of either model (inside the FMU state, tag 1 or 2: `adapter.rs`).
@@ -73,8 +73,8 @@ impl Bubble {
     /// Build the model `p.model` selects.
     pub(super) fn new(p: FluidParams) -> Result<Self, FluidError> {
         Ok(match p.model {
-            BubbleModel::BoundaryElement => Bubble::Boundary(FluidModel::new(p)?),
-            BubbleModel::Spherical => Bubble::Spherical(SphericalModel::new(p)?),
+            BubbleModel::BoundaryElement => Bubble::Boundary(Box::new(FluidModel::new(p)?)),
+            BubbleModel::Spherical => Bubble::Spherical(Box::new(SphericalModel::new(p)?)),
         })
     }
 

@@ -634,7 +634,7 @@ impl SphericalModel {
                         ys[c] += hh * A[st][j] * kj[c];
                     }
                 }
-                if !(ys[0] > 0.0) || ys.iter().any(|v| !v.is_finite()) {
+                if ys[0] <= 0.0 || ys.iter().any(|v| !v.is_finite()) {
                     ok = false;
                     break;
                 }
@@ -662,7 +662,7 @@ impl SphericalModel {
             } else {
                 f64::INFINITY
             };
-            if !(err <= 1.0) {
+            if err.is_nan() || err > 1.0 {
                 h = hh
                     * if err.is_finite() {
                         (0.9 * err.powf(-0.2)).clamp(0.2, 1.0)
