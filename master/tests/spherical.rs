@@ -46,8 +46,8 @@ fn first_minimum(h: &HashMap<String, Vec<f64>>) -> f64 {
 /// BEM bubble jets and the spherical one cannot), the peaks within 1 %, the volume minimum's time
 /// within 0.3 % and R_eq max within 0.5 %.
 ///
-/// Tolerances: measured 1.3 % (vn north), 0.7 % (un north), 0.9 % (vn south), 1.3 % (un south),
-/// peaks <= 0.5 %, t_min 0.17 %, R_eq max 0.30 % (docs/VALIDATION.md section 9). What the
+/// Tolerances: measured 1.2 % (vn north), 0.4 % (un north), 0.4 % (vn south), 0.6 % (un south),
+/// peaks <= 0.6 %, t_min 0.18 %, R_eq max 0.30 % (docs/VALIDATION.md section 9). What the
 /// comparison can resolve: the BEM's own change from dt_max = 0.01 to 0.0025 moves these
 /// histories by 1.4 - 3.6 %, from 16 to 30 bubble panels by 0.15 - 1.3 % and its t_min by 0.12 %;
 /// the spherical model's first neglected term at this standoff is of relative order

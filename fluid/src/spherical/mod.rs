@@ -32,7 +32,7 @@ use crate::error::{FluidError, SurfaceFailure};
 use crate::kernel::{Panel, PanelQuadrature};
 use crate::linalg::{lu_factor, lu_solve};
 use crate::model::{
-    end_of, structure_nodes, Boundary, Collapse, Diagnostics, FluidParams, JetDirection,
+    end_of, structure_nodes, DT_GROWTH, Boundary, Collapse, Diagnostics, FluidParams, JetDirection,
     RunHistory, StartCondition, Status,
 };
 use std::f64::consts::PI;
@@ -592,13 +592,14 @@ impl SphericalModel {
         let (t0, t_end) = (s.t, s.t + dt);
         // the structure's acceleration over the step for the pressure: from the velocity the
         // state last saw, so that a held input's jump at t0 acts as in the BEM's Eq. 18
-        let vn_start = s.vn.clone();
-        let accel = |t1: f64, v1: &[f64]| -> Vec<f64> {
-            v1.iter()
-                .zip(&vn_start)
-                .map(|(b, a)| (b - a) / (t1 - t0))
-                .collect()
-        };
+        // (over the whole step asked for, also when an event ends it early: an event right after
+        // a held input's jump must not divide the jump by a sliver)
+        let accel: Vec<f64> = vn
+            .iter()
+            .zip(slope)
+            .zip(&s.vn)
+            .map(|((v, sl), a)| (v + sl * dt - a) / dt)
+            .collect();
         let vn_at = |t: f64| -> Vec<f64> {
             vn.iter()
                 .zip(slope)
@@ -610,6 +611,12 @@ impl SphericalModel {
         let (mut t, mut y) = (s.t, s.y);
         let (mut f, m0) = self.rates(&y, s.v0, &vn_at(t));
         let mut ev = self.events(&y, &m0);
+        // a held input's jump at t0 changes R' at once: a minimum passed in that jump (R' < 0
+        // with the velocity the state last saw, >= 0 with the new one) is found in the first step
+        let before = self.events(&y, &self.motion(&y, &s.vn))[0];
+        if before < 0.0 && ev[0] >= 0.0 {
+            ev[0] = before;
+        }
         let mut h = s.dt_next.min(p.dt_max);
         let mut h_taken = h;
         let mut attempts = 0;
@@ -682,13 +689,16 @@ impl SphericalModel {
             let ev1 = self.events(&y1, &m1);
             s.steps += 1;
             h_taken = hh;
+            // the limited step rule's growth bound (as the BEM's): an explicit coupling with a
+            // light structure is unstable after a few fivefold steps (membrane_dz, docs/SPHERICAL.md)
+            let most = if p.step_limits { DT_GROWTH } else { 5.0 };
             let growth = if err > 0.0 {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                (0.9 * err.powf(-0.2)).clamp(0.2, most)
             } else {
-                5.0
+                most
             };
             // a step shortened to land on t_end says nothing against the longer one
-            let h_prop = (hh * growth).max(if last { h.min(hh * 5.0) } else { 0.0 });
+            let h_prop = (hh * growth).max(if last { h.min(hh * most) } else { 0.0 });
             let h_prop = h_prop.min(p.dt_max);
             // events: a volume minimum (R' from < 0 to >= 0), R below r_eq_end r_max, contact
             let which = if ev[0] < 0.0 && ev1[0] >= 0.0 {
@@ -738,8 +748,7 @@ impl SphericalModel {
                 });
                 s.history.record_r_eq(ye[0], hi);
                 s.dt_next = h_prop;
-                let v1 = vn_at(hi);
-                self.finish(s, &v1, &accel(hi, &v1), h_taken);
+                self.finish(s, &vn_at(hi), &accel, h_taken);
                 return Ok(());
             }
             t = t1;
@@ -752,8 +761,7 @@ impl SphericalModel {
         }
         s.t = t_end;
         s.y = y;
-        let v1 = vn_at(t_end);
-        self.finish(s, &v1, &accel(t_end, &v1), h_taken);
+        self.finish(s, &vn_at(t_end), &accel, h_taken);
         Ok(())
     }
 
