@@ -32,8 +32,8 @@ use crate::error::{FluidError, SurfaceFailure};
 use crate::kernel::{Panel, PanelQuadrature};
 use crate::linalg::{lu_factor, lu_solve};
 use crate::model::{
-    end_of, structure_nodes, DT_GROWTH, Boundary, Collapse, Diagnostics, FluidParams, JetDirection,
-    RunHistory, StartCondition, Status,
+    end_of, structure_nodes, Boundary, Collapse, Diagnostics, FluidParams, JetDirection,
+    RunHistory, StartCondition, Status, DT_GROWTH,
 };
 use std::f64::consts::PI;
 

@@ -271,3 +271,40 @@ fn a_held_input_acts_through_its_jump() {
         );
     }
 }
+
+/// A held input's jump at a step's start that turns R' from negative to positive passes the
+/// volume minimum at once: the run ends there (not in a rebound), and the pressure spreads the
+/// jump over the step asked for, not over the sliver before the event (which once made the
+/// implicit coupling at M* = 56 diverge).
+#[test]
+fn a_minimum_passed_in_a_held_inputs_jump_is_caught() {
+    let m = sphere_model(30, true);
+    let z = vec![0.0; 31];
+    let mut s = m.initial_state(None).unwrap();
+    loop {
+        let mut next = s.clone();
+        m.step(&mut next, m.dt_next(&s), &z, &z).unwrap();
+        if next.status != Status::Running {
+            break;
+        }
+        s = next;
+    }
+    let r0 = m.motion(&s.y, &z).rdot;
+    assert!(r0 < 0.0);
+    // R' is affine in vn: the uniform inward jump that turns it to +|R'|
+    let r1 = m.motion(&s.y, &vec![-1.0; 31]).rdot;
+    let jump = vec![-2.0 * r0.abs() / (r1 - r0); 31];
+    assert!(m.motion(&s.y, &jump).rdot > 0.0);
+    let (t0, dt) = (s.t, 1e-3);
+    m.step(&mut s, dt, &jump, &z).unwrap();
+    assert_eq!(s.status, Status::MinimumVolume);
+    let c = s.history.collapse.unwrap();
+    assert!(c.t_c - t0 < 1e-9 * dt, "t_c - t0 = {:e}", c.t_c - t0);
+    // the jump over dt: p - p_inf of the order rho |B| jump / dt, not jump / (t_c - t0)
+    let scale = 10.0 * jump[0].abs() / dt;
+    assert!(
+        s.p_if.iter().all(|p| (p - 1.0).abs() < scale),
+        "{:?}",
+        &s.p_if[..3]
+    );
+}
