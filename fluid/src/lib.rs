@@ -35,6 +35,9 @@
 //! - Initial interface pressure from the locally reacting condition `m d(phi_t)/dn = -rho phi_t`.
 //! - Collapse detection (poles meet, interpolated `z_c`, `t_c`, jet direction), surface validity
 //!   checks that keep the last valid state.
+//! - A second model, [`spherical`] (`fluid.model = "spherical"`, docs/SPHERICAL.md): a spherical
+//!   bubble with translation, the wall by its image, a structure by its panels alone, behind the
+//!   same FMU interface.
 //!
 //! # Stepping contract
 //! - [`FluidModel::step`] takes any `dt > 0`; [`FluidModel::dt_next`] proposes the report's rule
