@@ -39,6 +39,9 @@
 //! - Initial interface pressure from the locally reacting condition `m d(phi_t)/dn = -rho phi_t`.
 //! - Collapse detection (poles meet, interpolated `z_c`, `t_c`, jet direction), surface validity
 //!   checks that keep the last valid state.
+//! - A second model, [`spherical`] (`fluid.model = "spherical"`, docs/SPHERICAL.md): a spherical
+//!   bubble with translation, the wall by its image, a structure by its panels alone, behind the
+//!   same FMU interface.
 //!
 //! # Stepping contract
 //! - [`FluidModel::step`] takes any `dt > 0`; [`FluidModel::dt_next`] proposes the report's rule
@@ -75,12 +78,14 @@ pub mod model;
 pub mod quadrature;
 pub mod rayleigh_plesset;
 pub mod run;
+pub mod spherical;
 
 pub use error::{FluidError, SurfaceFailure};
 pub use gas::GasModel;
 pub use model::{
-    interface_nodes, Boundary, Collapse, Diagnostics, FluidModel, FluidParams, FluidState,
-    Integrator, JetDirection, PressureMethod, RunHistory, StartCondition, Status, StepReport,
-    Surface, TangentialDerivative, WallModel,
+    interface_nodes, Boundary, BubbleModel, Collapse, Diagnostics, FluidModel, FluidParams,
+    FluidState, Integrator, JetDirection, PressureMethod, RunHistory, StartCondition, Status,
+    StepReport, Surface, TangentialDerivative, WallModel,
 };
 pub use run::{run_uncoupled, HistoryRow, RunResult};
+pub use spherical::{SphericalModel, SphericalState};

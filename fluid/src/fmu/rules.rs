@@ -46,6 +46,8 @@ pub fn scene_key(field: &str, b: &scene::Boundary) -> &'static str {
         "quadrature_tol" => "numerics.quadrature_tol",
         "surface" => "numerics.surface",
         "tangential" => "numerics.tangential",
+        "ode_tol" => "numerics.ode_tol",
+        "model" => "fluid.model",
         _ => "fluid",
     }
 }
