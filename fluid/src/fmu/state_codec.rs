@@ -327,9 +327,9 @@ mod tests {
         let mut v = b.clone();
         v.push(0);
         assert!(err(&v).contains("trailing"), "{}", err(&v));
-        // the status byte follows t, 8 arrays, v0, steps and dt_last
+        // the status byte follows t, 8 arrays, v0, steps, dt_last and dt_proposal
         let arrays = 8 * 8 + 8 * (3 * 4 + 4 + 3 * 2);
-        let at = 8 + arrays + 24;
+        let at = 8 + arrays + 32;
         assert_eq!(b[at], 1);
         let mut v = b.clone();
         v[at] = 7;
