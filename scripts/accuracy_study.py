@@ -113,37 +113,37 @@ def load_reference(name):
 # name -> (sweep files, error of a row, what the error is, reference run or None)
 CASES = {
     "rayleigh": (
-        ["rayleigh.sweep.toml", "rayleigh.options.sweep.toml", "rayleigh.spline.sweep.toml"],
+        ["rayleigh.sweep.toml", "rayleigh.options.sweep.toml", "rayleigh.spline.sweep.toml", "rayleigh.bs.sweep.toml"],
         err_collapse_time(T_RAYLEIGH),
         "collapse time against Rayleigh's 0.914681",
         None,
     ),
     "free_field": (
-        ["free_field.sweep.toml", "free_field.options.sweep.toml", "free_field.spline.sweep.toml"],
+        ["free_field.sweep.toml", "free_field.options.sweep.toml", "free_field.spline.sweep.toml", "free_field.bs.sweep.toml"],
         err_free_field,
         "the larger of the first minimum's time (1.859109) and radius (0.08829) errors, Rayleigh-Plesset",
         None,
     ),
     "explosion_eps100": (
-        ["explosion_eps100.sweep.toml", "explosion_eps100.options.sweep.toml", "explosion_eps100.spline.sweep.toml"],
+        ["explosion_eps100.sweep.toml", "explosion_eps100.options.sweep.toml", "explosion_eps100.spline.sweep.toml", "explosion_eps100.bs.sweep.toml"],
         err_explosion,
         "period (the first minimum's time) against 1.98865",
         None,
     ),
     "vapour_wall3": (
-        ["vapour_wall3.sweep.toml", "vapour_wall3.options.sweep.toml", "vapour_wall3.spline.sweep.toml"],
+        ["vapour_wall3.sweep.toml", "vapour_wall3.options.sweep.toml", "vapour_wall3.spline.sweep.toml", "vapour_wall3.bs.sweep.toml"],
         err_collapse_time(image_model(3.0)),
         "collapse time against the image model 0.976635 (itself O(1/gamma^2) = O(0.1) off: a floor, see below)",
         None,
     ),
     "vapour_wall5": (
-        ["vapour_wall5.sweep.toml", "vapour_wall5.options.sweep.toml", "vapour_wall5.spline.sweep.toml"],
+        ["vapour_wall5.sweep.toml", "vapour_wall5.options.sweep.toml", "vapour_wall5.spline.sweep.toml", "vapour_wall5.bs.sweep.toml"],
         err_collapse_time(image_model(5.0)),
         "collapse time against the image model 0.951853 (a floor, as above)",
         None,
     ),
     "rigid_wall": (
-        ["rigid_wall.sweep.toml", "rigid_wall.options.sweep.toml", "rigid_wall.spline.sweep.toml"],
+        ["rigid_wall.sweep.toml", "rigid_wall.options.sweep.toml", "rigid_wall.spline.sweep.toml", "rigid_wall.bs.sweep.toml"],
         err_against(lambda: load_reference("rigid_wall")),
         "the larger of the collapse time and height errors against the converged fine run",
         ("scenes/rigid_wall.toml", ["numerics.surface=spline", "bubble.panels=96", "numerics.dphi_max=0.00125", "numerics.dt_max=0.00125"]),
@@ -430,7 +430,7 @@ def write_doc(cases):
         w("|---|---|---|---|---|")
         selfc = name.startswith("vapour_wall")
         for f in files:
-            if ".options." in f:
+            if ".options." in f or ".bs." in f:
                 continue
             surf = "spline" if ".spline." in f else "linear"
             ps, pt, sp_txt, t_txt = orders(name, f, n_time=24 if surf == "spline" else 48, self_convergence=selfc)
@@ -448,11 +448,9 @@ def write_doc(cases):
     w("`numerics.preset` (or `--preset`; `scene/src/presets.rs`) fills in the fluid's resolution and step keys a")
     w("scene leaves out; keys written in the scene or given by `--set` win. Values:")
     w("")
-    w("| preset | bubble.panels | boundary.sphere_panels | boundary.patch_panels | dphi_max = dt_max |")
-    w("|---|---|---|---|---|")
-    for p in PRESETS:
-        vals = dict(preset_values(p))
-        w(f"| {p} | " + " | ".join(vals.get(k, "-") for k in ("bubble.panels", "boundary.sphere_panels", "boundary.patch_panels", "numerics.dphi_max")) + " |")
+    w("```")
+    w(subprocess.run([BIN, "presets"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.rstrip())
+    w("```")
     w("")
     w("Measured on every case (errors as in the sections above; sweeps `studies/accuracy/*.presets.sweep.toml`):")
     w("")

@@ -34,10 +34,14 @@ struct Setting {
 enum Value {
     Int(i64),
     Float(f64),
+    Str(&'static str),
 }
 
 const SPHERES: &[&str] = &["rigid_sphere", "compliant_sphere"];
 const PATCHES: &[&str] = &["compliant_patch"];
+/// The boundaries without a structure participant (no coupling).
+const RIGID: &[&str] = &["free_field", "rigid_wall", "rigid_sphere"];
+const COMPLIANT: &[&str] = &["compliant_sphere", "compliant_patch"];
 
 impl Preset {
     /// Every preset's name, for messages and documentation.
@@ -53,7 +57,7 @@ impl Preset {
     }
 
     fn settings(self) -> &'static [Setting] {
-        use Value::{Float, Int};
+        use Value::{Float, Int, Str};
         const fn s(
             section: &'static str,
             key: &'static str,
@@ -67,11 +71,17 @@ impl Preset {
                 value,
             }
         }
+        // Draft: 16 panels; without a structure the error-controlled Bogacki-Shampine steps at a
+        // loose tolerance (57 steps for rigid_wall against Heun's 184 at dphi_max 0.05), with one
+        // Heun's dPhi rule, whose shorter steps the explicit coupling needs (Bogacki-Shampine's
+        // long steps made compliant_sphere's explicit coupling unstable, measured).
         const DRAFT: &[Setting] = &[
             s("bubble", "panels", &[], Int(16)),
             s("boundary", "sphere_panels", SPHERES, Int(30)),
             s("boundary", "patch_panels", PATCHES, Int(12)),
-            s("numerics", "dphi_max", &[], Float(0.05)),
+            s("numerics", "integrator", RIGID, Str("bogacki_shampine")),
+            s("numerics", "tolerance", RIGID, Float(1e-3)),
+            s("numerics", "dphi_max", COMPLIANT, Float(0.05)),
             s("numerics", "dt_max", &[], Float(0.05)),
         ];
         const STANDARD: &[Setting] = &[
@@ -81,8 +91,11 @@ impl Preset {
             s("numerics", "dphi_max", &[], Float(0.01)),
             s("numerics", "dt_max", &[], Float(0.01)),
         ];
+        // Fine: the fourth-order spline surface (at N = 48 its spatial error is below the step's
+        // on the reference cases) and a quarter of the standard step.
         const FINE: &[Setting] = &[
-            s("bubble", "panels", &[], Int(64)),
+            s("numerics", "surface", &[], Str("spline")),
+            s("bubble", "panels", &[], Int(48)),
             s("boundary", "sphere_panels", SPHERES, Int(120)),
             s("boundary", "patch_panels", PATCHES, Int(40)),
             s("numerics", "dphi_max", &[], Float(0.0025)),
@@ -104,6 +117,7 @@ impl Preset {
                 let v = match s.value {
                     Value::Int(i) => i.to_string(),
                     Value::Float(x) => x.to_string(),
+                    Value::Str(t) => t.to_string(),
                 };
                 (format!("{}.{}", s.section, s.key), v)
             })
@@ -144,6 +158,7 @@ pub(crate) fn apply(tree: &mut toml::Table) {
         section.entry(s.key).or_insert(match s.value {
             Value::Int(i) => toml::Value::Integer(i),
             Value::Float(x) => toml::Value::Float(x),
+            Value::Str(t) => toml::Value::String(t.into()),
         });
     }
 }
@@ -190,10 +205,11 @@ kind = "rigid_wall"
     fn a_preset_fills_in_only_what_the_scene_leaves_out() {
         let d = with("", &["numerics.preset=draft"]);
         assert_eq!(d.bubble.panels, 16);
-        assert_eq!((d.numerics.dphi_max, d.numerics.dt_max), (0.05, 0.05));
+        assert_eq!(d.numerics.integrator, crate::Integrator::BogackiShampine);
+        assert_eq!((d.numerics.tolerance, d.numerics.dt_max), (1e-3, 0.05));
         // a key in the file wins
         let d = with("[numerics]\npreset = \"fine\"\ndphi_max = 0.007\n", &[]);
-        assert_eq!((d.bubble.panels, d.numerics.dphi_max), (64, 0.007));
+        assert_eq!((d.bubble.panels, d.numerics.dphi_max), (48, 0.007));
         assert_eq!(d.numerics.dt_max, 0.0025);
         // and so does --set
         let d = with("", &["numerics.preset=fine", "bubble.panels=40"]);
@@ -202,10 +218,11 @@ kind = "rigid_wall"
 
     #[test]
     fn the_effective_scene_carries_the_values() {
-        let d = with("", &["numerics.preset=draft"]);
-        let again = crate::from_str(&d.to_toml_string(), "again").unwrap();
-        assert_eq!(again, d);
-        assert_eq!(again.bubble.panels, 16);
+        for p in Preset::ALL {
+            let d = with("", &[&format!("numerics.preset={}", p.name())]);
+            let again = crate::from_str(&d.to_toml_string(), "again").unwrap();
+            assert_eq!(again, d, "{}", p.name());
+        }
     }
 
     #[test]
@@ -221,6 +238,12 @@ kind = "rigid_wall"
             .values("compliant_sphere")
             .iter()
             .any(|(k, v)| k == "boundary.sphere_panels" && v == "120"));
+        // a coupled draft keeps Heun (the explicit coupling needs its shorter steps)
+        let draft = Preset::Draft.values("compliant_sphere");
+        assert!(draft.iter().all(|(k, _)| k != "numerics.integrator"));
+        assert!(draft
+            .iter()
+            .any(|(k, v)| k == "numerics.dphi_max" && v == "0.05"));
     }
 
     #[test]
