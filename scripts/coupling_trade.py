@@ -29,7 +29,8 @@ def read(name):
     if not p.exists():
         return []
     with open(p) as f:
-        return list(csv.DictReader(f))
+        # a string axis value is written as TOML (`"iqn_ils"`): the bare word here
+        return [{k: (v[1:-1] if len(v) > 1 and v[0] == v[-1] == '"' else v) for k, v in r.items()} for r in csv.DictReader(f)]
 
 
 def num(row, key):
@@ -87,7 +88,7 @@ def main():
         w("| scheme | tolerance | error | it/step | wall s |")
         w("|---|---|---|---|---|")
         for p in sorted((p for p in pts if p["m"] == m), key=lambda p: (p["scheme"], -(p["tol"] or 1))):
-            err = f"{p['err']:.1e}" if p["err"] is not None else f"exit {p['code']}: {p['end']}"
+            err = f"{p['err']:.1e}" if p["err"] is not None else f"exit {p['code']}: {p['end'].split(':')[0]}"
             tol = f"{p['tol']:g}" if p["tol"] is not None else "-"
             it = f"{p['it']:.2f}" if p["it"] is not None else "-"
             wall = f"{p['wall']:.2f}" if p["wall"] is not None else "-"
