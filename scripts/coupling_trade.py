@@ -88,7 +88,7 @@ def main():
         w("| scheme | tolerance | error | it/step | wall s |")
         w("|---|---|---|---|---|")
         for p in sorted((p for p in pts if p["m"] == m), key=lambda p: (p["scheme"], -(p["tol"] or 1))):
-            err = f"{p['err']:.1e}" if p["err"] is not None else f"exit {p['code']}: {p['end'].split(':')[0]}"
+            err = f"{p['err']:.1e}" if p["err"] is not None else f"exit {p['code']}: {p['end'].split(':')[0].split(' at t')[0]}"
             tol = f"{p['tol']:g}" if p["tol"] is not None else "-"
             it = f"{p['it']:.2f}" if p["it"] is not None else "-"
             wall = f"{p['wall']:.2f}" if p["wall"] is not None else "-"
@@ -122,17 +122,19 @@ def main():
     if not ms:
         return
     fig, axes = plt.subplots(1, len(ms), figsize=(4.2 * len(ms), 4.0), squeeze=False)
+    every = sorted({p["scheme"] for p in pts})
+    colour = {s: f"C{i}" for i, s in enumerate(every)}
     for ax, m in zip(axes[0], ms):
-        schemes = sorted({p["scheme"] for p in pts if p["m"] == m})
-        for s in schemes:
-            ps = sorted((p for p in pts if p["m"] == m and p["scheme"] == s and p["err"]), key=lambda p: p["wall"])
+        for s in every:
+            # in tolerance order (loosest first), so that a line follows one scheme's refinement
+            ps = sorted((p for p in pts if p["m"] == m and p["scheme"] == s and p["err"]), key=lambda p: -(p["tol"] or 1.0))
             if ps:
-                ax.loglog([p["wall"] for p in ps], [p["err"] for p in ps], "o-" if ps[0]["tol"] else "s", ms=4, label=s)
+                ax.loglog([p["wall"] for p in ps], [p["err"] for p in ps], "o-" if ps[0]["tol"] else "s", ms=4, lw=0.8, color=colour[s], label=s)
+        ax.legend(fontsize=6)
         ax.set_title(f"M* = {m:g}")
         ax.set_xlabel("wall time [s]")
         ax.grid(True, which="both", alpha=0.3)
     axes[0][0].set_ylabel("error against the converged implicit run")
-    axes[0][-1].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(IMG, dpi=110)
     print(f"wrote {IMG}")
