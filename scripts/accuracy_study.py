@@ -44,12 +44,20 @@ def image_model(gamma):
 
 
 def first_minimum(row):
+    """(t, R) of the first minimum of the equivalent radius; a run that ended at it (the spherical
+    model's "minimum volume reached") has it as its collapse time and smallest radius."""
     m = row.get("r_eq_minima") or ""
     try:
         pts = json.loads(m)
-        return pts[0] if pts else None
+        if pts:
+            return pts[0]
     except (ValueError, TypeError):
-        return None
+        pass
+    if "minimum volume" in row.get("end_reason", ""):
+        t, r = num(row, "collapse_time"), num(row, "r_eq_min")
+        if t is not None and r is not None:
+            return [t, r]
+    return None
 
 
 def num(row, key):
@@ -113,43 +121,43 @@ def load_reference(name):
 # name -> (sweep files, error of a row, what the error is, reference run or None)
 CASES = {
     "rayleigh": (
-        ["rayleigh.sweep.toml", "rayleigh.options.sweep.toml", "rayleigh.spline.sweep.toml", "rayleigh.bs.sweep.toml"],
+        ["rayleigh.sweep.toml", "rayleigh.options.sweep.toml", "rayleigh.spline.sweep.toml", "rayleigh.bs.sweep.toml", "rayleigh.spherical.sweep.toml"],
         err_collapse_time(T_RAYLEIGH),
         "collapse time against Rayleigh's 0.914681",
         None,
     ),
     "free_field": (
-        ["free_field.sweep.toml", "free_field.options.sweep.toml", "free_field.spline.sweep.toml", "free_field.bs.sweep.toml"],
+        ["free_field.sweep.toml", "free_field.options.sweep.toml", "free_field.spline.sweep.toml", "free_field.bs.sweep.toml", "free_field.spherical.sweep.toml"],
         err_free_field,
         "the larger of the first minimum's time (1.859109) and radius (0.08829) errors, Rayleigh-Plesset",
         None,
     ),
     "explosion_eps100": (
-        ["explosion_eps100.sweep.toml", "explosion_eps100.options.sweep.toml", "explosion_eps100.spline.sweep.toml", "explosion_eps100.bs.sweep.toml"],
+        ["explosion_eps100.sweep.toml", "explosion_eps100.options.sweep.toml", "explosion_eps100.spline.sweep.toml", "explosion_eps100.bs.sweep.toml", "explosion_eps100.spherical.sweep.toml"],
         err_explosion,
         "period (the first minimum's time) against 1.98865",
         None,
     ),
     "vapour_wall3": (
-        ["vapour_wall3.sweep.toml", "vapour_wall3.options.sweep.toml", "vapour_wall3.spline.sweep.toml", "vapour_wall3.bs.sweep.toml"],
+        ["vapour_wall3.sweep.toml", "vapour_wall3.options.sweep.toml", "vapour_wall3.spline.sweep.toml", "vapour_wall3.bs.sweep.toml", "vapour_wall3.spherical.sweep.toml"],
         err_collapse_time(image_model(3.0)),
         "collapse time against the image model 0.976635 (itself O(1/gamma^2) = O(0.1) off: a floor, see below)",
         None,
     ),
     "vapour_wall5": (
-        ["vapour_wall5.sweep.toml", "vapour_wall5.options.sweep.toml", "vapour_wall5.spline.sweep.toml", "vapour_wall5.bs.sweep.toml"],
+        ["vapour_wall5.sweep.toml", "vapour_wall5.options.sweep.toml", "vapour_wall5.spline.sweep.toml", "vapour_wall5.bs.sweep.toml", "vapour_wall5.spherical.sweep.toml"],
         err_collapse_time(image_model(5.0)),
         "collapse time against the image model 0.951853 (a floor, as above)",
         None,
     ),
     "rigid_wall": (
-        ["rigid_wall.sweep.toml", "rigid_wall.options.sweep.toml", "rigid_wall.spline.sweep.toml", "rigid_wall.bs.sweep.toml"],
+        ["rigid_wall.sweep.toml", "rigid_wall.options.sweep.toml", "rigid_wall.spline.sweep.toml", "rigid_wall.bs.sweep.toml", "rigid_wall.spherical.sweep.toml"],
         err_against(lambda: load_reference("rigid_wall")),
         "the larger of the collapse time and height errors against the converged fine run",
         ("scenes/rigid_wall.toml", ["numerics.surface=spline", "bubble.panels=96", "numerics.dphi_max=0.00125", "numerics.dt_max=0.00125"]),
     ),
     "compliant_sphere": (
-        ["compliant_sphere.sweep.toml", "compliant_sphere.spline.sweep.toml"],
+        ["compliant_sphere.sweep.toml", "compliant_sphere.spline.sweep.toml", "compliant_sphere.spherical.sweep.toml"],
         err_collapse_time_against(lambda: load_reference("compliant_sphere")),
         "the collapse time against the converged fine run (its height is not converged to better than 1.6e-3"
         " even there, see the reference: it is left out of the error)",
@@ -207,7 +215,7 @@ def label_of(row):
 
 
 # What a sweep file sets for all its cases (not an axis column of its sweep.csv).
-FILE_VARIANT = {".spline.": "surface=spline", ".bs.": "integrator=bogacki_shampine"}
+FILE_VARIANT = {".spline.": "surface=spline", ".bs.": "integrator=bogacki_shampine", ".spherical.": "the spherical model"}
 
 
 def variant_of(row, file=""):
@@ -457,7 +465,7 @@ def write_doc(cases):
         w("|---|---|---|---|---|")
         selfc = name.startswith("vapour_wall")
         for f in files:
-            if ".options." in f or ".bs." in f:
+            if ".options." in f or ".bs." in f or ".spherical." in f:
                 continue
             surf = "spline" if ".spline." in f else "linear"
             ps, pt, sp_txt, t_txt = orders(name, f, n_time=24 if surf == "spline" else 48, self_convergence=selfc)

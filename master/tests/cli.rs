@@ -503,3 +503,29 @@ fn a_closed_stdout_is_not_a_panic() {
     assert!(!err.contains("panicked"), "{err}");
     assert!(out.status.success(), "{:?} {err}", out.status);
 }
+
+/// Every preset loads and validates on every shipped scene (the numerics' rules included), and
+/// says what it set.
+#[test]
+fn every_preset_validates_on_every_scene() {
+    let scenes: Vec<_> = std::fs::read_dir(common::root().join("scenes"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    assert!(scenes.len() >= 10);
+    for scene in &scenes {
+        for preset in ["draft", "standard", "fine"] {
+            let s = scene.to_str().unwrap();
+            let r = common::cosim(&["check", s, "--preset", preset]);
+            assert!(
+                r.status.success(),
+                "{s} --preset {preset}: {}",
+                String::from_utf8_lossy(&r.stderr)
+            );
+        }
+    }
+    let r = common::cosim(&["check", "scenes/rigid_wall.toml", "--preset", "rough"]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("numerics.preset"));
+}
