@@ -478,6 +478,25 @@ def write_doc(cases):
             " (linear) or 24 (spline), which leaves the spatial error out."
         )
         w("")
+    w("## The spherical model on the front (issue 17)")
+    w("")
+    w("`fluid.model = \"spherical\"` (docs/SPHERICAL.md) is the draft end of the trade: one run per case")
+    w("(sweeps `studies/accuracy/*.spherical.sweep.toml`), errors as above, against the standard BEM run.")
+    w("Where the bubble jets (rigid_wall, compliant_sphere) the spherical model has no jet and ends at its")
+    w("volume minimum: its collapse time is the minimum's and its height the centre's.")
+    w("")
+    w("| case | spherical error, wall s | standard BEM error, wall s | wall ratio |")
+    w("|---|---|---|---|")
+    for name in cases:
+        _, err, _, _ = CASES[name]
+        sph = [r for r in read_sweep(f"{name}.spherical.sweep.toml") if r.get("exit_code") == "0"]
+        std = presets_rows(name).get("standard")
+        if not sph or not std:
+            continue
+        e, wall = err(sph[0]), num(sph[0], "wall_time_s")
+        ratio = f"{std[1] / wall:.0f}x" if wall and std[1] else "-"
+        w(f"| {name} | {fmt(e, '.2e')}, {fmt(wall, '.4f')} | {fmt(std[0], '.2e')}, {fmt(std[1], '.3f')} | {ratio} |")
+    w("")
     w("## Presets")
     w("")
     w("`numerics.preset` (or `--preset`; `scene/src/presets.rs`) fills in the fluid's resolution and step keys a")
