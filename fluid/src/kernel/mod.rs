@@ -397,41 +397,15 @@ impl PanelQuadrature {
             self.accumulate(&self.near, 0.0, 1.0, rp, zp, pan, acc);
             return;
         }
-        // a node's projection lands within rounding of the panel end: snap it (a sliver of width
-        // 1e-16 would put quadrature points on the field point)
-        let ts = if ts < self.h_min {
-            0.0
-        } else if ts > 1.0 - self.h_min {
-            1.0
-        } else {
-            ts
-        };
-        for (side, ell) in [(-1.0, ts), (1.0, 1.0 - ts)] {
-            if ell <= 0.0 {
-                continue;
-            }
-            // The polynomial parts A(m1), B(m1) of K and E are smooth only where m1 is small:
-            // near m1 = 1 (a source ring close to the axis) they carry the fit's high-order
-            // content and the split converges slowly. Split within `r_p / 2` of the node
-            // (m1 <= 1/9 there), grade the rest as a near-singular interval.
-            let u_split = (0.5 * rp / pan.len).min(ell);
-            self.log_split(pan, rp, zp, ts, side * u_split, acc);
-            let (mut u0, mut u1) = (u_split, (2.0 * u_split).min(ell));
-            for _ in 0..MAX_PIECES {
-                // (not `u0 >= ell`: a NaN `ell` ends the loop, as `while u0 < ell` did)
-                if u0.partial_cmp(&ell) != Some(std::cmp::Ordering::Less) {
-                    break;
-                }
-                let (t0, t1) = if side > 0.0 {
-                    (ts + u0, ts + u1)
-                } else {
-                    (ts - u1, ts - u0)
-                };
-                self.accumulate(&self.near, t0, t1, rp, zp, pan, acc);
-                u0 = u1;
-                u1 = (2.0 * u1).min(ell);
-            }
-        }
+        let u_split = 0.5 * rp / pan.len;
+        singular_pieces(
+            ts,
+            u_split,
+            self.h_min,
+            acc,
+            |ts, span, acc| self.log_split(pan, rp, zp, ts, span, acc),
+            |t0, t1, acc| self.accumulate(&self.near, t0, t1, rp, zp, pan, acc),
+        );
     }
 
     /// `int` over `t = ts + span s`, `s in [0, 1]`, with the field point at `s = 0` on the panel
@@ -524,6 +498,56 @@ impl PanelQuadrature {
             if lanes.n == LANES {
                 lanes.flush(rp, grow, hrow);
             }
+        }
+    }
+}
+
+/// The pieces of a panel or segment `t in [0, 1]` with the field point at its node `t = ts`: each
+/// side `[ts, ts +- ell]` gets the logarithmic split over `u_split` (in `t`, capped at `ell`) by
+/// `log(ts, +-span)`, then graded pieces of doubling length to its end by `piece(t0, t1)`, in
+/// this order (the straight panels' and the spline segments' rule, written once).
+///
+/// The polynomial parts A(m1), B(m1) of K and E are smooth only where m1 is small: near m1 = 1
+/// (a source ring close to the axis) they carry the fit's high-order content and the split
+/// converges slowly. The callers split within `r_p / 2` of the node (m1 <= 1/9 there) and grade
+/// the rest as a near-singular interval.
+pub(crate) fn singular_pieces<A: ?Sized>(
+    ts: f64,
+    u_split: f64,
+    h_min: f64,
+    acc: &mut A,
+    log: impl Fn(f64, f64, &mut A),
+    piece: impl Fn(f64, f64, &mut A),
+) {
+    // a node's projection lands within rounding of the panel end: snap it (a sliver of width
+    // 1e-16 would put quadrature points on the field point)
+    let ts = if ts < h_min {
+        0.0
+    } else if ts > 1.0 - h_min {
+        1.0
+    } else {
+        ts
+    };
+    for (side, ell) in [(-1.0, ts), (1.0, 1.0 - ts)] {
+        if ell <= 0.0 {
+            continue;
+        }
+        let u_split = u_split.min(ell);
+        log(ts, side * u_split, acc);
+        let (mut u0, mut u1) = (u_split, (2.0 * u_split).min(ell));
+        for _ in 0..MAX_PIECES {
+            // (not `u0 >= ell`: a NaN `ell` ends the loop, as `while u0 < ell` did)
+            if u0.partial_cmp(&ell) != Some(std::cmp::Ordering::Less) {
+                break;
+            }
+            let (t0, t1) = if side > 0.0 {
+                (ts + u0, ts + u1)
+            } else {
+                (ts - u1, ts - u0)
+            };
+            piece(t0, t1, acc);
+            u0 = u1;
+            u1 = (2.0 * u1).min(ell);
         }
     }
 }

@@ -549,34 +549,14 @@ impl PanelQuadrature {
             self.curved_rule(&self.near, 0.0, 1.0, seg, rp, zp, acc);
             return;
         }
-        let ts = if ts < self.h_min {
-            0.0
-        } else if ts > 1.0 - self.h_min {
-            1.0
-        } else {
-            ts
-        };
-        for (side, ell) in [(-1.0, ts), (1.0, 1.0 - ts)] {
-            if ell <= 0.0 {
-                continue;
-            }
-            let u_split = (0.5 * rp / seg.len).min(ell);
-            self.curved_log_split(seg, rp, zp, ts, side * u_split, acc);
-            let (mut u0, mut u1) = (u_split, (2.0 * u_split).min(ell));
-            for _ in 0..MAX_PIECES {
-                if u0.partial_cmp(&ell) != Some(std::cmp::Ordering::Less) {
-                    break;
-                }
-                let (t0, t1) = if side > 0.0 {
-                    (ts + u0, ts + u1)
-                } else {
-                    (ts - u1, ts - u0)
-                };
-                self.curved_rule(&self.near, t0, t1, seg, rp, zp, acc);
-                u0 = u1;
-                u1 = (2.0 * u1).min(ell);
-            }
-        }
+        super::singular_pieces(
+            ts,
+            0.5 * rp / seg.len,
+            self.h_min,
+            acc,
+            |ts, span, acc| self.curved_log_split(seg, rp, zp, ts, span, acc),
+            |t0, t1, acc| self.curved_rule(&self.near, t0, t1, seg, rp, zp, acc),
+        );
     }
 
     /// `int` over `t = ts + span s`, `s in [0, 1]`, the field point at `s = 0` on the curve:

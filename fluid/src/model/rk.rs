@@ -184,14 +184,7 @@ impl FluidModel {
         let u = (self.params.pressure_scale() / self.params.rho).sqrt();
         let phi_scale = state.phi.iter().fold(ell * u, |a, &v| a.max(v.abs()));
         // k1 from the state's dphi/dn (the last stage of the step before)
-        w.rates.eval(
-            &self.params,
-            &state.r,
-            &state.z,
-            &state.phi,
-            &state.dphidn,
-            state.v0,
-        );
+        w.rates.eval_state(&self.params, state);
         std::mem::swap(&mut w.k1, &mut w.rates.k);
         // stages 2 and 3 into work.y
         for stage in 0..2 {
@@ -281,14 +274,7 @@ impl FluidModel {
         }
         // k4 at the new surface, and the error of the embedded pair
         let w = &mut self.work;
-        w.rates.eval(
-            &self.params,
-            &state.r,
-            &state.z,
-            &state.phi,
-            &state.dphidn,
-            state.v0,
-        );
+        w.rates.eval_state(&self.params, state);
         let mut err = 0.0f64;
         for f in 0..3 {
             let scale = tol * if f == 2 { phi_scale } else { ell };

@@ -79,6 +79,11 @@ impl Rates {
         }
     }
 
+    /// [`Rates::eval`] at the state's own surface, potential and `dphi/dn`.
+    pub(super) fn eval_state(&mut self, p: &FluidParams, state: &FluidState) -> f64 {
+        self.eval(p, &state.r, &state.z, &state.phi, &state.dphidn, state.v0)
+    }
+
     /// Rates `(dr/dt, dz/dt, Dphi/Dt)` into `k` and `|grad phi|^2` into `speed2` at the surface
     /// `(r, z)` with `phi` and `q = dphi/dn`; returns the largest speed.
     pub(super) fn eval(
@@ -341,14 +346,7 @@ impl FluidModel {
         }
         // k1
         let w = &mut self.work;
-        w.rates.eval(
-            &self.params,
-            &state.r,
-            &state.z,
-            &state.phi,
-            &state.dphidn,
-            state.v0,
-        );
+        w.rates.eval_state(&self.params, state);
         std::mem::swap(&mut w.k1, &mut w.rates.k);
         // predictor
         for i in 0..self.nb {
@@ -451,14 +449,7 @@ impl FluidModel {
                     // phi_t harmonic: phi_t = Dphi/Dt - |grad phi|^2 on the bubble,
                     // d(phi_t)/dn = -dvn/dt on the interface; same matrix as the last solve.
                     let w = &mut self.work;
-                    w.rates.eval(
-                        &self.params,
-                        &state.r,
-                        &state.z,
-                        &state.phi,
-                        &state.dphidn,
-                        state.v0,
-                    );
+                    w.rates.eval_state(&self.params, state);
                     for i in 0..self.nb {
                         w.tmp2[i] = w.rates.k[2][i] - w.rates.speed2[i];
                     }
