@@ -190,6 +190,17 @@ pub struct Fmu<A: Adapter> {
     model: A,
     /// The Real parameters (key, array position), in modelDescription order.
     params: Vec<(<A::Config as Config>::Key, usize)>,
+    /// The unknowns of the last fmi2GetDirectionalDerivative with their keys, and the knowns'
+    /// keys: a master asks for a Jacobian column by column, the same unknowns with one known
+    /// each (a table search per reference and call was about 3 % of an implicit run).
+    derivative_keys: DerivativeKeys<<A::Config as Config>::Key>,
+}
+
+/// The resolved value references of a directional derivative.
+struct DerivativeKeys<K> {
+    unknown_vrs: Vec<ValueRef>,
+    unknowns: Vec<(K, usize)>,
+    knowns: Vec<(K, usize)>,
 }
 
 impl<A: Adapter> Fmu<A> {
@@ -208,7 +219,20 @@ impl<A: Adapter> Fmu<A> {
                 })
             })
             .collect::<Result<_, _>>()?;
-        Ok((desc.clone(), Fmu { cfg, model, params }))
+        let derivative_keys = DerivativeKeys {
+            unknown_vrs: Vec::new(),
+            unknowns: Vec::new(),
+            knowns: Vec::new(),
+        };
+        Ok((
+            desc.clone(),
+            Fmu {
+                cfg,
+                model,
+                params,
+                derivative_keys,
+            },
+        ))
     }
 
     fn param_values(&self) -> Vec<f64> {
@@ -293,11 +317,26 @@ impl<A: Adapter> Model for Fmu<A> {
         dv: &[f64],
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
-        let keys = |vrs: &[ValueRef]| -> Result<Vec<_>, ModelError> {
-            vrs.iter().map(|&vr| self.find(vr, VarType::Real)).collect()
+        let table = self.cfg.declared().0;
+        let find = |vr: ValueRef| {
+            table
+                .find(vr, VarType::Real)
+                .ok_or_else(|| ModelError::new(format!("no {:?} variable {vr}", VarType::Real)))
         };
-        let (u, k) = (keys(unknowns)?, keys(knowns)?);
-        self.model.directional_derivative(&u, &k, dv, dz)
+        let d = &mut self.derivative_keys;
+        if d.unknown_vrs != unknowns {
+            d.unknowns = unknowns
+                .iter()
+                .map(|&vr| find(vr))
+                .collect::<Result<_, _>>()?;
+            d.unknown_vrs = unknowns.to_vec();
+        }
+        d.knowns.clear();
+        for &vr in knowns {
+            d.knowns.push(find(vr)?);
+        }
+        self.model
+            .directional_derivative(&d.unknowns, &d.knowns, dv, dz)
     }
 
     fn setup_experiment(&mut self, start: f64, _stop: Option<f64>, _tolerance: Option<f64>) {

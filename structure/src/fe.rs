@@ -40,6 +40,8 @@ pub struct FeModel {
     node_mass: Vec<f64>,
     f0: Vec<f64>,
     f1: Vec<f64>,
+    /// Scratch of [`StructureSolver::velocity_response`] (a Jacobian asks for it per column).
+    df: Vec<f64>,
     vertical_mode_free: bool,
 }
 
@@ -185,6 +187,7 @@ impl FeModel {
             node_mass,
             f0: vec![0.0; n_eq],
             f1: vec![0.0; n_eq],
+            df: vec![0.0; n_eq],
             vertical_mode_free,
         })
     }
@@ -399,11 +402,15 @@ impl StructureSolver for FeModel {
     ) -> Result<(), StructureError> {
         check_len("dp_end", dp_end.len(), self.wet_r.len())?;
         check_finite("dp_end", dp_end)?;
-        let mut df = vec![0.0; self.n_eq];
+        let mut df = std::mem::take(&mut self.df);
+        df.resize(self.n_eq, 0.0);
         self.load_vector(dp_end, &mut df);
-        self.integ.velocity_response(dt, &mut df)?;
-        self.project(&df, out);
-        Ok(())
+        let solved = self.integ.velocity_response(dt, &mut df);
+        if solved.is_ok() {
+            self.project(&df, out);
+        }
+        self.df = df;
+        solved
     }
 
     fn normal_velocity(&self, state: &StructureState, out: &mut [f64]) {

@@ -27,7 +27,7 @@ use crate::kernel::{CurvePoint, Panel, PanelQuadrature, Segment, SplineFit};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::lu::partial_pivoting::{factor as lu, solve as lu_solve};
 use faer::perm::PermRef;
-use faer::{MatMut, MatRef, Par};
+use faer::{Mat, MatMut, MatRef, Par};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
@@ -407,7 +407,7 @@ impl Clone for Bem {
 fn scratch_req(nt: usize) -> StackReq {
     StackReq::any_of(&[
         lu::lu_in_place_scratch::<usize, f64>(nt, nt, Par::Seq, Default::default()),
-        lu_solve::solve_in_place_scratch::<usize, f64>(nt, 1, Par::Seq),
+        lu_solve::solve_in_place_scratch::<usize, f64>(nt, nt, Par::Seq),
     ])
 }
 
@@ -652,20 +652,46 @@ impl Bem {
             }
             self.x[i] = s;
         }
-        let lu_ref = MatRef::from_column_major_slice(&slot.lu, nt, nt);
-        let perm = PermRef::new_checked(&slot.perm, &slot.perm_inv, nt);
-        lu_solve::solve_in_place(
-            lu_ref,
-            lu_ref,
-            perm,
+        substitute(
+            slot,
             MatMut::from_column_major_slice_mut(&mut self.x, nt, 1),
-            Par::Seq,
-            MemStack::new(&mut self.scratch),
+            &mut self.scratch,
         );
         self.stats.solves += 1;
         q_b.copy_from_slice(&self.x[..nb]);
         phi_s.copy_from_slice(&self.x[nb..]);
     }
+
+    /// The structure potentials' response to unit structure fluxes, all at once: column `j` of
+    /// `phi_s` (column-major, `ns x ns`) is the `phi_s` of [`Bem::solve`] with `phi_b = 0` and
+    /// `q_s = e_j`, from one multi-column substitution (the interface Jacobian: a loop of single
+    /// solves cost about ten times as much).
+    pub fn structure_response(&mut self, phi_s: &mut [f64]) {
+        let slot = &self.slots[self.cur];
+        assert!(
+            matches!(slot.state, SlotState::Factored { .. }),
+            "Bem::structure_response before factor"
+        );
+        let (nb, ns, nt) = (self.nb, self.ns, self.nb + self.ns);
+        assert_eq!(phi_s.len(), ns * ns, "phi_s is ns x ns");
+        // The right-hand sides -G[:, nb + j], column-major.
+        let mut rhs = Mat::<f64>::from_fn(nt, ns, |i, j| -slot.g[i * nt + nb + j]);
+        substitute(slot, rhs.as_mut(), &mut self.scratch);
+        self.stats.solves += ns as u64;
+        for j in 0..ns {
+            for i in 0..ns {
+                phi_s[j * ns + i] = rhs[(nb + i, j)];
+            }
+        }
+    }
+}
+
+/// Solve with a factored slot's LU in place, column by column of `rhs` (`nt` rows).
+fn substitute(slot: &Slot, rhs: MatMut<'_, f64>, scratch: &mut MemBuffer) {
+    let nt = slot.perm.len();
+    let lu_ref = MatRef::from_column_major_slice(&slot.lu, nt, nt);
+    let perm = PermRef::new_checked(&slot.perm, &slot.perm_inv, nt);
+    lu_solve::solve_in_place(lu_ref, lu_ref, perm, rhs, Par::Seq, MemStack::new(scratch));
 }
 
 #[cfg(test)]

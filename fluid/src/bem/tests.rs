@@ -110,6 +110,17 @@ fn normals(r: &[f64], z: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The nodes of a paneled sphere of radius 1 centred at (0, -1), from its north pole to its
+/// south pole in `ns` equal arcs: the structure of the sphere fixtures below.
+fn unit_sphere_structure(ns: usize) -> (Vec<f64>, Vec<f64>) {
+    (0..=ns)
+        .map(|k| {
+            let a = PI * k as f64 / ns as f64;
+            (a.sin(), -1.0 + a.cos())
+        })
+        .unzip()
+}
+
 /// Mixed problem with a known solution: phi on the bubble, dphi/dn on the structure.
 fn mixed_error(
     n_b: usize,
@@ -184,12 +195,7 @@ fn image_wall_known_solution() {
 fn sphere_structure_known_solution() {
     // bubble at z = 1.5 above a sphere of radius 1 centred at (0, -1); sources inside both
     let ns = 40;
-    let rs: Vec<f64> = (0..=ns)
-        .map(|k| (PI * k as f64 / ns as f64).sin())
-        .collect();
-    let zs: Vec<f64> = (0..=ns)
-        .map(|k| -1.0 + (PI * k as f64 / ns as f64).cos())
-        .collect();
+    let (rs, zs) = unit_sphere_structure(ns);
     let cs = [(1.0, 1.6), (0.5, -0.8)];
     let (eq, ep) = mixed_error(40, &rs, &zs, false, Closure::FullSpace, &cs);
     assert!(eq < 5e-3 && ep < 5e-3, "{eq} {ep}");
@@ -447,12 +453,7 @@ fn spline_graded_bubble_over_a_wall_converges_at_fourth_order() {
 #[test]
 fn spline_bubble_with_a_structure_known_solution() {
     let ns = 40;
-    let rs: Vec<f64> = (0..=ns)
-        .map(|k| (PI * k as f64 / ns as f64).sin())
-        .collect();
-    let zs: Vec<f64> = (0..=ns)
-        .map(|k| -1.0 + (PI * k as f64 / ns as f64).cos())
-        .collect();
+    let (rs, zs) = unit_sphere_structure(ns);
     let cs = [(1.0, 1.6), (0.5, -0.8)];
     let (lq, lp) = mixed_error_on(
         40,
@@ -505,4 +506,45 @@ fn spline_thread_count_does_not_change_bits() {
     for r in &results[1..] {
         assert!(r == &results[0], "results differ between thread counts");
     }
+}
+
+/// `structure_response` is the loop of single solves with `phi_b = 0` and `q_s = e_j`, column by
+/// column (a bubble over a sphere, both blocks present).
+#[test]
+fn the_structure_response_equals_single_solves() {
+    let ns = 12;
+    let (rs, zs) = unit_sphere_structure(ns);
+    let n_b = 16;
+    let (rb, zb) = sphere(n_b, 0.5, 1.5);
+    let mut bem = Bem::new(
+        n_b + 1,
+        &rs,
+        &zs,
+        false,
+        Closure::FullSpace,
+        PanelQuadrature::default(),
+    );
+    bem.assemble(&rb, &zb);
+    bem.factor(None).unwrap();
+    let n = rs.len();
+    let mut all = vec![0.0; n * n];
+    bem.structure_response(&mut all);
+    let (phi_b, mut q_b, mut phi_s) = (vec![0.0; n_b + 1], vec![0.0; n_b + 1], vec![0.0; n]);
+    let mut largest = 0.0f64;
+    for j in 0..n {
+        let mut q_s = vec![0.0; n];
+        q_s[j] = 1.0;
+        bem.solve(&phi_b, &q_s, &mut q_b, &mut phi_s);
+        for i in 0..n {
+            largest = largest.max(phi_s[i].abs());
+            let d = (all[j * n + i] - phi_s[i]).abs();
+            assert!(
+                d <= 1e-13 * phi_s[i].abs().max(1.0),
+                "({i}, {j}): {} against {}",
+                all[j * n + i],
+                phi_s[i]
+            );
+        }
+    }
+    assert!(largest > 1e-3, "a response to compare: {largest}");
 }

@@ -9,8 +9,8 @@
 //!
 //! `dp_i / dvn_j = (rho / dt) (S_q e_j)_i`,
 //!
-//! column j one back-substitution with the LU factors the step already has (`phi_b = 0`,
-//! `q_s = e_j`). The bubble's own response (its potential and nodes move by `O(dt)` through the
+//! column j the solution for `phi_b = 0`, `q_s = e_j` with the LU factors the step already has,
+//! all columns in one multi-column substitution ([`crate::bem::Bem::structure_response`]). The bubble's own response (its potential and nodes move by `O(dt)` through the
 //! predictor's `dphi/dn`) is left out: relative to the direct term it is of the order of the
 //! bubble's displacement in one step over its distance to the interface, which the tests measure
 //! against finite differences of whole steps. This is the added-mass operator of
@@ -70,17 +70,12 @@ impl FluidModel {
                 t: state.t,
             })?;
         let ns = self.rs.len();
-        let phi_b = vec![0.0; self.nb];
-        let mut q_b = vec![0.0; self.nb];
-        let mut q_s = vec![0.0; ns];
-        let mut phi_s = vec![0.0; ns];
+        let mut phi_s = vec![0.0; ns * ns];
+        self.bem.structure_response(&mut phi_s);
         let scale = self.params.rho / dt;
         for j in 0..n {
-            q_s.fill(0.0);
-            q_s[j] = 1.0;
-            self.bem.solve(&phi_b, &q_s, &mut q_b, &mut phi_s);
             for i in 0..n {
-                jac[j * n + i] = scale * phi_s[i];
+                jac[j * n + i] = scale * phi_s[j * ns + i];
             }
         }
         Ok(())
