@@ -306,13 +306,19 @@ pub fn coupling_problem(c: &Coupling) -> Option<(&'static str, String)> {
             format!("coupling.filter = {}: must be >= 0", num(c.filter)),
         ));
     }
-    if c.extrapolation > 1 {
+    if c.extrapolation > 2 {
         return Some((
             "coupling.extrapolation",
             format!(
-                "coupling.extrapolation = {}: must be 0 or 1",
+                "coupling.extrapolation = {}: must be 0, 1 or 2",
                 c.extrapolation
             ),
+        ));
+    }
+    if c.extrapolation == 2 && c.scheme != crate::Scheme::SerialImplicit {
+        return Some((
+            "coupling.extrapolation",
+            "coupling.extrapolation = 2 (the quadratic first guess) is for serial_implicit only: the explicit schemes' lagged inputs are at most linear, and the parallel scheme's pressure history keeps two values".to_string(),
         ));
     }
     if let Some(i) = c.interpolation.filter(|&i| i > 1) {

@@ -662,6 +662,18 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "must be >=",
         ),
         (
+            "quadratic first guess with an explicit scheme",
+            format!("{MINIMAL}\n[coupling]\nextrapolation = 2\n"),
+            "coupling.extrapolation",
+            "serial_implicit only",
+        ),
+        (
+            "extrapolation of order 3",
+            format!("{MINIMAL}\n[coupling]\nscheme = \"serial_implicit\"\nextrapolation = 3\n"),
+            "coupling.extrapolation",
+            "must be 0, 1 or 2",
+        ),
+        (
             "Newmark beta with rho_inf",
             format!("{PATCH}\n[structure.newmark]\nbeta = 0.3\nrho_inf = 0.5\n"),
             "structure.newmark.beta",

@@ -21,6 +21,10 @@ trait Form {
     /// dH/dz of the evaluation just made, column-major into `j` (n x n); false when the
     /// participants provide no Jacobians.
     fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<bool, Halt>;
+    /// Whether z is x itself (unscaled), so an estimate of the fixed point in z is one of x.
+    fn z_is_x(&self) -> bool {
+        false
+    }
 }
 
 /// Gauss-Seidel: z = x; y is A's answer, its change tracked for the pressure measure.
@@ -36,6 +40,10 @@ impl Form for Serial {
     fn first_guess(&mut self, io: &Interface, z: &mut [f64]) {
         z.copy_from_slice(&io.x_pred);
         self.y_iter_old.copy_from_slice(&io.y);
+    }
+
+    fn z_is_x(&self) -> bool {
+        true
     }
 
     fn evaluate(&mut self, w: &mut Window<'_>, io: &mut Interface, z: &[f64]) -> Result<(), Halt> {
@@ -193,7 +201,8 @@ fn scale_into(out: &mut [f64], v: &[f64], s: f64) {
 /// What follows an iteration.
 enum Next {
     Iterate,
-    Accepted(StepStats),
+    /// With whether the acceleration estimated the fixed point into `io.x_fit_new`.
+    Accepted(StepStats, bool),
     Failed(Failure),
 }
 
@@ -315,8 +324,13 @@ impl Iterations {
                     let t = w.t;
                     log::warn!("implicit coupling: not converged at t = {t} after {k} iterations (residual {res:.3e})");
                 }
+                let fitted = converged
+                    && self.form.z_is_x()
+                    && self
+                        .acc
+                        .fixed_point_estimate(&self.z, &self.r, &mut io.x_fit_new);
                 self.acc.end_window();
-                Next::Accepted(self.stats(k, res, restarted))
+                Next::Accepted(self.stats(k, res, restarted), fitted)
             }
             Verdict::Diverged => Next::Failed(Failure::Diverged { residual: res }),
         })
@@ -324,8 +338,13 @@ impl Iterations {
 
     /// The iterations of one step. A step whose iterations fail is retried once from the
     /// prediction, everything the acceleration learnt forgotten, if it learns at all (IQN-ILS); a
-    /// rejected first guess of the step is not retried (it would fail again).
-    pub fn step(&mut self, io: &mut Interface, w: &mut Window<'_>) -> Result<StepStats, Halt> {
+    /// rejected first guess of the step is not retried (it would fail again). Also returns
+    /// whether the acceleration left its estimate of the fixed point in `io.x_fit_new`.
+    pub fn step(
+        &mut self,
+        io: &mut Interface,
+        w: &mut Window<'_>,
+    ) -> Result<(StepStats, bool), Halt> {
         w.c.save()?;
         self.begin(io);
         let t = w.t;
@@ -338,7 +357,7 @@ impl Iterations {
             }
             let failure = match self.iteration(w, io, k, restarted)? {
                 Next::Iterate => continue,
-                Next::Accepted(stats) => return Ok(stats),
+                Next::Accepted(stats, fitted) => return Ok((stats, fitted)),
                 Next::Failed(failure) => failure,
             };
             let retry = !restarted

@@ -19,8 +19,11 @@
 //!   accelerated the same ways.
 //!
 //! Inputs over a step are polynomials of order 0 or 1 ([`Input`]): `extrapolation` sets the order
-//! of the prediction of an input not yet computed (lagged inputs, the implicit first guess),
-//! `interpolation` that of an input computed for the step. [`deliver`] hands a polynomial to a
+//! of the prediction of an input not yet computed (lagged inputs, the implicit first guess; order
+//! 2, the quadratic, for the serial implicit first guess only), `interpolation` that of an input
+//! computed for the step. The first guess of x is extrapolated from the acceleration's estimates
+//! of the past fixed points where it makes them (iqn_jacobian: Newton's, from its last Jacobian),
+//! otherwise from the answers. [`deliver`] hands a polynomial to a
 //! participant: the value at t_i and the slope through input derivatives where it accepts them,
 //! otherwise the value at the step end held.
 //!
@@ -267,6 +270,23 @@ struct Interface {
     /// The answers for t_{i+1}.
     x_new: Vec<f64>,
     y_new: Vec<f64>,
+    /// The best estimate of x at t_i, t_{i-1} and t_{i+1} (being accepted) that the
+    /// predictions extrapolate: x itself, except after an implicit window whose acceleration
+    /// estimates the fixed point beyond its last answer (iqn_jacobian: the answer of a window
+    /// accepted within the tolerance still carries the guess's error times dH/dx, and linear
+    /// extrapolation through such answers amplifies it from window to window).
+    x_fit: Vec<f64>,
+    x_fit_prev: Vec<f64>,
+    x_fit_new: Vec<f64>,
+    /// The estimate at t_{i-2} and the size of the step before the previous (0 before the
+    /// second), for the quadratic prediction.
+    x_fit_prev2: Vec<f64>,
+    h_prev2: f64,
+    /// Order 2: the linear and the quadratic prediction of this step, and whether the quadratic
+    /// one predicted the last step's estimate better (then it is the first guess).
+    x_pred_lin: Vec<f64>,
+    x_pred_quad: Vec<f64>,
+    quadratic: bool,
 }
 
 impl Interface {
@@ -281,31 +301,55 @@ impl Interface {
             y_pred: vec![0.0; ny],
             x_new: vec![0.0; nx],
             y_new: vec![0.0; ny],
+            x_fit: vec![0.0; nx],
+            x_fit_prev: vec![0.0; nx],
+            x_fit_new: vec![0.0; nx],
+            x_fit_prev2: vec![0.0; nx],
+            h_prev2: 0.0,
+            x_pred_lin: vec![0.0; nx],
+            x_pred_quad: vec![0.0; nx],
+            quadratic: false,
         }
     }
 
     /// Predict both inputs for a step of h.
     fn predict(&mut self, order: u8, h: f64) {
-        predict(
-            order,
-            h,
-            self.h_prev,
-            &self.x,
-            &self.x_prev,
-            &mut self.x_pred,
-        );
-        predict(
-            order,
-            h,
-            self.h_prev,
-            &self.y,
-            &self.y_prev,
-            &mut self.y_pred,
-        );
+        let hs = (h, self.h_prev, self.h_prev2);
+        let x_past = [&self.x_fit[..], &self.x_fit_prev, &self.x_fit_prev2];
+        if order == 2 {
+            predict(1, hs, x_past, &mut self.x_pred_lin);
+            predict(2, hs, x_past, &mut self.x_pred_quad);
+            let best = if self.quadratic {
+                &self.x_pred_quad
+            } else {
+                &self.x_pred_lin
+            };
+            self.x_pred.copy_from_slice(best);
+        } else {
+            predict(order, hs, x_past, &mut self.x_pred);
+        }
+        // The pressure's third value is not kept: at most linear.
+        let y_past = [&self.y[..], &self.y_prev, &self.y_prev];
+        predict(order.min(1), hs, y_past, &mut self.y_pred);
     }
 
-    /// Accept the step of h: shift t_i -> t_{i-1}, t_{i+1} -> t_i.
-    fn accept(&mut self, h: f64) {
+    /// Accept the step of h: shift t_i -> t_{i-1}, t_{i+1} -> t_i. `fitted`: the step left its
+    /// estimate of x in `x_fit_new`; otherwise the estimate is the answer.
+    fn accept(&mut self, h: f64, fitted: bool) {
+        if !fitted {
+            self.x_fit_new.copy_from_slice(&self.x_new);
+        }
+        let miss = |p: &[f64]| {
+            p.iter()
+                .zip(&self.x_fit_new)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+        };
+        self.quadratic = self.h_prev > 0.0 && miss(&self.x_pred_quad) < miss(&self.x_pred_lin);
+        std::mem::swap(&mut self.x_fit_prev2, &mut self.x_fit_prev);
+        std::mem::swap(&mut self.x_fit_prev, &mut self.x_fit);
+        self.h_prev2 = self.h_prev;
+        std::mem::swap(&mut self.x_fit, &mut self.x_fit_new);
         std::mem::swap(&mut self.x_prev, &mut self.x);
         std::mem::swap(&mut self.x, &mut self.x_new);
         std::mem::swap(&mut self.y_prev, &mut self.y);
@@ -314,12 +358,22 @@ impl Interface {
     }
 }
 
-/// Predict the step-end value of a lagged input (order 0: the value at t_i; order 1: linear
-/// extrapolation through t_{i-1} and t_i).
-fn predict(order: u8, h: f64, h_prev: f64, now: &[f64], prev: &[f64], out: &mut [f64]) {
-    if order == 1 && h_prev > 0.0 {
+/// Predict the step-end value of an input from its values at t_i, t_{i-1}, t_{i-2} (`past`)
+/// with the step sizes `(h, h_prev, h_prev2)`: order 0 the value at t_i, 1 linear extrapolation
+/// through t_{i-1} and t_i, 2 the parabola through all three (Lagrange on the uneven steps). An
+/// order falls back to the highest the history allows.
+fn predict(order: u8, (h, h1, h2): (f64, f64, f64), past: [&[f64]; 3], out: &mut [f64]) {
+    let [now, prev, prev2] = past;
+    if order >= 2 && h1 > 0.0 && h2 > 0.0 {
+        let c0 = (h + h1) * (h + h1 + h2) / (h1 * (h1 + h2));
+        let c1 = -h * (h + h1 + h2) / (h1 * h2);
+        let c2 = h * (h + h1) / ((h1 + h2) * h2);
+        for (((o, a), b), c) in out.iter_mut().zip(now).zip(prev).zip(prev2) {
+            *o = c0 * a + c1 * b + c2 * c;
+        }
+    } else if order >= 1 && h1 > 0.0 {
         for ((o, a), b) in out.iter_mut().zip(now).zip(prev) {
-            *o = a + h * (a - b) / h_prev;
+            *o = a + h * (a - b) / h1;
         }
     } else {
         out.copy_from_slice(now);
@@ -386,6 +440,7 @@ impl Engine {
         if c.has_b() {
             c.read_x(&mut self.io.x)?;
             c.read_y(&mut self.io.y)?;
+            self.io.x_fit.copy_from_slice(&self.io.x);
         }
         self.started = true;
         Ok(())
@@ -402,19 +457,23 @@ impl Engine {
         let one = StepStats::ONE;
         let mut w = Window { c, t, h };
         let coupled = w.c.has_b();
+        let mut fitted = false;
         let stepped = if !coupled {
             w.a(Input::Held(&[])).map(|()| one)
         } else {
             self.io.predict(self.scheme.extrapolation, h);
             match &mut self.implicit {
                 None => explicit::step(&self.scheme, &mut self.io, &mut w).map(|()| one),
-                Some(it) => it.step(&mut self.io, &mut w),
+                Some(it) => it.step(&mut self.io, &mut w).map(|(stats, fit)| {
+                    fitted = fit;
+                    stats
+                }),
             }
         };
         match stepped {
             Ok(stats) => {
                 if coupled {
-                    self.io.accept(h);
+                    self.io.accept(h, fitted);
                 }
                 Ok(Outcome::Complete(stats))
             }
@@ -637,15 +696,76 @@ mod tests {
         assert!(matches!(out, Outcome::Diverged { .. }), "{out:?}");
     }
 
-    /// Linear extrapolation predicts a linear signal exactly.
+    /// Linear extrapolation predicts a linear signal exactly, the quadratic one a parabola on
+    /// uneven steps; each falls back to what the history allows.
     #[test]
-    fn first_order_prediction_is_exact_for_lines() {
+    fn predictions_are_exact_for_polynomials_of_their_order() {
         let mut out = [0.0];
-        predict(1, 0.2, 0.1, &[3.0], &[2.0], &mut out);
+        let hs = (0.2, 0.1, 0.0);
+        predict(1, hs, [&[3.0], &[2.0], &[0.0]], &mut out);
         assert_eq!(out[0], 5.0);
-        predict(0, 0.2, 0.1, &[3.0], &[2.0], &mut out);
+        predict(0, hs, [&[3.0], &[2.0], &[0.0]], &mut out);
         assert_eq!(out[0], 3.0);
-        predict(1, 0.2, 0.0, &[3.0], &[2.0], &mut out);
+        predict(1, (0.2, 0.0, 0.0), [&[3.0], &[2.0], &[0.0]], &mut out);
         assert_eq!(out[0], 3.0, "no history yet: order 0");
+        predict(2, hs, [&[3.0], &[2.0], &[0.0]], &mut out);
+        assert_eq!(out[0], 5.0, "two values only: order 1");
+        // f(t) = 1 + 2 t - 3 t^2 at t = -0.35, -0.1, 0 (steps 0.25 and 0.1), predicted at 0.2.
+        let f = |t: f64| 1.0 + 2.0 * t - 3.0 * t * t;
+        predict(
+            2,
+            (0.2, 0.1, 0.25),
+            [&[f(0.0)], &[f(-0.1)], &[f(-0.35)]],
+            &mut out,
+        );
+        assert!(
+            (out[0] - f(0.2)).abs() < 1e-14,
+            "{} against {}",
+            out[0],
+            f(0.2)
+        );
+    }
+
+    /// x_{i+1} = b y + f(t) with y = a x (a serial pair whose fixed point moves along a
+    /// parabola): the quadratic first guess from iqn_jacobian's fixed-point estimates lands on
+    /// it, so after the start-up windows every window converges at its first evaluation; the
+    /// linear first guess needs the Newton step in every window. IQN-ILS extrapolates its
+    /// answers.
+    #[test]
+    fn the_quadratic_first_guess_from_estimates_tracks_a_moving_fixed_point() {
+        let run = |order: u8| {
+            let mut s = scheme(Kind::SerialImplicit, scene::Acceleration::IqnJacobian);
+            s.extrapolation = order;
+            s.implicit.tolerance = 1e-9;
+            let mut e = Engine::new(s, 1, 1);
+            let mut p = Linear::new(-0.8, 1.0, 1.0);
+            e.start(&mut p).unwrap();
+            let mut its = Vec::new();
+            for i in 0..12 {
+                let t = 0.1 * i as f64;
+                p.f = 1.0 + 2.0 * (t + 0.1) - 3.0 * (t + 0.1) * (t + 0.1);
+                let Outcome::Complete(st) = e.advance(&mut p, t, 0.1).unwrap() else {
+                    panic!("completes")
+                };
+                its.push(st.iterations);
+            }
+            its
+        };
+        // IQN-ILS makes no estimate: its first guesses come from the answers, as before.
+        let mut s = scheme(Kind::SerialImplicit, scene::Acceleration::IqnIls);
+        s.extrapolation = 1;
+        let mut e = Engine::new(s, 1, 1);
+        let mut p = Linear::new(-0.8, 1.0, 1.0);
+        e.start(&mut p).unwrap();
+        for i in 0..5 {
+            p.f = 1.0 + 0.3 * i as f64;
+            e.advance(&mut p, 0.1 * i as f64, 0.1).unwrap();
+            assert_eq!(e.io.x_fit, e.io.x, "step {i}");
+            assert_eq!(e.io.x_fit_prev, e.io.x_prev, "step {i}");
+        }
+        let quadratic = run(2);
+        assert!(quadratic[4..].iter().all(|&k| k == 1), "{quadratic:?}");
+        let linear = run(1);
+        assert!(linear[4..].iter().all(|&k| k == 2), "{linear:?}");
     }
 }

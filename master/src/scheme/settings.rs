@@ -34,7 +34,8 @@ pub struct Implicit {
 pub struct Scheme {
     pub kind: Kind,
     pub implicit: Implicit,
-    /// Order (0, 1) of the prediction of inputs not yet computed for the step.
+    /// Order (0, 1; 2 for the serial implicit first guess) of the prediction of inputs not yet
+    /// computed for the step.
     pub extrapolation: u8,
     /// Order (0, 1) of the interpolation of inputs computed for the step.
     pub interpolation: u8,

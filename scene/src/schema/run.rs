@@ -338,7 +338,9 @@ pub struct Coupling {
     pub filter: f64,
     /// Order of the prediction of an input not yet computed for the step (the lagged input of the
     /// explicit schemes, the first guess of the implicit ones): 0 = the value at t_i, 1 = linear
-    /// extrapolation from t_{i-1} and t_i (default 0).
+    /// extrapolation from t_{i-1} and t_i, 2 (serial_implicit only) = the quadratic through
+    /// t_{i-2}, t_{i-1}, t_i where it predicted the last step better than the linear one, else the
+    /// linear (default 0).
     #[serde(default)]
     pub extrapolation: u8,
     /// Order of the interpolation over the step of an input computed for it (the second

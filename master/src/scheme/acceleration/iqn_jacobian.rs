@@ -34,6 +34,12 @@ use crate::scheme::Implicit;
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::Mat;
 
+/// How far (in multiples of the last residual) the fixed-point estimate may lie from the
+/// window's answer: Newton's correction of the answer is `-(J - I)^-1 J r`, about `|r|` where the
+/// added mass dominates (J about -lambda I) and `|r| |J| / (1 - |J|)` on a contraction, 9 |r| at
+/// |J| = 0.9.
+const ESTIMATE_REACH: f64 = 10.0;
+
 pub struct IqnJacobian {
     n: usize,
     initial: f64,
@@ -45,6 +51,8 @@ pub struct IqnJacobian {
     qr: Qr,
     /// The LU factors of J - I of this window, if a Jacobian was given.
     lu: Option<PartialPivLu<f64>>,
+    /// The newest factors of any window, for the estimate of the fixed point at acceptance.
+    lu_last: Option<PartialPivLu<f64>>,
     /// r + V c, then B0 applied to it.
     rhs: Mat<f64>,
     /// The last update used a Jacobian and/or columns (relaxation 1) or neither.
@@ -67,6 +75,7 @@ impl IqnJacobian {
             r_old: vec![0.0; n],
             z_old: vec![0.0; n],
             lu: None,
+            lu_last: None,
             rhs: Mat::zeros(n, 1),
             omega: s.relaxation,
             fresh: false,
@@ -77,7 +86,9 @@ impl IqnJacobian {
 impl Acceleration for IqnJacobian {
     fn begin_window(&mut self) {
         self.columns.drop_current();
-        self.lu = None;
+        if let Some(lu) = self.lu.take() {
+            self.lu_last = Some(lu);
+        }
         self.omega = self.initial;
         self.fresh = false;
     }
@@ -167,8 +178,32 @@ impl Acceleration for IqnJacobian {
         self.columns.end_window(self.reuse);
     }
 
+    /// Newton's estimate z - (J - I)^-1 r from the newest Jacobian (this window's, else the
+    /// last window's that had one). A window accepted at its first evaluation answers
+    /// H(z) = z + r, whose error is dH/dx times the guess's; linear extrapolation through such
+    /// answers multiplies it by up to 1 + 2 |dH/dx| a window (compliant sphere, M* = 226,
+    /// tolerance 1e-3: the residual grew 4e-4 -> 5e-4 -> 1e-3 over the windows between two
+    /// Newton steps), the estimate by the Jacobian's change between windows only.
+    /// The estimate is used only within `ESTIMATE_REACH |r|` of the answer z + r: with r within
+    /// the tolerance it cannot carry the next first guess far (a Jacobian of another step size).
+    fn fixed_point_estimate(&mut self, z: &[f64], r: &[f64], out: &mut [f64]) -> bool {
+        let Some(lu) = self.lu.as_ref().or(self.lu_last.as_ref()) else {
+            return false;
+        };
+        self.rhs.col_as_slice_mut(0).copy_from_slice(r);
+        lu.solve_in_place(self.rhs.as_mut());
+        let mut moved = 0.0;
+        for (((o, z), u), r) in out.iter_mut().zip(z).zip(self.rhs.col_as_slice(0)).zip(r) {
+            *o = z - u;
+            moved += (*o - z - r) * (*o - z - r);
+        }
+        let reach = ESTIMATE_REACH * super::norm(r);
+        moved.is_finite() && moved.sqrt() <= reach
+    }
+
     fn forget(&mut self) -> bool {
         self.columns.clear();
+        self.lu_last = None;
         true
     }
 
@@ -290,6 +325,47 @@ mod tests {
         assert_eq!(solve(&mut acc, M, F, 0.0, Some(&j)), 2);
         let mut acc = IqnJacobian::new(&settings(0), 3);
         assert_eq!(solve(&mut acc, M, F, 0.0, None), 3 + 2);
+    }
+
+    /// The estimate at acceptance: none before any Jacobian; on an affine map with its exact
+    /// Jacobian the fixed point itself, from any guess, also in the next window (the last
+    /// window's factors kept); none after `forget`, and none farther than its reach.
+    #[test]
+    fn the_fixed_point_estimate_is_newtons() {
+        let mut acc = IqnJacobian::new(&settings(0), 3);
+        let mut out = [0.0; 3];
+        acc.begin_window();
+        assert!(!acc.fixed_point_estimate(&[0.0; 3], &[1.0; 3], &mut out));
+        acc.set_jacobian(Some(&column_major(M)));
+        // The fixed point z* = (I - M)^-1 F, from the guess z = (1, -2, 0.5).
+        let z = [1.0, -2.0, 0.5];
+        let r: Vec<f64> = (0..3)
+            .map(|i| F[i] + (0..3).map(|j| M[i][j] * z[j]).sum::<f64>() - z[i])
+            .collect();
+        let residual_at = |x: &[f64; 3]| -> f64 {
+            (0..3)
+                .map(|i| (F[i] + (0..3).map(|j| M[i][j] * x[j]).sum::<f64>() - x[i]).abs())
+                .fold(0.0, f64::max)
+        };
+        assert!(acc.fixed_point_estimate(&z, &r, &mut out));
+        assert!(residual_at(&out) < 1e-12, "{out:?}");
+        acc.end_window();
+        acc.begin_window();
+        out = [0.0; 3];
+        assert!(
+            acc.fixed_point_estimate(&z, &r, &mut out),
+            "the last window's factors"
+        );
+        assert!(residual_at(&out) < 1e-12, "{out:?}");
+        assert!(acc.forget());
+        acc.begin_window();
+        assert!(!acc.fixed_point_estimate(&z, &r, &mut out));
+        // dH/dz = 0.99 I: Newton moves the answer by 99 |r|, beyond the reach of 10 |r|.
+        let near_one: Vec<f64> = (0..9)
+            .map(|k| if k % 4 == 0 { 0.99 } else { 0.0 })
+            .collect();
+        acc.set_jacobian(Some(&near_one));
+        assert!(!acc.fixed_point_estimate(&z, &[1e-3; 3], &mut out));
     }
 
     /// A Jacobian that misses part of the map (20 % off, and a quadratic term it does not

@@ -46,6 +46,12 @@ pub trait Acceleration {
     /// (None: the participants provide none this window) and at every later one where the
     /// participants could linearise their steps.
     fn set_jacobian(&mut self, _j: Option<&[f64]>) {}
+    /// At the acceptance of a converged window, from its last guess z and residual r: the
+    /// acceleration's estimate of the fixed point into `out` (what the next window's first guess
+    /// is extrapolated from), or false to extrapolate from the answer H(z) itself.
+    fn fixed_point_estimate(&mut self, _z: &[f64], _r: &[f64], _out: &mut [f64]) -> bool {
+        false
+    }
 }
 
 /// The acceleration a scheme's settings ask for, sized for an unknown of length n.
