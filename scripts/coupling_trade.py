@@ -44,7 +44,8 @@ def num(row, key):
 def scheme_of(row):
     s = row.get("coupling.scheme", "")
     a = row.get("coupling.acceleration", "")
-    return f"{s} {a}".strip()
+    e = row.get("coupling.extrapolation", "0")
+    return f"{s} {a}".strip() + (f" (extrapolation {e})" if e not in ("", "0") else "")
 
 
 def main():

@@ -138,6 +138,8 @@ fn jacobian_table(runs: usize) {
         (IqnJacobian, 0, 1),
         (IqnIls, 8, 1),
         (Aitken, 0, 1),
+        (IqnJacobian, 0, 2),
+        (IqnIls, 8, 2),
     ];
     let mut times = vec![Vec::new(); cases.len()];
     let mut results = Vec::new();
