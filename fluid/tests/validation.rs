@@ -141,6 +141,45 @@ fn rigid_wall_image_collapse() {
     assert!(rel(c.t_c, 2.024) < 0.01, "t_c = {}", c.t_c);
 }
 
+/// The pole meeting of a step whose predictor already carried the poles past each other is taken
+/// from the predictor: a solve at that inverted surface gave the corrector poles at z = -14, and
+/// the meeting interpolated towards them put z_c 1.7 % low (32 panels at dphi_max = dt_max =
+/// 0.005: 0.8269 before, against 0.8415 at 0.01). At dphi_max 0.005 and 0.0025: z_c within 2e-4
+/// of the same panels at 0.01 (measured 5e-6), t_c within 2e-5 (measured 1.6e-5 and 1.9e-5, the
+/// step's own convergence).
+#[test]
+fn a_pole_meeting_in_the_predictor_is_recorded_from_it() {
+    let run = |dphi: f64| {
+        let p = FluidParams {
+            bubble_panels: 32,
+            boundary: Boundary::RigidWall {
+                model: WallModel::Image,
+            },
+            dphi_max: dphi,
+            dt_max: dphi,
+            ..FluidParams::default()
+        };
+        let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+        let c = res
+            .collapse
+            .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+        assert!(!c.projected);
+        (c.z_c, c.t_c)
+    };
+    let (z_ref, t_ref) = run(0.01);
+    for dphi in [0.005, 0.0025] {
+        let (z, t) = run(dphi);
+        assert!(
+            (z - z_ref).abs() < 2e-4,
+            "dphi {dphi}: z_c {z} against {z_ref}"
+        );
+        assert!(
+            (t - t_ref).abs() < 2e-5,
+            "dphi {dphi}: t_c {t} against {t_ref}"
+        );
+    }
+}
+
 /// Rigid sphere R_s = 4, free_field data (bubble centre 1.5 above the north pole, d = 5.5 from the
 /// sphere's centre), against the first-order image model (`fluid::image_model`, PHYSICS.md 8),
 /// an independent reference. The report's t_c = 1.856 is not used: it lies below the free-field

@@ -205,6 +205,26 @@ impl FluidModel {
             if let Some(reason) = check_surface(&self.params.boundary, &w.y[0], &w.y[1], &w.y[2]) {
                 return self.defect(state, c * h, reason, can_retry, true);
             }
+            let (yzn, yzs) = (w.y[1][0], w.y[1][nb - 1]);
+            if yzn <= yzs {
+                // The stage carried the poles past each other: a solve at its inverted surface
+                // gives garbage rates (see the Heun predictor). Retry to end near the meeting,
+                // or record it from the stage's poles at the smallest step.
+                let (zn_old, zs_old) = (state.z[0], state.z[nb - 1]);
+                if can_retry {
+                    let f = (zn_old - zs_old) / ((zn_old - zs_old) - (yzn - yzs));
+                    self.restore(state);
+                    return Ok(Attempt::Rejected((1.2 * f * c).max(MEETING_SHRINK)));
+                }
+                return Ok(Attempt::Ended(self.record_collapse(
+                    state,
+                    c * h,
+                    zn_old,
+                    zs_old,
+                    yzn,
+                    yzs,
+                )));
+            }
             for j in 0..nif {
                 w.q_s[j] = -(w.vn_start[j] + vn_slope[j] * c * h);
             }

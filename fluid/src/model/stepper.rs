@@ -364,6 +364,16 @@ impl FluidModel {
             // a pole crossing in the predictor is a collapse as well
             return self.collapse_or_fail(state, dt, reason);
         }
+        let (pzn, pzs) = (self.work.y[1][0], self.work.y[1][self.nb - 1]);
+        if pzn <= pzs {
+            // The predictor carried the poles past each other: its surface is inverted at the
+            // axis, and a solve there gives the corrector garbage that can still pass the pole
+            // test (rigid_wall, 32 panels, dphi_max 0.005: poles at z = -14 and z_c 0.827 against
+            // 0.8415). The predictor's poles move with the start velocities, so the meeting
+            // interpolated in its gap is the linear projection from the step's start.
+            let (zn_old, zs_old) = (state.z[0], state.z[self.nb - 1]);
+            return Ok(self.record_collapse(state, dt, zn_old, zs_old, pzn, pzs));
+        }
         let w = &mut self.work;
         for j in 0..nif {
             w.q_s[j] = -(vn_value[j] + vn_slope[j] * dt);
