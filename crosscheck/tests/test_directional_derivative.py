@@ -7,10 +7,11 @@ import os
 import pathlib
 
 import pytest
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
+
+from derivatives import array, check_step_derivative, initialised
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 PACKED = pathlib.Path(os.environ.get("BCOSIM_PACKED_FMUS", ROOT / "out" / "fmus"))
@@ -29,10 +30,6 @@ def path_of(scene, ident):
     if not path.exists():
         pytest.fail(f"{path} missing: scripts/test.sh packs every scene into {PACKED}")
     return path
-
-
-def array(md, base):
-    return [v.valueReference for v in md.modelVariables if v.name.startswith(base + "[")]
 
 
 @pytest.mark.parametrize("scene,ident,out,inp,tol", CASES, ids=lambda x: str(x))
@@ -56,13 +53,7 @@ def test_rigid_wall_fluid_provides_none():
 def test_the_derivative_of_a_step_matches_finite_differences(scene, ident, out, inp, tol):
     path = path_of(scene, ident)
     md = read_model_description(str(path))
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
-                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dd")
-    s.instantiate()
-    try:
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        s.exitInitializationMode()
+    with initialised(path, md) as s:
         unknowns, knowns = array(md, out), array(md, inp)
         n = len(knowns)
         fluid = ident == "bubble_fluid"
@@ -81,32 +72,14 @@ def test_the_derivative_of_a_step_matches_finite_differences(scene, ident, out, 
             s.setReal(knowns, base)
             s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
             t += h
-        start = s.getFMUstate()
         h = s.getReal(dt_next)[0] if fluid else 1e-3
-        s.setReal(knowns, base)
-        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        seed = [((i * 7) % 5 - 2) * 0.1 for i in range(n)]
-        dz = s.getDirectionalDerivative(unknowns, knowns, seed)
-        # column by column, the same as the whole seed at once
-        cols = [s.getDirectionalDerivative(unknowns, [k], [1.0]) for k in knowns]
-        by_cols = [sum(cols[j][i] * seed[j] for j in range(n)) for i in range(len(unknowns))]
+
+        def column_by_column(dz, seed):
+            # column by column, the same as the whole seed at once
+            cols = [s.getDirectionalDerivative(unknowns, [k], [1.0]) for k in knowns]
+            by_cols = [sum(cols[j][i] * seed[j] for j in range(n)) for i in range(len(unknowns))]
+            largest = max(abs(x) for x in dz)
+            assert max(abs(a - b) for a, b in zip(by_cols, dz)) <= 1e-12 * largest
+
         eps = 1e-6 if fluid else 1e-3 * base[0]
-        ends = []
-        for sign in (1.0, -1.0):
-            s.setFMUstate(start)
-            s.setReal(knowns, [b + sign * eps * d for b, d in zip(base, seed)])
-            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            ends.append(s.getReal(unknowns))
-        fd = [(a - b) / (2 * eps) for a, b in zip(*ends)]
-        largest = max(abs(x) for x in dz)
-        assert largest > 0
-        worst = max(abs(a - b) for a, b in zip(fd, dz))
-        assert worst <= tol * largest, (worst, largest)
-        assert max(abs(a - b) for a, b in zip(by_cols, dz)) <= 1e-12 * largest
-        # an input is not an unknown
-        with pytest.raises(FMICallException):
-            s.getDirectionalDerivative(knowns[:1], knowns[:1], [1.0])
-        s.freeFMUstate(start)
-    finally:
-        s.terminate()
-        s.freeInstance()
+        check_step_derivative(s, t, h, unknowns, knowns, base, eps, tol, column_by_column)

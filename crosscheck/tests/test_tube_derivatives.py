@@ -7,10 +7,10 @@ import os
 import pathlib
 
 import pytest
-from fmpy import extract, read_model_description
-from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
+from fmpy import read_model_description
 from fmpy.validation import validate_fmu
+
+from derivatives import array, check_step_derivative, initialised
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BENCH = pathlib.Path(os.environ.get("BCOSIM_BENCH_FMUS", ROOT / "out" / "bench"))
@@ -29,10 +29,6 @@ def path_of(ident):
     return path
 
 
-def array(md, base):
-    return [v.valueReference for v in md.modelVariables if v.name.startswith(base + "[")]
-
-
 @pytest.mark.parametrize("ident,out,inp,values", CASES, ids=lambda x: str(x))
 def test_the_tube_derivative_of_a_window_matches_finite_differences(ident, out, inp, values):
     path = path_of(ident)
@@ -45,13 +41,7 @@ def test_the_tube_derivative_of_a_window_matches_finite_differences(ident, out, 
         deps = {d.valueReference for d in u.dependencies}
         # the fluid's outputs depend on every cross section, the tube law is local
         assert deps == set(knowns) if ident == "tube_fluid" else len(deps) == 1
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
-                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dd")
-    s.instantiate()
-    try:
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        s.exitInitializationMode()
+    with initialised(path, md) as s:
         unknowns, n = array(md, out), len(knowns)
         base = [values(i) for i in range(n)]
         h, t = 0.01, 0.0
@@ -59,27 +49,5 @@ def test_the_tube_derivative_of_a_window_matches_finite_differences(ident, out, 
             s.setReal(knowns, base)
             s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
             t += h
-        start = s.getFMUstate()
-        s.setReal(knowns, base)
-        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        seed = [((i * 7) % 5 - 2) * 0.1 for i in range(n)]
-        dz = s.getDirectionalDerivative(unknowns, knowns, seed)
         eps = 1e-6 * max(abs(b) for b in base)
-        ends = []
-        for sign in (1.0, -1.0):
-            s.setFMUstate(start)
-            s.setReal(knowns, [b + sign * eps * d for b, d in zip(base, seed)])
-            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            ends.append(s.getReal(unknowns))
-        fd = [(a - b) / (2 * eps) for a, b in zip(*ends)]
-        largest = max(abs(x) for x in dz)
-        assert largest > 0
-        worst = max(abs(a - b) for a, b in zip(fd, dz))
-        assert worst <= 1e-6 * largest, (worst, largest)
-        # an input is not an unknown
-        with pytest.raises(FMICallException):
-            s.getDirectionalDerivative(knowns[:1], knowns[:1], [1.0])
-        s.freeFMUstate(start)
-    finally:
-        s.terminate()
-        s.freeInstance()
+        check_step_derivative(s, t, h, unknowns, knowns, base, eps, 1e-6)
