@@ -9,6 +9,8 @@
 //! CASE: rayleigh, free_field, explosion, vwall3, vwall5, rigid_wall (default: all). The error is
 //! against the case's independent reference and, in the last column, against a fine run in time
 //! at the same panel count (Bogacki-Shampine at tolerance 1e-7: the time-stepping error alone).
+mod common;
+
 use fluid::*;
 use std::time::Instant;
 
@@ -17,34 +19,16 @@ fn params(case: &str, n: usize) -> FluidParams {
         bubble_panels: n,
         ..FluidParams::default()
     };
-    let vapour_rest = |p: &mut FluidParams| {
-        p.gas = GasModel::Vapour { p_v: 0.0 };
-        p.r0 = 1.0;
-        p.start = StartCondition::AtRest;
-    };
     match case {
-        "rayleigh" => vapour_rest(&mut p),
+        "rayleigh" => common::rayleigh(&mut p),
         "free_field" | "free_field_rmin" => {}
-        "explosion" => {
-            p.gas = GasModel::Polytropic {
-                p_g0: 100.0,
-                gamma: 1.25,
-            };
-            p.r0 = 0.148509;
-            p.start = StartCondition::AtRest;
-        }
+        "explosion" => common::explosion(&mut p),
         "vwall3" | "vwall5" => {
-            vapour_rest(&mut p);
+            common::rayleigh(&mut p);
             p.z0 = if case == "vwall3" { 3.0 } else { 5.0 };
-            p.boundary = Boundary::RigidWall {
-                model: WallModel::Image,
-            };
+            common::image_wall(&mut p);
         }
-        "rigid_wall" | "rigid_wall_zc" => {
-            p.boundary = Boundary::RigidWall {
-                model: WallModel::Image,
-            }
-        }
+        "rigid_wall" | "rigid_wall_zc" => common::image_wall(&mut p),
         _ => panic!("unknown case {case}"),
     }
     p

@@ -1,5 +1,7 @@
 //! Run one uncoupled case and print the figures:
 //! `cargo run --release -p fluid --example run_case -- CASE [N] [DPHI_MAX] [T_END]`.
+mod common;
+
 use fluid::*;
 
 fn main() {
@@ -15,28 +17,13 @@ fn main() {
     };
     match case {
         "free_field" => {}
-        "rayleigh" => {
-            p.gas = GasModel::Vapour { p_v: 0.0 };
-            p.r0 = 1.0;
-            p.start = StartCondition::AtRest;
-        }
+        "rayleigh" => common::rayleigh(&mut p),
         "vapour_growth" => {
             p.gas = GasModel::Vapour { p_v: 0.0 };
             p.r0 = 0.1;
         }
-        "explosion" => {
-            p.gas = GasModel::Polytropic {
-                p_g0: 100.0,
-                gamma: 1.25,
-            };
-            p.r0 = 0.148509;
-            p.start = StartCondition::AtRest;
-        }
-        "wall" => {
-            p.boundary = Boundary::RigidWall {
-                model: WallModel::Image,
-            }
-        }
+        "explosion" => common::explosion(&mut p),
+        "wall" => common::image_wall(&mut p),
         "wall_panels" => {
             p.boundary = Boundary::RigidWall {
                 model: WallModel::Panels {
@@ -58,13 +45,9 @@ fn main() {
             };
         }
         "vwall3" | "vwall5" => {
-            p.gas = GasModel::Vapour { p_v: 0.0 };
-            p.r0 = 1.0;
-            p.start = StartCondition::AtRest;
+            common::rayleigh(&mut p);
             p.z0 = if case == "vwall3" { 3.0 } else { 5.0 };
-            p.boundary = Boundary::RigidWall {
-                model: WallModel::Image,
-            };
+            common::image_wall(&mut p);
         }
         "free_field_smooth" => p.smoothing_interval = Some(5),
         "free_field_spline" => p.tangential = TangentialDerivative::Spline,

@@ -6,6 +6,8 @@
 //! `cargo run --release -p fluid --example speed_accuracy [rayleigh|explosion] [spline] [N ...]`
 //! (`spline`: the cubic-spline surface with its spline tangents, docs/PERFORMANCE.md
 //! "Higher-order surfaces").
+mod common;
+
 use fluid::*;
 use std::time::Instant;
 
@@ -24,19 +26,8 @@ fn params(case: &str, n: usize, spline: bool) -> FluidParams {
         p.tangential = TangentialDerivative::Spline;
     }
     match case {
-        "rayleigh" => {
-            p.gas = GasModel::Vapour { p_v: 0.0 };
-            p.r0 = 1.0;
-            p.start = StartCondition::AtRest;
-        }
-        "explosion" => {
-            p.gas = GasModel::Polytropic {
-                p_g0: 100.0,
-                gamma: 1.25,
-            };
-            p.r0 = 0.148509;
-            p.start = StartCondition::AtRest;
-        }
+        "rayleigh" => common::rayleigh(&mut p),
+        "explosion" => common::explosion(&mut p),
         _ => panic!("case: rayleigh or explosion"),
     }
     p

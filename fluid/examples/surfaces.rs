@@ -7,6 +7,8 @@
 //! explosion (period against 1.98865), free_field (t_min and R_min against 1.859109 and
 //! 0.08829), rigid_wall (t_c and z_c, printed; the reference is a fine run); or
 //! `-- assembly [N ...]`: one assembly + LU + solve, one thread, both surfaces alternating.
+mod common;
+
 use fluid::*;
 use std::time::Instant;
 
@@ -21,25 +23,10 @@ fn params(case: &str, n: usize, surface: Surface) -> FluidParams {
         ..FluidParams::default()
     };
     match case {
-        "rayleigh" => {
-            p.gas = GasModel::Vapour { p_v: 0.0 };
-            p.r0 = 1.0;
-            p.start = StartCondition::AtRest;
-        }
-        "explosion" => {
-            p.gas = GasModel::Polytropic {
-                p_g0: 100.0,
-                gamma: 1.25,
-            };
-            p.r0 = 0.148509;
-            p.start = StartCondition::AtRest;
-        }
+        "rayleigh" => common::rayleigh(&mut p),
+        "explosion" => common::explosion(&mut p),
         "free_field" => {}
-        "rigid_wall" => {
-            p.boundary = Boundary::RigidWall {
-                model: WallModel::Image,
-            }
-        }
+        "rigid_wall" => common::image_wall(&mut p),
         _ => panic!("case: rayleigh, explosion, free_field or rigid_wall"),
     }
     p
