@@ -1,17 +1,15 @@
-//! Packing of FMUs: build the `cdylib` of an FMU crate in release mode, then lay out
-//! `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so`, `resources/` and
-//! `documentation/` in a zip (ARCHITECTURE.md section 1). Used by `bubble-cosim pack` and by the
-//! tests that load FMUs.
+//! Packing of FMUs: lay out `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so`,
+//! `resources/` and `documentation/` in a zip around an already built shared library. Used by
+//! `bubble-cosim pack` and by the tests that load FMUs. It never builds anything: an installed
+//! `bubble-cosim` has no source tree to build from (the tests build their libraries with
+//! `fmi_host::build_cdylib`).
 #![forbid(unsafe_code)]
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 #[derive(Debug, thiserror::Error)]
 pub enum PackError {
-    #[error("building {krate} failed: {detail}")]
-    Build { krate: String, detail: String },
     #[error("{path}: {source}")]
     Io {
         path: PathBuf,
@@ -31,50 +29,6 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> PackError + '_ {
         path: path.to_owned(),
         source,
     }
-}
-
-/// The workspace root (this crate lives one level below it).
-pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("fmu_pack sits inside the workspace")
-        .to_owned()
-}
-
-/// The cargo target directory: `CARGO_TARGET_DIR` or `<workspace>/target`.
-pub fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace_root().join("target"))
-}
-
-/// Build `krate` (a cdylib crate of the workspace) in release mode and return the path of
-/// `lib<krate>.so`. Cargo makes this a no-op when nothing changed.
-pub fn build_cdylib(krate: &str) -> Result<PathBuf, PackError> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let out = Command::new(cargo)
-        .current_dir(workspace_root())
-        .args(["build", "--release", "--quiet", "-p", krate])
-        .env("CARGO_TARGET_DIR", target_dir())
-        .output()
-        .map_err(|e| PackError::Build {
-            krate: krate.into(),
-            detail: e.to_string(),
-        })?;
-    if !out.status.success() {
-        return Err(PackError::Build {
-            krate: krate.into(),
-            detail: String::from_utf8_lossy(&out.stderr).into_owned(),
-        });
-    }
-    let lib = target_dir().join("release").join(format!("lib{krate}.so"));
-    if !lib.exists() {
-        return Err(PackError::Build {
-            krate: krate.into(),
-            detail: format!("{} was not produced", lib.display()),
-        });
-    }
-    Ok(lib)
 }
 
 /// What goes into one FMU.

@@ -212,7 +212,7 @@ fn main() -> ExitCode {
         }
         Cmd::CrosscheckLayout { out } => master::xcheck::write_layout(&out)
             .map(|dirs| dirs.iter().for_each(|d| say!("{}", d.display())))
-            .map_err(Failure::Run),
+            .map_err(Failure::from),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

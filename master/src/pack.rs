@@ -183,7 +183,7 @@ fn first_difference<'v>(
 }
 
 fn write_one(p: &FmuPlan, scene_text: &str, path: &Path) -> anyhow::Result<()> {
-    let lib = locate_or_build(p.krate)?;
+    let lib = locate_library(p.krate)?;
     let xml = fmi2_slave::description::to_xml(&p.description);
     fmu_pack::write_fmu(
         &fmu_pack::FmuSpec {
@@ -198,25 +198,56 @@ fn write_one(p: &FmuPlan, scene_text: &str, path: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The FMU library: next to the running executable (a release build of the workspace puts
-/// `lib<crate>.so` there), else built with cargo from the workspace.
-fn locate_or_build(krate: &str) -> anyhow::Result<PathBuf> {
-    if let Ok(exe) = std::env::current_exe() {
-        if let Some(dir) = exe.parent() {
-            let cand = dir.join(format!("lib{krate}.so"));
-            let fresh = exe
-                .metadata()
-                .and_then(|m| m.modified())
-                .ok()
-                .zip(cand.metadata().and_then(|m| m.modified()).ok())
-                .map(|(e, l)| l >= e)
-                .unwrap_or(false);
-            if cand.exists() && fresh {
-                return Ok(cand);
-            }
+/// The environment variable that names the folder holding the FMU libraries; when set, it is
+/// the only place [`locate_library`] looks.
+pub const LIB_DIR_VAR: &str = "BUBBLE_COSIM_LIB_DIR";
+
+/// An FMU library that is nowhere in the search order: the user's to provide (exit 2).
+#[derive(Debug, thiserror::Error)]
+#[error("the FMU library {file} was not found (looked in {looked}); build it in the source tree with `cargo build --release -p {krate}` (it lands beside target/release/bubble-cosim), or set {var} to the folder that holds it", looked = .looked.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "), var = LIB_DIR_VAR)]
+pub struct MissingLibrary {
+    pub file: String,
+    pub krate: String,
+    pub looked: Vec<PathBuf>,
+}
+
+/// The folders searched for the FMU libraries, in order: `$BUBBLE_COSIM_LIB_DIR` alone when it
+/// is set; else the executable's own folder (where `cargo build --release` puts them beside
+/// `bubble-cosim`), then `<prefix>/lib/bubble-cosim/` for an executable in `<prefix>/bin/` (the
+/// release bundle's and a Python wheel's layout). The master never builds a library: a copied or
+/// installed binary must not depend on a source tree.
+pub fn library_search_path() -> Vec<PathBuf> {
+    if let Some(dir) = std::env::var_os(LIB_DIR_VAR).filter(|d| !d.is_empty()) {
+        return vec![PathBuf::from(dir)];
+    }
+    let mut dirs = Vec::new();
+    if let Some(bin) = std::env::current_exe()
+        .ok()
+        .and_then(|e| e.parent().map(Path::to_owned))
+    {
+        if let Some(prefix) = bin.parent() {
+            dirs.push(bin.clone());
+            dirs.push(prefix.join("lib").join("bubble-cosim"));
+        } else {
+            dirs.push(bin);
         }
     }
-    Ok(fmu_pack::build_cdylib(krate)?)
+    dirs
+}
+
+/// The shared library `lib<krate>.so` of an FMU crate, from [`library_search_path`].
+pub fn locate_library(krate: &str) -> Result<PathBuf, MissingLibrary> {
+    let file = format!("lib{krate}.so");
+    let looked = library_search_path();
+    looked
+        .iter()
+        .map(|d| d.join(&file))
+        .find(|p| p.is_file())
+        .ok_or_else(|| MissingLibrary {
+            file: file.clone(),
+            krate: krate.into(),
+            looked,
+        })
 }
 
 fn write_ssp(

@@ -296,6 +296,7 @@ fn rollback_is_exact_on_both_fmus() {
         &["bubble.panels=12".into()],
     )
     .unwrap();
+    common::fmu_libs();
     master::pack::pack(&sc, &dir).unwrap();
     let mut sys = master::system::build(&sc, &master::system::Backend::Fmu(dir.clone())).unwrap();
     master::coupling::initialise(&mut sys, 1.0).unwrap();
@@ -490,7 +491,7 @@ fn bad_pair_files_exit_2() {
 #[test]
 fn a_closed_stdout_is_not_a_panic() {
     use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+    let mut child = common::cosim_command()
         .current_dir(common::root())
         .args(["sweep", "studies/accuracy/rayleigh.sweep.toml", "--plan"])
         .stdout(Stdio::piped())

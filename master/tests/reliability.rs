@@ -11,7 +11,7 @@ use std::time::{Duration, Instant};
 
 /// Run with a private temporary folder (where the FMUs are unpacked), to check it is emptied.
 fn cosim_tmp(args: &[&str], tmpdir: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+    common::cosim_command()
         .current_dir(root())
         .env("TMPDIR", tmpdir)
         .args(args)
@@ -24,7 +24,7 @@ fn empty(dir: &Path) -> bool {
 }
 
 fn spawn(args: &[&str], tmpdir: &Path) -> Child {
-    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+    common::cosim_command()
         .current_dir(root())
         .env("TMPDIR", tmpdir)
         .args(args)

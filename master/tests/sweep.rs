@@ -109,7 +109,7 @@ fn an_interrupted_sweep_resumes_and_an_extended_grid_runs_only_new_cases() {
     let d = tmp("resume");
     let f = sweep_file(&d, &["1.5", "1.75", "2.0"], &["0.3", "0.4"], 400);
     let out = d.join("out");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+    let mut child = common::cosim_command()
         .current_dir(root())
         .args([
             "sweep",

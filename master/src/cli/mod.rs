@@ -40,9 +40,14 @@ impl From<run_dir::RunDirError> for Failure {
     }
 }
 
+/// A missing FMU library is the user's to provide (exit 2, naming the file and where it was
+/// looked for); every other error is a failure of the run (exit 1).
 impl From<anyhow::Error> for Failure {
     fn from(e: anyhow::Error) -> Self {
-        Failure::Run(e)
+        match e.downcast_ref::<master::pack::MissingLibrary>() {
+            Some(m) => Failure::Scene(m.to_string()),
+            None => Failure::Run(e),
+        }
     }
 }
 

@@ -12,9 +12,28 @@ pub fn root() -> PathBuf {
         .to_owned()
 }
 
+/// Build the FMU libraries in release mode (cargo's no-op when they are fresh) and point
+/// `bubble-cosim` at them through its search variable, for this process and the runs it starts:
+/// the product never builds them itself. Once per test process.
+pub fn fmu_libs() -> &'static Path {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = fmi_host::build_cdylibs(&["fluid_fmu", "structure_fmu", "membrane_fmu"])
+            .unwrap_or_else(|e| panic!("{e}"));
+        std::env::set_var(master::pack::LIB_DIR_VAR, &dir);
+        dir
+    })
+}
+
+/// `bubble-cosim` as a command with the FMU libraries found ([`fmu_libs`]).
+pub fn cosim_command() -> Command {
+    fmu_libs();
+    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+}
+
 /// Run `bubble-cosim` in the workspace root.
 pub fn cosim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_bubble-cosim"))
+    cosim_command()
         .current_dir(root())
         .args(args)
         .output()

@@ -8,6 +8,9 @@ use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, Once};
 
+mod build;
+pub use build::{build_cdylib, build_cdylibs, target_dir, workspace_root};
+
 pub use fmi_sys::fmi2;
 
 static LOG: Mutex<Vec<String>> = Mutex::new(Vec::new());
@@ -48,7 +51,7 @@ pub fn log_contains(needle: &str) -> bool {
 /// Pack the oscillator test FMU into `dir` and return the unpacked folder of the FMU (the .fmu
 /// is written too, for fmpy).
 pub fn pack_oscillator(dir: &Path) -> PathBuf {
-    let lib = fmu_pack::build_cdylib("oscillator_fmu").expect("build oscillator_fmu");
+    let lib = build_cdylib("oscillator_fmu").expect("build oscillator_fmu");
     let desc = <oscillator::Oscillator as fmi2_slave::Model>::describe(None).unwrap();
     let xml = fmi2_slave::description::to_xml(&desc);
     let fmu = dir.join("oscillator.fmu");
@@ -73,8 +76,7 @@ pub fn pack_oscillator(dir: &Path) -> PathBuf {
 
 /// Build and pack one benchmark participant `M` (cdylib crate `<id>_fmu`) as `dir/<id>.fmu`.
 fn pack_benchmark<M: fmi2_slave::Model>(dir: &Path, id: &str, doc: &str) -> PathBuf {
-    let lib = fmu_pack::build_cdylib(&format!("{id}_fmu"))
-        .unwrap_or_else(|e| panic!("build {id}_fmu: {e}"));
+    let lib = build_cdylib(&format!("{id}_fmu")).unwrap_or_else(|e| panic!("build {id}_fmu: {e}"));
     let desc = M::describe(None).unwrap();
     assert_eq!(
         desc.model_identifier, id,
@@ -175,7 +177,7 @@ impl ProductFmu {
 /// `dir/<label>/` (as `bubble-cosim pack` does: the effective scene in `resources/scene.toml`) and
 /// unpack them: the fluid first, then the structure or membrane if the scene has one.
 pub fn pack_scene(dir: &Path, label: &str, scene_name: &str, sets: &[&str]) -> Vec<ProductFmu> {
-    let path = fmu_pack::workspace_root()
+    let path = workspace_root()
         .join("scenes")
         .join(format!("{scene_name}.toml"));
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
@@ -202,8 +204,7 @@ pub fn pack_scene(dir: &Path, label: &str, scene_name: &str, sets: &[&str]) -> V
     plans
         .into_iter()
         .map(|(krate, desc, doc)| {
-            let lib =
-                fmu_pack::build_cdylib(krate).unwrap_or_else(|e| panic!("build {krate}: {e}"));
+            let lib = build_cdylib(krate).unwrap_or_else(|e| panic!("build {krate}: {e}"));
             let id = desc.model_identifier.clone();
             let fmu = out.join(format!("{id}.fmu"));
             fmu_pack::write_fmu(
