@@ -253,6 +253,7 @@ pub fn render(path: &Path, case: &str, frames: &[Frame]) -> Result<f64, String> 
         .iter()
         .position(|&z| z < bottom)
         .map_or(first.outline_z.len(), |k| k + 1);
+    crate::plot::register_fonts();
     let root = BitMapBackend::gif(path, (560, 560), FRAME_DELAY_MS)
         .map_err(|e| e.to_string())?
         .into_drawing_area();

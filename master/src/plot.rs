@@ -5,11 +5,35 @@
 
 use crate::coupling::{Profile, Row, RunResult};
 use fluid::fmu::FluidOutput;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 use structure::fmu::StructureOutput;
 
 type Series = (String, Vec<(f64, f64)>);
+
+/// The one typeface of every plot, inside the binary: a copied or installed `bubble-cosim` draws
+/// its text without fontconfig, FreeType or any system font (which old or minimal systems lack).
+static SANS: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+
+/// A drawing area on a PNG file, with the embedded typeface registered first (plotters finds
+/// fonts by family name; every style falls back to the normal face).
+pub(crate) fn png(path: &Path, size: (u32, u32)) -> DrawingArea<BitMapBackend<'_>, Shift> {
+    register_fonts();
+    BitMapBackend::new(path, size).into_drawing_area()
+}
+
+/// Register the embedded typeface as every family plotters may ask for (once per process).
+pub(crate) fn register_fonts() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        for family in ["sans-serif", "serif", "monospace"] {
+            // the font is a valid TrueType file (checked by the plot tests); a failure here would
+            // show as a drawing error naming the family
+            let _ = plotters::style::register_font(family, FontStyle::Normal, SANS);
+        }
+    });
+}
 
 /// A sweep plot's series: its label and `(x, y, measured)` points.
 pub(crate) type MarkedSeries = (String, Vec<(f64, f64, bool)>);
@@ -65,7 +89,7 @@ fn series_plot(
     series: &[MarkedSeries],
     markers: bool,
 ) -> Result<(), String> {
-    let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
+    let root = png(path, (900, 600));
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let (x0, x1) = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
     let (y0, y1) = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
@@ -120,7 +144,7 @@ fn profile_plot(
     profiles: &[Profile],
     outline: &(Vec<f64>, Vec<f64>),
 ) -> Result<(), String> {
-    let root = BitMapBackend::new(path, (800, 800)).into_drawing_area();
+    let root = png(path, (800, 800));
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let rmax = profiles
         .iter()
@@ -340,7 +364,7 @@ pub fn interface_loads(
     loads: &[crate::loads::NodeLoad],
     p_inf: f64,
 ) -> Result<(), String> {
-    let root = BitMapBackend::new(path, (900, 900)).into_drawing_area();
+    let root = png(path, (900, 900));
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let (top, bottom) = root.split_vertically(450);
     let s_of = |f: fn(&crate::loads::NodeLoad) -> f64| -> Vec<(f64, f64)> {
