@@ -3,6 +3,7 @@ vendor-repository validator reports no problem, and fmpy's simulation of every F
 _ref.opt and _in.csv reproduces the exporting tool's _ref.csv to 1e-6 relative (measured: equal to
 the last bit). The layout is the one scripts/test.sh writes (BCOSIM_XCHECK), or written here."""
 import os
+import re
 import pathlib
 import subprocess
 import sys
@@ -29,7 +30,9 @@ def layout(tmp_path_factory):
 
 def test_the_layout_has_the_three_models(layout):
     assert [d.name for d in xcheck.model_dirs(layout)] == MODELS
-    assert all(d.parent.name == "0.1.0" for d in xcheck.model_dirs(layout))
+    # the layout's version folder is the workspace version (one number for CLI and FMUs)
+    version = re.search(r'^version = "([^"]+)"', (ROOT / "Cargo.toml").read_text(), re.M).group(1)
+    assert all(d.parent.name == version for d in xcheck.model_dirs(layout))
 
 
 def test_fmpy_vendor_repo_validator_reports_no_problem(layout):

@@ -10,7 +10,7 @@ at the end, `bubble-cosim sweep SWEEP.toml --gather` writes sweep.csv and the pl
 the same writer as the local sweep, so the two tables agree case by case (wall times aside).
 
 Workers need the bubble-cosim binary and the scenes at the same paths as the client (a shared
-filesystem, or the same checkout on every machine); the run folders land in OUT/cases/<id>/ on the
+filesystem, or the same installed package on every machine); the run folders land in OUT/cases/<id>/ on the
 worker's filesystem, while the records travel back through Dask, so sweep.csv is complete even
 when the workers do not share OUT. Without --scheduler a LocalCluster of --jobs single-threaded
 workers is started (fmpy's Dask examples use the same pattern: one task per parameter set,
@@ -27,9 +27,12 @@ EXIT_SCENE = 2
 
 
 def default_exe():
-    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    target = os.environ.get("CARGO_TARGET_DIR", os.path.join(root, "target"))
-    return os.environ.get("BCOSIM_EXE", os.path.join(target, "release", "bubble-cosim"))
+    from . import _paths
+
+    try:
+        return _paths.exe()
+    except FileNotFoundError:
+        return _paths.EXE_NAME
 
 
 TIMED_OUT = 124  # master::sweep::TIMED_OUT
