@@ -13,9 +13,12 @@ echo "== cargo doc (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 echo "== release builds of the FMU libraries"
 cargo build --release --quiet --workspace
+echo "== portable builds of the shipped binaries (glibc <= 2.17, scripts/portable.sh)"
+portable=$(scripts/portable.sh)
 echo "== cargo nextest"
 cargo nextest run --workspace --no-fail-fast
-echo "== packing every scene's FMUs (bubble-cosim pack)"
+echo "== packing every scene's FMUs (bubble-cosim pack, from the portable libraries)"
+export BUBBLE_COSIM_LIB_DIR="$portable"
 mkdir -p out/test_fmus out/fmus
 cargo run --release --quiet -p fmi_host --bin pack_oscillator -- out/test_fmus
 target_dir="${CARGO_TARGET_DIR:-target}"
@@ -36,4 +39,8 @@ echo "== FMI Cross-Check layout (bubble-cosim crosscheck-layout, fmpy's vendor-r
 crosscheck/.venv/bin/python -m fmpy.cross_check.validate_vendor_repo out/xcheck
 export BCOSIM_XCHECK="$PWD/out/xcheck"
 echo "== fmpy cross-checks"
-crosscheck/.venv/bin/python -m pytest -q crosscheck/tests
+PYTHONPATH="$PWD/python" crosscheck/.venv/bin/python -m pytest -q crosscheck/tests
+echo "== the release bundle, unpacked outside the checkout (scripts/dist.sh, scripts/test_dist.sh)"
+scripts/test_dist.sh "$(scripts/dist.sh)"
+echo "== the Python wheel in a fresh venv (scripts/wheel.sh, scripts/test_wheel.sh)"
+scripts/test_wheel.sh "$(scripts/wheel.sh | tail -1)"
