@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The presets' cost on one scene (issue 12: draft >= 10x cheaper than standard with the collapse time
+# The presets' cost on one scene (docs/ACCURACY.md, "Presets": draft >= 10x cheaper than standard with the collapse time
 # within 1 %): the three presets alternated, N rounds, in-process, the median whole-command wall time
 # and the median run-loop time (summary.json's wall_time_s), with each preset's collapse time and its
 # difference from standard. The machine is shared and noisy: compare the ratios of one run.

@@ -1,20 +1,21 @@
 #!/usr/bin/env python3
 """Every documentation reference in the repository resolves inside it.
 
-Scans the tracked files (`git ls-files`; binary files and CHANGELOG.md are skipped) and fails, listing
-file:line, when
+Scans the tracked files (`git ls-files`; binary files and the change log are skipped) and fails,
+listing file:line, when
   - a reference to a Markdown file (`docs/<file>.md`, `<file>.md`, `validation/fluid.md`,
-    `../<file>.md`, links included) names a file that exists neither beside the citing file, nor in docs/, nor at the root;
-  - a reference names a heading, `<file>.md, "Heading"` or `<file>.md "Heading"` (the quote may wrap over lines,
-    also inside comments), and that file has no such heading. A heading matches as written, or without
-    its leading number ("2. Fluid" is also "Fluid"), or without a closing parenthesis
-    ("Higher-order surfaces (cubic splines, ...)" is also "Higher-order surfaces"); a paragraph's
-    bold run-in title (`**The first guess** ...`) counts as a heading;
+    `../<file>.md`, links included) names a file that exists neither beside the citing file, nor
+    in docs/, nor at the root;
+  - a reference names a heading, `<file>.md, "Heading"` or `<file>.md "Heading"` (the quote may
+    wrap over lines, also inside comments), and that file has no such heading. A heading matches
+    as written, or without its leading number ("2. Fluid" is also "Fluid"), or without a closing
+    parenthesis ("Higher-order surfaces (cubic splines, ...)" is also "Higher-order surfaces");
+    a paragraph's bold run-in title (`**The first guess** ...`) counts as a heading;
   - a reference names a section by number, `<file>.md section 7`, `<file>.md sections 2 and 4`,
     `<file>.md sec. 8`, `<file>.md 8`, and that file has no heading numbered so ("## 7. ...");
-  - a document is cited by a bare name and a number (`VALIDATION section 7`) without saying its file;
-  - a line cites the project's issue tracker by number or a path outside the repository (`../shared`,
-    `/work/...`).
+  - a document is cited by its bare upper-case name and a section number, without its file name;
+  - a line cites the project's issue tracker by number, or a path outside the repository (the
+    shared folder beside it, the machine's work folders).
 
 Only the standard library; run from anywhere: `python3 scripts/check_doc_links.py`. Exit status 0
 when every reference resolves, 1 otherwise.
@@ -28,10 +29,11 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # Markdown files of other projects that the code writes or cites by name (the FMI Cross-Check
-# layout's per-model ReadMe.md and its rules document), not files of this repository.
-FOREIGN = {"ReadMe.md", "FMI-CROSS-CHECK-RULES.md"}
+# layout's per-model ReadMe.md and its rules document), not files of this repository; and the
+# change log, which may be absent.
+FOREIGN = {"ReadMe.md", "FMI-CROSS-CHECK-RULES.md", "CHANGELOG.md"}
 
-# A Markdown file name: a path of plain components ending in NAME.md, not part of a URL or of a
+# A Markdown file name: a path of plain components ending in `.md`, not part of a URL or of a
 # longer dotted name (Python's `self.md.guid`).
 MD = re.compile(r"(?<![\w/.:-])((?:\.\./|[\w.-]+/)*[\w-]+\.md)(?![\w(]|\.\w)")
 # What may follow the file name: a quoted heading, or a section number.

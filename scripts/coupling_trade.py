@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The coupled speed/accuracy trade (issue 12 item 6): which coupling scheme is cheapest at a given
+"""The coupled speed/accuracy trade (docs/COUPLING.md, "Which scheme at which accuracy"): which coupling scheme is cheapest at a given
 accuracy for a given added-mass ratio. Reads the sweeps of studies/coupling_trade/ (run them first,
 or let this script run them: finished cases are reused) and writes the table and the plot for
 docs/COUPLING.md ("Which scheme at which accuracy").

@@ -1,4 +1,4 @@
-"""The cost ratio of docs/COUPLING.md (issue 19): compliant_sphere at M* = 226 on the coarse
+"""The cost ratio of docs/COUPLING.md (the Jacobian coupling): compliant_sphere at M* = 226 on the coarse
 discretisation, serial_explicit against serial_implicit with iqn_jacobian and IQN-ILS at several
 tolerances, first-guess orders (coupling.extrapolation) and input interpolations.
 

@@ -4,7 +4,7 @@ studies/sphere_mstar_implicit.toml, run by `bubble-cosim sweep`; this script kee
 stability bisection, the rigid-wall and B-bar companions and the markdown tables of
 docs/COUPLING.md.)
 
-Issue 6 items 4 and 5: the explicit stability limit, the implicit iteration counts (compliant_sphere)
+The coupled studies of docs/COUPLING.md: the explicit stability limit, the implicit iteration counts (compliant_sphere)
 and the Shima composite-wall sweep, run one simulation at a time through `bubble-cosim run`.
 
     python3 scripts/study_coupling.py explicit   # B: explicit schemes over M*

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The spherical fluid model against the boundary-element model (issue 17, docs/VALIDATION.md
+"""The spherical fluid model against the boundary-element model (docs/SPHERICAL.md, docs/VALIDATION.md
 section 9): each case run by `bubble-cosim run` with both fluid models, the summaries tabulated
 (collapse time and height, R_eq extrema, the structure's peak north-pole velocity and displacement
 beyond the preload, steps and wall time) with the relative differences, as a markdown table.

@@ -1,4 +1,4 @@
-"""FMU states through fmpy, an independent host (issue 13, items 8 and 10): a state serialised by one
+"""FMU states through fmpy, an independent host (states restore into a fresh instance): a state serialised by one
 instance restores into a fresh instance (instantiate, fmi2DeSerializeFMUstate, fmi2SetFMUstate,
 fmi2DoStep, as fmusim --initial-fmu-state-file does) and the continued run equals the uninterrupted
 one bit for bit; a corrupted state is refused with an error."""

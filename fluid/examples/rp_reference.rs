@@ -1,5 +1,5 @@
-//! Rayleigh-Plesset reference figures of the PHYSICS.md cases, and the first-order image model
-//! near the rigid sphere and the flat wall (PHYSICS.md 8):
+//! Rayleigh-Plesset reference figures of the docs/PHYSICS.md cases, and the first-order image model
+//! near the rigid sphere and the flat wall (docs/PHYSICS.md, "Independent checks"):
 //! `cargo run --release -p fluid --example rp_reference`.
 use fluid::image_model::{self, k_flat_wall, k_rigid_sphere};
 use fluid::rayleigh_plesset::integrate;

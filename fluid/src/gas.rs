@@ -1,5 +1,5 @@
 //! Bubble contents and the dynamic boundary condition (Eq. 2 with the gravity sign corrected,
-//! PHYSICS.md section 2).
+//! docs/PHYSICS.md, "Dynamic and kinematic conditions").
 
 /// Bubble contents.
 #[derive(Debug, Clone, Copy, PartialEq)]

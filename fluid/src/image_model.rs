@@ -1,5 +1,6 @@
-//! First-order image model of a spherical bubble near a rigid boundary (PHYSICS.md sec. 8), an
-//! independent reference for the BEM near a flat wall and near a rigid sphere:
+//! First-order image model of a spherical bubble near a rigid boundary (docs/PHYSICS.md,
+//! "Independent checks"), an independent reference for the BEM near a flat wall and near a rigid
+//! sphere:
 //!
 //! `R R'' + 3/2 R'^2 + k d/dt(R^2 R') = (P_g(R) - p_inf) / rho`,
 //!
@@ -125,7 +126,8 @@ mod tests {
         gamma: 1.25,
     };
 
-    /// free_field data (PHYSICS.md 7): R0 = 0.4, energy start to R_max = 1, to the volume minimum.
+    /// free_field data (docs/PHYSICS.md, "Validation cases"): R0 = 0.4, energy start to R_max = 1,
+    /// to the volume minimum.
     fn free_field(k: f64) -> RpResult {
         let v0 = energy_start_speed(
             FREE_FIELD_GAS.energy_start_speed(1.0, 1.0, 0.4, 1.0),
@@ -299,7 +301,8 @@ mod tests {
 
     #[test]
     fn free_field_data_near_the_sphere_and_the_wall() {
-        // PHYSICS.md 8: the volume minimum of the free_field data, free / sphere / wall
+        // docs/PHYSICS.md, "Independent checks": the volume minimum of the free_field data, free /
+        // sphere / wall
         let free = free_field(0.0).t_min;
         let sphere = free_field(k_rigid_sphere(4.0, 5.5)).t_min;
         let wall = free_field(k_flat_wall(1.5)).t_min;

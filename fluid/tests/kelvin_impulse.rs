@@ -52,7 +52,7 @@ fn kelvin_impulse_vanishes_in_the_free_field() {
 /// collapse, and grows in magnitude: the wall's image source attracts the bubble with the
 /// Bjerknes force `F = pi rho m^2 / h^2` (m = R^2 dR/dt, h the height of the bubble's centre),
 /// whatever the sign of m, and `dI/dt = -F`. (The impulse does not point away from the wall
-/// during growth, as issue 18 expected: that is the centroid's motion, not the impulse's.)
+/// during growth, as first expected: that is the centroid's motion, not the impulse's.)
 /// To first order in R / 2h the model gives the impulse at the maximum radius; the BEM must
 /// agree with it within 10 %, and the jet must go where the impulse points.
 #[test]

@@ -1,6 +1,6 @@
-//! Whole-case checks against PHYSICS.md sec. 7 references (fast versions at the report's panel
-//! counts), the refinement of the free-field minimum and the image against the paneled wall.
-//! Run: `cargo test -p fluid --release --test validation -- --nocapture`.
+//! Whole-case checks against docs/PHYSICS.md, "Validation cases" references (fast versions at the
+//! report's panel counts), the refinement of the free-field minimum and the image against the
+//! paneled wall. Run: `cargo test -p fluid --release --test validation -- --nocapture`.
 
 use fluid::rayleigh_plesset;
 use fluid::*;
@@ -181,9 +181,9 @@ fn a_pole_meeting_in_the_predictor_is_recorded_from_it() {
 }
 
 /// Rigid sphere R_s = 4, free_field data (bubble centre 1.5 above the north pole, d = 5.5 from the
-/// sphere's centre), against the first-order image model (`fluid::image_model`, PHYSICS.md 8),
-/// an independent reference. The report's t_c = 1.856 is not used: it lies below the free-field
-/// time, which a rigid boundary cannot give (docs/VALIDATION.md section 2).
+/// sphere's centre), against the first-order image model (`fluid::image_model`, docs/PHYSICS.md,
+/// "Independent checks"), an independent reference. The report's t_c = 1.856 is not used: it lies
+/// below the free-field time, which a rigid boundary cannot give (docs/VALIDATION.md section 2).
 ///
 /// The model's `t_min` is the volume minimum of a bubble that stays spherical; the BEM collapse
 /// ends earlier, when the jet meets the far pole. On the flat wall (same data, k = 1/3) the BEM
@@ -278,7 +278,7 @@ fn vapour_near_wall_standoff_3_and_5() {
 }
 
 /// The vapour collapses end at their minimum volume (R_eq < 1 % of R_max), measured, and a gas
-/// bubble runs through its rebound into the second cycle (issue 14).
+/// bubble runs through its rebound into the second cycle (docs/STABILITY.md, "How a run ends").
 #[test]
 fn collapses_end_in_named_states() {
     let res = run_uncoupled(rayleigh_params(24), 3.0, 100_000).unwrap();

@@ -73,7 +73,7 @@ pub fn check_array(name: &str, xs: &[f64], n: usize) -> Result<(), String> {
 }
 
 /// The FMU state of an [`Fmu`]: the adapter's state plus the value of every Real parameter (an
-/// FMU state holds all variables, FMI 2.0 section 2.1.8, so a fresh instance restores the
+/// FMU state holds all variables, FMI 2.0 standard 2.1.8, so a fresh instance restores the
 /// parameters a state was computed with).
 #[derive(Debug, Clone)]
 pub struct Saved<S> {

@@ -1,6 +1,6 @@
 //! modelDescription.xml from a [`ModelDescription`], written with quick-xml in the element order of
-//! the FMI 2.0 XSD (FMI.md): UnitDefinitions, LogCategories, DefaultExperiment, ModelVariables,
-//! ModelStructure; empty lists omitted.
+//! the FMI 2.0 XSD (docs/FMI_NOTES.md, "modelDescription.xml"): UnitDefinitions, LogCategories,
+//! DefaultExperiment, ModelVariables, ModelStructure; empty lists omitted.
 
 use crate::model::{Causality, Initial, ModelDescription, Value};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
@@ -123,7 +123,8 @@ pub fn to_xml(d: &ModelDescription) -> String {
         sv.push_attribute(("causality", v.causality.xml_name()));
         sv.push_attribute(("variability", v.variability.xml_name()));
         if let Some(init) = v.initial {
-            // Inputs carry no initial attribute (FMI.md); parameters default to exact.
+            // Inputs carry no initial attribute (docs/FMI_NOTES.md, "modelDescription.xml");
+            // parameters default to exact.
             if v.causality != Causality::Input
                 && !(v.causality == Causality::Parameter && init == Initial::Exact)
             {

@@ -35,8 +35,8 @@ pub use table::{Decl, Table};
 /// Re-exported so that FMU crates need no direct dependency on the bindings.
 pub use fmi_sys;
 
-/// Names of the 34 functions of the common and Co-Simulation interfaces (FMI.md: hosts look up
-/// every one at load time).
+/// Names of the 34 functions of the common and Co-Simulation interfaces (docs/FMI_NOTES.md, "The
+/// shared library": hosts look up every one at load time).
 pub const COMMON_AND_CS_FUNCTIONS: [&str; 34] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",

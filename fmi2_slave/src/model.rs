@@ -259,7 +259,7 @@ impl Variable {
         self
     }
 
-    /// May the host set this variable at all (FMI 2.0 section 2.2.7)?
+    /// May the host set this variable at all (FMI 2.0 standard 2.2.7)?
     pub fn is_settable(&self) -> bool {
         matches!(self.causality, Causality::Parameter | Causality::Input)
             && self.variability != Variability::Constant
@@ -644,8 +644,8 @@ pub trait Model: Sized + Send + 'static {
     fn enter_initialization_mode(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
         Ok(())
     }
-    /// Compute the initial state from the parameters set so far (FMI.md: parameters may be set
-    /// before or inside Initialization Mode).
+    /// Compute the initial state from the parameters set so far (docs/FMI_NOTES.md, "The shared
+    /// library": parameters may be set before or inside Initialization Mode).
     fn exit_initialization_mode(&mut self, log: &dyn Log) -> Result<(), ModelError>;
     /// fmi2DoStep: advance from `t` to `t + h` (sub-stepping as the model needs).
     fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError>;

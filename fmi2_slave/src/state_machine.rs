@@ -1,7 +1,7 @@
 //! The FMI 2.0 Co-Simulation call-sequence table, in one place (after the state masks of the
 //! Modelica Reference-FMUs). Every entry point asks [`allowed`] before doing anything.
 
-/// States of a Co-Simulation slave (FMI 2.0 section 4.2.4). Steps are synchronous, so there is no
+/// States of a Co-Simulation slave (FMI 2.0 standard 4.2.4). Steps are synchronous, so there is no
 /// `StepInProgress` / `StepCanceled`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MachineState {

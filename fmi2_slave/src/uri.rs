@@ -77,7 +77,8 @@ mod tests {
             "file:/tmp/a%20b/resources",
             "file://localhost/tmp/a%20b/resources/",
             "file:////tmp/a%20b/resources",
-            // percent-encoded slashes (issue 13, item 11): a path, not a host named "/tmp/a b/..."
+            // percent-encoded slashes (docs/RELIABILITY.md section 8): a path, not a host named
+            // "/tmp/a b/..."
             "file://%2Ftmp%2Fa%20b%2Fresources",
             "file://%2ftmp/a%20b/resources/",
             "file:%2Ftmp%2Fa%20b%2Fresources",

@@ -1,7 +1,7 @@
 //! Packing of FMUs: build the `cdylib` of an FMU crate in release mode, then lay out
 //! `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so`, `resources/` and
-//! `documentation/` in a zip (ARCHITECTURE.md section 1). Used by `bubble-cosim pack` and by the
-//! tests that load FMUs.
+//! `documentation/` in a zip (docs/ARCHITECTURE.md, "The FMU contract"). Used by `bubble-cosim
+//! pack` and by the tests that load FMUs.
 #![forbid(unsafe_code)]
 
 use std::io::Write;

@@ -1,4 +1,5 @@
-//! Added-mass estimate of a coupled scene at its initial configuration (issue 6 item 4).
+//! Added-mass estimate of a coupled scene at its initial configuration (docs/COUPLING.md, "Added
+//! mass of the compliant sphere").
 //!
 //! ```text
 //! cargo run --release -p master --example added_mass -- SCENE.toml [--set key=value ...]

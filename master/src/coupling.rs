@@ -1,4 +1,5 @@
-//! Coupling of the fluid and the structure (ARCHITECTURE.md sections 3-4).
+//! Coupling of the fluid and the structure (docs/ARCHITECTURE.md, "The coupling seam" and "One
+//! coupled step, hop by hop").
 //!
 //! Explicit schemes, chosen by `coupling.scheme`:
 //! - `serial_explicit` (the report's, default): structure step with the pressure of the last fluid

@@ -35,7 +35,7 @@ pub const ORDER_RANGE: (f64, f64) = (0.5, 6.0);
 
 /// The figures whose error is estimated: summary.json's own, and the time and radius of the
 /// first minimum of the equivalent radius (`r_eq_minima[0]`: a gas bubble's first collapse,
-/// whose references PHYSICS.md gives; `r_eq_min` may be a later cycle's).
+/// whose references docs/PHYSICS.md gives; `r_eq_min` may be a later cycle's).
 pub const FIGURES: [&str; 6] = [
     "collapse_time",
     "collapse_height",

@@ -18,8 +18,9 @@ pub enum Backend {
     Fmu(PathBuf),
 }
 
-/// Interface variable names of the FMU contract (ARCHITECTURE.md section 2). The diagnostics
-/// are typed: [`fluid::fmu::FluidOutput`] and [`structure::fmu::StructureOutput`] name them.
+/// Interface variable names of the FMU contract (docs/ARCHITECTURE.md, "The FMU contract"). The
+/// diagnostics are typed: [`fluid::fmu::FluidOutput`] and [`structure::fmu::StructureOutput`] name
+/// them.
 pub mod names {
     /// `base[1]`, ..., `base[n]`.
     pub fn indexed(base: &str, n: usize) -> Vec<String> {

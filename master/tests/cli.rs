@@ -116,7 +116,7 @@ fn fmu_and_in_process_paths_agree_bit_for_bit() {
             &["--set", "structure.model=membrane"][..],
         ),
         ("scenes/rigid_wall.toml", &[][..]),
-        // the spherical fluid model behind the same FMU (issue 17)
+        // the spherical fluid model behind the same FMU (docs/SPHERICAL.md)
         (
             "scenes/compliant_sphere.toml",
             &["--set", "fluid.model=spherical"][..],

@@ -1,4 +1,4 @@
-//! The named ends of a run through the FMUs (issue 14, docs/STABILITY.md): the canonical
+//! The named ends of a run through the FMUs (docs/STABILITY.md, "How a run ends"): the canonical
 //! collapses finish with exit 0 and measured values; a gas bubble runs through its rebound; a
 //! bubble that reaches the wall stops with its own reason; a sweep case past its time bound is
 //! stopped and recorded.

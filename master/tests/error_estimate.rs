@@ -1,4 +1,4 @@
-//! `bubble-cosim run --estimate-error` (issue 12 item 5): the estimate holds the true error of
+//! `bubble-cosim run --estimate-error` (docs/OUTPUTS.md): the estimate holds the true error of
 //! figures with independent references, and is not wildly larger.
 
 mod common;

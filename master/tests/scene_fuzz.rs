@@ -1,6 +1,6 @@
-//! Scene fuzzing (issue 13, "Also"): random mutations of every shipped scene (a value replaced
-//! by an extreme or a value of another type, a key or section deleted, an unknown key added)
-//! are either refused as a scene error naming a key (exit status 2 in the CLI), or accepted
+//! Scene fuzzing (docs/RELIABILITY.md section 5): random mutations of every shipped scene (a value
+//! replaced by an extreme or a value of another type, a key or section deleted, an unknown key
+//! added) are either refused as a scene error naming a key (exit status 2 in the CLI), or accepted
 //! and then run a few steps in-process without an internal error (the exit-1 class), a panic
 //! or a hang. A stop of the run (exit 3, e.g. a surface that becomes invalid) is allowed.
 //!

@@ -1,5 +1,6 @@
-//! The spherical fluid model (`fluid.model = "spherical"`, issue 17) against the boundary-element
-//! model, coupled to the compliant sphere through the master (docs/VALIDATION.md section 9).
+//! The spherical fluid model (`fluid.model = "spherical"`, docs/SPHERICAL.md) against the
+//! boundary-element model, coupled to the compliant sphere through the master (docs/VALIDATION.md
+//! section 9).
 
 mod common;
 use common::{cosim, fresh_dir};

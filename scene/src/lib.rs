@@ -30,7 +30,7 @@
 //!
 //! # Current state
 //! - Schema and every check listed in [`validate`](crate#validation) are implemented; every case of
-//!   PHYSICS.md section 7 has a file in `scenes/`.
+//!   docs/PHYSICS.md, "Validation cases" has a file in `scenes/`.
 //! - Line numbers come from the spans of the original text; a value set by `--set` has no line and the
 //!   message names the override instead.
 //! - Inside the tagged sections (`[gas]`, `[boundary]`, `[structure.fe]`) serde buffers the section and
@@ -311,7 +311,8 @@ impl Scene {
             .unwrap_or(0.0)
     }
 
-    /// Pressure scale of the collapse: `p_inf - p_v` for vapour, `p_inf` for gas (PHYSICS.md section 1).
+    /// Pressure scale of the collapse: `p_inf - p_v` for vapour, `p_inf` for gas (docs/PHYSICS.md,
+    /// "Units and scales").
     pub fn pressure_scale(&self) -> f64 {
         match self.gas {
             Gas::Vapour { p_v } => self.fluid.p_inf - p_v,

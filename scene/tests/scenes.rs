@@ -698,7 +698,7 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "expected a non-negative integer",
         ),
         // Where the scene's rules and the numerics' disagreed: the numerics' rule now holds
-        // (PHYSICS.md), reported at the key path.
+        // (docs/PHYSICS.md), reported at the key path.
         (
             "isothermal gamma (the scene allowed gamma > 0, the model needs > 1)",
             m("gamma = 1.25", "gamma = 1.0"),
@@ -977,8 +977,8 @@ fn the_commented_schema_example_loads() {
     );
 }
 
-/// Every key of every scene can be addressed by `--set` (ARCHITECTURE.md section 5): setting each
-/// leaf of the effective scene to its own value gives the same scene back.
+/// Every key of every scene can be addressed by `--set` (docs/ARCHITECTURE.md, "The command-line
+/// contract"): setting each leaf of the effective scene to its own value gives the same scene back.
 #[test]
 fn every_key_of_every_scene_is_reachable_by_set() {
     fn leaves(v: &toml::Value, at: &str, out: &mut Vec<String>) {
@@ -1017,7 +1017,7 @@ fn every_key_of_every_scene_is_reachable_by_set() {
 
 /// A case name becomes a path (`out/<name>`, `<pack dir>/<name>.ssp`): only `[A-Za-z0-9_.-]`,
 /// not starting with `.`, 1 to 64 characters, through the file and through `--set`
-/// (issue 13, item 1).
+/// (the case name becomes a file name).
 #[test]
 fn case_names_are_safe_file_names() {
     let named = |name: &str| MINIMAL.replacen("name = \"minimal\"", &format!("name = {name:?}"), 1);
@@ -1050,7 +1050,7 @@ fn case_names_are_safe_file_names() {
 }
 
 /// Duplicate keys name their key path (the parser's message alone says "duplicate key"), and a
-/// file that is not UTF-8 says where (issue 13, item 11).
+/// file that is not UTF-8 says where (its byte offset and line).
 #[test]
 fn duplicate_keys_and_invalid_utf8_say_where() {
     let e = err(&MINIMAL.replacen("r0 = 0.4", "r0 = 0.4\nr0 = 0.5", 1), &[]);
@@ -1081,9 +1081,9 @@ fn duplicate_keys_and_invalid_utf8_say_where() {
     assert_eq!(e.exit_code(), 2);
 }
 
-/// Issue 13, items 4, 5 and 7: values that `check` once accepted and `run` then failed on
-/// (exit 1 after writing files), hung on, or stepped wrongly with, are refused by the check at
-/// their key, with the reason, through the same rules the models apply.
+/// The physical ranges (docs/RELIABILITY.md section 5): values that `check` once accepted and `run`
+/// then failed on (exit 1 after writing files), hung on, or stepped wrongly with, are refused by
+/// the check at their key, with the reason, through the same rules the models apply.
 #[test]
 fn values_the_models_cannot_run_are_refused_at_their_key() {
     let shell = load("compliant_sphere").to_toml_string();

@@ -1,4 +1,4 @@
-//! Axisymmetric 4-node isoparametric quadrilateral (PHYSICS.md 6).
+//! Axisymmetric 4-node isoparametric quadrilateral (docs/PHYSICS.md, "The structure").
 //!
 //! Dofs per node: (u_r, u_z); element vectors are ordered `[u_r0, u_z0, u_r1, u_z1, ...]`.
 //! Strains `[e_r, e_z, e_theta = u_r / r, g_rz]`. All integrals are per radian (`r dr dz`).

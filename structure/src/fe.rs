@@ -1,4 +1,4 @@
-//! The axisymmetric finite-element structure model (PHYSICS.md 6).
+//! The axisymmetric finite-element structure model (docs/PHYSICS.md, "The structure").
 
 use crate::element::{self, Integration};
 use crate::error::{invalid, StructureError};

@@ -3,7 +3,7 @@
 //! [`StructureSolver`]. No FMI types in the numerics; [`fmu`] holds the adapters to the FMI export
 //! layer's model trait (used by `structure_fmu`, `membrane_fmu` and the master's in-process path).
 //!
-//! # Conventions (PHYSICS.md 5-6)
+//! # Conventions (docs/PHYSICS.md, "Conventions" and "The structure")
 //! - z up, axisymmetric about z; meridian plane (r, z), r >= 0. FE integrals are **per radian**
 //!   (`r dr dz`): K, M, loads and energies are per radian (multiply by 2 pi for the full body).
 //! - Wetted (interface) nodes are ordered from the axis outward (flat walls) or from the north pole

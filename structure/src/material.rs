@@ -4,7 +4,8 @@ use crate::error::{invalid, StructureError};
 
 /// Linear isotropic elastic material of one element group.
 ///
-/// Units are whatever the caller uses consistently (the project works dimensionless, PHYSICS.md 1).
+/// Units are whatever the caller uses consistently (the project works dimensionless,
+/// docs/PHYSICS.md, "Units and scales").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
     /// Density, > 0.

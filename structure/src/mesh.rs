@@ -409,7 +409,7 @@ pub fn spherical_shell(
 }
 
 /// Shell density for a dimensionless sphere mass `M* = rho_s (R_s^3 - R_i^3) / (rho_f R_max^3)`
-/// (PHYSICS.md 7, scene `compliant_sphere`), `R_i = R_s - t_s`.
+/// (docs/PHYSICS.md, "Validation cases", scene `compliant_sphere`), `R_i = R_s - t_s`.
 pub fn sphere_density_for_m_star(
     m_star: f64,
     outer_radius: f64,
@@ -434,7 +434,8 @@ pub fn sphere_density_for_m_star(
 }
 
 /// Parameters of the Duncan & Zhang spring-backed membrane as a finite-element wall
-/// (PHYSICS.md 7, scene `membrane_dz`; report Eqs. 22-27). Defaults are the report's.
+/// (docs/PHYSICS.md, "Validation cases", scene `membrane_dz`; report Eqs. 22-27). Defaults are the
+/// report's.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DzWallParams {
     /// Membrane mass per area M* = rho_m t_m (default 2).
@@ -514,9 +515,9 @@ impl DzWallParams {
     }
 }
 
-/// The Shima et al. composite wall (PHYSICS.md 7, scene `shima_composite`): nitrile of thickness
-/// `t_r` (rho 1.39, E 0.325, nu 0.49, 4 elements) on foam (rho 0.024, E 0.118, nu 0.30, t_f = 5.714,
-/// 8 elements), 40 radial elements to R_c = 5.714, base fixed, edge free.
+/// The Shima et al. composite wall (docs/PHYSICS.md, "Validation cases", scene `shima_composite`):
+/// nitrile of thickness `t_r` (rho 1.39, E 0.325, nu 0.49, 4 elements) on foam (rho 0.024, E 0.118,
+/// nu 0.30, t_f = 5.714, 8 elements), 40 radial elements to R_c = 5.714, base fixed, edge free.
 pub fn shima_wall(t_r: f64) -> Result<(Mesh, Vec<Material>), StructureError> {
     let layers = [
         Layer {

@@ -1,6 +1,6 @@
 //! Thin sphere (R_s = 4, t_s = 0.075, E = 10000, nu = 0.3, 60 x 1 elements): static deflection under
-//! P_inf = 1 and the breathing frequency in vacuum (PHYSICS.md 7 compliant_sphere, 8).
-//! Run: `cargo test -p structure --test sphere -- --nocapture`
+//! P_inf = 1 and the breathing frequency in vacuum (docs/PHYSICS.md, "Validation cases" and
+//! "Independent checks"). Run: `cargo test -p structure --test sphere -- --nocapture`
 
 #![allow(clippy::needless_range_loop)]
 mod common;

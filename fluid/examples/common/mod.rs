@@ -1,6 +1,6 @@
 //! The reference cases' fluid set-ups that several examples run (run_case, integrators,
 //! surfaces, speed_accuracy): one definition each, applied to parameters the example built.
-//! PHYSICS.md and docs/ACCURACY.md describe the cases.
+//! docs/PHYSICS.md, "Validation cases" and docs/ACCURACY.md describe the cases.
 #![allow(dead_code)] // each example uses the set-ups it needs
 
 use fluid::*;

@@ -3,11 +3,11 @@
 //! `resources/scene.toml`, or the master's validated scene) is read once into a [`FluidConfig`];
 //! scalar physical data are FMI parameters whose start values are the scene's.
 //!
-//! Interface (ARCHITECTURE.md section 2): inputs `vn[i]` (normal velocity of the structure at
-//! interface node i, positive into the fluid; with `canInterpolateInputs`, first derivatives are
-//! used: `vn(t) = vn + dvn/dt (t - t_set)`), outputs `p[i]` (absolute interface pressure), the
-//! bubble nodes `r_b[j]`, `z_b[j]` (north to south pole) and diagnostics; calculated parameters
-//! `r_if[i]`, `z_if[i]`; parameters `m_if[i]`, the structure's mass per area behind each
+//! Interface (docs/ARCHITECTURE.md, "The FMU contract"): inputs `vn[i]` (normal velocity of the
+//! structure at interface node i, positive into the fluid; with `canInterpolateInputs`, first
+//! derivatives are used: `vn(t) = vn + dvn/dt (t - t_set)`), outputs `p[i]` (absolute interface
+//! pressure), the bubble nodes `r_b[j]`, `z_b[j]` (north to south pole) and diagnostics; calculated
+//! parameters `r_if[i]`, `z_if[i]`; parameters `m_if[i]`, the structure's mass per area behind each
 //! interface node, for the locally reacting start (default 1e300: a rigid start).
 //!
 //! The variables are declared once, in [`FluidConfig`]'s [`Table`]; the modelDescription and

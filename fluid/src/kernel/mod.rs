@@ -29,8 +29,8 @@
 //!   `L = ln(1/m1) = ln(a / (s L)^2) + 2 ln(1/s)` (`s` the distance from the node in panel
 //!   lengths), so every kernel is `f(s) = [f(s) - ln(1/s) f_log(s)] + ln(1/s) f_log(s)` with both
 //!   brackets smooth: Gauss-Legendre for the first, the Gauss rule of weight `ln(1/s)` for the
-//!   second (the log-singular quadrature of PHYSICS.md section 3). A pole node (`r_p = 0`) has
-//!   no singularity (`m = 0`) and takes the plain rule.
+//!   second (the log-singular quadrature of docs/PHYSICS.md, "Singular and regular quadrature"). A
+//!   pole node (`r_p = 0`) has no singularity (`m = 0`) and takes the plain rule.
 
 mod batch;
 mod spline;

@@ -1,5 +1,6 @@
 //! The interface Jacobian of one step: how the end-of-step interface pressure responds to the
-//! interface normal velocity of the step (issue 19), from the system the step factorised last.
+//! interface normal velocity of the step (for the Jacobian coupling), from the system the step
+//! factorised last.
 //!
 //! The step ends with a solve at the corrected bubble geometry, `phi_s = S_b phi_b + S_q q_s`
 //! with `q_s = -vn` on the interface, and the pressure by the finite difference in time

@@ -212,8 +212,8 @@ pub const DT_MIN_RATIO: f64 = 1e5;
 pub const R_EQ_END: f64 = 0.01;
 
 impl Default for FluidParams {
-    /// The `free_field` case of PHYSICS.md sec. 7 (gas, R0 = 0.4, P_g0 = 1.5, gamma = 1.25,
-    /// Z0 = 1.5, P_inf = rho = 1), 24 bubble panels.
+    /// The `free_field` case of docs/PHYSICS.md, "Validation cases" (gas, R0 = 0.4, P_g0 = 1.5,
+    /// gamma = 1.25, Z0 = 1.5, P_inf = rho = 1), 24 bubble panels.
     fn default() -> Self {
         FluidParams {
             rho: 1.0,
@@ -310,16 +310,16 @@ fn scale(field: &'static str, v: f64) -> Result<(), FluidError> {
     }
 }
 
-/// Lengths relative to `r_max`, the model's length scale (PHYSICS.md section 1): a start radius
-/// or a boundary radius smaller than [`LENGTH.0`](LENGTH) `r_max` is not resolved by panels
-/// sized for the bubble at `r_max`, and coordinates (`|z0|`, boundary radii) beyond
+/// Lengths relative to `r_max`, the model's length scale (docs/PHYSICS.md, "Units and scales"): a
+/// start radius or a boundary radius smaller than [`LENGTH.0`](LENGTH) `r_max` is not resolved by
+/// panels sized for the bubble at `r_max`, and coordinates (`|z0|`, boundary radii) beyond
 /// [`LENGTH.1`](LENGTH) `r_max` carry rounding errors (1e-16 of the coordinate) that reach the
 /// bubble's panel size. The standoff from a wall or sphere only has to be positive.
 pub const LENGTH: (f64, f64) = (1e-3, 1e4);
 
-/// Largest `dt_max` and `dt_min` as fractions of the time scale `T0` (PHYSICS.md section 1;
-/// a Rayleigh collapse takes 0.915 T0, the defaults are 0.01 T0 and 5e-5 T0), and the smallest
-/// `dt_min`: a step beyond `0.1 T0` skips the dynamics, a smallest step beyond `1e-3 T0`
+/// Largest `dt_max` and `dt_min` as fractions of the time scale `T0` (docs/PHYSICS.md, "Units and
+/// scales"; a Rayleigh collapse takes 0.915 T0, the defaults are 0.01 T0 and 5e-5 T0), and the
+/// smallest `dt_min`: a step beyond `0.1 T0` skips the dynamics, a smallest step beyond `1e-3 T0`
 /// overrides the step rule near every collapse, and one below `1e-12 T0` is lost in the
 /// rounding of `t`.
 pub const STEP: (f64, f64, f64) = (0.1, 1e-3, 1e-12);
@@ -332,7 +332,7 @@ pub const MIN_FROUDE: f64 = 1.0;
 /// Largest polytropic exponent: 3, the gamma-law fit of condensed-explosive detonation products
 /// near their Chapman-Jouguet state (the largest exponent in use; an ideal gas has at most 5/3,
 /// expanded explosion products about 1.25). The polytropic law is a model fit, so exponents above
-/// 5/3 are valid input (issue 14's stability matrix runs 1.001 ... 3).
+/// 5/3 are valid input (the stability matrix of docs/STABILITY.md runs 1.001 ... 3).
 pub const MAX_GAMMA: f64 = 3.0;
 
 /// Largest `p_g0 / p_inf`: the explosion cases use 100; beyond 1e6 the start's acceleration
@@ -401,8 +401,8 @@ impl FluidParams {
                         ),
                     ));
                 }
-                // PHYSICS.md section 2 and Eq. 9: the gas energy P V / (gamma - 1) and the
-                // energy-integral start need gamma > 1 (1.25 for explosion products).
+                // docs/PHYSICS.md, "Gas pressure" and Eq. 9: the gas energy P V / (gamma - 1) and
+                // the energy-integral start need gamma > 1 (1.25 for explosion products).
                 if !(gamma.is_finite() && gamma > 1.0 && gamma <= MAX_GAMMA) {
                     return Err(bad(
                         "gas.gamma",
@@ -434,7 +434,8 @@ impl FluidParams {
         if !self.z0.is_finite() {
             return Err(bad("z0", self.z0, "must be finite"));
         }
-        // r_max is the maximum radius, the length scale (PHYSICS.md section 1), whatever the start.
+        // r_max is the maximum radius, the length scale (docs/PHYSICS.md, "Units and scales"),
+        // whatever the start.
         if self.r0 > self.r_max {
             return Err(bad(
                 "r0",
@@ -456,7 +457,8 @@ impl FluidParams {
             ));
         }
         if self.start == StartCondition::EnergyIntegral {
-            // PHYSICS.md section 5, Eq. 9 with the square root restored: R0dot^2 must be >= 0.
+            // docs/PHYSICS.md, "Initial state", Eq. 9 with the square root restored: R0dot^2 must
+            // be >= 0.
             let v2 = self
                 .gas
                 .energy_start_speed_squared(self.rho, self.p_inf, self.r0, self.r_max);
@@ -598,7 +600,8 @@ impl FluidParams {
         self.dt_max / self.dt_min_ratio
     }
 
-    /// The pressure scale: `p_inf - p_v` for vapour, `p_inf` for gas (PHYSICS.md section 1).
+    /// The pressure scale: `p_inf - p_v` for vapour, `p_inf` for gas (docs/PHYSICS.md, "Units and
+    /// scales").
     pub fn pressure_scale(&self) -> f64 {
         match self.gas {
             GasModel::Vapour { p_v } => self.p_inf - p_v,
@@ -606,7 +609,7 @@ impl FluidParams {
         }
     }
 
-    /// The time scale `T0 = r_max sqrt(rho / p_scale)` (PHYSICS.md section 1).
+    /// The time scale `T0 = r_max sqrt(rho / p_scale)` (docs/PHYSICS.md, "Units and scales").
     pub fn time_scale(&self) -> f64 {
         self.r_max * (self.rho / self.pressure_scale()).sqrt()
     }

@@ -11,7 +11,7 @@ fn run_to(m: &SphericalModel, s: &mut SphericalState, t: f64) {
     }
 }
 
-/// PHYSICS.md section 7, free_field: the spherical model in the free field is the
+/// docs/PHYSICS.md, "Validation cases", free_field: the spherical model in the free field is the
 /// Rayleigh-Plesset equation; R at the reference's own sample times within 1e-6.
 #[test]
 fn free_field_is_rayleigh_plesset_to_1e_6() {
@@ -51,7 +51,7 @@ fn free_field_is_rayleigh_plesset_to_1e_6() {
         s.history.r_eq_max,
         rp.t_max
     );
-    // PHYSICS.md's figures to their digits
+    // docs/PHYSICS.md's figures to their digits
     assert!((c.t_c - 1.8591).abs() < 5e-5, "t_min {}", c.t_c);
     assert!((s.y[0] - 0.0883).abs() < 5e-5, "R_min {}", s.y[0]);
     assert!((s.history.r_eq_max.0 - 1.0).abs() < 5e-4);
@@ -125,8 +125,8 @@ fn sphere_model(panels: usize, compliant: bool) -> SphericalModel {
 }
 
 /// The panels' response to the bubble's source against the exact Neumann image of a sphere
-/// (PHYSICS.md sec. 8: source a/d at a^2/d plus a line sink): its potential and its axial
-/// velocity at the bubble centre, converging with the panel count.
+/// (docs/PHYSICS.md, "Independent checks": source a/d at a^2/d plus a line sink): its potential and
+/// its axial velocity at the bubble centre, converging with the panel count.
 #[test]
 fn rigid_sphere_response_is_the_exact_image() {
     let (a, d) = (4.0f64, 5.5f64);

@@ -1,13 +1,14 @@
 //! The typed scene: one struct per TOML section.
 //!
 //! Every struct rejects unknown keys (`deny_unknown_fields`). Physical data (densities, pressures, radii,
-//! moduli) have no defaults: PHYSICS.md section 1 asks that no unit value is ever assumed silently.
-//! Discretisation and numerics keys have the defaults named in their doc comments (applied by serde, so
-//! a key left out of the file and the same key written with its default give the same `Scene`).
+//! moduli) have no defaults: docs/PHYSICS.md, "Units and scales" asks that no unit value is ever
+//! assumed silently. Discretisation and numerics keys have the defaults named in their doc comments
+//! (applied by serde, so a key left out of the file and the same key written with its default give
+//! the same `Scene`).
 //!
-//! Conventions (PHYSICS.md sections 2 and 4): axisymmetric about z, z points up, a flat wall is the plane
-//! z = 0 with the fluid above it, a sphere of radius `R_s` is centred at z = -R_s (its north pole at the
-//! origin), the bubble centre is at (r, z) = (0, Z0).
+//! Conventions (docs/PHYSICS.md, "Conventions" and "Boundaries"): axisymmetric about z, z points
+//! up, a flat wall is the plane z = 0 with the fluid above it, a sphere of radius `R_s` is centred
+//! at z = -R_s (its north pole at the origin), the bubble centre is at (r, z) = (0, Z0).
 
 use std::collections::BTreeMap;
 
@@ -90,7 +91,7 @@ impl FluidKind {
     }
 }
 
-/// How the bubble starts (PHYSICS.md section 5).
+/// How the bubble starts (docs/PHYSICS.md, "Initial state").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Start {
@@ -119,7 +120,7 @@ pub struct Bubble {
     pub panels: usize,
 }
 
-/// `[gas]`, tagged by `model` (PHYSICS.md section 2, Eq. 3).
+/// `[gas]`, tagged by `model` (docs/PHYSICS.md, "Gas pressure", Eq. 3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Gas {
@@ -137,9 +138,10 @@ pub enum Gas {
     },
 }
 
-/// `[gravity]`: PHYSICS.md section 2, `Fr = p_inf / (rho g r_max)`; g acts in -z, so buoyancy lifts the
-/// bubble. Only the bubble's dynamic condition sees gravity: the hydrostatic variation of the pressure
-/// along a structure is not applied (uniform preload `p_inf`, PHYSICS.md section 5).
+/// `[gravity]`: docs/PHYSICS.md, "Dynamic and kinematic conditions", `Fr = p_inf / (rho g r_max)`;
+/// g acts in -z, so buoyancy lifts the bubble. Only the bubble's dynamic condition sees gravity:
+/// the hydrostatic variation of the pressure along a structure is not applied (uniform preload
+/// `p_inf`, docs/PHYSICS.md, "Interface pressure").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Gravity {
@@ -152,7 +154,7 @@ pub struct Gravity {
     pub froude: Option<f64>,
 }
 
-/// How a flat rigid wall enters the integral equation (PHYSICS.md section 4).
+/// How a flat rigid wall enters the integral equation (docs/PHYSICS.md, "Boundaries").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum WallModel {
@@ -209,7 +211,7 @@ pub enum Boundary {
     },
 }
 
-/// A participant of the co-simulation (one FMU each, ARCHITECTURE.md section 1).
+/// A participant of the co-simulation (one FMU each, docs/ARCHITECTURE.md, "The FMU contract").
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Participant {
     /// The boundary-element bubble model (always present).

@@ -2,7 +2,7 @@
 
 use super::*;
 
-/// Tangential derivative on the bubble (PHYSICS.md section 3).
+/// Tangential derivative on the bubble (docs/PHYSICS.md, "Tangential derivative").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Tangential {
@@ -31,7 +31,7 @@ impl SurfaceKind {
     }
 }
 
-/// Structure pressure from the fluid (PHYSICS.md section 5).
+/// Structure pressure from the fluid (docs/PHYSICS.md, "Interface pressure").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Pressure {
@@ -243,12 +243,12 @@ impl Default for Time {
     }
 }
 
-/// Coupling scheme of the master (ARCHITECTURE.md section 3).
+/// Coupling scheme of the master (docs/ARCHITECTURE.md, "The coupling seam").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Scheme {
     /// Staggered Gauss-Seidel, structure first with the pressure lagged one step: the report's
-    /// scheme (ARCHITECTURE.md section 4), the default.
+    /// scheme (docs/ARCHITECTURE.md, "One coupled step, hop by hop"), the default.
     #[default]
     SerialExplicit,
     /// Staggered Gauss-Seidel, fluid first with the structure velocity of the last step.

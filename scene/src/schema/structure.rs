@@ -33,7 +33,7 @@ pub struct Structure {
     pub newmark: Newmark,
 }
 
-/// Element integration rule (PHYSICS.md section 6: full 2x2 Gauss locks for nu -> 0.5).
+/// Element integration rule (docs/PHYSICS.md, "The structure": full 2x2 Gauss locks for nu -> 0.5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Integration {
@@ -76,7 +76,8 @@ pub enum Fe {
         layers: Vec<Layer>,
     },
     /// Spherical shell, outer radius `boundary.sphere_radius`, inner `R_i = R_s - thickness`; free in
-    /// heave (the axis nodes may move vertically, PHYSICS.md section 6 for the static preload).
+    /// heave (the axis nodes may move vertically, docs/PHYSICS.md, "The structure" for the static
+    /// preload).
     SphericalShell {
         /// Default `"full"`.
         #[serde(default)]

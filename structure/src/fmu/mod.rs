@@ -4,9 +4,9 @@
 //! validated scene) is read once into a [`StructureConfig`]; scalar physical data are FMI
 //! parameters with the scene's values as start values.
 //!
-//! Interface (ARCHITECTURE.md section 2): inputs `p[i]` (absolute pressure at wetted node i,
-//! applied as the load at the end of the step: the report's lagged pressure), outputs `vn[i]`,
-//! `un[i]` (positive into the fluid, `un` total including the static preload), calculated
+//! Interface (docs/ARCHITECTURE.md, "The FMU contract"): inputs `p[i]` (absolute pressure at wetted
+//! node i, applied as the load at the end of the step: the report's lagged pressure), outputs
+//! `vn[i]`, `un[i]` (positive into the fluid, `un` total including the static preload), calculated
 //! parameters `r_if[i]`, `z_if[i]`, `m_if[i]` (mass per area behind each node). Node 1 is on the
 //! axis (walls) or the north pole (sphere); `*_north` diagnostics refer to node 1, `*_south` to the
 //! last node (the sphere's south pole, or a wall's outer edge). Energies are of the whole body of

@@ -1,7 +1,7 @@
-//! Property test of the FMI status contract (issue 13, "Also"): random call sequences with random
-//! inputs and parameters (NaN, infinities, 1e300, tiny and ordinary values), FMU states saved,
-//! restored, serialised and corrupted, driven through the raw binding into the oscillator test
-//! FMU and the product FMUs (fluid, FE structure, membrane). For every call:
+//! Property test of the FMI status contract (docs/RELIABILITY.md section 6): random call sequences
+//! with random inputs and parameters (NaN, infinities, 1e300, tiny and ordinary values), FMU states
+//! saved, restored, serialised and corrupted, driven through the raw binding into the oscillator
+//! test FMU and the product FMUs (fluid, FE structure, membrane). For every call:
 //!
 //! - the host process survives and no call answers fmi2Fatal, fmi2Warning or fmi2Pending;
 //! - a call the FMI state table forbids in the current state answers fmi2Error;
@@ -80,7 +80,8 @@ fn value() -> impl Strategy<Value = f64> {
 }
 
 /// Factors of a product FMU's parameter start values: the extremes of a value (1e-300 for a
-/// radius) are the scene validation's business (issue 13 item 4), not the FMI layer's.
+/// radius) are the scene validation's business (docs/RELIABILITY.md section 5), not the FMI
+/// layer's.
 fn factor() -> impl Strategy<Value = f64> {
     prop_oneof![
         Just(0.5),

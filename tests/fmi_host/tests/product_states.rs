@@ -1,7 +1,7 @@
 //! The product FMUs (fluid, FE structure, membrane) through the raw binding: FMU states restore
 //! into a fresh instance and continue bit for bit, corrupted or foreign states are refused with
 //! fmi2Error (never a panic or fmi2Fatal), and a step that would leave a non-finite state or
-//! output never answers fmi2OK (issue 13, items 8-10).
+//! output never answers fmi2OK (docs/RELIABILITY.md sections 6 and 7).
 
 use fmi2_slave::Causality;
 use fmi_host::fmi2::*;

@@ -124,7 +124,7 @@ fn a_bad_value_names_its_field() {
             },
             "r0",
         ),
-        // gamma > 1 (PHYSICS.md: the gas energy P V / (gamma - 1))
+        // gamma > 1 (docs/PHYSICS.md, "Gas pressure": the gas energy P V / (gamma - 1))
         (
             FluidParams {
                 gas: GasModel::Polytropic {
@@ -288,7 +288,7 @@ fn a_bad_value_names_its_field() {
     }
 }
 
-/// The physical ranges (issue 13, items 4, 5 and 7): values that once passed validation and
+/// The physical ranges (docs/RELIABILITY.md section 5): values that once passed validation and
 /// then hung in the kernel (`r0 = 1e-300`, `r0 = r_max = 1e300`), failed in the first solve
 /// (`z0 = 1e300`) or stepped wrongly (`dt_max = 1e300` in one giant step, `dt_max = 10` with
 /// steps >= 0.05 from dt_min) are refused with the field and the reason.

@@ -1,5 +1,5 @@
-//! Interface quasi-Newton on the participants' Jacobians (issue 19): Newton on the interface
-//! residual R(z) = H(z) - z with the Jacobian J of H that the participants provide
+//! Interface quasi-Newton on the participants' Jacobians (docs/COUPLING.md): Newton on the
+//! interface residual R(z) = H(z) - z with the Jacobian J of H that the participants provide
 //! (fmi2GetDirectionalDerivative), corrected by multi-secant least squares for what the
 //! linearisation misses.
 //!
