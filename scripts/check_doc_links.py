@@ -47,7 +47,7 @@ TRACKER = re.compile(r"\bissues?[ \t]*[#-]?[ \t]*[0-9]", re.IGNORECASE)
 OUTSIDE = re.compile(r"\.\./shared|/work/(?:shared|main|wt-)")
 COMMENT_JOIN = re.compile(r"(-?)[ \t]*\n[ \t]*(?://[!/]?|#|\*)?[ \t]*")
 PAREN = re.compile(r"[ \t]+\([^()]*(?:\([^()]*\)[^()]*)*\)\Z")
-BOLD = re.compile(r"\A\*\*([^*]+)\*\*")
+BOLD = re.compile(r"\A\*\*(.+?)\*\*(?!\w)")
 NUMBER = re.compile(r"\A\d+(?:\.\d+)*\.?[ \t]+")
 
 
