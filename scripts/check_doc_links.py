@@ -39,7 +39,8 @@ MD = re.compile(r"(?<![\w/.:-])((?:\.\./|[\w.-]+/)*[\w-]+\.md)(?![\w(]|\.\w)")
 # What may follow the file name: a quoted heading, or a section number.
 HEADING_AFTER = re.compile(r'\A(?=[, \t\n]),?[ \t]*(?:\n[ \t]*(?://[!/]?|#)?[ \t]*)?"([^"]{1,200})"')
 SECTION_AFTER = re.compile(
-    r"\A,?[ \t]+(?:sections?[ \t]+|sec\.[ \t]*)?(\d+)(?:(?:[ \t]*(?:,|and|-)[ \t]*)(\d+))?(?![\w.]\d|\d)"
+    r"\A,?(?:[ \t]+(?:sections?[ \t]+|sec\.[ \t]*)?|[ \t]*\n[ \t]*(?://[!/]?|#)?[ \t]*(?:sections?[ \t]+|sec\.[ \t]*))"
+    r"(\d+)(?:(?:[ \t]*(?:,|and|-)[ \t]*)(\d+))?(?![\w.]\d|\d)"
 )
 # A document cited by its bare upper-case name and a section number, without ".md".
 BARE = re.compile(r"\b([A-Z][A-Z_]{3,})[ \t]+(?:sections?|sec\.)[ \t]*\d")
