@@ -1,5 +1,5 @@
-//! `bubble-cosim run --estimate-error` (docs/OUTPUTS.md): the estimate holds the true error of
-//! figures with independent references, and is not wildly larger.
+//! `bubble-cosim run --estimate-error` (docs/OUTPUTS.md, "The error of a run"): the estimate
+//! holds the true error of figures with independent references, and is not wildly larger.
 
 mod common;
 use common::{cosim, fresh_dir};
