@@ -31,9 +31,10 @@ DOC = ROOT / "docs" / "ACCURACY.md"
 IMG = ROOT / "docs" / "img"
 BIN = Path(os.environ.get("BUBBLE_COSIM", ROOT / "target" / "release" / "bubble-cosim"))
 
-# Independent references (docs/PHYSICS.md, "Validation cases"): Rayleigh's collapse time, the Rayleigh-Plesset first minimum
-# of the free field, the explosion bubble's period, and the first-order image model of a vapour
-# collapse at standoff gamma, t_c = 0.914681 (1 + 0.2032 / gamma).
+# Independent references (docs/PHYSICS.md, "Validation cases"): Rayleigh's collapse time, the
+# Rayleigh-Plesset first minimum of the free field, the explosion bubble's period, and the
+# first-order image model of a vapour collapse at standoff gamma,
+# t_c = 0.914681 (1 + 0.2032 / gamma).
 T_RAYLEIGH = 0.914681
 FF_TMIN, FF_RMIN = 1.859109, 0.08829
 EXPLOSION_PERIOD = 1.98865

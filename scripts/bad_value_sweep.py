@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Bad-value sweep of the scene contract (docs/RELIABILITY.md section 5): every numeric key of every shipped
-scene (and the defaulted [numerics], [time], [coupling], [output] keys) set to 0, -1, 1e-300,
-1e300, nan and inf, through `bubble-cosim check` and `bubble-cosim run --in-process
+"""Bad-value sweep of the scene contract (docs/RELIABILITY.md section 5): every numeric key of every
+shipped scene (and the defaulted [numerics], [time], [coupling], [output] keys) set to 0, -1,
+1e-300, 1e300, nan and inf, through `bubble-cosim check` and `bubble-cosim run --in-process
 --set time.max_steps=3`. Every outcome must be exit 0 (accepted and ran), 2 (refused, naming
 the key) or 3 (the run stopped early, reason given); never 1, a panic (101) or a hang.
 

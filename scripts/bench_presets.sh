@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The presets' cost on one scene (docs/ACCURACY.md, "Presets": draft >= 10x cheaper than standard with the collapse time
-# within 1 %): the three presets alternated, N rounds, in-process, the median whole-command wall time
-# and the median run-loop time (summary.json's wall_time_s), with each preset's collapse time and its
-# difference from standard. The machine is shared and noisy: compare the ratios of one run.
+# The presets' cost on one scene (docs/ACCURACY.md, "Presets": draft >= 10x cheaper than standard
+# with the collapse time within 1 %): the three presets alternated, N rounds, in-process, the median
+# whole-command wall time and the median run-loop time (summary.json's wall_time_s), with each
+# preset's collapse time and its difference from standard. The machine is shared and noisy: compare
+# the ratios of one run.
 #
 # Usage: scripts/bench_presets.sh [SCENE] [ROUNDS]     (default scenes/rigid_wall.toml, 5)
 set -euo pipefail

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""The coupled speed/accuracy trade (docs/COUPLING.md, "Which scheme at which accuracy"): which coupling scheme is cheapest at a given
-accuracy for a given added-mass ratio. Reads the sweeps of studies/coupling_trade/ (run them first,
-or let this script run them: finished cases are reused) and writes the table and the plot for
-docs/COUPLING.md ("Which scheme at which accuracy").
+"""The coupled speed/accuracy trade (docs/COUPLING.md, "Which scheme at which accuracy"): which
+coupling scheme is cheapest at a given accuracy for a given added-mass ratio. Reads the sweeps of
+studies/coupling_trade/ (run them first, or let this script run them: finished cases are reused) and
+writes the table and the plot for docs/COUPLING.md ("Which scheme at which accuracy").
 
     python3 scripts/coupling_trade.py [--no-run]
 

@@ -1,6 +1,6 @@
-"""The cost ratio of docs/COUPLING.md (the Jacobian coupling): compliant_sphere at M* = 226 on the coarse
-discretisation, serial_explicit against serial_implicit with iqn_jacobian and IQN-ILS at several
-tolerances, first-guess orders (coupling.extrapolation) and input interpolations.
+"""The cost ratio of docs/COUPLING.md (the Jacobian coupling): compliant_sphere at M* = 226 on the
+coarse discretisation, serial_explicit against serial_implicit with iqn_jacobian and IQN-ILS at
+several tolerances, first-guess orders (coupling.extrapolation) and input interpolations.
 
   python3 scripts/jacobian_wall_time.py cpu ROUNDS THREADS   # alternating runs: CPU and wall time
   python3 scripts/jacobian_wall_time.py callgrind            # instructions executed (valgrind)

@@ -4,8 +4,9 @@ studies/sphere_mstar_implicit.toml, run by `bubble-cosim sweep`; this script kee
 stability bisection, the rigid-wall and B-bar companions and the markdown tables of
 docs/COUPLING.md.)
 
-The coupled studies of docs/COUPLING.md: the explicit stability limit, the implicit iteration counts (compliant_sphere)
-and the Shima composite-wall sweep, run one simulation at a time through `bubble-cosim run`.
+The coupled studies of docs/COUPLING.md: the explicit stability limit, the implicit iteration counts
+(compliant_sphere) and the Shima composite-wall sweep, run one simulation at a time through
+`bubble-cosim run`.
 
     python3 scripts/study_coupling.py explicit   # B: explicit schemes over M*
     python3 scripts/study_coupling.py bisect     # B: bisection of the explicit limits

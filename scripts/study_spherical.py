@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""The spherical fluid model against the boundary-element model (docs/SPHERICAL.md, docs/VALIDATION.md
-section 9): each case run by `bubble-cosim run` with both fluid models, the summaries tabulated
-(collapse time and height, R_eq extrema, the structure's peak north-pole velocity and displacement
-beyond the preload, steps and wall time) with the relative differences, as a markdown table.
+"""The spherical fluid model against the boundary-element model (docs/SPHERICAL.md,
+docs/VALIDATION.md section 9): each case run by `bubble-cosim run` with both fluid models, the
+summaries tabulated (collapse time and height, R_eq extrema, the structure's peak north-pole
+velocity and displacement beyond the preload, steps and wall time) with the relative differences, as
+a markdown table.
 
 Usage: scripts/study_spherical.py [--no-rerun] [OUT_DIR] [CASE ...]   (default out/spherical,
 every case; --no-rerun tabulates the runs already in OUT_DIR)

@@ -1,8 +1,9 @@
-"""fmi2GetDirectionalDerivative through fmpy, an independent host (the Jacobians of the implicit coupling): every FMU with an
-interface declares providesDirectionalDerivative and its output dependencies, fmpy validates it,
-and the derivative of the step just taken agrees with central differences of the same step
-(restored through fmi2SetFMUstate): the fluid's dp/dvn (the linearised step, within 1e-5 of the
-largest entry), the structure's and the membrane's dvn/dp (linear step: within 1e-7)."""
+"""fmi2GetDirectionalDerivative through fmpy, an independent host (the Jacobians of the implicit
+coupling): every FMU with an interface declares providesDirectionalDerivative and its output
+dependencies, fmpy validates it, and the derivative of the step just taken agrees with central
+differences of the same step (restored through fmi2SetFMUstate): the fluid's dp/dvn (the linearised
+step, within 1e-5 of the largest entry), the structure's and the membrane's dvn/dp (linear step:
+within 1e-7)."""
 import os
 import pathlib
 

@@ -1,7 +1,7 @@
-"""FMU states through fmpy, an independent host (states restore into a fresh instance): a state serialised by one
-instance restores into a fresh instance (instantiate, fmi2DeSerializeFMUstate, fmi2SetFMUstate,
-fmi2DoStep, as fmusim --initial-fmu-state-file does) and the continued run equals the uninterrupted
-one bit for bit; a corrupted state is refused with an error."""
+"""FMU states through fmpy, an independent host (states restore into a fresh instance): a state
+serialised by one instance restores into a fresh instance (instantiate, fmi2DeSerializeFMUstate,
+fmi2SetFMUstate, fmi2DoStep, as fmusim --initial-fmu-state-file does) and the continued run equals
+the uninterrupted one bit for bit; a corrupted state is refused with an error."""
 import os
 import pathlib
 import shutil

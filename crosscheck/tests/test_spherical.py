@@ -1,7 +1,8 @@
-"""The spherical fluid model (fluid.model = "spherical", docs/SPHERICAL.md) in fmpy: the packed fluid FMU of
-the free field run alone by fmpy's simulate_fmu (a communication step larger than the model's own,
-so the FMU sub-steps) against the Rayleigh-Plesset figures of docs/PHYSICS.md, "Validation cases"; its
-modelDescription (the same variables as the boundary-element FMU's, no directional derivatives)."""
+"""The spherical fluid model (fluid.model = "spherical", docs/SPHERICAL.md) in fmpy: the packed
+fluid FMU of the free field run alone by fmpy's simulate_fmu (a communication step larger than the
+model's own, so the FMU sub-steps) against the Rayleigh-Plesset figures of docs/PHYSICS.md,
+"Validation cases"; its modelDescription (the same variables as the boundary-element FMU's, no
+directional derivatives)."""
 import os
 import pathlib
 import subprocess
