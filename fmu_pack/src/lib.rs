@@ -1,8 +1,8 @@
 //! Packing of FMUs: lay out `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so`,
-//! `resources/` and `documentation/` in a zip around an already built shared library. Used by
-//! `bubble-cosim pack` and by the tests that load FMUs. It never builds anything: an installed
-//! `bubble-cosim` has no source tree to build from (the tests build their libraries with
-//! `fmi_host::build_cdylib`).
+//! `resources/` and `documentation/` in a zip around an already built shared library
+//! (docs/ARCHITECTURE.md, "The FMU contract"). Used by `bubble-cosim pack` and by the tests that
+//! load FMUs. It never builds anything: an installed `bubble-cosim` has no source tree to build
+//! from (the tests build their libraries with `fmi_host::build_cdylib`).
 #![forbid(unsafe_code)]
 
 use std::io::Write;
