@@ -100,3 +100,65 @@ def test_a_state_continues_bit_for_bit_in_a_fresh_instance(scene, ident):
             s.freeInstance()
     finally:
         shutil.rmtree(fmu.dir, ignore_errors=True)
+
+
+def logging_callbacks(messages):
+    """FMI 2.0 callbacks whose logger keeps the messages (fmpy's proxy formats them)."""
+    from ctypes import byref
+    from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, free)
+    from fmpy.logging import addLoggerProxy
+
+    def logger(component, instance, status, category, message):
+        messages.append(message.decode("utf-8", "replace"))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(cb))
+    return cb
+
+
+# (saved by, restored into, FMU): scenes whose FMUs have the same variables
+OTHER_SCENE = [
+    ("rigid_wall", "free_field", "bubble_fluid"),
+    ("compliant_sphere", "sphere_gravity", "bubble_fluid"),
+    ("compliant_sphere", "sphere_gravity", "bubble_structure"),
+]
+
+
+@pytest.mark.parametrize("saved,into,ident", OTHER_SCENE, ids=lambda x: x)
+def test_a_state_of_another_scene_is_refused_naming_both(saved, into, ident):
+    paths = [PACKED / s / f"{ident}.fmu" for s in (saved, into)]
+    for p in paths:
+        if not p.exists():
+            pytest.fail(f"{p} missing: scripts/test.sh packs every scene into {PACKED}")
+    a, b = Fmu(paths[0]), Fmu(paths[1])
+    assert a.md.guid != b.md.guid
+    messages = []
+    cb = logging_callbacks(messages)
+    try:
+        s = a.instance("saved")
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        run(a, s, 0, 2)
+        state = s.getFMUstate()
+        data = s.serializeFMUstate(state)
+        s.freeFMUstate(state)
+
+        t = FMU2Slave(guid=b.md.guid, unzipDirectory=b.dir, modelIdentifier=ident, instanceName="other")
+        t.instantiate(callbacks=cb)
+        with pytest.raises(FMICallException) as e:
+            t.deSerializeFMUstate(data)
+        assert e.value.status == 3  # fmi2Error
+        said = "\n".join(messages)
+        assert f"saved by the FMU with GUID {a.md.guid} (modelName '{ident} ({saved})')" in said, said
+        assert f"this instance is the FMU with GUID {b.md.guid} (modelName '{ident} ({into})')" in said, said
+        s.terminate()
+        s.freeInstance()
+        t.freeInstance()  # never initialised: no fmi2Terminate
+    finally:
+        for f in (a, b):
+            shutil.rmtree(f.dir, ignore_errors=True)

@@ -293,6 +293,14 @@ pub fn open<'a>(identity: &str, version: u32, b: &'a [u8]) -> Result<&'a [u8], S
     Ok(body)
 }
 
+/// The identity written into a sealed envelope, read without any check (for messages: call it
+/// after [`open`] refused the identity, when the checksum held); `None` if `b` is no envelope.
+pub fn sealed_identity(b: &[u8]) -> Option<String> {
+    let mut r = Reader::new(b.strip_prefix(ENVELOPE_MAGIC.as_slice())?);
+    let n = r.u32().ok()? as usize;
+    Some(String::from_utf8_lossy(r.take(n).ok()?).into_owned())
+}
+
 /// Open a sealed [`Encode`] value (see [`open`]); the whole body must be read.
 pub fn open_value<T: Decode>(identity: &str, version: u32, b: &[u8]) -> Result<T, String> {
     let mut r = Reader::new(open(identity, version, b)?);
@@ -317,6 +325,8 @@ mod tests {
         assert_eq!(r.get::<Option<f64>>().unwrap(), x.1);
         r.finish().unwrap();
         assert!(open("model_b", 3, &b).unwrap_err().contains("model_a"));
+        assert_eq!(sealed_identity(&b).as_deref(), Some("model_a"));
+        assert_eq!(sealed_identity(b"not a state"), None);
         assert!(open("model_a", 4, &b).unwrap_err().contains("version"));
         for i in 0..b.len() {
             let mut c = b.clone();

@@ -25,15 +25,20 @@ fn value_text(v: &Value) -> String {
 /// Write the modelDescription.xml text. `generation_date` is left out on purpose so that the golden
 /// files in `modelDescription/` are reproducible byte for byte.
 pub fn to_xml(d: &ModelDescription) -> String {
+    to_xml_with_guid(d, &d.guid())
+}
+
+/// [`to_xml`] with the given `guid` attribute ([`ModelDescription::guid`] hashes the text written
+/// with an empty one).
+pub fn to_xml_with_guid(d: &ModelDescription, guid: &str) -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     let io = |r: std::io::Result<()>| r.expect("writing to a Vec cannot fail");
     io(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
 
-    let guid = d.guid();
     let mut root = BytesStart::new("fmiModelDescription");
     root.push_attribute(("fmiVersion", "2.0"));
     root.push_attribute(("modelName", d.model_name.as_str()));
-    root.push_attribute(("guid", guid.as_str()));
+    root.push_attribute(("guid", guid));
     root.push_attribute(("description", d.description.as_str()));
     root.push_attribute(("generationTool", d.generation_tool.as_str()));
     root.push_attribute(("version", d.version.as_str()));

@@ -310,6 +310,10 @@ pub struct ModelDescription {
     pub default_experiment: DefaultExperiment,
     /// Every scalar variable, in modelDescription order.
     pub variables: Vec<Variable>,
+    /// The text of the resources that configure the model (the embedded scene, in its canonical
+    /// form), empty if none: not written into modelDescription.xml, but part of the GUID, so that
+    /// FMUs with equal variables but other resources (another scene) have other GUIDs.
+    pub resources_identity: String,
 }
 
 impl ModelDescription {
@@ -371,24 +375,16 @@ impl ModelDescription {
         out
     }
 
-    /// A deterministic GUID: a 128-bit FNV-1a hash of everything that defines the interface
-    /// (identifier, variables and their attributes), formatted as `{8-4-4-4-12}`. Two builds of the
-    /// same scene give the same GUID; a change of the variable table changes it.
+    /// A deterministic GUID: a 128-bit FNV-1a hash of everything that identifies the FMU, the
+    /// whole modelDescription.xml (written with an empty `guid` attribute: the GUID cannot hash
+    /// itself) and [`Self::resources_identity`] (the embedded scene), formatted as
+    /// `{8-4-4-4-12}`. Two builds of the same scene give the same GUID; any change of the
+    /// modelDescription (variables, DefaultExperiment, description, version, ...) or of the
+    /// embedded scene changes it.
     pub fn guid(&self) -> String {
         let mut h = Fnv128::new();
-        h.write(self.model_identifier.as_bytes());
-        h.write(self.version.as_bytes());
-        h.write(&[self.can_interpolate_inputs as u8]);
-        for v in &self.variables {
-            h.write(v.name.as_bytes());
-            h.write(&v.vr.to_le_bytes());
-            h.write(v.ty.xml_name().as_bytes());
-            h.write(v.causality.xml_name().as_bytes());
-            h.write(v.variability.xml_name().as_bytes());
-            if let Some(s) = &v.start {
-                h.write(format!("{s:?}").as_bytes());
-            }
-        }
+        h.write(crate::description::to_xml_with_guid(self, "").as_bytes());
+        h.write(self.resources_identity.as_bytes());
         let x = h.finish();
         let hex = format!("{x:032x}");
         format!(
@@ -684,4 +680,60 @@ pub trait Model: Sized + Send + 'static {
     fn serialize_state(state: &Self::State) -> Vec<u8>;
     /// Inverse of `serialize_state`; refuses bytes of another model, version or a corrupted state.
     fn deserialize_state(bytes: &[u8]) -> Result<Self::State, ModelError>;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn description() -> ModelDescription {
+        ModelDescription {
+            model_name: "m (scene a)".into(),
+            model_identifier: "m".into(),
+            description: "a test model".into(),
+            generation_tool: "test".into(),
+            version: "1.0".into(),
+            can_interpolate_inputs: false,
+            provides_directional_derivative: false,
+            log_categories: Vec::new(),
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                step_size: 0.1,
+                tolerance: None,
+            },
+            variables: Vec::new(),
+            resources_identity: "[case]\nname = \"a\"\n".into(),
+        }
+    }
+
+    /// The GUID hashes the whole modelDescription and the resources: a change of anything a host
+    /// can see in modelDescription.xml, or of the embedded scene alone, changes it; the
+    /// modelDescription.xml carries it.
+    #[test]
+    fn the_guid_changes_with_the_model_description_and_the_resources() {
+        let d = description();
+        let g = d.guid();
+        assert_eq!(g, description().guid(), "deterministic");
+        assert_eq!(g.len(), 38);
+        assert!(crate::description::to_xml(&d).contains(&format!("guid=\"{g}\"")));
+        type Change = (&'static str, fn(&mut ModelDescription));
+        let changes: [Change; 6] = [
+            ("stopTime", |d| d.default_experiment.stop_time = 2.0),
+            ("stepSize", |d| d.default_experiment.step_size = 0.05),
+            ("description", |d| d.description.push('.')),
+            ("modelName", |d| d.model_name = "m (scene b)".into()),
+            ("a log category", |d| {
+                d.log_categories.push(("logX".into(), "x".into()))
+            }),
+            ("the embedded scene only", |d| {
+                d.resources_identity = "[case]\nname = \"b\"\n".into()
+            }),
+        ];
+        for (what, change) in changes {
+            let mut e = description();
+            change(&mut e);
+            assert_ne!(e.guid(), g, "{what} changed, the GUID did not");
+        }
+    }
 }

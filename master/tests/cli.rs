@@ -193,6 +193,11 @@ fn golden_model_descriptions_match() {
             let sc = scene::load_with_overrides(root().join(format!("scenes/{name}.toml")), &sets)
                 .unwrap();
             for (id, xml) in master::pack::model_descriptions(&sc).unwrap() {
+                if !sets.is_empty() && id == "bubble_fluid" {
+                    // the membrane variant's fluid: the FE variant's but for its GUID (another
+                    // embedded scene); one golden file per FMU identifier and case
+                    continue;
+                }
                 let path = dir.join(case).join(format!("{id}.xml"));
                 if bless {
                     std::fs::create_dir_all(path.parent().unwrap()).unwrap();
@@ -210,7 +215,70 @@ fn golden_model_descriptions_match() {
             }
         }
     }
-    assert_eq!(seen, 9);
+    assert_eq!(seen, 8);
+}
+
+/// The GUID identifies an FMU: two FMUs of one identifier share it exactly when their
+/// modelDescription.xml (but for the guid attribute) and their embedded scene are equal. Every
+/// shipped scene, the membrane and spherical variants, and overrides that change only the
+/// DefaultExperiment or only the embedded scene (a master table) give distinct GUIDs; the same
+/// scene packed twice gives the same GUID.
+#[test]
+fn guids_differ_whenever_the_model_description_or_the_scene_differs() {
+    let mut cases: Vec<(String, Vec<String>)> = std::fs::read_dir(root().join("scenes"))
+        .unwrap()
+        .filter_map(|e| {
+            let p = e.unwrap().path();
+            (p.extension()? == "toml").then(|| {
+                (
+                    p.file_stem().unwrap().to_string_lossy().into_owned(),
+                    vec![],
+                )
+            })
+        })
+        .collect();
+    cases.sort();
+    let with = |name: &str, set: &str| (name.to_string(), vec![set.to_string()]);
+    cases.extend([
+        with("membrane_dz", "structure.model=membrane"),
+        with("compliant_sphere", "fluid.model=spherical"),
+        // DefaultExperiment only (stopTime)
+        with("rigid_wall", "time.t_end=1.0"),
+        // the embedded scene only: a table the models do not read
+        with("rigid_wall", "output.profile_times=[0.5]"),
+        with("compliant_sphere", "coupling.scheme=parallel_explicit"),
+    ]);
+    // (identifier, GUID) -> (modelDescription without its GUID, embedded scene, case)
+    let mut seen: std::collections::HashMap<(String, String), (String, String, String)> =
+        Default::default();
+    let mut n = 0;
+    for (name, sets) in &cases {
+        let sc =
+            scene::load_with_overrides(root().join(format!("scenes/{name}.toml")), sets).unwrap();
+        for p in master::pack::plan(&sc).unwrap() {
+            let g = p.description.guid();
+            let xml = fmi2_slave::description::to_xml(&p.description).replace(&g, "");
+            let what = (xml, sc.to_toml_string(), format!("{name} {sets:?}"));
+            let again = master::pack::plan(&sc).unwrap();
+            let twin = again
+                .iter()
+                .find(|q| q.model_identifier == p.model_identifier)
+                .unwrap();
+            assert_eq!(twin.description.guid(), g, "{}: not deterministic", what.2);
+            let key = (p.model_identifier.clone(), g.clone());
+            if let Some(other) = seen.insert(key, what.clone()) {
+                if (&other.0, &other.1) == (&what.0, &what.1) {
+                    continue; // the same FMU twice
+                }
+                panic!(
+                    "{} of {} and of {} share the GUID {g}",
+                    p.model_identifier, other.2, what.2
+                );
+            }
+            n += 1;
+        }
+    }
+    assert!(n >= 20, "{n} FMUs compared");
 }
 
 #[test]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (compliant_sphere)" guid="{d787f98e-0ad7-77db-e927-fdc934e07aaf}" description="Axisymmetric boundary-element bubble model; scene compliant_sphere" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (compliant_sphere)" guid="{a7872e3b-ebe6-b137-0c32-7bb005e27162}" description="Axisymmetric boundary-element bubble model; scene compliant_sphere" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_membrane (membrane_dz)" guid="{14ac373a-512b-e812-c597-924f02a9465d}" description="Duncan &amp; Zhang spring-backed membrane (finite differences, Newmark): m w&apos;&apos; + K w - T (1/r)(r w&apos;)&apos; = -(p - p_inf); scene membrane_dz" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_membrane (membrane_dz)" guid="{0d386bbf-eb1a-099d-5ddb-47294cac9a0a}" description="Duncan &amp; Zhang spring-backed membrane (finite differences, Newmark): m w&apos;&apos; + K w - T (1/r)(r w&apos;)&apos; = -(p - p_inf); scene membrane_dz" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_membrane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_structure (membrane_dz)" guid="{52e0774e-08ce-9e08-5df2-30cb24d36f22}" description="Axisymmetric linear-elastic finite elements (4-node quads, consistent mass, Newmark): M u&apos;&apos; + K u = R(p); scene membrane_dz" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_structure (membrane_dz)" guid="{e11c0d48-9627-9144-14c1-54afbed0be4f}" description="Axisymmetric linear-elastic finite elements (4-node quads, consistent mass, Newmark): M u&apos;&apos; + K u = R(p); scene membrane_dz" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_structure" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_structure (shima_composite)" guid="{b4688a3d-897a-f43e-359a-1eb034a1e192}" description="Axisymmetric linear-elastic finite elements (4-node quads, consistent mass, Newmark): M u&apos;&apos; + K u = R(p); scene shima_composite" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_structure (shima_composite)" guid="{f12dcb4b-6619-171f-4a83-ea0a544daa3e}" description="Axisymmetric linear-elastic finite elements (4-node quads, consistent mass, Newmark): M u&apos;&apos; + K u = R(p); scene shima_composite" generationTool="bubble-cosim 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_structure" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>

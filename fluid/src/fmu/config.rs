@@ -220,6 +220,7 @@ impl FluidConfig {
                 tolerance: None,
             },
             variables: t.variables(),
+            resources_identity: sc.to_toml_string(),
         };
         if n_if > 0 && start.params.model == BubbleModel::BoundaryElement {
             // The linearised step (fluid::model::linearise, adapter.rs): d p / d vn.

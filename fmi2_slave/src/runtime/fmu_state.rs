@@ -44,10 +44,11 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
         with_instance::<M>(c, F, Call::SetFmuState, |inst| {
             let snap = state as *const Snapshot<M::State>;
             if !ours(inst, snap) {
-                return inst.error(
-                    F,
-                    "FMUstate is null or not a state of this FMU (another FMU's or another scene's)",
+                let msg = format!(
+                    "FMUstate is null or not a state of this FMU (another FMU's or another scene's); this instance is the FMU with {}",
+                    identity(inst)
                 );
+                return inst.error(F, &msg);
             }
             let s = &*snap;
             if let Err(e) = inst.model.restore_state(&s.model) {
@@ -99,8 +100,15 @@ unsafe fn ours<M: Model, S>(inst: &Instance<M>, snap: *const Snapshot<S>) -> boo
         && unsafe { (*snap).magic == SNAPSHOT_MAGIC && (*snap).owner == owner_of(&inst.guid) }
 }
 
-/// The serialised form: a sealed envelope ([`crate::bytes::seal`]) with the FMU's GUID as its
-/// identity (another FMU, or the same FMU of another scene, has another GUID), the runtime's
+/// The identity sealed into a serialised state: the GUID, and the modelName, which names the model
+/// and its scene for the refusal message. Comparing it compares GUIDs: the modelName is part of
+/// the modelDescription that the GUID hashes.
+fn identity<M: Model>(inst: &Instance<M>) -> String {
+    format!("GUID {} (modelName '{}')", inst.guid, inst.desc.model_name)
+}
+
+/// The serialised form: a sealed envelope ([`crate::bytes::seal`]) with the FMU's [`identity`]
+/// (another FMU, or the same FMU of another scene, has another GUID), the runtime's
 /// version and a checksum over every byte; its body holds the model's format version, the
 /// machine state, the terminated flag, the last successful time and the model's own bytes.
 fn serialize<M: Model>(inst: &Instance<M>, s: &Snapshot<M::State>) -> Vec<u8> {
@@ -110,7 +118,7 @@ fn serialize<M: Model>(inst: &Instance<M>, s: &Snapshot<M::State>) -> Vec<u8> {
         .put(&s.terminated)
         .f64(s.last_successful_time)
         .blob(&M::serialize_state(&s.model));
-    crate::bytes::seal(&inst.guid, SERIAL_RUNTIME_VERSION, &w.buf)
+    crate::bytes::seal(&identity(inst), SERIAL_RUNTIME_VERSION, &w.buf)
 }
 
 fn machine_to_u8(m: MachineState) -> u8 {
@@ -138,11 +146,14 @@ fn machine_from_u8(b: u8) -> Option<MachineState> {
 }
 
 fn deserialize<M: Model>(inst: &Instance<M>, b: &[u8]) -> Result<Snapshot<M::State>, String> {
-    let body = crate::bytes::open(&inst.guid, SERIAL_RUNTIME_VERSION, b).map_err(|e| {
-        if e.starts_with("a state of model") {
-            format!("a state of another FMU or of another scene ({e})")
-        } else {
-            e
+    let ours = identity(inst);
+    let body = crate::bytes::open(&ours, SERIAL_RUNTIME_VERSION, b).map_err(|e| {
+        // the checksum held, the identity differs: name both FMUs
+        match crate::bytes::sealed_identity(b) {
+            Some(theirs) if e.starts_with("a state of model") => format!(
+                "this state was saved by the FMU with {theirs}, this instance is the FMU with {ours}: a state of another FMU or of another scene is refused"
+            ),
+            _ => e,
         }
     })?;
     let mut r = crate::bytes::Reader::new(body);

@@ -215,6 +215,7 @@ impl<K: StructureKind> StructureConfig<K> {
                     tolerance: None,
                 },
                 variables: Vec::new(),
+                resources_identity: sc.to_toml_string(),
             },
         };
         cfg.declare(sc);

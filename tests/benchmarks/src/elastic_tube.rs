@@ -759,6 +759,7 @@ fn model_description(
         log_categories: vec![("logStep".into(), "Per-step messages".into())],
         default_experiment: experiment(),
         variables,
+        resources_identity: String::new(),
     };
     d.check()?;
     Ok(d)

@@ -523,6 +523,7 @@ impl Model for TwoMassA {
             log_categories: vec![("logStep".into(), "Per-step messages".into())],
             default_experiment: experiment(),
             variables,
+            resources_identity: String::new(),
         };
         d.check()?;
         Ok(d)
@@ -755,6 +756,7 @@ impl Model for TwoMassB {
             log_categories: vec![("logStep".into(), "Per-step messages".into())],
             default_experiment: experiment(),
             variables,
+            resources_identity: String::new(),
         };
         d.check()?;
         Ok(d)

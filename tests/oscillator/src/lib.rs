@@ -190,6 +190,7 @@ impl Model for Oscillator {
                 tolerance: None,
             },
             variables,
+            resources_identity: String::new(),
         };
         d.check()?;
         Ok(d)
