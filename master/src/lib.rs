@@ -13,6 +13,7 @@ pub mod error_estimate;
 // FMU loading calls the FMI C functions of a loaded library: the master's only unsafe code.
 #[allow(unsafe_code)]
 pub mod fmu;
+pub mod init_values;
 pub mod loads;
 pub mod mapping;
 pub mod output;

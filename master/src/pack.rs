@@ -1,6 +1,8 @@
 //! `bubble-cosim pack`: the FMUs a scene needs (the fluid always, the structure or membrane when
 //! the boundary is compliant), each with the effective scene in `resources/scene.toml`, and an SSP
-//! file (`<case>.ssp`: SystemStructure.ssd plus the FMUs) of the coupled system.
+//! file (`<case>.ssp`: SystemStructure.ssd plus the FMUs) of the coupled system. The SSD binds
+//! every value the master sets before the first step ([`crate::init_values`]) as an inline
+//! parameter set of the component, and its DefaultExperiment is the run's (0 to `time.t_end`).
 
 use fmi2_slave::ModelDescription;
 use std::path::{Path, PathBuf};
@@ -66,7 +68,8 @@ pub fn pack(scene: &scene::Scene, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         let file = format!("{}.ssp", scene.case.name);
         crate::run_dir::plain_name(&file).map_err(|e| anyhow::anyhow!("case.name: {e}"))?;
         let ssp = out.join(file);
-        write_ssp(&ssp, scene, &plans, &written)?;
+        let xml = ssd_xml(scene, &plans)?;
+        write_ssp(&ssp, &xml, &written)?;
         written.push(ssp);
     }
     Ok(written)
@@ -219,13 +222,18 @@ fn locate_or_build(krate: &str) -> anyhow::Result<PathBuf> {
     Ok(fmu_pack::build_cdylib(krate)?)
 }
 
-fn write_ssp(
-    path: &Path,
-    scene: &scene::Scene,
-    plans: &[FmuPlan],
-    fmus: &[PathBuf],
-) -> anyhow::Result<()> {
+/// SystemStructure.ssd of a coupled scene (SSP 1.0): the two FMU components with their interface
+/// connectors, the connections `p[i]` fluid -> structure and `vn[i]` structure -> fluid, and on
+/// each component the values the master sets before the first step, as an
+/// `ssd:ParameterBinding` with an inline, named `ssv:ParameterSet` whose parameter names are the
+/// FMU's variable names (SSP 1.0: a component's bindings are applied before
+/// fmi2EnterInitializationMode, which these parameters of variability fixed allow); the bound
+/// variables are also declared as connectors of kind parameter.
+pub fn ssd_xml(scene: &scene::Scene, plans: &[FmuPlan]) -> anyhow::Result<String> {
     use std::fmt::Write as _;
+    let descriptions: Vec<&ModelDescription> = plans.iter().map(|p| &p.description).collect();
+    let settings = crate::init_values::initial_settings(scene, &descriptions)
+        .map_err(|e| anyhow::anyhow!("the values the master sets in Initialization Mode: {e}"))?;
     let n = |p: &FmuPlan, base: &str| {
         p.description
             .variables
@@ -236,6 +244,9 @@ fn write_ssp(
     let (f, s) = (&plans[0], &plans[1]);
     let nf = n(f, "vn");
     let ns = n(s, "vn");
+    if nf != ns {
+        anyhow::bail!("SSP connections need matching interface node counts (fluid {nf}, structure {ns}); SSP has no arc-length mapping");
+    }
     let mut x = String::new();
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
@@ -245,7 +256,7 @@ fn write_ssp(
     );
     let _ = writeln!(x, r#"  <ssd:System name="coupled">"#);
     let _ = writeln!(x, "    <ssd:Elements>");
-    for p in [f, s] {
+    for (p, set) in [f, s].into_iter().zip(&settings) {
         let id = &p.model_identifier;
         let _ = writeln!(
             x,
@@ -269,31 +280,66 @@ fn write_ssp(
                 r#"          <ssd:Connector name="{outs}[{i}]" kind="output"><ssc:Real/></ssd:Connector>"#
             );
         }
+        for (name, _) in set {
+            let _ = writeln!(
+                x,
+                r#"          <ssd:Connector name="{name}" kind="parameter"><ssc:Real/></ssd:Connector>"#
+            );
+        }
         let _ = writeln!(x, "        </ssd:Connectors>");
+        if !set.is_empty() {
+            let _ = writeln!(x, "        <ssd:ParameterBindings>");
+            let _ = writeln!(
+                x,
+                r#"          <ssd:ParameterBinding type="application/x-ssp-parameter-set">"#
+            );
+            let _ = writeln!(x, "            <ssd:ParameterValues>");
+            let _ = writeln!(
+                x,
+                r#"              <ssv:ParameterSet version="1.0" name="{id} initialization">"#
+            );
+            let _ = writeln!(x, "                <ssv:Parameters>");
+            for (name, v) in set {
+                let _ = writeln!(
+                    x,
+                    r#"                  <ssv:Parameter name="{name}"><ssv:Real value="{}"/></ssv:Parameter>"#,
+                    fmi2_slave::description::fmt_real(*v)
+                );
+            }
+            let _ = writeln!(x, "                </ssv:Parameters>");
+            let _ = writeln!(x, "              </ssv:ParameterSet>");
+            let _ = writeln!(x, "            </ssd:ParameterValues>");
+            let _ = writeln!(x, "          </ssd:ParameterBinding>");
+            let _ = writeln!(x, "        </ssd:ParameterBindings>");
+        }
         let _ = writeln!(x, "      </ssd:Component>");
     }
     let _ = writeln!(x, "    </ssd:Elements>");
     let _ = writeln!(x, "    <ssd:Connections>");
-    if nf == ns {
-        for i in 1..=nf {
-            let _ = writeln!(
-                x,
-                r#"      <ssd:Connection startElement="{}" startConnector="p[{i}]" endElement="{}" endConnector="p[{i}]"/>"#,
-                f.model_identifier, s.model_identifier
-            );
-            let _ = writeln!(
-                x,
-                r#"      <ssd:Connection startElement="{}" startConnector="vn[{i}]" endElement="{}" endConnector="vn[{i}]"/>"#,
-                s.model_identifier, f.model_identifier
-            );
-        }
+    for i in 1..=nf {
+        let _ = writeln!(
+            x,
+            r#"      <ssd:Connection startElement="{}" startConnector="p[{i}]" endElement="{}" endConnector="p[{i}]"/>"#,
+            f.model_identifier, s.model_identifier
+        );
+        let _ = writeln!(
+            x,
+            r#"      <ssd:Connection startElement="{}" startConnector="vn[{i}]" endElement="{}" endConnector="vn[{i}]"/>"#,
+            s.model_identifier, f.model_identifier
+        );
     }
     let _ = writeln!(x, "    </ssd:Connections>");
     let _ = writeln!(x, "  </ssd:System>");
+    let _ = writeln!(
+        x,
+        r#"  <ssd:DefaultExperiment startTime="0.0" stopTime="{}"/>"#,
+        fmi2_slave::description::fmt_real(scene.time.t_end)
+    );
     let _ = writeln!(x, "</ssd:SystemStructureDescription>");
-    if nf != ns {
-        anyhow::bail!("SSP connections need matching interface node counts (fluid {nf}, structure {ns}); SSP has no arc-length mapping");
-    }
+    Ok(x)
+}
+
+fn write_ssp(path: &Path, ssd: &str, fmus: &[PathBuf]) -> anyhow::Result<()> {
     let file = std::fs::File::create(path)?;
     let mut z = zip::ZipWriter::new(file);
     let o = zip::write::SimpleFileOptions::default();
@@ -301,7 +347,7 @@ fn write_ssp(
     let stored = o.compression_method(zip::CompressionMethod::Stored);
     use std::io::Write;
     z.start_file("SystemStructure.ssd", o)?;
-    z.write_all(x.as_bytes())?;
+    z.write_all(ssd.as_bytes())?;
     for p in fmus {
         let name = p.file_name().expect("fmu file name").to_string_lossy();
         z.start_file(format!("resources/{name}"), stored)?;

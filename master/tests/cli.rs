@@ -281,6 +281,59 @@ fn guids_differ_whenever_the_model_description_or_the_scene_differs() {
     assert!(n >= 20, "{n} FMUs compared");
 }
 
+/// The SSD of a coupled scene binds, as the fluid component's inline parameter set, exactly the
+/// values the master sets through the packed FMUs in Initialization Mode, bit for bit (the
+/// structure FMU's m_if, computed at pack time by the same code linked in-process).
+#[test]
+fn the_ssp_binds_the_values_the_master_sets_through_the_fmus() {
+    let sc = scene::load_with_overrides(
+        root().join("scenes/membrane_dz.toml"),
+        &["bubble.panels=16".to_string()],
+    )
+    .unwrap();
+    let dir = tmp("ssp_bindings");
+    std::fs::create_dir_all(&dir).unwrap();
+    master::pack::pack(&sc, &dir).unwrap();
+    let ssp = std::fs::File::open(dir.join("membrane_dz.ssp")).unwrap();
+    let mut z = zip::ZipArchive::new(ssp).unwrap();
+    let mut ssd = String::new();
+    std::io::Read::read_to_string(&mut z.by_name("SystemStructure.ssd").unwrap(), &mut ssd)
+        .unwrap();
+    // (name, value) of every ssv:Parameter, in order
+    let bound: Vec<(String, f64)> = ssd
+        .split("<ssv:Parameter name=\"")
+        .skip(1)
+        .map(|p| {
+            let name = p.split('"').next().unwrap().to_string();
+            let v = p
+                .split("value=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
+            (name, v.parse().unwrap())
+        })
+        .collect();
+    let sys = master::system::build(&sc, &master::system::Backend::Fmu(dir.clone())).unwrap();
+    let plans = master::pack::plan(&sc).unwrap();
+    let d: Vec<&fmi2_slave::ModelDescription> = plans.iter().map(|p| &p.description).collect();
+    let set = master::init_values::recorded(sys, &d, sc.time.t_end).unwrap();
+    assert_eq!(set[0].len(), 21);
+    assert!(set[1].is_empty());
+    assert_eq!(bound.len(), set[0].len());
+    for ((a, x), (b, y)) in bound.iter().zip(&set[0]) {
+        assert_eq!(a, b);
+        assert_eq!(
+            x.to_bits(),
+            y.to_bits(),
+            "{a}: bound {x}, the master sets {y}"
+        );
+    }
+    assert!(ssd.contains(r#"<ssv:ParameterSet version="1.0" name="bubble_fluid initialization">"#));
+    assert!(ssd.contains(r#"<ssd:DefaultExperiment startTime="0.0" stopTime="1.5"/>"#));
+}
+
 #[test]
 fn serial_implicit_converges_and_agrees_with_explicit_at_high_mass() {
     // Coarse membrane_dz: the implicit scheme converges every step, and its history stays within
