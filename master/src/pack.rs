@@ -231,9 +231,6 @@ fn locate_or_build(krate: &str) -> anyhow::Result<PathBuf> {
 /// variables are also declared as connectors of kind parameter.
 pub fn ssd_xml(scene: &scene::Scene, plans: &[FmuPlan]) -> anyhow::Result<String> {
     use std::fmt::Write as _;
-    let descriptions: Vec<&ModelDescription> = plans.iter().map(|p| &p.description).collect();
-    let settings = crate::init_values::initial_settings(scene, &descriptions)
-        .map_err(|e| anyhow::anyhow!("the values the master sets in Initialization Mode: {e}"))?;
     let n = |p: &FmuPlan, base: &str| {
         p.description
             .variables
@@ -247,6 +244,9 @@ pub fn ssd_xml(scene: &scene::Scene, plans: &[FmuPlan]) -> anyhow::Result<String
     if nf != ns {
         anyhow::bail!("SSP connections need matching interface node counts (fluid {nf}, structure {ns}); SSP has no arc-length mapping");
     }
+    let descriptions: Vec<&ModelDescription> = plans.iter().map(|p| &p.description).collect();
+    let settings = crate::init_values::initial_settings(scene, &descriptions)
+        .map_err(|e| anyhow::anyhow!("the values the master sets in Initialization Mode: {e}"))?;
     let mut x = String::new();
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
