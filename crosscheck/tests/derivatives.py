@@ -16,12 +16,20 @@ def array(md, base):
 
 
 @contextlib.contextmanager
-def initialised(path, md):
-    """An instance of the FMU at `path`, out of Initialization Mode at t = 0; freed after."""
+def initialised(path, md, step_jacobian=True):
+    """An instance of the FMU at `path`, out of Initialization Mode at t = 0; freed after. An FMU
+    with the Boolean parameter `step_jacobian` gets it set to `step_jacobian` before
+    Initialization Mode (true: fmi2GetDirectionalDerivative answers the derivative of the step
+    just taken, which these tests check; false, its start value: the derivative at one
+    communication point, zero)."""
     s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
                   modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dd")
     s.instantiate()
     try:
+        sj = [v for v in md.modelVariables if v.name == "step_jacobian"]
+        if sj:
+            assert sj[0].type == "Boolean" and sj[0].causality == "parameter"
+            s.setBoolean([sj[0].valueReference], [step_jacobian])
         s.setupExperiment(startTime=0.0)
         s.enterInitializationMode()
         s.exitInitializationMode()

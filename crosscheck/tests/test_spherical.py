@@ -51,8 +51,10 @@ def test_spherical_fmu_has_the_boundary_element_fmus_variables(tmp_path):
                    cwd=ROOT, check=True, capture_output=True)
     sph = read_model_description(str(tmp_path / "sph" / "bubble_fluid.fmu"))
     bem = read_model_description(str(tmp_path / "bem" / "bubble_fluid.fmu"))
+    # the same variables, but for the switch of the derivatives (step_jacobian) it does not have
     assert [(v.name, v.valueReference, v.causality) for v in sph.modelVariables] == \
-        [(v.name, v.valueReference, v.causality) for v in bem.modelVariables]
+        [(v.name, v.valueReference, v.causality) for v in bem.modelVariables
+         if v.name != "step_jacobian"]
     assert bem.coSimulation.providesDirectionalDerivative
     assert not sph.coSimulation.providesDirectionalDerivative
     assert validate_fmu(str(tmp_path / "sph" / "bubble_fluid.fmu")) == []

@@ -194,6 +194,9 @@ pub struct Fmu<A: Adapter> {
     /// keys: a master asks for a Jacobian column by column, the same unknowns with one known
     /// each (a table search per reference and call was about 3 % of an implicit run).
     derivative_keys: DerivativeKeys<<A::Config as Config>::Key>,
+    /// The Boolean parameter `step_jacobian` of a model that provides derivatives: false, the
+    /// directional derivative is the communication point's (zero); true, the step's.
+    step_jacobian: bool,
 }
 
 /// The resolved value references of a directional derivative.
@@ -231,6 +234,7 @@ impl<A: Adapter> Fmu<A> {
                 model,
                 params,
                 derivative_keys,
+                step_jacobian: false,
             },
         ))
     }
@@ -240,6 +244,16 @@ impl<A: Adapter> Fmu<A> {
             .iter()
             .map(|&(k, i)| self.model.real(k, i).unwrap_or(f64::NAN))
             .collect()
+    }
+
+    /// Is `vr` the Boolean parameter `step_jacobian` (declared by
+    /// [`ModelDescription::provide_derivatives`])?
+    fn is_step_jacobian(&self, vr: ValueRef) -> bool {
+        let desc = self.cfg.declared().1;
+        vr == crate::model::STEP_JACOBIAN_VR
+            && desc
+                .variable(vr, VarType::Boolean)
+                .is_some_and(|v| v.name == crate::model::STEP_JACOBIAN)
     }
 
     /// The adapter.
@@ -292,10 +306,23 @@ impl<A: Adapter> Model for Fmu<A> {
     }
 
     fn get_boolean(&self, vr: ValueRef) -> Result<bool, ModelError> {
+        if self.is_step_jacobian(vr) {
+            return Ok(self.step_jacobian);
+        }
         let (key, i) = self.find(vr, VarType::Boolean)?;
         self.model
             .boolean(key, i)
             .ok_or_else(|| ModelError::new(format!("no Boolean variable {vr}")))
+    }
+
+    fn set_boolean(&mut self, vr: ValueRef, value: bool) -> Result<(), ModelError> {
+        if self.is_step_jacobian(vr) {
+            self.step_jacobian = value;
+            return Ok(());
+        }
+        Err(ModelError::new(format!(
+            "Boolean variable {vr} cannot be set"
+        )))
     }
 
     fn set_real_input_derivative(
@@ -317,6 +344,12 @@ impl<A: Adapter> Model for Fmu<A> {
         dv: &[f64],
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
+        if !self.step_jacobian {
+            // FMI 2.0: the derivative at one communication point. Inputs set without a step change
+            // no output (no output depends on an input, `<ModelStructure>`), so it is zero.
+            dz.fill(0.0);
+            return Ok(());
+        }
         let table = self.cfg.declared().0;
         let find = |vr: ValueRef| {
             table
@@ -357,6 +390,7 @@ impl<A: Adapter> Model for Fmu<A> {
 
     fn reset(&mut self) -> Result<(), ModelError> {
         self.model = A::new(&self.cfg)?;
+        self.step_jacobian = false;
         Ok(())
     }
 

@@ -28,7 +28,7 @@ pub use adapter::{check_derivative_pair, Adapter, AdapterState, Config, Fmu};
 pub use model::{
     array_index, Causality, DefaultExperiment, Initial, InstantiateContext, Log, LogLevel, Model,
     ModelDescription, ModelError, NullLog, StepOutcome, Value, ValueRef, VarType, Variability,
-    Variable,
+    Variable, STEP_JACOBIAN, STEP_JACOBIAN_VR,
 };
 pub use table::{Decl, Table};
 

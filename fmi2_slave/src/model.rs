@@ -17,6 +17,13 @@ pub fn array_index(vr: ValueRef, base: ValueRef, n: usize) -> Option<usize> {
     (vr >= base && vr < base + n as u32).then(|| (vr - base) as usize)
 }
 
+/// Name of the Boolean parameter that switches fmi2GetDirectionalDerivative from the
+/// communication-point derivative (false, the FMI 2.0 meaning) to the derivative of the step just
+/// taken (true), see [`ModelDescription::provide_derivatives`].
+pub const STEP_JACOBIAN: &str = "step_jacobian";
+/// Its value reference (of type Boolean).
+pub const STEP_JACOBIAN_VR: ValueRef = 3000;
+
 /// Base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum VarType {
@@ -322,29 +329,32 @@ impl ModelDescription {
         ("logAll", "Everything, including per-call tracing"),
     ];
 
-    /// Declare the directional derivatives of the Real output array `output` (variables named
-    /// `output[i]`) with respect to the Real input array `input`: every element of the one
-    /// depends on every element of the other (`<ModelStructure>` dependencies), and the model
-    /// answers fmi2GetDirectionalDerivative (`providesDirectionalDerivative`).
+    /// Declare the step derivatives of the Real output array `output` (variables named
+    /// `output[i]`) with respect to the Real input array `input`, offered behind the Boolean
+    /// parameter [`STEP_JACOBIAN`] (fixed, start false) and `providesDirectionalDerivative`.
+    ///
+    /// No `<ModelStructure>` dependency is declared: for Co-Simulation a dependency means that the
+    /// output at a communication point changes with the input at the same point, and it does not
+    /// (an input acts only through the next fmi2DoStep). With `step_jacobian` false (a standard
+    /// host) fmi2GetDirectionalDerivative answers that communication-point derivative, zero; with
+    /// it true it answers `d output(t + h) / d input` of the step just taken, the Jacobian of a
+    /// master's step coupling (docs/FMI_HOSTS.md), see [`crate::Fmu`].
     pub fn provide_derivatives(&mut self, output: &str, input: &str) {
-        let in_array = |v: &Variable, base: &str, c: Causality| {
-            v.ty == VarType::Real
-                && v.causality == c
-                && v.name
-                    .strip_prefix(base)
-                    .is_some_and(|r| r.starts_with('['))
-        };
-        let knowns: Vec<ValueRef> = self
-            .variables
-            .iter()
-            .filter(|v| in_array(v, input, Causality::Input))
-            .map(|v| v.vr)
-            .collect();
-        for v in self.variables.iter_mut() {
-            if in_array(v, output, Causality::Output) {
-                v.dependencies = Some(knowns.clone());
-            }
-        }
+        let description = format!(
+            "true: fmi2GetDirectionalDerivative answers d {output}[i] / d {input}[j] of the \
+             communication step just taken (the outputs after the step, the inputs held over it); \
+             false (the default, FMI 2.0): the derivative at one communication point, zero (an \
+             input acts only through the next step, so no output depends on an input)"
+        );
+        self.variables.push(
+            Variable::parameter(
+                STEP_JACOBIAN,
+                STEP_JACOBIAN_VR,
+                Value::Boolean(false),
+                Variability::Fixed,
+            )
+            .with_description(&description),
+        );
         self.provides_directional_derivative = true;
     }
 

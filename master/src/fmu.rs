@@ -265,6 +265,12 @@ impl Participant for FmuParticipant {
         self.check("fmi2GetBoolean", s)?;
         Ok(b != 0)
     }
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ParticipantError> {
+        let b = value as fmi2Boolean;
+        // SAFETY: one value reference, one value.
+        let s = unsafe { self.binding.fmi2SetBoolean(self.component, &vr, 1, &b) };
+        self.check("fmi2SetBoolean", s)
+    }
     fn set_input_derivatives(
         &mut self,
         vrs: &[u32],

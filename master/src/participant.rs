@@ -50,6 +50,8 @@ pub trait Participant {
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), ParticipantError>;
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), ParticipantError>;
     fn get_boolean(&mut self, vr: u32) -> Result<bool, ParticipantError>;
+    /// fmi2SetBoolean of one variable.
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ParticipantError>;
     /// First-order input derivatives.
     fn set_input_derivatives(
         &mut self,
@@ -245,6 +247,11 @@ impl<M: Model> Participant for Local<M> {
         self.model
             .get_boolean(vr)
             .map_err(|e| self.fail("get_boolean", e))
+    }
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ParticipantError> {
+        self.model
+            .set_boolean(vr, value)
+            .map_err(|e| self.fail("set_boolean", e))
     }
     fn set_input_derivatives(
         &mut self,

@@ -153,9 +153,29 @@ pub fn build(scene: &scene::Scene, backend: &Backend) -> Result<System, Particip
         }
     };
     let mut sys = connect(fluid, structure)?;
+    if scene.coupling.acceleration_in_effect() == scene::Acceleration::IqnJacobian {
+        use_step_jacobians(&mut sys)?;
+    }
     sys.p_inf = scene.fluid.p_inf;
     sys.work_floor = 1e-6 * scene.fluid.p_inf * scene.bubble.r_max.powi(3);
     Ok(sys)
+}
+
+/// Ask every participant that offers it for the derivative of its step (the Boolean parameter
+/// `step_jacobian`, set before Initialization Mode): the Jacobian iqn_jacobian couples with.
+/// Without it an FMU answers fmi2GetDirectionalDerivative by the FMI 2.0 meaning, the derivative
+/// at one communication point, which is zero for these FMUs (docs/FMI_HOSTS.md).
+pub fn use_step_jacobians(sys: &mut System) -> Result<(), ParticipantError> {
+    let mut parts: Vec<&mut Box<dyn Participant>> = vec![&mut sys.fluid];
+    if let Some(s) = sys.structure.as_mut() {
+        parts.push(&mut s.participant);
+    }
+    for p in parts {
+        if let Some(vr) = p.bool_vr(fmi2_slave::STEP_JACOBIAN) {
+            p.set_boolean(vr, true)?;
+        }
+    }
+    Ok(())
 }
 
 /// Connect by name: fluid `vn[i]` <- structure `vn[i]`, structure `p[i]` <- fluid `p[i]`.

@@ -529,3 +529,187 @@ fn every_preset_validates_on_every_scene() {
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains("numerics.preset"));
 }
+
+/// The `<Outputs>` of a modelDescription as (output name, the names of the inputs it depends on),
+/// read as a loop-aware host reads `<ModelStructure>` (FMI 2.0 section 2.2.8): an `<Unknown>`
+/// without a `dependencies` attribute depends on every input.
+fn output_dependencies(xml: &str) -> Vec<(String, Vec<String>)> {
+    let attr = |tag: &str, name: &str| -> Option<String> {
+        let key = format!(" {name}=\"");
+        let at = tag.find(&key)? + key.len();
+        Some(tag[at..at + tag[at..].find('"')?].to_owned())
+    };
+    // ScalarVariables in order: index k (1-based) is the k-th.
+    let vars: Vec<(String, String)> = xml
+        .split("<ScalarVariable ")
+        .skip(1)
+        .map(|t| {
+            let t = &t[..t.find('>').unwrap()];
+            let t = format!(" {t}");
+            (attr(&t, "name").unwrap(), attr(&t, "causality").unwrap())
+        })
+        .collect();
+    let inputs: Vec<String> = vars
+        .iter()
+        .filter(|v| v.1 == "input")
+        .map(|v| v.0.clone())
+        .collect();
+    let ms = &xml[xml.find("<ModelStructure>").unwrap()..];
+    let Some(start) = ms.find("<Outputs>") else {
+        return Vec::new();
+    };
+    let outs = &ms[start..ms.find("</Outputs>").unwrap()];
+    outs.split("<Unknown ")
+        .skip(1)
+        .map(|t| {
+            let t = format!(" {}", &t[..t.find("/>").unwrap()]);
+            let index: usize = attr(&t, "index").unwrap().parse().unwrap();
+            let deps = match attr(&t, "dependencies") {
+                None => inputs.clone(),
+                Some(d) => d
+                    .split_whitespace()
+                    .map(|k| vars[k.parse::<usize>().unwrap() - 1].0.clone())
+                    .filter(|n| inputs.contains(n))
+                    .collect(),
+            };
+            (vars[index - 1].0.clone(), deps)
+        })
+        .collect()
+}
+
+/// FMI 2.0 Co-Simulation: an output's dependency on an input means a dependency at the same
+/// communication point, and setting inputs changes no output of these FMUs until the next step.
+/// Read as a loop-aware host reads it, no packed FMU of any scene declares one, so the two FMUs
+/// of a coupled scene form no algebraic loop (no cycle fluid p <- vn <- structure vn <- p).
+#[test]
+fn packed_model_descriptions_declare_no_feedthrough() {
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(root().join("scenes"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    scenes.sort();
+    let mut coupled = 0;
+    for path in scenes {
+        let out = tmp(&format!(
+            "pack-{}",
+            path.file_stem().unwrap().to_string_lossy()
+        ));
+        let o = cosim(&[
+            "pack",
+            path.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let mut fmus = 0;
+        for e in std::fs::read_dir(&out).unwrap() {
+            let fmu = e.unwrap().path();
+            if fmu.extension().is_none_or(|x| x != "fmu") {
+                continue;
+            }
+            let mut z = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
+            let mut xml = String::new();
+            std::io::Read::read_to_string(
+                &mut z.by_name("modelDescription.xml").unwrap(),
+                &mut xml,
+            )
+            .unwrap();
+            let deps = output_dependencies(&xml);
+            assert!(!deps.is_empty(), "{}: outputs", fmu.display());
+            for (output, on) in deps {
+                assert!(
+                    on.is_empty(),
+                    "{}: output {output} is declared dependent on the inputs {on:?}",
+                    fmu.display()
+                );
+            }
+            fmus += 1;
+        }
+        coupled += usize::from(fmus > 1);
+        let _ = std::fs::remove_dir_all(&out);
+    }
+    assert!(coupled >= 3, "{coupled} coupled scenes");
+}
+
+/// iqn_jacobian couples with the participants' step Jacobians, which the FMUs answer only with
+/// their parameter `step_jacobian` set (the master sets it; without it fmi2GetDirectionalDerivative
+/// is the communication point's, zero). The iterations and the history are those recorded with
+/// the master before the switch existed (same coarse cases; total iterations exactly, the last
+/// row's z_north, z_south and volume to 1e-10: history.csv's 13 digits, and CPUs of other SIMD
+/// levels differ by up to 1e-12, docs/VALIDATION.md section 5).
+#[test]
+fn iqn_jacobian_is_unchanged_by_the_step_jacobian_switch() {
+    type Case<'a> = (&'a str, &'a [&'a str], bool, u32, [f64; 3]);
+    let cases: [Case<'_>; 4] = [
+        (
+            "scenes/membrane_dz.toml",
+            &["--set", "time.t_end=0.2"],
+            false,
+            95,
+            [2.480057870002e0, 5.201980366880e-1, 3.872062274756e0],
+        ),
+        (
+            "scenes/membrane_dz.toml",
+            &["--set", "time.t_end=0.2"],
+            true,
+            95,
+            [2.480057870002e0, 5.201980366880e-1, 3.872062274756e0],
+        ),
+        (
+            "scenes/membrane_dz.toml",
+            &[
+                "--set",
+                "time.t_end=0.2",
+                "--set",
+                "structure.model=membrane",
+            ],
+            true,
+            89,
+            [2.480078825684e0, 5.201196179835e-1, 3.872612803840e0],
+        ),
+        (
+            "scenes/compliant_sphere.toml",
+            &["--set", "time.t_end=0.3"],
+            true,
+            233,
+            [2.305250113228e0, 7.262320387865e-1, 2.089763664421e0],
+        ),
+    ];
+    for (k, (scene, extra, in_process, iterations, last)) in cases.into_iter().enumerate() {
+        let out = tmp(&format!("iqnj{k}"));
+        let mut args = vec!["run", scene, "--out", out.to_str().unwrap(), "--no-plots"];
+        if in_process {
+            args.push("--in-process");
+        }
+        args.extend_from_slice(&[
+            "--set",
+            "bubble.panels=12",
+            "--set",
+            "coupling.scheme=serial_implicit",
+            "--set",
+            "coupling.acceleration=iqn_jacobian",
+        ]);
+        args.extend_from_slice(extra);
+        let o = cosim(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let text = std::fs::read_to_string(out.join("history.csv")).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+        let rows: Vec<Vec<f64>> = lines
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect();
+        let total: f64 = rows.iter().map(|r| r[col("iterations")]).sum();
+        assert_eq!(total as u32, iterations, "{scene} {extra:?}: iterations");
+        let end = rows.last().unwrap();
+        for (name, want) in ["z_north", "z_south", "volume"].into_iter().zip(last) {
+            let got = end[col(name)];
+            assert!(
+                (got - want).abs() <= 1e-10 * want.abs(),
+                "{scene} {extra:?}: {name} {got} against {want}"
+            );
+        }
+        let _ = std::fs::remove_dir_all(&out);
+    }
+}

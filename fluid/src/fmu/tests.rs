@@ -106,6 +106,7 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
 fn the_directional_derivative_of_p_matches_differences_of_a_step() {
     let (desc, mut m) = from_scene(&scene("compliant_sphere")).unwrap();
     assert!(desc.provides_directional_derivative);
+    m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
     let vrs = |base: &str| -> Vec<u32> {
         desc.variables
             .iter()
@@ -283,7 +284,10 @@ fn the_spherical_model_behind_the_same_interface() {
             .map(|v| v.name.clone())
             .collect()
     };
-    assert_eq!(names(&bem), names(&sph));
+    // the same variables, but for the switch of the derivatives the spherical model does not have
+    let mut bem_names = names(&bem);
+    assert_eq!(bem_names.pop().as_deref(), Some(fmi2_slave::STEP_JACOBIAN));
+    assert_eq!(bem_names, names(&sph));
     assert!(!sph.description.provides_directional_derivative);
     let (desc, mut a) = from_scene(&spherical_scene("compliant_sphere")).unwrap();
     let vr = |name: &str| desc.variables.iter().find(|v| v.name == name).unwrap().vr;

@@ -133,6 +133,7 @@ fn displacement_and_von_mises_outputs_of_the_preloaded_sphere() {
 fn the_directional_derivative_of_vn_matches_differences_of_a_step() {
     fn check<M: Model>(desc: &fmi2_slave::ModelDescription, mut m: M) {
         assert!(desc.provides_directional_derivative);
+        m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
         let vrs = |base: &str| -> Vec<u32> {
             desc.variables
                 .iter()

@@ -359,6 +359,27 @@ impl Instance<'_> {
                 .fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr())
         }
     }
+    pub fn set_boolean(&self, vr: &[u32], v: &[bool]) -> fmi2Status {
+        let b: Vec<fmi2Boolean> = v.iter().map(|&x| x as _).collect();
+        // SAFETY: arrays of matching length.
+        unsafe {
+            self.b()
+                .fmi2SetBoolean(self.c, vr.as_ptr(), vr.len(), b.as_ptr())
+        }
+    }
+    pub fn get_boolean(&self, vr: &[u32]) -> Result<Vec<bool>, fmi2Status> {
+        let mut v: Vec<fmi2Boolean> = vec![0; vr.len()];
+        // SAFETY: arrays of matching length.
+        let s = unsafe {
+            self.b()
+                .fmi2GetBoolean(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr())
+        };
+        if s == fmi2Status_fmi2OK {
+            Ok(v.into_iter().map(|x| x != 0).collect())
+        } else {
+            Err(s)
+        }
+    }
     /// fmi2GetDirectionalDerivative of `unknowns` along `seed` on `knowns`; `null` passes null
     /// pointers with the counts (the refusal of a broken call).
     pub fn directional_derivative(

@@ -354,7 +354,29 @@ fn directional_derivatives_are_answered_or_refused_with_an_error() {
     for (label, fmu) in cases() {
         let lib = fmu.load();
         let a = lib.instance("dd");
+        let sj = fmu
+            .desc
+            .variable(fmi2_slave::STEP_JACOBIAN_VR, fmi2_slave::VarType::Boolean)
+            .filter(|v| v.name == fmi2_slave::STEP_JACOBIAN)
+            .map(|v| v.vr);
+        assert_eq!(
+            sj.is_some(),
+            fmu.desc.provides_directional_derivative,
+            "{label}"
+        );
+        if let Some(vr) = sj {
+            assert_eq!(a.set_boolean(&[vr], &[true]), fmi2Status_fmi2OK, "{label}");
+        }
         a.initialise();
+        if let Some(vr) = sj {
+            assert_eq!(a.get_boolean(&[vr]), Ok(vec![true]), "{label}");
+            // fixed: not after initialisation
+            assert_eq!(
+                a.set_boolean(&[vr], &[false]),
+                fmi2Status_fmi2Error,
+                "{label}"
+            );
+        }
         let (unknowns, knowns) = if fmu.id == "bubble_fluid" {
             (fmu.array("p"), fmu.array("vn"))
         } else {
