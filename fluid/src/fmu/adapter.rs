@@ -36,6 +36,14 @@ pub struct Snapshot {
     t_set: f64,
 }
 
+#[cfg(test)]
+impl Snapshot {
+    /// The model's state, for tests that forge a state.
+    pub(super) fn model_state_mut(&mut self) -> Option<&mut BubbleState> {
+        self.state.as_mut()
+    }
+}
+
 impl AdapterState for Snapshot {
     fn time(&self) -> f64 {
         self.t
@@ -185,6 +193,7 @@ impl Adapter for FluidAdapter {
                 None => return Ok(false),
             },
             Var::Vn => {
+                self.tun.check_vn(&format!("vn[{}]", i + 1), x, false)?;
                 self.st.vn_in[i] = x;
                 self.st.vn_slope[i] = 0.0;
                 self.st.t_set = self.st.t;
@@ -214,6 +223,8 @@ impl Adapter for FluidAdapter {
     ) -> Result<(), ModelError> {
         match (key, order) {
             (Var::Vn, 1) => {
+                self.tun
+                    .check_vn(&format!("the derivative of vn[{}]", i + 1), x, true)?;
                 self.st.vn_slope[i] = x;
                 self.st.t_set = self.st.t;
                 Ok(())
@@ -313,6 +324,13 @@ impl Adapter for FluidAdapter {
             return Err(ModelError::new("not initialised"));
         };
         let t_end = t + h;
+        // The inputs over the step, extrapolated by their derivatives (a host may set a small
+        // derivative and a long step): within the input bound up to the step's end.
+        for i in 0..self.st.vn_in.len() {
+            let at_end = self.st.vn_in[i] + self.st.vn_slope[i] * (t_end - self.st.t_set);
+            self.tun
+                .check_vn(&format!("vn[{}] at t = {t_end}", i + 1), at_end, false)?;
+        }
         let mut sub = 0usize;
         loop {
             let remaining = t_end - s.t();
@@ -398,6 +416,15 @@ impl Adapter for FluidAdapter {
         check_array("t", &[s.t, s.t_set], 2)?;
         check_array("vn", &s.vn_in, n_if)?;
         check_array("the derivatives of vn", &s.vn_slope, n_if)?;
+        for (i, (&v, &dv)) in s.vn_in.iter().zip(&s.vn_slope).enumerate() {
+            let bound = |e: ModelError| e.message;
+            self.tun
+                .check_vn(&format!("vn[{}]", i + 1), v, false)
+                .map_err(bound)?;
+            self.tun
+                .check_vn(&format!("the derivative of vn[{}]", i + 1), dv, true)
+                .map_err(bound)?;
+        }
         let Some(f) = &s.state else { return Ok(()) };
         match &self.model {
             Some(m) => m.check(f, n_b, n_if),

@@ -211,7 +211,11 @@ impl Bubble {
                 self.model_name()
             ));
         }
-        check_state_values(s, n_b, n_if, self.n_structure())
+        check_state_values(s, n_b, n_if, self.n_structure())?;
+        match (self, s) {
+            (Bubble::Boundary(m), BubbleState::Boundary(f)) => m.check_physical(f),
+            _ => Ok(()),
+        }
     }
 }
 

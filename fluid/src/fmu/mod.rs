@@ -82,7 +82,7 @@ pub use adapter::{FluidAdapter, Snapshot};
 pub use bubble::BubbleState;
 pub use config::{FluidConfig, Var};
 pub use outputs::FluidOutput;
-pub use params::{scene_params, Param};
+pub use params::{scene_params, Param, VN_LIMIT};
 use params::{start_values, Tunables};
 pub use rules::{check_scene, scene_key, violation};
 pub use state_codec::{state_bytes, state_from_bytes};

@@ -42,7 +42,53 @@ pub(super) struct Tunables {
     pub(super) froude: Option<f64>,
 }
 
+/// The largest structure velocity an input `vn[i]` may have, in characteristic speeds
+/// `c = sqrt(p_inf / rho)` (the unit of velocity of the nondimensional scenes: 1 is about 10 m/s
+/// in water at 1 bar). 1e3 c is seven times the speed of sound in water at 1 bar (1480 m/s =
+/// 148 c): far beyond anything an incompressible potential-flow model describes, and four orders
+/// of magnitude above the structure velocities of the shipped scenes (below 0.1 c). Beyond it,
+/// a step of the model's own dt_next moves the interface by more than the bubble's size and the
+/// model answers nonsense (a "collapse" at 1e-12 with the shape unchanged), so an input outside
+/// `|vn| <= VN_LIMIT c` is refused instead.
+pub const VN_LIMIT: f64 = 1e3;
+
 impl Tunables {
+    /// The characteristic speed `sqrt(p_inf / rho)` and time `r_max / c` of these parameters.
+    fn scales(&self) -> (f64, f64) {
+        let c = (self.params.p_inf / self.params.rho).sqrt();
+        (c, self.params.r_max / c)
+    }
+
+    /// `|vn| <= VN_LIMIT c`: the input bound (see [`VN_LIMIT`]).
+    pub(super) fn vn_limit(&self) -> f64 {
+        VN_LIMIT * self.scales().0
+    }
+
+    /// `|dvn/dt| <= VN_LIMIT c / (t_c / VN_LIMIT)`: the input-derivative bound, an acceleration
+    /// that reaches the velocity bound from rest in 1/VN_LIMIT of the time scale `t_c = r_max / c`.
+    pub(super) fn slope_limit(&self) -> f64 {
+        let (c, t_c) = self.scales();
+        VN_LIMIT * VN_LIMIT * c / t_c
+    }
+
+    /// Refuse `vn[i] = x` (`what` names it: the input, its value at a time, or its derivative)
+    /// outside `[-limit, limit]`, with the range and its scale in the message.
+    pub(super) fn check_vn(&self, what: &str, x: f64, derivative: bool) -> Result<(), ModelError> {
+        let (limit, unit) = if derivative {
+            (self.slope_limit(), "VN_LIMIT^2 p_inf / (rho r_max)")
+        } else {
+            (self.vn_limit(), "VN_LIMIT sqrt(p_inf / rho)")
+        };
+        if x.abs() <= limit {
+            return Ok(());
+        }
+        Err(ModelError::new(format!(
+            "{what} = {x:e} is outside the physical range [-{limit:e}, {limit:e}] \
+             (|x| <= {unit}, VN_LIMIT = {VN_LIMIT:e}: a velocity of the structure far beyond the \
+             speed of sound, which an incompressible model does not describe)"
+        )))
+    }
+
     pub(super) fn slot(&mut self, p: Param) -> Option<&mut f64> {
         let m = &mut self.params;
         Some(match (p, &mut m.gas) {

@@ -315,3 +315,96 @@ fn the_spherical_model_behind_the_same_interface() {
     let e = other.restore_state(&s).unwrap_err();
     assert!(e.message.contains("spherical"), "{e}");
 }
+
+/// A host that is not our master can set any finite input: `vn[i]` and its derivative are bounded
+/// by the model's scales ([`VN_LIMIT`] times sqrt(p_inf / rho), and that speed reached in
+/// 1/VN_LIMIT of r_max / c), refused with fmi2Error and the range named instead of a false
+/// "collapse" behind fmi2OK; also when a derivative carries vn past the bound within a step.
+#[test]
+fn inputs_outside_the_physical_range_are_refused() {
+    let sc = scene("compliant_sphere");
+    let (desc, mut m) = from_scene(&sc).unwrap();
+    let vn1 = desc
+        .variables
+        .iter()
+        .find(|v| v.name == "vn[1]")
+        .unwrap()
+        .vr;
+    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    let c = (sc.fluid.p_inf / sc.fluid.rho).sqrt();
+    let limit = VN_LIMIT * c;
+    for x in [1e7, 1e10, 1e150, -1e10, 1.01 * limit] {
+        let e = m.set_real(vn1, x).unwrap_err();
+        assert!(
+            e.message.contains(&format!("vn[1] = {x:e}"))
+                && e.message.contains(&format!("[-{limit:e}, {limit:e}]")),
+            "{e}"
+        );
+    }
+    m.set_real(vn1, 0.5 * limit).unwrap();
+    m.set_real(vn1, 0.01).unwrap();
+    let e = m.set_real_input_derivative(vn1, 1, 1e300).unwrap_err();
+    assert!(e.message.contains("derivative of vn[1] = 1e300"), "{e}");
+    // a derivative within its bound that carries vn[1] past the velocity bound over a long step
+    let slope = 0.9 * VN_LIMIT * VN_LIMIT * c * c / sc.bubble.r_max;
+    m.set_real_input_derivative(vn1, 1, slope).unwrap();
+    let e = m.do_step(0.0, 10.0, &NullLog).unwrap_err();
+    assert!(e.message.contains("vn[1] at t = 1"), "{e}");
+    // within the bounds the step is taken
+    m.set_real(vn1, 0.01).unwrap();
+    let h = m.get_real(dt_next).unwrap();
+    assert_eq!(
+        m.do_step(0.0, h, &NullLog).unwrap(),
+        fmi2_slave::StepOutcome::Complete
+    );
+}
+
+/// The state seal proves the bytes intact, not physical (anyone can reseal edited bytes): a
+/// restored state is checked as a step checks its surface, here a rigid-wall state with its
+/// lowest node moved below the wall, resealed; refused naming the node, and the instance keeps
+/// its state.
+#[test]
+fn a_resealed_unphysical_state_is_refused() {
+    let (_, mut m) = from_scene(&scene("rigid_wall")).unwrap();
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    m.do_step(0.0, 1e-3, &NullLog).unwrap();
+    let good = m.get_state();
+    let forge = |edit: &dyn Fn(&mut crate::FluidState)| {
+        let mut s = good.clone();
+        match s.model.model_state_mut() {
+            Some(BubbleState::Boundary(f)) => edit(f),
+            _ => unreachable!("a boundary-element state"),
+        }
+        FluidFmu::deserialize_state(&FluidFmu::serialize_state(&s)).unwrap()
+    };
+    let below = forge(&|f| {
+        let n = f.z.len();
+        f.z[n - 1] = -0.05;
+    });
+    let n = match good.model.clone().model_state_mut() {
+        Some(BubbleState::Boundary(f)) => f.z.len(),
+        _ => unreachable!(),
+    };
+    let e = m.restore_state(&below).unwrap_err();
+    assert!(
+        e.message
+            .contains(&format!("z_b[{n}] = -0.05 is not above the wall")),
+        "{e}"
+    );
+    let off_axis = forge(&|f| f.r[0] = 0.1);
+    let e = m.restore_state(&off_axis).unwrap_err();
+    assert!(e.message.contains("r_b[1] = 0.1"), "{e}");
+    let inside_out = forge(&|f| f.z.reverse());
+    assert!(m.restore_state(&inside_out).is_err());
+    let no_volume = forge(&|f| f.v0 = -1.0);
+    let e = m.restore_state(&no_volume).unwrap_err();
+    assert!(e.message.contains("v0 = -1"), "{e}");
+    // the instance is unchanged, and a fresh one refuses the same
+    let (_, mut fresh) = from_scene(&scene("rigid_wall")).unwrap();
+    assert!(fresh.restore_state(&below).is_err());
+    m.restore_state(&good).unwrap();
+    m.do_step(1e-3, 1e-3, &NullLog).unwrap();
+}

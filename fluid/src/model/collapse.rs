@@ -5,6 +5,7 @@ use super::state::{FluidState, Status};
 use super::stepper::StepReport;
 use super::{Boundary, FluidModel};
 use crate::error::{FluidError, SurfaceFailure};
+use crate::geometry::volume_on;
 
 /// A surface failure within this fraction of the elapsed time before the projected pole meeting
 /// is the jet's impact on the far side, not a failure (see `FluidModel::fail`).
@@ -106,6 +107,80 @@ pub(crate) fn end_of(boundary: &Boundary, status: Status) -> Option<(u8, &'stati
 }
 
 impl FluidModel {
+    /// Is `s` a state this model could have reached (a state restored from bytes, which the seal
+    /// only proves intact, not physical)? The surface as the step checks it ([`check_surface`]:
+    /// finite, interior nodes off the axis, above a wall or outside a sphere, no crossing panels;
+    /// the poles on the axis), a positive enclosed and reference volume and a finite positive gas
+    /// pressure. A collapsed state's poles may have crossed and is not checked for crossings
+    /// (nothing steps from it). The error names the first defect and where it is.
+    pub fn check_physical(&self, s: &FluidState) -> Result<(), String> {
+        let (r, z) = (&s.r, &s.z);
+        let n = r.len();
+        if n < 3 {
+            return Err(format!("the bubble surface has {n} nodes (at least 3)"));
+        }
+        for (name, k) in [("north", 0), ("south", n - 1)] {
+            if r[k].abs() > 1e-9 * (1.0 + z[k].abs()) {
+                return Err(format!(
+                    "r_b[{}] = {}: the {name} pole must lie on the axis r = 0",
+                    k + 1,
+                    r[k]
+                ));
+            }
+        }
+        let boundary = &self.params.boundary;
+        if s.status != Status::Collapsed {
+            if let Some(f) = check_surface(boundary, r, z, &s.phi) {
+                let at = match f {
+                    SurfaceFailure::WallCrossing => z
+                        .iter()
+                        .position(|&v| v <= 0.0)
+                        .map(|j| format!(": z_b[{}] = {} is not above the wall z = 0", j + 1, z[j])),
+                    SurfaceFailure::AxisCrossing => r[1..n - 1]
+                        .iter()
+                        .position(|&v| v <= 0.0)
+                        .map(|j| format!(": r_b[{}] = {} must be > 0", j + 2, r[j + 1])),
+                    SurfaceFailure::SphereCrossing => match *boundary {
+                        Boundary::RigidSphere { radius, .. }
+                        | Boundary::CompliantSphere { radius, .. } => r
+                            .iter()
+                            .zip(z)
+                            .position(|(&a, &b)| a.hypot(b + radius) <= radius)
+                            .map(|j| {
+                                format!(
+                                    ": node {} at (r, z) = ({}, {}) is inside the sphere of radius {radius}",
+                                    j + 1,
+                                    r[j],
+                                    z[j]
+                                )
+                            }),
+                        _ => None,
+                    },
+                    _ => None,
+                };
+                return Err(format!(
+                    "the bubble surface is not valid ({}){}",
+                    f.name(),
+                    at.unwrap_or_default()
+                ));
+            }
+        }
+        let v = volume_on(self.params.surface, r, z);
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!("the bubble volume {v} must be > 0"));
+        }
+        if !(s.v0.is_finite() && s.v0 > 0.0) {
+            return Err(format!("the reference volume v0 = {} must be > 0", s.v0));
+        }
+        let pg = self.params.gas.pressure(v, s.v0);
+        if !(pg.is_finite() && pg >= 0.0) {
+            return Err(format!(
+                "the gas pressure {pg} of volume {v} must be finite and >= 0"
+            ));
+        }
+        Ok(())
+    }
+
     /// The named end of `status` (`None` while running or after a failure), as the FMU and the
     /// master report it, and its code for the `end_state` output: 1 the poles met, 2 the minimum
     /// volume, 3 contact with a wall, 4 contact with a sphere, 5 contact with the structure.

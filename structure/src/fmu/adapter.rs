@@ -173,6 +173,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
     fn restore(&mut self, s: &FmuState) -> Result<(), ModelError> {
         if s.s.is_some() && (!self.initialised || self.tun != self.built_with) {
             check_ambient(self.tun.p_inf)?;
+            self.cfg.check_tunables(&self.tun)?;
             let mut rebuilt = if self.tun != self.built_with {
                 Some(self.cfg.build(&self.tun)?)
             } else {
@@ -328,6 +329,8 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
     }
 
     fn initialise(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
+        check_ambient(self.tun.p_inf)?;
+        self.cfg.check_tunables(&self.tun)?;
         // Parameters set since instantiation: rebuild with their values (only then).
         if self.tun != self.built_with || self.initialised {
             self.solver = self.cfg.build(&self.tun)?;

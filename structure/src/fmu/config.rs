@@ -2,6 +2,7 @@
 //! geometry, the start values, the modelDescription, and the one place a solver is built.
 
 use super::*;
+use crate::error::StructureError;
 
 /// Keys of the structure's variable table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,6 +69,8 @@ pub struct StructureConfig<K> {
     /// Mesh nodes and elements (0 for the membrane).
     pub(super) n_nodes: usize,
     pub(super) n_elem: usize,
+    /// The fluid density the density rule is relative to ([`super::rules::DENSITY`]).
+    pub(super) rho_f: f64,
     pub(super) table: Table<Var>,
     pub(super) description: ModelDescription,
 }
@@ -198,6 +201,7 @@ impl<K: StructureKind> StructureConfig<K> {
             n_if,
             n_nodes,
             n_elem,
+            rho_f: sc.fluid.rho,
             table: Table::new(Some("1")),
             description: ModelDescription {
                 model_name: format!("{} ({})", kind.model_identifier(), sc.case.name),
@@ -359,6 +363,77 @@ impl<K: StructureKind> StructureConfig<K> {
         self.description.variables = t.variables();
         // The step is linear in the end-of-step load: d vn / d p exact (adapter.rs).
         self.description.provide_derivatives("vn", "p");
+    }
+
+    /// The scene's rules ([`check_scene`]: the numerics' validate functions and the ranges of
+    /// [`super::rules::DENSITY`] and [`super::rules::MODULUS`]) applied to the parameter values
+    /// `tun` as a host set them through fmi2SetReal (a host that is not our master skips the
+    /// scene's checks); the error names the FMU parameter, its value and the valid range.
+    pub(super) fn check_tunables(&self, tun: &Tunables) -> Result<(), ModelError> {
+        let (rho_f, p_inf) = (self.rho_f, tun.p_inf);
+        let named = |e: StructureError| match e {
+            StructureError::InvalidParameter { name, value, valid } => {
+                let fmu_name = match name.rsplit_once('.') {
+                    Some((mat, "rho")) => format!("{mat}.density"),
+                    Some((mat, "e")) => format!("{mat}.youngs_modulus"),
+                    Some((mat, "nu")) => format!("{mat}.poisson_ratio"),
+                    _ if matches!(name.as_str(), "beta" | "gamma" | "rho_inf") => {
+                        format!("newmark.{name}")
+                    }
+                    _ => name,
+                };
+                ModelError::new(format!(
+                    "parameter {fmu_name} = {value:e}: must be {valid} (rho_f = {rho_f}, p_inf = {p_inf})"
+                ))
+            }
+            other => ModelError::new(other.to_string()),
+        };
+        for (k, &[rho, e, nu]) in tun.materials.iter().enumerate() {
+            let name = self
+                .material_names
+                .get(k)
+                .map_or("material", String::as_str);
+            let m = Material { rho, e, nu };
+            m.validate(name)
+                .and_then(|()| material_ranges(name, &m, true, rho_f, p_inf))
+                .map_err(named)?;
+        }
+        if let Geometry::LayeredWall { layers, .. } = &self.geometry {
+            let moduli: Vec<f64> = layers
+                .iter()
+                .filter_map(|&(_, _, k)| tun.materials.get(k).map(|m| m[1]))
+                .collect();
+            if let Some((i, valid)) = modulus_ratio(&moduli) {
+                let k = layers[i].2;
+                return Err(named(StructureError::InvalidParameter {
+                    name: format!("{}.e", self.material_names[k]),
+                    value: moduli[i],
+                    valid,
+                }));
+            }
+        }
+        let integrator = IntegratorParams {
+            scheme: tun.scheme,
+            ..IntegratorParams::default()
+        };
+        if let (
+            &Geometry::Membrane { radius, n },
+            Some([mass_per_area, stiffness_per_area, tension]),
+        ) = (&self.geometry, tun.membrane)
+        {
+            MembraneParams {
+                radius,
+                n,
+                mass_per_area,
+                stiffness_per_area,
+                tension,
+                integrator,
+            }
+            .validate()
+            .map_err(named)?;
+        }
+        integrator.coefficients().map_err(named)?;
+        Ok(())
     }
 
     /// Build the solver with the parameter values `tun` (the one place a model is assembled).

@@ -123,7 +123,7 @@ pub use outputs::StructureOutput;
 pub use params::Param;
 use params::Tunables;
 pub use rules::{check_scene, scene_key, violation};
-use rules::{density, edge_of, scheme_of};
+use rules::{density, edge_of, material_ranges, modulus_ratio, scheme_of};
 use solver::{mesh, Solver};
 
 thread_local! {

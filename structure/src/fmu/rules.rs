@@ -54,14 +54,15 @@ pub const DENSITY: (f64, f64) = (1e-6, 1e6);
 pub const MODULUS: (f64, f64, f64) = (1e-6, 1e10, 1e9);
 
 /// The ranges of [`DENSITY`] and [`MODULUS`] of material `name` (its density only when it has
-/// one), against the scene's fluid density and ambient pressure.
-fn material_ranges(
+/// one), against the fluid density `rho_f` and the ambient pressure `p_inf` (the scene's, or an
+/// FMU's parameter values: [`StructureConfig::check_tunables`]).
+pub(super) fn material_ranges(
     name: &str,
     m: &Material,
     has_density: bool,
-    sc: &scene::Scene,
+    rho_f: f64,
+    p_inf: f64,
 ) -> Result<(), StructureError> {
-    let (rho_f, p_inf) = (sc.fluid.rho, sc.fluid.p_inf);
     if has_density && !(DENSITY.0 * rho_f..=DENSITY.1 * rho_f).contains(&m.rho) {
         return Err(StructureError::InvalidParameter {
             name: format!("{name}.rho"),
@@ -86,6 +87,27 @@ fn material_ranges(
         });
     }
     Ok(())
+}
+
+/// The layer (index) whose Young's modulus is more than [`MODULUS`]`.2` times the softest
+/// layer's, with the valid range (`None`: the moduli of the wall's layers are within the ratio).
+pub(super) fn modulus_ratio(moduli: &[f64]) -> Option<(usize, String)> {
+    let soft = moduli.iter().copied().reduce(f64::min)?;
+    let (i, &stiff) = moduli
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))?;
+    (stiff > MODULUS.2 * soft).then(|| {
+        (
+            i,
+            format!(
+                "at most {:e} times the softest layer's modulus {soft} (beyond, the static \
+                 stiffness of the wall is singular to rounding; a stiffer layer is rigid for the \
+                 model)",
+                MODULUS.2
+            ),
+        )
+    })
 }
 
 /// The time scheme of `[structure.newmark]`.
@@ -207,7 +229,7 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
             None => mat.validate_elastic(name),
         }
         .map_err(v)?;
-        material_ranges(name, &mat, rho.is_some(), sc).map_err(v)?;
+        material_ranges(name, &mat, rho.is_some(), sc.fluid.rho, sc.fluid.p_inf).map_err(v)?;
         with_density.insert(name.as_str(), mat);
     }
     match (&st.fe, &sc.boundary) {
@@ -230,25 +252,13 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
                     })
                 })
                 .collect();
-            let e = |l: &Layer| l.material.e;
-            if let (Some(soft), Some((i, stiff))) = (
-                ls.iter().map(e).reduce(f64::min),
-                ls.iter()
-                    .enumerate()
-                    .max_by(|a, b| e(a.1).total_cmp(&e(b.1))),
-            ) {
-                if stiff.material.e > MODULUS.2 * soft {
-                    return Err(v(StructureError::InvalidParameter {
-                        name: format!("layers[{i}].material.e"),
-                        value: stiff.material.e,
-                        valid: format!(
-                            "at most {:e} times the softest layer's modulus {soft} (beyond, the \
-                             static stiffness of the wall is singular to rounding; a stiffer layer \
-                             is rigid for the model)",
-                            MODULUS.2
-                        ),
-                    }));
-                }
+            let moduli: Vec<f64> = ls.iter().map(|l| l.material.e).collect();
+            if let Some((i, e)) = modulus_ratio(&moduli) {
+                return Err(v(StructureError::InvalidParameter {
+                    name: format!("layers[{i}].material.e"),
+                    value: moduli[i],
+                    valid: e,
+                }));
             }
             layered_wall(*patch_radius, *radial_elements, &ls, edge_of(*edge)).map_err(v)?;
         }

@@ -198,3 +198,54 @@ fn the_directional_derivative_of_vn_matches_differences_of_a_step() {
     let (desc, mem) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
     check(&desc, mem);
 }
+
+/// A host that is not our master skips the scene's checks: parameters set through fmi2SetReal
+/// pass the same rules as the scene's (the numerics' validate functions and the ranges relative to
+/// rho_f and p_inf), at fmi2ExitInitializationMode, with the parameter and its range named.
+#[test]
+fn parameters_outside_the_scene_rules_are_refused_at_initialisation() {
+    let sc = scene("compliant_sphere");
+    let (desc, _) = from_scene::<FeKind>(&sc).unwrap();
+    let vr = |name: &str| desc.variables.iter().find(|v| v.name == name).unwrap().vr;
+    let density = desc
+        .variables
+        .iter()
+        .find(|v| v.name.ends_with(".density"))
+        .unwrap()
+        .name
+        .clone();
+    let material = density.trim_end_matches(".density").to_owned();
+    for (name, x, says) in [
+        (density.clone(), 1e300, "[1e-6, 1e6] `rho_f`"),
+        (density.clone(), 1e-9, "[1e-6, 1e6] `rho_f`"),
+        (
+            format!("{material}.youngs_modulus"),
+            1e30,
+            "[1e-6, 1e10] `p_inf`",
+        ),
+        (format!("{material}.poisson_ratio"), 0.7, "(-1, 0.5)"),
+        ("newmark.rho_inf".into(), 2.0, "[0, 1]"),
+    ] {
+        let (_, mut m) = from_scene::<FeKind>(&sc).unwrap();
+        m.set_real(vr(&name), x).unwrap();
+        let e = m.exit_initialization_mode(&NullLog).unwrap_err();
+        assert!(
+            e.message.contains(&format!("{name} = {x:e}")) && e.message.contains(says),
+            "{name}: {e}"
+        );
+    }
+    let (desc, _) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
+    let vr = desc
+        .variables
+        .iter()
+        .find(|v| v.name == "mass_per_area")
+        .unwrap()
+        .vr;
+    let (_, mut m) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
+    m.set_real(vr, -1.0).unwrap();
+    let e = m.exit_initialization_mode(&NullLog).unwrap_err();
+    assert!(e.message.contains("mass_per_area = -1e0"), "{e}");
+    // the scene's own values pass
+    let (_, mut m) = from_scene::<FeKind>(&sc).unwrap();
+    m.exit_initialization_mode(&NullLog).unwrap();
+}

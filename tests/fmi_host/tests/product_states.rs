@@ -306,6 +306,37 @@ fn huge_inputs_never_give_a_non_finite_state_behind_ok() {
         if vr.is_empty() {
             continue;
         }
+        if fmu.id == "bubble_fluid" {
+            // A structure velocity beyond the model's physical range (vn_limit, 1e3 sqrt(p_inf/rho))
+            // is refused with the value and the range named, as its derivative is; never a false
+            // "collapse" behind fmi2OK.
+            for x in [1e7, 1e10, 1e150, 1e300] {
+                take_log();
+                assert_eq!(a.set_real(&vr, &vec![x; vr.len()]), fmi2Status_fmi2Error);
+                assert!(
+                    fmi_host::log_contains(&format!("vn[1] = {x:e} is outside the physical range")),
+                    "{label}: {:?}",
+                    take_log()
+                );
+            }
+            take_log();
+            assert_eq!(
+                a.set_real_input_derivatives(&vr[..1], &[1], &[1e300]),
+                fmi2Status_fmi2Error
+            );
+            assert!(
+                fmi_host::log_contains("the derivative of vn[1] = 1e300"),
+                "{label}: {:?}",
+                take_log()
+            );
+            assert_eq!(
+                a.do_step(0.0, H),
+                fmi2Status_fmi2OK,
+                "{label}: {:?}",
+                take_log()
+            );
+            continue;
+        }
         assert_eq!(a.set_real(&vr, &vec![1e300; vr.len()]), fmi2Status_fmi2OK);
         let s = a.do_step(0.0, H);
         let outs = fmu.reals(Causality::Output);
@@ -342,6 +373,36 @@ fn a_non_positive_ambient_pressure_is_refused_by_every_fmu() {
             );
             assert!(fmi_host::log_contains("p_inf"), "{label}: {:?}", take_log());
         }
+    }
+}
+
+/// The scene's parameter rules hold for a host that sets parameters itself: a density of 1e300
+/// rho_f (the scene allows [1e-6, 1e6] rho_f) set before initialisation is refused at
+/// fmi2ExitInitializationMode with the parameter and its range named, not accepted through a step.
+#[test]
+fn a_density_outside_the_scene_rule_is_refused_at_initialisation() {
+    for (label, fmu) in cases() {
+        let Some(density) = fmu
+            .desc
+            .variables
+            .iter()
+            .find(|v| v.name.ends_with(".density"))
+        else {
+            continue;
+        };
+        let lib = fmu.load();
+        let a = lib.instance("a");
+        assert_eq!(a.set_real(&[density.vr], &[1e300]), fmi2Status_fmi2OK);
+        assert_eq!(a.setup(0.0), fmi2Status_fmi2OK);
+        assert_eq!(a.enter_init(), fmi2Status_fmi2OK);
+        take_log();
+        assert_eq!(a.exit_init(), fmi2Status_fmi2Error, "{label}");
+        let says = format!(
+            "{} = 1e300: must be within [1e-6, 1e6] `rho_f`",
+            density.name
+        );
+        assert!(fmi_host::log_contains(&says), "{label}: {:?}", take_log());
+        assert_eq!(a.do_step(0.0, H), fmi2Status_fmi2Error, "{label}");
     }
 }
 
