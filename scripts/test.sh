@@ -13,6 +13,8 @@ echo "== cargo doc (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 echo "== release builds of the FMU libraries"
 cargo build --release --quiet --workspace
+echo "== the FMU libraries export only fmi2* functions, stripped"
+scripts/check_fmu_exports.sh
 echo "== cargo nextest"
 cargo nextest run --workspace --no-fail-fast
 echo "== packing every scene's FMUs (bubble-cosim pack)"
