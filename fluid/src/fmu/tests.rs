@@ -316,6 +316,88 @@ fn the_spherical_model_behind_the_same_interface() {
     assert!(e.message.contains("spherical"), "{e}");
 }
 
+/// The worst difference between dp/dvn (the step Jacobian, `step_jacobian` true) and central
+/// differences of one communication step of dt_next from the first state at or after `t_dev`
+/// (following dt_next from t = 0 with the inputs `0.01 i / n`), and the largest entry of the
+/// derivative along the test's seed.
+fn derivative_error_at(sc: &scene::Scene, t_dev: f64, eps: f64) -> (f64, f64, f64) {
+    let (desc, mut m) = from_scene(sc).unwrap();
+    m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
+    let vrs = |base: &str| -> Vec<u32> {
+        desc.variables
+            .iter()
+            .filter(|v| v.name.starts_with(&format!("{base}[")))
+            .map(|v| v.vr)
+            .collect()
+    };
+    let (vn, p) = (vrs("vn"), vrs("p"));
+    let n = vn.len();
+    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
+    let v0: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 / n as f64)).collect();
+    let set = |m: &mut FluidFmu, extra: &[f64]| {
+        for (i, &r) in vn.iter().enumerate() {
+            m.set_real(r, v0[i] + extra[i]).unwrap();
+        }
+    };
+    let mut t = 0.0;
+    while t < t_dev {
+        let h = m.get_real(dt_next).unwrap();
+        set(&mut m, &vec![0.0; n]);
+        m.do_step(t, h, &NullLog).unwrap();
+        t += h;
+    }
+    let start = m.get_state();
+    let h = m.get_real(dt_next).unwrap();
+    set(&mut m, &vec![0.0; n]);
+    m.do_step(t, h, &NullLog).unwrap();
+    let mut dz = vec![0.0; n];
+    m.directional_derivative(&p, &vn, &seed, &mut dz).unwrap();
+    let mut ends = [vec![0.0; n], vec![0.0; n]];
+    for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+        m.restore_state(&start).unwrap();
+        let extra: Vec<f64> = seed.iter().map(|s| sign * eps * s).collect();
+        set(&mut m, &extra);
+        m.do_step(t, h, &NullLog).unwrap();
+        for (i, &r) in p.iter().enumerate() {
+            ends[k][i] = m.get_real(r).unwrap();
+        }
+    }
+    let largest = dz.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let worst = (0..n)
+        .map(|i| ((ends[0][i] - ends[1][i]) / (2.0 * eps) - dz[i]).abs())
+        .fold(0.0f64, f64::max);
+    (worst, largest, t)
+}
+
+/// The step Jacobian at a developed state (t = 0.057, the bubble grown and its own response to
+/// the interface no longer negligible) of the compliant sphere at its own resolution: the
+/// linearisation leaves out the bubble's O(dt) response, measured here against central
+/// differences of the step (fluid::model::linearise).
+#[test]
+fn the_directional_derivative_of_p_at_a_developed_state() {
+    let path = format!(
+        "{}/../scenes/compliant_sphere.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let sc = scene::load(path).unwrap();
+    // measured: 8.9e-6 at t = 0.058 (the same for eps 1e-6, 1e-5, 1e-4), 1.1e-5 at 0.15, 1.2e-5
+    // at 0.31, 1.3e-5 at 0.61 of the largest entry (at the start, 1.0e-6: the test above)
+    for (t_dev, eps) in [(0.057, 1e-6), (0.057, 1e-4), (0.3, 1e-6)] {
+        let (worst, largest, t) = derivative_error_at(&sc, t_dev, eps);
+        assert!(
+            largest > 1.0 && worst < DEVELOPED_BOUND * largest,
+            "t = {t}, eps {eps:e}: {worst:e} of {largest:e}"
+        );
+    }
+}
+
+/// The bound of [`the_directional_derivative_of_p_at_a_developed_state`] (docs/COUPLING.md): the
+/// measured 1.3e-5 here and up to 3.0e-5 reported with other inputs, with a margin.
+const DEVELOPED_BOUND: f64 = 5e-5;
+
 /// A host that is not our master can set any finite input: `vn[i]` and its derivative are bounded
 /// by the model's scales ([`VN_LIMIT`] times sqrt(p_inf / rho), and that speed reached in
 /// 1/VN_LIMIT of r_max / c), refused with fmi2Error and the range named instead of a false
