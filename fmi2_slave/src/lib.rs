@@ -8,8 +8,10 @@
 //! modelDescription.xml from the same variable table the runtime checks against.
 //!
 //! Current state: everything of FMI 2.0 CS except asynchronous steps (canRunAsynchronuously =
-//! false: fmi2CancelStep is always an illegal call), directional derivatives and output
-//! derivatives (declared absent). Input derivatives are passed to models that declare
+//! false: fmi2CancelStep is always an illegal call) and output derivatives (declared absent).
+//! Directional derivatives are passed to models that declare `provides_directional_derivative`
+//! (for the project's adapters the step Jacobian behind the parameter `step_jacobian`,
+//! [`ModelDescription::provide_derivatives`]). Input derivatives are passed to models that declare
 //! `can_interpolate_inputs`.
 //!
 //! Safety: `unsafe` code lives here and in the master's FMU loading only; every FMI entry catches

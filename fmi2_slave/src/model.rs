@@ -633,7 +633,9 @@ pub trait Model: Sized + Send + 'static {
     /// fmi2GetDirectionalDerivative: `dz = (d unknowns / d knowns) dv` of the step just taken
     /// (the linearised response of the last completed communication step to its inputs, the
     /// other inputs and the state at the step's start held). Only called when the description
-    /// declares `provides_directional_derivative`; the runtime has checked that `unknowns` are
+    /// declares `provides_directional_derivative`; the adapters' [`crate::Fmu`] calls it only with
+    /// the parameter [`STEP_JACOBIAN`] true and answers zero, the communication point's
+    /// derivative, otherwise ([`ModelDescription::provide_derivatives`]); the runtime has checked that `unknowns` are
     /// Real outputs, `knowns` Real inputs and `dv` finite (`dv.len() == knowns.len()`,
     /// `dz.len() == unknowns.len()`).
     fn directional_derivative(
