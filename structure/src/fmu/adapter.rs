@@ -39,14 +39,6 @@ pub struct FmuState {
     p_prev: Vec<f64>,
 }
 
-#[cfg(test)]
-impl FmuState {
-    /// The structural state, for tests that forge a state.
-    pub(super) fn structure_state_mut(&mut self) -> Option<&mut StructureState> {
-        self.s.as_mut()
-    }
-}
-
 impl AdapterState for FmuState {
     fn time(&self) -> f64 {
         self.t
@@ -171,17 +163,6 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             check_array("u", &st.u, dofs)?;
             check_array("v", &st.v, dofs)?;
             check_array("a", &st.a, dofs)?;
-            // A restored state's bytes are only sealed, not proven physical: a displacement as
-            // large as the body is no state of a small-strain model (the preload is ~1e-3 of it).
-            let size = self.cfg.body_radius();
-            if let Some(k) = st.u.iter().position(|x| !(x.abs() < size)) {
-                return Err(format!(
-                    "u[{}] = {}: a displacement must be smaller than the body's radius {size} \
-                     (a linear-elastic, small-strain model)",
-                    k + 1,
-                    st.u[k]
-                ));
-            }
         }
         Ok(())
     }

@@ -436,16 +436,6 @@ impl<K: StructureKind> StructureConfig<K> {
         Ok(())
     }
 
-    /// The radius of the body (the patch's or the sphere's): no displacement of a state of the
-    /// linear-elastic (small-strain) models comes near it.
-    pub(super) fn body_radius(&self) -> f64 {
-        match self.geometry {
-            Geometry::Membrane { radius, .. }
-            | Geometry::LayeredWall { radius, .. }
-            | Geometry::SphericalShell { radius, .. } => radius,
-        }
-    }
-
     /// Build the solver with the parameter values `tun` (the one place a model is assembled).
     pub(super) fn build(&self, tun: &Tunables) -> Result<Solver, ModelError> {
         SOLVER_BUILDS.with(|c| c.set(c.get() + 1));

@@ -249,20 +249,3 @@ fn parameters_outside_the_scene_rules_are_refused_at_initialisation() {
     let (_, mut m) = from_scene::<FeKind>(&sc).unwrap();
     m.exit_initialization_mode(&NullLog).unwrap();
 }
-
-/// A state whose bytes are intact but whose displacement is as large as the body (anyone can reseal
-/// edited bytes) is refused, naming the degree of freedom; the instance keeps its own state.
-#[test]
-fn a_resealed_state_with_an_impossible_displacement_is_refused() {
-    let (_, mut m) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
-    m.exit_initialization_mode(&NullLog).unwrap();
-    m.do_step(0.0, 1e-3, &NullLog).unwrap();
-    let good = m.get_state();
-    let mut bad = good.clone();
-    bad.model.structure_state_mut().unwrap().u[0] = 1e6;
-    let bad = MembraneFmu::deserialize_state(&MembraneFmu::serialize_state(&bad)).unwrap();
-    let e = m.restore_state(&bad).unwrap_err();
-    assert!(e.message.contains("u[1] = 1000000"), "{e}");
-    m.restore_state(&good).unwrap();
-    m.do_step(1e-3, 1e-3, &NullLog).unwrap();
-}
