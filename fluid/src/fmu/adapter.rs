@@ -223,8 +223,6 @@ impl Adapter for FluidAdapter {
     ) -> Result<(), ModelError> {
         match (key, order) {
             (Var::Vn, 1) => {
-                self.tun
-                    .check_vn(&format!("the derivative of vn[{}]", i + 1), x, true)?;
                 self.st.vn_slope[i] = x;
                 self.st.t_set = self.st.t;
                 Ok(())
@@ -324,13 +322,6 @@ impl Adapter for FluidAdapter {
             return Err(ModelError::new("not initialised"));
         };
         let t_end = t + h;
-        // The inputs over the step, extrapolated by their derivatives (a host may set a small
-        // derivative and a long step): within the input bound up to the step's end.
-        for i in 0..self.st.vn_in.len() {
-            let at_end = self.st.vn_in[i] + self.st.vn_slope[i] * (t_end - self.st.t_set);
-            self.tun
-                .check_vn(&format!("vn[{}] at t = {t_end}", i + 1), at_end, false)?;
-        }
         let mut sub = 0usize;
         loop {
             let remaining = t_end - s.t();
@@ -416,13 +407,10 @@ impl Adapter for FluidAdapter {
         check_array("t", &[s.t, s.t_set], 2)?;
         check_array("vn", &s.vn_in, n_if)?;
         check_array("the derivatives of vn", &s.vn_slope, n_if)?;
-        for (i, (&v, &dv)) in s.vn_in.iter().zip(&s.vn_slope).enumerate() {
+        for (i, &v) in s.vn_in.iter().enumerate() {
             let bound = |e: ModelError| e.message;
             self.tun
                 .check_vn(&format!("vn[{}]", i + 1), v, false)
-                .map_err(bound)?;
-            self.tun
-                .check_vn(&format!("the derivative of vn[{}]", i + 1), dv, true)
                 .map_err(bound)?;
         }
         let Some(f) = &s.state else { return Ok(()) };

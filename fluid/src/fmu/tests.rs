@@ -427,13 +427,6 @@ fn inputs_outside_the_physical_range_are_refused() {
     }
     m.set_real(vn1, 0.5 * limit).unwrap();
     m.set_real(vn1, 0.01).unwrap();
-    let e = m.set_real_input_derivative(vn1, 1, 1e300).unwrap_err();
-    assert!(e.message.contains("derivative of vn[1] = 1e300"), "{e}");
-    // a derivative within its bound that carries vn[1] past the velocity bound over a long step
-    let slope = 0.9 * VN_LIMIT * VN_LIMIT * c * c / sc.bubble.r_max;
-    m.set_real_input_derivative(vn1, 1, slope).unwrap();
-    let e = m.do_step(0.0, 10.0, &NullLog).unwrap_err();
-    assert!(e.message.contains("vn[1] at t = 1"), "{e}");
     // within the bounds the step is taken
     m.set_real(vn1, 0.01).unwrap();
     let h = m.get_real(dt_next).unwrap();

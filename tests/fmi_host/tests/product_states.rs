@@ -319,16 +319,6 @@ fn huge_inputs_never_give_a_non_finite_state_behind_ok() {
                     take_log()
                 );
             }
-            take_log();
-            assert_eq!(
-                a.set_real_input_derivatives(&vr[..1], &[1], &[1e300]),
-                fmi2Status_fmi2Error
-            );
-            assert!(
-                fmi_host::log_contains("the derivative of vn[1] = 1e300"),
-                "{label}: {:?}",
-                take_log()
-            );
             assert_eq!(
                 a.do_step(0.0, H),
                 fmi2Status_fmi2OK,
