@@ -36,6 +36,14 @@ pub struct Snapshot {
     t_set: f64,
 }
 
+#[cfg(test)]
+impl Snapshot {
+    /// The model's state, for tests that forge a state.
+    pub(super) fn model_state_mut(&mut self) -> Option<&mut BubbleState> {
+        self.state.as_mut()
+    }
+}
+
 impl AdapterState for Snapshot {
     fn time(&self) -> f64 {
         self.t
@@ -185,6 +193,7 @@ impl Adapter for FluidAdapter {
                 None => return Ok(false),
             },
             Var::Vn => {
+                self.tun.check_vn(&format!("vn[{}]", i + 1), x, false)?;
                 self.st.vn_in[i] = x;
                 self.st.vn_slope[i] = 0.0;
                 self.st.t_set = self.st.t;
@@ -398,6 +407,12 @@ impl Adapter for FluidAdapter {
         check_array("t", &[s.t, s.t_set], 2)?;
         check_array("vn", &s.vn_in, n_if)?;
         check_array("the derivatives of vn", &s.vn_slope, n_if)?;
+        for (i, &v) in s.vn_in.iter().enumerate() {
+            let bound = |e: ModelError| e.message;
+            self.tun
+                .check_vn(&format!("vn[{}]", i + 1), v, false)
+                .map_err(bound)?;
+        }
         let Some(f) = &s.state else { return Ok(()) };
         match &self.model {
             Some(m) => m.check(f, n_b, n_if),
