@@ -19,5 +19,10 @@ for s in scenes/*.toml; do
   BUBBLE_COSIM_LIB_DIR="$bin_dir" "$bin_dir/bubble-cosim" pack "$s" --out "$data/fmus/$scene" >/dev/null
 done
 rm -f dist/bubble_cosim-*.whl
-(cd python && maturin build --release --quiet --zig --compatibility manylinux2014 --out ../dist >&2)
+# maturin links through its own zig wrapper; in the portable build's target folder the two would
+# rebuild each other's artefacts every time (the linker is part of every unit's fingerprint), so
+# the wheel's build has a target folder of its own
+wheel_target="${CARGO_TARGET_DIR:-$PWD/target}/wheel"
+(cd python && CARGO_TARGET_DIR="$wheel_target" \
+  maturin build --release --quiet --zig --compatibility manylinux2014 --out ../dist >&2)
 ls dist/bubble_cosim-*.whl

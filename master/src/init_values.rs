@@ -87,6 +87,11 @@ impl Participant for Recorder {
     fn get_boolean(&mut self, vr: u32) -> Result<bool, ParticipantError> {
         self.inner.get_boolean(vr)
     }
+    /// Not recorded: the only Boolean the master sets is `step_jacobian`, for its own Jacobian
+    /// coupling; an SSP host must get the standard derivative (the parameter's start value).
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ParticipantError> {
+        self.inner.set_boolean(vr, value)
+    }
     fn set_input_derivatives(
         &mut self,
         vrs: &[u32],

@@ -611,7 +611,7 @@ fn bad_pair_files_exit_2() {
 /// A reader that closes the pipe early (`bubble-cosim sweep --plan | head`) is no panic.
 #[test]
 fn a_closed_stdout_is_not_a_panic() {
-    use std::process::{Command, Stdio};
+    use std::process::Stdio;
     let mut child = common::cosim_command()
         .current_dir(common::root())
         .args(["sweep", "studies/accuracy/rayleigh.sweep.toml", "--plan"])

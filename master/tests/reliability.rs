@@ -6,7 +6,7 @@
 mod common;
 use common::{cosim, fresh_dir, root, send_signal};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::{Child, Stdio};
 use std::time::{Duration, Instant};
 
 /// Run with a private temporary folder (where the FMUs are unpacked), to check it is emptied.

@@ -4,7 +4,7 @@
 mod common;
 use common::{cosim, fresh_dir, root, send_signal};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 use std::time::{Duration, Instant};
 
 fn tmp(name: &str) -> PathBuf {
