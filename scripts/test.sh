@@ -17,6 +17,7 @@ echo "== release builds of the FMU libraries"
 cargo build --release --quiet --workspace
 echo "== portable builds of the shipped binaries (glibc <= 2.17, scripts/portable.sh)"
 portable=$(scripts/portable.sh)
+scripts/check_fmu_exports.sh "$portable"
 echo "== the FMU libraries export only fmi2* functions, stripped"
 scripts/check_fmu_exports.sh
 echo "== cargo nextest"

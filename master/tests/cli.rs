@@ -293,6 +293,7 @@ fn the_ssp_binds_the_values_the_master_sets_through_the_fmus() {
     .unwrap();
     let dir = tmp("ssp_bindings");
     std::fs::create_dir_all(&dir).unwrap();
+    common::fmu_libs();
     master::pack::pack(&sc, &dir).unwrap();
     let ssp = std::fs::File::open(dir.join("membrane_dz.ssp")).unwrap();
     let mut z = zip::ZipArchive::new(ssp).unwrap();
