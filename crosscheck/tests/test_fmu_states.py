@@ -102,8 +102,15 @@ def test_a_state_continues_bit_for_bit_in_a_fresh_instance(scene, ident):
         shutil.rmtree(fmu.dir, ignore_errors=True)
 
 
+# fmpy's logger proxy keeps a C-level pointer to the last Python logger it was given: callbacks
+# freed at the end of a test left it dangling, and the next FMU that logged through the proxy (in a
+# later test file) crashed the process. The callbacks made here live as long as the process.
+_CALLBACKS_KEPT = []
+
+
 def logging_callbacks(messages):
-    """FMI 2.0 callbacks whose logger keeps the messages (fmpy's proxy formats them)."""
+    """FMI 2.0 callbacks whose logger keeps the messages (fmpy's proxy formats them); kept alive
+    for the whole session (see _CALLBACKS_KEPT)."""
     from ctypes import byref
     from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                            fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, free)
@@ -117,6 +124,7 @@ def logging_callbacks(messages):
     cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     addLoggerProxy(byref(cb))
+    _CALLBACKS_KEPT.append(cb)
     return cb
 
 
