@@ -108,7 +108,7 @@ pub(crate) fn end_of(boundary: &Boundary, status: Status) -> Option<(u8, &'stati
 
 impl FluidModel {
     /// Is `s` a state this model could have reached (a state restored from bytes, which the seal
-    /// only proves intact, not physical)? The surface as the step checks it ([`check_surface`]:
+    /// only proves intact, not physical)? The surface as the step checks it (`check_surface`:
     /// finite, interior nodes off the axis, above a wall or outside a sphere, no crossing panels;
     /// the poles on the axis), a positive enclosed and reference volume and a finite positive gas
     /// pressure. A collapsed state's poles may have crossed and is not checked for crossings
