@@ -98,6 +98,15 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
     a.do_step(1e-3, 1e-3, &NullLog).unwrap();
 }
 
+/// The value references of the interface array `base` (`vn`, `p`: `base[1]`, `base[2]`, ...).
+fn interface_vrs(desc: &fmi2_slave::ModelDescription, base: &str) -> Vec<u32> {
+    desc.variables
+        .iter()
+        .filter(|v| v.name.starts_with(&format!("{base}[")))
+        .map(|v| v.vr)
+        .collect()
+}
+
 /// dp/dvn through the model interface (fmi2GetDirectionalDerivative's body) against central
 /// differences of the same communication step from the saved start state (compliant sphere, 16
 /// bubble panels), and the refusals: before a step, after a restore, of a step of several fluid
@@ -107,14 +116,7 @@ fn the_directional_derivative_of_p_matches_differences_of_a_step() {
     let (desc, mut m) = from_scene(&scene("compliant_sphere")).unwrap();
     assert!(desc.provides_directional_derivative);
     m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
-    let vrs = |base: &str| -> Vec<u32> {
-        desc.variables
-            .iter()
-            .filter(|v| v.name.starts_with(&format!("{base}[")))
-            .map(|v| v.vr)
-            .collect()
-    };
-    let (vn, p) = (vrs("vn"), vrs("p"));
+    let (vn, p) = (interface_vrs(&desc, "vn"), interface_vrs(&desc, "p"));
     let n = vn.len();
     let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
     m.setup_experiment(0.0, None, None);
@@ -323,14 +325,7 @@ fn the_spherical_model_behind_the_same_interface() {
 fn derivative_error_at(sc: &scene::Scene, t_dev: f64, eps: f64) -> (f64, f64, f64) {
     let (desc, mut m) = from_scene(sc).unwrap();
     m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
-    let vrs = |base: &str| -> Vec<u32> {
-        desc.variables
-            .iter()
-            .filter(|v| v.name.starts_with(&format!("{base}[")))
-            .map(|v| v.vr)
-            .collect()
-    };
-    let (vn, p) = (vrs("vn"), vrs("p"));
+    let (vn, p) = (interface_vrs(&desc, "vn"), interface_vrs(&desc, "p"));
     let n = vn.len();
     let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
     m.setup_experiment(0.0, None, None);
