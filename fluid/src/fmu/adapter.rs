@@ -193,7 +193,7 @@ impl Adapter for FluidAdapter {
                 None => return Ok(false),
             },
             Var::Vn => {
-                self.tun.check_vn(&format!("vn[{}]", i + 1), x, false)?;
+                self.tun.check_vn(&format!("vn[{}]", i + 1), x)?;
                 self.st.vn_in[i] = x;
                 self.st.vn_slope[i] = 0.0;
                 self.st.t_set = self.st.t;
@@ -223,6 +223,12 @@ impl Adapter for FluidAdapter {
     ) -> Result<(), ModelError> {
         match (key, order) {
             (Var::Vn, 1) => {
+                if !x.is_finite() {
+                    return Err(ModelError::new(format!(
+                        "the derivative of vn[{}] = {x}: must be finite",
+                        i + 1
+                    )));
+                }
                 self.st.vn_slope[i] = x;
                 self.st.t_set = self.st.t;
                 Ok(())
@@ -322,6 +328,27 @@ impl Adapter for FluidAdapter {
             return Err(ModelError::new("not initialised"));
         };
         let t_end = t + h;
+        // The input over the step, `vn_in + vn_slope (t - t_set)`, is linear in t: within the
+        // physical range at both ends of the step means within it all along. The value alone was
+        // checked when it was set; a derivative can carry it out of range (a host setting order 1
+        // to 1e300), which would otherwise give a "collapse" with the shape unchanged.
+        for i in 0..self.st.vn_in.len() {
+            for at in [t, t_end] {
+                let v = self.st.vn_in[i] + self.st.vn_slope[i] * (at - self.st.t_set);
+                if let Err(e) = self.tun.check_vn(&format!("vn[{}]", i + 1), v) {
+                    return Ok(StepOutcome::Discard {
+                        last_time: self.st.t,
+                        reason: format!(
+                            "the input over the step, vn[{i1}] + d(vn[{i1}])/dt (t - t_set) with \
+                             d(vn[{i1}])/dt = {slope:e}, at t = {at}: {msg}",
+                            i1 = i + 1,
+                            slope = self.st.vn_slope[i],
+                            msg = e.message
+                        ),
+                    });
+                }
+            }
+        }
         let mut sub = 0usize;
         loop {
             let remaining = t_end - s.t();
@@ -410,7 +437,7 @@ impl Adapter for FluidAdapter {
         for (i, &v) in s.vn_in.iter().enumerate() {
             let bound = |e: ModelError| e.message;
             self.tun
-                .check_vn(&format!("vn[{}]", i + 1), v, false)
+                .check_vn(&format!("vn[{}]", i + 1), v)
                 .map_err(bound)?;
         }
         let Some(f) = &s.state else { return Ok(()) };

@@ -64,21 +64,10 @@ impl Tunables {
         VN_LIMIT * self.scales().0
     }
 
-    /// `|dvn/dt| <= VN_LIMIT c / (t_c / VN_LIMIT)`: the input-derivative bound, an acceleration
-    /// that reaches the velocity bound from rest in 1/VN_LIMIT of the time scale `t_c = r_max / c`.
-    pub(super) fn slope_limit(&self) -> f64 {
-        let (c, t_c) = self.scales();
-        VN_LIMIT * VN_LIMIT * c / t_c
-    }
-
-    /// Refuse `vn[i] = x` (`what` names it: the input, its value at a time, or its derivative)
+    /// Refuse `vn[i] = x` (`what` names it: the input or its value at a time within a step)
     /// outside `[-limit, limit]`, with the range and its scale in the message.
-    pub(super) fn check_vn(&self, what: &str, x: f64, derivative: bool) -> Result<(), ModelError> {
-        let (limit, unit) = if derivative {
-            (self.slope_limit(), "VN_LIMIT^2 p_inf / (rho r_max)")
-        } else {
-            (self.vn_limit(), "VN_LIMIT sqrt(p_inf / rho)")
-        };
+    pub(super) fn check_vn(&self, what: &str, x: f64) -> Result<(), ModelError> {
+        let (limit, unit) = (self.vn_limit(), "VN_LIMIT sqrt(p_inf / rho)");
         if x.abs() <= limit {
             return Ok(());
         }

@@ -393,10 +393,11 @@ fn the_directional_derivative_of_p_at_a_developed_state() {
 /// measured 1.3e-5 here and up to 3.0e-5 reported with other inputs, with a margin.
 const DEVELOPED_BOUND: f64 = 5e-5;
 
-/// A host that is not our master can set any finite input: `vn[i]` and its derivative are bounded
-/// by the model's scales ([`VN_LIMIT`] times sqrt(p_inf / rho), and that speed reached in
-/// 1/VN_LIMIT of r_max / c), refused with fmi2Error and the range named instead of a false
-/// "collapse" behind fmi2OK; also when a derivative carries vn past the bound within a step.
+/// A host that is not our master can set any finite input: `vn[i]` is bounded by the model's
+/// scale ([`VN_LIMIT`] times sqrt(p_inf / rho)), refused with fmi2Error and the range named instead
+/// of a false "collapse" behind fmi2OK; a derivative that carries vn past the bound within a step
+/// makes that step discard (the value over the step is checked at both ends, where a linear input
+/// is largest).
 #[test]
 fn inputs_outside_the_physical_range_are_refused() {
     let sc = scene("compliant_sphere");
@@ -421,10 +422,31 @@ fn inputs_outside_the_physical_range_are_refused() {
         );
     }
     m.set_real(vn1, 0.5 * limit).unwrap();
-    m.set_real(vn1, 0.01).unwrap();
+    // a derivative that is not finite is refused when set
+    for x in [f64::NAN, f64::INFINITY] {
+        let e = m.set_real_input_derivative(vn1, 1, x).unwrap_err();
+        assert!(e.message.contains("derivative of vn[1]"), "{e}");
+    }
     // within the bounds the step is taken
     m.set_real(vn1, 0.01).unwrap();
     let h = m.get_real(dt_next).unwrap();
+    let before = m.get_state();
+    // a finite derivative that carries vn past the bound within the step: fmi2Discard naming
+    // the input, its derivative and the range, the state left where it was
+    m.set_real_input_derivative(vn1, 1, 1e300).unwrap();
+    match m.do_step(0.0, h, &NullLog).unwrap() {
+        fmi2_slave::StepOutcome::Discard { last_time, reason } => {
+            assert_eq!(last_time, 0.0);
+            assert!(
+                reason.contains("d(vn[1])/dt = 1e300")
+                    && reason.contains(&format!("[-{limit:e}, {limit:e}]")),
+                "{reason}"
+            );
+        }
+        other => panic!("expected a discard, got {other:?}"),
+    }
+    m.restore_state(&before).unwrap();
+    m.set_real(vn1, 0.01).unwrap();
     assert_eq!(
         m.do_step(0.0, h, &NullLog).unwrap(),
         fmi2_slave::StepOutcome::Complete
