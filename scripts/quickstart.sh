@@ -13,6 +13,8 @@ if [ -x bin/bubble-cosim ] && [ ! -f Cargo.toml ]; then
   exec bin/bubble-cosim run "$scene" "${@:2}"
 fi
 scripts/setup.sh
-cargo build --release --workspace
+# the CLI and the three FMU libraries, in one cargo invocation (one feature set); the test and
+# benchmark crates are not needed to run
+cargo build --release -p master -p fluid_fmu -p structure_fmu -p membrane_fmu
 target_dir="${CARGO_TARGET_DIR:-target}"
 "$target_dir/release/bubble-cosim" run "$scene" "${@:2}"

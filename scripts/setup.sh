@@ -24,4 +24,3 @@ if [ ! -x crosscheck/.venv/bin/python ] || ! crosscheck/.venv/bin/python -c 'imp
   cp crosscheck/requirements.txt crosscheck/.venv/.installed-requirements
 fi
 
-command -v cargo-nextest >/dev/null 2>&1 || cargo install --locked cargo-nextest

@@ -4,6 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+# the test runner is needed by the tests only (not by the quickstart)
+command -v cargo-nextest >/dev/null 2>&1 || cargo install --locked cargo-nextest
 
 echo "== doc references resolve inside the repository (scripts/check_doc_links.py)"
 python3 scripts/check_doc_links.py
