@@ -180,9 +180,12 @@ fn main() -> ExitCode {
             preset,
             out,
         } => load(&scene, cli::with_preset(&mut set, preset)).and_then(|s| {
-            let files = master::pack::pack(&s, &out)?;
-            for f in files {
+            let packed = master::pack::pack(&s, &out)?;
+            for f in &packed.files {
                 say!("{}", f.display());
+            }
+            if let Some(why) = &packed.no_ssp {
+                eprintln!("warning: {why}");
             }
             Ok(())
         }),

@@ -54,8 +54,21 @@ pub fn model_descriptions(
         .collect())
 }
 
-/// Build and write the FMUs of `scene` into `out`; returns the paths written.
-pub fn pack(scene: &scene::Scene, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+/// What [`pack`] wrote: the FMUs (and the SSP of a coupled scene), and why no SSP was written
+/// when the scene's coupling is one an SSP cannot express.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Packed {
+    /// The files written, FMUs first.
+    pub files: Vec<PathBuf>,
+    /// Set when a coupled scene got no SSP: the reason and what to do instead.
+    pub no_ssp: Option<String>,
+}
+
+/// Build and write the FMUs of `scene` into `out`, and the SSP of a coupled scene whose two
+/// interfaces have the same nodes (an SSP connection joins one variable to one: it cannot
+/// express the arc-length mapping the master applies between node sets that differ; the FMUs
+/// then run coupled by `bubble-cosim run --fmus` or `couple`, which map).
+pub fn pack(scene: &scene::Scene, out: &Path) -> anyhow::Result<Packed> {
     let plans = plan(scene).map_err(|e| anyhow::anyhow!("{e}"))?;
     let scene_text = scene.to_toml_string();
     let mut written = Vec::new();
@@ -64,15 +77,49 @@ pub fn pack(scene: &scene::Scene, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         write_one(p, &scene_text, &path)?;
         written.push(path);
     }
+    let mut no_ssp = None;
     if plans.len() > 1 {
         let file = format!("{}.ssp", scene.case.name);
         crate::run_dir::plain_name(&file).map_err(|e| anyhow::anyhow!("case.name: {e}"))?;
-        let ssp = out.join(file);
-        let xml = ssd_xml(scene, &plans)?;
-        write_ssp(&ssp, &xml, &written)?;
-        written.push(ssp);
+        match ssp_mismatch(&plans) {
+            Some(why) => no_ssp = Some(why),
+            None => {
+                let ssp = out.join(file);
+                let xml = ssd_xml(scene, &plans)?;
+                write_ssp(&ssp, &xml, &written)?;
+                written.push(ssp);
+            }
+        }
     }
-    Ok(written)
+    Ok(Packed {
+        files: written,
+        no_ssp,
+    })
+}
+
+/// The number of interface nodes (`vn[i]` variables) of a planned FMU.
+fn interface_count(p: &FmuPlan) -> usize {
+    p.description
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("vn["))
+        .count()
+}
+
+/// Why the two FMUs of a coupled plan cannot be connected by an SSP (node counts that differ),
+/// with the scene key that makes them equal; `None` when they can.
+fn ssp_mismatch(plans: &[FmuPlan]) -> Option<String> {
+    let (nf, ns) = (interface_count(&plans[0]), interface_count(&plans[1]));
+    (nf != ns).then(|| {
+        format!(
+            "no SSP written: the fluid exchanges on {nf} interface nodes and the structure on {ns}, \
+             and an SSP connection joins one variable to one (it cannot express the arc-length \
+             mapping between node sets); `bubble-cosim run --fmus DIR` and `couple` map between \
+             them. For an SSP, give the fluid boundary {} panels (boundary.sphere_panels or \
+             boundary.patch_panels), the structure's interface element count",
+            ns.saturating_sub(1)
+        )
+    })
 }
 
 /// Build and write the one FMU of `scene` whose modelIdentifier is `model_identifier` to `path`
@@ -270,10 +317,8 @@ pub fn ssd_xml(scene: &scene::Scene, plans: &[FmuPlan]) -> anyhow::Result<String
             .count()
     };
     let (f, s) = (&plans[0], &plans[1]);
-    let nf = n(f, "vn");
-    let ns = n(s, "vn");
-    if nf != ns {
-        anyhow::bail!("SSP connections need matching interface node counts (fluid {nf}, structure {ns}); SSP has no arc-length mapping");
+    if let Some(why) = ssp_mismatch(plans) {
+        anyhow::bail!("{why}");
     }
     let descriptions: Vec<&ModelDescription> = plans.iter().map(|p| &p.description).collect();
     let settings = crate::init_values::initial_settings(scene, &descriptions)
@@ -347,7 +392,7 @@ pub fn ssd_xml(scene: &scene::Scene, plans: &[FmuPlan]) -> anyhow::Result<String
     }
     let _ = writeln!(x, "    </ssd:Elements>");
     let _ = writeln!(x, "    <ssd:Connections>");
-    for i in 1..=nf {
+    for i in 1..=interface_count(f) {
         let _ = writeln!(
             x,
             r#"      <ssd:Connection startElement="{}" startConnector="p[{i}]" endElement="{}" endConnector="p[{i}]"/>"#,

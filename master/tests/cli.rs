@@ -121,6 +121,13 @@ fn fmu_and_in_process_paths_agree_bit_for_bit() {
             "scenes/compliant_sphere.toml",
             &["--set", "fluid.model=spherical"][..],
         ),
+        // the headline preset: 30 sphere panels against the shell's 60 elements, node sets
+        // that differ, which the master maps (no SSP can, so none is written)
+        ("scenes/compliant_sphere.toml", &["--preset", "draft"][..]),
+        (
+            "scenes/membrane_dz.toml",
+            &["--set", "boundary.patch_panels=13"][..],
+        ),
         // the Jacobians through fmi2GetDirectionalDerivative and in-process alike
         (
             "scenes/membrane_dz.toml",
@@ -698,6 +705,36 @@ fn output_dependencies(xml: &str) -> Vec<(String, Vec<String>)> {
             (vars[index - 1].0.clone(), deps)
         })
         .collect()
+}
+
+/// A coupled scene whose fluid and structure exchange on different node sets (here the draft
+/// preset: 31 fluid nodes, 61 shell nodes) packs its two FMUs and, instead of the SSP an SSP
+/// connection cannot express, a warning that names both counts and the key that would match
+/// them; exit 0. (`run` through these FMUs is in `fmu_and_in_process_paths_agree_bit_for_bit`.)
+#[test]
+fn pack_of_different_interface_grids_writes_the_fmus_and_says_why_no_ssp() {
+    let out = tmp("pack-draft");
+    let o = cosim(&[
+        "pack",
+        "scenes/compliant_sphere.toml",
+        "--preset",
+        "draft",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(out.join("bubble_fluid.fmu").is_file());
+    assert!(out.join("bubble_structure.fmu").is_file());
+    assert!(!out.join("compliant_sphere.ssp").exists());
+    assert!(
+        err.contains("no SSP written")
+            && err.contains("31 interface nodes")
+            && err.contains("structure on 61")
+            && err.contains("boundary.sphere_panels"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&out);
 }
 
 /// FMI 2.0 Co-Simulation: an output's dependency on an input means a dependency at the same

@@ -131,7 +131,9 @@ fn backend_for(
                 scene.case.name,
                 dir.out().join("fmus").display()
             );
-            master::pack::pack(scene, &into)?;
+            if let Some(why) = master::pack::pack(scene, &into)?.no_ssp {
+                eprintln!("note: {why}");
+            }
             Ok((Backend::Fmu(into), "fmu"))
         }
     }
