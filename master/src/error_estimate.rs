@@ -68,27 +68,64 @@ fn short(x: f64) -> String {
     s.parse::<f64>().map_or(s, |v| v.to_string())
 }
 
-/// The `--set` overrides of coarse level `k` of `scene`, and the level's bubble panel count.
-pub fn level_overrides(scene: &scene::Scene, k: u32) -> (Vec<String>, usize) {
-    let f = RATIO.powi(k as i32);
-    let coarse = |n: usize| ((n as f64 / f).round() as usize).max(MIN_PANELS);
-    let nb = coarse(scene.bubble.panels);
-    let mut set = vec![format!("bubble.panels={nb}")];
+/// The fluid panel counts a coarse level divides: (scene key, value) of the bubble and of the
+/// boundary's panels where it has some.
+fn panel_counts(scene: &scene::Scene) -> Vec<(&'static str, usize)> {
+    let mut v = vec![("bubble.panels", scene.bubble.panels)];
     match &scene.boundary {
         scene::Boundary::RigidWall {
             wall_model: scene::WallModel::Panels,
             wall_panels,
             ..
-        } => set.push(format!("boundary.wall_panels={}", coarse(*wall_panels))),
+        } => v.push(("boundary.wall_panels", *wall_panels)),
         scene::Boundary::RigidSphere { sphere_panels, .. }
         | scene::Boundary::CompliantSphere { sphere_panels, .. } => {
-            set.push(format!("boundary.sphere_panels={}", coarse(*sphere_panels)))
+            v.push(("boundary.sphere_panels", *sphere_panels))
         }
         scene::Boundary::CompliantPatch { patch_panels, .. } => {
-            set.push(format!("boundary.patch_panels={}", coarse(*patch_panels)))
+            v.push(("boundary.patch_panels", *patch_panels))
         }
         _ => {}
     }
+    v
+}
+
+/// The smallest panel count whose coarsest level is not raised to [`MIN_PANELS`]
+/// (`round(n / RATIO^2) >= MIN_PANELS`).
+pub fn min_panels() -> usize {
+    (MIN_PANELS..)
+        .find(|&n| (n as f64 / (RATIO * RATIO)).round() as usize >= MIN_PANELS)
+        .expect("a finite bound")
+}
+
+/// Refuse a scene whose coarse levels would be raised to [`MIN_PANELS`]: the levels would then
+/// not refine by [`RATIO`] (or would coincide: 12 panels gives 8 and 8) and Richardson's
+/// estimate would be meaningless. The message names the key, its coarse counts and the bound.
+pub fn check_levels(scene: &scene::Scene) -> Result<(), String> {
+    let least = min_panels();
+    for (key, n) in panel_counts(scene) {
+        if n < least {
+            let level = |k: i32| ((n as f64 / RATIO.powi(k)).round() as usize).max(MIN_PANELS);
+            return Err(format!(
+                "--estimate-error: {key} = {n} gives coarse levels of {} and {} panels (each at \
+                 least {MIN_PANELS}, so they no longer refine by sqrt 2): use {key} >= {least}",
+                level(1),
+                level(2)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The `--set` overrides of coarse level `k` of `scene`, and the level's bubble panel count.
+pub fn level_overrides(scene: &scene::Scene, k: u32) -> (Vec<String>, usize) {
+    let f = RATIO.powi(k as i32);
+    let coarse = |n: usize| ((n as f64 / f).round() as usize).max(MIN_PANELS);
+    let nb = coarse(scene.bubble.panels);
+    let mut set: Vec<String> = panel_counts(scene)
+        .into_iter()
+        .map(|(key, n)| format!("{key}={}", coarse(n)))
+        .collect();
     let n = &scene.numerics;
     set.push(format!("numerics.dphi_max={}", short(n.dphi_max * f)));
     set.push(format!("numerics.dt_max={}", short(n.dt_max * f)));
@@ -176,6 +213,33 @@ pub struct Report {
 }
 
 impl Report {
+    /// Why figure `i` of [`FIGURES`] has no estimate: the first level that did not end cleanly
+    /// (its exit status and reason), or the first that lacks the figure, or values that give no
+    /// estimate.
+    pub fn why_none(&self, i: usize) -> String {
+        if self.levels.len() < 3 {
+            return format!(
+                "only {} of the 3 levels ran (interrupted)",
+                self.levels.len()
+            );
+        }
+        if let Some((k, l)) = self
+            .levels
+            .iter()
+            .enumerate()
+            .find(|(_, l)| l.exit_code != 0)
+        {
+            return format!("level {k} exited with {}: {}", l.exit_code, l.end_reason);
+        }
+        match self.levels.iter().position(|l| l.values[i].is_none()) {
+            Some(k) => format!(
+                "level {k} has no {} ({})",
+                FIGURES[i], self.levels[k].end_reason
+            ),
+            None => "the three values give no estimate (not finite)".into(),
+        }
+    }
+
     /// The estimates from level 0 (the run) and the coarse levels.
     pub fn new(levels: Vec<Level>) -> Report {
         let estimates = FIGURES
@@ -232,6 +296,35 @@ mod tests {
     fn missing_or_unordered_levels_give_nothing() {
         assert!(richardson([1.0, 2.0, 3.0], [1.0, f64::NAN, 1.0]).is_none());
         assert!(richardson([2.0, 1.0, 3.0], [1.0, 1.1, 1.2]).is_none());
+    }
+
+    /// 12 panels gave two coarse levels of 8 (the floor), the same mesh, and estimates that were
+    /// all null for a wrong reason: such a scene is refused, naming the key and the bound.
+    #[test]
+    fn coarse_levels_at_the_floor_are_refused_naming_the_bound() {
+        // 15 / RATIO^2 = 7.4999... (RATIO^2 rounds above 2): 16 is the least
+        assert_eq!(min_panels(), 16);
+        let mut s = scene::load("../scenes/rigid_wall.toml").unwrap();
+        s.bubble.panels = 12;
+        let e = check_levels(&s).unwrap_err();
+        assert!(
+            e.contains("bubble.panels = 12")
+                && e.contains("coarse levels of 8 and 8")
+                && e.contains(">= 16"),
+            "{e}"
+        );
+        s.bubble.panels = 15;
+        assert!(check_levels(&s).is_err());
+        s.bubble.panels = 16;
+        check_levels(&s).unwrap();
+        let (_, nb) = level_overrides(&s, 2);
+        assert_eq!(nb, 8, "16 / 2 is the floor exactly");
+        let mut c = scene::load("../scenes/compliant_sphere.toml").unwrap();
+        if let scene::Boundary::CompliantSphere { sphere_panels, .. } = &mut c.boundary {
+            *sphere_panels = 10;
+        }
+        let e = check_levels(&c).unwrap_err();
+        assert!(e.contains("boundary.sphere_panels = 10"), "{e}");
     }
 
     #[test]

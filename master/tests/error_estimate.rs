@@ -112,3 +112,122 @@ fn the_estimate_holds_the_explosion_period() {
         1.98865,
     );
 }
+
+/// A scene whose coarse levels would be raised to the 8-panel floor (12 panels gave two coarse
+/// levels of 8: the same mesh, and every estimate null for a wrong reason) is refused before
+/// anything runs: exit 2, the key, its levels and the bound named, nothing written.
+#[test]
+fn too_few_panels_for_three_levels_are_refused_before_the_run() {
+    let out = fresh_dir("error_estimate", "floor");
+    let _ = std::fs::remove_dir_all(&out);
+    let r = cosim(&[
+        "run",
+        "scenes/rigid_wall.toml",
+        "--in-process",
+        "--estimate-error",
+        "--set",
+        "bubble.panels=12",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("bubble.panels = 12") && err.contains("8 and 8") && err.contains(">= 16"),
+        "{err}"
+    );
+    assert!(!out.exists(), "nothing written");
+}
+
+/// A run that itself ends with exit 3 (an unstable explicit coupling at M* = 5) runs no coarse
+/// levels (an estimate needs three clean levels) and says so in summary.json's warnings, with its
+/// own exit status 3 (it was recorded as 0 in the levels before).
+#[test]
+fn a_failed_run_runs_no_levels_and_says_why() {
+    let out = fresh_dir("error_estimate", "failed");
+    let r = cosim(&[
+        "run",
+        "scenes/compliant_sphere.toml",
+        "--in-process",
+        "--no-plots",
+        "--estimate-error",
+        "--set",
+        "structure.fe.mass_ratio=5",
+        "--set",
+        "bubble.panels=20",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(3), "{err}");
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let warnings = s["warnings"].to_string();
+    assert!(
+        warnings.contains("no error estimate") && warnings.contains("exit status 3"),
+        "{warnings}"
+    );
+    assert!(!out.join("error_estimate").join("level1").exists());
+    assert!(s["collapse_time_error_estimate"].is_null());
+}
+
+/// Ctrl-C during a coarse level (SIGINT to the whole process group, as a terminal sends it)
+/// stops the level and the estimate, and the run exits 130 (it exited 0 with "reached
+/// time.t_end" before); the run's own outputs are complete and summary.json says the estimate
+/// was interrupted.
+#[test]
+fn an_interrupted_estimate_exits_130_and_keeps_the_run() {
+    use std::io::BufRead;
+    use std::os::unix::process::CommandExt;
+    let out = fresh_dir("error_estimate", "sigint");
+    let mut child = common::cosim_command()
+        .current_dir(common::root())
+        .args([
+            "run",
+            "scenes/rigid_wall.toml",
+            "--in-process",
+            "--no-plots",
+            "--estimate-error",
+            "--set",
+            "bubble.panels=40",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .process_group(0)
+        .spawn()
+        .unwrap();
+    let pgid = child.id();
+    let mut lines = std::io::BufReader::new(child.stderr.take().unwrap()).lines();
+    let mut seen = Vec::new();
+    for l in lines.by_ref() {
+        let l = l.unwrap();
+        let started = l.starts_with("error estimate: level 1");
+        seen.push(l);
+        if started {
+            break;
+        }
+    }
+    assert!(
+        seen.iter()
+            .any(|l| l.starts_with("error estimate: level 1")),
+        "{seen:?}"
+    );
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    common::send_signal_to_group(pgid, "INT");
+    let rest: Vec<String> = lines.map_while(Result::ok).collect();
+    let status = child.wait().unwrap();
+    let err = format!("{}\n{}", seen.join("\n"), rest.join("\n"));
+    assert_eq!(status.code(), Some(130), "{err}");
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        s["warnings"]
+            .to_string()
+            .contains("the error estimate was interrupted"),
+        "{s}"
+    );
+    assert!(out.join("history.csv").is_file());
+    assert!(s["collapse_time_error_estimate"].is_null());
+}

@@ -163,6 +163,9 @@ pub(crate) fn run(
         estimate_error,
     } = opts;
     let scene = load(scene_path, set)?;
+    if estimate_error {
+        master::error_estimate::check_levels(&scene).map_err(Failure::Scene)?;
+    }
     let out = match out {
         Some(o) => o,
         None => run_dir::default_out(&scene.case.name)
@@ -269,7 +272,23 @@ pub(crate) fn run(
     for w in &summary.warnings {
         eprintln!("warning: {w}");
     }
-    if estimate_error {
+    // the run's own exit status: what it ends with below, before the estimate's levels
+    let own_status = match &res.end {
+        coupling::EndReason::Discarded { .. }
+        | coupling::EndReason::Unstable { .. }
+        | coupling::EndReason::Diverged { .. } => 3,
+        coupling::EndReason::Interrupted { .. } => 128 + interrupt.received().unwrap_or(2),
+        _ => 0,
+    };
+    let mut estimate_interrupted = None;
+    if estimate_error && own_status != 0 {
+        let w = format!(
+            "no error estimate: the run itself ends with exit status {own_status} ({}), so its coarse levels were not run",
+            summary.end_reason
+        );
+        eprintln!("warning: {w}");
+        summary.warnings.push(w);
+    } else if estimate_error {
         let report = estimate(
             scene_path,
             set,
@@ -279,6 +298,15 @@ pub(crate) fn run(
             &staging.join("error_estimate"),
             &interrupt,
         )?;
+        if let Some(sig) = interrupt.received() {
+            let w = format!(
+                "the error estimate was interrupted (signal {sig}) after {} of its 3 levels: no estimates; the run's own outputs are complete",
+                report.levels.len()
+            );
+            eprintln!("warning: {w}");
+            summary.warnings.push(w);
+            estimate_interrupted = Some(sig);
+        }
         let est = |name: &str| {
             report
                 .estimates
@@ -338,6 +366,9 @@ pub(crate) fn run(
         "wrote {}/summary.json, history.csv, profiles.csv{loads}{plots}",
         out.display()
     );
+    if let Some(sig) = estimate_interrupted {
+        return Err(Failure::Interrupted(sig));
+    }
     match &res.end {
         coupling::EndReason::Discarded { .. }
         | coupling::EndReason::Unstable { .. }
@@ -369,6 +400,7 @@ fn estimate(
         bubble_panels: scene.bubble.panels,
         overrides: Vec::new(),
         end_reason: summary.end_reason.clone(),
+        // the estimate runs only after a run that ended cleanly (see `run`)
         exit_code: 0,
         wall_time_s: summary.wall_time_s,
         values: figures(&own),
@@ -401,7 +433,10 @@ fn estimate(
             .stdout(std::process::Stdio::null())
             .status()
             .context("starting a coarse level of the error estimate")?;
-        let exit_code = status.code().unwrap_or(-1);
+        // a level killed by a signal is recorded as the shell does: 128 + the signal
+        let exit_code = status.code().unwrap_or_else(|| {
+            128 + std::os::unix::process::ExitStatusExt::signal(&status).unwrap_or(0)
+        });
         let sj: serde_json::Value = std::fs::read(out.join("summary.json"))
             .ok()
             .and_then(|b| serde_json::from_slice(&b).ok())
@@ -423,7 +458,7 @@ fn estimate(
         });
     }
     let report = master::error_estimate::Report::new(levels);
-    for (name, e) in &report.estimates {
+    for (i, (name, e)) in report.estimates.iter().enumerate() {
         match e {
             Some(e) => eprintln!(
                 "error estimate: {name} +- {:.2e}{}",
@@ -432,7 +467,7 @@ fn estimate(
                     .map(|p| format!(" (observed order {p:.2})"))
                     .unwrap_or_else(|| " (no observed order: the larger difference)".into())
             ),
-            None => eprintln!("error estimate: {name}: none (a level lacks it or failed)"),
+            None => eprintln!("error estimate: {name}: none ({})", report.why_none(i)),
         }
     }
     Ok(report)

@@ -57,3 +57,12 @@ pub fn send_signal(pid: u32, signal: &str) {
         .expect("run sh");
     assert!(st.success(), "kill -{signal} {pid}");
 }
+
+/// Send `signal` to every process of the group `pgid` (as a terminal's Ctrl-C does).
+pub fn send_signal_to_group(pgid: u32, signal: &str) {
+    let st = Command::new("sh")
+        .args(["-c", &format!("kill -{signal} -{pgid}")])
+        .status()
+        .expect("run sh");
+    assert!(st.success(), "kill -{signal} -{pgid}");
+}
