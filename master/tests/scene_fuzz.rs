@@ -359,3 +359,200 @@ fn every_numeric_key_at_every_extreme() {
         bad.join("\n")
     );
 }
+
+/// A value at or past the bounds of a count (an integer leaf) or a float: about half are
+/// plausible (scaled), so that most combinations pass the check and run, and the rest extremes;
+/// the large counts are the sizes whose upper bounds keep memory bounded (docs/RELIABILITY.md).
+fn at_bound(old: &toml::Value, k: u64) -> toml::Value {
+    use toml::Value as V;
+    match old {
+        V::Integer(n) => {
+            let n = *n;
+            let values = [
+                n,
+                n.saturating_mul(2),
+                n.saturating_mul(10),
+                (n / 2).max(1),
+                1,
+                0,
+                -3,
+                10_000,
+                1_000_000,
+                1_000_000_000,
+                i64::MAX,
+            ];
+            V::Integer(values[(k % values.len() as u64) as usize])
+        }
+        V::Float(x) => {
+            let x = *x;
+            let values = [
+                x,
+                x * 2.0,
+                x * 0.5,
+                x * 10.0,
+                x * 1e3,
+                x * 1e-3,
+                0.0,
+                -1.0,
+                1e-300,
+                1e300,
+                f64::NAN,
+                f64::INFINITY,
+            ];
+            V::Float(values[(k % values.len() as u64) as usize])
+        }
+        other => other.clone(),
+    }
+}
+
+/// Pairs and triples of numeric keys of a shipped scene set together at their bounds, each
+/// combination run as the CLI runs it (`bubble-cosim run --in-process`, 3 steps) in its own
+/// process under an address-space limit of 4 GiB (`prlimit --as`, so "peak memory below 4 GiB"
+/// is enforced, not sampled) and a time bound: every exit status is in the documented set (0, 2,
+/// 3: no 1, no panic's 101, no abort, no signal) and none hangs. Deterministic (a fixed
+/// generator), `COMBINATIONS` cases on two workers.
+#[test]
+fn pairs_and_triples_of_keys_at_their_bounds_stay_in_the_contract() {
+    const COMBINATIONS: u64 = 600;
+    const LIMIT_BYTES: u64 = 4 << 30;
+    const CASE_TIME: Duration = Duration::from_secs(120);
+    if std::process::Command::new("prlimit")
+        .arg("--version")
+        .output()
+        .is_err()
+    {
+        panic!("prlimit (util-linux) is needed to bound the memory of each case");
+    }
+    let all = scenes();
+    // the numeric leaves of each scene
+    let leaves: Vec<Vec<Vec<Seg>>> = all
+        .iter()
+        .map(|(_, t)| {
+            let root = toml::Value::Table(t.clone());
+            let mut v = Vec::new();
+            nodes(&root, &mut Vec::new(), &mut v);
+            let mut probe = root.clone();
+            v.into_iter()
+                .filter(|p| get_mut(&mut probe, p).is_some_and(|x| x.is_float() || x.is_integer()))
+                .collect()
+        })
+        .collect();
+    // splitmix64: a fixed, dependency-free sequence
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        seed = seed.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = seed;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    };
+    let cases: Vec<(usize, String, String)> = (0..COMBINATIONS)
+        .map(|c| {
+            let which = (next() % all.len() as u64) as usize;
+            let (origin, table) = &all[which];
+            let mut root = toml::Value::Table(table.clone());
+            let keys = 2 + (c % 2) as usize;
+            let mut what = Vec::new();
+            for _ in 0..keys {
+                let path = &leaves[which][(next() % leaves[which].len() as u64) as usize];
+                let slot = get_mut(&mut root, path).expect("a listed node");
+                *slot = at_bound(slot, next());
+                what.push(format!("{path:?} = {slot}"));
+            }
+            (
+                which,
+                toml::to_string(&root).unwrap(),
+                format!("{origin}: {}", what.join(", ")),
+            )
+        })
+        .collect();
+    let dir = std::env::temp_dir().join(format!("scene-combinations-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let exe = env!("CARGO_BIN_EXE_bubble-cosim");
+    let counts = std::sync::Mutex::new(std::collections::BTreeMap::<i32, usize>::new());
+    let bad = std::sync::Mutex::new(Vec::<String>::new());
+    let next_case = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let i = next_case.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some((_, text, what)) = cases.get(i) else {
+                    break;
+                };
+                let file = dir.join(format!("case{i}.toml"));
+                std::fs::write(&file, text).unwrap();
+                let mut child = std::process::Command::new("prlimit")
+                    .arg(format!("--as={LIMIT_BYTES}"))
+                    .arg("--")
+                    .arg(exe)
+                    .arg("run")
+                    .arg(&file)
+                    .args(["--in-process", "--no-plots", "--set", "time.max_steps=3"])
+                    .arg("--out")
+                    .arg(dir.join(format!("out{i}")))
+                    .stdout(std::process::Stdio::null())
+                    .stderr(std::process::Stdio::piped())
+                    .spawn()
+                    .unwrap();
+                let start = std::time::Instant::now();
+                let status = loop {
+                    if let Some(st) = child.try_wait().unwrap() {
+                        break Some(st);
+                    }
+                    if start.elapsed() > CASE_TIME {
+                        let _ = child.kill();
+                        let _ = child.wait();
+                        break None;
+                    }
+                    std::thread::sleep(Duration::from_millis(20));
+                };
+                let mut err = String::new();
+                if let Some(mut e) = child.stderr.take() {
+                    let _ = std::io::Read::read_to_string(&mut e, &mut err);
+                }
+                let code = match status {
+                    None => {
+                        bad.lock()
+                            .unwrap()
+                            .push(format!("{what}: no end in {CASE_TIME:?}"));
+                        -1
+                    }
+                    Some(st) => match st.code() {
+                        Some(c @ (0 | 2 | 3)) => c,
+                        Some(c) => {
+                            let first = err.lines().rev().take(3).collect::<Vec<_>>().join(" | ");
+                            bad.lock()
+                                .unwrap()
+                                .push(format!("{what}: exit {c}: {first}"));
+                            c
+                        }
+                        None => {
+                            bad.lock()
+                                .unwrap()
+                                .push(format!("{what}: killed by a signal"));
+                            -2
+                        }
+                    },
+                };
+                *counts.lock().unwrap().entry(code).or_default() += 1;
+                let _ = std::fs::remove_dir_all(dir.join(format!("out{i}")));
+            });
+        }
+    });
+    let _ = std::fs::remove_dir_all(&dir);
+    let counts = counts.into_inner().unwrap();
+    let bad = bad.into_inner().unwrap();
+    eprintln!(
+        "{COMBINATIONS} combinations of 2 - 3 keys at their bounds, by exit status: {counts:?}"
+    );
+    assert!(
+        bad.is_empty(),
+        "{} of {COMBINATIONS} broke the contract:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+    assert!(
+        counts.get(&2).copied().unwrap_or(0) >= 10 && counts.get(&0).copied().unwrap_or(0) >= 1,
+        "both refusals and runs: {counts:?}"
+    );
+}
