@@ -23,7 +23,7 @@ fn value_text(v: &Value) -> String {
 }
 
 /// Write the modelDescription.xml text. `generation_date` is left out on purpose so that the golden
-/// files in `modelDescription/` are reproducible byte for byte.
+/// files in `master/tests/golden/modelDescription/` are reproducible byte for byte.
 pub fn to_xml(d: &ModelDescription) -> String {
     to_xml_with_guid(d, &d.guid())
 }

@@ -181,7 +181,7 @@ fn fmu_and_in_process_paths_agree_bit_for_bit() {
 fn golden_model_descriptions_match() {
     // BLESS=1 rewrites the golden files (after an intended change of an FMU's variables).
     let bless = std::env::var_os("BLESS").is_some();
-    let dir = root().join("modelDescription");
+    let dir = root().join("master/tests/golden/modelDescription");
     let mut seen = 0;
     for case in [
         "rigid_wall",
