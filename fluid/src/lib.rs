@@ -1,6 +1,4 @@
-#![forbid(unsafe_code)]
 // Index loops over several parallel node arrays read better than zipped iterators here.
-#![allow(clippy::needless_range_loop)]
 //! Axisymmetric boundary-element model of a gas or vapour bubble near rigid or compliant
 //! boundaries (Duncan & Zhang 1991; Milligan & Ziliacus), a plain numerics library. Only
 //! [`fmu`], the adapter to the FMI export layer's model trait (used by `fluid_fmu` and the

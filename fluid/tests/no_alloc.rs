@@ -1,3 +1,5 @@
+// a counting global allocator (GlobalAlloc is an unsafe trait)
+#![allow(unsafe_code)]
 //! The step loop does not touch the heap: a counting global allocator (test-only; the library
 //! itself forbids unsafe code) counts allocations made by this thread while stepping.
 //!

@@ -1,3 +1,5 @@
+// the FMI C interface: raw pointers from the host, `extern "C"` entry points (the only crate that exports them)
+#![allow(unsafe_code)]
 #![deny(missing_docs)]
 //! `fmi2_slave`: the one FMI 2.0 Co-Simulation export layer of the project.
 //!

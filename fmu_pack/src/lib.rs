@@ -3,7 +3,6 @@
 //! (docs/ARCHITECTURE.md, "The FMU contract"). Used by `bubble-cosim pack` and by the tests that
 //! load FMUs. It never builds anything: an installed `bubble-cosim` has no source tree to build
 //! from (the tests build their libraries with `fmi_host::build_cdylib`).
-#![forbid(unsafe_code)]
 
 use std::io::Write;
 use std::path::{Path, PathBuf};

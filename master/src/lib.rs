@@ -5,7 +5,6 @@
 //! The coupling schemes (explicit: the report's staggered scheme, fluid first, Jacobi; implicit:
 //! serial and parallel with rollback, constant / Aitken / IQN-ILS acceleration) are in [`scheme`],
 //! written once for any pair of participants; [`coupling`] runs them on the bubble system.
-#![deny(unsafe_code)]
 
 pub mod animate;
 pub mod coupling;

@@ -1,5 +1,4 @@
 //! `bubble-cosim`: run, pack and check scenes (docs/ARCHITECTURE.md, "The command-line contract").
-#![forbid(unsafe_code)]
 
 mod cli;
 

@@ -1,3 +1,5 @@
+// a counting global allocator (GlobalAlloc is an unsafe trait)
+#![allow(unsafe_code)]
 //! The coupling schemes allocate nothing once constructed: every work vector, the IQN-ILS columns
 //! and its QR work space included, is sized by `Engine::new`. Counted by a global allocator (its
 //! own test binary, so the count sees only this thread's steps).

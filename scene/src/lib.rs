@@ -51,7 +51,6 @@
 //!   caller's [`Check`] ([`load_checked`], [`from_str_checked`]): the fluid and structure adapters'
 //!   `check_scene` and `master::system::check`, which map each parameter field to its key path.
 //!   [`load`] and [`from_str`] apply the scene's own checks only.
-#![forbid(unsafe_code)]
 
 mod error;
 mod overrides;

@@ -4,7 +4,6 @@
 //! under a non-uniform load (docs/validation/structure.md sections 3 and 4).
 //! Run: `cargo run --release -p structure --example studies`
 
-#![allow(clippy::needless_range_loop)]
 use structure::*;
 
 fn w_axis_static(mesh: Mesh, mats: Vec<Material>, integ: Integration) -> f64 {

@@ -43,9 +43,7 @@
 //! membrane. Not supported: damping matrices, nonlinear material or geometry, prescribed non-zero
 //! displacements, hydrostatic variation of the preload.
 
-#![forbid(unsafe_code)]
 // `!(x > 0.0)` is deliberate: it also rejects NaN. Index loops mirror the equations.
-#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 #![warn(missing_docs)]
 
 pub mod element;

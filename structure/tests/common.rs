@@ -1,4 +1,4 @@
-#![allow(dead_code, clippy::too_many_arguments, clippy::needless_range_loop)]
+#![allow(dead_code, clippy::too_many_arguments)]
 //! Helpers shared by the validation tests.
 
 use structure::*;

@@ -1,7 +1,6 @@
 //! Element and assembly checks on whole models (docs/PHYSICS.md, "The structure").
 //! Run: `cargo test -p structure --test fe_basics -- --nocapture`
 
-#![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
 use structure::*;

@@ -2,7 +2,6 @@
 //! and the Duncan-Zhang FE wall against the finite-difference membrane (static and dynamic).
 //! Run: `cargo test -p structure --test layered -- --nocapture`
 
-#![allow(clippy::needless_range_loop)]
 use structure::*;
 
 #[test]

@@ -2,7 +2,6 @@
 //! pressure) against Lame for nu up to 0.4999, full integration vs selective reduced vs B-bar.
 //! Run: `cargo test -p structure --test locking -- --nocapture`
 
-#![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
 use structure::*;

@@ -1,7 +1,6 @@
 //! Finite-difference membrane against closed forms.
 //! Run: `cargo test -p structure --test membrane -- --nocapture`
 
-#![allow(clippy::needless_range_loop)]
 use structure::*;
 
 /// Modified Bessel I0 by its power series (fine for the arguments used here, < 20).

@@ -2,7 +2,6 @@
 //! factor cache and state serialisation.
 //! Run: `cargo test -p structure --test newmark -- --nocapture`
 
-#![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
 use structure::*;

@@ -2,7 +2,6 @@
 //! P_inf = 1 and the breathing frequency in vacuum (docs/PHYSICS.md, "Validation cases" and
 //! "Independent checks"). Run: `cargo test -p structure --test sphere -- --nocapture`
 
-#![allow(clippy::needless_range_loop)]
 mod common;
 use common::*;
 use structure::*;

@@ -1,3 +1,2 @@
 //! The finite-element structure FMU (`bubble_structure`): the whole crate is this export line.
-#![forbid(unsafe_code)]
 fmi2_slave::export_fmu!(structure::fmu::FeStructureFmu);

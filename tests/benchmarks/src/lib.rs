@@ -17,9 +17,7 @@
 //!
 //! These are test models, not product FMUs: they live under `tests/` and are exported by the
 //! one-line cdylib crates `two_mass_a_fmu`, `two_mass_b_fmu`, `tube_fluid_fmu`, `tube_solid_fmu`.
-#![forbid(unsafe_code)]
 // Stencils and small dense kernels read better with indices (as in `fluid` and `structure`).
-#![allow(clippy::needless_range_loop)]
 
 pub mod elastic_tube;
 pub mod two_mass;

@@ -1,3 +1,5 @@
+// a host over the raw C bindings: every call an FMU can receive, wrong ones included
+#![allow(unsafe_code)]
 //! A deliberately thin FMI 2.0 host over the raw fmi-sys bindings, so tests can make every call a
 //! real host could make, including wrong ones (null pointers, wrong order, unknown value
 //! references), and see the status and the log line. Log messages of all instances are captured

@@ -1,3 +1,5 @@
+// raw C calls into the FMUs under test
+#![allow(unsafe_code)]
 //! End-to-end tests of the FMI export layer through a real host: the oscillator test model is
 //! built as a cdylib, packed as an FMU, unpacked and loaded with the raw fmi2 bindings.
 

@@ -1,3 +1,5 @@
+// raw C calls into the FMUs under test
+#![allow(unsafe_code)]
 //! Property test of the FMI status contract (docs/RELIABILITY.md section 6): random call sequences
 //! with random inputs and parameters (NaN, infinities, 1e300, tiny and ordinary values), FMU states
 //! saved, restored, serialised and corrupted, driven through the raw binding into the oscillator

@@ -6,7 +6,6 @@
 //! than `dt_internal`, a state snapshot, and fault injection (`fault` = 1 panics inside fmi2DoStep,
 //! 2 returns a model error, 3 discards steps past `t_fault`) so that the runtime's handling of
 //! each can be tested from a host.
-#![forbid(unsafe_code)]
 
 use fmi2_slave::bytes::{Reader, Writer};
 use fmi2_slave::{

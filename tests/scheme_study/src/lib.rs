@@ -10,7 +10,6 @@
 //! - [`tube`]: iterations per window on the preCICE elastic tube.
 //!
 //! `cargo run --release -p scheme_study` prints the tables of docs/COUPLING.md.
-#![forbid(unsafe_code)]
 
 use benchmarks::two_mass::{self, Params};
 use master::pair::{Member, Names, Pair, PairConfig, PairResult, SideConfig, TimeConfig};

@@ -1,4 +1,3 @@
 //! Participant A of the elastic-tube benchmark (the 1-D fluid) as an FMU, model identifier
 //! `tube_fluid`: the whole crate is this one line.
-#![forbid(unsafe_code)]
 fmi2_slave::export_fmu!(benchmarks::elastic_tube::TubeFluid);

@@ -1,4 +1,3 @@
 //! Participant B of the elastic-tube benchmark (the tube law) as an FMU, model identifier
 //! `tube_solid`: the whole crate is this one line.
-#![forbid(unsafe_code)]
 fmi2_slave::export_fmu!(benchmarks::elastic_tube::TubeSolid);

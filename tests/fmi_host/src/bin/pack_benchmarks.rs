@@ -1,6 +1,5 @@
 //! `pack_benchmarks DIR`: pack the four benchmark FMUs (two_mass_a, two_mass_b, tube_fluid,
 //! tube_solid) into DIR, for the master's pair runner and external hosts.
-#![forbid(unsafe_code)]
 fn main() {
     let dir = std::env::args()
         .nth(1)

@@ -1,5 +1,4 @@
 //! `pack_oscillator DIR`: pack the oscillator test FMU into DIR (used by the fmpy checks).
-#![forbid(unsafe_code)]
 fn main() {
     let dir = std::env::args()
         .nth(1)

@@ -1,7 +1,6 @@
 //! Print the coupling-scheme tables of docs/COUPLING.md (two-mass order table, explicit stability
 //! limits against the mass ratio, elastic-tube iterations per window):
 //! `cargo run --release -p scheme_study [order|limits|tube|jacobian [RUNS]]`.
-#![forbid(unsafe_code)]
 use benchmarks::two_mass::Params;
 use scheme_study::*;
 
