@@ -75,6 +75,8 @@ pub struct FmuParticipant {
     derivatives: bool,
     states: Vec<fmi2FMUstate>,
     _import: Fmi2Import,
+    /// The unpacked folder, removed by [`crate::cleanup::remove_all`] on an abrupt end.
+    _unpacked: crate::cleanup::Registered,
 }
 
 // SAFETY: an FMI 2.0 instance may be used from any thread as long as calls are not concurrent;
@@ -105,6 +107,7 @@ impl FmuParticipant {
         };
         let import: Fmi2Import =
             fmi::import::from_path(fmu).map_err(|e| fail(format!("{}: {e}", fmu.display())))?;
+        let unpacked = crate::cleanup::register(import.archive_path().to_owned());
         let md = import.model_description();
         let cs = md
             .co_simulation
@@ -180,6 +183,7 @@ impl FmuParticipant {
             derivatives,
             states: Vec::new(),
             _import: import,
+            _unpacked: unpacked,
         })
     }
 

@@ -8,6 +8,7 @@
 #![deny(unsafe_code)]
 
 pub mod animate;
+pub mod cleanup;
 pub mod coupling;
 pub mod error_estimate;
 // FMU loading calls the FMI C functions of a loaded library: the master's only unsafe code.

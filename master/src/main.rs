@@ -180,7 +180,7 @@ fn main() -> ExitCode {
             preset,
             out,
         } => load(&scene, cli::with_preset(&mut set, preset)).and_then(|s| {
-            let files = master::pack::pack(&s, &out)?;
+            let files = cli::pack::pack(&s, &out)?;
             for f in files {
                 say!("{}", f.display());
             }

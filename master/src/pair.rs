@@ -270,7 +270,25 @@ pub struct PairResult {
     pub max_iterations: u32,
     /// Windows that hit coupling.max_iterations without converging.
     pub not_converged: u64,
+    /// `Some(signal)` when the observer asked the run to stop ([`PairObserver::stop`]): the
+    /// rows end at the last complete window.
+    pub interrupted: Option<String>,
 }
+
+/// What a pair run reports to, window by window: each row as soon as its window is complete
+/// (history.csv streams them), and whether to stop before the next window.
+pub trait PairObserver {
+    /// The row of the initial state, then one per complete window.
+    fn row(&mut self, _columns: &[String], _row: &[f64]) {}
+    /// Asked before each window: `Some(reason)` stops the run there.
+    fn stop(&self) -> Option<String> {
+        None
+    }
+}
+
+/// An observer that keeps nothing and never stops the run.
+pub struct NoObserver;
+impl PairObserver for NoObserver {}
 
 impl PairResult {
     pub fn mean_iterations(&self) -> f64 {
@@ -312,7 +330,16 @@ fn record(
 
 /// Initialise both participants (parameters inside Initialization Mode), then run the scheme
 /// with the fixed step to t_end.
-pub fn run(mut pair: Pair, cfg: &PairConfig) -> Result<PairResult, ParticipantError> {
+pub fn run(pair: Pair, cfg: &PairConfig) -> Result<PairResult, ParticipantError> {
+    run_observed(pair, cfg, &mut NoObserver)
+}
+
+/// [`run`], reporting each window to `obs` and stopping before a window when it asks.
+pub fn run_observed(
+    mut pair: Pair,
+    cfg: &PairConfig,
+    obs: &mut dyn PairObserver,
+) -> Result<PairResult, ParticipantError> {
     let t_end = cfg.time.t_end;
     for (m, side) in [(&mut pair.a, &cfg.a), (&mut pair.b, &cfg.b)] {
         m.p.enter_initialization(0.0, t_end)?;
@@ -338,6 +365,7 @@ pub fn run(mut pair: Pair, cfg: &PairConfig) -> Result<PairResult, ParticipantEr
         restarted: false,
     };
     let mut rows = vec![record(&mut pair, 0.0, &zero)?];
+    obs.row(&columns, &rows[0]);
     let n = (t_end / cfg.time.dt - 1e-9).ceil().max(1.0) as u64;
     let mut res = PairResult {
         columns,
@@ -347,9 +375,14 @@ pub fn run(mut pair: Pair, cfg: &PairConfig) -> Result<PairResult, ParticipantEr
         total_iterations: 0,
         max_iterations: 0,
         not_converged: 0,
+        interrupted: None,
     };
     let mut t = 0.0;
     for i in 0..n {
+        if let Some(why) = obs.stop() {
+            res.interrupted = Some(why);
+            break;
+        }
         let t_next = ((i + 1) as f64 * cfg.time.dt).min(t_end);
         let h = t_next - t;
         match engine.advance(&mut pair, t, h)? {
@@ -365,6 +398,7 @@ pub fn run(mut pair: Pair, cfg: &PairConfig) -> Result<PairResult, ParticipantEr
                 }
                 t = t_next;
                 rows.push(record(&mut pair, t, &st)?);
+                obs.row(&res.columns, rows.last().expect("a row"));
             }
             Outcome::Diverged { at, stats } => {
                 res.stopped = Some(format!(
@@ -401,11 +435,19 @@ pub fn run(mut pair: Pair, cfg: &PairConfig) -> Result<PairResult, ParticipantEr
 
 /// Load the FMUs of a pair file and run it.
 pub fn run_file(cfg: &PairConfig) -> Result<PairResult, ParticipantError> {
+    run_file_observed(cfg, &mut NoObserver)
+}
+
+/// [`run_file`] with an observer ([`run_observed`]).
+pub fn run_file_observed(
+    cfg: &PairConfig,
+    obs: &mut dyn PairObserver,
+) -> Result<PairResult, ParticipantError> {
     let a = crate::fmu::FmuParticipant::load("a", &cfg.a.fmu, false)?;
     let b = crate::fmu::FmuParticipant::load("b", &cfg.b.fmu, false)?;
     let pair = Pair::new(
         Member::new(Box::new(a), &cfg.a)?,
         Member::new(Box::new(b), &cfg.b)?,
     )?;
-    run(pair, cfg)
+    run_observed(pair, cfg, obs)
 }

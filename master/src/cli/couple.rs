@@ -1,11 +1,51 @@
 //! `bubble-cosim couple`: any two FMUs by a pair file.
 
+use super::signals::{self, signal_name, Interrupt, Second};
 use super::Failure;
 use anyhow::Context;
 use master::run_dir::{self, RunDir};
 use master::scheme::Scheme;
+use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
+
+/// history.csv of a pair run, a row per complete window handed to the operating system as it
+/// comes (as a run's); the interrupt asked before each window.
+struct Stream<'a> {
+    path: PathBuf,
+    file: Option<std::fs::File>,
+    error: Option<std::io::Error>,
+    interrupt: &'a Interrupt,
+}
+
+impl Stream<'_> {
+    fn write(&mut self, columns: &[String], row: &[f64]) -> std::io::Result<()> {
+        let f = match &mut self.file {
+            Some(f) => f,
+            None => {
+                let mut f = std::fs::File::create(&self.path)?;
+                f.write_all((columns.join(",") + "\n").as_bytes())?;
+                self.file.insert(f)
+            }
+        };
+        let line: Vec<String> = row.iter().map(|v| format!("{v:.12e}")).collect();
+        f.write_all((line.join(",") + "\n").as_bytes())
+    }
+}
+
+impl master::pair::PairObserver for Stream<'_> {
+    fn row(&mut self, columns: &[String], row: &[f64]) {
+        if self.error.is_none() {
+            if let Err(e) = self.write(columns, row) {
+                self.error = Some(e);
+            }
+        }
+    }
+    fn stop(&self) -> Option<String> {
+        self.interrupt.received().map(signal_name)
+    }
+}
+
 pub(crate) fn couple(
     path: &std::path::Path,
     set: &[String],
@@ -19,13 +59,34 @@ pub(crate) fn couple(
             run_dir::default_out(&cfg.name).map_err(|e| Failure::Scene(format!("name: {e}")))?
         }
     };
-    let dir = RunDir::create(&out)?;
+    let interrupt =
+        Interrupt::install(Second::Exit).context("installing the SIGINT / SIGTERM handlers")?;
+    let dir = RunDir::create(&out, "bubble-cosim couple", signals::out_wait())?;
     let start = Instant::now();
-    let res = master::pair::run_file(&cfg).map_err(|e| Failure::Run(e.into()))?;
+    let mut stream = Stream {
+        path: dir.path().join("history.csv"),
+        file: None,
+        error: None,
+        interrupt: &interrupt,
+    };
+    // the FMUs (and their unpacked folders) are gone when this returns
+    let res =
+        master::pair::run_file_observed(&cfg, &mut stream).map_err(|e| Failure::Run(e.into()))?;
     let wall = start.elapsed().as_secs_f64();
-    master::output::write_atomic(&dir.path().join("history.csv"), res.to_csv().as_bytes())
-        .context("writing history.csv")?;
+    if let Some(e) = stream.error.take() {
+        return Err(Failure::Run(
+            anyhow::Error::new(e).context("writing history.csv"),
+        ));
+    }
+    if let Some(f) = stream.file.take() {
+        f.sync_all().context("writing history.csv")?;
+    }
     let scheme = Scheme::from_coupling(&cfg.coupling);
+    let end_reason = match (&res.interrupted, &res.stopped) {
+        (Some(_), _) => "interrupted".to_string(),
+        (None, Some(m)) => m.clone(),
+        (None, None) => "reached time.t_end".to_string(),
+    };
     let summary = serde_json::json!({
         "pair": cfg.name,
         "coupling": scheme.name(),
@@ -37,6 +98,8 @@ pub(crate) fn couple(
         "iterations_total": res.total_iterations,
         "windows_not_converged": res.not_converged,
         "stopped": res.stopped,
+        "end_reason": end_reason,
+        "signal": res.interrupted,
         "wall_seconds": wall,
     });
     master::output::write_atomic(
@@ -57,6 +120,10 @@ pub(crate) fn couple(
         wall,
         out.display()
     );
+    if let Some(sig) = &res.interrupted {
+        eprintln!("interrupted by {sig}: the outputs hold every window before it");
+        return Err(Failure::Interrupted(interrupt.received().unwrap_or(2)));
+    }
     if let Some(m) = res.stopped {
         return Err(Failure::NotConverged(m));
     }

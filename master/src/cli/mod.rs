@@ -12,6 +12,7 @@ macro_rules! say {
 pub(crate) use say;
 
 pub(crate) mod couple;
+pub(crate) mod pack;
 pub(crate) mod run;
 mod signals;
 pub(crate) mod sweep;

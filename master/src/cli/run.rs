@@ -1,6 +1,6 @@
 //! `bubble-cosim run`: one scene, its FMUs (or in-process models), every output file.
 
-use super::signals::{signal_name, Interrupt};
+use super::signals::{self, signal_name, Interrupt, Second};
 use super::{load, Failure};
 use anyhow::Context;
 use master::coupling::{self, Row};
@@ -110,7 +110,7 @@ fn backend_for(
     match fmus {
         _ if in_process => Ok((Backend::InProcess, "in-process")),
         Some(d) => {
-            let inside_old = std::path::absolute(&d)
+            let inside_old = std::fs::canonicalize(&d)
                 .map(|a| a.starts_with(dir.out()))
                 .unwrap_or(false);
             if !inside_old {
@@ -172,8 +172,9 @@ pub(crate) fn run(
             eprintln!("warning: {u} carries no scene: it cannot be checked against this one");
         }
     }
-    let interrupt = Interrupt::install().context("installing the SIGINT / SIGTERM handlers")?;
-    let dir = RunDir::create(&out)?;
+    let interrupt =
+        Interrupt::install(Second::Exit).context("installing the SIGINT / SIGTERM handlers")?;
+    let dir = RunDir::create(&out, "bubble-cosim run", signals::out_wait())?;
     let order = Scheme::from_coupling(&scene.coupling);
     let (backend, label) = backend_for(&scene, in_process, fmus, &dir)?;
     let mut sys = system::build(&scene, &backend).map_err(|e| Failure::Run(e.into()))?;
@@ -384,7 +385,9 @@ fn estimate(
             out.display()
         );
         let mut cmd = std::process::Command::new(&exe);
-        cmd.arg("run")
+        cmd.env_remove(signals::SWEEP_CASE_VAR)
+            .stdin(std::process::Stdio::null())
+            .arg("run")
             .arg(scene_path)
             .arg("--no-plots")
             .arg("--out")

@@ -1,6 +1,6 @@
 //! `bubble-cosim sweep`: the plan, the child runs and the gathered table.
 
-use super::signals::{signal_name, Interrupt};
+use super::signals::{signal_name, Interrupt, Second};
 use super::Failure;
 use anyhow::Context;
 use master::run_dir;
@@ -45,6 +45,9 @@ impl master::sweep::SweepProgress for SweepBar<'_> {
     fn stop(&self) -> bool {
         self.interrupt.received().is_some()
     }
+    fn kill(&self) -> bool {
+        self.interrupt.hard()
+    }
 }
 
 pub(crate) fn sweep(
@@ -69,13 +72,15 @@ pub(crate) fn sweep(
         None => run_dir::default_out(&plan.name)
             .map_err(|e| Failure::Scene(format!("sweep.name: {e}")))?,
     };
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let mut dir = run_dir::SweepDir::open(&out)?;
+    let out = dir.path().to_owned();
     let mut interrupted = None;
     if !gather_only {
         let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
         let jobs = jobs.unwrap_or(cores).max(1);
         let threads = (cores / jobs).max(1);
-        let interrupt = Interrupt::install().context("installing the SIGINT / SIGTERM handlers")?;
+        let interrupt =
+            Interrupt::install(Second::Flag).context("installing the SIGINT / SIGTERM handlers")?;
         let todo = sweep::pending(&plan, &out);
         eprintln!(
             "{}: {} cases, {} already run, {} to run with {jobs} jobs ({threads} assembly threads each) into {}",
@@ -107,8 +112,17 @@ pub(crate) fn sweep(
             b.finish_and_clear();
         }
         interrupted = interrupt.received();
+        if interrupt.hard() {
+            // a second signal: the cases are killed and cleared, the table is not written
+            eprintln!(
+                "interrupted twice: the running cases were stopped; run the same command again to resume"
+            );
+            return Err(Failure::Interrupted(interrupted.unwrap_or(15)));
+        }
     }
-    let gathered = sweep::gather(&plan, &out).context("writing sweep.csv")?;
+    let gathered = sweep::gather(&plan, &out);
+    dir.record()?;
+    let gathered = gathered.context("writing sweep.csv")?;
     for p in gathered.problems {
         eprintln!("warning: plot not written: {p}");
     }

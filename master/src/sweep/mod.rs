@@ -14,7 +14,10 @@ mod table;
 #[cfg(test)]
 mod tests;
 
-pub use run::{pending, read_record, record_path, run_cases, Record, SweepProgress};
+pub use run::{
+    case_tmpdir, is_final, pending, read_record, record_path, run_cases, Record, SweepProgress,
+    CASE_ENV, KILLED,
+};
 pub use table::{gather, records, table, Gathered};
 
 use serde::{Deserialize, Serialize};

@@ -26,32 +26,74 @@ pub fn record_path(out: &Path, id: &str) -> PathBuf {
     out.join("cases").join(format!("{id}.json"))
 }
 
-/// A run ended in a way worth keeping (not interrupted, not killed; a case stopped at its time
-/// bound is kept: it would take as long again): its record is written and the case is not run
-/// again.
+/// A run ended in a way worth keeping (not interrupted, not killed, not refused; a case stopped
+/// at its time bound is kept: it would take as long again): its record is written and the case is
+/// not run again. A case refused with exit 2 is not kept: every case's scene was checked before
+/// the sweep started, so a refusal is of its folder (held by a case process of an earlier sweep
+/// that is still ending) or of a missing FMU library, both gone on the next run.
 pub fn is_final(exit_code: i32) -> bool {
-    matches!(exit_code, 0..=3 | super::TIMED_OUT)
+    matches!(exit_code, 0 | 1 | 3 | super::TIMED_OUT)
 }
 
-/// Run one case: `bubble-cosim run` as a child process into `out/cases/<id>/`, then its record.
-pub fn run_case(exe: &Path, plan: &Plan, case: &Case, out: &Path, threads: usize) -> Record {
+/// The exit code of a case killed because the sweep was interrupted twice (as a shell reports
+/// SIGKILL): not kept, the case runs again on the next sweep.
+pub const KILLED: i32 = 137;
+
+/// The environment variable that makes `bubble-cosim run` a sweep's case: its stdin is the
+/// sweep's control pipe (`T`: stop at the next step as SIGTERM does; end of file, the sweep is
+/// gone: end at once, removing the staging folder and the unpacked FMUs), and it waits for its
+/// output folder instead of refusing it at once.
+pub const CASE_ENV: &str = "BUBBLE_COSIM_SWEEP_CASE";
+
+/// The private temporary folder of case `id` (`TMPDIR` of its process, where its FMUs are
+/// unpacked): removed when the case ends, however it ends.
+pub fn case_tmpdir(out: &Path, id: &str) -> PathBuf {
+    out.join("cases").join(format!("{id}.tmpdir"))
+}
+
+/// Run one case: `bubble-cosim run` as a child process into `out/cases/<id>/` (`out` resolved,
+/// [`crate::run_dir::resolve_out`]), then its record. A case killed (at its time bound, or by a
+/// second interrupt of the sweep) leaves nothing: its staging folder is cleared; the private
+/// temporary folder goes after every case.
+pub fn run_case(
+    exe: &Path,
+    plan: &Plan,
+    case: &Case,
+    out: &Path,
+    threads: usize,
+    progress: &dyn SweepProgress,
+) -> Record {
     let dir = out.join("cases").join(&case.id);
+    let tmpdir = case_tmpdir(out, &case.id);
+    let _ = std::fs::remove_dir_all(&tmpdir);
     let start = std::time::Instant::now();
-    let child = Command::new(exe)
-        .arg("run")
-        .arg(&plan.scene)
-        .args(&case.run_args)
-        .arg("--out")
-        .arg(&dir)
-        .env("BUBBLE_COSIM_THREADS", threads.to_string())
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn();
-    let (exit_code, stderr) = match child {
-        Ok(child) => wait_bounded(child, plan.timeout_s),
-        Err(e) => (-1, format!("could not start {}: {e}", exe.display())),
+    let child = std::fs::create_dir_all(&tmpdir).and_then(|()| {
+        Command::new(exe)
+            .arg("run")
+            .arg(&plan.scene)
+            .args(&case.run_args)
+            .arg("--out")
+            .arg(&dir)
+            .env("BUBBLE_COSIM_THREADS", threads.to_string())
+            .env("TMPDIR", &tmpdir)
+            .env(CASE_ENV, "1")
+            .stdin(Stdio::piped())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+    });
+    let (exit_code, mut stderr, killed) = match child {
+        Ok(child) => wait_case(child, plan.timeout_s, progress),
+        Err(e) => (-1, format!("could not start {}: {e}", exe.display()), false),
     };
+    if killed {
+        if let Err(e) = crate::run_dir::remove_stale(&dir) {
+            let m = format!("the killed case's staging folder stays: {e}");
+            eprintln!("warning: case {}: {m}", case.id);
+            stderr.push_str(&format!("\n{m}"));
+        }
+    }
+    let _ = std::fs::remove_dir_all(&tmpdir);
     let wall_s = start.elapsed().as_secs_f64();
     let summary = std::fs::read_to_string(dir.join("summary.json"))
         .ok()
@@ -66,11 +108,17 @@ pub fn run_case(exe: &Path, plan: &Plan, case: &Case, out: &Path, threads: usize
     }
 }
 
-/// Wait for a case's child, at most `timeout_s` (then it is killed: exit code
-/// [`super::TIMED_OUT`]); its exit code and stderr. stderr is drained by a thread meanwhile, so a
-/// talkative child never blocks on a full pipe.
-fn wait_bounded(mut child: Child, timeout_s: Option<f64>) -> (i32, String) {
-    use wait_timeout::ChildExt;
+/// Wait for a case's child: its exit code, its stderr, and whether it was killed. It is killed
+/// (SIGKILL) after `timeout_s` (exit code [`super::TIMED_OUT`]) or when `progress` says so
+/// ([`KILLED`]); asked through its control pipe to stop when `progress` stops the sweep. stderr
+/// is drained by a thread meanwhile, so a talkative child never blocks on a full pipe.
+fn wait_case(
+    mut child: Child,
+    timeout_s: Option<f64>,
+    progress: &dyn SweepProgress,
+) -> (i32, String, bool) {
+    use std::io::Write;
+    let mut control = child.stdin.take();
     let mut pipe = child.stderr.take();
     let reader = std::thread::spawn(move || {
         let mut text = String::new();
@@ -81,23 +129,51 @@ fn wait_bounded(mut child: Child, timeout_s: Option<f64>) -> (i32, String) {
         }
         text
     });
-    let status = match timeout_s {
-        None => child.wait().ok(),
-        Some(t) => match child.wait_timeout(std::time::Duration::from_secs_f64(t)) {
-            Ok(Some(status)) => Some(status),
-            Ok(None) | Err(_) => {
-                let _ = child.kill();
-                let _ = child.wait();
-                let mut text = reader.join().unwrap_or_default();
-                text.push_str(&format!(
-                    "\nstopped: the case ran longer than sweep.timeout_s = {t} s"
-                ));
-                return (super::TIMED_OUT, text);
+    let limit = timeout_s.and_then(|t| std::time::Duration::try_from_secs_f64(t).ok());
+    let start = std::time::Instant::now();
+    let mut asked = false;
+    fn kill(child: &mut Child) {
+        let _ = child.kill();
+        let _ = child.wait();
+    }
+    let (code, note, killed) = loop {
+        match child.try_wait() {
+            Ok(Some(status)) => break (status.code().unwrap_or(-1), String::new(), false),
+            Ok(None) => {}
+            Err(e) => {
+                kill(&mut child);
+                break (-1, format!("\nwaiting for the case: {e}"), true);
             }
-        },
+        }
+        if progress.kill() {
+            kill(&mut child);
+            break (
+                KILLED,
+                "\nstopped: the sweep was interrupted a second time".into(),
+                true,
+            );
+        }
+        if limit.is_some_and(|l| start.elapsed() >= l) {
+            kill(&mut child);
+            let t = timeout_s.unwrap_or_default();
+            break (
+                super::TIMED_OUT,
+                format!("\nstopped: the case ran longer than sweep.timeout_s = {t} s"),
+                true,
+            );
+        }
+        if !asked && progress.stop() {
+            asked = true;
+            if let Some(c) = control.as_mut() {
+                let _ = c.write_all(b"T");
+            }
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
     };
-    let text = reader.join().unwrap_or_default();
-    (status.and_then(|s| s.code()).unwrap_or(-1), text)
+    drop(control);
+    let mut text = reader.join().unwrap_or_default();
+    text.push_str(&note);
+    (code, text, killed)
 }
 
 /// Write a record (atomically: a record exists only for a case that ended).
@@ -124,14 +200,20 @@ pub fn pending<'p>(plan: &'p Plan, out: &Path) -> Vec<&'p Case> {
 /// Counts reported while a sweep runs.
 pub trait SweepProgress: Sync {
     fn case_done(&self, case: &Case, record: &Record);
-    /// Checked before each case starts: `true` stops starting new ones.
+    /// Checked before each case starts and while cases run: `true` stops starting new ones and
+    /// asks the running ones to stop at their next step.
     fn stop(&self) -> bool {
+        false
+    }
+    /// Checked while cases run: `true` kills them (and clears their folders).
+    fn kill(&self) -> bool {
         false
     }
 }
 
 /// Run the cases `todo` (usually [`pending`]) with `jobs` at a time, each child process with
-/// `threads` assembly threads; returns how many ran.
+/// `threads` assembly threads, into `out` (resolved, [`crate::run_dir::resolve_out`]); returns
+/// how many ran.
 pub fn run_cases(
     exe: &Path,
     plan: &Plan,
@@ -152,7 +234,7 @@ pub fn run_cases(
                 }
                 let i = next.fetch_add(1, Ordering::Relaxed);
                 let Some(case) = todo.get(i) else { return };
-                let rec = run_case(exe, plan, case, out, threads);
+                let rec = run_case(exe, plan, case, out, threads, progress);
                 if is_final(rec.exit_code) {
                     if let Err(e) = write_record(out, &rec) {
                         error.lock().unwrap().get_or_insert(e);
