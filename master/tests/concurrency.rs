@@ -513,6 +513,14 @@ fn user_files_are_never_replaced() {
         std::fs::read_to_string(sw.join("sweep.csv")).unwrap(),
         "mine"
     );
+    // a folder holding only records (the Dask runner writes them, then calls --gather)
+    let dask = root.join("dask");
+    std::fs::create_dir_all(dask.join("cases")).unwrap();
+    let mut args = sweep_args(&f, &dask, 1);
+    args.truncate(4);
+    args.push("--gather".into());
+    let o = cosim(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     // ... and a sweep's own table is replaced by its rerun
     let sw2 = root.join("sweep2");
     for _ in 0..2 {

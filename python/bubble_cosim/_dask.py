@@ -67,9 +67,10 @@ def run_case(case, exe, scene, out, threads, timeout_s=None):
 
 
 def is_final(code):
-    """A run that ended (not interrupted or killed; a case stopped at its time bound too): recorded,
-    never run again."""
-    return 0 <= code <= 3 or code == TIMED_OUT
+    """A run that ended (not interrupted, killed or refused; a case stopped at its time bound too):
+    recorded, never run again (as master::sweep::is_final: a refusal, exit 2, is of the case's
+    folder or a missing library, both gone on the next run)."""
+    return code in (0, 1, 3) or code == TIMED_OUT
 
 
 def record_path(out, case_id):

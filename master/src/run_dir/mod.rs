@@ -382,8 +382,9 @@ impl Drop for RunDir {
 
 /// The folder of a sweep, locked while the sweep lives. It holds `cases/` (a record and a run
 /// folder per case) and the table and plots the sweep writes, listed in its manifest
-/// ([`SWEEP_MANIFEST`]): a file of another name beside them, or a folder that holds files but no
-/// manifest, is refused, so a sweep never overwrites a user's `sweep.csv`.
+/// ([`SWEEP_MANIFEST`]): any other entry beside `cases/` that the manifest does not list (all of
+/// them, in a folder without a manifest) is refused, so a sweep never overwrites a user's
+/// `sweep.csv`.
 #[derive(Debug)]
 pub struct SweepDir {
     out: PathBuf,
@@ -409,8 +410,11 @@ impl SweepDir {
         for e in entries {
             let name = e.file_name().to_string_lossy().into_owned();
             let is_dir = e.file_type().map(|t| t.is_dir()).unwrap_or(false);
+            // cases/ is the records' folder (of an earlier sweep, or of the Dask runner, which
+            // writes records before it calls `sweep --gather`); its run folders guard themselves
             if name == SWEEP_MANIFEST
-                || (recorded && ((name == "cases" && is_dir) || files.contains(&name)))
+                || (name == "cases" && is_dir)
+                || (recorded && files.contains(&name))
             {
                 continue;
             }
