@@ -1,4 +1,4 @@
-//! Concurrent commands and what is left behind (docs/RELIABILITY.md, "Outputs"): runs and sweeps
+//! Concurrent commands and what is left behind (docs/RELIABILITY.md, section 2): runs and sweeps
 //! started together into one folder end with one consistent result or clean refusals naming the
 //! other process; a killed sweep leaves no live case process and its resume records no valid
 //! case as a failure; killed cases, a second signal and SIGHUP leave no staging folder and no
