@@ -315,10 +315,11 @@ fn a_killed_sweep_leaves_no_live_case_and_its_resume_records_no_failure() {
     let root = tmp("killed");
     let f = sweep_file(&root, 2, 100_000, "in-process", None);
     let out = root.join("out");
+    let cases = out.join("cases");
     let mut sweep = spawn(&sweep_args(&f, &out, 2), &root);
     // both cases are writing
     let t0 = Instant::now();
-    while names(&out.join("cases"))
+    while names(&cases)
         .iter()
         .filter(|n| n.ends_with(".partial"))
         .count()
@@ -328,37 +329,38 @@ fn a_killed_sweep_leaves_no_live_case_and_its_resume_records_no_failure() {
         assert!(sweep.try_wait().unwrap().is_none(), "the sweep ended early");
         std::thread::sleep(Duration::from_millis(10));
     }
-    let cases = out.join("cases");
-    assert_eq!(processes_with(s(&cases)).len(), 2);
+    let orphans = processes_with(s(&cases));
+    assert_eq!(orphans.len(), 2);
     sweep.kill().unwrap(); // SIGKILL: no handler of the sweep runs
     sweep.wait().unwrap();
+    // resumed at once, the same cases (a time bound is not part of a case's id): its cases
+    // meet the folders of the dying ones
+    let f = sweep_file(&root, 2, 100_000, "in-process", Some(3.0));
+    let resume = spawn(&sweep_args(&f, &out, 2), &root);
     let t0 = Instant::now();
-    while !processes_with(s(&cases)).is_empty() {
+    let alive = || {
+        orphans
+            .iter()
+            .filter(|p| {
+                std::fs::read_to_string(format!("/proc/{p}/stat"))
+                    .is_ok_and(|st| !st.contains(") Z "))
+            })
+            .count()
+    };
+    while alive() > 0 {
         assert!(
             t0.elapsed() < Duration::from_secs(5),
-            "case processes outlived their sweep: {:?}",
-            processes_with(s(&cases))
+            "case processes outlived their sweep"
         );
-        std::thread::sleep(Duration::from_millis(10));
+        std::thread::sleep(Duration::from_millis(5));
     }
     eprintln!("the cases ended {:?} after their sweep", t0.elapsed());
-    // they removed their staging folders and locks (their private TMPDIR stays until resumed)
-    let left: Vec<String> = names(&cases)
-        .into_iter()
-        .filter(|n| n.ends_with(".partial") || n.ends_with(".lock"))
-        .collect();
-    assert!(left.is_empty(), "left in cases/: {left:?}");
-    assert!(record_codes(&out).is_empty());
-    // the resume (short cases now: a new grid) runs every case, none recorded as a failure
-    let f = sweep_file(&root, 2, 100, "in-process", None);
-    let o = cosim_command()
-        .current_dir(root.clone())
-        .args(sweep_args(&f, &out, 2))
-        .output()
-        .unwrap();
+    let o = resume.wait_with_output().unwrap();
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
-    assert_eq!(table_exit_codes(&out), ["0"; 2]);
-    assert_eq!(record_codes(&out), [0; 2]);
+    // each case ran to its bound: none recorded as a failure of the folder
+    assert_eq!(table_exit_codes(&out), ["124"; 2], "{}", text(&o));
+    assert_eq!(record_codes(&out), [124; 2]);
+    no_leftovers(&cases);
 }
 
 #[test]
