@@ -385,8 +385,10 @@ fn estimate(
             out.display()
         );
         let mut cmd = std::process::Command::new(&exe);
-        cmd.env_remove(signals::SWEEP_CASE_VAR)
-            .stdin(std::process::Stdio::null())
+        // the control pipe of a sweep's case: the level ends (and clears its folder) as soon
+        // as this process ends, however it ends
+        cmd.env(signals::SWEEP_CASE_VAR, "1")
+            .stdin(std::process::Stdio::piped())
             .arg("run")
             .arg(scene_path)
             .arg("--no-plots")
@@ -400,7 +402,12 @@ fn estimate(
         }
         let status = cmd
             .stdout(std::process::Stdio::null())
-            .status()
+            .spawn()
+            .and_then(|mut child| {
+                // held open until the level ends (`wait` closes a stdin it still owns)
+                let _control = child.stdin.take();
+                child.wait()
+            })
             .context("starting a coarse level of the error estimate")?;
         let exit_code = status.code().unwrap_or(-1);
         let sj: serde_json::Value = std::fs::read(out.join("summary.json"))

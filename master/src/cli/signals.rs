@@ -5,7 +5,8 @@ use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
 
-/// Set by a sweep for its case processes ([`master::sweep::CASE_ENV`]).
+/// Set by a sweep for its case processes, and by `run --estimate-error` for its coarse levels
+/// ([`master::sweep::CASE_ENV`]).
 pub(super) const SWEEP_CASE_VAR: &str = master::sweep::CASE_ENV;
 
 /// How long a sweep's case waits for its output folder: a case process of a sweep that was
