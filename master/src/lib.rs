@@ -7,6 +7,7 @@
 //! written once for any pair of participants; [`coupling`] runs them on the bubble system.
 
 pub mod animate;
+pub mod cleanup;
 pub mod coupling;
 pub mod error_estimate;
 // FMU loading calls the FMI C functions of a loaded library: the master's only unsafe code.

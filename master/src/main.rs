@@ -179,7 +179,7 @@ fn main() -> ExitCode {
             preset,
             out,
         } => load(&scene, cli::with_preset(&mut set, preset)).and_then(|s| {
-            let packed = master::pack::pack(&s, &out)?;
+            let packed = cli::pack::pack(&s, &out)?;
             for f in &packed.files {
                 say!("{}", f.display());
             }

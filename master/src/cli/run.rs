@@ -1,6 +1,6 @@
 //! `bubble-cosim run`: one scene, its FMUs (or in-process models), every output file.
 
-use super::signals::{signal_name, Interrupt};
+use super::signals::{self, signal_name, Interrupt, Second};
 use super::{load, Failure};
 use anyhow::Context;
 use master::coupling::{self, Row};
@@ -110,7 +110,7 @@ fn backend_for(
     match fmus {
         _ if in_process => Ok((Backend::InProcess, "in-process")),
         Some(d) => {
-            let inside_old = std::path::absolute(&d)
+            let inside_old = std::fs::canonicalize(&d)
                 .map(|a| a.starts_with(dir.out()))
                 .unwrap_or(false);
             if !inside_old {
@@ -177,8 +177,9 @@ pub(crate) fn run(
             eprintln!("warning: {u} carries no scene: it cannot be checked against this one");
         }
     }
-    let interrupt = Interrupt::install().context("installing the SIGINT / SIGTERM handlers")?;
-    let dir = RunDir::create(&out)?;
+    let interrupt =
+        Interrupt::install(Second::Exit).context("installing the SIGINT / SIGTERM handlers")?;
+    let dir = RunDir::create(&out, "bubble-cosim run", signals::out_wait())?;
     let order = Scheme::from_coupling(&scene.coupling);
     let (backend, label) = backend_for(&scene, in_process, fmus, &dir)?;
     let mut sys = system::build(&scene, &backend).map_err(|e| Failure::Run(e.into()))?;
@@ -418,7 +419,11 @@ fn estimate(
             out.display()
         );
         let mut cmd = std::process::Command::new(&exe);
-        cmd.arg("run")
+        // the control pipe of a sweep's case: the level ends (and clears its folder) as soon
+        // as this process ends, however it ends
+        cmd.env(signals::SWEEP_CASE_VAR, "1")
+            .stdin(std::process::Stdio::piped())
+            .arg("run")
             .arg(scene_path)
             .arg("--no-plots")
             .arg("--out")
@@ -431,7 +436,12 @@ fn estimate(
         }
         let status = cmd
             .stdout(std::process::Stdio::null())
-            .status()
+            .spawn()
+            .and_then(|mut child| {
+                // held open until the level ends (`wait` closes a stdin it still owns)
+                let _control = child.stdin.take();
+                child.wait()
+            })
             .context("starting a coarse level of the error estimate")?;
         // a level killed by a signal is recorded as the shell does: 128 + the signal
         let exit_code = status.code().unwrap_or_else(|| {
