@@ -61,7 +61,11 @@ mod schema;
 mod summary;
 mod validate;
 pub use rules::{Check, Violation};
-pub use validate::{case_name_problem, coupling_problem, MAX_NAME};
+pub use validate::{
+    case_name_problem, coupling_problem, fe_profile, MAX_FE_ALONG, MAX_FE_ELEMENTS, MAX_FE_PROFILE,
+    MAX_FE_THROUGH, MAX_HISTORY_BYTES, MAX_IQN_COLUMNS, MAX_ITERATIONS, MAX_NAME,
+    MAX_PROFILE_TIMES, MAX_REUSE, MAX_STEPS, ROW_BYTES,
+};
 
 use std::path::Path;
 

@@ -58,6 +58,7 @@ pub(crate) fn validate(s: &Scene, ctx: &Ctx<'_>) -> R {
             ));
         }
     }
+    sizes(s, ctx)?;
     structure(s, ctx)?;
     numerics(s, ctx)?;
     coupling(s, ctx)?;
@@ -327,7 +328,49 @@ pub fn coupling_problem(c: &Coupling) -> Option<(&'static str, String)> {
             format!("coupling.interpolation = {i}: must be 0 or 1"),
         ));
     }
-    None
+    iteration_sizes(c)
+}
+
+/// The bounds of the iteration counts and the IQN columns ([`MAX_ITERATIONS`], [`MAX_REUSE`],
+/// [`MAX_IQN_COLUMNS`]).
+fn iteration_sizes(c: &Coupling) -> Option<(&'static str, String)> {
+    if c.max_iterations > MAX_ITERATIONS {
+        return Some((
+            "coupling.max_iterations",
+            format!(
+                "coupling.max_iterations = {}: must be <= {MAX_ITERATIONS} (iterations of one \
+                 time window; each is a step of both participants)",
+                c.max_iterations
+            ),
+        ));
+    }
+    if c.reuse > MAX_REUSE {
+        return Some((
+            "coupling.reuse",
+            format!(
+                "coupling.reuse = {}: must be <= {MAX_REUSE} (past time windows whose IQN \
+                 columns are kept)",
+                c.reuse
+            ),
+        ));
+    }
+    let reuse = match c.acceleration_in_effect() {
+        Acceleration::IqnIls => u64::from(c.reuse),
+        Acceleration::IqnJacobian => 0,
+        _ => return None,
+    };
+    let columns = (reuse + 1) * u64::from(c.max_iterations);
+    (columns > MAX_IQN_COLUMNS).then(|| {
+        (
+            "coupling.reuse",
+            format!(
+                "coupling.reuse = {} with coupling.max_iterations = {}: (reuse + 1) x \
+                 max_iterations = {columns} IQN columns, must be <= {MAX_IQN_COLUMNS} (each holds \
+                 two vectors of the interface size)",
+                c.reuse, c.max_iterations
+            ),
+        )
+    })
 }
 
 fn output(s: &Scene, ctx: &Ctx<'_>) -> R {
@@ -360,6 +403,199 @@ fn output(s: &Scene, ctx: &Ctx<'_>) -> R {
         last = t;
     }
     Ok(())
+}
+
+/// Most elements of a finite-element mesh along its wetted face (`radial_elements`,
+/// `meridional_elements`). The wetted nodes are the structure's interface: the fluid sees at
+/// most 2000 panels on a surface (`fluid::model::MAX_PANELS`), so 10000 elements give five per
+/// panel at the finest fluid mesh; a run with 10000 measured 107 MB peak, one with 100000 failed
+/// at 0.9 GB and one with 1000000 allocated 24 GB before it was killed.
+pub const MAX_FE_ALONG: usize = 10_000;
+
+/// Most elements of a finite-element mesh through its thickness (the sum of a layered wall's
+/// layer `elements`, a shell's `thickness_elements`): the report uses 1 to 12.
+pub const MAX_FE_THROUGH: usize = 1_000;
+
+/// Most elements of a finite-element mesh: assembly keeps each element's 64 (row, column) pairs
+/// of 16 bytes (1 KiB an element, 100 MiB at this bound) beside the matrices.
+pub const MAX_FE_ELEMENTS: usize = 100_000;
+
+/// Most stored entries of one skyline matrix of the finite-element model (2^24 entries of 8 bytes,
+/// 128 MiB; the model holds six: stiffness, mass and the factorised effective matrices of up to
+/// four step sizes, 768 MiB), estimated by [`fe_profile`].
+pub const MAX_FE_PROFILE: u64 = 1 << 24;
+
+/// Most implicit coupling iterations in one time window. A window that has not converged in
+/// 1000 fixed-point iterations will not (the shipped studies use at most 200); each iteration is
+/// a whole step of both participants, and IQN keeps a column per iteration.
+pub const MAX_ITERATIONS: u32 = 1_000;
+
+/// Most past time windows whose IQN columns are reused (`coupling.reuse`; default 8).
+pub const MAX_REUSE: u32 = 100;
+
+/// Most IQN columns kept, `(reuse + 1) * max_iterations`: two arrays of 8 bytes per column and
+/// interface value (at most 2 x 2001 values, both fields of the parallel scheme on the largest
+/// fluid surface), 640 MB at this bound; more columns than interface values are linearly
+/// dependent and dropped by the QR filter anyway.
+pub const MAX_IQN_COLUMNS: u64 = 10_000;
+
+/// Most profile times (`output.profile_times`): each writes a block of every node of the bubble
+/// and the boundary (up to 4002 rows), VTK files and a frame; 1000 blocks are about 400 MB of
+/// profiles.csv at the largest meshes.
+pub const MAX_PROFILE_TIMES: usize = 1_000;
+
+/// Most steps of a run (`time.max_steps`; default 100000).
+pub const MAX_STEPS: u64 = 10_000_000;
+
+/// Largest history a run keeps in memory (for the plots, the summary and interface_loads.csv):
+/// `max_steps` rows of about [`ROW_BYTES`] plus 24 bytes per fluid interface node (its pressure,
+/// displacement and velocity), at most 2 GiB.
+pub const MAX_HISTORY_BYTES: u64 = 2 << 30;
+
+/// Bytes of one history row without its interface fields (the diagnostics of both participants
+/// and the coupling, generously).
+pub const ROW_BYTES: u64 = 512;
+
+/// The bounds of every size the scene sets, before anything is allocated from it: each message
+/// names the key, the value and the bound (the constants above say where each bound comes from).
+/// The panel counts are the fluid's (`fluid::model::MAX_PANELS`: a dense system of n panels
+/// costs 8 n^2 bytes).
+fn sizes(s: &Scene, ctx: &Ctx<'_>) -> R {
+    let at_most = |key: &str, n: u64, max: u64, why: &str| -> R {
+        if n <= max {
+            Ok(())
+        } else {
+            Err(ctx.invalid(key, format!("{key} = {n}: must be <= {max} ({why})")))
+        }
+    };
+    if let Some(fe) = s.structure.as_ref().and_then(|st| st.fe.as_ref()) {
+        let (along_key, along, through_key, through) = match fe {
+            Fe::LayeredWall {
+                radial_elements,
+                layers,
+                ..
+            } => {
+                let mut through = 0u64;
+                for (i, l) in layers.iter().enumerate() {
+                    let key = format!("structure.fe.layers[{i}].elements");
+                    at_most(
+                        &key,
+                        l.elements as u64,
+                        MAX_FE_THROUGH as u64,
+                        "elements through the wall",
+                    )?;
+                    through = through.saturating_add(l.elements as u64);
+                }
+                (
+                    "structure.fe.radial_elements",
+                    *radial_elements as u64,
+                    "structure.fe.layers",
+                    through,
+                )
+            }
+            Fe::SphericalShell {
+                meridional_elements,
+                thickness_elements,
+                ..
+            } => (
+                "structure.fe.meridional_elements",
+                *meridional_elements as u64,
+                "structure.fe.thickness_elements",
+                *thickness_elements as u64,
+            ),
+        };
+        at_most(
+            along_key,
+            along,
+            MAX_FE_ALONG as u64,
+            "elements along the wetted face: five per fluid panel at the finest fluid mesh",
+        )?;
+        if through > MAX_FE_THROUGH as u64 {
+            return Err(ctx.invalid(
+                through_key,
+                format!(
+                    "{through_key}: {through} elements through the thickness: must be <= {MAX_FE_THROUGH}"
+                ),
+            ));
+        }
+        let elements = along * through;
+        if elements > MAX_FE_ELEMENTS as u64 {
+            return Err(ctx.invalid(
+                along_key,
+                format!(
+                    "{along_key} = {along} with {through} elements through the thickness: {elements} \
+                     elements, must be <= {MAX_FE_ELEMENTS} (assembly keeps 1 KiB per element)"
+                ),
+            ));
+        }
+        let profile = fe_profile(along, through);
+        if profile > MAX_FE_PROFILE {
+            return Err(ctx.invalid(
+                along_key,
+                format!(
+                    "{along_key} = {along} with {through} elements through the thickness: the \
+                     stiffness matrix would hold about {profile} entries ({} MiB), must be <= \
+                     {MAX_FE_PROFILE} ({} MiB); use fewer elements through the thickness",
+                    (profile * 8) >> 20,
+                    (MAX_FE_PROFILE * 8) >> 20
+                ),
+            ));
+        }
+    }
+    let times = s.output.profile_times.len();
+    if times > MAX_PROFILE_TIMES {
+        return Err(ctx.invalid(
+            "output.profile_times",
+            format!(
+                "output.profile_times: {times} times, must be at most {MAX_PROFILE_TIMES} (each \
+                 writes a block of every node of the bubble and the boundary)"
+            ),
+        ));
+    }
+    at_most(
+        "time.max_steps",
+        s.time.max_steps,
+        MAX_STEPS,
+        "the run keeps a history row per step in memory",
+    )?;
+    // a boundary past the fluid's panel bound (`fluid::model::MAX_PANELS`, 2000) is refused
+    // by the fluid's rule, at its key
+    if s.boundary.panels() > 2000 {
+        return Ok(());
+    }
+    let interface = if s.boundary.is_compliant() {
+        s.boundary.panels() as u64 + 1
+    } else {
+        0
+    };
+    let per_step = ROW_BYTES + 24 * interface;
+    let history = s.time.max_steps.saturating_mul(per_step);
+    if history > MAX_HISTORY_BYTES {
+        return Err(ctx.invalid(
+            "time.max_steps",
+            format!(
+                "time.max_steps = {}: the history kept in memory could reach {} MiB ({ROW_BYTES} \
+                 bytes a step plus 24 per interface node, {interface} nodes), must be <= {} MiB; \
+                 give time.max_steps <= {} or fewer boundary panels",
+                s.time.max_steps,
+                history >> 20,
+                MAX_HISTORY_BYTES >> 20,
+                MAX_HISTORY_BYTES / per_step
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Stored entries of one skyline matrix of a structured mesh of `along` x `through` quadrilaterals
+/// (an upper estimate, checked against the assembled matrices by the structure's tests):
+/// 2 (along + 1)(through + 1) degrees of freedom, each column reaching back at most two level
+/// sets of the reverse Cuthill-McKee order (whose level sets run across the short side: at most
+/// min + 2 nodes of two degrees of freedom each).
+pub fn fe_profile(along: u64, through: u64) -> u64 {
+    let dofs = 2 * (along + 1) * (through + 1);
+    let band = 4 * (along.min(through) + 2) + 2;
+    dofs.saturating_mul(band)
 }
 
 /// The serde name of a unit enum value.
