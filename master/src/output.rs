@@ -134,6 +134,57 @@ pub fn write_profiles(path: &Path, res: &RunResult) -> std::io::Result<()> {
     write_atomic(path, &f)
 }
 
+/// The fields of summary.json (of [`Summary`], in its order), the names a sweep may `collect`;
+/// a test checks the list against the serialised summary.
+pub const SUMMARY_FIELDS: &[&str] = &[
+    "case",
+    "backend",
+    "coupling",
+    "end_reason",
+    "poles_met",
+    "collapse_projected",
+    "collapse_time",
+    "collapse_height",
+    "jet_direction",
+    "jet_speed",
+    "impact_time",
+    "impact_height",
+    "kelvin_impulse_z",
+    "kelvin_impulse_z_max",
+    "t_kelvin_impulse_z_max",
+    "kelvin_impulse_z_min",
+    "t_kelvin_impulse_z_min",
+    "r_eq_max",
+    "t_r_eq_max",
+    "r_eq_min",
+    "t_r_eq_min",
+    "volume_min",
+    "r_eq_minima",
+    "collapse_extrapolated",
+    "energy_drift",
+    "steps",
+    "t_end",
+    "wall_time_s",
+    "steps_per_second",
+    "structure_peak_vn_north",
+    "structure_peak_un_north",
+    "mean_iterations_per_step",
+    "max_iterations_per_step",
+    "work_fluid",
+    "work_structure",
+    "max_work_difference",
+    "max_residual",
+    "signal",
+    "warnings",
+    "collapse_time_error_estimate",
+    "collapse_height_error_estimate",
+    "r_eq_max_error_estimate",
+    "r_eq_min_error_estimate",
+    "first_minimum_time_error_estimate",
+    "first_minimum_radius_error_estimate",
+    "error_estimate",
+];
+
 /// summary.json.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
@@ -415,4 +466,67 @@ pub fn step_limit_warnings(scene: &scene::Scene, res: &RunResult) -> Vec<String>
         ));
     }
     w
+}
+
+/// Implicit coupling windows accepted at `coupling.max_iterations` without reaching the
+/// tolerance (docs/COUPLING.md: accepted while still improving), as one warning with their count,
+/// the first time and the largest residual: such steps do not hold the coupled solution to the
+/// tolerance the scene asks for.
+pub fn coupling_warnings(scene: &scene::Scene, res: &RunResult) -> Vec<String> {
+    let c = &scene.coupling;
+    if !scene.has_structure() || !c.scheme.is_implicit() {
+        return Vec::new();
+    }
+    let open: Vec<&Row> = res
+        .rows
+        .iter()
+        .filter(|r| r.iterations >= c.max_iterations && r.residual > c.tolerance)
+        .collect();
+    let Some(first) = open.first() else {
+        return Vec::new();
+    };
+    let worst = open.iter().map(|r| r.residual).fold(0.0, f64::max);
+    vec![format!(
+        "implicit coupling: {} of {} steps not converged (accepted at coupling.max_iterations = {} \
+         with the residual above coupling.tolerance = {}; the first at t = {:.6}, the largest \
+         residual {worst:.3e}): those steps do not meet the coupling tolerance",
+        open.len(),
+        res.rows.len(),
+        c.max_iterations,
+        c.tolerance,
+        first.t
+    )]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every key of a serialised summary is in [`SUMMARY_FIELDS`] (so a field added to
+    /// [`Summary`] without the list fails here), and the list has no name twice.
+    #[test]
+    fn the_summary_field_list_names_every_serialised_field() {
+        let row = Row {
+            fluid: vec![1.0; FluidOutput::ALL.len()],
+            ..Row::default()
+        };
+        let res = RunResult {
+            initial: row.clone(),
+            rows: vec![row],
+            profiles: Vec::new(),
+            end: EndReason::EndTime,
+        };
+        let s = Summary::from_run("c", "in-process", "none", &res, 1.0);
+        let v = serde_json::to_value(&s).unwrap();
+        let keys: Vec<&String> = v.as_object().unwrap().keys().collect();
+        assert!(keys.len() >= 35, "{keys:?}");
+        for k in keys {
+            assert!(
+                SUMMARY_FIELDS.contains(&k.as_str()),
+                "{k} missing from SUMMARY_FIELDS"
+            );
+        }
+        let unique: std::collections::BTreeSet<_> = SUMMARY_FIELDS.iter().collect();
+        assert_eq!(unique.len(), SUMMARY_FIELDS.len());
+    }
 }

@@ -59,6 +59,16 @@ pub struct SweepHead {
 /// The exit code recorded for a case stopped at `[sweep] timeout_s` (as `timeout(1)`).
 pub const TIMED_OUT: i32 = 124;
 
+/// Most cases of a sweep (and values of one axis). The plan holds every case (its overrides, a
+/// few hundred bytes) and validates each one before the first runs (a scene parse each, about a
+/// millisecond), and every case is a whole run with its own folder: 10000 runs of a second are
+/// three hours on one core.
+pub const MAX_CASES: u64 = 10_000;
+
+/// Longest `[sweep] timeout_s`: 30 days, far beyond any case of this project and well inside
+/// what a timer can represent.
+pub const MAX_TIMEOUT_S: f64 = 30.0 * 86_400.0;
+
 #[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Combine {
@@ -128,6 +138,15 @@ pub const DEFAULT_FIELDS: [&str; 12] = [
 ];
 
 impl Axis {
+    /// How many values the axis gives (without expanding them).
+    fn len(&self) -> u64 {
+        match (&self.values, &self.range, &self.geomspace) {
+            (Some(v), _, _) => v.len() as u64,
+            (_, Some(s), _) | (_, _, Some(s)) => s.num as u64,
+            _ => 0,
+        }
+    }
+
     /// The keys the axis sets.
     pub fn keys(&self) -> Vec<String> {
         match &self.key {
@@ -279,10 +298,63 @@ pub fn plan(path: &Path, file: &SweepFile, check: scene::Check<'_>) -> Result<Pl
         .parent()
         .unwrap_or(Path::new("."))
         .join(&file.sweep.scene);
-    let fixed: Vec<String> = flatten("", &file.set)
-        .into_iter()
-        .map(|(k, v)| format!("{k}={v}"))
-        .collect();
+    let at = |m: String| format!("{}: {m}", path.display());
+    if let Some(t) = file.sweep.timeout_s {
+        if !(t.is_finite() && t > 0.0 && t <= MAX_TIMEOUT_S) {
+            return Err(at(format!(
+                "sweep.timeout_s = {t:e}: must be > 0 seconds and at most {MAX_TIMEOUT_S} (30 days)"
+            )));
+        }
+    }
+    let fields = match &file.sweep.collect {
+        Some(f) => {
+            check_fields(f).map_err(at)?;
+            f.clone()
+        }
+        None => DEFAULT_FIELDS.iter().map(|s| s.to_string()).collect(),
+    };
+    let flat = flatten("", &file.set);
+    let mut set_keys = std::collections::BTreeSet::new();
+    for (k, _) in &flat {
+        if !set_keys.insert(k.as_str()) {
+            return Err(at(format!(
+                "set: {k} is given twice (as a dotted key and in a [set.*] table, or twice); \
+                 give each key once"
+            )));
+        }
+    }
+    let mut axis_keys = std::collections::BTreeMap::new();
+    let mut cases_total: u64 = 1;
+    for (i, a) in file.axes.iter().enumerate() {
+        for k in a.keys() {
+            if let Some(j) = axis_keys.insert(k.clone(), i) {
+                return Err(at(format!(
+                    "axis {} and axis {}: both set {k}; a key may vary on one axis only (the \
+                     table would show a value the case did not run)",
+                    j + 1,
+                    i + 1
+                )));
+            }
+        }
+        let n = a.len();
+        if n > MAX_CASES {
+            return Err(at(format!(
+                "axis {}: {n} values, must be at most {MAX_CASES} (the cases of a sweep)",
+                a.keys().join(" + ")
+            )));
+        }
+        cases_total = match file.sweep.combine {
+            Combine::Product => cases_total.saturating_mul(n),
+            Combine::Zip => n,
+        };
+        if cases_total > MAX_CASES {
+            return Err(at(format!(
+                "{cases_total} cases or more: a sweep has at most {MAX_CASES} (each case is a \
+                 whole run with its own folder); use fewer axis values"
+            )));
+        }
+    }
+    let fixed: Vec<String> = flat.into_iter().map(|(k, v)| format!("{k}={v}")).collect();
     let values: Vec<Vec<Vec<String>>> = file
         .axes
         .iter()
@@ -350,26 +422,32 @@ pub fn plan(path: &Path, file: &SweepFile, check: scene::Check<'_>) -> Result<Pl
             run_args,
         });
     }
-    if let Some(t) = file.sweep.timeout_s {
-        if !(t.is_finite() && t > 0.0) {
-            return Err(format!(
-                "{}: sweep.timeout_s = {t}: must be > 0 seconds",
-                path.display()
-            ));
-        }
-    }
     Ok(Plan {
         name: file.sweep.name.clone(),
         timeout_s: file.sweep.timeout_s,
         scene: base,
-        fields: file
-            .sweep
-            .collect
-            .clone()
-            .unwrap_or_else(|| DEFAULT_FIELDS.iter().map(|s| s.to_string()).collect()),
+        fields,
         axis_groups: file.axes.iter().map(Axis::keys).collect(),
         cases,
     })
+}
+
+/// `[sweep] collect`: each name a field of summary.json ([`crate::output::SUMMARY_FIELDS`]),
+/// each once (a name with a comma, quote or line break would also break sweep.csv's header).
+fn check_fields(fields: &[String]) -> Result<(), String> {
+    let mut seen = std::collections::BTreeSet::new();
+    for f in fields {
+        if !crate::output::SUMMARY_FIELDS.contains(&f.as_str()) {
+            return Err(format!(
+                "sweep.collect: {f:?} is not a field of summary.json; the fields are {}",
+                crate::output::SUMMARY_FIELDS.join(", ")
+            ));
+        }
+        if !seen.insert(f) {
+            return Err(format!("sweep.collect: {f:?} is given twice"));
+        }
+    }
+    Ok(())
 }
 
 /// `[set]` as dotted keys: `[set.bubble] z0 = 2` and `"bubble.z0" = 2` are the same override.

@@ -119,3 +119,73 @@ fn the_id_is_the_effective_scene() {
     .unwrap();
     assert_eq!(a.cases[0].id, b.cases[0].id);
 }
+
+fn plan_of(text: &str) -> Result<Plan, String> {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweep.toml");
+    plan(&here, &file(text), &crate::system::check)
+}
+
+const HEAD: &str = "[sweep]\nname = \"s\"\nscene = \"../scenes/rigid_wall.toml\"\n";
+
+/// Sizes a sweep file sets are bounded before anything is expanded: an axis of a billion (or
+/// i64::MAX) values, a product past [`MAX_CASES`], a timeout no timer can hold.
+#[test]
+fn sweep_sizes_are_bounded_before_anything_is_expanded() {
+    for num in ["1000000000", "9223372036854775807"] {
+        let e = plan_of(&format!(
+            "{HEAD}[[axis]]\nkey = \"bubble.z0\"\nrange = {{ start = 1.5, stop = 2.5, num = {num} }}\n"
+        ))
+        .unwrap_err();
+        assert!(
+            e.contains(&format!("{num} values")) && e.contains("10000"),
+            "{e}"
+        );
+    }
+    let e = plan_of(&format!(
+        "{HEAD}[[axis]]\nkey = \"bubble.z0\"\nrange = {{ start = 1.5, stop = 2.5, num = 1000 }}\n\
+         [[axis]]\nkey = \"bubble.r0\"\nrange = {{ start = 0.1, stop = 0.2, num = 1000 }}\n"
+    ))
+    .unwrap_err();
+    assert!(
+        e.contains("1000000 cases") && e.contains("at most 10000"),
+        "{e}"
+    );
+    for t in ["1e300", "1e7", "0", "-1", "nan"] {
+        let e = plan_of(&format!("{HEAD}timeout_s = {t}\n")).unwrap_err();
+        assert!(
+            e.contains("sweep.timeout_s") && e.contains("30 days"),
+            "{t}: {e}"
+        );
+    }
+    assert!(plan_of(&format!("{HEAD}timeout_s = 2592000\n")).is_ok());
+}
+
+/// A key on two axes, a key given twice in `[set]`, and `collect` names that are not summary
+/// fields (or would break the CSV header) are refused, naming them.
+#[test]
+fn a_sweep_table_cannot_misstate_what_ran() {
+    let e = plan_of(&format!(
+        "{HEAD}[[axis]]\nkey = \"bubble.z0\"\nvalues = [1.5]\n[[axis]]\nkey = [\"bubble.r0\", \"bubble.z0\"]\nvalues = [[0.1, 3.0]]\n"
+    ))
+    .unwrap_err();
+    assert!(e.contains("axis 1 and axis 2: both set bubble.z0"), "{e}");
+    let e = plan_of(&format!(
+        "{HEAD}[set]\n\"bubble.z0\" = 1.5\n[set.bubble]\nz0 = 2.0\n"
+    ))
+    .unwrap_err();
+    assert!(e.contains("set: bubble.z0 is given twice"), "{e}");
+    for bad in [
+        "\"no_such_field\"",
+        "\"steps,r_eq_max\"",
+        "\"steps\\nx\"",
+        "\"steps\", \"steps\"",
+    ] {
+        let e = plan_of(&format!("{HEAD}collect = [{bad}]\n")).unwrap_err();
+        assert!(e.contains("sweep.collect"), "{bad}: {e}");
+    }
+    let p = plan_of(&format!(
+        "{HEAD}collect = [\"steps\", \"end_reason\", \"r_eq_minima\"]\n"
+    ))
+    .unwrap();
+    assert_eq!(p.fields, ["steps", "end_reason", "r_eq_minima"]);
+}
