@@ -156,7 +156,7 @@ impl EndReason {
                 iterations,
                 residual,
             } => format!(
-                "implicit coupling diverged at t = {at} after {iterations} iterations (residual {residual:.3e}); try a smaller numerics.dt_max, a smaller coupling.relaxation or another coupling.acceleration"
+                "implicit coupling diverged at t = {at} after {iterations} iterations (residual {residual:.3e}, not below the step's first); try a smaller numerics.dt_max, another coupling.relaxation or another coupling.acceleration"
             ),
             EndReason::Unstable {
                 at,
@@ -510,8 +510,15 @@ pub fn run(
                 0.5 * (t_end - t)
             };
         }
-        let stats = match engine.advance(&mut pair, t, h)? {
+        let stop = || progress.interrupted().is_some();
+        let stats = match engine.advance_unless(&mut pair, t, h, &stop)? {
             Outcome::Complete(s) => s,
+            Outcome::Interrupted { at, .. } => {
+                break EndReason::Interrupted {
+                    at,
+                    signal: progress.interrupted().unwrap_or_default(),
+                }
+            }
             Outcome::Diverged { at, stats } => {
                 break EndReason::Diverged {
                     at,

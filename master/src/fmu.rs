@@ -95,6 +95,54 @@ fn status_name(s: fmi2Status) -> &'static str {
     .unwrap_or("unknown status")
 }
 
+/// The FMI 2.0 functions the master calls. The binding resolves each lazily and panics at the
+/// first call of one that is missing, so they are looked up before it is made.
+const REQUIRED_SYMBOLS: [&str; 18] = [
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetDebugLogging",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2GetReal",
+    "fmi2SetReal",
+    "fmi2GetBoolean",
+    "fmi2SetBoolean",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2DoStep",
+    "fmi2GetRealStatus",
+];
+
+/// Every one of [`REQUIRED_SYMBOLS`] in the FMU's library, or a message naming the library and
+/// the missing functions.
+fn check_symbols(library: &Path) -> Result<(), String> {
+    // SAFETY: loading runs the library's initialisers, as the binding made next does anyway;
+    // the symbols are only looked up, never called, and the library outlives the lookups.
+    let lib = unsafe { libloading::Library::new(library) }
+        .map_err(|e| format!("cannot load {}: {e}", library.display()))?;
+    let missing: Vec<&str> = REQUIRED_SYMBOLS
+        .iter()
+        .copied()
+        // SAFETY: a lookup of a symbol's address; the pointer is not used.
+        .filter(|s| unsafe { lib.get::<*const ()>(s.as_bytes()) }.is_err())
+        .collect();
+    if missing.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} does not export the FMI 2.0 function{} {} (an FMU for Co-Simulation exports them all)",
+            library.display(),
+            if missing.len() == 1 { "" } else { "s" },
+            missing.join(", ")
+        ))
+    }
+}
+
 impl FmuParticipant {
     /// Import `fmu` and instantiate it as Co-Simulation slave `name`.
     pub fn load(name: &str, fmu: &Path, logging: bool) -> Result<Self, ParticipantError> {
@@ -103,13 +151,24 @@ impl FmuParticipant {
             call: "load",
             message,
         };
+        // what is wrong with the file given as an FMU is the user's to fix (exit 2)
+        let refuse = |message: String| ParticipantError::NotUsable {
+            participant: name.to_owned(),
+            message: format!("{}: {message}", fmu.display()),
+        };
         let import: Fmi2Import =
-            fmi::import::from_path(fmu).map_err(|e| fail(format!("{}: {e}", fmu.display())))?;
+            fmi::import::from_path(fmu).map_err(|e| refuse(format!("not an FMI 2.0 FMU: {e}")))?;
         let md = import.model_description();
+        if !md.fmi_version.starts_with("2.") {
+            return Err(refuse(format!(
+                "fmiVersion = \"{}\": only FMI 2.0 FMUs are supported",
+                md.fmi_version
+            )));
+        }
         let cs = md
             .co_simulation
             .as_ref()
-            .ok_or_else(|| fail("not a Co-Simulation FMU".into()))?;
+            .ok_or_else(|| refuse("not a Co-Simulation FMU (no <CoSimulation> element)".into()))?;
         let id = cs.model_identifier.clone();
         let status_categories: Vec<CString> = md
             .log_categories
@@ -133,6 +192,11 @@ impl FmuParticipant {
                 _ => {}
             }
         }
+        let library = import
+            .shared_lib_path(&id)
+            .map(|p| import.archive_path().join(p))
+            .map_err(|e| refuse(e.to_string()))?;
+        check_symbols(&library).map_err(refuse)?;
         let binding = import.binding(&id).map_err(|e| fail(e.to_string()))?;
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),

@@ -60,6 +60,11 @@ impl Names {
     }
 }
 
+/// Most time windows of a pair run (`time.t_end / time.dt`): the run keeps a history row per
+/// window (8 bytes per recorded value and a few of the coupling, about 100 bytes for the
+/// examples, 100 MB at this bound) and each window calls both FMUs at least once.
+pub const MAX_WINDOWS: u64 = 1_000_000;
+
 /// One side of a pair file.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -122,6 +127,14 @@ impl PairConfig {
         }
         if !(self.time.t_end > 0.0 && self.time.t_end.is_finite()) {
             return Err(format!("time.t_end = {}: must be > 0", self.time.t_end));
+        }
+        let windows = (self.time.t_end / self.time.dt).ceil();
+        if windows > MAX_WINDOWS as f64 {
+            return Err(format!(
+                "time.dt = {:e}: time.t_end / time.dt = {windows:e} windows, must be at most \
+                 {MAX_WINDOWS} (a row of the history is kept per window)",
+                self.time.dt
+            ));
         }
         // The same `[coupling]` checks as a scene's.
         match scene::coupling_problem(&self.coupling) {
@@ -365,6 +378,10 @@ pub fn run(mut pair: Pair, cfg: &PairConfig) -> Result<PairResult, ParticipantEr
                 }
                 t = t_next;
                 rows.push(record(&mut pair, t, &st)?);
+            }
+            Outcome::Interrupted { at, .. } => {
+                res.stopped = Some(format!("interrupted at t = {at}"));
+                break;
             }
             Outcome::Diverged { at, stats } => {
                 res.stopped = Some(format!(

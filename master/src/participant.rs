@@ -17,6 +17,12 @@ pub enum ParticipantError {
     },
     #[error("{participant}: no variable named {name}")]
     UnknownVariable { participant: String, name: String },
+    /// The file given as an FMU cannot be used as one (the user's to fix: exit 2).
+    #[error("{participant}: {message}")]
+    NotUsable {
+        participant: String,
+        message: String,
+    },
 }
 
 /// How a step ended.

@@ -21,7 +21,7 @@ pub(crate) fn couple(
     };
     let dir = RunDir::create(&out)?;
     let start = Instant::now();
-    let res = master::pair::run_file(&cfg).map_err(|e| Failure::Run(e.into()))?;
+    let res = master::pair::run_file(&cfg).map_err(super::participant_failure)?;
     let wall = start.elapsed().as_secs_f64();
     master::output::write_atomic(&dir.path().join("history.csv"), res.to_csv().as_bytes())
         .context("writing history.csv")?;

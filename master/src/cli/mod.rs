@@ -51,6 +51,17 @@ impl From<anyhow::Error> for Failure {
     }
 }
 
+/// A file that cannot be used as an FMU, or a variable name the FMU does not have (from a pair
+/// file), is the user's to fix (exit 2); every other participant error is a failure of the run
+/// (exit 1).
+pub(crate) fn participant_failure(e: master::participant::ParticipantError) -> Failure {
+    use master::participant::ParticipantError as E;
+    match e {
+        E::NotUsable { .. } | E::UnknownVariable { .. } => Failure::Scene(e.to_string()),
+        e => Failure::Run(e.into()),
+    }
+}
+
 /// Parse and validate a scene: its own checks and the numerics' rules of the participants it
 /// instantiates ([`system::check`]), before anything is written.
 pub(crate) fn load(scene: &std::path::Path, set: &[String]) -> Result<scene::Scene, Failure> {

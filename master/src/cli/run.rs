@@ -176,7 +176,7 @@ pub(crate) fn run(
     let dir = RunDir::create(&out)?;
     let order = Scheme::from_coupling(&scene.coupling);
     let (backend, label) = backend_for(&scene, in_process, fmus, &dir)?;
-    let mut sys = system::build(&scene, &backend).map_err(|e| Failure::Run(e.into()))?;
+    let mut sys = system::build(&scene, &backend).map_err(super::participant_failure)?;
     let t_end = scene.time.t_end;
     let start = Instant::now();
     coupling::initialise(&mut sys, t_end).map_err(|e| Failure::Run(e.into()))?;
@@ -264,6 +264,9 @@ pub(crate) fn run(
     let mut summary =
         master::output::Summary::from_run(&scene.case.name, label, &order.name(), &res, wall);
     summary.warnings = master::output::step_limit_warnings(&scene, &res);
+    summary
+        .warnings
+        .extend(master::output::coupling_warnings(&scene, &res));
     for w in &summary.warnings {
         eprintln!("warning: {w}");
     }

@@ -63,7 +63,8 @@ pub enum Verdict {
     Iterate,
     /// Stop and accept the step; `converged` is false when max_iterations ran out first.
     Accept { converged: bool },
-    /// The numbers overflowed, or the iterations ran out worse than they began.
+    /// The numbers overflowed, or the iterations ran out no better than they began (a residual
+    /// not below the window's first: diverging, or stalled as with a vanishing relaxation).
     Diverged,
 }
 
@@ -113,7 +114,7 @@ impl Criterion {
         let growth = self.select(x.residual / self.first.0, y.residual / self.first.1);
         let out_of_iterations = k >= self.max_iterations;
         let verdict = if !res.is_finite()
-            || (!converged && out_of_iterations && growth.is_finite() && growth > 1.0)
+            || (!converged && out_of_iterations && growth.is_finite() && growth >= 1.0)
         {
             Verdict::Diverged
         } else if converged || out_of_iterations {

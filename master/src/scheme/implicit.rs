@@ -354,6 +354,12 @@ impl Iterations {
             k += 1;
             if k > 1 {
                 w.c.restore()?;
+                if (w.stop)() {
+                    return Err(Halt::Ended(Outcome::Interrupted {
+                        at: t,
+                        stats: self.stats(k - 1, f64::NAN, restarted),
+                    }));
+                }
             }
             let failure = match self.iteration(w, io, k, restarted)? {
                 Next::Iterate => continue,

@@ -169,10 +169,13 @@ pub struct StepStats {
 pub enum Outcome {
     /// Both participants reached t_i + h; x and y are their answers.
     Complete(StepStats),
-    /// The implicit iterations diverged (overflow, or worse than the first residual after
+    /// The implicit iterations diverged (overflow, or no better than the first residual after
     /// max_iterations, once more after a restart without reused columns); both participants are
     /// back at t_i = `at`.
     Diverged { at: f64, stats: StepStats },
+    /// A stop was requested between two iterations (a signal): both participants are back at
+    /// t_i = `at`.
+    Interrupted { at: f64, stats: StepStats },
     /// A participant could not complete the step (fmi2Discard); it stopped at `last_time`.
     Discard {
         side: Side,
@@ -230,6 +233,8 @@ struct Window<'a> {
     c: &'a mut dyn Coupled,
     t: f64,
     h: f64,
+    /// Asked between the iterations of an implicit window: true stops it (back at t).
+    stop: &'a dyn Fn() -> bool,
 }
 
 impl Window<'_> {
@@ -309,9 +314,22 @@ impl Engine {
         t: f64,
         h: f64,
     ) -> Result<Outcome, ParticipantError> {
+        self.advance_unless(c, t, h, &|| false)
+    }
+
+    /// [`Engine::advance`], asking `stop` before every iteration of an implicit window after
+    /// the first: when it says true the window ends with [`Outcome::Interrupted`], the
+    /// participants restored to t (one window may take many iterations, each a step of both).
+    pub fn advance_unless(
+        &mut self,
+        c: &mut dyn Coupled,
+        t: f64,
+        h: f64,
+        stop: &dyn Fn() -> bool,
+    ) -> Result<Outcome, ParticipantError> {
         debug_assert!(self.started, "Engine::start first");
         let one = StepStats::ONE;
-        let mut w = Window { c, t, h };
+        let mut w = Window { c, t, h, stop };
         let coupled = w.c.has_b();
         let mut fitted = false;
         let stepped = if !coupled {
