@@ -148,10 +148,32 @@ pub fn write_frames(path: &Path, frames: &[Frame]) -> std::io::Result<()> {
     crate::output::write_atomic(path, &f)
 }
 
-/// Read `frames.csv` back.
+/// Largest frames.csv read: [`MAX_FRAMES`] frames of at most 2001 bubble and 10001 structure
+/// nodes at about 80 bytes a row are 115 MB; a longer file (or a device such as /dev/zero) is
+/// not one a run wrote.
+pub const MAX_FRAMES_BYTES: u64 = 256 << 20;
+
+/// Read `frames.csv` back. Every value must be finite (the window is fitted to them).
 pub fn read_frames(path: &Path) -> Result<Vec<Frame>, String> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_FRAMES_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| format!("reading {}: {e}", path.display()))?;
+    if bytes.len() as u64 > MAX_FRAMES_BYTES {
+        return Err(format!(
+            "{}: longer than {} MiB, not a frames.csv a run wrote",
+            path.display(),
+            MAX_FRAMES_BYTES >> 20
+        ));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "{}: invalid UTF-8 at byte offset {}: not a frames.csv",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        )
+    })?;
     let mut frames: Vec<Frame> = Vec::new();
     for (ln, line) in text.lines().enumerate().skip(1) {
         let c: Vec<&str> = line.split(',').collect();
@@ -166,7 +188,15 @@ pub fn read_frames(path: &Path) -> Result<Vec<Frame>, String> {
             return Err(bad());
         }
         let k: usize = c[0].parse().map_err(|_| bad())?;
-        let num = |s: &str| s.parse::<f64>().map_err(|_| bad());
+        let num = |s: &str| match s.parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            Ok(_) => Err(format!(
+                "{}:{}: {s} in {line}: every value of frames.csv must be finite",
+                path.display(),
+                ln + 1
+            )),
+            Err(_) => Err(bad()),
+        };
         let (t, r, z, u) = (num(c[1])?, num(c[4])?, num(c[5])?, num(c[6])?);
         if k == frames.len() {
             frames.push(Frame {
@@ -221,6 +251,18 @@ pub fn outline_normals(r: &[f64], z: &[f64]) -> Vec<[f64; 2]> {
 /// Draw `animation.gif`; returns the displacement scale used.
 pub fn render(path: &Path, case: &str, frames: &[Frame]) -> Result<f64, String> {
     let first = frames.first().ok_or("no frames")?;
+    // a non-finite coordinate would make the window (and the axis ticks) infinite
+    if let Some((k, f)) = frames.iter().enumerate().find(|(_, f)| {
+        ![&f.r, &f.z, &f.outline_r, &f.outline_z, &f.un]
+            .iter()
+            .all(|v| v.iter().all(|x| x.is_finite()))
+            || !f.t.is_finite()
+    }) {
+        return Err(format!(
+            "frame {k} (t = {}) holds a non-finite value: nothing drawn",
+            f.t
+        ));
+    }
     // a fixed square window around every bubble and the top of the structure
     let rmax = frames
         .iter()
@@ -342,7 +384,18 @@ pub fn animate_dir(dir: &Path) -> Result<(usize, f64), String> {
         .and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok())
         .and_then(|v| v.get("case").and_then(|c| c.as_str()).map(String::from))
         .unwrap_or_default();
-    let scale = render(&dir.join("animation.gif"), &case, &frames)?;
+    // drawn beside and renamed: an existing animation.gif is replaced only by a complete one
+    let gif = dir.join("animation.gif");
+    let partial = dir.join(".animation.gif.partial");
+    let scale = render(&partial, &case, &frames)
+        .and_then(|scale| {
+            std::fs::rename(&partial, &gif)
+                .map(|()| scale)
+                .map_err(|e| format!("renaming {} to {}: {e}", partial.display(), gif.display()))
+        })
+        .inspect_err(|_| {
+            let _ = std::fs::remove_file(&partial);
+        })?;
     Ok((frames.len(), scale))
 }
 

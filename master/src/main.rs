@@ -1,6 +1,16 @@
 //! `bubble-cosim`: run, pack and check scenes (docs/ARCHITECTURE.md, "The command-line contract").
 #![forbid(unsafe_code)]
 
+/// `eprintln!` that does not panic when stderr cannot be written (`2>/dev/full`, a closed
+/// pipe): a message that cannot be shown is dropped, and the exit status still tells the outcome.
+/// Defined before the modules, so it is the `eprintln!` of every one of them.
+macro_rules! eprintln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($t)*);
+    }};
+}
+
 mod cli;
 
 use clap::{Parser, Subcommand};
