@@ -104,7 +104,13 @@ impl PairConfig {
     /// `fmu_dir`, or in the file's folder. Errors name the file and the key.
     pub fn load(path: &Path, set: &[String], fmu_dir: Option<&Path>) -> Result<PairConfig, String> {
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{origin}: {e}"))?;
+        let bytes = scene::read_capped(path).map_err(|e| format!("{origin}: {e}"))?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            format!(
+                "{origin}: invalid UTF-8 at byte offset {}: a pair file is UTF-8 text",
+                e.utf8_error().valid_up_to()
+            )
+        })?;
         let mut table: toml::Table = toml::from_str(&text).map_err(|e| format!("{origin}: {e}"))?;
         scene::apply_overrides(&mut table, set, &origin).map_err(|e| e.to_string())?;
         let mut c: PairConfig = table

@@ -107,10 +107,35 @@ pub fn load_with_overrides(
     from_str_with_overrides(&text, &origin, overrides)
 }
 
+/// Longest scene, sweep or pair file read: 16 MiB, thousands of times any file of this project
+/// (the largest holds 1000 profile times in a few kB); a longer file, or a device such as
+/// /dev/zero, is refused instead of read until memory runs out.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+
+/// The bytes of a text input file, at most [`MAX_FILE_BYTES`] (an error of kind `InvalidData`
+/// beyond).
+pub fn read_capped(path: &Path) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)?
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "longer than {} MiB: not a file of this project",
+                MAX_FILE_BYTES >> 20
+            ),
+        ));
+    }
+    Ok(bytes)
+}
+
 /// The text of a scene file and its name for messages.
 fn read_scene(path: &Path) -> Result<(String, String), SceneError> {
     let origin = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| SceneError::Io {
+    let bytes = read_capped(path).map_err(|source| SceneError::Io {
         origin: origin.clone(),
         source,
     })?;

@@ -278,7 +278,14 @@ impl Plan {
 
 /// Read a sweep file (a bad file is an `Err` with the message for exit 2).
 pub fn load(path: &Path) -> Result<SweepFile, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let bytes = scene::read_capped(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "{}: invalid UTF-8 at byte offset {}: a sweep file is UTF-8 text",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        )
+    })?;
     toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
