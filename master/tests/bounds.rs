@@ -209,8 +209,8 @@ fn sweep_sizes_and_timeouts_past_their_bounds_exit_2() {
 }
 
 /// SIGINT is honoured between the iterations of one coupling window: a window of 1000
-/// iterations (about 15 s here) stops within a second of the signal, exit 130, the state of
-/// the last accepted step written.
+/// iterations (17.5 s here, at 300 panels; before, the run went on to its end) stops within a
+/// second of the signal, exit 130, the state of the last accepted step written.
 #[test]
 fn sigint_stops_inside_a_coupling_window() {
     let out = tmp("sigint-window").join("o");
@@ -225,11 +225,11 @@ fn sigint_stops_inside_a_coupling_window() {
             "--out",
             s(&out),
             "--set",
-            "bubble.panels=120",
+            "bubble.panels=300",
             "--set",
-            "boundary.sphere_panels=120",
+            "boundary.sphere_panels=300",
             "--set",
-            "structure.fe.meridional_elements=120",
+            "structure.fe.meridional_elements=300",
             "--set",
             "coupling.scheme=serial_implicit",
             "--set",
