@@ -71,7 +71,7 @@ pub(crate) fn couple(
     };
     // the FMUs (and their unpacked folders) are gone when this returns
     let res =
-        master::pair::run_file_observed(&cfg, &mut stream).map_err(|e| Failure::Run(e.into()))?;
+        master::pair::run_file_observed(&cfg, &mut stream).map_err(super::participant_failure)?;
     let wall = start.elapsed().as_secs_f64();
     if let Some(e) = stream.error.take() {
         return Err(Failure::Run(
