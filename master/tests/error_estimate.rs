@@ -231,3 +231,34 @@ fn an_interrupted_estimate_exits_130_and_keeps_the_run() {
     assert!(out.join("history.csv").is_file());
     assert!(s["collapse_time_error_estimate"].is_null());
 }
+
+/// The folder of an estimated run can be rerun into: its `error_estimate/` levels are among the
+/// files the run wrote (its manifest), so the second run replaces the folder instead of refusing
+/// it as foreign.
+#[test]
+fn an_estimated_run_can_be_rerun_into_its_folder() {
+    let out = fresh_dir("error_estimate", "rerun");
+    let _ = std::fs::remove_dir_all(&out);
+    for attempt in 0..2 {
+        let r = cosim(&[
+            "run",
+            "scenes/rigid_wall.toml",
+            "--in-process",
+            "--no-plots",
+            "--estimate-error",
+            "--set",
+            "bubble.panels=16",
+            "--set",
+            "time.t_end=0.3",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(
+            r.status.success(),
+            "run {attempt}: exit {:?}\n{}",
+            r.status.code(),
+            String::from_utf8_lossy(&r.stderr)
+        );
+        assert!(out.join("error_estimate/level2/summary.json").is_file());
+    }
+}
