@@ -171,65 +171,77 @@ fn a_failed_run_runs_no_levels_and_says_why() {
     assert!(s["collapse_time_error_estimate"].is_null());
 }
 
-/// Ctrl-C during a coarse level (SIGINT to the whole process group, as a terminal sends it)
-/// stops the level and the estimate, and the run exits 130 (it exited 0 with "reached
-/// time.t_end" before); the run's own outputs are complete and summary.json says the estimate
-/// was interrupted.
+/// Ctrl-C during a coarse level (SIGINT to the whole process group, as a terminal sends it), or
+/// SIGINT to the run alone (which passes it on to the level), stops the level and the estimate,
+/// and the run exits 130 (it exited 0 with "reached time.t_end" before); the run's own outputs
+/// are complete and summary.json says the estimate was interrupted.
 #[test]
 fn an_interrupted_estimate_exits_130_and_keeps_the_run() {
     use std::io::BufRead;
     use std::os::unix::process::CommandExt;
-    let out = fresh_dir("error_estimate", "sigint");
-    let mut child = common::cosim_command()
-        .current_dir(common::root())
-        .args([
-            "run",
-            "scenes/rigid_wall.toml",
-            "--in-process",
-            "--no-plots",
-            "--estimate-error",
-            "--set",
-            "bubble.panels=40",
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .process_group(0)
-        .spawn()
-        .unwrap();
-    let pgid = child.id();
-    let mut lines = std::io::BufReader::new(child.stderr.take().unwrap()).lines();
-    let mut seen = Vec::new();
-    for l in lines.by_ref() {
-        let l = l.unwrap();
-        let started = l.starts_with("error estimate: level 1");
-        seen.push(l);
-        if started {
-            break;
+    for to_group in [true, false] {
+        let out = fresh_dir("error_estimate", &format!("sigint-{to_group}"));
+        let mut child = common::cosim_command()
+            .current_dir(common::root())
+            .args([
+                "run",
+                "scenes/rigid_wall.toml",
+                "--in-process",
+                "--no-plots",
+                "--estimate-error",
+                "--set",
+                "bubble.panels=40",
+                "--out",
+                out.to_str().unwrap(),
+            ])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .process_group(0)
+            .spawn()
+            .unwrap();
+        let pid = child.id();
+        let mut lines = std::io::BufReader::new(child.stderr.take().unwrap()).lines();
+        let mut seen = Vec::new();
+        for l in lines.by_ref() {
+            let l = l.unwrap();
+            let started = l.starts_with("error estimate: level 1");
+            seen.push(l);
+            if started {
+                break;
+            }
         }
+        assert!(
+            seen.iter()
+                .any(|l| l.starts_with("error estimate: level 1")),
+            "{seen:?}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(300));
+        if to_group {
+            common::send_signal_to_group(pid, "INT");
+        } else {
+            common::send_signal(pid, "INT");
+        }
+        let rest: Vec<String> = lines.map_while(Result::ok).collect();
+        let status = child.wait().unwrap();
+        let err = format!("{}\n{}", seen.join("\n"), rest.join("\n"));
+        assert_eq!(status.code(), Some(130), "group {to_group}: {err}");
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        assert!(
+            s["warnings"]
+                .to_string()
+                .contains("the error estimate was interrupted"),
+            "{s}"
+        );
+        assert!(out.join("history.csv").is_file());
+        assert!(s["collapse_time_error_estimate"].is_null());
+        let levels = s["error_estimate"]["levels"].as_array().unwrap();
+        assert!(
+            levels.len() < 3 || levels.iter().any(|l| l["exit_code"] != 0),
+            "{s}"
+        );
     }
-    assert!(
-        seen.iter()
-            .any(|l| l.starts_with("error estimate: level 1")),
-        "{seen:?}"
-    );
-    std::thread::sleep(std::time::Duration::from_millis(300));
-    common::send_signal_to_group(pgid, "INT");
-    let rest: Vec<String> = lines.map_while(Result::ok).collect();
-    let status = child.wait().unwrap();
-    let err = format!("{}\n{}", seen.join("\n"), rest.join("\n"));
-    assert_eq!(status.code(), Some(130), "{err}");
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    assert!(
-        s["warnings"]
-            .to_string()
-            .contains("the error estimate was interrupted"),
-        "{s}"
-    );
-    assert!(out.join("history.csv").is_file());
-    assert!(s["collapse_time_error_estimate"].is_null());
 }
 
 /// The folder of an estimated run can be rerun into: its `error_estimate/` levels are among the

@@ -441,9 +441,24 @@ fn estimate(
             .stdout(std::process::Stdio::null())
             .spawn()
             .and_then(|mut child| {
-                // held open until the level ends (`wait` closes a stdin it still owns)
-                let _control = child.stdin.take();
-                child.wait()
+                // held open until the level ends; a signal to this process alone (not to its
+                // process group, as a terminal's Ctrl-C) is passed on through it
+                let mut control = child.stdin.take();
+                let mut passed_on = false;
+                loop {
+                    if let Some(st) = child.try_wait()? {
+                        drop(control);
+                        break Ok(st);
+                    }
+                    if !passed_on && interrupt.received().is_some() {
+                        // "stop like SIGTERM"; the pipe stays open so the level writes its outputs
+                        if let Some(c) = control.as_mut() {
+                            let _ = std::io::Write::write_all(c, b"T");
+                        }
+                        passed_on = true;
+                    }
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                }
             })
             .context("starting a coarse level of the error estimate")?;
         // a level killed by a signal is recorded as the shell does: 128 + the signal
