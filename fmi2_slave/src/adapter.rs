@@ -207,9 +207,14 @@ struct DerivativeKeys<K> {
 }
 
 impl<A: Adapter> Fmu<A> {
-    /// An instance of a configuration (the in-process path builds it from the master's scene).
+    /// An instance of a configuration (an FMU's, read from its resources).
     pub fn from_config(cfg: A::Config) -> Result<(ModelDescription, Self), ModelError> {
-        let cfg = Arc::new(cfg);
+        Self::from_shared(Arc::new(cfg))
+    }
+
+    /// An instance of a shared configuration (the in-process path: the configuration of the
+    /// master's plan, converted from its scene once).
+    pub fn from_shared(cfg: Arc<A::Config>) -> Result<(ModelDescription, Self), ModelError> {
         let model = A::new(&cfg)?;
         let (table, desc) = cfg.declared();
         let params = desc

@@ -133,9 +133,10 @@ fn main() -> anyhow::Result<()> {
         if let Some(m) = ms {
             set.push(format!("structure.fe.mass_ratio={m}"));
         }
-        let sc = scene::load_with_overrides(&scene_path, &set)?;
+        let plan = master::plan::Plan::load(&scene_path, &set)?;
+        let sc = &plan.scene;
         // structure: the calculated parameters m_if, r_if, z_if through the in-process participant
-        let mut sys = system::build(&sc, &Backend::InProcess)?;
+        let mut sys = system::build(&plan, &Backend::InProcess)?;
         let link = sys
             .structure
             .as_mut()
@@ -151,7 +152,7 @@ fn main() -> anyhow::Result<()> {
         link.participant.get_real(&z_vr, &mut z_s)?;
 
         // fluid: the library itself
-        let params = fluid::fmu::scene_params(&sc);
+        let params = fluid::fmu::scene_params(sc);
         let rho = params.rho;
         let mut model = fluid::FluidModel::new(params.clone())?;
         let st0 = model.initial_state(None)?;

@@ -116,15 +116,15 @@ impl Participant for Recorder {
     }
 }
 
-/// What the master sets on each participant of `scene` before the first step, in the order of
+/// What the master sets on each participant of the plan's scene before the first step, in the order of
 /// `descriptions` (the fluid's, then the structure's: the modelDescriptions `pack` writes, whose
 /// variable names the values are given by), with the models in-process.
 pub fn initial_settings(
-    scene: &scene::Scene,
+    plan: &crate::plan::Plan,
     descriptions: &[&ModelDescription],
 ) -> Result<Vec<Settings>, ParticipantError> {
-    let sys = crate::system::build(scene, &crate::system::Backend::InProcess)?;
-    recorded(sys, descriptions, scene.time.t_end)
+    let sys = crate::system::build(plan, &crate::system::Backend::InProcess)?;
+    recorded(sys, descriptions, plan.scene.time.t_end)
 }
 
 /// What [`crate::coupling::initialise`] sets on the participants of `sys` (any backend: a test
@@ -153,10 +153,10 @@ pub fn recorded(
 mod tests {
     use super::*;
 
-    fn scene(name: &str, sets: &[&str]) -> scene::Scene {
+    fn plan(name: &str, sets: &[&str]) -> crate::plan::Plan {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
         let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        scene::load_with_overrides(root.join(format!("scenes/{name}.toml")), &sets).unwrap()
+        crate::plan::Plan::load(&root.join(format!("scenes/{name}.toml")), &sets).unwrap()
     }
 
     /// The fluid gets the structure's mass per area on every interface node, the structure
@@ -169,10 +169,9 @@ mod tests {
             ("membrane_dz", &["structure.model=membrane"][..]),
             ("compliant_sphere", &[][..]),
         ] {
-            let sc = scene(name, sets);
-            let plans = crate::pack::plan(&sc).unwrap();
-            let d: Vec<&ModelDescription> = plans.iter().map(|p| &p.description).collect();
-            let got = initial_settings(&sc, &d).unwrap();
+            let p = plan(name, sets);
+            let d = p.descriptions();
+            let got = initial_settings(&p, &d).unwrap();
             assert_eq!(got.len(), 2);
             let n = d[0]
                 .variables

@@ -20,6 +20,7 @@ pub mod output;
 pub mod pack;
 pub mod pair;
 pub mod participant;
+pub mod plan;
 pub mod plot;
 pub mod run_dir;
 pub mod scheme;

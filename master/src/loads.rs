@@ -177,12 +177,10 @@ pub struct StressPeaks {
 }
 
 impl StressPeaks {
-    /// For the system of `scene` (`None` without a finite-element structure).
-    pub fn new(scene: &scene::Scene, sys: &System) -> anyhow::Result<Option<StressPeaks>> {
-        let (Some(mesh), Some(s)) = (
-            structure::fmu::fe_mesh(scene).map_err(|e| anyhow::anyhow!("{e}"))?,
-            sys.structure.as_ref(),
-        ) else {
+    /// For the system of `plan` (`None` without a finite-element structure), on the mesh of the
+    /// plan's structure configuration.
+    pub fn new(plan: &crate::plan::Plan, sys: &System) -> anyhow::Result<Option<StressPeaks>> {
+        let (Some(mesh), Some(s)) = (plan.fe_mesh(), sys.structure.as_ref()) else {
             return Ok(None);
         };
         let n = mesh.elements.len();

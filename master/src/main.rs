@@ -4,7 +4,7 @@
 mod cli;
 
 use clap::{Parser, Subcommand};
-use cli::{load, say, Failure};
+use cli::{say, Failure};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -179,13 +179,7 @@ fn main() -> ExitCode {
             mut set,
             preset,
             out,
-        } => load(&scene, cli::with_preset(&mut set, preset)).and_then(|s| {
-            let files = master::pack::pack(&s, &out)?;
-            for f in files {
-                say!("{}", f.display());
-            }
-            Ok(())
-        }),
+        } => cli::pack(&scene, cli::with_preset(&mut set, preset), &out),
         Cmd::Couple {
             pair,
             set,
@@ -203,9 +197,7 @@ fn main() -> ExitCode {
             scene,
             mut set,
             preset,
-        } => load(&scene, cli::with_preset(&mut set, preset)).map(|s| {
-            say!("{}", s.summary());
-        }),
+        } => cli::check(&scene, cli::with_preset(&mut set, preset)),
         Cmd::Presets { json } => {
             cli::print_presets(json);
             Ok(())

@@ -4,6 +4,7 @@
 //! every value the master sets before the first step ([`crate::init_values`]) as an inline
 //! parameter set of the component, and its DefaultExperiment is the run's (0 to `time.t_end`).
 
+use crate::plan::Plan;
 use fmi2_slave::ModelDescription;
 use std::path::{Path, PathBuf};
 
@@ -15,89 +16,90 @@ pub struct FmuPlan {
     pub documentation: String,
 }
 
-/// What the scene requires, described from the scene itself (the variable tables are those the
-/// FMUs will report at instantiation: same code, same scene).
-pub fn plan(scene: &scene::Scene) -> Result<Vec<FmuPlan>, fmi2_slave::ModelError> {
+/// What the plan's scene requires, described by the plan's configurations (the variable tables
+/// are those the FMUs will report at instantiation: same code, same scene).
+pub fn plan(plan: &Plan) -> Vec<FmuPlan> {
     let mut v = vec![FmuPlan {
         model_identifier: "bubble_fluid".into(),
         krate: "fluid_fmu",
-        description: fluid::fmu::describe_scene(scene)?,
+        description: plan.fluid.description().clone(),
         documentation: fluid::fmu::DOCUMENTATION.into(),
     }];
-    if let Some(st) = &scene.structure {
-        let (kind, krate) = match st.model {
-            scene::StructureModel::Fe => (structure::fmu::Kind::Fe, "structure_fmu"),
-            scene::StructureModel::Membrane => (structure::fmu::Kind::Membrane, "membrane_fmu"),
+    if let Some(st) = &plan.structure {
+        let kind = st.kind();
+        let krate = match kind {
+            structure::fmu::Kind::Fe => "structure_fmu",
+            structure::fmu::Kind::Membrane => "membrane_fmu",
         };
         v.push(FmuPlan {
             model_identifier: kind.model_identifier().into(),
             krate,
-            description: structure::fmu::describe_scene(kind, scene)?,
+            description: st.description().clone(),
             documentation: structure::fmu::documentation(kind).into(),
         });
     }
-    Ok(v)
+    v
 }
 
-/// The modelDescription.xml of each FMU of a scene: (identifier, xml).
-pub fn model_descriptions(
-    scene: &scene::Scene,
-) -> Result<Vec<(String, String)>, fmi2_slave::ModelError> {
-    Ok(plan(scene)?
+/// The modelDescription.xml of each FMU of a plan: (identifier, xml).
+pub fn model_descriptions(p: &Plan) -> Vec<(String, String)> {
+    plan(p)
         .into_iter()
-        .map(|p| {
+        .map(|f| {
             (
-                p.model_identifier,
-                fmi2_slave::description::to_xml(&p.description),
+                f.model_identifier,
+                fmi2_slave::description::to_xml(&f.description),
             )
         })
-        .collect())
+        .collect()
 }
 
-/// Build and write the FMUs of `scene` into `out`; returns the paths written.
-pub fn pack(scene: &scene::Scene, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
-    let plans = plan(scene).map_err(|e| anyhow::anyhow!("{e}"))?;
+/// Build and write the FMUs of the plan's scene into `out`; returns the paths written.
+pub fn pack(p: &Plan, out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let scene = &p.scene;
+    let plans = plan(p);
     let scene_text = scene.to_toml_string();
     let mut written = Vec::new();
-    for p in &plans {
-        let path = out.join(format!("{}.fmu", p.model_identifier));
-        write_one(p, &scene_text, &path)?;
+    for f in &plans {
+        let path = out.join(format!("{}.fmu", f.model_identifier));
+        write_one(f, &scene_text, &path)?;
         written.push(path);
     }
     if plans.len() > 1 {
         let file = format!("{}.ssp", scene.case.name);
         crate::run_dir::plain_name(&file).map_err(|e| anyhow::anyhow!("case.name: {e}"))?;
         let ssp = out.join(file);
-        let xml = ssd_xml(scene, &plans)?;
+        let xml = ssd_xml(p, &plans)?;
         write_ssp(&ssp, &xml, &written)?;
         written.push(ssp);
     }
     Ok(written)
 }
 
-/// Build and write the one FMU of `scene` whose modelIdentifier is `model_identifier` to `path`
-/// (the same file [`pack`] writes for it).
-pub fn pack_one(scene: &scene::Scene, model_identifier: &str, path: &Path) -> anyhow::Result<()> {
-    let plans = plan(scene).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let p = plans
+/// Build and write the one FMU of the plan whose modelIdentifier is `model_identifier` to
+/// `path` (the same file [`pack`] writes for it).
+pub fn pack_one(p: &Plan, model_identifier: &str, path: &Path) -> anyhow::Result<()> {
+    let plans = plan(p);
+    let f = plans
         .iter()
-        .find(|p| p.model_identifier == model_identifier)
+        .find(|f| f.model_identifier == model_identifier)
         .ok_or_else(|| {
-            anyhow::anyhow!("scene {} has no FMU {model_identifier}", scene.case.name)
+            anyhow::anyhow!("scene {} has no FMU {model_identifier}", p.scene.case.name)
         })?;
-    write_one(p, &scene.to_toml_string(), path)
+    write_one(f, &p.scene.to_toml_string(), path)
 }
 
 /// The tables of a scene that only the master reads: FMUs packed for a scene run another scene
 /// if every other table (what the models read) is equal.
 const MASTER_TABLES: [&str; 4] = ["case", "time", "output", "coupling"];
 
-/// Why FMUs in `dir` cannot run `scene` (`--fmus`): a FMU the scene needs is missing, or the
+/// Why FMUs in `dir` cannot run the plan's scene (`--fmus`): a FMU the scene needs is missing, or the
 /// scene embedded in one of them differs from `scene` in a table its model reads; the message
 /// names the first differing key. An FMU without an embedded scene (not packed by bubble-cosim)
 /// cannot be checked: it is returned in the `Ok` list, for a warning.
-pub fn check_packed(scene: &scene::Scene, dir: &Path) -> Result<Vec<String>, String> {
-    let plans = plan(scene).map_err(|e| e.to_string())?;
+pub fn check_packed(run: &Plan, dir: &Path) -> Result<Vec<String>, String> {
+    let scene = &run.scene;
+    let plans = plan(run);
     let ours: toml::Value = toml::from_str(&scene.to_toml_string()).map_err(|e| e.to_string())?;
     let path_of = |p: &FmuPlan| dir.join(format!("{}.fmu", p.model_identifier));
     if let Some(p) = plans.iter().find(|p| !path_of(p).is_file()) {
@@ -260,7 +262,8 @@ pub fn locate_library(krate: &str) -> Result<PathBuf, MissingLibrary> {
 /// FMU's variable names (SSP 1.0: a component's bindings are applied before
 /// fmi2EnterInitializationMode, which these parameters of variability fixed allow); the bound
 /// variables are also declared as connectors of kind parameter.
-pub fn ssd_xml(scene: &scene::Scene, plans: &[FmuPlan]) -> anyhow::Result<String> {
+pub fn ssd_xml(plan: &Plan, plans: &[FmuPlan]) -> anyhow::Result<String> {
+    let scene = &plan.scene;
     use std::fmt::Write as _;
     let n = |p: &FmuPlan, base: &str| {
         p.description
@@ -276,7 +279,7 @@ pub fn ssd_xml(scene: &scene::Scene, plans: &[FmuPlan]) -> anyhow::Result<String
         anyhow::bail!("SSP connections need matching interface node counts (fluid {nf}, structure {ns}); SSP has no arc-length mapping");
     }
     let descriptions: Vec<&ModelDescription> = plans.iter().map(|p| &p.description).collect();
-    let settings = crate::init_values::initial_settings(scene, &descriptions)
+    let settings = crate::init_values::initial_settings(plan, &descriptions)
         .map_err(|e| anyhow::anyhow!("the values the master sets in Initialization Mode: {e}"))?;
     let mut x = String::new();
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);

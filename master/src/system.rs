@@ -5,6 +5,7 @@
 use crate::fmu::FmuParticipant;
 use crate::mapping::ArcLengthMap;
 use crate::participant::{real_vrs, Local, Participant, ParticipantError};
+use crate::plan::{Plan, StructurePlan};
 use fluid::fmu::FluidOutput;
 use std::path::PathBuf;
 use structure::fmu::StructureOutput;
@@ -89,12 +90,10 @@ pub fn nodal_areas(r: &[f64], z: &[f64]) -> Vec<f64> {
 }
 
 /// The numerics' parameter rules over a scene, for the participants it instantiates: the
-/// fluid's ([`fluid::fmu::check_scene`]) and, with a structure, the structure's
-/// ([`structure::fmu::check_scene`]), each mapping its parameter fields to key paths. Passed to
-/// [`scene::load_checked`] by `bubble-cosim check`, `run` and `pack`.
+/// conversion of [`crate::plan::configure`] with its result dropped (a sweep checks each case
+/// before it runs it; the case's run builds its own plan).
 pub fn check(sc: &scene::Scene) -> Result<(), scene::Violation> {
-    fluid::fmu::check_scene(sc)?;
-    structure::fmu::check_scene(sc)
+    crate::plan::configure(sc).map(drop)
 }
 
 /// An in-process participant from a description and model of one configuration.
@@ -110,24 +109,24 @@ fn local<M: fmi2_slave::Model>(
     Ok(Box::new(Local::new(name, model, &desc)))
 }
 
-/// Instantiate the participants of `scene`. The in-process path builds the adapters from the
-/// master's scene, parsed and validated once (the FMUs read the same scene from their
+/// Instantiate the participants of `plan`. The in-process path builds the adapters from the
+/// plan's configurations (the scene converted once; the FMUs convert the same scene from their
 /// `resources/scene.toml`, which `pack` writes from it).
-pub fn build(scene: &scene::Scene, backend: &Backend) -> Result<System, ParticipantError> {
-    let kind = scene.structure.as_ref().map(|s| s.model);
+pub fn build(plan: &Plan, backend: &Backend) -> Result<System, ParticipantError> {
+    use fluid::fmu::FluidFmu;
+    use structure::fmu::{FeStructureFmu, MembraneFmu};
+    let scene = &plan.scene;
     let (fluid, structure): (Box<dyn Participant>, Option<Box<dyn Participant>>) = match backend {
         Backend::InProcess => {
-            let f = local("fluid", fluid::fmu::from_scene(scene))?;
-            let s = match kind {
+            let f = local("fluid", FluidFmu::from_shared(plan.fluid.clone()))?;
+            let s = match &plan.structure {
                 None => None,
-                Some(scene::StructureModel::Fe) => Some(local(
-                    "structure",
-                    structure::fmu::from_scene::<structure::fmu::FeKind>(scene),
-                )?),
-                Some(scene::StructureModel::Membrane) => Some(local(
-                    "membrane",
-                    structure::fmu::from_scene::<structure::fmu::MembraneKind>(scene),
-                )?),
+                Some(StructurePlan::Fe(c)) => {
+                    Some(local("structure", FeStructureFmu::from_shared(c.clone()))?)
+                }
+                Some(StructurePlan::Membrane(c)) => {
+                    Some(local("membrane", MembraneFmu::from_shared(c.clone()))?)
+                }
             };
             (f, s)
         }
@@ -137,14 +136,14 @@ pub fn build(scene: &scene::Scene, backend: &Backend) -> Result<System, Particip
                 &dir.join("bubble_fluid.fmu"),
                 false,
             )?);
-            let s: Option<Box<dyn Participant>> = match kind {
+            let s: Option<Box<dyn Participant>> = match &plan.structure {
                 None => None,
-                Some(scene::StructureModel::Fe) => Some(Box::new(FmuParticipant::load(
+                Some(StructurePlan::Fe(_)) => Some(Box::new(FmuParticipant::load(
                     "structure",
                     &dir.join("bubble_structure.fmu"),
                     false,
                 )?)),
-                Some(scene::StructureModel::Membrane) => Some(Box::new(FmuParticipant::load(
+                Some(StructurePlan::Membrane(_)) => Some(Box::new(FmuParticipant::load(
                     "membrane",
                     &dir.join("bubble_membrane.fmu"),
                     false,
@@ -242,23 +241,55 @@ pub fn connect(
 mod tests {
     use super::*;
 
-    /// Item A of the architecture issue: one parse of the scene per process, one build of each
-    /// model per run (counted by the debug counters of `scene`, `fluid::fmu`, `structure::fmu`).
+    /// (scene parses, fluid configurations, structure configurations, FE meshes, fluid models,
+    /// structure solvers) made on this thread so far (the debug counters of `scene`,
+    /// `fluid::fmu` and `structure::fmu`).
+    fn counts() -> [usize; 6] {
+        [
+            scene::parse_count(),
+            fluid::fmu::config_builds(),
+            structure::fmu::config_builds(),
+            structure::fmu::mesh_builds(),
+            fluid::fmu::model_builds(),
+            structure::fmu::solver_builds(),
+        ]
+    }
+
+    fn since(before: [usize; 6]) -> [usize; 6] {
+        let now = counts();
+        std::array::from_fn(|i| now[i] - before[i])
+    }
+
+    /// A run from a plan converts nothing again: one parse and one configuration of each model
+    /// for the plan, one build of each model for the run. An FMU instance reads and converts
+    /// its embedded scene once (`Model::load`, what fmi2Instantiate calls; here through
+    /// `Local::from_resources`), one mesh for the FE structure. The CLI's commands are counted
+    /// by `cli::tests` of the binary.
     #[test]
     fn a_run_reads_the_scene_once_and_builds_each_model_once() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenes/membrane_dz.toml");
         let sets = ["time.t_end=0.02".to_owned(), "bubble.panels=16".to_owned()];
-        let (p0, f0) = (scene::parse_count(), fluid::fmu::model_builds());
-        let s0 = structure::fmu::solver_builds();
-        let sc = scene::load_with_overrides(path, &sets).unwrap();
-        let mut sys = build(&sc, &Backend::InProcess).unwrap();
-        crate::coupling::initialise(&mut sys, sc.time.t_end).unwrap();
-        let scheme = crate::scheme::Scheme::from_coupling(&sc.coupling);
-        let res =
-            crate::coupling::run(&mut sys, scheme, sc.time.t_end, 1000, &[], &mut ()).unwrap();
+        let c0 = counts();
+        let plan = Plan::load(std::path::Path::new(path), &sets).unwrap();
+        assert_eq!(since(c0), [1, 1, 1, 1, 0, 0], "the plan");
+        let mut sys = build(&plan, &Backend::InProcess).unwrap();
+        let t_end = plan.scene.time.t_end;
+        crate::coupling::initialise(&mut sys, t_end).unwrap();
+        let res = crate::coupling::run(&mut sys, plan.scheme, t_end, 1000, &[], &mut ()).unwrap();
         assert!(res.rows.len() > 2, "the run made steps");
-        assert_eq!(scene::parse_count() - p0, 1, "scene parses");
-        assert_eq!(fluid::fmu::model_builds() - f0, 1, "fluid model builds");
-        assert_eq!(structure::fmu::solver_builds() - s0, 1, "structure builds");
+        assert_eq!(since(c0), [1, 1, 1, 1, 1, 1], "the plan and its run");
+
+        let dir = std::env::temp_dir().join(format!("fmu_instance_once_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join(scene::RESOURCE_FILE), plan.scene.to_toml_string()).unwrap();
+        let c1 = counts();
+        let fluid = Local::<fluid::fmu::FluidFmu>::from_resources("fluid", &dir).unwrap();
+        assert_eq!(since(c1), [1, 1, 0, 0, 0, 0], "a fluid FMU instance");
+        let c2 = counts();
+        let structure =
+            Local::<structure::fmu::FeStructureFmu>::from_resources("structure", &dir).unwrap();
+        assert_eq!(since(c2)[..4], [1, 0, 1, 1], "a structure FMU instance");
+        drop((fluid, structure));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

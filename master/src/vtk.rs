@@ -14,8 +14,8 @@
 //! wetted nodes (NaN elsewhere); cell data `von_mises`), `structure_revolved_NNNN.vtu`, and
 //! `bubble.pvd`, `wetted.pvd`, `structure.pvd`, `structure_revolved.pvd`. Every field comes
 //! from the participants' FMU outputs (the FMU and the in-process path write the same files);
-//! the structure's mesh is the one its FMU builds from the same scene
-//! ([`structure::fmu::fe_mesh`]).
+//! the structure's mesh is the one its FMU builds from the same scene (the plan's structure
+//! configuration: [`crate::plan::Plan::fe_mesh`]).
 
 use crate::participant::{real_vrs, ParticipantError};
 use crate::system::{names, System};
@@ -284,10 +284,12 @@ pub struct VtkSeries {
 }
 
 impl VtkSeries {
-    /// Prepare `dir` (created) for the series of the initialised system `sys` of `scene`.
-    pub fn new(dir: &Path, scene: &scene::Scene, sys: &mut System) -> anyhow::Result<Self> {
+    /// Prepare `dir` (created) for the series of the initialised system `sys` of `plan` (the
+    /// structure drawn on the mesh of the plan's structure configuration).
+    pub fn new(dir: &Path, plan: &crate::plan::Plan, sys: &mut System) -> anyhow::Result<Self> {
         std::fs::create_dir_all(dir)?;
-        let mesh = structure::fmu::fe_mesh(scene).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let scene = &plan.scene;
+        let mesh = plan.fe_mesh().cloned();
         let nb = sys.fluid_rb_vr.len();
         let nif = sys.n_fluid_if;
         let f = sys.fluid.as_ref();

@@ -482,7 +482,9 @@ pub fn write_layout(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         for e in entries() {
             let m = e.model();
             let scene = e.scene()?;
-            let plans = crate::pack::plan(&scene).map_err(|x| anyhow::anyhow!("{x}"))?;
+            let run = crate::plan::Plan::from_scene(scene.clone())
+                .map_err(|x| anyhow::anyhow!("scene {}: {x}", scene.case.name))?;
+            let plans = crate::pack::plan(&run);
             let plan = plans
                 .iter()
                 .find(|p| p.model_identifier == m)
@@ -499,7 +501,7 @@ pub fn write_layout(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
             }
             let dir = base.join(m);
             std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-            crate::pack::pack_one(&scene, m, &dir.join(format!("{m}.fmu")))?;
+            crate::pack::pack_one(&run, m, &dir.join(format!("{m}.fmu")))?;
             let (reference, input) = reference(&e, &scene, &work.join(m))
                 .with_context(|| format!("reference run of {m}"))?;
             std::fs::write(dir.join(format!("{m}_ref.csv")), reference.to_csv()?)?;

@@ -190,9 +190,9 @@ fn golden_model_descriptions_match() {
             ));
         }
         for (name, sets) in scenes {
-            let sc = scene::load_with_overrides(root().join(format!("scenes/{name}.toml")), &sets)
+            let plan = master::plan::Plan::load(&root().join(format!("scenes/{name}.toml")), &sets)
                 .unwrap();
-            for (id, xml) in master::pack::model_descriptions(&sc).unwrap() {
+            for (id, xml) in master::pack::model_descriptions(&plan) {
                 if !sets.is_empty() && id == "bubble_fluid" {
                     // the membrane variant's fluid: the FE variant's but for its GUID (another
                     // embedded scene); one golden file per FMU identifier and case
@@ -253,13 +253,14 @@ fn guids_differ_whenever_the_model_description_or_the_scene_differs() {
         Default::default();
     let mut n = 0;
     for (name, sets) in &cases {
-        let sc =
-            scene::load_with_overrides(root().join(format!("scenes/{name}.toml")), sets).unwrap();
-        for p in master::pack::plan(&sc).unwrap() {
+        let plan =
+            master::plan::Plan::load(&root().join(format!("scenes/{name}.toml")), sets).unwrap();
+        let sc = &plan.scene;
+        for p in master::pack::plan(&plan) {
             let g = p.description.guid();
             let xml = fmi2_slave::description::to_xml(&p.description).replace(&g, "");
             let what = (xml, sc.to_toml_string(), format!("{name} {sets:?}"));
-            let again = master::pack::plan(&sc).unwrap();
+            let again = master::pack::plan(&plan);
             let twin = again
                 .iter()
                 .find(|q| q.model_identifier == p.model_identifier)
@@ -286,15 +287,16 @@ fn guids_differ_whenever_the_model_description_or_the_scene_differs() {
 /// structure FMU's m_if, computed at pack time by the same code linked in-process).
 #[test]
 fn the_ssp_binds_the_values_the_master_sets_through_the_fmus() {
-    let sc = scene::load_with_overrides(
-        root().join("scenes/membrane_dz.toml"),
+    let plan = master::plan::Plan::load(
+        &root().join("scenes/membrane_dz.toml"),
         &["bubble.panels=16".to_string()],
     )
     .unwrap();
+    let sc = &plan.scene;
     let dir = tmp("ssp_bindings");
     std::fs::create_dir_all(&dir).unwrap();
     common::fmu_libs();
-    master::pack::pack(&sc, &dir).unwrap();
+    master::pack::pack(&plan, &dir).unwrap();
     let ssp = std::fs::File::open(dir.join("membrane_dz.ssp")).unwrap();
     let mut z = zip::ZipArchive::new(ssp).unwrap();
     let mut ssd = String::new();
@@ -316,9 +318,8 @@ fn the_ssp_binds_the_values_the_master_sets_through_the_fmus() {
             (name, v.parse().unwrap())
         })
         .collect();
-    let sys = master::system::build(&sc, &master::system::Backend::Fmu(dir.clone())).unwrap();
-    let plans = master::pack::plan(&sc).unwrap();
-    let d: Vec<&fmi2_slave::ModelDescription> = plans.iter().map(|p| &p.description).collect();
+    let sys = master::system::build(&plan, &master::system::Backend::Fmu(dir.clone())).unwrap();
+    let d = plan.descriptions();
     let set = master::init_values::recorded(sys, &d, sc.time.t_end).unwrap();
     assert_eq!(set[0].len(), 21);
     assert!(set[1].is_empty());
@@ -413,14 +414,14 @@ fn serial_implicit_converges_and_agrees_with_explicit_at_high_mass() {
 #[test]
 fn rollback_is_exact_on_both_fmus() {
     let dir = tmp("rollback");
-    let sc = scene::load_with_overrides(
-        root().join("scenes/membrane_dz.toml"),
+    let plan = master::plan::Plan::load(
+        &root().join("scenes/membrane_dz.toml"),
         &["bubble.panels=12".into()],
     )
     .unwrap();
     common::fmu_libs();
-    master::pack::pack(&sc, &dir).unwrap();
-    let mut sys = master::system::build(&sc, &master::system::Backend::Fmu(dir.clone())).unwrap();
+    master::pack::pack(&plan, &dir).unwrap();
+    let mut sys = master::system::build(&plan, &master::system::Backend::Fmu(dir.clone())).unwrap();
     master::coupling::initialise(&mut sys, 1.0).unwrap();
     let h = 1e-3;
     let fluid_out = sys.fluid_diag_vr.clone();

@@ -12,6 +12,7 @@ use std::sync::mpsc;
 use std::time::Duration;
 
 use master::coupling;
+use master::plan::Plan;
 use master::scheme::Scheme;
 use master::system::{self, Backend};
 use proptest::prelude::*;
@@ -209,9 +210,10 @@ fn apply(root: &mut toml::Value, m: &Mutation) {
 
 /// What a CLI run of the scene would end in: `Ok` with the steps run (exit 0 or 3), or the
 /// internal error.
-fn run_few_steps(mut sc: scene::Scene) -> Result<usize, String> {
-    sc.time.max_steps = sc.time.max_steps.min(3);
-    let mut sys = system::build(&sc, &Backend::InProcess).map_err(|e| format!("build: {e}"))?;
+fn run_few_steps(mut plan: Plan) -> Result<usize, String> {
+    plan.scene.time.max_steps = plan.scene.time.max_steps.min(3);
+    let mut sys = system::build(&plan, &Backend::InProcess).map_err(|e| format!("build: {e}"))?;
+    let sc = &plan.scene;
     coupling::initialise(&mut sys, sc.time.t_end).map_err(|e| format!("initialise: {e}"))?;
     coupling::run(
         &mut sys,
@@ -239,12 +241,10 @@ fn verdict(text: String, origin: String) -> Result<Outcome, String> {
     let (tx, rx) = mpsc::channel();
     let t = text.clone();
     std::thread::spawn(move || {
-        let out = std::panic::catch_unwind(|| {
-            match scene::from_str_checked(&t, "fuzz.toml", &[], &system::check) {
-                Err(e) if e.key().is_some() && e.exit_code() == 2 => Ok(Outcome::Refused),
-                Err(e) => Err(format!("a scene error without a key: {e}")),
-                Ok(sc) => run_few_steps(sc).map(Outcome::Ran),
-            }
+        let out = std::panic::catch_unwind(|| match Plan::from_str(&t, "fuzz.toml", &[]) {
+            Err(e) if e.key().is_some() && e.exit_code() == 2 => Ok(Outcome::Refused),
+            Err(e) => Err(format!("a scene error without a key: {e}")),
+            Ok(plan) => run_few_steps(plan).map(Outcome::Ran),
         });
         let _ = tx.send(out);
     });

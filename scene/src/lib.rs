@@ -48,8 +48,9 @@
 //! - the numerics' (densities, pressures, radii, thicknesses, moduli, Poisson's ratio, `r0 <= r_max`,
 //!   the bubble clear of the boundary, panel and element counts, the energy-integral start, gamma,
 //!   step sizes, Newmark coefficients): held by the numerics' parameter types and applied by the
-//!   caller's [`Check`] ([`load_checked`], [`from_str_checked`]): the fluid and structure adapters'
-//!   `check_scene` and `master::system::check`, which map each parameter field to its key path.
+//!   caller's [`Configure`] ([`load_configured`], [`from_str_configured`]; a [`Check`] for
+//!   [`load_checked`]): the fluid and structure adapters' `FluidConfig::new` and
+//!   `StructureConfig::new` and the master's `Plan`, which map each parameter field to its key path.
 //!   [`load`] and [`from_str`] apply the scene's own checks only.
 #![forbid(unsafe_code)]
 
@@ -60,7 +61,7 @@ mod rules;
 mod schema;
 mod summary;
 mod validate;
-pub use rules::{Check, Violation};
+pub use rules::{Check, Configure, Violation};
 pub use validate::{case_name_problem, coupling_problem, MAX_NAME};
 
 use std::path::Path;
@@ -76,9 +77,19 @@ pub const RESOURCE_FILE: &str = "scene.toml";
 /// the message to log (no resource location, or the scene's own error).
 /// An adapter passes its own [`Check`] (the numerics' rules of its model).
 pub fn load_resources(resources: Option<&Path>, check: Check<'_>) -> Result<Scene, String> {
+    load_resources_configured(resources, check).map(|(scene, ())| scene)
+}
+
+/// [`load_resources`] with a [`Configure`]: the adapter's one conversion of the scene into its
+/// configuration, which is also the check of its rules (an FMU reads and converts its embedded
+/// scene once per instance).
+pub fn load_resources_configured<T>(
+    resources: Option<&Path>,
+    configure: Configure<'_, T>,
+) -> Result<(Scene, T), String> {
     let dir = resources
         .ok_or_else(|| format!("no resource location: the FMU needs resources/{RESOURCE_FILE}"))?;
-    load_checked(dir.join(RESOURCE_FILE), &[], check).map_err(|e| e.to_string())
+    load_configured(dir.join(RESOURCE_FILE), &[], configure).map_err(|e| e.to_string())
 }
 
 /// Reads, parses and validates a scene file (the scene's own rules only: see [`load_checked`]).
@@ -204,8 +215,19 @@ pub fn load_checked(
     overrides: &[String],
     check: Check<'_>,
 ) -> Result<Scene, SceneError> {
+    load_configured(path, overrides, check).map(|(scene, ())| scene)
+}
+
+/// [`load_with_overrides`], then the caller's [`Configure`] (the numerics' one conversion of the
+/// scene, which applies their rules): the scene and what it was converted into, or the broken
+/// rule at its key path like the scene's own errors.
+pub fn load_configured<T>(
+    path: impl AsRef<Path>,
+    overrides: &[String],
+    configure: Configure<'_, T>,
+) -> Result<(Scene, T), SceneError> {
     let (text, origin) = read_scene(path.as_ref())?;
-    from_str_checked(&text, &origin, overrides, check)
+    from_str_configured(&text, &origin, overrides, configure)
 }
 
 thread_local! {
@@ -234,6 +256,16 @@ pub fn from_str_checked(
     overrides: &[String],
     check: Check<'_>,
 ) -> Result<Scene, SceneError> {
+    from_str_configured(text, origin, overrides, check).map(|(scene, ())| scene)
+}
+
+/// [`from_str_with_overrides`], then the caller's [`Configure`], as [`load_configured`].
+pub fn from_str_configured<T>(
+    text: &str,
+    origin: &str,
+    overrides: &[String],
+    configure: Configure<'_, T>,
+) -> Result<(Scene, T), SceneError> {
     PARSES.with(|c| c.set(c.get() + 1));
     let doc = toml::de::DeTable::parse(text)
         .map_err(|e| syntax_error(text, origin, e.message(), e.span()))?;
@@ -256,8 +288,8 @@ pub fn from_str_checked(
     // the tangential derivative left out follows the surface: written out from here on
     scene.numerics.tangential_key = Some(scene.numerics.tangential());
     validate::validate(&scene, &ctx)?;
-    check(&scene).map_err(|v| ctx.invalid(&v.key, v.message(&scene)))?;
-    Ok(scene)
+    let configured = configure(&scene).map_err(|v| ctx.invalid(&v.key, v.message(&scene)))?;
+    Ok((scene, configured))
 }
 
 impl Scene {

@@ -4,9 +4,10 @@
 //! counts, Newmark coefficients ...) live once, in the numerics' parameter types
 //! (`fluid::model::FluidParams::validate`, the structure's material, mesh, membrane and Newmark
 //! parameters). This crate cannot call them (`fluid` and `structure` depend on `scene`), so the
-//! caller that turns a scene into parameters passes them in as a [`Check`]: the adapters'
-//! `check_scene` (each with its table parameter field -> key path) or the master's
-//! composition of both. A broken rule comes back as a [`Violation`] at a key path, and
+//! caller that turns a scene into parameters passes them in as a [`Configure`] (or a
+//! [`Check`], which keeps nothing): the adapters' `FluidConfig::new` and `StructureConfig::new`
+//! (each with its table parameter field -> key path) or the master's `Plan`, which holds both.
+//! A broken rule comes back as a [`Violation`] at a key path, and
 //! [`from_str_checked`](crate::from_str_checked) turns it into a [`SceneError::Invalid`](crate::SceneError)
 //! with the line of the key, the value the scene holds and the override that set it.
 
@@ -58,6 +59,17 @@ impl Violation {
 
 /// A caller's rules over a deserialised scene (see the module docs).
 pub type Check<'a> = &'a dyn Fn(&Scene) -> Result<(), Violation>;
+
+/// A caller's conversion of a deserialised scene into its configuration `T` (the numerics'
+/// parameters), which applies their rules on the way: a [`Check`] that keeps what it built.
+pub type Configure<'a, T> = &'a dyn Fn(&Scene) -> Result<T, Violation>;
+
+/// `KEY: VALID`, for a caller without the scene's lines (an in-process configuration error).
+impl std::fmt::Display for Violation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.key, self.valid)
+    }
+}
 
 /// The value of the effective scene at a key path, as the scene file would spell it.
 fn value_at(scene: &Scene, key: &str) -> Option<String> {

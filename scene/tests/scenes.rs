@@ -18,11 +18,21 @@ fn scene_files() -> Vec<PathBuf> {
     files
 }
 
-/// The numerics' rules, as the master applies them (`master::system::check`): each adapter maps
-/// its parameter fields to key paths.
+/// The numerics' rules, as the master applies them (`master::plan::configure`): each adapter's
+/// configuration converts the scene and maps its parameter fields to key paths.
 fn rules(s: &Scene) -> Result<(), scene::Violation> {
-    fluid::fmu::check_scene(s)?;
-    structure::fmu::check_scene(s)
+    fluid::fmu::FluidConfig::new(s)?;
+    structure_rules(s)
+}
+
+/// The structure's configuration of the kind the scene names (nothing without a structure).
+fn structure_rules(s: &Scene) -> Result<(), scene::Violation> {
+    use structure::fmu::{FeKind, MembraneKind, StructureConfig};
+    match s.structure.as_ref().map(|st| st.model) {
+        None => Ok(()),
+        Some(scene::StructureModel::Fe) => StructureConfig::<FeKind>::new(s).map(drop),
+        Some(scene::StructureModel::Membrane) => StructureConfig::<MembraneKind>::new(s).map(drop),
+    }
 }
 
 fn load(name: &str) -> Scene {
@@ -867,7 +877,7 @@ fn the_numerics_rules_come_from_the_check() {
         "{e}"
     );
     // The structure's rules only for a scene with a structure; the fluid's for every scene.
-    assert!(structure::fmu::check_scene(&scene::from_str(&text, "x").unwrap()).is_ok());
+    assert!(structure_rules(&scene::from_str(&text, "x").unwrap()).is_ok());
 }
 
 #[test]

@@ -164,7 +164,7 @@ impl Adapter for FluidAdapter {
     }
 
     fn configure(resources: Option<&Path>) -> Result<FluidConfig, ModelError> {
-        FluidConfig::new(&scene_from_resources(resources)?)
+        configure_from_resources(resources)
     }
 
     fn real(&self, key: Var, i: usize) -> Option<f64> {

@@ -52,58 +52,22 @@ pub struct FluidConfig {
 }
 
 impl FluidConfig {
-    /// Validate the scene's fluid data and declare the variables.
-    pub fn new(sc: &scene::Scene) -> Result<Self, ModelError> {
+    /// The one conversion and validation of a scene for the fluid: its start values through the
+    /// adapter's parameter check ([`rules::check`]: the Froude number, then
+    /// [`FluidParams::validate`]), the interface geometry and the variable table. A broken rule
+    /// is a violation at its scene key path.
+    pub fn new(sc: &scene::Scene) -> Result<Self, scene::Violation> {
+        CONFIG_BUILDS.with(|c| c.set(c.get() + 1));
         let start = start_values(sc);
-        start.validate().map_err(err)?;
+        rules::check(&start, sc)?;
+        let internal = |e: ModelError| scene::Violation {
+            key: "fluid".into(),
+            valid: e.message,
+        };
         let (r_if, z_if) = interface_nodes(&start.params.boundary, start.params.r_max);
         let (n_if, n_b) = (r_if.len(), sc.bubble.panels + 1);
         let mut t = Table::new(Some("1"));
-        let mut vr = 0;
-        let mut param = |t: &mut Table<Var>, p: Param, name: &str, desc: &str| {
-            if let Some(x) = start.get(p) {
-                vr += 1;
-                t.parameter(Var::Param(p), name, vr, x, desc);
-            }
-        };
-        param(&mut t, Param::Rho, "rho", "fluid density");
-        param(&mut t, Param::PInf, "p_inf", "ambient pressure");
-        param(&mut t, Param::R0, "r0", "initial bubble radius");
-        param(
-            &mut t,
-            Param::Z0,
-            "z0",
-            "initial height of the bubble centre",
-        );
-        param(
-            &mut t,
-            Param::RMax,
-            "r_max",
-            "maximum radius (energy-integral start)",
-        );
-        param(&mut t, Param::PG0, "p_g0", "initial gas pressure");
-        param(&mut t, Param::Gamma, "gamma", "polytropic exponent");
-        param(&mut t, Param::PV, "p_v", "vapour pressure");
-        param(
-            &mut t,
-            Param::Froude,
-            "froude",
-            "Froude number p_inf/(rho g r_max)",
-        );
-        param(&mut t, Param::DphiMax, "dphi_max", "step rule constant");
-        param(&mut t, Param::DtMax, "dt_max", "largest step");
-        param(
-            &mut t,
-            Param::DtMinRatio,
-            "dt_min_ratio",
-            "dt_min = dt_max / dt_min_ratio",
-        );
-        param(
-            &mut t,
-            Param::Tolerance,
-            "tolerance",
-            "local error tolerance (integrator bogacki_shampine)",
-        );
+        Param::declare(&mut t, &start, Var::Param);
         t.parameter_array(Var::MIf, "m_if", 700_000, n_if, RIGID_MASS,
             "structure mass per area behind the interface node (locally reacting start); 1e300 = rigid");
         t.input_array(
@@ -226,7 +190,7 @@ impl FluidConfig {
             // The linearised step (fluid::model::linearise, adapter.rs): d p / d vn.
             description.provide_derivatives("p", "vn");
         }
-        description.check()?;
+        description.check().map_err(internal)?;
         Ok(FluidConfig {
             start,
             n_if,

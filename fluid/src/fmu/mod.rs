@@ -84,11 +84,12 @@ pub use config::{FluidConfig, Var};
 pub use outputs::FluidOutput;
 pub use params::{scene_params, Param, VN_LIMIT};
 use params::{start_values, Tunables};
-pub use rules::{check_scene, scene_key, violation};
+pub use rules::{scene_key, violation, FIELDS};
 pub use state_codec::{state_bytes, state_from_bytes};
 
 thread_local! {
     static MODEL_BUILDS: Cell<usize> = const { Cell::new(0) };
+    static CONFIG_BUILDS: Cell<usize> = const { Cell::new(0) };
 }
 
 /// Debug counter: how many [`FluidModel`]s the adapter has built on this thread (a test checks
@@ -97,25 +98,29 @@ pub fn model_builds() -> usize {
     MODEL_BUILDS.with(Cell::get)
 }
 
+/// Debug counter: how many [`FluidConfig`]s (conversions of a scene) this thread has made (a
+/// test checks that a command converts its scene once, and an FMU instance its own once).
+pub fn config_builds() -> usize {
+    CONFIG_BUILDS.with(Cell::get)
+}
+
 fn err(e: impl std::fmt::Display) -> ModelError {
     ModelError::new(e.to_string())
 }
 
-/// Load `resources/scene.toml`, checked by the fluid's rules ([`check_scene`]).
-pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, ModelError> {
-    scene::load_resources(resources, &check_scene).map_err(ModelError::new)
+/// Read `resources/scene.toml` and convert it once into the instance's [`FluidConfig`] (its
+/// rules broken: the scene's error, with the key path and line).
+pub fn configure_from_resources(resources: Option<&Path>) -> Result<FluidConfig, ModelError> {
+    scene::load_resources_configured(resources, &FluidConfig::new)
+        .map(|(_, cfg)| cfg)
+        .map_err(ModelError::new)
 }
 
 /// The fluid FMU model: the [`FluidAdapter`] behind the export layer's common [`Fmu`] body.
 pub type FluidFmu = Fmu<FluidAdapter>;
 
-/// The variable table for a scene.
-pub fn describe_scene(sc: &scene::Scene) -> Result<ModelDescription, ModelError> {
-    Ok(FluidConfig::new(sc)?.description)
-}
-
-/// Configure from an already validated scene and build an instance (the in-process path): the
-/// description and the model of one configuration.
+/// Configure from a scene and build an instance (tests; the master builds its instances from
+/// the configuration of its plan): the description and the model of one configuration.
 pub fn from_scene(sc: &scene::Scene) -> Result<(ModelDescription, FluidFmu), ModelError> {
-    FluidFmu::from_config(FluidConfig::new(sc)?)
+    FluidFmu::from_config(FluidConfig::new(sc).map_err(err)?)
 }

@@ -1,37 +1,175 @@
-//! The scalar FMI parameters ([`Param`]), what can be set before initialisation, and the
-//! scene -> [`FluidParams`] conversion (the start values).
+//! The scalar FMI parameters ([`Param`], declared once in the `params!` table), what can be set
+//! before initialisation, and the scene -> [`FluidParams`] conversion (the start values).
 
 use super::*;
 
-/// The scalar parameters of the fluid (value references 1, 2, ... in declaration order).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Param {
-    /// `rho`: fluid density.
-    Rho,
-    /// `p_inf`: ambient pressure.
-    PInf,
-    /// `r0`: initial bubble radius.
-    R0,
-    /// `z0`: initial height of the bubble centre.
-    Z0,
-    /// `r_max`: maximum radius.
-    RMax,
-    /// `p_g0`: initial gas pressure (polytropic gas only).
-    PG0,
-    /// `gamma`: polytropic exponent (polytropic gas only).
-    Gamma,
-    /// `p_v`: vapour pressure (vapour only).
-    PV,
-    /// `froude`: Froude number (with gravity only).
-    Froude,
-    /// `dphi_max`: step rule constant.
-    DphiMax,
-    /// `dt_max`: largest step.
-    DtMax,
-    /// `dt_min_ratio`: dt_max / dt_min.
-    DtMinRatio,
-    /// `tolerance`: local error tolerance of the error-controlled integrator.
-    Tolerance,
+/// Declare the fluid's scalar FMI parameters once, one row each: the [`Param`] variant, its FMI
+/// name, its description and unit in the modelDescription, the [`FluidParams`] field as the
+/// numerics' rules name it ([`crate::error::FluidError::InvalidParameter`]), its scene key path,
+/// and the slot in [`Tunables`] it writes (`None` where the scene does not use it: the gas
+/// pressure of a vapour bubble). The enum, [`Tunables::slot`], the variable table rows
+/// ([`Param::declare`]) and the field -> key mapping of a violation ([`Param::of_field`]) all
+/// derive from the rows; adding a parameter is adding a row.
+macro_rules! params {
+    (
+        $(#[$meta:meta])*
+        $vis:vis enum $name:ident {
+            $(
+                $variant:ident {
+                    fmi: $fmi:literal,
+                    doc: $doc:literal,
+                    unit: $unit:literal,
+                    field: $field:literal,
+                    key: $key:literal,
+                    slot: |$t:ident| $slot:expr $(,)?
+                },
+            )+
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        $vis enum $name {
+            $( #[doc = concat!("`", $fmi, "`: ", $doc, " (scene key `", $key, "`).")] $variant, )+
+        }
+
+        impl $name {
+            /// Every parameter, in declaration (value-reference) order.
+            pub const ALL: &'static [$name] = &[$($name::$variant),+];
+
+            /// The FMI variable name.
+            pub fn name(self) -> &'static str {
+                match self { $($name::$variant => $fmi,)+ }
+            }
+
+            /// The description in the modelDescription.
+            pub fn description(self) -> &'static str {
+                match self { $($name::$variant => $doc,)+ }
+            }
+
+            /// The unit in the modelDescription.
+            pub fn unit(self) -> &'static str {
+                match self { $($name::$variant => $unit,)+ }
+            }
+
+            /// The [`FluidParams`] field (or the adapter's `froude`) as the numerics' rules name it.
+            pub fn field(self) -> &'static str {
+                match self { $($name::$variant => $field,)+ }
+            }
+
+            /// The scene key path the start value comes from.
+            pub fn scene_key(self) -> &'static str {
+                match self { $($name::$variant => $key,)+ }
+            }
+
+            /// The parameter whose numerics field is `field`.
+            pub fn of_field(field: &str) -> Option<$name> {
+                match field { $($field => Some($name::$variant),)+ _ => None }
+            }
+
+            /// Declare the parameters the start values `start` have (a gas's, not a vapour's
+            /// pressure) as Real parameters of `table`, with the value references 1, 2, ... in
+            /// declaration order and the keys `key(param)`.
+            pub(super) fn declare<K: Copy>(
+                table: &mut Table<K>,
+                start: &Tunables,
+                key: impl Fn($name) -> K,
+            ) {
+                let mut vr = 0;
+                for &p in Self::ALL {
+                    if let Some(x) = start.get(p) {
+                        vr += 1;
+                        table
+                            .parameter(key(p), p.name(), vr, x, p.description())
+                            .unit(p.unit());
+                    }
+                }
+            }
+        }
+
+        /// The value of parameter `p` in `tun`, where the scene uses it.
+        fn slot(tun: &mut Tunables, p: $name) -> Option<&mut f64> {
+            match p {
+                $($name::$variant => { let $t = tun; $slot })+
+            }
+        }
+    };
+}
+
+params! {
+    /// The scalar parameters of the fluid (value references 1, 2, ... in declaration order, among
+    /// those the scene uses).
+    pub enum Param {
+        Rho {
+            fmi: "rho", doc: "fluid density", unit: "1", field: "rho", key: "fluid.rho",
+            slot: |t| Some(&mut t.params.rho),
+        },
+        PInf {
+            fmi: "p_inf", doc: "ambient pressure", unit: "1", field: "p_inf", key: "fluid.p_inf",
+            slot: |t| Some(&mut t.params.p_inf),
+        },
+        R0 {
+            fmi: "r0", doc: "initial bubble radius", unit: "1", field: "r0", key: "bubble.r0",
+            slot: |t| Some(&mut t.params.r0),
+        },
+        Z0 {
+            fmi: "z0", doc: "initial height of the bubble centre", unit: "1", field: "z0",
+            key: "bubble.z0",
+            slot: |t| Some(&mut t.params.z0),
+        },
+        RMax {
+            fmi: "r_max", doc: "maximum radius (energy-integral start)", unit: "1",
+            field: "r_max", key: "bubble.r_max",
+            slot: |t| Some(&mut t.params.r_max),
+        },
+        PG0 {
+            fmi: "p_g0", doc: "initial gas pressure", unit: "1", field: "gas.p_g0",
+            key: "gas.p_g0",
+            slot: |t| match &mut t.params.gas {
+                GasModel::Polytropic { p_g0, .. } => Some(p_g0),
+                GasModel::Vapour { .. } => None,
+            },
+        },
+        Gamma {
+            fmi: "gamma", doc: "polytropic exponent", unit: "1", field: "gas.gamma",
+            key: "gas.gamma",
+            slot: |t| match &mut t.params.gas {
+                GasModel::Polytropic { gamma, .. } => Some(gamma),
+                GasModel::Vapour { .. } => None,
+            },
+        },
+        PV {
+            fmi: "p_v", doc: "vapour pressure", unit: "1", field: "gas.p_v", key: "gas.p_v",
+            slot: |t| match &mut t.params.gas {
+                GasModel::Vapour { p_v } => Some(p_v),
+                GasModel::Polytropic { .. } => None,
+            },
+        },
+        Froude {
+            fmi: "froude", doc: "Froude number p_inf/(rho g r_max)", unit: "1", field: "froude",
+            key: "gravity.froude",
+            slot: |t| t.froude.as_mut(),
+        },
+        DphiMax {
+            fmi: "dphi_max", doc: "step rule constant", unit: "1", field: "dphi_max",
+            key: "numerics.dphi_max",
+            slot: |t| Some(&mut t.params.dphi_max),
+        },
+        DtMax {
+            fmi: "dt_max", doc: "largest step", unit: "1", field: "dt_max",
+            key: "numerics.dt_max",
+            slot: |t| Some(&mut t.params.dt_max),
+        },
+        DtMinRatio {
+            fmi: "dt_min_ratio", doc: "dt_min = dt_max / dt_min_ratio", unit: "1",
+            field: "dt_min_ratio", key: "numerics.dt_min_ratio",
+            slot: |t| Some(&mut t.params.dt_min_ratio),
+        },
+        Tolerance {
+            fmi: "tolerance", doc: "local error tolerance (integrator bogacki_shampine)",
+            unit: "1", field: "tolerance", key: "numerics.tolerance",
+            slot: |t| Some(&mut t.params.tolerance),
+        },
+    }
 }
 
 /// What can be set before initialisation: the model parameters plus the Froude number (gravity
@@ -90,23 +228,7 @@ impl Tunables {
     }
 
     pub(super) fn slot(&mut self, p: Param) -> Option<&mut f64> {
-        let m = &mut self.params;
-        Some(match (p, &mut m.gas) {
-            (Param::Rho, _) => &mut m.rho,
-            (Param::PInf, _) => &mut m.p_inf,
-            (Param::R0, _) => &mut m.r0,
-            (Param::Z0, _) => &mut m.z0,
-            (Param::RMax, _) => &mut m.r_max,
-            (Param::PG0, GasModel::Polytropic { p_g0, .. }) => p_g0,
-            (Param::Gamma, GasModel::Polytropic { gamma, .. }) => gamma,
-            (Param::PV, GasModel::Vapour { p_v }) => p_v,
-            (Param::Froude, _) => self.froude.as_mut()?,
-            (Param::DphiMax, _) => &mut m.dphi_max,
-            (Param::DtMax, _) => &mut m.dt_max,
-            (Param::DtMinRatio, _) => &mut m.dt_min_ratio,
-            (Param::Tolerance, _) => &mut m.tolerance,
-            _ => return None,
-        })
+        slot(self, p)
     }
 
     pub(super) fn get(&self, p: Param) -> Option<f64> {

@@ -1,5 +1,5 @@
-//! The fluid's parameter rules applied to a scene: [`check_scene`] and the table from a
-//! [`FluidParams`] field (or the adapter's Froude number) to its scene key path.
+//! The fluid's parameter rules applied to a scene ([`check`], part of [`FluidConfig::new`]) and
+//! the table from a [`FluidParams`] field (or the adapter's Froude number) to its scene key path.
 //!
 //! The rules themselves are [`FluidParams::validate`] and [`Tunables::validate`]; this file only
 //! turns a scene into those parameters (the FMU's start values) and their errors into key paths.
@@ -7,57 +7,67 @@
 use super::*;
 use crate::error::FluidError;
 
-/// The scene key path of a parameter field, on a scene with the boundary `b` (the boundary's
-/// radius and panel count have one field each in [`Boundary`] and a key per kind in the scene).
-pub fn scene_key(field: &str, b: &scene::Boundary) -> &'static str {
+/// The scene key path of a parameter field, on a scene with the boundary `b`: a [`Param`]'s
+/// from its `params!` row, the other fields' from [`FIELDS`] (the boundary's radius and panel
+/// count have one field each in [`Boundary`] and a key per kind in the scene). `None` for a name
+/// that is no field of the fluid (a test checks that every field the rules report has a key).
+pub fn scene_key(field: &str, b: &scene::Boundary) -> Option<&'static str> {
     use scene::Boundary as B;
+    if let Some(p) = Param::of_field(field) {
+        return Some(p.scene_key());
+    }
+    let per_kind = |wall, sphere, patch| match b {
+        B::RigidWall { .. } => wall,
+        B::RigidSphere { .. } | B::CompliantSphere { .. } => sphere,
+        B::CompliantPatch { .. } => patch,
+        B::FreeField {} => "boundary",
+    };
     match field {
-        "rho" => "fluid.rho",
-        "p_inf" => "fluid.p_inf",
-        "gas.p_g0" => "gas.p_g0",
-        "gas.gamma" => "gas.gamma",
-        "gas.p_v" => "gas.p_v",
-        "gravity" | "froude" => "gravity.froude",
-        "r0" => "bubble.r0",
-        "z0" => "bubble.z0",
-        "r_max" => "bubble.r_max",
-        "start" => "bubble.start",
-        "bubble_panels" => "bubble.panels",
-        "boundary.radius" => match b {
-            B::RigidWall { .. } => "boundary.wall_radius",
-            B::RigidSphere { .. } | B::CompliantSphere { .. } => "boundary.sphere_radius",
-            B::CompliantPatch { .. } => "boundary.patch_radius",
-            B::FreeField {} => "boundary",
-        },
-        "boundary.panels" => match b {
-            B::RigidWall { .. } => "boundary.wall_panels",
-            B::RigidSphere { .. } | B::CompliantSphere { .. } => "boundary.sphere_panels",
-            B::CompliantPatch { .. } => "boundary.patch_panels",
-            B::FreeField {} => "boundary",
-        },
-        "dphi_max" => "numerics.dphi_max",
-        "dt_max" => "numerics.dt_max",
-        "tolerance" => "numerics.tolerance",
-        "dt_min_ratio" => "numerics.dt_min_ratio",
-        "smoothing_interval" => "numerics.smoothing_interval",
-        "sphere_smoothing" => "numerics.sphere_smoothing",
-        "r_eq_end" => "numerics.r_eq_end",
-        "threads" => "numerics.threads",
-        "quadrature_tol" => "numerics.quadrature_tol",
-        "surface" => "numerics.surface",
-        "tangential" => "numerics.tangential",
-        "ode_tol" => "numerics.ode_tol",
-        "model" => "fluid.model",
-        _ => "fluid",
+        "boundary.radius" => Some(per_kind(
+            "boundary.wall_radius",
+            "boundary.sphere_radius",
+            "boundary.patch_radius",
+        )),
+        "boundary.panels" => Some(per_kind(
+            "boundary.wall_panels",
+            "boundary.sphere_panels",
+            "boundary.patch_panels",
+        )),
+        _ => FIELDS.iter().find(|(f, _)| *f == field).map(|&(_, k)| k),
     }
 }
 
-/// A fluid error as a scene violation at the key path of its field.
+/// The [`FluidParams`] fields that are no FMI parameter ([`Param`]) with their scene key paths.
+pub const FIELDS: &[(&str, &str)] = &[
+    ("gravity", "gravity.froude"),
+    ("start", "bubble.start"),
+    ("bubble_panels", "bubble.panels"),
+    ("smoothing_interval", "numerics.smoothing_interval"),
+    ("sphere_smoothing", "numerics.sphere_smoothing"),
+    ("r_eq_end", "numerics.r_eq_end"),
+    ("threads", "numerics.threads"),
+    ("quadrature_tol", "numerics.quadrature_tol"),
+    ("surface", "numerics.surface"),
+    ("tangential", "numerics.tangential"),
+    ("ode_tol", "numerics.ode_tol"),
+    ("model", "fluid.model"),
+];
+
+/// A fluid error as a scene violation at the key path of its field. Other fields named in the
+/// message (in backticks) become key paths too; a name that is no field stays as written, and a
+/// field without a key (none, by the test) is named in the message of the `fluid` table.
 pub fn violation(e: &FluidError, sc: &scene::Scene) -> scene::Violation {
+    let b = &sc.boundary;
     match e {
-        FluidError::InvalidParameter { field, valid, .. } => {
-            scene::Violation::mapped(field, valid, |f| scene_key(f, &sc.boundary).to_owned())
-        }
+        FluidError::InvalidParameter { field, valid, .. } => match scene_key(field, b) {
+            Some(_) => scene::Violation::mapped(field, valid, |f| {
+                scene_key(f, b).map_or_else(|| format!("`{f}`"), str::to_owned)
+            }),
+            None => scene::Violation {
+                key: "fluid".into(),
+                valid: format!("{e} (the fluid parameter `{field}` has no scene key)"),
+            },
+        },
         other => scene::Violation {
             key: "fluid".into(),
             valid: other.to_string(),
@@ -65,13 +75,13 @@ pub fn violation(e: &FluidError, sc: &scene::Scene) -> scene::Violation {
     }
 }
 
-/// The fluid's rules over a scene: its start values through the adapter's parameter check (the
-/// Froude number, then [`FluidParams::validate`]). Values the file gives but the run does not
-/// use are checked too (the paneled wall's radius and panels under the image model, the Froude
-/// number of gravity switched off), so that a `--set` of the model or of `gravity.enabled` cannot
-/// turn a checked scene into a failing one.
-pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
-    let mut t = start_values(sc);
+/// The fluid's rules over the start values `t` of scene `sc` (the Froude number, then
+/// [`FluidParams::validate`]). Values the file gives but the run does not use are checked too
+/// (the paneled wall's radius and panels under the image model, the Froude number of gravity
+/// switched off), so that a `--set` of the model or of `gravity.enabled` cannot turn a checked
+/// scene into a failing one. Part of [`FluidConfig::new`], the one conversion of a scene.
+pub(super) fn check(start: &Tunables, sc: &scene::Scene) -> Result<(), scene::Violation> {
+    let mut t = start.clone();
     if t.froude.is_none() {
         t.froude = sc.gravity.as_ref().and_then(|g| g.froude);
     }

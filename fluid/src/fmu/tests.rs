@@ -23,9 +23,14 @@ fn resources_are_read_once_and_the_model_built_once() {
     std::fs::create_dir_all(&dir).unwrap();
     let text = scene("membrane_dz").to_toml_string();
     std::fs::write(dir.join(scene::RESOURCE_FILE), text).unwrap();
-    let (p0, b0) = (scene::parse_count(), model_builds());
+    let (p0, b0, c0) = (scene::parse_count(), model_builds(), config_builds());
     let (desc, mut m) = FluidFmu::load(Some(&dir), "fluid").unwrap();
     assert_eq!(scene::parse_count() - p0, 1);
+    assert_eq!(
+        config_builds() - c0,
+        1,
+        "one conversion of the scene per instance"
+    );
     assert_eq!(model_builds() - b0, 0, "no model before initialisation");
     assert!(desc.variables.iter().any(|v| v.name == "r_if[1]"));
     m.setup_experiment(0.0, None, None);
@@ -33,7 +38,82 @@ fn resources_are_read_once_and_the_model_built_once() {
     m.do_step(0.0, 1e-3, &NullLog).unwrap();
     assert_eq!(model_builds() - b0, 1);
     assert_eq!(scene::parse_count() - p0, 1);
+    assert_eq!(config_builds() - c0, 1);
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Every field the fluid's rules can name ([`FluidParams::validate`]'s and the adapter's Froude
+/// number, read from their source) has a scene key on every boundary kind, so that no
+/// violation falls back to the `fluid` table; every [`Param`] row's field maps to its own key.
+#[test]
+fn every_field_the_rules_name_has_a_scene_key() {
+    let src = include_str!("../model/params.rs");
+    let mut fields = std::collections::BTreeSet::new();
+    for open in ["bad(", "positive(", "count(", "scale(", "length(", "field:"] {
+        for (i, _) in src.match_indices(open) {
+            let Some(rest) = src[i + open.len()..].trim_start().strip_prefix('"') else {
+                continue;
+            };
+            let name = &rest[..rest.find('"').unwrap()];
+            let plain = |c: char| c.is_ascii_lowercase() || "_.0123456789".contains(c);
+            if !name.is_empty() && name.chars().all(plain) {
+                fields.insert(name.to_owned());
+            }
+        }
+    }
+    assert!(fields.len() >= 20, "{fields:?}");
+    fields.insert("froude".into());
+    for name in [
+        "free_field",
+        "rigid_wall",
+        "rigid_sphere",
+        "membrane_dz",
+        "compliant_sphere",
+    ] {
+        let sc = scene(name);
+        for f in &fields {
+            assert!(
+                scene_key(f, &sc.boundary).is_some(),
+                "{name}: `{f}` has no scene key"
+            );
+        }
+    }
+    let b = scene("free_field").boundary;
+    for &p in Param::ALL {
+        assert_eq!(scene_key(p.field(), &b), Some(p.scene_key()), "{p:?}");
+    }
+    assert_eq!(scene_key("no_such_field", &b), None);
+}
+
+/// The variable rows of the parameters come from the `params!` table: names, descriptions and
+/// value references 1, 2, ... of the parameters the scene uses (a vapour bubble has no gas
+/// pressure or polytropic exponent, gravity off no Froude number).
+#[test]
+fn the_parameter_rows_are_the_params_table() {
+    use fmi2_slave::Causality;
+    for name in ["rayleigh", "free_field", "sphere_gravity"] {
+        let cfg = FluidConfig::new(&scene(name)).unwrap();
+        let declared: Vec<_> = cfg
+            .description()
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter && v.vr < 1000)
+            .map(|v| (v.vr, v.name.clone(), v.description.clone()))
+            .collect();
+        let expected: Vec<_> = Param::ALL
+            .iter()
+            .filter(|&&p| cfg.start.get(p).is_some())
+            .enumerate()
+            .map(|(k, p)| {
+                (
+                    k as u32 + 1,
+                    p.name().to_owned(),
+                    p.description().to_owned(),
+                )
+            })
+            .collect();
+        assert_eq!(declared, expected, "{name}");
+    }
 }
 
 #[test]

@@ -354,7 +354,7 @@ fn sig(x: f64) -> String {
 
 impl FluidParams {
     /// Check every field (the one place of these rules: the scene reaches them through the
-    /// adapter's `fluid::fmu::check_scene`). The error names the field, its value and what
+    /// adapter's `fluid::fmu::FluidConfig::new`). The error names the field, its value and what
     /// would be valid; other fields in the message are in backticks.
     pub fn validate(&self) -> Result<(), FluidError> {
         scale("rho", self.rho)?;

@@ -15,9 +15,11 @@ pub(crate) mod couple;
 pub(crate) mod run;
 mod signals;
 pub(crate) mod sweep;
+#[cfg(test)]
+mod tests;
 
+use master::plan::Plan;
 use master::run_dir;
-use master::system;
 
 /// Errors with the exit status of the user-facing contract: 2 for a bad scene, 3 for a run that
 /// stopped before its end (a participant discarded a step: the outputs hold the last valid state,
@@ -51,10 +53,31 @@ impl From<anyhow::Error> for Failure {
     }
 }
 
-/// Parse and validate a scene: its own checks and the numerics' rules of the participants it
-/// instantiates ([`system::check`]), before anything is written.
-pub(crate) fn load(scene: &std::path::Path, set: &[String]) -> Result<scene::Scene, Failure> {
-    scene::load_checked(scene, set, &system::check).map_err(|e| Failure::Scene(e.to_string()))
+/// Parse, validate and convert a scene once: its own checks and the numerics' rules of the
+/// participants it instantiates, applied by their configurations ([`Plan::load`]), before
+/// anything is written. The load path of `run`, `check` and `pack`.
+pub(crate) fn load(scene: &std::path::Path, set: &[String]) -> Result<Plan, Failure> {
+    Plan::load(scene, set).map_err(|e| Failure::Scene(e.to_string()))
+}
+
+/// `bubble-cosim check`: what a run of the scene would instantiate.
+pub(crate) fn check(scene: &std::path::Path, set: &[String]) -> Result<(), Failure> {
+    let plan = load(scene, set)?;
+    say!("{}", plan.scene.summary());
+    Ok(())
+}
+
+/// `bubble-cosim pack`: the scene's FMUs (and SSP file) into `out`, one path a line.
+pub(crate) fn pack(
+    scene: &std::path::Path,
+    set: &[String],
+    out: &std::path::Path,
+) -> Result<(), Failure> {
+    let plan = load(scene, set)?;
+    for f in master::pack::pack(&plan, out)? {
+        say!("{}", f.display());
+    }
+    Ok(())
 }
 
 /// `--preset NAME` as the first override (`numerics.preset=NAME`), so that a `--set` of the same

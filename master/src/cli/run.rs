@@ -4,8 +4,8 @@ use super::signals::{signal_name, Interrupt};
 use super::{load, Failure};
 use anyhow::Context;
 use master::coupling::{self, Row};
+use master::plan::Plan;
 use master::run_dir::{self, RunDir};
-use master::scheme::Scheme;
 use master::system::{self, Backend};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -101,7 +101,7 @@ impl coupling::Progress for Observer<'_> {
 /// The FMUs of a run: packed into the run folder, or `--fmus DIR` (checked against the scene
 /// first). FMUs inside the output folder that the run replaces are copied into the new one.
 fn backend_for(
-    scene: &scene::Scene,
+    plan: &Plan,
     in_process: bool,
     fmus: Option<PathBuf>,
     dir: &RunDir,
@@ -118,7 +118,7 @@ fn backend_for(
             }
             std::fs::create_dir_all(&into)
                 .with_context(|| format!("creating {}", into.display()))?;
-            for p in master::pack::plan(scene).map_err(|e| Failure::Run(e.into()))? {
+            for p in master::pack::plan(plan) {
                 let file = format!("{}.fmu", p.model_identifier);
                 std::fs::copy(d.join(&file), into.join(&file))
                     .with_context(|| format!("copying {}", d.join(&file).display()))?;
@@ -128,10 +128,10 @@ fn backend_for(
         None => {
             eprintln!(
                 "packing the FMUs of {} into {}",
-                scene.case.name,
+                plan.scene.case.name,
                 dir.out().join("fmus").display()
             );
-            master::pack::pack(scene, &into)?;
+            master::pack::pack(plan, &into)?;
             Ok((Backend::Fmu(into), "fmu"))
         }
     }
@@ -160,30 +160,31 @@ pub(crate) fn run(
         vtk,
         estimate_error,
     } = opts;
-    let scene = load(scene_path, set)?;
+    let plan = load(scene_path, set)?;
+    let scene = &plan.scene;
     let out = match out {
         Some(o) => o,
         None => run_dir::default_out(&scene.case.name)
             .map_err(|e| Failure::Scene(format!("case.name: {e}")))?,
     };
     if let Some(d) = &fmus {
-        let unchecked = master::pack::check_packed(&scene, d).map_err(Failure::Scene)?;
+        let unchecked = master::pack::check_packed(&plan, d).map_err(Failure::Scene)?;
         for u in unchecked {
             eprintln!("warning: {u} carries no scene: it cannot be checked against this one");
         }
     }
     let interrupt = Interrupt::install().context("installing the SIGINT / SIGTERM handlers")?;
     let dir = RunDir::create(&out)?;
-    let order = Scheme::from_coupling(&scene.coupling);
-    let (backend, label) = backend_for(&scene, in_process, fmus, &dir)?;
-    let mut sys = system::build(&scene, &backend).map_err(|e| Failure::Run(e.into()))?;
+    let order = plan.scheme;
+    let (backend, label) = backend_for(&plan, in_process, fmus, &dir)?;
+    let mut sys = system::build(&plan, &backend).map_err(|e| Failure::Run(e.into()))?;
     let t_end = scene.time.t_end;
     let start = Instant::now();
     coupling::initialise(&mut sys, t_end).map_err(|e| Failure::Run(e.into()))?;
     let vtk = if vtk || scene.output.vtk {
         Some(master::vtk::VtkSeries::new(
             &dir.path().join("vtk"),
-            &scene,
+            &plan,
             &mut sys,
         )?)
     } else {
@@ -212,7 +213,7 @@ pub(crate) fn run(
             .output
             .animation
             .then(|| master::animate::Recorder::new(&sys)),
-        stress: master::loads::StressPeaks::new(&scene, &sys)?,
+        stress: master::loads::StressPeaks::new(&plan, &sys)?,
         vtk_error: None,
     };
     let res = coupling::run(
@@ -263,7 +264,7 @@ pub(crate) fn run(
         .context("writing profiles.csv")?;
     let mut summary =
         master::output::Summary::from_run(&scene.case.name, label, &order.name(), &res, wall);
-    summary.warnings = master::output::step_limit_warnings(&scene, &res);
+    summary.warnings = master::output::step_limit_warnings(scene, &res);
     for w in &summary.warnings {
         eprintln!("warning: {w}");
     }
@@ -271,7 +272,7 @@ pub(crate) fn run(
         let report = estimate(
             scene_path,
             set,
-            &scene,
+            scene,
             in_process,
             &summary,
             &staging.join("error_estimate"),

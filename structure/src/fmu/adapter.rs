@@ -229,7 +229,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
     }
 
     fn configure(resources: Option<&Path>) -> Result<StructureConfig<K>, ModelError> {
-        StructureConfig::new(&scene_from_resources(resources)?)
+        configure_from_resources(resources)
     }
 
     /// A new instance; builds the solver from the start values.

@@ -31,7 +31,9 @@ pub enum Var {
     Uz,
 }
 
-/// The body geometry and discretisation, validated against the scene's boundary.
+/// What the solver is built from besides the start values, validated against the scene's
+/// boundary: the membrane's extent, or a finite-element body's materials and integration rule
+/// (its geometry is the configuration's mesh).
 #[derive(Debug, Clone)]
 pub(super) enum Geometry {
     Membrane {
@@ -39,18 +41,11 @@ pub(super) enum Geometry {
         n: usize,
     },
     LayeredWall {
-        radius: f64,
-        radial_elements: usize,
-        edge: EdgeCondition,
-        /// (thickness, elements, material index)
-        layers: Vec<(f64, usize, usize)>,
+        /// The material index of each layer, top down (the mesh's element groups).
+        layers: Vec<usize>,
         integration: crate::Integration,
     },
     SphericalShell {
-        radius: f64,
-        thickness: f64,
-        meridional_elements: usize,
-        thickness_elements: usize,
         material: usize,
         integration: crate::Integration,
     },
@@ -64,6 +59,8 @@ pub struct StructureConfig<K> {
     pub(super) marker: PhantomData<fn() -> K>,
     pub(super) material_names: Vec<String>,
     pub(super) geometry: Geometry,
+    /// The finite-element mesh (`None` for the membrane), generated once by [`StructureConfig::new`].
+    pub(super) mesh: Option<crate::Mesh>,
     pub(super) start: Tunables,
     pub(super) n_if: usize,
     /// Mesh nodes and elements (0 for the membrane).
@@ -76,39 +73,62 @@ pub struct StructureConfig<K> {
 }
 
 impl<K: StructureKind> StructureConfig<K> {
-    /// Validate the scene's structure data for the kind `K` and declare the variables.
-    pub fn new(sc: &scene::Scene) -> Result<Self, ModelError> {
+    /// The one conversion and validation of a scene for the structure of kind `K`: every
+    /// section's rules ([`super::rules::check`]), the geometry, the start values, the
+    /// finite-element mesh (generated there once and kept: [`StructureConfig::mesh`]) and the
+    /// variable table. A broken rule is a violation at its scene key path.
+    pub fn new(sc: &scene::Scene) -> Result<Self, scene::Violation> {
+        CONFIG_BUILDS.with(|c| c.set(c.get() + 1));
         let kind = K::KIND;
-        let st = sc
-            .structure
-            .as_ref()
-            .ok_or_else(|| ModelError::new("the scene has no [structure] section"))?;
+        let at = |key: &str, valid: String| scene::Violation {
+            key: key.into(),
+            valid,
+        };
+        let st = sc.structure.as_ref().ok_or_else(|| {
+            at(
+                "structure",
+                "the scene has no [structure] section (rigid boundary or free field)".into(),
+            )
+        })?;
+        let checked = super::rules::check(sc, st)?;
         let material_names: Vec<String> = st.materials.keys().cloned().collect();
         let mut materials = Vec::new();
-        for (name, m) in st.materials.iter().filter(|_| kind == Kind::Fe) {
-            let rho = density(sc, name)
-                .map_err(err)?
-                .ok_or_else(|| ModelError::new(format!("material {name} has no density")))?;
-            materials.push([rho, m.youngs_modulus, m.poisson_ratio]);
+        if kind == Kind::Fe {
+            for ((name, m), rho) in st.materials.iter().zip(&checked.densities) {
+                let rho = rho.ok_or_else(|| {
+                    at(
+                        &format!("structure.materials.{name}.density"),
+                        format!("material {name} has no density"),
+                    )
+                })?;
+                materials.push([rho, m.youngs_modulus, m.poisson_ratio]);
+            }
         }
         let index = |name: &str| {
             material_names
                 .iter()
                 .position(|n| n == name)
-                .ok_or_else(|| ModelError::new(format!("material {name}: not defined")))
+                .ok_or_else(|| {
+                    at(
+                        "structure.materials",
+                        format!("material {name}: not defined"),
+                    )
+                })
         };
-        let (membrane, geometry) = match kind {
+        let (membrane, geometry, mesh) = match kind {
             Kind::Membrane => {
                 let m = st.membrane.as_ref().ok_or_else(|| {
-                    ModelError::new(
-                        "structure.model = membrane needs a [structure.membrane] section",
+                    at(
+                        "structure.model",
+                        "structure.model = membrane needs a [structure.membrane] section".into(),
                     )
                 })?;
                 let radius = match sc.boundary {
                     scene::Boundary::CompliantPatch { patch_radius, .. } => patch_radius,
                     _ => {
-                        return Err(ModelError::new(
-                            "the membrane model needs boundary.kind = compliant_patch",
+                        return Err(at(
+                            "boundary.kind",
+                            "the membrane model needs boundary.kind = compliant_patch".into(),
                         ))
                     }
                 };
@@ -116,11 +136,18 @@ impl<K: StructureKind> StructureConfig<K> {
                     radius,
                     n: sc.boundary.panels(),
                 };
-                (Some([m.mass_per_area, m.stiffness_per_area, m.tension]), g)
+                (
+                    Some([m.mass_per_area, m.stiffness_per_area, m.tension]),
+                    g,
+                    None,
+                )
             }
             Kind::Fe => {
                 let fe = st.fe.as_ref().ok_or_else(|| {
-                    ModelError::new("structure.model = fe needs a [structure.fe] section")
+                    at(
+                        "structure.model",
+                        "structure.model = fe needs a [structure.fe] section".into(),
+                    )
                 })?;
                 let integration = match fe.integration() {
                     scene::Integration::Full => crate::Integration::Full,
@@ -129,52 +156,40 @@ impl<K: StructureKind> StructureConfig<K> {
                 };
                 let g = match (fe, &sc.boundary) {
                     (
-                        scene::Fe::LayeredWall {
-                            radial_elements,
-                            edge,
-                            layers,
-                            ..
-                        },
-                        scene::Boundary::CompliantPatch { patch_radius, .. },
+                        scene::Fe::LayeredWall { layers, .. },
+                        scene::Boundary::CompliantPatch { .. },
                     ) => Geometry::LayeredWall {
-                        radius: *patch_radius,
-                        radial_elements: *radial_elements,
-                        edge: edge_of(*edge),
-                        layers: layers
-                            .iter()
-                            .map(|l| Ok((l.thickness, l.elements, index(&l.material)?)))
-                            .collect::<Result<_, ModelError>>()?,
+                        layers: layers.iter().map(|l| index(&l.material)).collect::<Result<
+                            _,
+                            scene::Violation,
+                        >>(
+                        )?,
                         integration,
                     },
                     (scene::Fe::LayeredWall { .. }, _) => {
-                        return Err(ModelError::new(
-                            "a layered wall needs boundary.kind = compliant_patch",
+                        return Err(at(
+                            "boundary.kind",
+                            "a layered wall needs boundary.kind = compliant_patch".into(),
                         ))
                     }
                     (
-                        scene::Fe::SphericalShell {
-                            thickness,
-                            meridional_elements,
-                            thickness_elements,
-                            material,
-                            ..
-                        },
-                        scene::Boundary::CompliantSphere { sphere_radius, .. },
+                        scene::Fe::SphericalShell { material, .. },
+                        scene::Boundary::CompliantSphere { .. },
                     ) => Geometry::SphericalShell {
-                        radius: *sphere_radius,
-                        thickness: *thickness,
-                        meridional_elements: *meridional_elements,
-                        thickness_elements: *thickness_elements,
                         material: index(material)?,
                         integration,
                     },
                     (scene::Fe::SphericalShell { .. }, _) => {
-                        return Err(ModelError::new(
-                            "a spherical shell needs boundary.kind = compliant_sphere",
+                        return Err(at(
+                            "boundary.kind",
+                            "a spherical shell needs boundary.kind = compliant_sphere".into(),
                         ))
                     }
                 };
-                (None, g)
+                let mesh = checked
+                    .mesh
+                    .ok_or_else(|| at("structure.fe", "no mesh for this boundary".into()))?;
+                (None, g, Some(mesh))
             }
         };
         let scheme = scheme_of(&st.newmark);
@@ -184,19 +199,17 @@ impl<K: StructureKind> StructureConfig<K> {
             membrane,
             scheme,
         };
-        let (n_if, n_nodes, n_elem) = match &geometry {
-            Geometry::Membrane { n, .. } => (n + 1, 0, 0),
-            // The mesh generators are cheap (no assembly): the node counts without a model.
-            g => {
-                let m = mesh(g, &start, &material_names)?.0;
-                (m.wetted.len(), m.n_nodes(), m.elements.len())
-            }
+        let (n_if, n_nodes, n_elem) = match (&geometry, &mesh) {
+            (Geometry::Membrane { n, .. }, _) => (n + 1, 0, 0),
+            (_, Some(m)) => (m.wetted.len(), m.n_nodes(), m.elements.len()),
+            (_, None) => (0, 0, 0),
         };
         let mut cfg = StructureConfig {
             kind,
             marker: PhantomData,
             material_names,
             geometry,
+            mesh,
             start,
             n_if,
             n_nodes,
@@ -366,7 +379,7 @@ impl<K: StructureKind> StructureConfig<K> {
         self.description.provide_derivatives("vn", "p");
     }
 
-    /// The scene's rules ([`check_scene`]: the numerics' validate functions and the ranges of
+    /// The scene's rules ([`super::rules::check`]: the numerics' validate functions and the ranges of
     /// [`super::rules::DENSITY`] and [`super::rules::MODULUS`]) applied to the parameter values
     /// `tun` as a host set them through fmi2SetReal (a host that is not our master skips the
     /// scene's checks); the error names the FMU parameter, its value and the valid range.
@@ -402,10 +415,10 @@ impl<K: StructureKind> StructureConfig<K> {
         if let Geometry::LayeredWall { layers, .. } = &self.geometry {
             let moduli: Vec<f64> = layers
                 .iter()
-                .filter_map(|&(_, _, k)| tun.materials.get(k).map(|m| m[1]))
+                .filter_map(|&k| tun.materials.get(k).map(|m| m[1]))
                 .collect();
             if let Some((i, valid)) = modulus_ratio(&moduli) {
-                let k = layers[i].2;
+                let k = layers[i];
                 return Err(named(StructureError::InvalidParameter {
                     name: format!("{}.e", self.material_names[k]),
                     value: moduli[i],
@@ -461,7 +474,11 @@ impl<K: StructureKind> StructureConfig<K> {
                 Ok(Solver::Membrane(Box::new(m)))
             }
             g => {
-                let (mesh, materials, integration) = mesh(g, tun, &self.material_names)?;
+                let mesh = self
+                    .mesh
+                    .clone()
+                    .ok_or_else(|| ModelError::new("no finite-element mesh"))?;
+                let (materials, integration) = materials(g, tun, &self.material_names)?;
                 let fe_params = FeParams {
                     integration,
                     integrator,
@@ -471,20 +488,17 @@ impl<K: StructureKind> StructureConfig<K> {
             }
         }
     }
-}
 
-/// The finite-element mesh a scene's structure FMU builds (`None` for the membrane or a scene
-/// without a structure): the geometry of the `u_r`, `u_z` and `von_mises` outputs, for writers
-/// of the whole body (VTK). Node and element order are the FMU's.
-pub fn fe_mesh(sc: &scene::Scene) -> Result<Option<crate::Mesh>, ModelError> {
-    match sc.structure.as_ref().map(|s| s.model) {
-        Some(scene::StructureModel::Fe) => {
-            let cfg = StructureConfig::<FeKind>::new(sc)?;
-            Ok(Some(
-                mesh(&cfg.geometry, &cfg.start, &cfg.material_names)?.0,
-            ))
-        }
-        _ => Ok(None),
+    /// The finite-element mesh of this configuration (`None` for the membrane): the geometry of
+    /// the `u_r`, `u_z` and `von_mises` outputs, for writers of the whole body (VTK, the element
+    /// stresses). Node and element order are the FMU's.
+    pub fn mesh(&self) -> Option<&crate::Mesh> {
+        self.mesh.as_ref()
+    }
+
+    /// The modelDescription of this configuration.
+    pub fn description(&self) -> &ModelDescription {
+        &self.description
     }
 }
 

@@ -89,8 +89,10 @@ pub trait StructureKind: Send + 'static {
 }
 
 /// Marker of the finite-element structure.
+#[derive(Debug)]
 pub struct FeKind;
 /// Marker of the membrane.
+#[derive(Debug)]
 pub struct MembraneKind;
 
 impl StructureKind for FeKind {
@@ -118,16 +120,18 @@ mod tests;
 
 pub use adapter::{FmuState, StructureAdapter};
 use config::Geometry;
-pub use config::{fe_mesh, StructureConfig, Var};
+pub use config::{StructureConfig, Var};
 pub use outputs::StructureOutput;
 pub use params::Param;
 use params::Tunables;
-pub use rules::{check_scene, scene_key, violation};
-use rules::{density, edge_of, material_ranges, modulus_ratio, scheme_of};
-use solver::{mesh, Solver};
+use rules::{material_ranges, modulus_ratio, scheme_of};
+pub use rules::{scene_key, violation};
+use solver::{materials, Solver};
 
 thread_local! {
     static SOLVER_BUILDS: Cell<usize> = const { Cell::new(0) };
+    static CONFIG_BUILDS: Cell<usize> = const { Cell::new(0) };
+    static MESH_BUILDS: Cell<usize> = const { Cell::new(0) };
 }
 
 /// Debug counter: how many solvers (assembled FE models or membranes) the adapter has built on
@@ -136,29 +140,39 @@ pub fn solver_builds() -> usize {
     SOLVER_BUILDS.with(Cell::get)
 }
 
+/// Debug counter: how many [`StructureConfig`]s (conversions of a scene) this thread has made
+/// (a test checks that a command converts its scene once, and an FMU instance its own once).
+pub fn config_builds() -> usize {
+    CONFIG_BUILDS.with(Cell::get)
+}
+
+/// Debug counter: how many finite-element meshes this thread has generated (one per
+/// [`StructureConfig`], which keeps it; a test checks one per command).
+pub fn mesh_builds() -> usize {
+    MESH_BUILDS.with(Cell::get)
+}
+
 fn err(e: impl std::fmt::Display) -> ModelError {
     ModelError::new(e.to_string())
 }
 
-/// Load `resources/scene.toml`, checked by the structure's rules ([`check_scene`]).
-pub fn scene_from_resources(resources: Option<&Path>) -> Result<scene::Scene, ModelError> {
-    scene::load_resources(resources, &check_scene).map_err(ModelError::new)
+/// Read `resources/scene.toml` and convert it once into the instance's [`StructureConfig`] (its
+/// rules broken: the scene's error, with the key path and line).
+pub fn configure_from_resources<K: StructureKind>(
+    resources: Option<&Path>,
+) -> Result<StructureConfig<K>, ModelError> {
+    scene::load_resources_configured(resources, &StructureConfig::<K>::new)
+        .map(|(_, cfg)| cfg)
+        .map_err(ModelError::new)
 }
 
-/// The variable table of a scene's structure FMU of `kind` (what `describe` returns).
-pub fn describe_scene(kind: Kind, sc: &scene::Scene) -> Result<ModelDescription, ModelError> {
-    Ok(match kind {
-        Kind::Fe => StructureConfig::<FeKind>::new(sc)?.description,
-        Kind::Membrane => StructureConfig::<MembraneKind>::new(sc)?.description,
-    })
-}
-
-/// Configure from an already validated scene and build an instance of kind `K` (the in-process
-/// path): the description and the model of one configuration.
+/// Configure from a scene and build an instance of kind `K` (tests; the master builds its
+/// instances from the configuration of its plan): the description and the model of one
+/// configuration.
 pub fn from_scene<K: StructureKind>(
     sc: &scene::Scene,
 ) -> Result<(ModelDescription, Fmu<StructureAdapter<K>>), ModelError> {
-    Fmu::from_config(StructureConfig::<K>::new(sc)?)
+    Fmu::from_config(StructureConfig::<K>::new(sc).map_err(err)?)
 }
 
 /// Which model the scene asks for.

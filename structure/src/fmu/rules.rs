@@ -1,9 +1,10 @@
-//! The structure's parameter rules applied to a scene: [`check_scene`] and the table from a
-//! parameter name of the numerics ([`Material`], the mesh generators, [`MembraneParams`],
-//! [`IntegratorParams`]) to its scene key path.
+//! The structure's parameter rules applied to a scene ([`check`], part of
+//! [`StructureConfig::new`]) and the table from a parameter name of the numerics ([`Material`],
+//! the mesh generators, [`MembraneParams`], [`IntegratorParams`]) to its scene key path.
 //!
 //! The rules themselves live in those types; this file only turns the scene into their
-//! parameters (the same conversions as [`StructureConfig::new`]) and their errors into key paths.
+//! parameters (the densities and the mesh, which the configuration keeps) and their errors into
+//! key paths.
 
 use super::*;
 use crate::error::StructureError;
@@ -207,16 +208,24 @@ pub fn violation(e: &StructureError, sc: &scene::Scene) -> scene::Violation {
     }
 }
 
-/// The structure's rules over a scene: every material, the FE mesh that fits the boundary, the
-/// membrane and the time scheme, each section that is present (both models' sections may be
-/// given so that `--set structure.model=...` swaps them; a swap must not fail later). A scene
-/// without structure has nothing to check.
-pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
-    let Some(st) = &sc.structure else {
-        return Ok(());
-    };
+/// What [`check`] converted on its way: the density of each material and the finite-element
+/// mesh, which [`StructureConfig::new`] keeps (the one generation of the mesh per configuration).
+pub(super) struct Checked {
+    /// The density of each material, in the scene's order (`None`: neither given nor derived).
+    pub(super) densities: Vec<Option<f64>>,
+    /// The mesh of `[structure.fe]` on its boundary (`None`: no such section, or one for another
+    /// boundary, which the scene's own checks refuse for a finite-element run).
+    pub(super) mesh: Option<crate::Mesh>,
+}
+
+/// The structure's rules over a scene with a `[structure]` section: every material, the FE mesh
+/// that fits the boundary, the membrane and the time scheme, each section that is present (both
+/// models' sections may be given so that `--set structure.model=...` swaps them; a swap must not
+/// fail later). Part of [`StructureConfig::new`], the one conversion of a scene.
+pub(super) fn check(sc: &scene::Scene, st: &scene::Structure) -> Result<Checked, scene::Violation> {
     let v = |e: StructureError| violation(&e, sc);
     let mut with_density = std::collections::BTreeMap::new();
+    let mut densities = Vec::with_capacity(st.materials.len());
     for (name, m) in &st.materials {
         let rho = density(sc, name).map_err(v)?;
         let mat = Material {
@@ -231,7 +240,13 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
         .map_err(v)?;
         material_ranges(name, &mat, rho.is_some(), sc.fluid.rho, sc.fluid.p_inf).map_err(v)?;
         with_density.insert(name.as_str(), mat);
+        densities.push(rho);
     }
+    let undefined = |i: usize, name: &str| scene::Violation {
+        key: format!("structure.fe.layers[{i}].material"),
+        valid: format!("the material {name} is not defined in [structure.materials]"),
+    };
+    let mut mesh = None;
     match (&st.fe, &sc.boundary) {
         (
             Some(scene::Fe::LayeredWall {
@@ -244,14 +259,17 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
         ) => {
             let ls: Vec<Layer> = layers
                 .iter()
-                .filter_map(|l| {
-                    Some(Layer {
+                .enumerate()
+                .map(|(i, l)| {
+                    Ok(Layer {
                         thickness: l.thickness,
                         n_elems: l.elements,
-                        material: *with_density.get(l.material.as_str())?,
+                        material: *with_density
+                            .get(l.material.as_str())
+                            .ok_or_else(|| undefined(i, &l.material))?,
                     })
                 })
-                .collect();
+                .collect::<Result<_, scene::Violation>>()?;
             let moduli: Vec<f64> = ls.iter().map(|l| l.material.e).collect();
             if let Some((i, e)) = modulus_ratio(&moduli) {
                 return Err(v(StructureError::InvalidParameter {
@@ -260,7 +278,10 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
                     valid: e,
                 }));
             }
-            layered_wall(*patch_radius, *radial_elements, &ls, edge_of(*edge)).map_err(v)?;
+            MESH_BUILDS.with(|c| c.set(c.get() + 1));
+            let (m, _) =
+                layered_wall(*patch_radius, *radial_elements, &ls, edge_of(*edge)).map_err(v)?;
+            mesh = Some(m);
         }
         (
             Some(scene::Fe::SphericalShell {
@@ -271,13 +292,15 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
             }),
             scene::Boundary::CompliantSphere { sphere_radius, .. },
         ) => {
-            spherical_shell(
+            MESH_BUILDS.with(|c| c.set(c.get() + 1));
+            let m = spherical_shell(
                 *sphere_radius,
                 *thickness,
                 *meridional_elements,
                 *thickness_elements,
             )
             .map_err(v)?;
+            mesh = Some(m);
         }
         _ => {}
     }
@@ -310,5 +333,5 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
     }
     .coefficients()
     .map_err(v)?;
-    Ok(())
+    Ok(Checked { densities, mesh })
 }

@@ -1,4 +1,4 @@
-//! The solver of either kind behind one interface, and the FE mesh of a geometry.
+//! The solver of either kind behind one interface, and the materials of an FE geometry.
 
 use super::*;
 
@@ -22,12 +22,13 @@ impl Solver {
     }
 }
 
-/// The FE mesh of a geometry with the materials of `tun`.
-pub(super) fn mesh(
+/// The materials of the finite-element geometry `g` with the values of `tun` (one per layer of
+/// a layered wall, in the mesh's group order; the shell's one) and its integration rule.
+pub(super) fn materials(
     g: &Geometry,
     tun: &Tunables,
     names: &[String],
-) -> Result<(crate::Mesh, Vec<Material>, crate::Integration), ModelError> {
+) -> Result<(Vec<Material>, crate::Integration), ModelError> {
     let material = |k: usize| -> Result<Material, ModelError> {
         let [rho, e, nu] = tun.materials[k];
         Material::new(rho, e, nu)
@@ -35,43 +36,21 @@ pub(super) fn mesh(
     };
     match g {
         Geometry::LayeredWall {
-            radius,
-            radial_elements,
-            edge,
             layers,
             integration,
+            ..
         } => {
-            let ls = layers
+            let ms = layers
                 .iter()
-                .map(|&(thickness, n_elems, k)| {
-                    Ok(Layer {
-                        thickness,
-                        n_elems,
-                        material: material(k)?,
-                    })
-                })
+                .map(|&k| material(k))
                 .collect::<Result<Vec<_>, ModelError>>()?;
-            let (mesh, materials) =
-                layered_wall(*radius, *radial_elements, &ls, *edge).map_err(err)?;
-            Ok((mesh, materials, *integration))
+            Ok((ms, *integration))
         }
         Geometry::SphericalShell {
-            radius,
-            thickness,
-            meridional_elements,
-            thickness_elements,
             material: k,
             integration,
-        } => {
-            let mesh = spherical_shell(
-                *radius,
-                *thickness,
-                *meridional_elements,
-                *thickness_elements,
-            )
-            .map_err(err)?;
-            Ok((mesh, vec![material(*k)?], *integration))
-        }
+            ..
+        } => Ok((vec![material(*k)?], *integration)),
         Geometry::Membrane { .. } => Err(ModelError::new("the membrane has no FE mesh")),
     }
 }

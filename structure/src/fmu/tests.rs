@@ -92,7 +92,8 @@ fn displacement_and_von_mises_outputs_of_the_preloaded_sphere() {
     let (desc, mut m) = from_scene::<FeKind>(&sc).unwrap();
     m.exit_initialization_mode(&NullLog).unwrap();
     let vr = |name: &str| desc.variables.iter().find(|v| v.name == name).unwrap().vr;
-    let mesh = fe_mesh(&sc).unwrap().unwrap();
+    let cfg = StructureConfig::<FeKind>::new(&sc).unwrap();
+    let mesh = cfg.mesh().unwrap();
     let (n, ne) = (mesh.n_nodes(), mesh.elements.len());
     assert!(desc
         .variables
@@ -123,7 +124,9 @@ fn displacement_and_von_mises_outputs_of_the_preloaded_sphere() {
         .variables
         .iter()
         .all(|v| !v.name.starts_with("von_mises")));
-    assert_eq!(fe_mesh(&scene("rigid_wall")).unwrap(), None);
+    let membrane = StructureConfig::<MembraneKind>::new(&scene("membrane_dz")).unwrap();
+    assert_eq!(membrane.mesh(), None);
+    assert!(StructureConfig::<FeKind>::new(&scene("rigid_wall")).is_err());
 }
 
 /// dvn/dp through the model interface (fmi2GetDirectionalDerivative's body) against central

@@ -184,17 +184,27 @@ pub fn pack_scene(dir: &Path, label: &str, scene_name: &str, sets: &[&str]) -> V
     let sc = scene::load_with_overrides(path, &sets).expect("scene");
     let mut plans = vec![(
         "fluid_fmu",
-        fluid::fmu::describe_scene(&sc).expect("fluid description"),
+        fluid::fmu::FluidConfig::new(&sc)
+            .expect("fluid description")
+            .description()
+            .clone(),
         fluid::fmu::DOCUMENTATION,
     )];
     if let Ok(kind) = structure::fmu::kind_of(&sc) {
-        let krate = match kind {
-            structure::fmu::Kind::Fe => "structure_fmu",
-            structure::fmu::Kind::Membrane => "membrane_fmu",
+        use structure::fmu::{FeKind, MembraneKind, StructureConfig};
+        let (krate, desc) = match kind {
+            structure::fmu::Kind::Fe => (
+                "structure_fmu",
+                StructureConfig::<FeKind>::new(&sc).map(|c| c.description().clone()),
+            ),
+            structure::fmu::Kind::Membrane => (
+                "membrane_fmu",
+                StructureConfig::<MembraneKind>::new(&sc).map(|c| c.description().clone()),
+            ),
         };
         plans.push((
             krate,
-            structure::fmu::describe_scene(kind, &sc).expect("structure description"),
+            desc.expect("structure description"),
             structure::fmu::documentation(kind),
         ));
     }
