@@ -13,7 +13,7 @@ macro_rules! eprintln {
 mod cli;
 
 use clap::{Parser, Subcommand};
-use cli::{load, say, Failure};
+use cli::{say, Failure};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -188,16 +188,7 @@ fn main() -> ExitCode {
             mut set,
             preset,
             out,
-        } => load(&scene, cli::with_preset(&mut set, preset)).and_then(|s| {
-            let packed = cli::pack::pack(&s, &out)?;
-            for f in &packed.files {
-                say!("{}", f.display());
-            }
-            if let Some(why) = &packed.no_ssp {
-                eprintln!("warning: {why}");
-            }
-            Ok(())
-        }),
+        } => cli::pack(&scene, cli::with_preset(&mut set, preset), &out),
         Cmd::Couple {
             pair,
             set,
@@ -215,9 +206,7 @@ fn main() -> ExitCode {
             scene,
             mut set,
             preset,
-        } => load(&scene, cli::with_preset(&mut set, preset)).map(|s| {
-            say!("{}", s.summary());
-        }),
+        } => cli::check(&scene, cli::with_preset(&mut set, preset)),
         Cmd::Presets { json } => {
             cli::print_presets(json);
             Ok(())

@@ -29,11 +29,11 @@ fn remove_stale(staging: &Path) -> Result<(), Failure> {
     Ok(())
 }
 
-/// Pack `scene` into `out` (locked meanwhile): into a staging folder first, then each file
+/// Pack the planned scene into `out` (locked meanwhile): into a staging folder first, then each file
 /// moved into `out`. A file of the same name that no earlier pack listed in `out`'s manifest
 /// ([`PACK_MANIFEST`]; a folder packed by an earlier version has none) is refused with exit 2
 /// before any file moves, so a user's FMU is never overwritten.
-pub(crate) fn pack(scene: &scene::Scene, out: &Path) -> Result<master::pack::Packed, Failure> {
+pub(crate) fn pack(plan: &master::plan::Plan, out: &Path) -> Result<master::pack::Packed, Failure> {
     let out = run_dir::resolve_out(out)?;
     let _lock = OutLock::acquire(&out, "bubble-cosim pack", Duration::ZERO)?;
     std::fs::create_dir_all(&out)
@@ -46,7 +46,7 @@ pub(crate) fn pack(scene: &scene::Scene, out: &Path) -> Result<master::pack::Pac
     remove_stale(&staging)?;
     let removed = master::cleanup::register(staging.clone());
     let result = (|| {
-        let staged = master::pack::pack(scene, &staging)?;
+        let staged = master::pack::pack(plan, &staging)?;
         let mut moves = Vec::new();
         for f in &staged.files {
             let name = f
