@@ -53,7 +53,7 @@ pub struct FluidConfig {
 
 impl FluidConfig {
     /// The one conversion and validation of a scene for the fluid: its start values through the
-    /// adapter's parameter check ([`rules::check`]: the Froude number, then
+    /// adapter's parameter check (`rules::check`: the Froude number, then
     /// [`FluidParams::validate`]), the interface geometry and the variable table. A broken rule
     /// is a violation at its scene key path.
     pub fn new(sc: &scene::Scene) -> Result<Self, scene::Violation> {

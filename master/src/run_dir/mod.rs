@@ -49,7 +49,7 @@ pub const PACK_MANIFEST: &str = ".bubble-cosim-pack";
 /// The longest file name the common file systems take (`NAME_MAX`, in bytes).
 const NAME_MAX: usize = 255;
 
-/// `prefix + name + suffix` as one file name of at most [`NAME_MAX`] bytes: a name too long for
+/// `prefix + name + suffix` as one file name of at most `NAME_MAX` (255) bytes: a name too long for
 /// that keeps its first bytes and gets a hash of the whole name, so a legal folder name of any
 /// length has its own staging folder and lock file.
 pub fn sibling_name(prefix: &str, name: &OsStr, suffix: &str) -> OsString {

@@ -74,7 +74,7 @@ pub struct StructureConfig<K> {
 
 impl<K: StructureKind> StructureConfig<K> {
     /// The one conversion and validation of a scene for the structure of kind `K`: every
-    /// section's rules ([`super::rules::check`]), the geometry, the start values, the
+    /// section's rules (`rules::check`), the geometry, the start values, the
     /// finite-element mesh (generated there once and kept: [`StructureConfig::mesh`]) and the
     /// variable table. A broken rule is a violation at its scene key path.
     pub fn new(sc: &scene::Scene) -> Result<Self, scene::Violation> {
