@@ -237,23 +237,25 @@ pub fn connect(
     Ok(sys)
 }
 
+/// (scene parses, fluid configurations, structure configurations, FE meshes, fluid models,
+/// structure solvers) made on this thread so far: the counters of `scene`, `fluid::fmu` and
+/// `structure::fmu` together, for the tests that a command does each once.
+pub fn build_counts() -> [usize; 6] {
+    [
+        scene::parse_count(),
+        fluid::fmu::config_builds(),
+        structure::fmu::config_builds(),
+        structure::fmu::mesh_builds(),
+        fluid::fmu::model_builds(),
+        structure::fmu::solver_builds(),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// (scene parses, fluid configurations, structure configurations, FE meshes, fluid models,
-    /// structure solvers) made on this thread so far (the debug counters of `scene`,
-    /// `fluid::fmu` and `structure::fmu`).
-    fn counts() -> [usize; 6] {
-        [
-            scene::parse_count(),
-            fluid::fmu::config_builds(),
-            structure::fmu::config_builds(),
-            structure::fmu::mesh_builds(),
-            fluid::fmu::model_builds(),
-            structure::fmu::solver_builds(),
-        ]
-    }
+    use super::build_counts as counts;
 
     fn since(before: [usize; 6]) -> [usize; 6] {
         let now = counts();

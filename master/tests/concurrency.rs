@@ -6,9 +6,9 @@
 //! `--out` paths (a dangling link, a link to a folder, a 250-character name).
 
 mod common;
-use common::{cosim, cosim_command, fresh_dir, root, send_signal};
+use common::{cosim, cosim_command, fresh_dir, root, send_signal, spawn_cosim};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Output, Stdio};
+use std::process::{Child, Output};
 use std::time::{Duration, Instant};
 
 fn tmp(name: &str) -> PathBuf {
@@ -17,17 +17,6 @@ fn tmp(name: &str) -> PathBuf {
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
-}
-
-fn spawn(args: &[String], tmpdir: &Path) -> Child {
-    cosim_command()
-        .current_dir(root())
-        .env("TMPDIR", tmpdir)
-        .args(args)
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn bubble-cosim")
 }
 
 fn text(o: &Output) -> String {
@@ -170,7 +159,7 @@ fn four_runs_into_one_folder_end_with_one_result_or_refusals() {
     let out = root.join("case");
     let z0 = [1.5, 1.6, 1.7, 1.8];
     let children: Vec<Child> = (0..4)
-        .map(|k| spawn(&short_run(&out, z0[k], 200 + k as u32), &root))
+        .map(|k| spawn_cosim(&short_run(&out, z0[k], 200 + k as u32), &root))
         .collect();
     let outs: Vec<Output> = children
         .into_iter()
@@ -273,8 +262,8 @@ fn two_sweeps_into_one_folder_end_with_one_table_or_a_refusal() {
     let root = tmp("sweeps");
     let f = sweep_file(&root, 4, 150, "in-process", None);
     let out = root.join("out");
-    let a = spawn(&sweep_args(&f, &out, 2), &root);
-    let b = spawn(&sweep_args(&f, &out, 2), &root);
+    let a = spawn_cosim(&sweep_args(&f, &out, 2), &root);
+    let b = spawn_cosim(&sweep_args(&f, &out, 2), &root);
     let (oa, ob) = (a.wait_with_output().unwrap(), b.wait_with_output().unwrap());
     let codes = [oa.status.code(), ob.status.code()];
     assert!(codes.contains(&Some(0)), "{}\n{}", text(&oa), text(&ob));
@@ -316,7 +305,7 @@ fn a_killed_sweep_leaves_no_live_case_and_its_resume_records_no_failure() {
     let f = sweep_file(&root, 2, 100_000, "in-process", None);
     let out = root.join("out");
     let cases = out.join("cases");
-    let mut sweep = spawn(&sweep_args(&f, &out, 2), &root);
+    let mut sweep = spawn_cosim(&sweep_args(&f, &out, 2), &root);
     // both cases are writing
     let t0 = Instant::now();
     while names(&cases)
@@ -336,7 +325,7 @@ fn a_killed_sweep_leaves_no_live_case_and_its_resume_records_no_failure() {
     // resumed at once, the same cases (a time bound is not part of a case's id): its cases
     // meet the folders of the dying ones
     let f = sweep_file(&root, 2, 100_000, "in-process", Some(3.0));
-    let resume = spawn(&sweep_args(&f, &out, 2), &root);
+    let resume = spawn_cosim(&sweep_args(&f, &out, 2), &root);
     let t0 = Instant::now();
     let alive = || {
         orphans
@@ -389,7 +378,7 @@ fn killed_cases_and_second_signals_leave_nothing_behind() {
         let private = dir.join("tmp");
         std::fs::create_dir_all(&private).unwrap();
         let out = dir.join("case");
-        let mut child = spawn(&long_run(&out, false), &private);
+        let mut child = spawn_cosim(&long_run(&out, false), &private);
         wait_for(&dir.join("case.partial/history.csv"), &mut child);
         for (i, sig) in signals.iter().enumerate() {
             if i > 0 {
@@ -421,7 +410,7 @@ fn killed_cases_and_second_signals_leave_nothing_behind() {
     std::fs::create_dir_all(&private).unwrap();
     let f = sweep_file(&dir, 2, 100_000, "fmu", None);
     let out = dir.join("out");
-    let sweep = spawn(&sweep_args(&f, &out, 2), &private);
+    let sweep = spawn_cosim(&sweep_args(&f, &out, 2), &private);
     let t0 = Instant::now();
     while names(&out.join("cases"))
         .iter()
@@ -623,7 +612,7 @@ fn couple_stops_at_a_window_and_writes_everything() {
         .iter()
         .map(|x| x.to_string())
         .collect();
-        let mut child = spawn(&args, &private);
+        let mut child = spawn_cosim(&args, &private);
         // history.csv streams while the pair runs
         let staged = dir.join("pair.partial/history.csv");
         let t0 = Instant::now();

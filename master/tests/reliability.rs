@@ -4,9 +4,9 @@
 //! packed for another scene, and a discard through the FMUs carries the FMU's reason.
 
 mod common;
-use common::{cosim, fresh_dir, root, send_signal};
+use common::{cosim, fresh_dir, root, send_signal, spawn_cosim};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Stdio};
+use std::process::Child;
 use std::time::{Duration, Instant};
 
 /// Run with a private temporary folder (where the FMUs are unpacked), to check it is emptied.
@@ -21,17 +21,6 @@ fn cosim_tmp(args: &[&str], tmpdir: &Path) -> std::process::Output {
 
 fn empty(dir: &Path) -> bool {
     std::fs::read_dir(dir).unwrap().next().is_none()
-}
-
-fn spawn(args: &[&str], tmpdir: &Path) -> Child {
-    common::cosim_command()
-        .current_dir(root())
-        .env("TMPDIR", tmpdir)
-        .args(args)
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn bubble-cosim")
 }
 
 fn tmp(name: &str) -> PathBuf {
@@ -119,7 +108,7 @@ fn sigint_and_sigterm_stop_at_a_step_and_write_everything() {
         let tmpdir = root.join("tmp");
         std::fs::create_dir_all(&tmpdir).unwrap();
         let args = long_run(&out, in_process);
-        let mut child = spawn(
+        let mut child = spawn_cosim(
             &args.iter().map(String::as_str).collect::<Vec<_>>(),
             &tmpdir,
         );
@@ -164,7 +153,7 @@ fn a_killed_run_keeps_its_rows_and_leaves_the_previous_results() {
     );
     let before = std::fs::read(out.join("history.csv")).unwrap();
     let args = long_run(&out, true);
-    let mut child = spawn(&args.iter().map(String::as_str).collect::<Vec<_>>(), &root);
+    let mut child = spawn_cosim(&args, &root);
     let staged = root.join("case.partial/history.csv");
     wait_for_rows(&staged, 5, &mut child);
     child.kill().unwrap(); // SIGKILL: no handler runs

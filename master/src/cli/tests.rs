@@ -7,18 +7,7 @@ use super::run::{run, RunOptions};
 use super::{check, pack, Failure};
 use std::path::{Path, PathBuf};
 
-/// (scene parses, fluid configurations, structure configurations, FE meshes, fluid models,
-/// structure solvers) made on this thread so far.
-fn counts() -> [usize; 6] {
-    [
-        scene::parse_count(),
-        fluid::fmu::config_builds(),
-        structure::fmu::config_builds(),
-        structure::fmu::mesh_builds(),
-        fluid::fmu::model_builds(),
-        structure::fmu::solver_builds(),
-    ]
-}
+use master::system::build_counts as counts;
 
 /// What `command` adds to [`counts`]; the command must succeed.
 fn made_by(what: &str, command: impl FnOnce() -> Result<(), Failure>) -> [usize; 6] {

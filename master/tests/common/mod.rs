@@ -66,3 +66,16 @@ pub fn send_signal_to_group(pgid: u32, signal: &str) {
         .expect("run sh");
     assert!(st.success(), "kill -{signal} -{pgid}");
 }
+
+/// Start `bubble-cosim` in the workspace root with its own `TMPDIR` (where the FMUs unpack),
+/// stdout discarded and stderr piped, for tests that signal or race running processes.
+pub fn spawn_cosim<S: AsRef<std::ffi::OsStr>>(args: &[S], tmpdir: &Path) -> std::process::Child {
+    cosim_command()
+        .current_dir(root())
+        .env("TMPDIR", tmpdir)
+        .args(args)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn bubble-cosim")
+}
