@@ -388,6 +388,7 @@ pub fn animate_dir(dir: &Path) -> Result<(usize, f64), String> {
     let gif = dir.join("animation.gif");
     let partial = dir.join(".animation.gif.partial");
     let scale = render(&partial, &case, &frames)
+        .map_err(|e| format!("drawing {}: {e}", partial.display()))
         .and_then(|scale| {
             std::fs::rename(&partial, &gif)
                 .map(|()| scale)

@@ -582,9 +582,13 @@ pub fn run(
         row.work_structure = work_s;
         progress.step(&row);
         progress.fields(sys, t, np < next_profile.len() && t >= next_profile[np]);
-        while np < next_profile.len() && t >= next_profile[np] {
+        // one block per step: the profile times this step passed share its state (two blocks
+        // of one state would be identical), written once at the step's time
+        if np < next_profile.len() && t >= next_profile[np] {
             profiles.push(profile(sys, t)?);
-            np += 1;
+            while np < next_profile.len() && t >= next_profile[np] {
+                np += 1;
+            }
         }
         let collapsed = match sys.fluid_collapsed_vr {
             Some(vr) => sys.fluid.get_boolean(vr)?,

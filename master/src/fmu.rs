@@ -70,6 +70,8 @@ pub struct FmuParticipant {
     binding: Fmi2Binding,
     _callbacks: Box<fmi2CallbackFunctions>,
     reals: HashMap<String, u32>,
+    /// The causality of each Real variable, by name.
+    causalities: HashMap<String, String>,
     bools: HashMap<String, u32>,
     can_interpolate: bool,
     derivatives: bool,
@@ -145,6 +147,22 @@ fn check_symbols(library: &Path) -> Result<(), String> {
     }
 }
 
+/// What makes a zip archive that is no FMU: one without `modelDescription.xml` at its top level
+/// (the importer only said "No such file"). `None` for an FMU, and for what is no zip archive
+/// at all (the importer names that).
+fn not_an_fmu_archive(fmu: &Path) -> Option<String> {
+    let file = std::fs::File::open(fmu).ok()?;
+    let zip = zip::ZipArchive::new(file).ok()?;
+    if zip.index_for_name("modelDescription.xml").is_some() {
+        return None;
+    }
+    Some(
+        "the archive has no modelDescription.xml at its top level: an FMU is a zip archive \
+         holding modelDescription.xml, binaries/ and resources/"
+            .into(),
+    )
+}
+
 impl FmuParticipant {
     /// Import `fmu` and instantiate it as Co-Simulation slave `name`.
     pub fn load(name: &str, fmu: &Path, logging: bool) -> Result<Self, ParticipantError> {
@@ -158,6 +176,9 @@ impl FmuParticipant {
             participant: name.to_owned(),
             message: format!("{}: {message}", fmu.display()),
         };
+        if let Some(why) = not_an_fmu_archive(fmu) {
+            return Err(refuse(why));
+        }
         let import: Fmi2Import =
             fmi::import::from_path(fmu).map_err(|e| refuse(format!("not an FMI 2.0 FMU: {e}")))?;
         let unpacked = crate::cleanup::register(import.archive_path().to_owned());
@@ -168,10 +189,17 @@ impl FmuParticipant {
                 md.fmi_version
             )));
         }
-        let cs = md
-            .co_simulation
-            .as_ref()
-            .ok_or_else(|| refuse("not a Co-Simulation FMU (no <CoSimulation> element)".into()))?;
+        let cs = md.co_simulation.as_ref().ok_or_else(|| {
+            refuse(if md.model_exchange.is_some() {
+                "has no Co-Simulation interface: its modelDescription.xml declares Model Exchange \
+                 only (<ModelExchange>, no <CoSimulation>); couple and run drive Co-Simulation FMUs"
+                    .into()
+            } else {
+                "has no Co-Simulation interface (no <CoSimulation> element in its \
+                 modelDescription.xml)"
+                    .into()
+            })
+        })?;
         let id = cs.model_identifier.clone();
         let status_categories: Vec<CString> = md
             .log_categories
@@ -183,11 +211,13 @@ impl FmuParticipant {
         let can_interpolate = cs.can_interpolate_inputs.unwrap_or(false);
         let derivatives = cs.provides_directional_derivative.unwrap_or(false);
         let mut reals = HashMap::new();
+        let mut causalities = HashMap::new();
         let mut bools = HashMap::new();
         for v in md.get_model_variables() {
             match v.elem {
                 ScalarVariableElement::Real(_) => {
                     reals.insert(v.name.clone(), v.value_reference);
+                    causalities.insert(v.name.clone(), v.causality.to_string());
                 }
                 ScalarVariableElement::Boolean(_) => {
                     bools.insert(v.name.clone(), v.value_reference);
@@ -226,7 +256,9 @@ impl FmuParticipant {
         };
         if component.is_null() {
             let why = take_message(name).unwrap_or_else(|| "see the FMU's log above".into());
-            return Err(fail(format!("fmi2Instantiate returned null: {why}")));
+            // the FMU refused its own files (a GUID that is not its binary's, resources it
+            // cannot read): the file given as an FMU is the user's to fix (exit 2)
+            return Err(refuse(format!("fmi2Instantiate refused the FMU: {why}")));
         }
         if !logging && !status_categories.is_empty() {
             let ptrs: Vec<fmi2String> = status_categories.iter().map(|c| c.as_ptr()).collect();
@@ -242,6 +274,7 @@ impl FmuParticipant {
             binding,
             _callbacks: callbacks,
             reals,
+            causalities,
             bools,
             can_interpolate,
             derivatives,
@@ -288,6 +321,9 @@ impl Participant for FmuParticipant {
     }
     fn bool_vr(&self, name: &str) -> Option<u32> {
         self.bools.get(name).copied()
+    }
+    fn real_causality(&self, name: &str) -> Option<String> {
+        self.causalities.get(name).cloned()
     }
     fn can_interpolate_inputs(&self) -> bool {
         self.can_interpolate

@@ -222,6 +222,14 @@ fn main() -> ExitCode {
             cli::print_presets(json);
             Ok(())
         }
+        // a file where the layout's folder is asked for is the user's to fix (exit 2)
+        Cmd::CrosscheckLayout { out } if out.exists() && !out.is_dir() => {
+            Err(Failure::Scene(format!(
+            "{}: is a file, not a folder: crosscheck-layout writes OUT/fmus/2.0/cs/linux64/... \
+             (give a folder, new or existing)",
+            out.display()
+        )))
+        }
         Cmd::CrosscheckLayout { out } => master::xcheck::write_layout(&out)
             .map(|dirs| dirs.iter().for_each(|d| say!("{}", d.display())))
             .map_err(Failure::from),

@@ -141,11 +141,13 @@ const MASTER_TABLES: [&str; 4] = ["case", "time", "output", "coupling"];
 
 /// Why FMUs in `dir` cannot run `scene` (`--fmus`): a FMU the scene needs is missing, or the
 /// scene embedded in one of them differs from `scene` in a table its model reads; the message
-/// names the first differing key. An FMU without an embedded scene (not packed by bubble-cosim)
-/// cannot be checked: it is returned in the `Ok` list, for a warning.
+/// names the first differing key. An FMU without an embedded scene cannot instantiate and is
+/// refused too (the `Ok` list, for warnings, stays empty).
 pub fn check_packed(scene: &scene::Scene, dir: &Path) -> Result<Vec<String>, String> {
     let plans = plan(scene).map_err(|e| e.to_string())?;
-    let ours: toml::Value = toml::from_str(&scene.to_toml_string()).map_err(|e| e.to_string())?;
+    let mut ours: toml::Value =
+        toml::from_str(&scene.to_toml_string()).map_err(|e| e.to_string())?;
+    not_compared(&mut ours);
     let path_of = |p: &FmuPlan| dir.join(format!("{}.fmu", p.model_identifier));
     if let Some(p) = plans.iter().find(|p| !path_of(p).is_file()) {
         return Err(format!(
@@ -154,16 +156,24 @@ pub fn check_packed(scene: &scene::Scene, dir: &Path) -> Result<Vec<String>, Str
             p.model_identifier
         ));
     }
-    let mut unchecked = Vec::new();
+    let unchecked: Vec<String> = Vec::new();
     for p in &plans {
         let path = path_of(p);
         let Some(text) = embedded_scene(&path).map_err(|e| format!("{}: {e}", path.display()))?
         else {
-            unchecked.push(path.display().to_string());
-            continue;
+            // the bubble-cosim FMUs read their scene from there: without it the FMU cannot
+            // instantiate, so it is refused here (exit 2) rather than run with a warning
+            return Err(format!(
+                "--fmus {}: {}.fmu has no resources/{}: the FMU reads its scene from it (pack \
+                 the FMUs of this scene, or run without --fmus)",
+                dir.display(),
+                p.model_identifier,
+                scene::RESOURCE_FILE
+            ));
         };
-        let theirs: toml::Value = toml::from_str(&text)
+        let mut theirs: toml::Value = toml::from_str(&text)
             .map_err(|e| format!("{}: resources/scene.toml: {e}", path.display()))?;
+        not_compared(&mut theirs);
         let tables: std::collections::BTreeSet<&String> = [&ours, &theirs]
             .into_iter()
             .filter_map(|v| v.as_table())
@@ -189,6 +199,17 @@ pub fn check_packed(scene: &scene::Scene, dir: &Path) -> Result<Vec<String>, Str
         }
     }
     Ok(unchecked)
+}
+
+/// Remove what says how a scene was given, not what it computes, before two are compared:
+/// `numerics.preset` (the effective scene has the values it filled in written out, so a preset
+/// and the same keys given one by one are equal) and `numerics.threads` (results do not depend
+/// on it: fluid/tests/threads.rs).
+fn not_compared(scene: &mut toml::Value) {
+    if let Some(n) = scene.get_mut("numerics").and_then(|n| n.as_table_mut()) {
+        n.remove("preset");
+        n.remove("threads");
+    }
 }
 
 /// The `resources/scene.toml` of an FMU file, if it has one.

@@ -142,6 +142,13 @@ impl PairConfig {
                 self.time.dt
             ));
         }
+        for (side, c) in [("a", &self.a), ("b", &self.b)] {
+            if let Some((name, v)) = c.parameters.iter().find(|(_, v)| !v.is_finite()) {
+                return Err(format!(
+                    "{side}.parameters.{name} = {v}: a parameter must be a finite number"
+                ));
+            }
+        }
         // The same `[coupling]` checks as a scene's.
         match scene::coupling_problem(&self.coupling) {
             Some((_, message)) => Err(message),
@@ -169,6 +176,19 @@ impl Member {
         let in_vr = real_vrs(p.as_ref(), &ins)?;
         let out_vr = real_vrs(p.as_ref(), &outs)?;
         let record_vr = real_vrs(p.as_ref(), &side.record)?;
+        for name in side.parameters.keys() {
+            real_vrs(p.as_ref(), std::slice::from_ref(name))?;
+            if let Some(c) = p.real_causality(name).filter(|c| c != "parameter") {
+                return Err(ParticipantError::PairFile {
+                    message: format!(
+                        "{}.parameters: {name} has causality = \"{c}\": only variables of \
+                         causality = \"parameter\" are set by parameters = {{...}} (inputs are \
+                         the coupling's to set)",
+                        p.name()
+                    ),
+                });
+            }
+        }
         Ok(Member {
             slope: vec![0.0; in_vr.len()],
             p,
@@ -190,10 +210,12 @@ pub struct Pair {
 impl Pair {
     /// Connect two members; the lengths must agree.
     pub fn new(a: Member, b: Member) -> Result<Pair, ParticipantError> {
-        let bad = |what: String| ParticipantError::Call {
-            participant: "pair".into(),
-            call: "connect",
-            message: what,
+        // a count that differs is the pair file's to fix (exit 2)
+        let bad = |what: String| ParticipantError::PairFile {
+            message: format!(
+                "{what}: A's outputs are B's inputs in order and B's outputs A's, so the counts \
+                 must agree (change inputs / outputs in the pair file)"
+            ),
         };
         if a.in_vr.len() != b.out_vr.len() {
             return Err(bad(format!(

@@ -23,6 +23,10 @@ pub enum ParticipantError {
         participant: String,
         message: String,
     },
+    /// The pair file connects or sets what the FMUs cannot take (interface counts that differ, a
+    /// parameter that is not one): the user's to fix (exit 2).
+    #[error("{message}")]
+    PairFile { message: String },
 }
 
 /// How a step ended.
@@ -70,6 +74,11 @@ pub trait Participant {
     fn update_state(&mut self, s: SavedState) -> Result<(), ParticipantError>;
     fn restore_state(&mut self, s: SavedState) -> Result<(), ParticipantError>;
     fn terminate(&mut self) -> Result<(), ParticipantError>;
+    /// The causality of a Real variable as its model description writes it (`parameter`,
+    /// `input`, ...), when the participant knows it.
+    fn real_causality(&self, _name: &str) -> Option<String> {
+        None
+    }
     /// Does it declare `providesDirectionalDerivative`?
     fn provides_directional_derivative(&self) -> bool {
         false

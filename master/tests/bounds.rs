@@ -626,3 +626,414 @@ fn endless_files_are_refused_at_the_read_bound() {
         "{err}"
     );
 }
+
+/// A pair file of two sides on `fmu` with the given extra lines for each side.
+fn pair_of(path: &Path, fmu: &Path, a: &str, b: &str) {
+    std::fs::write(
+        path,
+        format!(
+            "name = \"p\"\n[a]\nfmu = {f:?}\n{a}\n[b]\nfmu = {f:?}\n{b}\n[time]\ndt = 0.1\nt_end = 1.0\n",
+            f = s(fmu)
+        ),
+    )
+    .unwrap();
+}
+
+/// Pair files that connect or set what the FMUs cannot take are the user's to fix: interface
+/// counts that differ, a NaN or unknown parameter, and an input given as a parameter exit 2
+/// naming the side, the variable and what is valid (the counts and the input exited 1, the
+/// input was set).
+#[test]
+fn pair_file_mistakes_exit_2_naming_the_key() {
+    let work = tmp("pairkeys");
+    let packed = work.join("packed");
+    let o = cosim(&["pack", "scenes/compliant_sphere.toml", "--out", s(&packed)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let fluid = packed.join("bubble_fluid.fmu");
+    let none = "inputs = []\noutputs = []";
+    let cases: [(&str, &str, &str); 4] = [
+        (
+            "inputs = []\noutputs = [\"z_north\", \"z_south\"]",
+            "inputs = [\"vn[1]\"]\noutputs = []",
+            "b has 1 inputs but a has 2 outputs",
+        ),
+        (
+            "inputs = []\noutputs = []\nparameters = { z0 = nan }",
+            none,
+            "a.parameters.z0 = NaN: a parameter must be a finite number",
+        ),
+        (
+            "inputs = []\noutputs = []\nparameters = { nope = 1.0 }",
+            none,
+            "no variable named nope",
+        ),
+        (
+            "inputs = []\noutputs = []\nparameters = { \"vn[1]\" = 1.0 }",
+            none,
+            "a.parameters: vn[1] has causality = \"input\": only variables of causality = \"parameter\"",
+        ),
+    ];
+    for (i, (a, b, needle)) in cases.iter().enumerate() {
+        let pair = work.join(format!("pair{i}.toml"));
+        pair_of(&pair, &fluid, a, b);
+        let out = work.join(format!("c{i}"));
+        let o = cosim(&["couple", s(&pair), "--out", s(&out)]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{needle}: {err}");
+        assert!(err.contains(needle), "{needle}: {err}");
+        assert!(!out.exists(), "{needle}: wrote {}", out.display());
+    }
+}
+
+/// FMU files that are zip archives but no usable FMU say what they lack (exit 2): no
+/// modelDescription.xml (was "No such file"), Model Exchange only, a guid attribute that is not
+/// the binary's (was exit 1), an embedded scene edited after packing (was blamed on "different
+/// builds"; now named as the scene, at the variable it changes).
+#[test]
+fn fmus_that_are_not_whole_say_what_they_lack() {
+    let work = tmp("notwhole");
+    let packed = work.join("packed");
+    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&packed)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let good = packed.join("bubble_fluid.fmu");
+    let no_md = work.join("no_md.fmu");
+    {
+        use std::io::Write;
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&no_md).unwrap());
+        z.start_file(
+            "resources/scene.toml",
+            zip::write::SimpleFileOptions::default(),
+        )
+        .unwrap();
+        z.write_all(b"x = 1\n").unwrap();
+        z.finish().unwrap();
+    }
+    let edit_md = |dest: &Path, f: &dyn Fn(String) -> String| {
+        rewrite_fmu(&good, dest, |name, bytes| {
+            if name == "modelDescription.xml" {
+                f(String::from_utf8(bytes).unwrap()).into_bytes()
+            } else {
+                bytes
+            }
+        })
+    };
+    let me = work.join("me.fmu");
+    edit_md(&me, &|x| {
+        let i = x.find("<CoSimulation").unwrap();
+        let j = i + x[i..].find("/>").unwrap() + 2;
+        format!(
+            "{}<ModelExchange modelIdentifier=\"bubble_fluid\"/>{}",
+            &x[..i],
+            &x[j..]
+        )
+    });
+    let guid = work.join("guid.fmu");
+    edit_md(&guid, &|x| {
+        let i = x.find("guid=\"{").unwrap() + 7;
+        let other = if &x[i..i + 1] == "0" { "1" } else { "0" };
+        format!("{}{other}{}", &x[..i], &x[i + 1..])
+    });
+    let scene = work.join("scene.fmu");
+    rewrite_fmu(&good, &scene, |name, bytes| {
+        if name == "resources/scene.toml" {
+            let mut t: toml::Table = toml::from_str(std::str::from_utf8(&bytes).unwrap()).unwrap();
+            let z0 = t["bubble"]["z0"].as_float().unwrap();
+            t["bubble"].as_table_mut().unwrap()["z0"] = toml::Value::Float(z0 * 1.5);
+            toml::to_string(&t).unwrap().into_bytes()
+        } else {
+            bytes
+        }
+    });
+    let cases: [(&Path, &[&str]); 4] = [
+        (&no_md, &["no_md.fmu", "has no modelDescription.xml"]),
+        (
+            &me,
+            &["has no Co-Simulation interface", "Model Exchange only"],
+        ),
+        (&guid, &["fmi2Instantiate refused", "guid attribute"]),
+        (
+            &scene,
+            &[
+                "the embedded scene (resources/scene.toml) is not the one this FMU was packed with",
+                "at variable z0",
+            ],
+        ),
+    ];
+    for (i, (fmu, needles)) in cases.iter().enumerate() {
+        let pair = work.join(format!("pair{i}.toml"));
+        pair_of(
+            &pair,
+            fmu,
+            "inputs = []\noutputs = []",
+            "inputs = []\noutputs = []",
+        );
+        let o = cosim(&["couple", s(&pair), "--out", s(&work.join(format!("c{i}")))]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{needles:?}: {err}");
+        for n in *needles {
+            assert!(err.contains(n), "{n}: {err}");
+        }
+        assert!(!err.contains("different builds"), "{err}");
+    }
+}
+
+/// `crosscheck-layout FILE` (a file where the layout's folder goes), `--fmus` holding an FMU
+/// without resources/scene.toml (which cannot instantiate): exit 2 naming the file (both
+/// exited 1); `animate` names the path it cannot write.
+#[test]
+fn a_file_for_a_folder_and_an_fmu_without_its_scene_exit_2_naming_them() {
+    let work = tmp("filefolder");
+    let file = work.join("a_file");
+    std::fs::write(&file, "x").unwrap();
+    let o = cosim(&["crosscheck-layout", s(&file)]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("a_file: is a file, not a folder"), "{err}");
+    assert_eq!(std::fs::read(&file).unwrap(), b"x");
+    // `--out` that cannot be created (under a file), `sweep --out FILE`: exit 2 as well
+    let under = file.join("sub");
+    let o = cosim(&[
+        "run",
+        "scenes/rigid_wall.toml",
+        "--in-process",
+        "--out",
+        s(&under),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("a_file"), "{err}");
+    let o = cosim(&[
+        "sweep",
+        "studies/accuracy/rayleigh.sweep.toml",
+        "--out",
+        s(&file),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("a_file"), "{err}");
+    assert_eq!(std::fs::read(&file).unwrap(), b"x");
+
+    let packed = work.join("packed");
+    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&packed)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let fmus = work.join("fmus");
+    std::fs::create_dir_all(&fmus).unwrap();
+    for e in std::fs::read_dir(&packed).unwrap() {
+        let p = e.unwrap().path();
+        let dest = fmus.join(p.file_name().unwrap());
+        if p.extension().is_some_and(|x| x == "fmu") {
+            let src = std::fs::File::open(&p).unwrap();
+            let mut zin = zip::ZipArchive::new(src).unwrap();
+            let mut zout = zip::ZipWriter::new(std::fs::File::create(&dest).unwrap());
+            for i in 0..zin.len() {
+                let e = zin.by_index(i).unwrap();
+                if e.name() != "resources/scene.toml" {
+                    zout.raw_copy_file(e).unwrap();
+                }
+            }
+            zout.finish().unwrap();
+        } else {
+            std::fs::copy(&p, &dest).unwrap();
+        }
+    }
+    let out = work.join("o");
+    let o = cosim(&[
+        "run",
+        "scenes/rigid_wall.toml",
+        "--fmus",
+        s(&fmus),
+        "--no-plots",
+        "--out",
+        s(&out),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("bubble_fluid.fmu has no resources/scene.toml"),
+        "{err}"
+    );
+    assert!(!out.exists());
+
+    let anim = work.join("anim");
+    std::fs::create_dir_all(anim.join(".animation.gif.partial")).unwrap();
+    std::fs::write(
+        anim.join("frames.csv"),
+        "frame,t,part,node,r,z,un\n0,0,bubble,1,0,1.5,0\n0,0,bubble,2,0.4,1.3,0\n0,0,bubble,3,0,1.1,0\n",
+    )
+    .unwrap();
+    let o = cosim(&["animate", s(&anim)]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_ne!(o.status.code(), Some(0), "{err}");
+    assert!(err.contains(".animation.gif.partial"), "{err}");
+}
+
+/// Two profile times inside one step give one block of that step's state (they gave two
+/// identical blocks); a time in a later step gives its own block.
+#[test]
+fn two_profile_times_in_one_step_write_one_block() {
+    let dir = tmp("profiles");
+    let out = dir.join("o");
+    let o = cosim(&[
+        "run",
+        "scenes/rigid_wall.toml",
+        "--in-process",
+        "--no-plots",
+        "--set",
+        "time.max_steps=4",
+        "--set",
+        "output.profile_times=[1e-12, 2e-12, 1e3]",
+        "--out",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(out.join("profiles.csv")).unwrap();
+    let mut times: Vec<&str> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    times.dedup();
+    // the start, the first step (1e-12 and 2e-12 both inside it) and the last state; 1e3 is
+    // never reached
+    assert_eq!(times.len(), 3, "{times:?}");
+    let block = |t: &str| {
+        text.lines()
+            .filter(|l| l.starts_with(&format!("{t},")))
+            .count()
+    };
+    let nodes = block(times[0]);
+    assert!(nodes > 2);
+    for t in &times {
+        assert_eq!(block(t), nodes, "one block at t = {t}");
+    }
+}
+
+/// `numerics.surface = "spline"` (as `--preset fine` sets it) with `fluid.model = "spherical"`
+/// is accepted with a warning that the key does not apply (it was accepted without a word); the
+/// boundary-element model reads it and gets no warning.
+#[test]
+fn a_surface_key_the_spherical_model_ignores_is_a_warning() {
+    let o = cosim(&[
+        "check",
+        "scenes/rigid_wall.toml",
+        "--set",
+        "fluid.model=\"spherical\"",
+        "--set",
+        "numerics.surface=\"spline\"",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("warning: scenes/rigid_wall.toml: numerics.surface = \"spline\" does not apply to fluid.model = \"spherical\""),
+        "{err}"
+    );
+    let o = cosim(&["check", "scenes/rigid_wall.toml", "--preset", "fine"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(!err.contains("does not apply"), "{err}");
+}
+
+/// `--fmus` compares effective values, not how they were given: FMUs packed with `--preset
+/// draft` run a scene that writes the draft's keys out one by one, and FMUs packed with another
+/// `numerics.threads` run (results do not depend on the thread count); both were refused at
+/// `numerics.preset` / `numerics.threads`. Another value is still refused.
+#[test]
+fn fmus_of_the_same_effective_scene_are_accepted_however_it_was_given() {
+    let work = tmp("fmus-effective");
+    let o = cosim(&["presets", "--json"]);
+    assert!(o.status.success());
+    let presets: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // [[key, value], ...], a string value unquoted
+    let draft: Vec<String> = presets["draft"]["rigid_wall"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|kv| {
+            let (k, v) = (kv[0].as_str().unwrap(), kv[1].as_str().unwrap());
+            match v.parse::<f64>() {
+                Ok(_) => format!("{k}={v}"),
+                Err(_) => format!("{k}=\"{v}\""),
+            }
+        })
+        .collect();
+    assert!(draft.len() >= 3, "{draft:?}");
+    let pack = |dir: &Path, extra: &[&str]| {
+        let mut args = vec!["pack", "scenes/rigid_wall.toml", "--out", s(dir)];
+        args.extend_from_slice(extra);
+        let o = cosim(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    let run = |fmus: &Path, sets: &[String], out: &str| {
+        let out = work.join(out);
+        let mut args = vec![
+            "run".to_string(),
+            "scenes/rigid_wall.toml".into(),
+            "--fmus".into(),
+            s(fmus).into(),
+            "--no-plots".into(),
+            "--set".into(),
+            "time.max_steps=2".into(),
+            "--out".into(),
+            s(&out).into(),
+        ];
+        for x in sets {
+            args.extend(["--set".to_string(), x.clone()]);
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        cosim(&args)
+    };
+    let drafted = work.join("draft");
+    pack(&drafted, &["--preset", "draft"]);
+    let o = run(&drafted, &draft, "o1");
+    assert!(
+        o.status.success(),
+        "{draft:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let threads = work.join("threads");
+    pack(&threads, &["--set", "numerics.threads=3"]);
+    let o = run(&threads, &[], "o2");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // another effective value is still another scene
+    let mut other = draft.clone();
+    other.push("bubble.panels=18".into());
+    let o = run(&drafted, &other, "o3");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("bubble.panels"), "{err}");
+}
+
+/// A shell too thin for its mass ratio is refused at `structure.fe.thickness`, naming the mass
+/// ratio and the derived density that fails (it was blamed on `mass_ratio = 226`); a Poisson's
+/// ratio the element integration cannot hold is refused by `check` at its key with the bound
+/// (it passed and failed in the run with "matrix not positive definite" naming no key).
+#[test]
+fn a_thin_shell_and_a_nearly_incompressible_material_name_their_keys() {
+    let o = cosim(&[
+        "check",
+        "scenes/compliant_sphere.toml",
+        "--set",
+        "structure.fe.thickness=1e-12",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("structure.fe.thickness = 1e-12: with structure.fe.mass_ratio = 226"),
+        "{err}"
+    );
+    assert!(err.contains("density"), "{err}");
+    let o = cosim(&[
+        "check",
+        "scenes/compliant_sphere.toml",
+        "--set",
+        "structure.materials.steel.poisson_ratio=0.4999999999",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(
+            "structure.materials.steel.poisson_ratio = 0.4999999999: must be at most 0.4999999995"
+        ),
+        "{err}"
+    );
+}

@@ -112,21 +112,42 @@ pub fn load_with_overrides(
 pub const MAX_FILE_BYTES: u64 = 16 << 20;
 
 /// The bytes of a text input file, at most [`MAX_FILE_BYTES`] (an error of kind `InvalidData`
-/// beyond).
+/// beyond). Read in chunks and validated as UTF-8 on the way: at the first invalid byte the
+/// bytes read so far are returned at once (the caller's UTF-8 check reports its offset), so
+/// `/dev/urandom` or a binary file is refused after one chunk, not after 16 MiB.
 pub fn read_capped(path: &Path) -> std::io::Result<Vec<u8>> {
     use std::io::Read;
+    const CHUNK: usize = 64 << 10;
+    let mut file = std::fs::File::open(path)?.take(MAX_FILE_BYTES + 1);
     let mut bytes = Vec::new();
-    std::fs::File::open(path)?
-        .take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(std::io::Error::new(
-            std::io::ErrorKind::InvalidData,
-            format!(
-                "longer than {} MiB: not a file of this project",
-                MAX_FILE_BYTES >> 20
-            ),
-        ));
+    // bytes before this offset are valid UTF-8
+    let mut valid = 0;
+    loop {
+        let start = bytes.len();
+        bytes.resize(start + CHUNK, 0);
+        let read = file.read(&mut bytes[start..]);
+        bytes.truncate(start + *read.as_ref().unwrap_or(&0));
+        match read {
+            Ok(0) => break,
+            Ok(_) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        }
+        match std::str::from_utf8(&bytes[valid..]) {
+            Ok(_) => valid = bytes.len(),
+            // an invalid byte (not a sequence cut by the chunk's end): stop reading
+            Err(e) if e.error_len().is_some() => return Ok(bytes),
+            Err(e) => valid += e.valid_up_to(),
+        }
+        if bytes.len() as u64 > MAX_FILE_BYTES {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                format!(
+                    "longer than {} MiB: not a file of this project",
+                    MAX_FILE_BYTES >> 20
+                ),
+            ));
+        }
     }
     Ok(bytes)
 }

@@ -1081,6 +1081,43 @@ fn duplicate_keys_and_invalid_utf8_say_where() {
     assert_eq!(e.exit_code(), 2);
 }
 
+/// A scene whose bytes stop being UTF-8 is refused at the first invalid byte, not after reading
+/// to the 16 MiB bound: a pipe that gives a few text bytes and one invalid byte and then stays
+/// open (as /dev/urandom never ends) is refused at once (it was read until its writer closed).
+#[test]
+fn invalid_utf8_is_refused_before_the_read_bound() {
+    use std::io::Write;
+    let dir = std::env::temp_dir().join(format!("scene_fifo_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("endless.toml");
+    let st = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let (tx, rx) = std::sync::mpsc::channel::<()>();
+    let writer = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || {
+            let mut f = std::fs::OpenOptions::new().write(true).open(&fifo).unwrap();
+            f.write_all(b"[case]\nname = \"x\xff").unwrap();
+            f.flush().unwrap();
+            // hold the pipe open until the reader has answered (or 20 s)
+            let _ = rx.recv_timeout(std::time::Duration::from_secs(20));
+        })
+    };
+    let start = std::time::Instant::now();
+    let e = scene::load(&fifo).unwrap_err();
+    let took = start.elapsed();
+    tx.send(()).unwrap();
+    writer.join().unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let msg = e.to_string();
+    assert!(msg.contains("byte offset 16"), "{msg}");
+    assert_eq!(e.exit_code(), 2);
+    assert!(took < std::time::Duration::from_secs(5), "{took:?}: {msg}");
+}
+
 /// The physical ranges (docs/RELIABILITY.md section 5): values that `check` once accepted and `run`
 /// then failed on (exit 1 after writing files), hung on, or stepped wrongly with, are refused by
 /// the check at their key, with the reason, through the same rules the models apply.

@@ -77,15 +77,19 @@ fn point(x: &[[f64; 2]; 4], xi: f64, eta: f64) -> Point {
     Point { n, dr, dz, r, det }
 }
 
-/// Check that the element is not inverted or degenerate: det J > 0 at the four corners, r >= 0.
+/// Check that the element is not inverted or degenerate: det J > 1e-12 d^2 at the four corners
+/// (d the sum of its diagonals' lengths: a smaller det J is zero to rounding), r >= 0.
 pub fn check_geometry(x: &[[f64; 2]; 4], elem: usize) -> Result<(), StructureError> {
     let size =
         (x[2][0] - x[0][0]).hypot(x[2][1] - x[0][1]) + (x[3][0] - x[1][0]).hypot(x[3][1] - x[1][1]);
     for (c, &(xi, eta)) in CORNERS.iter().enumerate() {
         let p = point(x, xi, eta);
-        if !(p.det > 1e-12 * size * size) {
+        let floor = 1e-12 * size * size;
+        if !(p.det > floor) {
             return Err(StructureError::InvalidMesh(format!(
-                "element {elem} is inverted or degenerate: det J = {:.3e} at its corner {c} (must be > 0; nodes counter-clockwise in (r, z))",
+                "element {elem} is inverted or degenerate: det J = {:.3e} at its corner {c}; it \
+                 must be > 1e-12 d^2 = {floor:.3e}, d = {size:.3e} the sum of the element's \
+                 diagonals (nodes counter-clockwise in (r, z), the element not flat to rounding)",
                 p.det
             )));
         }
@@ -403,5 +407,17 @@ mod tests {
         let e = check_geometry(&x, 7).unwrap_err().to_string();
         assert!(e.contains("element 7") && e.contains("inverted"), "{e}");
         assert!(check_geometry(&distorted(), 0).is_ok());
+    }
+
+    /// An element with det J > 0 but below the floor 1e-12 d^2 is refused with the rule the
+    /// check applies and its value (the message said "must be > 0" of a positive det J).
+    #[test]
+    fn a_flat_element_is_refused_with_the_rule_applied() {
+        // a 1 x 1e-13 rectangle: det J = 0.25 * 1e-13 > 0, floor 1e-12 * (2 * ~1)^2 = 4e-12
+        let x = [[1.0, 0.0], [2.0, 0.0], [2.0, 1e-13], [1.0, 1e-13]];
+        let e = check_geometry(&x, 3).unwrap_err().to_string();
+        assert!(e.contains("det J = 2.500e-14"), "{e}");
+        assert!(e.contains("must be > 1e-12 d^2 = 4.000e-12"), "{e}");
+        assert!(!e.contains("must be > 0"), "{e}");
     }
 }

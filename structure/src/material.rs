@@ -16,6 +16,14 @@ pub struct Material {
     pub nu: f64,
 }
 
+/// Largest ratio of Lame's first parameter to the shear modulus: the element integration adds
+/// lambda's volumetric term and mu's deviatoric term into one matrix, and the deviatoric part
+/// must stay above rounding (the same 1e9 as the moduli of one wall, `fmu::rules::MODULUS`).
+pub const MAX_LAMBDA_OVER_MU: f64 = 1e9;
+
+/// The Poisson's ratio at [`MAX_LAMBDA_OVER_MU`]: nu = R / (2 (R + 1)).
+pub const NU_MAX: f64 = 0.4999999995;
+
 impl Material {
     /// Build and validate a material.
     pub fn new(rho: f64, e: f64, nu: f64) -> Result<Self, StructureError> {
@@ -40,6 +48,18 @@ impl Material {
         }
         if !(self.nu.is_finite() && self.nu > -1.0 && self.nu < 0.5) {
             return Err(invalid(format!("{name}.nu"), self.nu, "in (-1, 0.5)"));
+        }
+        if self.lambda() > MAX_LAMBDA_OVER_MU * self.mu() {
+            return Err(invalid(
+                format!("{name}.nu"),
+                self.nu,
+                &format!(
+                    "at most {NU_MAX} (lambda / mu = 2 nu / (1 - 2 nu) at most \
+                     {MAX_LAMBDA_OVER_MU:e}: each element sums its volumetric term, lambda, and \
+                     its shear term, mu, into one stiffness; beyond, the shear part is lost to \
+                     rounding and the stiffness is no longer positive definite)"
+                ),
+            ));
         }
         Ok(())
     }
@@ -78,5 +98,17 @@ mod tests {
         assert!(Material::new(1.0, 1.0, -1.0).is_err());
         assert!(Material::new(1.0, f64::NAN, 0.0).is_err());
         assert!(Material::new(1.0, 1.0, 0.499).is_ok());
+        // nearly incompressible: refused at the bound the element integration allows, with it
+        // (0.4999999999 passed and failed in the factorisation, "matrix not positive definite")
+        let e = Material::new(1.0, 1.0, 0.4999999999)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("material.nu") && e.contains("at most 0.4999999995"),
+            "{e}"
+        );
+        assert!(Material::new(1.0, 1.0, 0.499999999).is_ok());
+        let r = MAX_LAMBDA_OVER_MU;
+        assert!((NU_MAX - r / (2.0 * (r + 1.0))).abs() < 1e-15);
     }
 }

@@ -60,14 +60,15 @@ pub unsafe fn instantiate<M: Model>(
             let expected = desc.guid();
             // SAFETY: as above.
             match unsafe { c_str(guid) } {
-            Some(g) if g == expected => {}
-            Some(g) => {
-                return Err(fail(format!(
-                    "GUID {g} does not match this FMU's GUID {expected}: the modelDescription.xml and the binary are from different builds"
-                )))
+                Some(g) if g == expected => {}
+                Some(g) => {
+                    return Err(fail(format!(
+                        "GUID {g} does not match this FMU's GUID {expected}: {}",
+                        guid_mismatch_reason(&desc, g, resources.as_deref())
+                    )))
+                }
+                None => return Err(fail("the GUID is null".to_owned())),
             }
-            None => return Err(fail("the GUID is null".to_owned())),
-        }
             let index = desc
                 .variables
                 .iter()
@@ -284,5 +285,58 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
             }
             Err(e) => inst.model_error(F, e),
         })
+    }
+}
+
+/// Why the GUID a host passes (the modelDescription.xml's) is not the one the resources give.
+/// The GUID hashes the description and the embedded scene, so the FMU's own
+/// modelDescription.xml (beside `resources/`) is compared with the description the scene gives:
+/// equal, only the scene can differ; otherwise the first differing line names the variable.
+fn guid_mismatch_reason(
+    desc: &crate::model::ModelDescription,
+    guid: &str,
+    resources: Option<&std::path::Path>,
+) -> String {
+    let theirs = resources
+        .and_then(|r| r.parent())
+        .map(|d| d.join("modelDescription.xml"))
+        .and_then(|p| std::fs::read_to_string(p).ok());
+    let Some(theirs) = theirs else {
+        return "the modelDescription.xml the host read is not this binary's (another build or \
+                another scene)"
+            .to_owned();
+    };
+    let ours = crate::description::to_xml_with_guid(desc, guid);
+    let mut variable = None;
+    let mut diff = None;
+    for (a, b) in ours.lines().zip(theirs.lines()) {
+        if a != b {
+            diff = Some((a.trim(), b.trim()));
+            break;
+        }
+        if let Some(n) = a.split("name=\"").nth(1).and_then(|r| r.split('"').next()) {
+            variable = Some(n);
+        }
+    }
+    match diff {
+        None if ours.lines().count() == theirs.lines().count() => {
+            "the modelDescription.xml is the one resources/scene.toml describes apart from its \
+             guid attribute: either the embedded scene was edited after packing (a value that \
+             changes no variable of the description) or the guid attribute was (restore them \
+             or pack the FMU again)"
+                .to_owned()
+        }
+        None => "the embedded scene (resources/scene.toml) describes another number of \
+                 variables than modelDescription.xml: it is not the scene this FMU was packed \
+                 with (restore it or pack the FMU again)"
+            .to_owned(),
+        Some((a, b)) => format!(
+            "the embedded scene (resources/scene.toml) is not the one this FMU was packed with: \
+             it gives `{a}` where modelDescription.xml has `{b}`{} (restore the scene or pack \
+             the FMU again)",
+            variable
+                .map(|v| format!(" (at variable {v})"))
+                .unwrap_or_default()
+        ),
     }
 }

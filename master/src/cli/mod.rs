@@ -58,7 +58,9 @@ impl From<anyhow::Error> for Failure {
 pub(crate) fn participant_failure(e: master::participant::ParticipantError) -> Failure {
     use master::participant::ParticipantError as E;
     match e {
-        E::NotUsable { .. } | E::UnknownVariable { .. } => Failure::Scene(e.to_string()),
+        E::NotUsable { .. } | E::UnknownVariable { .. } | E::PairFile { .. } => {
+            Failure::Scene(e.to_string())
+        }
         e => Failure::Run(e.into()),
     }
 }
@@ -66,7 +68,27 @@ pub(crate) fn participant_failure(e: master::participant::ParticipantError) -> F
 /// Parse and validate a scene: its own checks and the numerics' rules of the participants it
 /// instantiates ([`system::check`]), before anything is written.
 pub(crate) fn load(scene: &std::path::Path, set: &[String]) -> Result<scene::Scene, Failure> {
-    scene::load_checked(scene, set, &system::check).map_err(|e| Failure::Scene(e.to_string()))
+    let s = scene::load_checked(scene, set, &system::check)
+        .map_err(|e| Failure::Scene(e.to_string()))?;
+    for w in unused_keys(&s) {
+        eprintln!("warning: {}: {w}", scene.display());
+    }
+    Ok(s)
+}
+
+/// Keys the scene sets that its models do not read: a warning, not a refusal (a preset sets
+/// them for every scene, `--preset fine` the spline surface).
+pub(crate) fn unused_keys(s: &scene::Scene) -> Vec<String> {
+    let mut w = Vec::new();
+    if s.fluid.model == scene::FluidKind::Spherical && !s.numerics.surface.is_linear() {
+        w.push(
+            "numerics.surface = \"spline\" does not apply to fluid.model = \"spherical\" (the \
+             spherical bubble has no panels; only fluid.model = \"boundary_element\" reads it): \
+             it is ignored"
+                .to_string(),
+        );
+    }
+    w
 }
 
 /// `--preset NAME` as the first override (`numerics.preset=NAME`), so that a `--set` of the same

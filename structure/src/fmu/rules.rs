@@ -229,7 +229,29 @@ pub fn check_scene(sc: &scene::Scene) -> Result<(), scene::Violation> {
             None => mat.validate_elastic(name),
         }
         .map_err(v)?;
-        material_ranges(name, &mat, rho.is_some(), sc.fluid.rho, sc.fluid.p_inf).map_err(v)?;
+        material_ranges(name, &mat, rho.is_some(), sc.fluid.rho, sc.fluid.p_inf).map_err(|e| {
+            match (&e, m.density, &st.fe) {
+                // a density derived from the mass ratio and the thickness: name the thickness
+                // (the usual cause, a shell too thin for its mass ratio) and the derived value
+                (
+                    StructureError::InvalidParameter { name: n, .. },
+                    None,
+                    Some(scene::Fe::SphericalShell {
+                        mass_ratio: Some(mr),
+                        ..
+                    }),
+                ) if n.ends_with(".rho") => scene::Violation {
+                    key: "structure.fe.thickness".into(),
+                    valid: format!(
+                        "with structure.fe.mass_ratio = {mr} it gives {name} the density \
+                         M* rho_f r_max^3 / (R_s^3 - R_i^3) = {:e}, which must be within \
+                         [{:e}, {:e}] fluid.rho (a thicker shell, or a smaller mass ratio)",
+                        mat.rho, DENSITY.0, DENSITY.1
+                    ),
+                },
+                _ => v(e),
+            }
+        })?;
         with_density.insert(name.as_str(), mat);
     }
     match (&st.fe, &sc.boundary) {
