@@ -60,7 +60,9 @@ impl From<anyhow::Error> for Failure {
 pub(crate) fn participant_failure(e: master::participant::ParticipantError) -> Failure {
     use master::participant::ParticipantError as E;
     match e {
-        E::NotUsable { .. } | E::UnknownVariable { .. } => Failure::Scene(e.to_string()),
+        E::NotUsable { .. } | E::UnknownVariable { .. } | E::PairFile { .. } => {
+            Failure::Scene(e.to_string())
+        }
         e => Failure::Run(e.into()),
     }
 }
@@ -69,7 +71,11 @@ pub(crate) fn participant_failure(e: master::participant::ParticipantError) -> F
 /// participants it instantiates, applied by their configurations ([`Plan::load`]), before
 /// anything is written. The load path of `run`, `check` and `pack`.
 pub(crate) fn load(scene: &std::path::Path, set: &[String]) -> Result<Plan, Failure> {
-    Plan::load(scene, set).map_err(|e| Failure::Scene(e.to_string()))
+    let plan = Plan::load(scene, set).map_err(|e| Failure::Scene(e.to_string()))?;
+    for w in unused_keys(&plan.scene) {
+        eprintln!("warning: {}: {w}", scene.display());
+    }
+    Ok(plan)
 }
 
 /// `bubble-cosim check`: what a run of the scene would instantiate.
@@ -94,6 +100,21 @@ pub(crate) fn pack(
         eprintln!("warning: {why}");
     }
     Ok(())
+}
+
+/// Keys the scene sets that its models do not read: a warning, not a refusal (a preset sets
+/// them for every scene, `--preset fine` the spline surface).
+pub(crate) fn unused_keys(s: &scene::Scene) -> Vec<String> {
+    let mut w = Vec::new();
+    if s.fluid.model == scene::FluidKind::Spherical && !s.numerics.surface.is_linear() {
+        w.push(
+            "numerics.surface = \"spline\" does not apply to fluid.model = \"spherical\" (the \
+             spherical bubble has no panels; only fluid.model = \"boundary_element\" reads it): \
+             it is ignored"
+                .to_string(),
+        );
+    }
+    w
 }
 
 /// `--preset NAME` as the first override (`numerics.preset=NAME`), so that a `--set` of the same

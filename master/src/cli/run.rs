@@ -173,10 +173,7 @@ pub(crate) fn run(
             .map_err(|e| Failure::Scene(format!("case.name: {e}")))?,
     };
     if let Some(d) = &fmus {
-        let unchecked = master::pack::check_packed(&plan, d).map_err(Failure::Scene)?;
-        for u in unchecked {
-            eprintln!("warning: {u} carries no scene: it cannot be checked against this one");
-        }
+        master::pack::check_packed(&plan, d).map_err(Failure::Scene)?;
     }
     let interrupt =
         Interrupt::install(Second::Exit).context("installing the SIGINT / SIGTERM handlers")?;

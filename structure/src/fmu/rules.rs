@@ -238,7 +238,47 @@ pub(super) fn check(sc: &scene::Scene, st: &scene::Structure) -> Result<Checked,
             None => mat.validate_elastic(name),
         }
         .map_err(v)?;
-        material_ranges(name, &mat, rho.is_some(), sc.fluid.rho, sc.fluid.p_inf).map_err(v)?;
+        material_ranges(name, &mat, rho.is_some(), sc.fluid.rho, sc.fluid.p_inf).map_err(|e| {
+            match (&e, m.density, &st.fe) {
+                // a density derived from the mass ratio and the thickness: name the thickness
+                // (the usual cause, a shell too thin for its mass ratio) and the derived value
+                (
+                    StructureError::InvalidParameter { name: n, .. },
+                    None,
+                    Some(scene::Fe::SphericalShell {
+                        mass_ratio: Some(mr),
+                        thickness,
+                        ..
+                    }),
+                ) if n.ends_with(".rho") => {
+                    // too dense: the shell is too thin for its mass ratio; too light: the
+                    // mass ratio is too small for the shell
+                    let (key, other, fix) = if mat.rho > DENSITY.1 * sc.fluid.rho {
+                        (
+                            "thickness",
+                            format!("mass_ratio = {mr}"),
+                            "a thicker shell, or a smaller mass ratio",
+                        )
+                    } else {
+                        (
+                            "mass_ratio",
+                            format!("thickness = {thickness}"),
+                            "a larger mass ratio, or a thinner shell",
+                        )
+                    };
+                    scene::Violation {
+                        key: format!("structure.fe.{key}"),
+                        valid: format!(
+                            "with structure.fe.{other} it gives {name} the density \
+                             M* rho_f r_max^3 / (R_s^3 - R_i^3) = {:e}, which must be within \
+                             [{:e}, {:e}] fluid.rho ({fix})",
+                            mat.rho, DENSITY.0, DENSITY.1
+                        ),
+                    }
+                }
+                _ => v(e),
+            }
+        })?;
         with_density.insert(name.as_str(), mat);
         densities.push(rho);
     }
