@@ -3,28 +3,44 @@
 # of the packed FMUs. Works on a fresh machine (runs scripts/setup.sh first).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# every section's wall time, printed at the end and kept in out/ci_times.txt (how long CI takes,
+# and where, is recorded)
+times=()
+section_start=$SECONDS
+section_name="setup (scripts/setup.sh, cargo-nextest)"
+section() {
+  times+=("$(printf '%5d s  %s' $((SECONDS - section_start)) "$section_name")")
+  section_start=$SECONDS
+  section_name="$1"
+  echo "== $1"
+}
+report_times() {
+  times+=("$(printf '%5d s  %s' $((SECONDS - section_start)) "$section_name")")
+  mkdir -p out
+  { printf '%s\n' "${times[@]}"; printf '%5d s  total\n' "$SECONDS"; } | tee out/ci_times.txt
+}
 scripts/setup.sh
 # the test runner is needed by the tests only (not by the quickstart)
 command -v cargo-nextest >/dev/null 2>&1 || cargo install --locked cargo-nextest
 
-echo "== doc references resolve inside the repository (scripts/check_doc_links.py)"
+section "doc references resolve inside the repository (scripts/check_doc_links.py)"
 python3 scripts/check_doc_links.py
-echo "== cargo fmt --check"
+section "cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy (-D warnings)"
+section "cargo clippy (-D warnings)"
 cargo clippy --workspace --all-targets -- -D warnings
-echo "== cargo doc (warnings denied)"
+section "cargo doc (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
-echo "== release builds of the FMU libraries"
+section "release builds of the FMU libraries"
 cargo build --release --quiet --workspace
-echo "== portable builds of the shipped binaries (glibc <= 2.17, scripts/portable.sh)"
+section "portable builds of the shipped binaries (glibc <= 2.17, scripts/portable.sh)"
 portable=$(scripts/portable.sh)
 scripts/check_fmu_exports.sh "$portable"
-echo "== the FMU libraries export only fmi2* functions, stripped"
+section "the FMU libraries export only fmi2* functions, stripped"
 scripts/check_fmu_exports.sh
-echo "== cargo nextest"
-cargo nextest run --workspace --no-fail-fast
-echo "== packing every scene's FMUs (bubble-cosim pack, from the portable libraries)"
+section "cargo nextest"
+cargo nextest run --workspace --profile ci
+section "packing every scene's FMUs (bubble-cosim pack, from the portable libraries)"
 export BUBBLE_COSIM_LIB_DIR="$portable"
 mkdir -p out/test_fmus out/fmus
 cargo run --release --quiet -p fmi_host --bin pack_oscillator -- out/test_fmus
@@ -36,18 +52,20 @@ for s in scenes/*.toml; do
 done
 "$BCOSIM_EXE" pack scenes/membrane_dz.toml --set structure.model=membrane --out out/fmus/membrane_dz >/dev/null
 "$BCOSIM_EXE" pack scenes/compliant_sphere.toml --set fluid.model=spherical --out out/fmus/compliant_sphere_spherical >/dev/null
-echo "== benchmark pairs through their FMUs (bubble-cosim couple)"
+section "benchmark pairs through their FMUs (bubble-cosim couple)"
 cargo run --release --quiet -p fmi_host --bin pack_benchmarks -- out/bench >/dev/null
 "$BCOSIM_EXE" couple examples/pairs/elastic_tube.toml --fmus out/bench --out out/pairs/elastic_tube
 "$BCOSIM_EXE" couple examples/pairs/two_mass.toml --fmus out/bench --out out/pairs/two_mass \
   --set coupling.scheme=serial_implicit --set coupling.acceleration=iqn_ils --set coupling.interpolation=1
-echo "== FMI Cross-Check layout (bubble-cosim crosscheck-layout, fmpy's vendor-repository validator)"
+section "FMI Cross-Check layout (bubble-cosim crosscheck-layout, fmpy's vendor-repository validator)"
 "$BCOSIM_EXE" crosscheck-layout out/xcheck >/dev/null
 crosscheck/.venv/bin/python -m fmpy.cross_check.validate_vendor_repo out/xcheck
 export BCOSIM_XCHECK="$PWD/out/xcheck"
-echo "== fmpy cross-checks"
+section "fmpy cross-checks"
 PYTHONPATH="$PWD/python" crosscheck/.venv/bin/python -m pytest -q crosscheck/tests
-echo "== the release bundle, unpacked outside the checkout (scripts/dist.sh, scripts/test_dist.sh)"
+section "the release bundle, unpacked outside the checkout (scripts/dist.sh, scripts/test_dist.sh)"
 scripts/test_dist.sh "$(scripts/dist.sh)"
-echo "== the Python wheel in a fresh venv (scripts/wheel.sh, scripts/test_wheel.sh)"
+section "the Python wheel in a fresh venv (scripts/wheel.sh, scripts/test_wheel.sh)"
 scripts/test_wheel.sh "$(scripts/wheel.sh | tail -1)"
+echo "== section times"
+report_times
