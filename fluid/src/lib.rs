@@ -71,6 +71,7 @@ pub mod gas;
 pub mod geometry;
 pub mod image_model;
 pub mod kernel;
+pub mod landing;
 pub mod linalg;
 pub mod model;
 pub mod quadrature;
@@ -81,9 +82,9 @@ pub mod spherical;
 pub use error::{FluidError, SurfaceFailure};
 pub use gas::GasModel;
 pub use model::{
-    interface_nodes, Boundary, BubbleModel, Collapse, Diagnostics, FluidModel, FluidParams,
-    FluidState, Integrator, JetDirection, PressureMethod, RunHistory, StartCondition, Status,
-    StepReport, Surface, TangentialDerivative, WallModel,
+    interface_nodes, Body, Boundary, BubbleEnd, BubbleModel, Collapse, Diagnostics, FluidModel,
+    FluidParams, FluidState, Integrator, JetDirection, PressureMethod, RunHistory, StartCondition,
+    Status, StepReport, Surface, TangentialDerivative, WallModel,
 };
 pub use run::{run_uncoupled, HistoryRow, RunResult};
 pub use spherical::{SphericalModel, SphericalState};

@@ -85,7 +85,7 @@ pub fn run_uncoupled(
     let mut at_min = 0;
     let mut steps = 0;
     while steps < max_steps {
-        if st.t >= t_end * (1.0 - 1e-12) {
+        if crate::landing::arrived(st.t, t_end) {
             end = "t_end".into();
             break;
         }
@@ -93,9 +93,7 @@ pub fn run_uncoupled(
         if dt <= dt_min * (1.0 + 1e-12) {
             at_min += 1;
         }
-        if st.t + dt > t_end {
-            dt = t_end - st.t;
-        }
+        dt = crate::landing::step_toward(t_end - st.t, dt);
         match model.step(&mut st, dt, &[], &[]) {
             Ok(rep) if rep.collapsed => {
                 end = match st.status {

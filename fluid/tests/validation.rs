@@ -334,7 +334,7 @@ fn a_bubble_growing_into_the_wall_ends_in_contact() {
     assert_eq!(res.end, "contact");
     assert_eq!(res.state.status, Status::Contact);
     assert_eq!(
-        model.end_of(res.state.status).unwrap().1,
+        model.end_of(res.state.status).unwrap().text(),
         "contact: the bubble reached the wall"
     );
     assert!(res.state.z.iter().all(|&z| z > 0.0));

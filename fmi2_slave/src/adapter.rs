@@ -76,22 +76,22 @@ pub fn check_array(name: &str, xs: &[f64], n: usize) -> Result<(), String> {
 /// FMU state holds all variables, FMI 2.0 standard 2.1.8, so a fresh instance restores the
 /// parameters a state was computed with).
 #[derive(Debug, Clone)]
-pub struct Saved<S> {
+pub struct WithParameters<S> {
     /// The Real parameters in modelDescription order (arrays expanded).
     pub params: Vec<f64>,
     /// The adapter's state.
     pub model: S,
 }
 
-impl<S: AdapterState> Encode for Saved<S> {
+impl<S: AdapterState> Encode for WithParameters<S> {
     fn encode(&self, w: &mut crate::bytes::Writer) {
         w.put(&self.params).put(&self.model);
     }
 }
 
-impl<S: AdapterState> Decode for Saved<S> {
+impl<S: AdapterState> Decode for WithParameters<S> {
     fn decode(r: &mut crate::bytes::Reader<'_>) -> Result<Self, String> {
-        Ok(Saved {
+        Ok(WithParameters {
             params: r.get()?,
             model: r.get()?,
         })
@@ -280,7 +280,7 @@ impl<A: Adapter> Fmu<A> {
 }
 
 impl<A: Adapter> Model for Fmu<A> {
-    type State = Saved<A::State>;
+    type State = WithParameters<A::State>;
     const STATE_FORMAT_VERSION: u32 = A::STATE_FORMAT_VERSION;
 
     fn describe(resources: Option<&Path>) -> Result<ModelDescription, ModelError> {
@@ -403,8 +403,8 @@ impl<A: Adapter> Model for Fmu<A> {
         self.model.state().time()
     }
 
-    fn get_state(&self) -> Saved<A::State> {
-        Saved {
+    fn get_state(&self) -> WithParameters<A::State> {
+        WithParameters {
             params: self.param_values(),
             model: self.model.state().clone(),
         }
@@ -415,19 +415,19 @@ impl<A: Adapter> Model for Fmu<A> {
     /// # Panics
     /// If the snapshot does not fit (only a caller mixing up instances); the runtime uses
     /// [`Model::restore_state`], which refuses such a state with an error.
-    fn set_state(&mut self, state: &Saved<A::State>) {
+    fn set_state(&mut self, state: &WithParameters<A::State>) {
         if let Err(e) = self.restore_state(state) {
             panic!("set_state: {e}");
         }
     }
 
-    fn check_state(&self, state: &Saved<A::State>) -> Result<(), ModelError> {
+    fn check_state(&self, state: &WithParameters<A::State>) -> Result<(), ModelError> {
         check_array("the parameters", &state.params, self.params.len())
             .and_then(|()| self.model.check_state(&state.model))
             .map_err(|e| ModelError::new(format!("the state does not fit this instance: {e}")))
     }
 
-    fn restore_state(&mut self, state: &Saved<A::State>) -> Result<(), ModelError> {
+    fn restore_state(&mut self, state: &WithParameters<A::State>) -> Result<(), ModelError> {
         self.check_state(state)?;
         let now = self.param_values();
         for (j, &(k, i)) in self.params.iter().enumerate() {
@@ -450,11 +450,11 @@ impl<A: Adapter> Model for Fmu<A> {
         }
     }
 
-    fn serialize_state(state: &Saved<A::State>) -> Vec<u8> {
+    fn serialize_state(state: &WithParameters<A::State>) -> Vec<u8> {
         bytes::seal_value(A::IDENTIFIER, A::STATE_FORMAT_VERSION, state)
     }
 
-    fn deserialize_state(b: &[u8]) -> Result<Saved<A::State>, ModelError> {
+    fn deserialize_state(b: &[u8]) -> Result<WithParameters<A::State>, ModelError> {
         bytes::open_value(A::IDENTIFIER, A::STATE_FORMAT_VERSION, b).map_err(ModelError::new)
     }
 }

@@ -9,7 +9,7 @@
 //! - `parallel_explicit` (Jacobi): both step from the same old interface data.
 //!
 //! The step size is the minimum of the participants' `dt_next` (structure `dt_next = 0` means no
-//! preference), cut to land on `t_end`. The run ends when the bubble collapses, when the fluid
+//! preference), cut to land on `t_end` by the rule every loop shares ([`fluid::landing`]). The run ends when the bubble collapses, when the fluid
 //! discards a step (invalid surface: the reason is in its log and the summary), or at `t_end`.
 //! - `serial_implicit`: per step, fixed-point iterations on the interface velocity with rollback
 //!   of both participants through their saved states (FMI get/set FMU state), accelerated by
@@ -25,10 +25,12 @@
 //! bubble's diagnostics, profiles and end conditions.
 
 use crate::mapping::ArcLengthMap;
-use crate::participant::{save_into, Participant, ParticipantError, SavedState, StepResult};
+use crate::participant::{save_into, Participant, ParticipantError, StateHandle, StepResult};
 use crate::scheme::{deliver, Coupled, Engine, Input, Outcome, Scheme, Side};
 use crate::system::System;
 use fluid::fmu::FluidOutput;
+use fluid::landing;
+pub use fluid::BubbleEnd;
 use structure::fmu::StructureOutput;
 
 /// One row of history.csv.
@@ -111,40 +113,10 @@ pub enum EndReason {
     },
 }
 
-/// The bubble's named ends, as the fluid's `end_state` output codes them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BubbleEnd {
-    /// 1 (and a fluid FMU without `end_state`): the poles met.
-    PolesMet,
-    /// 2: the equivalent radius fell below `numerics.r_eq_end` of `r_max`.
-    MinimumVolume,
-    /// 3, 4, 5: the bubble reached the wall, the sphere, the structure.
-    Contact(&'static str),
-}
-
-impl BubbleEnd {
-    /// From the fluid's `end_state` output (`None`: an FMU without it, whose end is the poles').
-    pub fn from_code(code: Option<f64>) -> Self {
-        match code.map(|c| c.round() as i64) {
-            Some(2) => BubbleEnd::MinimumVolume,
-            Some(3) => BubbleEnd::Contact("wall"),
-            Some(4) => BubbleEnd::Contact("sphere"),
-            Some(5) => BubbleEnd::Contact("structure"),
-            _ => BubbleEnd::PolesMet,
-        }
-    }
-}
-
 impl EndReason {
     pub fn describe(&self) -> String {
         match self {
-            EndReason::Collapsed(BubbleEnd::PolesMet) => "collapsed: the poles met".into(),
-            EndReason::Collapsed(BubbleEnd::MinimumVolume) => {
-                "collapsed: minimum volume reached".into()
-            }
-            EndReason::Collapsed(BubbleEnd::Contact(what)) => {
-                format!("contact: the bubble reached the {what}")
-            }
+            EndReason::Collapsed(end) => end.text().into(),
             EndReason::EndTime => "reached time.t_end".into(),
             EndReason::MaxSteps => "reached time.max_steps".into(),
             EndReason::Interrupted { .. } => "interrupted".into(),
@@ -169,9 +141,10 @@ impl EndReason {
     }
 }
 
-/// The named end the fluid reports in `row` (its `end_state` output).
+/// The named end the fluid reports in `row` (its `end_state` output); a collapsed fluid that
+/// names no end (an FMU without `end_state`) ended as a collapse does, with the poles met.
 fn bubble_end(row: &Row) -> BubbleEnd {
-    BubbleEnd::from_code(Some(row.fluid_value(FluidOutput::EndState)))
+    BubbleEnd::from_code(row.fluid_value(FluidOutput::EndState)).unwrap_or(BubbleEnd::PolesMet)
 }
 
 /// Everything a run produced.
@@ -299,8 +272,8 @@ pub struct BubblePair<'s> {
     vn_s_start: Vec<f64>,
     slope_f: Vec<f64>,
     slope_s: Vec<f64>,
-    fluid_state: Option<SavedState>,
-    structure_state: Option<SavedState>,
+    fluid_state: Option<StateHandle>,
+    structure_state: Option<StateHandle>,
     /// Interface work rate (integral of (p - p_inf) vn over the interface, mean over the step) of
     /// the last fluid step and the last structure step.
     pub power_fluid: f64,
@@ -488,7 +461,7 @@ pub fn run(
     let mut last = initial.clone();
     let mut steps = 0u64;
     let end = loop {
-        if t >= t_end * (1.0 - 1e-12) {
+        if landing::arrived(t, t_end) {
             break EndReason::EndTime;
         }
         if steps >= max_steps {
@@ -503,13 +476,7 @@ pub fn run(
                 h = h.min(ds);
             }
         }
-        if t + h > t_end || t + 1.5 * h > t_end {
-            h = if t + h >= t_end {
-                t_end - t
-            } else {
-                0.5 * (t_end - t)
-            };
-        }
+        h = landing::step_toward(t_end - t, h);
         let stop = || progress.interrupted().is_some();
         let stats = match engine.advance_unless(&mut pair, t, h, &stop)? {
             Outcome::Complete(s) => s,

@@ -5,7 +5,7 @@
 //! [`CapturingLogger`] keeps each instance's last warning, discard or error message so that a
 //! failed call can say why (the FMU's own words) instead of only its status.
 
-use crate::participant::{Participant, ParticipantError, SavedState, StepResult};
+use crate::participant::{Participant, ParticipantError, StateHandle, StepResult};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::schema::fmi2::ScalarVariableElement;
 use fmi::traits::FmiImport;
@@ -419,22 +419,22 @@ impl Participant for FmuParticipant {
         self.check("fmi2DoStep", s)?;
         Ok(StepResult::Complete)
     }
-    fn save_state(&mut self) -> Result<SavedState, ParticipantError> {
+    fn save_state(&mut self) -> Result<StateHandle, ParticipantError> {
         let mut st: fmi2FMUstate = std::ptr::null_mut();
         // SAFETY: valid out pointer.
         let s = unsafe { self.binding.fmi2GetFMUstate(self.component, &mut st) };
         self.check("fmi2GetFMUstate", s)?;
         self.states.push(st);
-        Ok(SavedState(self.states.len() - 1))
+        Ok(StateHandle(self.states.len() - 1))
     }
-    fn update_state(&mut self, h: SavedState) -> Result<(), ParticipantError> {
+    fn update_state(&mut self, h: StateHandle) -> Result<(), ParticipantError> {
         let mut st = self.states[h.0];
         // SAFETY: a state of this FMU, overwritten in place.
         let s = unsafe { self.binding.fmi2GetFMUstate(self.component, &mut st) };
         self.states[h.0] = st;
         self.check("fmi2GetFMUstate", s)
     }
-    fn restore_state(&mut self, h: SavedState) -> Result<(), ParticipantError> {
+    fn restore_state(&mut self, h: StateHandle) -> Result<(), ParticipantError> {
         // SAFETY: a state of this FMU.
         let s = unsafe {
             self.binding

@@ -4,7 +4,7 @@
 //! the models linked in-process (the code of the FMUs' binaries, no FMU loaded). `pack` writes
 //! them into the SSP as parameter bindings, so that an SSP host starts where the master starts.
 
-use crate::participant::{Participant, ParticipantError, SavedState, StepResult};
+use crate::participant::{Participant, ParticipantError, StateHandle, StepResult};
 use fmi2_slave::{ModelDescription, VarType};
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -102,13 +102,13 @@ impl Participant for Recorder {
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError> {
         self.inner.do_step(t, h)
     }
-    fn save_state(&mut self) -> Result<SavedState, ParticipantError> {
+    fn save_state(&mut self) -> Result<StateHandle, ParticipantError> {
         self.inner.save_state()
     }
-    fn update_state(&mut self, s: SavedState) -> Result<(), ParticipantError> {
+    fn update_state(&mut self, s: StateHandle) -> Result<(), ParticipantError> {
         self.inner.update_state(s)
     }
-    fn restore_state(&mut self, s: SavedState) -> Result<(), ParticipantError> {
+    fn restore_state(&mut self, s: StateHandle) -> Result<(), ParticipantError> {
         self.inner.restore_state(s)
     }
     fn terminate(&mut self) -> Result<(), ParticipantError> {

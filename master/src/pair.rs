@@ -164,7 +164,7 @@ pub struct Member {
     out_vr: Vec<u32>,
     record_vr: Vec<u32>,
     pub record_names: Vec<String>,
-    state: Option<crate::participant::SavedState>,
+    state: Option<crate::participant::StateHandle>,
     slope: Vec<f64>,
 }
 

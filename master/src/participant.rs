@@ -42,7 +42,7 @@ pub enum StepResult {
 
 /// A handle to a saved participant state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct SavedState(pub usize);
+pub struct StateHandle(pub usize);
 
 /// What the coupling needs of a participant.
 pub trait Participant {
@@ -69,10 +69,10 @@ pub trait Participant {
         values: &[f64],
     ) -> Result<(), ParticipantError>;
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError>;
-    fn save_state(&mut self) -> Result<SavedState, ParticipantError>;
+    fn save_state(&mut self) -> Result<StateHandle, ParticipantError>;
     /// Overwrite a saved state with the current one.
-    fn update_state(&mut self, s: SavedState) -> Result<(), ParticipantError>;
-    fn restore_state(&mut self, s: SavedState) -> Result<(), ParticipantError>;
+    fn update_state(&mut self, s: StateHandle) -> Result<(), ParticipantError>;
+    fn restore_state(&mut self, s: StateHandle) -> Result<(), ParticipantError>;
     fn terminate(&mut self) -> Result<(), ParticipantError>;
     /// The causality of a Real variable as its model description writes it (`parameter`,
     /// `input`, ...), when the participant knows it.
@@ -103,7 +103,7 @@ pub trait Participant {
 /// (the implicit schemes save at every t_i; FMUs allocate a state only once).
 pub fn save_into(
     p: &mut dyn Participant,
-    slot: &mut Option<SavedState>,
+    slot: &mut Option<StateHandle>,
 ) -> Result<(), ParticipantError> {
     match *slot {
         Some(s) => p.update_state(s),
@@ -289,15 +289,15 @@ impl<M: Model> Participant for Local<M> {
             Err(e) => Err(self.fail("do_step", e)),
         }
     }
-    fn save_state(&mut self) -> Result<SavedState, ParticipantError> {
+    fn save_state(&mut self) -> Result<StateHandle, ParticipantError> {
         self.states.push(self.model.get_state());
-        Ok(SavedState(self.states.len() - 1))
+        Ok(StateHandle(self.states.len() - 1))
     }
-    fn update_state(&mut self, s: SavedState) -> Result<(), ParticipantError> {
+    fn update_state(&mut self, s: StateHandle) -> Result<(), ParticipantError> {
         self.states[s.0] = self.model.get_state();
         Ok(())
     }
-    fn restore_state(&mut self, s: SavedState) -> Result<(), ParticipantError> {
+    fn restore_state(&mut self, s: StateHandle) -> Result<(), ParticipantError> {
         self.model
             .restore_state(&self.states[s.0])
             .map_err(|e| self.fail("restore_state", e))

@@ -1,4 +1,4 @@
-//! [`FluidAdapter`]: the model behind the FMU interface, its FMU state ([`Snapshot`]) and the
+//! [`FluidAdapter`]: the model behind the FMU interface, its FMU state ([`FmuState`]) and the
 //! stepping (sub-steps, collapse, discards).
 
 use super::bubble::{check_state_values, Bubble, BubbleState};
@@ -12,7 +12,7 @@ pub struct FluidAdapter {
     model: Option<Bubble>,
     /// The parameters `model` was built with.
     built_with: Option<Tunables>,
-    st: Snapshot,
+    st: FmuState,
     m_if: Vec<f64>,
     diag: Option<Diagnostics>,
     rb: Vec<f64>,
@@ -28,7 +28,7 @@ pub struct FluidAdapter {
 
 /// The time-varying part (FMU state).
 #[derive(Debug, Clone)]
-pub struct Snapshot {
+pub struct FmuState {
     t: f64,
     state: Option<BubbleState>,
     vn_in: Vec<f64>,
@@ -37,22 +37,22 @@ pub struct Snapshot {
 }
 
 #[cfg(test)]
-impl Snapshot {
+impl FmuState {
     /// The model's state, for tests that forge a state.
     pub(super) fn model_state_mut(&mut self) -> Option<&mut BubbleState> {
         self.state.as_mut()
     }
 }
 
-impl AdapterState for Snapshot {
+impl AdapterState for FmuState {
     fn time(&self) -> f64 {
         self.t
     }
 }
 
-/// The body of a serialised [`Snapshot`], the model's state in the same format
+/// The body of a serialised [`FmuState`], the model's state in the same format
 /// (`state_codec.rs`): tag 0 none, 1 boundary-element, 2 spherical.
-impl Encode for Snapshot {
+impl Encode for FmuState {
     fn encode(&self, w: &mut Writer) {
         w.f64(self.t)
             .f64(self.t_set)
@@ -66,7 +66,7 @@ impl Encode for Snapshot {
     }
 }
 
-impl Decode for Snapshot {
+impl Decode for FmuState {
     fn decode(r: &mut Reader<'_>) -> Result<Self, String> {
         let (t, t_set) = (r.f64()?, r.f64()?);
         let (vn_in, vn_slope) = (r.get()?, r.get()?);
@@ -76,7 +76,7 @@ impl Decode for Snapshot {
             2 => Some(BubbleState::Spherical(r.get()?)),
             b => return Err(format!("bad fluid state tag {b}")),
         };
-        Ok(Snapshot {
+        Ok(FmuState {
             t,
             state,
             vn_in,
@@ -107,7 +107,7 @@ impl FluidAdapter {
             .model
             .as_ref()
             .and_then(|m| m.end_of(d.status))
-            .map_or(0, |(code, _)| code);
+            .map_or(0, BubbleEnd::code);
         let v = o.of(d, dt_next, end_state);
         if v.is_finite() {
             v
@@ -131,10 +131,10 @@ impl FluidAdapter {
 
 impl Adapter for FluidAdapter {
     type Config = FluidConfig;
-    type State = Snapshot;
+    type State = FmuState;
     const IDENTIFIER: &'static str = MODEL_IDENTIFIER;
     // 3: the fluid state's fields directly in the one format (2 held its own FLST blob);
-    // 4: inside the export layer's Saved (the parameters before the state); 6: the error
+    // 4: inside the export layer's WithParameters (the parameters before the state); 6: the error
     // controller's proposal and rejection count; 7: the model's state tagged (1 boundary-element,
     // 2 spherical)
     const STATE_FORMAT_VERSION: u32 = 7;
@@ -145,7 +145,7 @@ impl Adapter for FluidAdapter {
             tun: cfg.start.clone(),
             model: None,
             built_with: None,
-            st: Snapshot {
+            st: FmuState {
                 t: 0.0,
                 state: None,
                 vn_in: vec![0.0; n_if],
@@ -352,7 +352,7 @@ impl Adapter for FluidAdapter {
         let mut sub = 0usize;
         loop {
             let remaining = t_end - s.t();
-            if remaining <= 1e-12 * t_end.abs().max(1.0) {
+            if crate::landing::arrived(s.t(), t_end) {
                 break;
             }
             if sub >= MAX_SUBSTEPS {
@@ -367,16 +367,9 @@ impl Adapter for FluidAdapter {
                 });
             }
             let rule = m.dt_next(s);
-            // A host that follows dt_next asks for exactly one step (up to the rounding of t + h);
-            // otherwise avoid a sliver at the end by splitting the last two steps evenly.
-            let last_sub = remaining <= rule * (1.0 + 1e-9);
-            let dt = if last_sub {
-                remaining
-            } else if remaining < 2.0 * rule {
-                0.5 * remaining
-            } else {
-                rule
-            };
+            // a host that follows dt_next asks for exactly one step (up to the rounding of t + h)
+            let dt = crate::landing::step_toward(remaining, rule);
+            let last_sub = dt == remaining;
             for i in 0..self.vn_now.len() {
                 self.vn_now[i] = self.st.vn_in[i] + self.st.vn_slope[i] * (s.t() - self.st.t_set);
             }
@@ -392,7 +385,7 @@ impl Adapter for FluidAdapter {
                     });
                 }
             }
-            if let Some((_, end)) = m.end_of(s.status()) {
+            if let Some(end) = m.end_of(s.status()).map(BubbleEnd::text) {
                 let last = s.t();
                 let final_sub = last_sub;
                 self.st.t = if final_sub { t_end } else { last };
@@ -425,11 +418,11 @@ impl Adapter for FluidAdapter {
         Ok(StepOutcome::Complete)
     }
 
-    fn state(&self) -> &Snapshot {
+    fn state(&self) -> &FmuState {
         &self.st
     }
 
-    fn check_state(&self, s: &Snapshot) -> Result<(), String> {
+    fn check_state(&self, s: &FmuState) -> Result<(), String> {
         let (n_if, n_b) = (self.cfg.n_if, self.cfg.n_b);
         check_array("t", &[s.t, s.t_set], 2)?;
         check_array("vn", &s.vn_in, n_if)?;
@@ -449,7 +442,7 @@ impl Adapter for FluidAdapter {
 
     /// Restore; a fresh instance (or one whose parameters the state changed) first builds the
     /// model as fmi2ExitInitializationMode does, with the state's parameters.
-    fn restore(&mut self, s: &Snapshot) -> Result<(), ModelError> {
+    fn restore(&mut self, s: &FmuState) -> Result<(), ModelError> {
         if let Some(f) = &s.state {
             if self.model.is_none() || self.built_with.as_ref() != Some(&self.tun) {
                 self.tun.validate().map_err(err)?;

@@ -133,7 +133,7 @@ impl Bubble {
         }
     }
 
-    pub(super) fn end_of(&self, status: Status) -> Option<(u8, &'static str)> {
+    pub(super) fn end_of(&self, status: Status) -> Option<BubbleEnd> {
         match self {
             Bubble::Boundary(m) => m.end_of(status),
             Bubble::Spherical(m) => m.end_of(status),

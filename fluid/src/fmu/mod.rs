@@ -20,8 +20,8 @@
 //! discarded. An invalid surface discards the step at the last valid state with the reason logged.
 
 use super::{
-    interface_nodes, Boundary, BubbleModel, Diagnostics, FluidModel, FluidParams, FluidState,
-    GasModel, Integrator, JetDirection, PressureMethod, StartCondition, Surface,
+    interface_nodes, Boundary, BubbleEnd, BubbleModel, Diagnostics, FluidModel, FluidParams,
+    FluidState, GasModel, Integrator, JetDirection, PressureMethod, StartCondition, Surface,
     TangentialDerivative, WallModel,
 };
 use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
@@ -78,7 +78,7 @@ mod state_codec;
 #[cfg(test)]
 mod tests;
 
-pub use adapter::{FluidAdapter, Snapshot};
+pub use adapter::{FluidAdapter, FmuState};
 pub use bubble::BubbleState;
 pub use config::{FluidConfig, Var};
 pub use outputs::FluidOutput;

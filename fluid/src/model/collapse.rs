@@ -3,7 +3,7 @@
 
 use super::state::{FluidState, Status};
 use super::stepper::StepReport;
-use super::{Boundary, FluidModel};
+use super::{Boundary, BubbleEnd, FluidModel};
 use crate::error::{FluidError, SurfaceFailure};
 use crate::geometry::volume_on;
 
@@ -89,23 +89,6 @@ pub(super) fn check_surface(
     None
 }
 
-/// [`FluidModel::end_of`] for a run near `boundary` (both fluid models).
-pub(crate) fn end_of(boundary: &Boundary, status: Status) -> Option<(u8, &'static str)> {
-    Some(match status {
-        Status::Collapsed => (1, "collapsed: the poles met"),
-        Status::MinimumVolume => (2, "collapsed: minimum volume reached"),
-        Status::Contact => match boundary {
-            Boundary::RigidWall { .. } => (3, "contact: the bubble reached the wall"),
-            Boundary::RigidSphere { .. } => (4, "contact: the bubble reached the sphere"),
-            Boundary::CompliantPatch { .. } | Boundary::CompliantSphere { .. } => {
-                (5, "contact: the bubble reached the structure")
-            }
-            Boundary::FreeField => (3, "contact"),
-        },
-        Status::Running | Status::Failed(_) => return None,
-    })
-}
-
 impl FluidModel {
     /// Is `s` a state this model could have reached (a state restored from bytes, which the seal
     /// only proves intact, not physical)? The surface as the step checks it (`check_surface`:
@@ -182,10 +165,9 @@ impl FluidModel {
     }
 
     /// The named end of `status` (`None` while running or after a failure), as the FMU and the
-    /// master report it, and its code for the `end_state` output: 1 the poles met, 2 the minimum
-    /// volume, 3 contact with a wall, 4 contact with a sphere, 5 contact with the structure.
-    pub fn end_of(&self, status: Status) -> Option<(u8, &'static str)> {
-        end_of(&self.params.boundary, status)
+    /// master report it.
+    pub fn end_of(&self, status: Status) -> Option<BubbleEnd> {
+        BubbleEnd::of(&self.params.boundary, status)
     }
 
     /// The step failed on `reason`: back to the last valid state, status `Failed`, the collapse

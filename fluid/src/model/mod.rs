@@ -1,13 +1,15 @@
 //! The bubble model, one concern per file (private modules; the public items are re-exported
 //! here): `params` (parameters, defaults, validation), `state` (the integrated state, the run
 //! history beside it, the FMU bytes), `stepper` (Heun time stepping, Eqs. 14-15, the step rule
-//! and the workspace), `rk` (the error-controlled Bogacki-Shampine 3(2) step), `collapse` (surface checks, pole meeting, projection), `diagnostics`,
+//! and the workspace), `rk` (the error-controlled Bogacki-Shampine 3(2) step), `collapse` (surface checks, pole meeting, projection), `end` (the named ends
+//! and their `end_state` codes), `diagnostics`,
 //! `boundaries` (structure nodes); here the model itself: setup, the initial state and the
 //! interface outputs.
 
 mod boundaries;
 mod collapse;
 mod diagnostics;
+mod end;
 mod linearise;
 mod params;
 mod rk;
@@ -15,9 +17,9 @@ mod state;
 mod stepper;
 
 pub use boundaries::{graded_wall, interface_nodes};
-pub(crate) use collapse::end_of;
 pub use collapse::{Collapse, JetDirection, IMMINENT, JET_RATIO};
 pub use diagnostics::{kelvin_impulse_z, Diagnostics};
+pub use end::{Body, BubbleEnd};
 pub use params::{
     Boundary, BubbleModel, FluidParams, Integrator, PressureMethod, StartCondition, Surface,
     TangentialDerivative, WallModel, DT_MIN_RATIO, LENGTH, MAX_GAMMA, MAX_GAS_RATIO, MAX_PANELS,

@@ -6,7 +6,7 @@ use super::params::{
     FluidParams, Integrator, PressureMethod, TangentialDerivative, SPHERE_SMOOTHING_EVERY,
 };
 use super::state::{FluidState, Status};
-use super::FluidModel;
+use super::{BubbleEnd, FluidModel};
 use crate::bem::Bem;
 use crate::error::{FluidError, SurfaceFailure};
 use crate::gas::dphi_dt;
@@ -300,7 +300,7 @@ impl FluidModel {
             Status::Running => {}
             Status::Failed(r) => return Err(FluidError::Terminated(r.name())),
             ended => {
-                let name = self.end_of(ended).map_or("ended", |(_, name)| name);
+                let name = self.end_of(ended).map_or("ended", BubbleEnd::text);
                 return Err(FluidError::Terminated(name));
             }
         }

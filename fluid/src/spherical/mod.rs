@@ -32,7 +32,7 @@ use crate::error::{FluidError, SurfaceFailure};
 use crate::kernel::{Panel, PanelQuadrature};
 use crate::linalg::{lu_factor, lu_solve};
 use crate::model::{
-    end_of, structure_nodes, Boundary, Collapse, Diagnostics, FluidParams, JetDirection,
+    structure_nodes, Boundary, BubbleEnd, Collapse, Diagnostics, FluidParams, JetDirection,
     RunHistory, StartCondition, Status, DT_GROWTH,
 };
 use std::f64::consts::PI;
@@ -192,9 +192,9 @@ impl SphericalModel {
         (&self.rs, &self.zs)
     }
 
-    /// The named end of `status` and its `end_state` code (the BEM's table).
-    pub fn end_of(&self, status: Status) -> Option<(u8, &'static str)> {
-        end_of(&self.params.boundary, status)
+    /// The named end of `status` (as the BEM's [`FluidModel::end_of`](crate::FluidModel::end_of)).
+    pub fn end_of(&self, status: Status) -> Option<BubbleEnd> {
+        BubbleEnd::of(&self.params.boundary, status)
     }
 
     fn gravity(&self) -> f64 {

@@ -100,7 +100,7 @@ impl SphericalModel {
             Status::Running => {}
             Status::Failed(r) => return Err(FluidError::Terminated(r.name())),
             ended => {
-                let name = self.end_of(ended).map_or("ended", |(_, n)| n);
+                let name = self.end_of(ended).map_or("ended", BubbleEnd::text);
                 return Err(FluidError::Terminated(name));
             }
         }

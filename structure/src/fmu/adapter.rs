@@ -146,7 +146,7 @@ impl<K: StructureKind> StructureAdapter<K> {
 }
 
 impl<K: StructureKind> Adapter for StructureAdapter<K> {
-    // 3: inside the export layer's Saved (the parameters before the state)
+    // 3: inside the export layer's WithParameters (the parameters before the state)
     const STATE_FORMAT_VERSION: u32 = 3;
     const IDENTIFIER: &'static str = K::IDENTIFIER;
     type State = FmuState;
