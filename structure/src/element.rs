@@ -6,6 +6,7 @@
 
 use crate::error::StructureError;
 use crate::material::Material;
+use nalgebra::{Matrix2, Matrix2x4, Matrix4, Matrix4x2, SMatrix, SVector, Vector2, Vector4};
 
 /// Integration of the element stiffness.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -24,8 +25,14 @@ pub enum Integration {
     BBar,
 }
 
-/// Element stiffness / mass matrix type (8 x 8).
-pub type Mat8 = [[f64; 8]; 8];
+/// Element stiffness / mass matrix (8 x 8, fixed-size and on the stack), indexed `k[(i, j)]`.
+pub type Mat8 = SMatrix<f64, 8, 8>;
+/// Element displacement vector `[u_r0, u_z0, u_r1, u_z1, ...]`.
+pub type Vec8 = SVector<f64, 8>;
+/// Node coordinates of an element, `(r, z)` per node, counter-clockwise.
+pub type Coords = [Vector2<f64>; 4];
+/// Strain-displacement matrix (4 x 8): rows `e_r, e_z, e_theta, g_rz`.
+type BMat = SMatrix<f64, 4, 8>;
 
 const G2: [f64; 2] = [-0.577_350_269_189_625_8, 0.577_350_269_189_625_8];
 const G3: [(f64, f64); 3] = [
@@ -35,53 +42,50 @@ const G3: [(f64, f64); 3] = [
 ];
 const CORNERS: [(f64, f64); 4] = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
 
-/// Shape functions and parametric derivatives at (xi, eta).
-fn shape(xi: f64, eta: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
-    let mut n = [0.0; 4];
-    let mut dxi = [0.0; 4];
-    let mut deta = [0.0; 4];
-    for (a, &(xa, ea)) in CORNERS.iter().enumerate() {
-        n[a] = 0.25 * (1.0 + xa * xi) * (1.0 + ea * eta);
-        dxi[a] = 0.25 * xa * (1.0 + ea * eta);
-        deta[a] = 0.25 * ea * (1.0 + xa * xi);
-    }
-    (n, dxi, deta)
+/// Shape functions N and their parametric derivatives (rows d/dxi, d/deta) at (xi, eta).
+fn shape(xi: f64, eta: f64) -> (Vector4<f64>, Matrix2x4<f64>) {
+    let n = Vector4::from_fn(|a, _| {
+        let (xa, ea) = CORNERS[a];
+        0.25 * (1.0 + xa * xi) * (1.0 + ea * eta)
+    });
+    let dn = Matrix2x4::from_fn(|i, a| {
+        let (xa, ea) = CORNERS[a];
+        if i == 0 {
+            0.25 * xa * (1.0 + ea * eta)
+        } else {
+            0.25 * ea * (1.0 + xa * xi)
+        }
+    });
+    (n, dn)
 }
 
-/// Geometry at a point: N, dN/dr, dN/dz, r, det J.
+/// Geometry at a point: N, its gradient (rows dN/dr, dN/dz), r, det J.
 struct Point {
-    n: [f64; 4],
-    dr: [f64; 4],
-    dz: [f64; 4],
+    n: Vector4<f64>,
+    grad: Matrix2x4<f64>,
     r: f64,
     det: f64,
 }
 
-fn point(x: &[[f64; 2]; 4], xi: f64, eta: f64) -> Point {
-    let (n, dxi, deta) = shape(xi, eta);
-    let (mut r_xi, mut r_eta, mut z_xi, mut z_eta, mut r) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    for a in 0..4 {
-        r_xi += dxi[a] * x[a][0];
-        r_eta += deta[a] * x[a][0];
-        z_xi += dxi[a] * x[a][1];
-        z_eta += deta[a] * x[a][1];
-        r += n[a] * x[a][0];
+fn point(x: &Coords, xi: f64, eta: f64) -> Point {
+    let (n, dn) = shape(xi, eta);
+    let xm = Matrix4x2::from_fn(|a, c| x[a][c]);
+    // J = [[r_xi, z_xi], [r_eta, z_eta]]; grad = J^-1 dN = adj(J) dN / det J
+    let j = dn * xm;
+    let det = j.determinant();
+    let adj = Matrix2::new(j[(1, 1)], -j[(0, 1)], -j[(1, 0)], j[(0, 0)]);
+    Point {
+        n,
+        grad: adj * dn / det,
+        r: n.dot(&xm.column(0)),
+        det,
     }
-    let det = r_xi * z_eta - z_xi * r_eta;
-    let mut dr = [0.0; 4];
-    let mut dz = [0.0; 4];
-    for a in 0..4 {
-        dr[a] = (z_eta * dxi[a] - z_xi * deta[a]) / det;
-        dz[a] = (-r_eta * dxi[a] + r_xi * deta[a]) / det;
-    }
-    Point { n, dr, dz, r, det }
 }
 
 /// Check that the element is not inverted or degenerate: det J > 1e-12 d^2 at the four corners
 /// (d the sum of its diagonals' lengths: a smaller det J is zero to rounding), r >= 0.
-pub fn check_geometry(x: &[[f64; 2]; 4], elem: usize) -> Result<(), StructureError> {
-    let size =
-        (x[2][0] - x[0][0]).hypot(x[2][1] - x[0][1]) + (x[3][0] - x[1][0]).hypot(x[3][1] - x[1][1]);
+pub fn check_geometry(x: &Coords, elem: usize) -> Result<(), StructureError> {
+    let size = (x[2] - x[0]).norm() + (x[3] - x[1]).norm();
     for (c, &(xi, eta)) in CORNERS.iter().enumerate() {
         let p = point(x, xi, eta);
         let floor = 1e-12 * size * size;
@@ -105,48 +109,41 @@ pub fn check_geometry(x: &[[f64; 2]; 4], elem: usize) -> Result<(), StructureErr
     Ok(())
 }
 
-/// Strain-displacement matrix rows (4 x 8) at a point.
-fn bmat(p: &Point) -> [[f64; 8]; 4] {
-    let mut b = [[0.0; 8]; 4];
+/// Strain-displacement matrix (4 x 8) at a point.
+fn bmat(p: &Point) -> BMat {
+    let mut b = BMat::zeros();
     for a in 0..4 {
-        b[0][2 * a] = p.dr[a];
-        b[1][2 * a + 1] = p.dz[a];
-        b[2][2 * a] = p.n[a] / p.r;
-        b[3][2 * a] = p.dz[a];
-        b[3][2 * a + 1] = p.dr[a];
+        let (dr, dz) = (p.grad[(0, a)], p.grad[(1, a)]);
+        b[(0, 2 * a)] = dr;
+        b[(1, 2 * a + 1)] = dz;
+        b[(2, 2 * a)] = p.n[a] / p.r;
+        b[(3, 2 * a)] = dz;
+        b[(3, 2 * a + 1)] = dr;
     }
     b
 }
 
-fn dmat(m: &Material) -> [[f64; 4]; 4] {
+fn dmat(m: &Material) -> Matrix4<f64> {
     let (l, mu) = (m.lambda(), m.mu());
     let d = l + 2.0 * mu;
-    [
-        [d, l, l, 0.0],
-        [l, d, l, 0.0],
-        [l, l, d, 0.0],
-        [0.0, 0.0, 0.0, mu],
-    ]
+    #[rustfmt::skip]
+    let dm = Matrix4::new(
+        d, l, l, 0.0,
+        l, d, l, 0.0,
+        l, l, d, 0.0,
+        0.0, 0.0, 0.0, mu,
+    );
+    dm
 }
 
-fn add_btdb(k: &mut Mat8, b: &[[f64; 8]; 4], d: &[[f64; 4]; 4], w: f64) {
-    let mut db = [[0.0; 8]; 4];
-    for i in 0..4 {
-        for c in 0..8 {
-            db[i][c] = (0..4).map(|j| d[i][j] * b[j][c]).sum();
-        }
-    }
-    for r in 0..8 {
-        for c in 0..8 {
-            let s: f64 = (0..4).map(|i| b[i][r] * db[i][c]).sum();
-            k[r][c] += w * s;
-        }
-    }
+/// `k += w B^T D B`, without an 8 x 8 temporary.
+fn add_btdb(k: &mut Mat8, b: &BMat, d: &Matrix4<f64>, w: f64) {
+    k.gemm_tr(w, b, &(d * b), 1.0);
 }
 
 /// Element stiffness (per radian). The geometry is assumed checked by [`check_geometry`].
-pub fn stiffness(x: &[[f64; 2]; 4], mat: &Material, integ: Integration) -> Mat8 {
-    let mut k = [[0.0; 8]; 8];
+pub fn stiffness(x: &Coords, mat: &Material, integ: Integration) -> Mat8 {
+    let mut k = Mat8::zeros();
     let d = dmat(mat);
     match integ {
         Integration::Full => {
@@ -158,15 +155,9 @@ pub fn stiffness(x: &[[f64; 2]; 4], mat: &Material, integ: Integration) -> Mat8 
             }
         }
         Integration::SelectiveReduced => {
-            let kappa = mat.bulk();
-            let mut dvol = [[0.0; 4]; 4];
-            let mut ddev = d;
-            for i in 0..3 {
-                for j in 0..3 {
-                    dvol[i][j] = kappa;
-                    ddev[i][j] -= kappa;
-                }
-            }
+            let mut dvol = Matrix4::zeros();
+            dvol.fixed_view_mut::<3, 3>(0, 0).fill(mat.bulk());
+            let ddev = d - dvol;
             for &xi in &G2 {
                 for &eta in &G2 {
                     let p = point(x, xi, eta);
@@ -178,29 +169,27 @@ pub fn stiffness(x: &[[f64; 2]; 4], mat: &Material, integ: Integration) -> Mat8 
         }
         Integration::BBar => {
             // mean volumetric row over the element, weight r detJ
-            let mut pts = Vec::with_capacity(4);
-            let mut bvol_mean = [0.0; 8];
+            let mut pts = [(BMat::zeros(), 0.0); 4];
+            let mut bvol_mean = SMatrix::<f64, 1, 8>::zeros();
             let mut vol = 0.0;
-            for &xi in &G2 {
-                for &eta in &G2 {
-                    let p = point(x, xi, eta);
-                    let b = bmat(&p);
-                    let w = p.r * p.det;
-                    for c in 0..8 {
-                        bvol_mean[c] += w * (b[0][c] + b[1][c] + b[2][c]);
-                    }
-                    vol += w;
-                    pts.push((b, w));
-                }
+            for (q, (xi, eta)) in G2
+                .iter()
+                .flat_map(|&xi| G2.map(|eta| (xi, eta)))
+                .enumerate()
+            {
+                let p = point(x, xi, eta);
+                let b = bmat(&p);
+                let w = p.r * p.det;
+                bvol_mean += (b.row(0) + b.row(1) + b.row(2)) * w;
+                vol += w;
+                pts[q] = (b, w);
             }
-            bvol_mean.iter_mut().for_each(|v| *v /= vol);
+            bvol_mean /= vol;
             for (mut b, w) in pts {
-                for c in 0..8 {
-                    let bv = b[0][c] + b[1][c] + b[2][c];
-                    let corr = (bvol_mean[c] - bv) / 3.0;
-                    b[0][c] += corr;
-                    b[1][c] += corr;
-                    b[2][c] += corr;
+                let corr = (bvol_mean - (b.row(0) + b.row(1) + b.row(2))) / 3.0;
+                for i in 0..3 {
+                    let row = b.row(i) + corr;
+                    b.set_row(i, &row);
                 }
                 add_btdb(&mut k, &b, &d, w);
             }
@@ -210,26 +199,21 @@ pub fn stiffness(x: &[[f64; 2]; 4], mat: &Material, integ: Integration) -> Mat8 
 }
 
 /// Consistent element mass (per radian), 3x3 Gauss (exact for the bilinear geometry).
-pub fn mass(x: &[[f64; 2]; 4], rho: f64) -> Mat8 {
-    let mut m = [[0.0; 8]; 8];
+pub fn mass(x: &Coords, rho: f64) -> Mat8 {
+    // the scalar mass N N^T, the same for u_r and u_z
+    let mut m = Matrix4::zeros();
     for &(xi, wx) in &G3 {
         for &(eta, we) in &G3 {
             let p = point(x, xi, eta);
             let w = wx * we * rho * p.r * p.det;
-            for a in 0..4 {
-                for b in 0..4 {
-                    let v = w * p.n[a] * p.n[b];
-                    m[2 * a][2 * b] += v;
-                    m[2 * a + 1][2 * b + 1] += v;
-                }
-            }
+            m += (p.n * w) * p.n.transpose();
         }
     }
-    m
+    m.kronecker(&Matrix2::identity())
 }
 
 /// Per-radian volume `integral r dr dz` of the element.
-pub fn volume_per_radian(x: &[[f64; 2]; 4]) -> f64 {
+pub fn volume_per_radian(x: &Coords) -> f64 {
     let mut v = 0.0;
     for &xi in &G2 {
         for &eta in &G2 {
@@ -241,22 +225,20 @@ pub fn volume_per_radian(x: &[[f64; 2]; 4]) -> f64 {
 }
 
 /// Strains `[e_r, e_z, e_theta, g_rz]` at parametric point (xi, eta) for element displacements `u`.
-pub fn strain_at(x: &[[f64; 2]; 4], u: &[f64; 8], xi: f64, eta: f64) -> [f64; 4] {
-    let p = point(x, xi, eta);
-    let b = bmat(&p);
-    let mut e = [0.0; 4];
-    for i in 0..4 {
-        e[i] = (0..8).map(|c| b[i][c] * u[c]).sum();
-    }
-    e
+pub fn strain_at(x: &Coords, u: &Vec8, xi: f64, eta: f64) -> Vector4<f64> {
+    bmat(&point(x, xi, eta)) * u
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn distorted() -> [[f64; 2]; 4] {
-        [[0.3, -0.2], [1.4, 0.1], [1.2, 1.3], [0.1, 0.9]]
+    fn coords(x: [[f64; 2]; 4]) -> Coords {
+        x.map(Vector2::from)
+    }
+
+    fn distorted() -> Coords {
+        coords([[0.3, -0.2], [1.4, 0.1], [1.2, 1.3], [0.1, 0.9]])
     }
 
     fn mat() -> Material {
@@ -276,10 +258,10 @@ mod tests {
             for i in 0..8 {
                 for j in 0..8 {
                     assert!(
-                        (k[i][j] - k[j][i]).abs() <= 1e-13 * k[i][i].abs().max(1.0),
+                        (k[(i, j)] - k[(j, i)]).abs() <= 1e-13 * k[(i, i)].abs().max(1.0),
                         "{integ:?}"
                     );
-                    assert!((m[i][j] - m[j][i]).abs() <= 1e-15);
+                    assert!((m[(i, j)] - m[(j, i)]).abs() <= 1e-15);
                 }
             }
         }
@@ -288,16 +270,15 @@ mod tests {
     #[test]
     fn rigid_vertical_translation_has_zero_energy() {
         let x = distorted();
-        let u = [0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0];
+        let u = Vec8::from_fn(|c, _| (c % 2) as f64);
         for integ in [
             Integration::Full,
             Integration::SelectiveReduced,
             Integration::BBar,
         ] {
             let k = stiffness(&x, &mat(), integ);
-            let scale = k[0][0].abs();
-            for row in &k {
-                let f: f64 = (0..8).map(|c| row[c] * u[c]).sum();
+            let scale = k[(0, 0)].abs();
+            for f in (k * u).iter() {
                 assert!(f.abs() < 1e-13 * scale, "{integ:?}: {f}");
             }
         }
@@ -308,7 +289,7 @@ mod tests {
         // u_r = c r, u_z = d z + g r + h  ->  e_r = c, e_z = d, e_theta = c, g_rz = g
         let x = distorted();
         let (c, d, g, h) = (0.01, -0.02, 0.005, 0.3);
-        let mut u = [0.0; 8];
+        let mut u = Vec8::zeros();
         for a in 0..4 {
             u[2 * a] = c * x[a][0];
             u[2 * a + 1] = d * x[a][1] + g * x[a][0] + h;
@@ -333,7 +314,7 @@ mod tests {
         let m = mass(&x, 2.5);
         let tot: f64 = (0..4)
             .flat_map(|a| (0..4).map(move |b| (a, b)))
-            .map(|(a, b)| m[2 * a][2 * b])
+            .map(|(a, b)| m[(2 * a, 2 * b)])
             .sum();
         assert!((tot - 2.5 * volume_per_radian(&x)).abs() < 1e-14);
     }
@@ -355,19 +336,19 @@ mod tests {
             let z0 = rnd() - 0.5;
             let (w, h) = (0.2 + rnd(), 0.2 + rnd());
             let mut j = |s: f64| 0.3 * s * (rnd() - 0.5);
-            let x = [
+            let x = coords([
                 [r0 + j(w), z0 + j(h)],
                 [r0 + w + j(w), z0 + j(h)],
                 [r0 + w + j(w), z0 + h + j(h)],
                 [r0 + j(w), z0 + h + j(h)],
-            ];
+            ]);
             if x.iter().any(|p| p[0] < 0.0) || check_geometry(&x, 0).is_err() {
                 continue;
             }
             checked += 1;
             let mat = Material::new(1.0, 1.0 + rnd(), 0.45 * rnd()).unwrap();
             let (c, d, g) = (rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
-            let mut ul = [0.0; 8];
+            let mut ul = Vec8::zeros();
             for a in 0..4 {
                 ul[2 * a] = c * x[a][0];
                 ul[2 * a + 1] = d * x[a][1] + g * x[a][0];
@@ -382,19 +363,16 @@ mod tests {
                 Integration::BBar,
             ] {
                 let k = stiffness(&x, &mat, integ);
-                let scale = (0..8).map(|i| k[i][i]).fold(0.0, f64::max);
+                let scale = k.diagonal().max();
                 for i in 0..8 {
                     for jj in 0..8 {
-                        assert!((k[i][jj] - k[jj][i]).abs() < 1e-12 * scale);
+                        assert!((k[(i, jj)] - k[(jj, i)]).abs() < 1e-12 * scale);
                     }
-                    let f: f64 = (0..4).map(|a| k[i][2 * a + 1]).sum();
+                    let f: f64 = (0..4).map(|a| k[(i, 2 * a + 1)]).sum();
                     assert!(f.abs() < 1e-12 * scale, "heave");
                 }
-                let v: Vec<f64> = (0..8).map(|_| rnd() - 0.5).collect();
-                let q: f64 = (0..8)
-                    .flat_map(|i| (0..8).map(move |jj| (i, jj)))
-                    .map(|(i, jj)| v[i] * k[i][jj] * v[jj])
-                    .sum();
+                let v = Vec8::from_fn(|_, _| rnd() - 0.5);
+                let q = v.dot(&(k * v));
                 assert!(q > -1e-12 * scale, "{integ:?}: x^T K x = {q}");
             }
         }
@@ -414,7 +392,7 @@ mod tests {
     #[test]
     fn a_flat_element_is_refused_with_the_rule_applied() {
         // a 1 x 1e-13 rectangle: det J = 0.25 * 1e-13 > 0, floor 1e-12 * (2 * ~1)^2 = 4e-12
-        let x = [[1.0, 0.0], [2.0, 0.0], [2.0, 1e-13], [1.0, 1e-13]];
+        let x = coords([[1.0, 0.0], [2.0, 0.0], [2.0, 1e-13], [1.0, 1e-13]]);
         let e = check_geometry(&x, 3).unwrap_err().to_string();
         assert!(e.contains("det J = 2.500e-14"), "{e}");
         assert!(e.contains("must be > 1e-12 d^2 = 4.000e-12"), "{e}");

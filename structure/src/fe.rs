@@ -115,7 +115,7 @@ impl FeModel {
             let me = element::mass(&x, mat.rho);
             let d = dofs(c);
             for a in 0..4 {
-                node_mass[c[a]] += (0..4).map(|b| me[2 * a][2 * b]).sum::<f64>();
+                node_mass[c[a]] += (0..4).map(|b| me[(2 * a, 2 * b)]).sum::<f64>();
             }
             for i in 0..8 {
                 if d[i] == NONE {
@@ -126,7 +126,7 @@ impl FeModel {
                         continue;
                     }
                     // add each unordered pair once; diagonal of the element once
-                    let (kv, mv) = (ke[i][j], me[i][j]);
+                    let (kv, mv) = (ke[(i, j)], me[(i, j)]);
                     if d[i] == d[j] && i != j {
                         k.add(d[i], d[j], 2.0 * kv);
                         m.add(d[i], d[j], 2.0 * mv);

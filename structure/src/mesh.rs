@@ -7,6 +7,7 @@
 use crate::element;
 use crate::error::{invalid, StructureError};
 use crate::material::Material;
+use nalgebra::Vector2;
 
 /// A finite-element mesh in the meridian plane.
 #[derive(Debug, Clone, PartialEq)]
@@ -69,9 +70,9 @@ impl Mesh {
     }
 
     /// Coordinates of element `e`.
-    pub fn element_coords(&self, e: usize) -> [[f64; 2]; 4] {
+    pub fn element_coords(&self, e: usize) -> element::Coords {
         let c = self.elements[e];
-        [0, 1, 2, 3].map(|a| [self.r[c[a]], self.z[c[a]]])
+        [0, 1, 2, 3].map(|a| Vector2::new(self.r[c[a]], self.z[c[a]]))
     }
 
     /// Check sizes, connectivity, element geometry, axis constraints and the wetted list.

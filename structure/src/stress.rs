@@ -37,13 +37,13 @@ impl FeModel {
         let nodal = |v: usize, c: usize| self.eq_of(v, c).map_or(0.0, |e| u[e]);
         for (e, conn) in mesh.elements.iter().enumerate() {
             let x = mesh.element_coords(e);
-            let mut ue = [0.0; 8];
+            let mut ue = crate::element::Vec8::zeros();
             for (a, &v) in conn.iter().enumerate() {
                 ue[2 * a] = nodal(v, 0);
                 ue[2 * a + 1] = nodal(v, 1);
             }
             let eps = crate::element::strain_at(&x, &ue, 0.0, 0.0);
-            out[e] = von_mises(&stress(&self.materials()[mesh.group[e]], &eps));
+            out[e] = von_mises(&stress(&self.materials()[mesh.group[e]], &eps.into()));
         }
     }
 }
