@@ -45,7 +45,7 @@ SECTION_AFTER = re.compile(
 # A document cited by its bare upper-case name and a section number, without ".md".
 BARE = re.compile(r"\b([A-Z][A-Z_]{3,})[ \t]+(?:sections?|sec\.)[ \t]*\d")
 TRACKER = re.compile(r"\bissues?[ \t]*[#-]?[ \t]*[0-9]", re.IGNORECASE)
-OUTSIDE = re.compile(r"\.\./shared|/work/(?:shared|main|wt-)")
+OUTSIDE = re.compile(r"\.\./shared|/work/[a-z]")
 COMMENT_JOIN = re.compile(r"(-?)[ \t]*\n[ \t]*(?://[!/]?|#|\*)?[ \t]*")
 PAREN = re.compile(r"[ \t]+\([^()]*(?:\([^()]*\)[^()]*)*\)\Z")
 BOLD = re.compile(r"\A\*\*(.+?)\*\*(?!\w)")

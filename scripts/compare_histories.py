@@ -48,5 +48,8 @@ def compare(old, new):
 
 if __name__ == "__main__":
     a = sys.argv[1:]
+    if not a or len(a) % 2 or a[0] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0 if a and a[0] in ("-h", "--help") else 2)
     for i in range(0, len(a), 2):
         print(compare(a[i], a[i + 1]))

@@ -5,7 +5,7 @@
 //! its functions and a full stderr are refusals, not panics or hangs.
 
 mod common;
-use common::{cosim, fresh_dir, root, send_signal};
+use common::{cosim, exits_with, fresh_dir, root, send_signal};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -534,20 +534,18 @@ fn an_fmu_without_its_functions_exits_2_naming_them() {
         }
     }
     let out = work.join("o");
-    let o = cosim(&[
-        "run",
-        "scenes/rigid_wall.toml",
-        "--fmus",
-        s(&fmus),
-        "--no-plots",
-        "--out",
-        s(&out),
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("does not export the FMI 2.0 functions fmi2Instantiate"),
-        "{err}"
+    exits_with(
+        2,
+        &[
+            "run",
+            "scenes/rigid_wall.toml",
+            "--fmus",
+            s(&fmus),
+            "--no-plots",
+            "--out",
+            s(&out),
+        ],
+        &["does not export the FMI 2.0 functions fmi2Instantiate"],
     );
     assert!(!out.exists());
 
@@ -785,32 +783,35 @@ fn a_file_for_a_folder_and_an_fmu_without_its_scene_exit_2_naming_them() {
     let work = tmp("filefolder");
     let file = work.join("a_file");
     std::fs::write(&file, "x").unwrap();
-    let o = cosim(&["crosscheck-layout", s(&file)]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("a_file: is a file, not a folder"), "{err}");
+    exits_with(
+        2,
+        &["crosscheck-layout", s(&file)],
+        &["a_file: is a file, not a folder"],
+    );
     assert_eq!(std::fs::read(&file).unwrap(), b"x");
     // `--out` that cannot be created (under a file), `sweep --out FILE`: exit 2 as well
     let under = file.join("sub");
-    let o = cosim(&[
-        "run",
-        "scenes/rigid_wall.toml",
-        "--in-process",
-        "--out",
-        s(&under),
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("a_file"), "{err}");
-    let o = cosim(&[
-        "sweep",
-        "studies/accuracy/rayleigh.sweep.toml",
-        "--out",
-        s(&file),
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("a_file"), "{err}");
+    exits_with(
+        2,
+        &[
+            "run",
+            "scenes/rigid_wall.toml",
+            "--in-process",
+            "--out",
+            s(&under),
+        ],
+        &["a_file"],
+    );
+    exits_with(
+        2,
+        &[
+            "sweep",
+            "studies/accuracy/rayleigh.sweep.toml",
+            "--out",
+            s(&file),
+        ],
+        &["a_file"],
+    );
     assert_eq!(std::fs::read(&file).unwrap(), b"x");
 
     let packed = work.join("packed");
@@ -837,20 +838,18 @@ fn a_file_for_a_folder_and_an_fmu_without_its_scene_exit_2_naming_them() {
         }
     }
     let out = work.join("o");
-    let o = cosim(&[
-        "run",
-        "scenes/rigid_wall.toml",
-        "--fmus",
-        s(&fmus),
-        "--no-plots",
-        "--out",
-        s(&out),
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("bubble_fluid.fmu has no resources/scene.toml"),
-        "{err}"
+    exits_with(
+        2,
+        &[
+            "run",
+            "scenes/rigid_wall.toml",
+            "--fmus",
+            s(&fmus),
+            "--no-plots",
+            "--out",
+            s(&out),
+        ],
+        &["bubble_fluid.fmu has no resources/scene.toml"],
     );
     assert!(!out.exists());
 
@@ -1009,31 +1008,27 @@ fn fmus_of_the_same_effective_scene_are_accepted_however_it_was_given() {
 /// (it passed and failed in the run with "matrix not positive definite" naming no key).
 #[test]
 fn a_thin_shell_and_a_nearly_incompressible_material_name_their_keys() {
-    let o = cosim(&[
-        "check",
-        "scenes/compliant_sphere.toml",
-        "--set",
-        "structure.fe.thickness=1e-12",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("structure.fe.thickness = 1e-12: with structure.fe.mass_ratio = 226"),
-        "{err}"
+    exits_with(
+        2,
+        &[
+            "check",
+            "scenes/compliant_sphere.toml",
+            "--set",
+            "structure.fe.thickness=1e-12",
+        ],
+        &[
+            "structure.fe.thickness = 1e-12: with structure.fe.mass_ratio = 226",
+            "density",
+        ],
     );
-    assert!(err.contains("density"), "{err}");
-    let o = cosim(&[
-        "check",
-        "scenes/compliant_sphere.toml",
-        "--set",
-        "structure.materials.steel.poisson_ratio=0.4999999999",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains(
-            "structure.materials.steel.poisson_ratio = 0.4999999999: must be at most 0.4999999995"
-        ),
-        "{err}"
+    exits_with(
+        2,
+        &[
+            "check",
+            "scenes/compliant_sphere.toml",
+            "--set",
+            "structure.materials.steel.poisson_ratio=0.4999999999",
+        ],
+        &["structure.materials.steel.poisson_ratio = 0.4999999999: must be at most 0.4999999995"],
     );
 }

@@ -2,7 +2,7 @@
 //! finished cases, an extended grid runs only its new cases, a bad case refuses the whole sweep.
 
 mod common;
-use common::{cosim, fresh_dir, root, send_signal};
+use common::{cosim, exits_with, fresh_dir, root, send_signal};
 use std::path::{Path, PathBuf};
 use std::process::Stdio;
 use std::time::{Duration, Instant};
@@ -178,9 +178,11 @@ fn one_bad_case_refuses_the_sweep_and_runs_nothing() {
     let d = tmp("bad");
     let f = sweep_file(&d, &["1.5", "0.2"], &["0.3"], 10);
     let out = d.join("out");
-    let o = cosim(&["sweep", f.to_str().unwrap(), "--out", out.to_str().unwrap()]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    let err = exits_with(
+        2,
+        &["sweep", f.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        &[],
+    );
     assert!(err.contains("case 2") && err.contains("bubble"), "{err}");
     assert!(!out.exists());
 }

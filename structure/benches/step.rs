@@ -1,5 +1,5 @@
 //! Assembly and one time step for the report's meshes and 10x / 100x more elements (radially).
-//! Run: `CARGO_TARGET_DIR=/work/target-structure cargo bench -p structure --bench step`
+//! Run: `cargo bench -p structure --bench step`
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;

@@ -40,6 +40,18 @@ pub fn cosim(args: &[&str]) -> std::process::Output {
         .expect("run bubble-cosim")
 }
 
+/// Run `bubble-cosim args` in the workspace root, assert that it exits with `code` and that its
+/// stderr says every one of `says`; its stderr.
+pub fn exits_with(code: i32, args: &[&str], says: &[&str]) -> String {
+    let o = cosim(args);
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
+    for s in says {
+        assert!(err.contains(s), "{args:?}: no {s:?} in: {err}");
+    }
+    err
+}
+
 /// A fresh, empty folder under the temporary folder, named after the test and the process.
 pub fn fresh_dir(prefix: &str, name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("{prefix}-{name}-{}", std::process::id()));
