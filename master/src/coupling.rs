@@ -154,6 +154,9 @@ pub struct RunResult {
     pub profiles: Vec<Profile>,
     pub end: EndReason,
     pub initial: Row,
+    /// With `coupling.energy_check = false`: the first step at which the check would have
+    /// stopped the run ([`EndReason::Unstable`] with its figures), `None` if it never would.
+    pub unchecked_instability: Option<EndReason>,
 }
 
 /// What the loop reports as it goes, and how it is asked to stop.
@@ -457,6 +460,7 @@ pub fn run(
     engine.start(&mut pair)?;
     // The largest net interface work so far (either side's view): the scale of the energy check.
     let (mut work_f, mut work_s, mut work_peak) = (0.0, 0.0, 0.0f64);
+    let mut unchecked = None;
     let mut t = 0.0;
     let mut last = initial.clone();
     let mut steps = 0u64;
@@ -572,11 +576,15 @@ pub fn run(
         // scheme sees the structure at rest while it starts to move), a one-step mismatch that
         // the growing net work then dilutes.
         if steps >= 3 && (work_f - work_s).abs() > 0.5 * work_peak + work_floor {
-            break EndReason::Unstable {
+            let unstable = EndReason::Unstable {
                 at: t,
                 work_fluid: work_f,
                 work_structure: work_s,
             };
+            if scheme.energy_check {
+                break unstable;
+            }
+            unchecked.get_or_insert(unstable);
         }
         if collapsed {
             break EndReason::Collapsed(bubble_end(&last));
@@ -589,5 +597,6 @@ pub fn run(
         profiles,
         end,
         initial,
+        unchecked_instability: unchecked,
     })
 }

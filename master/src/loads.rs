@@ -294,6 +294,7 @@ mod tests {
             rows: rows[1..].to_vec(),
             profiles: Vec::new(),
             end: EndReason::EndTime,
+            unchecked_instability: None,
         };
         let l = interface_loads(&res, &[0.0, 0.3], &[1.0, 1.4], p_inf);
         assert_eq!(l.len(), 2);
@@ -317,6 +318,7 @@ mod tests {
             rows: vec![Row::default()],
             profiles: Vec::new(),
             end: EndReason::EndTime,
+            unchecked_instability: None,
         };
         assert!(interface_loads(&none, &[0.0], &[0.0], 1.0).is_empty());
     }

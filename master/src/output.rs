@@ -498,6 +498,28 @@ pub fn coupling_warnings(scene: &scene::Scene, res: &RunResult) -> Vec<String> {
     )]
 }
 
+/// A run with `coupling.energy_check = false` says so in its summary, with the time the check
+/// would have stopped it: its results past that time are those of an unstable scheme.
+pub fn energy_check_warnings(scene: &scene::Scene, res: &RunResult) -> Vec<String> {
+    if scene.coupling.energy_check || !scene.has_structure() {
+        return Vec::new();
+    }
+    vec![match &res.unchecked_instability {
+        Some(EndReason::Unstable {
+            at,
+            work_fluid,
+            work_structure,
+        }) => format!(
+            "coupling.energy_check = false: the interface energy check would have stopped this \
+             run at t = {at} (interface work by the fluid {work_fluid:.4e}, on the structure \
+             {work_structure:.4e}); the results after it are those of an unstable coupling"
+        ),
+        _ => "coupling.energy_check = false: the interface energy check was off; it would not \
+              have stopped this run"
+            .to_string(),
+    }]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -515,6 +537,7 @@ mod tests {
             rows: vec![row],
             profiles: Vec::new(),
             end: EndReason::EndTime,
+            unchecked_instability: None,
         };
         let s = Summary::from_run("c", "in-process", "none", &res, 1.0);
         let v = serde_json::to_value(&s).unwrap();

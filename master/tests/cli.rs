@@ -524,6 +524,54 @@ fn an_unstable_explicit_run_stops_with_the_instability_message() {
     }
 }
 
+/// The energy check is on by default: the unstable run above stops (exit 3). Switched off
+/// (`coupling.energy_check = false`, the report's scheme as the report ran it), the same run goes
+/// on past the time the check would have stopped it, and its summary says when that was.
+#[test]
+fn the_energy_check_is_on_by_default_and_switching_it_off_is_reported() {
+    assert!(scene::Coupling::default().energy_check);
+    let run = |name: &str, extra: &[&str]| {
+        let out = tmp(name);
+        let mut args = vec![
+            "run",
+            "scenes/compliant_sphere.toml",
+            "--in-process",
+            "--no-plots",
+            "--out",
+            out.to_str().unwrap(),
+            "--set",
+            "structure.fe.mass_ratio=92",
+            "--set",
+            "bubble.panels=20",
+        ];
+        args.extend_from_slice(extra);
+        let o = cosim(&args);
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        (o, s)
+    };
+    let (checked, on) = run("energy-check-on", &[]);
+    assert_eq!(checked.status.code(), Some(3));
+    let (unchecked, off) = run(
+        "energy-check-off",
+        &["--set", "coupling.energy_check=false"],
+    );
+    let err = String::from_utf8_lossy(&unchecked.stderr);
+    assert!(!err.contains("coupling instability"), "{err}");
+    let warnings = off["warnings"].to_string();
+    let said = "coupling.energy_check = false: the interface energy check would have stopped this run at t = ";
+    assert!(warnings.contains(said), "{warnings}");
+    assert!(!on["warnings"].to_string().contains("energy_check"));
+    // it went on past the stop: the stop time named is the checked run's end, and later steps exist
+    let t_stop = on["t_end"].as_f64().unwrap();
+    assert!(
+        warnings.contains(&format!("at t = {t_stop} ")),
+        "{t_stop}: {warnings}"
+    );
+    assert!(off["steps"].as_u64().unwrap() > on["steps"].as_u64().unwrap());
+}
+
 fn check_unstable(o: &std::process::Output, out: &Path) {
     {
         let err = String::from_utf8_lossy(&o.stderr);

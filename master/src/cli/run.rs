@@ -271,6 +271,9 @@ pub(crate) fn run(
     summary
         .warnings
         .extend(master::output::coupling_warnings(scene, &res));
+    summary
+        .warnings
+        .extend(master::output::energy_check_warnings(scene, &res));
     for w in &summary.warnings {
         eprintln!("warning: {w}");
     }

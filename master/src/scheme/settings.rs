@@ -39,6 +39,8 @@ pub struct Scheme {
     pub extrapolation: u8,
     /// Order (0, 1) of the interpolation of inputs computed for the step.
     pub interpolation: u8,
+    /// Stop at the interface-energy instability (`coupling.energy_check`).
+    pub energy_check: bool,
 }
 
 impl Scheme {
@@ -66,6 +68,7 @@ impl Scheme {
             },
             extrapolation: c.extrapolation,
             interpolation: c.interpolation_order(),
+            energy_check: c.energy_check,
         }
     }
 

@@ -137,6 +137,10 @@ pub struct Numerics {
     pub ode_tol: f64,
 }
 
+fn is_on(b: &bool) -> bool {
+    *b
+}
+
 fn is_default_tolerance(t: &f64) -> bool {
     *t == d_tolerance()
 }
@@ -356,6 +360,14 @@ pub struct Coupling {
     /// both for parallel_implicit (each field is iterated; one alone can pass by coincidence).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub field: Option<ConvergenceField>,
+    /// Stop a run whose two sides' views of the interface work drift apart by more than half the
+    /// largest net work exchanged (the added-mass instability of an explicit scheme past its
+    /// limit: exit 3). Default true. `false` lets such a run go on, to see what a scheme past its
+    /// limit computes; the summary then carries a warning with the time the check would have
+    /// stopped it. Written into the effective scene only when off, so that the scenes (the FMUs'
+    /// GUIDs, the sweep case ids) of checked runs are those from before the key existed.
+    #[serde(default = "super::d_true", skip_serializing_if = "is_on")]
+    pub energy_check: bool,
 }
 
 /// The interface field(s) an implicit scheme's convergence measure looks at.
@@ -414,6 +426,7 @@ impl Default for Coupling {
             extrapolation: 0,
             interpolation: None,
             field: None,
+            energy_check: true,
         }
     }
 }
