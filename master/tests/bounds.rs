@@ -5,7 +5,7 @@
 //! its functions and a full stderr are refusals, not panics or hangs.
 
 mod common;
-use common::{cosim, exits_with, fresh_dir, root, send_signal};
+use common::{cosim, exits_with, fresh_dir, root, send_signal, summary};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -30,11 +30,6 @@ fn cosim_in_4_gib(args: &[&str]) -> std::process::Output {
         .args(args)
         .output()
         .expect("run bubble-cosim under ulimit")
-}
-
-fn summary(dir: &Path) -> serde_json::Value {
-    let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
-    serde_json::from_str(&text).unwrap()
 }
 
 /// The sizes that exhausted memory (OOM kill, or an abort in an allocation) are refused by
@@ -457,17 +452,53 @@ fn fmu_without_symbols(fmu: &Path, dest: &Path, work: &Path) {
     assert!(replaced.get() >= 1);
 }
 
+/// The rigid-wall scene's FMUs packed under `work` and copied into `work/fmus`, each FMU
+/// through `edit(packed, copy)` and the other files as they are: a folder for `--fmus`.
+fn packed_rigid_wall_with(work: &Path, edit: impl Fn(&Path, &Path)) -> PathBuf {
+    let packed = work.join("packed");
+    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&packed)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let fmus = work.join("fmus");
+    std::fs::create_dir_all(&fmus).unwrap();
+    for e in std::fs::read_dir(&packed).unwrap() {
+        let p = e.unwrap().path();
+        let dest = fmus.join(p.file_name().unwrap());
+        if p.extension().is_some_and(|x| x == "fmu") {
+            edit(&p, &dest);
+        } else {
+            std::fs::copy(&p, &dest).unwrap();
+        }
+    }
+    fmus
+}
+
+/// `run scenes/rigid_wall.toml --fmus fmus` refused with exit 2 saying `says`, writing nothing.
+fn rigid_wall_with_fmus_is_refused(fmus: &Path, work: &Path, says: &str) {
+    let out = work.join("o");
+    exits_with(
+        2,
+        &[
+            "run",
+            "scenes/rigid_wall.toml",
+            "--fmus",
+            s(fmus),
+            "--no-plots",
+            "--out",
+            s(&out),
+        ],
+        &[says],
+    );
+    assert!(!out.exists());
+}
+
 /// A pair file for `couple` with both sides `fmu` and the given input names.
 fn pair_file(path: &Path, fmu: &Path, inputs: &str) {
-    std::fs::write(
+    pair_of(
         path,
-        format!(
-            "name = \"p\"\n[a]\nfmu = {f:?}\ninputs = {inputs:?}\noutputs = \"y\"\n[b]\nfmu = {f:?}\n\
-             inputs = \"y\"\noutputs = \"x\"\n[time]\ndt = 0.1\nt_end = 1.0\n",
-            f = s(fmu)
-        ),
-    )
-    .unwrap();
+        fmu,
+        &format!("inputs = {inputs:?}\noutputs = \"y\""),
+        "inputs = \"y\"\noutputs = \"x\"",
+    );
 }
 
 /// Files a pair file names that are not FMI 2.0 Co-Simulation FMUs (text, empty, a folder, an
@@ -520,34 +551,12 @@ fn files_that_are_not_fmi2_fmus_and_unknown_names_exit_2() {
 #[test]
 fn an_fmu_without_its_functions_exits_2_naming_them() {
     let work = tmp("nosym");
-    let packed = work.join("packed");
-    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&packed)]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let fmus = work.join("fmus");
-    std::fs::create_dir_all(&fmus).unwrap();
-    for e in std::fs::read_dir(&packed).unwrap() {
-        let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "fmu") {
-            fmu_without_symbols(&p, &fmus.join(p.file_name().unwrap()), &work);
-        } else {
-            std::fs::copy(&p, fmus.join(p.file_name().unwrap())).unwrap();
-        }
-    }
-    let out = work.join("o");
-    exits_with(
-        2,
-        &[
-            "run",
-            "scenes/rigid_wall.toml",
-            "--fmus",
-            s(&fmus),
-            "--no-plots",
-            "--out",
-            s(&out),
-        ],
-        &["does not export the FMI 2.0 functions fmi2Instantiate"],
+    let fmus = packed_rigid_wall_with(&work, |p, dest| fmu_without_symbols(p, dest, &work));
+    rigid_wall_with_fmus_is_refused(
+        &fmus,
+        &work,
+        "does not export the FMI 2.0 functions fmi2Instantiate",
     );
-    assert!(!out.exists());
 
     let pair = work.join("pair.toml");
     pair_file(&pair, &fmus.join("bubble_fluid.fmu"), "x");
@@ -814,44 +823,19 @@ fn a_file_for_a_folder_and_an_fmu_without_its_scene_exit_2_naming_them() {
     );
     assert_eq!(std::fs::read(&file).unwrap(), b"x");
 
-    let packed = work.join("packed");
-    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&packed)]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let fmus = work.join("fmus");
-    std::fs::create_dir_all(&fmus).unwrap();
-    for e in std::fs::read_dir(&packed).unwrap() {
-        let p = e.unwrap().path();
-        let dest = fmus.join(p.file_name().unwrap());
-        if p.extension().is_some_and(|x| x == "fmu") {
-            let src = std::fs::File::open(&p).unwrap();
-            let mut zin = zip::ZipArchive::new(src).unwrap();
-            let mut zout = zip::ZipWriter::new(std::fs::File::create(&dest).unwrap());
-            for i in 0..zin.len() {
-                let e = zin.by_index(i).unwrap();
-                if e.name() != "resources/scene.toml" {
-                    zout.raw_copy_file(e).unwrap();
-                }
+    // the FMUs without their embedded scene
+    let fmus = packed_rigid_wall_with(&work, |p, dest| {
+        let mut zin = zip::ZipArchive::new(std::fs::File::open(p).unwrap()).unwrap();
+        let mut zout = zip::ZipWriter::new(std::fs::File::create(dest).unwrap());
+        for i in 0..zin.len() {
+            let e = zin.by_index(i).unwrap();
+            if e.name() != "resources/scene.toml" {
+                zout.raw_copy_file(e).unwrap();
             }
-            zout.finish().unwrap();
-        } else {
-            std::fs::copy(&p, &dest).unwrap();
         }
-    }
-    let out = work.join("o");
-    exits_with(
-        2,
-        &[
-            "run",
-            "scenes/rigid_wall.toml",
-            "--fmus",
-            s(&fmus),
-            "--no-plots",
-            "--out",
-            s(&out),
-        ],
-        &["bubble_fluid.fmu has no resources/scene.toml"],
-    );
-    assert!(!out.exists());
+        zout.finish().unwrap();
+    });
+    rigid_wall_with_fmus_is_refused(&fmus, &work, "bubble_fluid.fmu has no resources/scene.toml");
 
     let anim = work.join("anim");
     std::fs::create_dir_all(anim.join(".animation.gif.partial")).unwrap();

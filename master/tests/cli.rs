@@ -3,7 +3,7 @@
 //! golden modelDescription files match what the code generates.
 
 mod common;
-use common::{cosim, root};
+use common::{cosim, root, summary};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -546,10 +546,7 @@ fn the_energy_check_is_on_by_default_and_switching_it_off_is_reported() {
         ];
         args.extend_from_slice(extra);
         let o = cosim(&args);
-        let s: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
-                .unwrap();
-        (o, s)
+        (o, summary(&out))
     };
     let (checked, on) = run("energy-check-on", &[]);
     assert_eq!(checked.status.code(), Some(3));
@@ -615,10 +612,7 @@ fn iqn_ils_converges_in_fewer_iterations_than_aitken() {
             "coupling.tolerance=1e-7",
         ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let s: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
-                .unwrap();
-        s["mean_iterations_per_step"].as_f64().unwrap()
+        summary(&out)["mean_iterations_per_step"].as_f64().unwrap()
     };
     let (aitken, iqn) = (mean_iterations("aitken"), mean_iterations("iqn_ils"));
     assert!(aitken > 1.0 && iqn > 1.0);

@@ -4,13 +4,8 @@
 //! stopped and recorded.
 
 mod common;
-use common::{cosim, fresh_dir};
+use common::{cosim, fresh_dir, summary};
 use std::path::Path;
-
-fn summary(dir: &Path) -> serde_json::Value {
-    let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
-    serde_json::from_str(&text).unwrap()
-}
 
 fn run(name: &str, scene: &str, extra: &[&str]) -> (i32, serde_json::Value) {
     let out = fresh_dir("end_states", name);

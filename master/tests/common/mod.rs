@@ -52,6 +52,12 @@ pub fn exits_with(code: i32, args: &[&str], says: &[&str]) -> String {
     err
 }
 
+/// The summary.json of the run in `dir`, parsed.
+pub fn summary(dir: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
+    serde_json::from_str(&text).expect("summary.json is JSON")
+}
+
 /// A fresh, empty folder under the temporary folder, named after the test and the process.
 pub fn fresh_dir(prefix: &str, name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("{prefix}-{name}-{}", std::process::id()));
