@@ -503,7 +503,7 @@ def write_doc(cases):
     w("")
     w("## Presets")
     w("")
-    w("`numerics.preset` (or `--preset`; `scene/src/presets.rs`) fills in the fluid's resolution and step keys a")
+    w("`numerics.preset` (or `--preset`; `crates/scene/src/presets.rs`) fills in the fluid's resolution and step keys a")
     w("scene leaves out; keys written in the scene or given by `--set` win. Values:")
     w("")
     w("```")

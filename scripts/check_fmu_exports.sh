@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The FMU shared libraries export the fmi2* functions and nothing else (fmi2_slave/exports.map,
+# The FMU shared libraries export the fmi2* functions and nothing else (crates/fmi2_slave/exports.map,
 # linked by each FMU crate's build.rs) and carry no symbol table in release builds: fails, naming
 # the library and the symbol, on any other dynamic symbol or a .symtab section.
 # Usage: scripts/check_fmu_exports.sh [DIR]  (default: target/release, or $CARGO_TARGET_DIR/release)

@@ -4,7 +4,7 @@
 #   bin/bubble-cosim                       the CLI (finds its FMU libraries in ../lib/bubble-cosim/)
 #   lib/bubble-cosim/lib*_fmu.so           the fluid, structure and membrane FMU libraries
 #   fmus/<scene>/*.fmu (+ <case>.ssp)      prebuilt FMUs of every shipped scene, packed by bin/
-#   scenes/ studies/ examples/ docs/ README.md CHANGELOG.md LICENSE-MIT LICENSE-APACHE
+#   scenes/ (with pairs/) studies/ docs/ README.md CHANGELOG.md LICENSE-MIT LICENSE-APACHE
 #   scripts/quickstart.sh                  the README's first command (runs the bundle's binary)
 # The binaries are the portable ones (scripts/portable.sh: glibc 2.17 symbol versions).
 #   scripts/dist.sh              prints the path of the tarball
@@ -21,7 +21,7 @@ cp "$bin_dir/bubble-cosim" "$stage/bin/"
 for k in fluid_fmu structure_fmu membrane_fmu; do
   cp "$bin_dir/lib$k.so" "$stage/lib/bubble-cosim/"
 done
-cp -r scenes studies examples docs "$stage/"
+cp -r scenes studies docs "$stage/"
 cp README.md CHANGELOG.md LICENSE-MIT LICENSE-APACHE "$stage/"
 mkdir -p "$stage/scripts"
 cp scripts/quickstart.sh "$stage/scripts/"   # the README's first command, bundle branch

@@ -54,8 +54,8 @@ done
 "$BCOSIM_EXE" pack scenes/compliant_sphere.toml --set fluid.model=spherical --out out/fmus/compliant_sphere_spherical >/dev/null
 section "benchmark pairs through their FMUs (bubble-cosim couple)"
 cargo run --release --quiet -p fmi_host --bin pack_benchmarks -- out/bench >/dev/null
-"$BCOSIM_EXE" couple examples/pairs/elastic_tube.toml --fmus out/bench --out out/pairs/elastic_tube
-"$BCOSIM_EXE" couple examples/pairs/two_mass.toml --fmus out/bench --out out/pairs/two_mass \
+"$BCOSIM_EXE" couple scenes/pairs/elastic_tube.toml --fmus out/bench --out out/pairs/elastic_tube
+"$BCOSIM_EXE" couple scenes/pairs/two_mass.toml --fmus out/bench --out out/pairs/two_mass \
   --set coupling.scheme=serial_implicit --set coupling.acceleration=iqn_ils --set coupling.interpolation=1
 section "FMI Cross-Check layout (bubble-cosim crosscheck-layout, fmpy's vendor-repository validator)"
 "$BCOSIM_EXE" crosscheck-layout out/xcheck >/dev/null

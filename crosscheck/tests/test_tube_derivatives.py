@@ -1,4 +1,4 @@
-"""The elastic tube FMUs (tests/benchmarks, packed by `cargo run -p fmi_host --bin
+"""The elastic tube FMUs (testing/benchmarks, packed by `cargo run -p fmi_host --bin
 pack_benchmarks -- out/bench`) through fmpy: they validate with providesDirectionalDerivative,
 declare their outputs' dependencies, and fmi2GetDirectionalDerivative after a window agrees with
 central differences of the same window restored through fmi2SetFMUstate (the fluid's exact

@@ -1,4 +1,4 @@
-"""Reference values of the complete elliptic integrals for fluid/src/elliptic/tests.rs (REFERENCE).
+"""Reference values of the complete elliptic integrals for crates/fluid/src/elliptic/tests.rs (REFERENCE).
 
 Each row: the complementary parameter m1 = 1 - m (a double), then K(1 - m1) and E(1 - m1) each as
 a double-double (hi, lo: hi the nearest double, lo the nearest double to the remainder), computed

@@ -1,4 +1,4 @@
-"""Gauss rules for the weight ln(1/x) on [0, 1], for fluid/src/quadrature.rs (GAUSS_LOG_8, GAUSS_LOG_12).
+"""Gauss rules for the weight ln(1/x) on [0, 1], for crates/fluid/src/quadrature.rs (GAUSS_LOG_8, GAUSS_LOG_12).
 
 int_0^1 f(x) ln(1/x) dx ~ sum_k w_k f(x_k), exact for polynomials of degree 2n - 1.
 Method: the ordinary moments mu_k = 1/(k+1)^2 in 120-digit arithmetic, the Chebyshev algorithm

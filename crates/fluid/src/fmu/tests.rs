@@ -1,0 +1,585 @@
+use super::*;
+use fmi2_slave::{Model, NullLog};
+
+fn scene(name: &str) -> scene::Scene {
+    let path = format!("{}/../../scenes/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let sets = ["bubble.panels=16".to_owned()];
+    scene::load_with_overrides(path, &sets).unwrap()
+}
+
+#[test]
+fn interface_nodes_from_the_geometry_are_the_models() {
+    for name in ["membrane_dz", "compliant_sphere", "rigid_wall"] {
+        let cfg = FluidConfig::new(&scene(name)).unwrap();
+        let m = FluidModel::new(cfg.start.model_params()).unwrap();
+        let (r, z) = m.interface_nodes();
+        assert_eq!((r, z), (cfg.r_if.as_slice(), cfg.z_if.as_slice()), "{name}");
+    }
+}
+
+#[test]
+fn resources_are_read_once_and_the_model_built_once() {
+    let dir = std::env::temp_dir().join(format!("fluid_fmu_once_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = scene("membrane_dz").to_toml_string();
+    std::fs::write(dir.join(scene::RESOURCE_FILE), text).unwrap();
+    let (p0, b0, c0) = (scene::parse_count(), model_builds(), config_builds());
+    let (desc, mut m) = FluidFmu::load(Some(&dir), "fluid").unwrap();
+    assert_eq!(scene::parse_count() - p0, 1);
+    assert_eq!(
+        config_builds() - c0,
+        1,
+        "one conversion of the scene per instance"
+    );
+    assert_eq!(model_builds() - b0, 0, "no model before initialisation");
+    assert!(desc.variables.iter().any(|v| v.name == "r_if[1]"));
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    m.do_step(0.0, 1e-3, &NullLog).unwrap();
+    assert_eq!(model_builds() - b0, 1);
+    assert_eq!(scene::parse_count() - p0, 1);
+    assert_eq!(config_builds() - c0, 1);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Every field the fluid's rules can name ([`FluidParams::validate`]'s and the adapter's Froude
+/// number, read from their source) has a scene key on every boundary kind, so that no
+/// violation falls back to the `fluid` table; every [`Param`] row's field maps to its own key.
+#[test]
+fn every_field_the_rules_name_has_a_scene_key() {
+    let src = include_str!("../model/params.rs");
+    let mut fields = std::collections::BTreeSet::new();
+    for open in ["bad(", "positive(", "count(", "scale(", "length(", "field:"] {
+        for (i, _) in src.match_indices(open) {
+            let Some(rest) = src[i + open.len()..].trim_start().strip_prefix('"') else {
+                continue;
+            };
+            let name = &rest[..rest.find('"').unwrap()];
+            let plain = |c: char| c.is_ascii_lowercase() || "_.0123456789".contains(c);
+            if !name.is_empty() && name.chars().all(plain) {
+                fields.insert(name.to_owned());
+            }
+        }
+    }
+    assert!(fields.len() >= 20, "{fields:?}");
+    fields.insert("froude".into());
+    for name in [
+        "free_field",
+        "rigid_wall",
+        "rigid_sphere",
+        "membrane_dz",
+        "compliant_sphere",
+    ] {
+        let sc = scene(name);
+        for f in &fields {
+            assert!(
+                scene_key(f, &sc.boundary).is_some(),
+                "{name}: `{f}` has no scene key"
+            );
+        }
+    }
+    let b = scene("free_field").boundary;
+    for &p in Param::ALL {
+        assert_eq!(scene_key(p.field(), &b), Some(p.scene_key()), "{p:?}");
+    }
+    assert_eq!(scene_key("no_such_field", &b), None);
+}
+
+/// The variable rows of the parameters come from the `params!` table: names, descriptions and
+/// value references 1, 2, ... of the parameters the scene uses (a vapour bubble has no gas
+/// pressure or polytropic exponent, gravity off no Froude number).
+#[test]
+fn the_parameter_rows_are_the_params_table() {
+    use fmi2_slave::Causality;
+    for name in ["rayleigh", "free_field", "sphere_gravity"] {
+        let cfg = FluidConfig::new(&scene(name)).unwrap();
+        let declared: Vec<_> = cfg
+            .description()
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter && v.vr < 1000)
+            .map(|v| (v.vr, v.name.clone(), v.description.clone()))
+            .collect();
+        let expected: Vec<_> = Param::ALL
+            .iter()
+            .filter(|&&p| cfg.start.get(p).is_some())
+            .enumerate()
+            .map(|(k, p)| {
+                (
+                    k as u32 + 1,
+                    p.name().to_owned(),
+                    p.description().to_owned(),
+                )
+            })
+            .collect();
+        assert_eq!(declared, expected, "{name}");
+    }
+}
+
+#[test]
+fn serialised_states_carry_identity_and_checksum() {
+    let (_, mut m) = from_scene(&scene("rigid_wall")).unwrap();
+    m.exit_initialization_mode(&NullLog).unwrap();
+    m.do_step(0.0, 1e-3, &NullLog).unwrap();
+    let b = FluidFmu::serialize_state(&m.get_state());
+    let back = FluidFmu::deserialize_state(&b).unwrap();
+    assert_eq!(FluidFmu::serialize_state(&back), b);
+    let mut bad = b.clone();
+    let k = bad.len() / 2;
+    bad[k] ^= 1;
+    let e = FluidFmu::deserialize_state(&bad).unwrap_err();
+    assert!(e.message.contains("checksum"), "{e}");
+    let other = fmi2_slave::bytes::seal("bubble_structure", 2, &b);
+    let e = FluidFmu::deserialize_state(&other).unwrap_err();
+    assert!(e.message.contains("bubble_structure"), "{e}");
+}
+
+#[test]
+fn documented_diagnostics_before_the_collapse() {
+    let (_, mut m) = from_scene(&scene("rigid_wall")).unwrap();
+    m.exit_initialization_mode(&NullLog).unwrap();
+    m.do_step(0.0, 1e-3, &NullLog).unwrap();
+    let out = |o: FluidOutput| m.get_real(1000 + o.index() as u32).unwrap();
+    let mid = 0.5 * (out(FluidOutput::ZNorth) + out(FluidOutput::ZSouth));
+    assert!((out(FluidOutput::CollapseHeight) - mid).abs() < 1e-12);
+    assert_eq!(out(FluidOutput::CollapseTime), m.time());
+    let d = FluidOutput::CollapseHeight.description();
+    assert!(d.contains("mid-point"), "{d}");
+    // The documented default step rule is the scene's default.
+    assert_eq!(scene::StepRule::default(), scene::StepRule::Limited);
+    assert!(DOCUMENTATION.contains("by default\n(step_rule = limited)"));
+}
+
+#[test]
+fn a_state_of_another_shape_is_refused_not_a_panic() {
+    let (_, mut a) = from_scene(&scene("rigid_wall")).unwrap();
+    a.exit_initialization_mode(&NullLog).unwrap();
+    a.do_step(0.0, 1e-3, &NullLog).unwrap();
+    let s = a.get_state();
+    // Another scene: other bubble and interface node counts.
+    let (_, mut b) = from_scene(&scene("membrane_dz")).unwrap();
+    b.exit_initialization_mode(&NullLog).unwrap();
+    let e = b.restore_state(&s).unwrap_err();
+    assert!(e.message.contains("does not fit"), "{e}");
+    b.do_step(0.0, 1e-3, &NullLog).unwrap();
+    // A non-finite value in an otherwise fitting state.
+    // (the body: the parameters as a length-prefixed array, then the snapshot's time)
+    let sealed = FluidFmu::serialize_state(&s);
+    let version = <FluidAdapter as fmi2_slave::Adapter>::STATE_FORMAT_VERSION;
+    let mut body = fmi2_slave::bytes::open(MODEL_IDENTIFIER, version, &sealed)
+        .unwrap()
+        .to_vec();
+    let at = 8 + 8 * s.params.len();
+    body[at..at + 8].copy_from_slice(&f64::INFINITY.to_le_bytes());
+    let bad = fmi2_slave::bytes::seal(MODEL_IDENTIFIER, version, &body);
+    let back = FluidFmu::deserialize_state(&bad).unwrap();
+    let e = a.restore_state(&back).unwrap_err();
+    assert!(e.message.contains("not finite"), "{e}");
+    a.do_step(1e-3, 1e-3, &NullLog).unwrap();
+}
+
+/// The value references of the interface array `base` (`vn`, `p`: `base[1]`, `base[2]`, ...).
+fn interface_vrs(desc: &fmi2_slave::ModelDescription, base: &str) -> Vec<u32> {
+    desc.variables
+        .iter()
+        .filter(|v| v.name.starts_with(&format!("{base}[")))
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// dp/dvn through the model interface (fmi2GetDirectionalDerivative's body) against central
+/// differences of the same communication step from the saved start state (compliant sphere, 16
+/// bubble panels), and the refusals: before a step, after a restore, of a step of several fluid
+/// steps, of another variable.
+#[test]
+fn the_directional_derivative_of_p_matches_differences_of_a_step() {
+    let (desc, mut m) = from_scene(&scene("compliant_sphere")).unwrap();
+    assert!(desc.provides_directional_derivative);
+    m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
+    let (vn, p) = (interface_vrs(&desc, "vn"), interface_vrs(&desc, "p"));
+    let n = vn.len();
+    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
+    let mut dz = vec![0.0; n];
+    assert!(m.directional_derivative(&p, &vn, &seed, &mut dz).is_err());
+    let v0: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 / n as f64)).collect();
+    let set = |m: &mut FluidFmu, extra: &[f64]| {
+        for (i, &r) in vn.iter().enumerate() {
+            m.set_real(r, v0[i] + extra[i]).unwrap();
+        }
+    };
+    let mut t = 0.0;
+    for _ in 0..3 {
+        let h = m.get_real(dt_next).unwrap();
+        set(&mut m, &vec![0.0; n]);
+        m.do_step(t, h, &NullLog).unwrap();
+        t += h;
+    }
+    let start = m.get_state();
+    let h = m.get_real(dt_next).unwrap();
+    set(&mut m, &vec![0.0; n]);
+    m.do_step(t, h, &NullLog).unwrap();
+    m.directional_derivative(&p, &vn, &seed, &mut dz).unwrap();
+    let eps = 1e-6;
+    let mut ends = [vec![0.0; n], vec![0.0; n]];
+    for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+        m.restore_state(&start).unwrap();
+        let extra: Vec<f64> = seed.iter().map(|s| sign * eps * s).collect();
+        set(&mut m, &extra);
+        m.do_step(t, h, &NullLog).unwrap();
+        for (i, &r) in p.iter().enumerate() {
+            ends[k][i] = m.get_real(r).unwrap();
+        }
+    }
+    let largest = dz.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let worst = (0..n)
+        .map(|i| ((ends[0][i] - ends[1][i]) / (2.0 * eps) - dz[i]).abs())
+        .fold(0.0f64, f64::max);
+    // the linearisation leaves out the bubble's own O(dt) response (fluid::model::linearise)
+    assert!(
+        largest > 1.0 && worst < 1e-5 * largest,
+        "{worst:e} of {largest:e}"
+    );
+    m.restore_state(&start).unwrap();
+    assert!(m.directional_derivative(&p, &vn, &seed, &mut dz).is_err());
+    // one communication step of several fluid steps is not linearised
+    set(&mut m, &vec![0.0; n]);
+    m.do_step(t, 4.0 * h, &NullLog).unwrap();
+    let e = m
+        .directional_derivative(&p, &vn, &seed, &mut dz)
+        .unwrap_err();
+    assert!(e.message.contains("fluid steps"), "{e}");
+    m.restore_state(&start).unwrap();
+    m.do_step(t, h, &NullLog).unwrap();
+    assert!(m.directional_derivative(&vn, &vn, &seed, &mut dz).is_err());
+    assert!(m.directional_derivative(&p, &p, &seed, &mut dz).is_err());
+}
+
+#[test]
+fn the_surface_key_reaches_the_model_and_the_tangential_follows_it() {
+    let path = format!(
+        "{}/../../scenes/rigid_wall.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let with = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let sc = scene::load_with_overrides(&path, &sets).unwrap();
+        let p = FluidConfig::new(&sc).unwrap().start.model_params();
+        (p.surface, p.tangential)
+    };
+    use TangentialDerivative::{CentralDifference, Spline};
+    assert_eq!(with(&[]), (Surface::Linear, CentralDifference));
+    assert_eq!(
+        with(&["numerics.surface=\"spline\""]),
+        (Surface::Spline, Spline)
+    );
+    assert_eq!(
+        with(&[
+            "numerics.surface=\"spline\"",
+            "numerics.tangential=\"central\""
+        ]),
+        (Surface::Spline, CentralDifference)
+    );
+    assert_eq!(
+        with(&["numerics.tangential=\"spline\""]),
+        (Surface::Linear, Spline)
+    );
+}
+
+/// Under the error-controlled integrator the controller's proposal and the last stage (the
+/// state's dphi/dn) travel in the FMU state: a run continued from a serialised state in a fresh
+/// instance repeats the original bit for bit (compliant sphere, 16 bubble panels, a changing vn).
+#[test]
+fn an_error_controlled_run_continues_bit_for_bit_from_its_fmu_state() {
+    let path = format!(
+        "{}/../../scenes/compliant_sphere.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let sets = [
+        "bubble.panels=16".to_owned(),
+        "numerics.integrator=bogacki_shampine".to_owned(),
+        "numerics.tolerance=1e-5".to_owned(),
+    ];
+    let sc = scene::load_with_overrides(path, &sets).unwrap();
+    let (desc, mut m) = from_scene(&sc).unwrap();
+    let vn: Vec<u32> = desc
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("vn["))
+        .map(|v| v.vr)
+        .collect();
+    let p: Vec<u32> = desc
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("p["))
+        .map(|v| v.vr)
+        .collect();
+    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    // k steps from t with vn ramping in time; returns the new t and every dt_next and p read
+    let run = |m: &mut FluidFmu, mut t: f64, k: usize| -> (f64, Vec<u64>) {
+        let mut seen = vec![];
+        for _ in 0..k {
+            let h = m.get_real(dt_next).unwrap();
+            for (i, &r) in vn.iter().enumerate() {
+                m.set_real(r, 1e-3 * (1.0 + i as f64) * t).unwrap();
+            }
+            m.do_step(t, h, &NullLog).unwrap();
+            t += h;
+            seen.push(h.to_bits());
+            seen.extend(p.iter().map(|&r| m.get_real(r).unwrap().to_bits()));
+        }
+        (t, seen)
+    };
+    let (t, _) = run(&mut m, 0.0, 6);
+    let bytes = FluidFmu::serialize_state(&m.get_state());
+    let (_, a) = run(&mut m, t, 6);
+    let (_, mut fresh) = from_scene(&sc).unwrap();
+    fresh.setup_experiment(0.0, None, None);
+    let back = FluidFmu::deserialize_state(&bytes).unwrap();
+    fresh.restore_state(&back).unwrap();
+    let (_, b) = run(&mut fresh, t, 6);
+    assert_eq!(a, b);
+}
+
+fn spherical_scene(name: &str) -> scene::Scene {
+    let path = format!("{}/../../scenes/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let sets = [
+        "bubble.panels=16".to_owned(),
+        "fluid.model=spherical".to_owned(),
+    ];
+    scene::load_with_overrides(path, &sets).unwrap()
+}
+
+/// `fluid.model = "spherical"` behind the same interface: the same interface nodes and
+/// variables, no directional derivatives, poles at z_b +- R, a state restored into a fresh
+/// instance continues bit for bit, and a state of the other model is refused.
+#[test]
+fn the_spherical_model_behind_the_same_interface() {
+    let bem = FluidConfig::new(&scene("compliant_sphere")).unwrap();
+    let sph = FluidConfig::new(&spherical_scene("compliant_sphere")).unwrap();
+    assert_eq!((&bem.r_if, &bem.z_if), (&sph.r_if, &sph.z_if));
+    let names = |c: &FluidConfig| -> Vec<String> {
+        c.description
+            .variables
+            .iter()
+            .map(|v| v.name.clone())
+            .collect()
+    };
+    // the same variables, but for the switch of the derivatives the spherical model does not have
+    let mut bem_names = names(&bem);
+    assert_eq!(bem_names.pop().as_deref(), Some(fmi2_slave::STEP_JACOBIAN));
+    assert_eq!(bem_names, names(&sph));
+    assert!(!sph.description.provides_directional_derivative);
+    let (desc, mut a) = from_scene(&spherical_scene("compliant_sphere")).unwrap();
+    let vr = |name: &str| desc.variables.iter().find(|v| v.name == name).unwrap().vr;
+    a.exit_initialization_mode(&NullLog).unwrap();
+    for k in 0..5 {
+        let h = a.get_real(vr("dt_next")).unwrap();
+        assert!(h > 0.0);
+        a.do_step(f64::from(k) * 1e-3, 1e-3, &NullLog).unwrap();
+    }
+    let g = |m: &FluidFmu, n: &str| m.get_real(vr(n)).unwrap();
+    let (zn, zs, req) = (g(&a, "z_north"), g(&a, "z_south"), g(&a, "r_eq"));
+    assert!((0.5 * (zn - zs) - req).abs() < 1e-15 && req > 0.4);
+    assert!(g(&a, "p[1]") != 1.0);
+    let s = a.get_state();
+    let (_, mut b) = from_scene(&spherical_scene("compliant_sphere")).unwrap();
+    b.restore_state(&s).unwrap();
+    for m in [&mut a, &mut b] {
+        m.do_step(5e-3, 2e-3, &NullLog).unwrap();
+    }
+    for n in ["z_north", "r_eq", "p[1]", "p[61]", "energy", "speed_b[3]"] {
+        assert_eq!(g(&a, n).to_bits(), g(&b, n).to_bits(), "{n}");
+    }
+    let (_, mut other) = from_scene(&scene("compliant_sphere")).unwrap();
+    other.exit_initialization_mode(&NullLog).unwrap();
+    let e = other.restore_state(&s).unwrap_err();
+    assert!(e.message.contains("spherical"), "{e}");
+}
+
+/// The worst difference between dp/dvn (the step Jacobian, `step_jacobian` true) and central
+/// differences of one communication step of dt_next from the first state at or after `t_dev`
+/// (following dt_next from t = 0 with the inputs `0.01 i / n`), and the largest entry of the
+/// derivative along the test's seed.
+fn derivative_error_at(sc: &scene::Scene, t_dev: f64, eps: f64) -> (f64, f64, f64) {
+    let (desc, mut m) = from_scene(sc).unwrap();
+    m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
+    let (vn, p) = (interface_vrs(&desc, "vn"), interface_vrs(&desc, "p"));
+    let n = vn.len();
+    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
+    let v0: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 / n as f64)).collect();
+    let set = |m: &mut FluidFmu, extra: &[f64]| {
+        for (i, &r) in vn.iter().enumerate() {
+            m.set_real(r, v0[i] + extra[i]).unwrap();
+        }
+    };
+    let mut t = 0.0;
+    while t < t_dev {
+        let h = m.get_real(dt_next).unwrap();
+        set(&mut m, &vec![0.0; n]);
+        m.do_step(t, h, &NullLog).unwrap();
+        t += h;
+    }
+    let start = m.get_state();
+    let h = m.get_real(dt_next).unwrap();
+    set(&mut m, &vec![0.0; n]);
+    m.do_step(t, h, &NullLog).unwrap();
+    let mut dz = vec![0.0; n];
+    m.directional_derivative(&p, &vn, &seed, &mut dz).unwrap();
+    let mut ends = [vec![0.0; n], vec![0.0; n]];
+    for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+        m.restore_state(&start).unwrap();
+        let extra: Vec<f64> = seed.iter().map(|s| sign * eps * s).collect();
+        set(&mut m, &extra);
+        m.do_step(t, h, &NullLog).unwrap();
+        for (i, &r) in p.iter().enumerate() {
+            ends[k][i] = m.get_real(r).unwrap();
+        }
+    }
+    let largest = dz.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let worst = (0..n)
+        .map(|i| ((ends[0][i] - ends[1][i]) / (2.0 * eps) - dz[i]).abs())
+        .fold(0.0f64, f64::max);
+    (worst, largest, t)
+}
+
+/// The step Jacobian at a developed state (t = 0.057, the bubble grown and its own response to
+/// the interface no longer negligible) of the compliant sphere at its own resolution: the
+/// linearisation leaves out the bubble's O(dt) response, measured here against central
+/// differences of the step (fluid::model::linearise).
+#[test]
+fn the_directional_derivative_of_p_at_a_developed_state() {
+    let path = format!(
+        "{}/../../scenes/compliant_sphere.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let sc = scene::load(path).unwrap();
+    // measured: 8.9e-6 at t = 0.058 (the same for eps 1e-6, 1e-5, 1e-4), 1.1e-5 at 0.15, 1.2e-5
+    // at 0.31, 1.3e-5 at 0.61 of the largest entry (at the start, 1.0e-6: the test above)
+    for (t_dev, eps) in [(0.057, 1e-6), (0.057, 1e-4), (0.3, 1e-6)] {
+        let (worst, largest, t) = derivative_error_at(&sc, t_dev, eps);
+        assert!(
+            largest > 1.0 && worst < DEVELOPED_BOUND * largest,
+            "t = {t}, eps {eps:e}: {worst:e} of {largest:e}"
+        );
+    }
+}
+
+/// The bound of [`the_directional_derivative_of_p_at_a_developed_state`] (docs/COUPLING.md): the
+/// measured 1.3e-5 here and up to 3.0e-5 reported with other inputs, with a margin.
+const DEVELOPED_BOUND: f64 = 5e-5;
+
+/// A host that is not our master can set any finite input: `vn[i]` is bounded by the model's
+/// scale ([`VN_LIMIT`] times sqrt(p_inf / rho)), refused with fmi2Error and the range named instead
+/// of a false "collapse" behind fmi2OK; a derivative that carries vn past the bound within a step
+/// makes that step discard (the value over the step is checked at both ends, where a linear input
+/// is largest).
+#[test]
+fn inputs_outside_the_physical_range_are_refused() {
+    let sc = scene("compliant_sphere");
+    let (desc, mut m) = from_scene(&sc).unwrap();
+    let vn1 = desc
+        .variables
+        .iter()
+        .find(|v| v.name == "vn[1]")
+        .unwrap()
+        .vr;
+    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    let c = (sc.fluid.p_inf / sc.fluid.rho).sqrt();
+    let limit = VN_LIMIT * c;
+    for x in [1e7, 1e10, 1e150, -1e10, 1.01 * limit] {
+        let e = m.set_real(vn1, x).unwrap_err();
+        assert!(
+            e.message.contains(&format!("vn[1] = {x:e}"))
+                && e.message.contains(&format!("[-{limit:e}, {limit:e}]")),
+            "{e}"
+        );
+    }
+    m.set_real(vn1, 0.5 * limit).unwrap();
+    // a derivative that is not finite is refused when set
+    for x in [f64::NAN, f64::INFINITY] {
+        let e = m.set_real_input_derivative(vn1, 1, x).unwrap_err();
+        assert!(e.message.contains("derivative of vn[1]"), "{e}");
+    }
+    // within the bounds the step is taken
+    m.set_real(vn1, 0.01).unwrap();
+    let h = m.get_real(dt_next).unwrap();
+    let before = m.get_state();
+    // a finite derivative that carries vn past the bound within the step: fmi2Discard naming
+    // the input, its derivative and the range, the state left where it was
+    m.set_real_input_derivative(vn1, 1, 1e300).unwrap();
+    match m.do_step(0.0, h, &NullLog).unwrap() {
+        fmi2_slave::StepOutcome::Discard { last_time, reason } => {
+            assert_eq!(last_time, 0.0);
+            assert!(
+                reason.contains("d(vn[1])/dt = 1e300")
+                    && reason.contains(&format!("[-{limit:e}, {limit:e}]")),
+                "{reason}"
+            );
+        }
+        other => panic!("expected a discard, got {other:?}"),
+    }
+    m.restore_state(&before).unwrap();
+    m.set_real(vn1, 0.01).unwrap();
+    assert_eq!(
+        m.do_step(0.0, h, &NullLog).unwrap(),
+        fmi2_slave::StepOutcome::Complete
+    );
+}
+
+/// The state seal proves the bytes intact, not physical (anyone can reseal edited bytes): a
+/// restored state is checked as a step checks its surface, here a rigid-wall state with its
+/// lowest node moved below the wall, resealed; refused naming the node, and the instance keeps
+/// its state.
+#[test]
+fn a_resealed_unphysical_state_is_refused() {
+    let (_, mut m) = from_scene(&scene("rigid_wall")).unwrap();
+    m.setup_experiment(0.0, None, None);
+    m.exit_initialization_mode(&NullLog).unwrap();
+    m.do_step(0.0, 1e-3, &NullLog).unwrap();
+    let good = m.get_state();
+    let forge = |edit: &dyn Fn(&mut crate::FluidState)| {
+        let mut s = good.clone();
+        match s.model.model_state_mut() {
+            Some(BubbleState::Boundary(f)) => edit(f),
+            _ => unreachable!("a boundary-element state"),
+        }
+        FluidFmu::deserialize_state(&FluidFmu::serialize_state(&s)).unwrap()
+    };
+    let below = forge(&|f| {
+        let n = f.z.len();
+        f.z[n - 1] = -0.05;
+    });
+    let n = match good.model.clone().model_state_mut() {
+        Some(BubbleState::Boundary(f)) => f.z.len(),
+        _ => unreachable!(),
+    };
+    let e = m.restore_state(&below).unwrap_err();
+    assert!(
+        e.message
+            .contains(&format!("z_b[{n}] = -0.05 is not above the wall")),
+        "{e}"
+    );
+    let off_axis = forge(&|f| f.r[0] = 0.1);
+    let e = m.restore_state(&off_axis).unwrap_err();
+    assert!(e.message.contains("r_b[1] = 0.1"), "{e}");
+    let inside_out = forge(&|f| f.z.reverse());
+    assert!(m.restore_state(&inside_out).is_err());
+    let no_volume = forge(&|f| f.v0 = -1.0);
+    let e = m.restore_state(&no_volume).unwrap_err();
+    assert!(e.message.contains("v0 = -1"), "{e}");
+    // the instance is unchanged, and a fresh one refuses the same
+    let (_, mut fresh) = from_scene(&scene("rigid_wall")).unwrap();
+    assert!(fresh.restore_state(&below).is_err());
+    m.restore_state(&good).unwrap();
+    m.do_step(1e-3, 1e-3, &NullLog).unwrap();
+}

@@ -1,2 +1,0 @@
-//! The FMU link step of the export layer: only the fmi2* symbols exported, stripped in release.
-include!("../../fmi2_slave/fmu_build.rs");
