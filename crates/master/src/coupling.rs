@@ -25,7 +25,7 @@
 //! bubble's diagnostics, profiles and end conditions.
 
 use crate::mapping::ArcLengthMap;
-use crate::participant::{save_into, Participant, ParticipantError, StateHandle, StepResult};
+use crate::participant::{save_into, Participant, ParticipantError, StateHandle, StepOutcome};
 use crate::scheme::{deliver, Coupled, Engine, Input, Outcome, Scheme, Side};
 use crate::system::System;
 use fluid::fmu::FluidOutput;
@@ -327,7 +327,7 @@ impl Coupled for BubblePair<'_> {
         }
         Ok(())
     }
-    fn step_a(&mut self, t: f64, h: f64, x: Input<'_>) -> Result<StepResult, ParticipantError> {
+    fn step_a(&mut self, t: f64, h: f64, x: Input<'_>) -> Result<StepOutcome, ParticipantError> {
         let sys = &mut *self.sys;
         if sys.structure.is_none() {
             return sys.fluid.do_step(t, h);
@@ -340,7 +340,7 @@ impl Coupled for BubblePair<'_> {
             &mut self.slope_f,
         )?;
         let r = sys.fluid.do_step(t, h)?;
-        if r == StepResult::Complete {
+        if r == StepOutcome::Complete {
             sys.fluid.get_real(&sys.fluid_p_vr, &mut self.p_f)?;
             let mut dw = 0.0;
             for i in 0..self.p_f.len() {
@@ -350,15 +350,15 @@ impl Coupled for BubblePair<'_> {
         }
         Ok(r)
     }
-    fn step_b(&mut self, t: f64, h: f64, y: Input<'_>) -> Result<StepResult, ParticipantError> {
+    fn step_b(&mut self, t: f64, h: f64, y: Input<'_>) -> Result<StepOutcome, ParticipantError> {
         let sys = &mut *self.sys;
         let Some(s) = sys.structure.as_mut() else {
-            return Ok(StepResult::Complete);
+            return Ok(StepOutcome::Complete);
         };
         s.participant.get_real(&s.vn_vr, &mut self.vn_s_start)?;
         let seen = deliver(s.participant.as_mut(), &s.p_vr, y, h, &mut self.slope_s)?;
         let r = s.participant.do_step(t, h)?;
-        if r == StepResult::Complete {
+        if r == StepOutcome::Complete {
             s.participant.get_real(&s.vn_vr, &mut self.vn_s)?;
             let mut dw = 0.0;
             for j in 0..self.vn_s.len() {

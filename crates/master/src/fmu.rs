@@ -5,7 +5,7 @@
 //! [`CapturingLogger`] keeps each instance's last warning, discard or error message so that a
 //! failed call can say why (the FMU's own words) instead of only its status.
 
-use crate::participant::{Participant, ParticipantError, StateHandle, StepResult};
+use crate::participant::{Participant, ParticipantError, StateHandle, StepOutcome};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::schema::fmi2::ScalarVariableElement;
 use fmi::traits::FmiImport;
@@ -393,7 +393,7 @@ impl Participant for FmuParticipant {
         };
         self.check("fmi2SetRealInputDerivatives", s)
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, ParticipantError> {
         // a warning of an earlier call is not this step's reason
         take_message(&self.name);
         // SAFETY: valid component.
@@ -411,13 +411,13 @@ impl Participant for FmuParticipant {
             let reason = take_message(&self.name).unwrap_or_else(|| {
                 "fmi2Discard (the FMU logged no reason; rerun with --in-process to see it)".into()
             });
-            return Ok(StepResult::Discard {
+            return Ok(StepOutcome::Discard {
                 last_time: last,
                 reason,
             });
         }
         self.check("fmi2DoStep", s)?;
-        Ok(StepResult::Complete)
+        Ok(StepOutcome::Complete)
     }
     fn save_state(&mut self) -> Result<StateHandle, ParticipantError> {
         let mut st: fmi2FMUstate = std::ptr::null_mut();

@@ -4,7 +4,7 @@
 //! the models linked in-process (the code of the FMUs' binaries, no FMU loaded). `pack` writes
 //! them into the SSP as parameter bindings, so that an SSP host starts where the master starts.
 
-use crate::participant::{Participant, ParticipantError, StateHandle, StepResult};
+use crate::participant::{Participant, ParticipantError, StateHandle, StepOutcome};
 use fmi2_slave::{ModelDescription, VarType};
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -99,7 +99,7 @@ impl Participant for Recorder {
     ) -> Result<(), ParticipantError> {
         self.inner.set_input_derivatives(vrs, values)
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, ParticipantError> {
         self.inner.do_step(t, h)
     }
     fn save_state(&mut self) -> Result<StateHandle, ParticipantError> {

@@ -28,7 +28,7 @@
 //! acceleration = "iqn_ils"
 //! ```
 
-use crate::participant::{real_vrs, save_into, Participant, ParticipantError, StepResult};
+use crate::participant::{real_vrs, save_into, Participant, ParticipantError, StepOutcome};
 use crate::scheme::{deliver, Coupled, Engine, Input, Outcome, Scheme, Side};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -239,7 +239,7 @@ impl Pair {
     }
 }
 
-fn step(m: &mut Member, t: f64, h: f64, u: Input<'_>) -> Result<StepResult, ParticipantError> {
+fn step(m: &mut Member, t: f64, h: f64, u: Input<'_>) -> Result<StepOutcome, ParticipantError> {
     deliver(m.p.as_mut(), &m.in_vr, u, h, &mut m.slope)?;
     m.p.do_step(t, h)
 }
@@ -269,10 +269,10 @@ impl Coupled for Pair {
     fn read_x(&mut self, x: &mut [f64]) -> Result<(), ParticipantError> {
         self.b.p.get_real(&self.b.out_vr, x)
     }
-    fn step_a(&mut self, t: f64, h: f64, x: Input<'_>) -> Result<StepResult, ParticipantError> {
+    fn step_a(&mut self, t: f64, h: f64, x: Input<'_>) -> Result<StepOutcome, ParticipantError> {
         step(&mut self.a, t, h, x)
     }
-    fn step_b(&mut self, t: f64, h: f64, y: Input<'_>) -> Result<StepResult, ParticipantError> {
+    fn step_b(&mut self, t: f64, h: f64, y: Input<'_>) -> Result<StepOutcome, ParticipantError> {
         step(&mut self.b, t, h, y)
     }
     fn save(&mut self) -> Result<(), ParticipantError> {

@@ -3,7 +3,7 @@
 //! code sees only this trait, so both paths run the same sequence of calls and must agree to
 //! round-off.
 
-use fmi2_slave::{Model, ModelDescription, StepOutcome, VarType};
+use fmi2_slave::{Model, ModelDescription, VarType};
 use std::collections::HashMap;
 
 /// Errors of a participant call.
@@ -29,16 +29,10 @@ pub enum ParticipantError {
     PairFile { message: String },
 }
 
-/// How a step ended.
-#[derive(Debug, Clone, PartialEq)]
-pub enum StepResult {
-    Complete,
-    /// The participant could not complete the step (fmi2Discard) and stopped at `last_time`.
-    Discard {
-        last_time: f64,
-        reason: String,
-    },
-}
+/// How a participant's step ended: the export layer's own type, so a model's outcome reaches the
+/// coupling unchanged in-process and through an FMU (whose fmi2Discard the import turns back into
+/// it).
+pub use fmi2_slave::StepOutcome;
 
 /// A handle to a saved participant state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,7 +62,7 @@ pub trait Participant {
         vrs: &[u32],
         values: &[f64],
     ) -> Result<(), ParticipantError>;
-    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError>;
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, ParticipantError>;
     fn save_state(&mut self) -> Result<StateHandle, ParticipantError>;
     /// Overwrite a saved state with the current one.
     fn update_state(&mut self, s: StateHandle) -> Result<(), ParticipantError>;
@@ -280,14 +274,10 @@ impl<M: Model> Participant for Local<M> {
         }
         Ok(())
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<StepResult, ParticipantError> {
-        match self.model.do_step(t, h, &LogCrate) {
-            Ok(StepOutcome::Complete) => Ok(StepResult::Complete),
-            Ok(StepOutcome::Discard { last_time, reason }) => {
-                Ok(StepResult::Discard { last_time, reason })
-            }
-            Err(e) => Err(self.fail("do_step", e)),
-        }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, ParticipantError> {
+        self.model
+            .do_step(t, h, &LogCrate)
+            .map_err(|e| self.fail("do_step", e))
     }
     fn save_state(&mut self) -> Result<StateHandle, ParticipantError> {
         self.states.push(self.model.get_state());

@@ -19,7 +19,7 @@
 //! `_ref.opt` (StopTime, StepSize), so a host that takes its communication step from the
 //! modelDescription (fmpy's cross-check runner does) takes the same steps.
 
-use crate::participant::{Local, Participant, ParticipantError, StepResult};
+use crate::participant::{Local, Participant, ParticipantError, StepOutcome};
 use crate::system::count_indexed;
 use anyhow::{bail, Context};
 use std::fmt::Write as _;
@@ -363,8 +363,8 @@ pub fn reference(
         }
         apply(&mut p, time)?;
         match p.do_step(time, next - time)? {
-            StepResult::Complete => {}
-            StepResult::Discard { last_time, reason } => bail!(
+            StepOutcome::Complete => {}
+            StepOutcome::Discard { last_time, reason } => bail!(
                 "{}: the reference run discarded the step at t = {time} (last time {last_time}): {reason}; shorten StopTime",
                 e.model()
             ),

@@ -4,7 +4,7 @@
 //! and its QR work space included, is sized by `Engine::new`. Counted by a global allocator (its
 //! own test binary, so the count sees only this thread's steps).
 
-use master::participant::{ParticipantError, StepResult};
+use master::participant::{ParticipantError, StepOutcome};
 use master::scheme::{Coupled, Engine, Input, Outcome, Scheme};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -71,16 +71,16 @@ impl Coupled for Linear {
         x.copy_from_slice(&self.x);
         Ok(())
     }
-    fn step_a(&mut self, _: f64, _: f64, x: Input<'_>) -> Result<StepResult, ParticipantError> {
+    fn step_a(&mut self, _: f64, _: f64, x: Input<'_>) -> Result<StepOutcome, ParticipantError> {
         apply(&self.a, x, &mut self.y);
-        Ok(StepResult::Complete)
+        Ok(StepOutcome::Complete)
     }
-    fn step_b(&mut self, t: f64, h: f64, y: Input<'_>) -> Result<StepResult, ParticipantError> {
+    fn step_b(&mut self, t: f64, h: f64, y: Input<'_>) -> Result<StepOutcome, ParticipantError> {
         apply(&self.b, y, &mut self.x);
         for (x, f) in self.x.iter_mut().zip(&self.f) {
             *x += (1.0 + t + h) * f;
         }
-        Ok(StepResult::Complete)
+        Ok(StepOutcome::Complete)
     }
     fn save(&mut self) -> Result<(), ParticipantError> {
         Ok(())

@@ -46,7 +46,7 @@ pub use settings::{Implicit, Kind, Scheme};
 
 use interface::{computed, lagged, Interface};
 
-use crate::participant::{Participant, ParticipantError, StepResult};
+use crate::participant::{Participant, ParticipantError, StepOutcome};
 
 /// The interface view of a coupled pair that the schemes need.
 pub trait Coupled {
@@ -61,9 +61,9 @@ pub trait Coupled {
     /// B's current output x.
     fn read_x(&mut self, x: &mut [f64]) -> Result<(), ParticipantError>;
     /// Step A from t by h with input x over the step.
-    fn step_a(&mut self, t: f64, h: f64, x: Input<'_>) -> Result<StepResult, ParticipantError>;
+    fn step_a(&mut self, t: f64, h: f64, x: Input<'_>) -> Result<StepOutcome, ParticipantError>;
     /// Step B from t by h with input y over the step.
-    fn step_b(&mut self, t: f64, h: f64, y: Input<'_>) -> Result<StepResult, ParticipantError>;
+    fn step_b(&mut self, t: f64, h: f64, y: Input<'_>) -> Result<StepOutcome, ParticipantError>;
     /// Save both participants' states at t_i (overwriting the last snapshot).
     fn save(&mut self) -> Result<(), ParticipantError>;
     /// Restore both participants to the last snapshot.
@@ -248,10 +248,10 @@ impl Window<'_> {
         Self::done(Side::B, r)
     }
 
-    fn done(side: Side, r: StepResult) -> Result<(), Halt> {
+    fn done(side: Side, r: StepOutcome) -> Result<(), Halt> {
         match r {
-            StepResult::Complete => Ok(()),
-            StepResult::Discard { last_time, reason } => Err(Halt::Discard(Discard {
+            StepOutcome::Complete => Ok(()),
+            StepOutcome::Discard { last_time, reason } => Err(Halt::Discard(Discard {
                 side,
                 last_time,
                 reason,
@@ -411,20 +411,30 @@ mod tests {
             x[0] = self.x;
             Ok(())
         }
-        fn step_a(&mut self, _: f64, _: f64, x: Input<'_>) -> Result<StepResult, ParticipantError> {
+        fn step_a(
+            &mut self,
+            _: f64,
+            _: f64,
+            x: Input<'_>,
+        ) -> Result<StepOutcome, ParticipantError> {
             self.calls += 1;
             if self.reject.contains(&self.calls) {
-                return Ok(StepResult::Discard {
+                return Ok(StepOutcome::Discard {
                     last_time: 0.0,
                     reason: "rejected".into(),
                 });
             }
             self.y = self.a * end(x);
-            Ok(StepResult::Complete)
+            Ok(StepOutcome::Complete)
         }
-        fn step_b(&mut self, _: f64, _: f64, y: Input<'_>) -> Result<StepResult, ParticipantError> {
+        fn step_b(
+            &mut self,
+            _: f64,
+            _: f64,
+            y: Input<'_>,
+        ) -> Result<StepOutcome, ParticipantError> {
             self.x = self.b * end(y) + self.f;
-            Ok(StepResult::Complete)
+            Ok(StepOutcome::Complete)
         }
         fn save(&mut self) -> Result<(), ParticipantError> {
             Ok(())
