@@ -1,10 +1,11 @@
 //! The implicit schemes: fixed-point iterations z = H(z) within a step, both participants rolled
 //! back to t_i between iterations. A [`Form`] says what z is and how the participants compute
-//! H(z) (serial: z = x through B(A(x)); parallel: z = (x, y) scaled, through (B(y), A(x))); the
+//! H(z) (serial: z = x through B(A(x)); parallel: z = (x, y) weighted by a preconditioner, through (B(y), A(x))); the
 //! loop around it, with the acceleration, the stopping rule and the one restart, is the same.
 
 use super::acceleration::{self, Acceleration};
 use super::convergence::{Criterion, Field, Verdict};
+use super::preconditioner::Preconditioner;
 use super::{computed, norm, Discard, Halt, Interface, Kind, Outcome, Scheme, StepStats, Window};
 
 /// What an implicit scheme iterates on.
@@ -13,8 +14,8 @@ trait Form {
     fn first_guess(&mut self, io: &Interface, z: &mut [f64]);
     /// Step both participants from guess z; their answers in io.x_new, io.y_new.
     fn evaluate(&mut self, w: &mut Window<'_>, io: &mut Interface, z: &[f64]) -> Result<(), Halt>;
-    /// zt = H(z) from the answers. The first evaluation of a window may rescale z, and with it
-    /// the acceleration's data.
+    /// zt = H(z) from the answers. The first evaluation of a window may reweigh z (the parallel
+    /// form's preconditioner), and with it the acceleration's stored vectors.
     fn image(&mut self, io: &Interface, z: &mut [f64], zt: &mut [f64], acc: &mut dyn Acceleration);
     /// The norms of x and y at this iteration, r = zt - z.
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field);
@@ -112,39 +113,27 @@ fn fields(rx: f64, ry: f64, io: &Interface) -> (Field, Field) {
     (field(rx, &io.x_new), field(ry, &io.y_new))
 }
 
-/// Jacobi: z = (sx x, sy y), both participants stepping from the same guess. The scales, the
-/// inverse rms of each field's first answers of the window, keep one field from dominating the
-/// least squares of IQN-ILS.
+/// Jacobi: z = (w_x x, w_y y), both participants stepping from the same guess; the weights are
+/// the [`Preconditioner`]'s.
 struct Parallel {
     interpolation: u8,
-    nx: usize,
-    /// The unscaled guesses.
+    /// The unweighted guesses.
     x_guess: Vec<f64>,
     y_guess: Vec<f64>,
-    scale: (f64, f64),
-    /// The scaling of the last window, which the acceleration's stored data are in.
-    scale_used: (f64, f64),
-    /// The first evaluation of a window sets the scales.
-    rescale: bool,
+    pre: Preconditioner,
 }
 
 impl Form for Parallel {
-    /// Unscaled: the first evaluation sets the scaling.
+    /// Unweighted: the first evaluation sets the weights.
     fn first_guess(&mut self, io: &Interface, z: &mut [f64]) {
-        self.scale = (1.0, 1.0);
-        self.rescale = true;
-        z[..self.nx].copy_from_slice(&io.x_pred);
-        z[self.nx..].copy_from_slice(&io.y_pred);
+        self.pre.begin_window();
+        let nx = io.x_pred.len();
+        z[..nx].copy_from_slice(&io.x_pred);
+        z[nx..].copy_from_slice(&io.y_pred);
     }
 
     fn evaluate(&mut self, w: &mut Window<'_>, io: &mut Interface, z: &[f64]) -> Result<(), Halt> {
-        let (sx, sy) = self.scale;
-        for (p, z) in self.x_guess.iter_mut().zip(&z[..self.nx]) {
-            *p = z / sx;
-        }
-        for (p, z) in self.y_guess.iter_mut().zip(&z[self.nx..]) {
-            *p = z / sy;
-        }
+        self.pre.revert(z, &mut self.x_guess, &mut self.y_guess);
         w.b(computed(self.interpolation, &io.y, &self.y_guess))?;
         w.a(computed(self.interpolation, &io.x, &self.x_guess))?;
         w.c.read_x(&mut io.x_new)?;
@@ -153,30 +142,13 @@ impl Form for Parallel {
     }
 
     fn image(&mut self, io: &Interface, z: &mut [f64], zt: &mut [f64], acc: &mut dyn Acceleration) {
-        let nx = self.nx;
-        if self.rescale {
-            // By the first answers: the values at t_i may be all zero (a structure at rest).
-            let rms = |v: &[f64]| {
-                let n = norm(v) / (v.len().max(1) as f64).sqrt();
-                if n > 0.0 && n.is_finite() {
-                    1.0 / n
-                } else {
-                    1.0
-                }
-            };
-            let old = self.scale_used;
-            self.scale = (rms(&io.x_new), rms(&io.y_new));
-            self.scale_used = self.scale;
-            self.rescale = false;
-            let ratio = (self.scale.0 / old.0, self.scale.1 / old.1);
-            if ratio != (1.0, 1.0) {
-                acc.rescale(nx, ratio);
+        if let Some(change) = self.pre.weigh(&io.x_new, &io.y_new) {
+            if !change.is_identity() {
+                acc.rescale(&change);
             }
-            scale_into(&mut z[..nx], &self.x_guess, self.scale.0);
-            scale_into(&mut z[nx..], &self.y_guess, self.scale.1);
+            self.pre.apply(&self.x_guess, &self.y_guess, z);
         }
-        scale_into(&mut zt[..nx], &io.x_new, self.scale.0);
-        scale_into(&mut zt[nx..], &io.y_new, self.scale.1);
+        self.pre.apply(&io.x_new, &io.y_new, zt);
     }
 
     /// Not provided for the stacked unknown (the scene rules keep iqn_jacobian serial).
@@ -185,16 +157,8 @@ impl Form for Parallel {
     }
 
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field) {
-        let rx = norm(&r[..self.nx]) / self.scale.0;
-        let ry = norm(&r[self.nx..]) / self.scale.1;
+        let (rx, ry) = self.pre.field_norms(r);
         fields(rx, ry, io)
-    }
-}
-
-/// out = v s.
-fn scale_into(out: &mut [f64], v: &[f64], s: f64) {
-    for (o, v) in out.iter_mut().zip(v) {
-        *o = v * s;
     }
 }
 
@@ -233,12 +197,9 @@ impl Iterations {
             Kind::ParallelImplicit => (
                 Box::new(Parallel {
                     interpolation,
-                    nx,
                     x_guess: vec![0.0; nx],
                     y_guess: vec![0.0; ny],
-                    scale: (1.0, 1.0),
-                    scale_used: (1.0, 1.0),
-                    rescale: false,
+                    pre: Preconditioner::new(nx),
                 }),
                 nx + ny,
             ),

@@ -40,6 +40,7 @@ mod convergence;
 mod explicit;
 mod implicit;
 mod interface;
+mod preconditioner;
 mod settings;
 
 pub use settings::{Implicit, Kind, Scheme};

@@ -2,6 +2,7 @@
 //! window so that whole windows age out. Storage is allocated once; pushing a column or retiring
 //! a window moves indices only.
 
+use super::Rescaling;
 use std::collections::VecDeque;
 
 pub struct Columns {
@@ -104,14 +105,12 @@ impl Columns {
         self.past.clear();
     }
 
-    /// Multiply every stored column by a on `[..split]` and by b on `[split..]`.
-    pub fn scale(&mut self, split: usize, (a, b): (f64, f64)) {
+    /// Re-express every stored column in the new space of z.
+    pub fn rescale(&mut self, change: &Rescaling) {
         for i in 0..self.len {
             let r = self.range(i);
-            for col in [&mut self.v[r.clone()], &mut self.w[r]] {
-                col[..split].iter_mut().for_each(|x| *x *= a);
-                col[split..].iter_mut().for_each(|x| *x *= b);
-            }
+            change.apply(&mut self.v[r.clone()]);
+            change.apply(&mut self.w[r]);
         }
     }
 }
@@ -162,7 +161,7 @@ mod tests {
         assert_eq!(order(&c), [10.0, 9.0, 8.0, 6.0, 5.0, 4.0, 3.0]);
         c.end_window(0);
         assert_eq!(order(&c), [6.0, 5.0, 4.0, 3.0], "reuse 0 keeps nothing new");
-        c.scale(1, (2.0, 3.0));
+        c.rescale(&Rescaling::new(1, (2.0, 3.0)));
         assert_eq!(order(&c), [12.0, 10.0, 8.0, 6.0]);
         c.clear();
         assert_eq!(c.len(), 0);

@@ -4,7 +4,7 @@
 //! dependent columns keeps the least-squares problem well posed.
 
 use super::columns::Columns;
-use super::{norm, relax, Acceleration};
+use super::{norm, relax, Acceleration, Rescaling};
 use crate::scheme::Implicit;
 
 pub struct IqnIls {
@@ -81,8 +81,8 @@ impl Acceleration for IqnIls {
         true
     }
 
-    fn rescale(&mut self, split: usize, ratio: (f64, f64)) {
-        self.columns.scale(split, ratio);
+    fn rescale(&mut self, change: &Rescaling) {
+        self.columns.rescale(change);
     }
 }
 
@@ -230,7 +230,7 @@ mod tests {
         assert_eq!(k2, 2, "one update from the reused model: {z:?}");
         // In units of z' = (2 z0, z1), the map is M' = S M S^-1, f' = S f.
         acc.end_window();
-        acc.rescale(1, (2.0, 1.0));
+        acc.rescale(&Rescaling::new(1, (2.0, 1.0)));
         let ms = [[-2.0, 2.0], [0.15, -1.5]];
         let (_, k3) = solve(&mut acc, ms, [2.0, 0.5], 30);
         assert_eq!(k3, 2);

@@ -29,7 +29,7 @@
 
 use super::columns::Columns;
 use super::iqn_ils::Qr;
-use super::{relax, Acceleration};
+use super::{relax, Acceleration, Rescaling};
 use crate::scheme::Implicit;
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::Mat;
@@ -207,8 +207,8 @@ impl Acceleration for IqnJacobian {
         true
     }
 
-    fn rescale(&mut self, split: usize, ratio: (f64, f64)) {
-        self.columns.scale(split, ratio);
+    fn rescale(&mut self, change: &Rescaling) {
+        self.columns.rescale(change);
     }
 }
 

@@ -11,6 +11,7 @@ mod constant;
 mod iqn_ils;
 mod iqn_jacobian;
 
+use super::preconditioner::Rescaling;
 use super::Implicit;
 
 pub use aitken::Aitken;
@@ -35,9 +36,9 @@ pub trait Acceleration {
     fn forget(&mut self) -> bool {
         false
     }
-    /// The parallel scheme rescaled its stacked unknown: by `ratio.0` on `[..split]` and by
-    /// `ratio.1` on `[split..]`; stored differences must follow.
-    fn rescale(&mut self, _split: usize, _ratio: (f64, f64)) {}
+    /// The space of z changed by a diagonal change of variables (the scheme's preconditioner
+    /// reweighed its fields): vectors stored from earlier iterations must follow.
+    fn rescale(&mut self, _change: &Rescaling) {}
     /// Does it use the Jacobian of H (column-major dH/dz at the current guess)?
     fn wants_jacobian(&self) -> bool {
         false
