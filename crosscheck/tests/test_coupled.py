@@ -14,12 +14,16 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "crosscheck"))
 import coupled  # noqa: E402
 
+# The Python master is the report's staggered scheme (serial_explicit, structure first), so the
+# Rust master is run with that scheme rather than its implicit default.
+REPORT_SCHEME = "coupling.scheme=serial_explicit"
 CASES = {
     # (scene, --set overrides, t_end): membrane_dz at the report's discretisation to the collapse,
     # compliant_sphere (M* = 226) coarsened to 16 bubble panels and t_end = 0.6 for CI time.
-    "membrane_dz": ("scenes/membrane_dz.toml", [], 1.5),
-    "membrane_dz_membrane": ("scenes/membrane_dz.toml", ["structure.model=membrane"], 1.5),
-    "compliant_sphere_coarse": ("scenes/compliant_sphere.toml", ["bubble.panels=16", "time.t_end=0.6"], 0.6),
+    "membrane_dz": ("scenes/membrane_dz.toml", [REPORT_SCHEME], 1.5),
+    "membrane_dz_membrane": ("scenes/membrane_dz.toml", [REPORT_SCHEME, "structure.model=membrane"], 1.5),
+    "compliant_sphere_coarse": ("scenes/compliant_sphere.toml",
+                                [REPORT_SCHEME, "bubble.panels=16", "time.t_end=0.6"], 0.6),
 }
 
 

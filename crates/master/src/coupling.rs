@@ -2,7 +2,7 @@
 //! coupled step, hop by hop").
 //!
 //! Explicit schemes, chosen by `coupling.scheme`:
-//! - `serial_explicit` (the report's, default): structure step with the pressure of the last fluid
+//! - `serial_explicit` (the report's): structure step with the pressure of the last fluid
 //!   state (lagged one step), then the fluid step with the new normal velocity;
 //! - `serial_explicit_fluid_first`: fluid first with the last structure velocity, then the
 //!   structure with the new pressure;
@@ -11,7 +11,7 @@
 //! The step size is the minimum of the participants' `dt_next` (structure `dt_next = 0` means no
 //! preference), cut to land on `t_end` by the rule every loop shares ([`fluid::landing`]). The run ends when the bubble collapses, when the fluid
 //! discards a step (invalid surface: the reason is in its log and the summary), or at `t_end`.
-//! - `serial_implicit`: per step, fixed-point iterations on the interface velocity with rollback
+//! - `serial_implicit` (the default, with `iqn_jacobian`): per step, fixed-point iterations on the interface velocity with rollback
 //!   of both participants through their saved states (FMI get/set FMU state), accelerated by
 //!   constant under-relaxation, Aitken's dynamic relaxation or IQN-ILS (interface quasi-Newton,
 //!   inverse least squares, reusing the columns of the last `reuse` time windows, QR `filter`);
@@ -281,6 +281,8 @@ pub struct BubblePair<'s> {
     /// the last fluid step and the last structure step.
     pub power_fluid: f64,
     pub power_structure: f64,
+    /// The structure's answer to one seed of `jacobian_b_times`.
+    dvn_s: Vec<f64>,
 }
 
 impl<'s> BubblePair<'s> {
@@ -298,6 +300,7 @@ impl<'s> BubblePair<'s> {
             structure_state: None,
             power_fluid: 0.0,
             power_structure: 0.0,
+            dvn_s: vec![0.0; ns],
         }
     }
 }
@@ -399,6 +402,29 @@ impl Coupled for BubblePair<'_> {
         for c in 0..nf {
             s.fluid_to_structure
                 .apply(&jf[c * nf..(c + 1) * nf], &mut j[c * ns..(c + 1) * ns]);
+        }
+        Ok(true)
+    }
+    /// dx/dy applied to the columns of dy (the fluid's dp/dvn mapped to the structure's nodes):
+    /// one directional derivative of the structure per fluid node, each seeded with a whole
+    /// column, so a structure mesh finer than the fluid's costs nf solves, not ns.
+    fn jacobian_b_times(
+        &mut self,
+        dy: &[f64],
+        dx: &mut [f64],
+        _: &mut [f64],
+    ) -> Result<bool, ParticipantError> {
+        let Some(s) = self.sys.structure.as_mut() else {
+            return Ok(false);
+        };
+        if !s.participant.provides_directional_derivative() {
+            return Ok(false);
+        }
+        let (ns, nf) = (s.n, self.sys.n_fluid_if);
+        for (seed, out) in dy.chunks_exact(ns).zip(dx.chunks_exact_mut(nf)) {
+            s.participant
+                .directional_derivative(&s.vn_vr, &s.p_vr, seed, &mut self.dvn_s)?;
+            s.structure_to_fluid.apply(&self.dvn_s, out);
         }
         Ok(true)
     }

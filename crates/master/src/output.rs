@@ -477,10 +477,11 @@ pub fn coupling_warnings(scene: &scene::Scene, res: &RunResult) -> Vec<String> {
     if !scene.has_structure() || !c.scheme.is_implicit() {
         return Vec::new();
     }
+    let tolerance = c.tolerance_in_effect();
     let open: Vec<&Row> = res
         .rows
         .iter()
-        .filter(|r| r.iterations >= c.max_iterations && r.residual > c.tolerance)
+        .filter(|r| r.iterations >= c.max_iterations && r.residual > tolerance)
         .collect();
     let Some(first) = open.first() else {
         return Vec::new();
@@ -493,7 +494,7 @@ pub fn coupling_warnings(scene: &scene::Scene, res: &RunResult) -> Vec<String> {
         open.len(),
         res.rows.len(),
         c.max_iterations,
-        c.tolerance,
+        tolerance,
         first.t
     )]
 }

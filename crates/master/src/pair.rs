@@ -433,7 +433,7 @@ pub fn run_observed(
                 res.max_iterations = res.max_iterations.max(st.iterations);
                 if scheme.is_implicit()
                     && st.iterations >= cfg.coupling.max_iterations
-                    && st.residual > cfg.coupling.tolerance
+                    && st.residual > cfg.coupling.tolerance_in_effect()
                 {
                     res.not_converged += 1;
                 }

@@ -37,7 +37,13 @@ fn cosim_in_4_gib(args: &[&str]) -> std::process::Output {
 /// refused run writes nothing.
 #[test]
 fn sizes_past_their_bounds_exit_2_before_anything_is_allocated() {
-    let implicit = ["--set", "coupling.scheme=serial_implicit"];
+    // IQN-ILS keeps (reuse + 1) x max_iterations columns (the default iqn_jacobian keeps none)
+    let implicit = [
+        "--set",
+        "coupling.scheme=serial_implicit",
+        "--set",
+        "coupling.acceleration=iqn_ils",
+    ];
     let cases: &[(&str, &[&str], &str, &str)] = &[
         (
             "scenes/compliant_sphere.toml",

@@ -519,6 +519,8 @@ fn an_unstable_explicit_run_stops_with_the_instability_message() {
             &format!("structure.fe.mass_ratio={m}"),
             "--set",
             "bubble.panels=20",
+            "--set",
+            "coupling.scheme=serial_explicit",
         ]);
         check_unstable(&o, &out);
     }
@@ -543,6 +545,8 @@ fn the_energy_check_is_on_by_default_and_switching_it_off_is_reported() {
             "structure.fe.mass_ratio=92",
             "--set",
             "bubble.panels=20",
+            "--set",
+            "coupling.scheme=serial_explicit",
         ];
         args.extend_from_slice(extra);
         let o = cosim(&args);
@@ -892,6 +896,11 @@ fn iqn_jacobian_is_unchanged_by_the_step_jacobian_switch() {
             "coupling.scheme=serial_implicit",
             "--set",
             "coupling.acceleration=iqn_jacobian",
+            // the settings the counts were recorded at (the default is 1e-4 from the quadratic guess)
+            "--set",
+            "coupling.tolerance=1e-6",
+            "--set",
+            "coupling.extrapolation=0",
         ]);
         args.extend_from_slice(extra);
         let o = cosim(&args);

@@ -180,6 +180,7 @@ fn representative_rows_of_the_stability_matrix() {
             [
                 &coarse_sphere[..],
                 &["--set", "structure.fe.mass_ratio=0.05"],
+                &["--set", "coupling.scheme=serial_explicit"],
             ]
             .concat(),
             3,
@@ -191,6 +192,7 @@ fn representative_rows_of_the_stability_matrix() {
             [
                 &coarse_sphere[..],
                 &["--set", "structure.fe.mass_ratio=10000"],
+                &["--set", "coupling.scheme=serial_explicit"],
             ]
             .concat(),
             0,

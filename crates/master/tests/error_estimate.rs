@@ -155,6 +155,8 @@ fn a_failed_run_runs_no_levels_and_says_why() {
         "structure.fe.mass_ratio=5",
         "--set",
         "bubble.panels=20",
+        "--set",
+        "coupling.scheme=serial_explicit",
         "--out",
         out.to_str().unwrap(),
     ]);

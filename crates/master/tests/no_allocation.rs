@@ -111,9 +111,9 @@ fn steps_allocate_nothing() {
                 scheme,
                 acceleration: Some(acceleration),
                 relaxation: 0.3,
-                tolerance: 1e-10,
+                tolerance: Some(1e-10),
                 max_iterations: 200,
-                extrapolation: 1,
+                extrapolation: Some(1),
                 ..Default::default()
             };
             let mut pair = Linear {

@@ -121,7 +121,10 @@ fn sigint_and_sigterm_stop_at_a_step_and_write_everything() {
         assert_eq!(sm["end_reason"], "interrupted", "{sm}");
         assert_eq!(sm["signal"], name);
         let steps = sm["steps"].as_u64().unwrap() as usize;
-        assert!(steps >= 5, "{steps}");
+        // 5 rows were written before the signal: the initial state and 4 steps. The (implicit,
+        // default) coupling honours the signal between the iterations of a window and rolls that
+        // window back, so those 4 are what is certain.
+        assert!(steps >= 4, "{steps}");
         // every finished step is in history.csv, with the initial state as the first row
         assert_eq!(complete_rows(&out.join("history.csv")), steps + 1);
         assert!(out.join("profiles.csv").exists());

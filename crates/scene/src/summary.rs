@@ -199,7 +199,7 @@ pub(crate) fn summary(s: &Scene) -> String {
                     ", acceleration {}, relaxation {}, tolerance {} ({} on {}), iterations {}..{}",
                     enum_name(&c.acceleration_in_effect()),
                     num(c.relaxation),
-                    num(c.tolerance),
+                    num(c.tolerance_in_effect()),
                     enum_name(&c.measure),
                     enum_name(&c.convergence_field()),
                     c.min_iterations,
@@ -212,7 +212,7 @@ pub(crate) fn summary(s: &Scene) -> String {
                 w,
                 "coupling: {}{implicit}, extrapolation order {}, interpolation order {}",
                 enum_name(&c.scheme),
-                c.extrapolation,
+                c.extrapolation_order(),
                 c.interpolation_order()
             );
         }

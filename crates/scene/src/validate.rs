@@ -277,10 +277,10 @@ pub fn coupling_problem(c: &Coupling) -> Option<(&'static str, String)> {
             ),
         ));
     }
-    if !(c.tolerance.is_finite() && c.tolerance > 0.0) {
+    if let Some(tol) = c.tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
         return Some((
             "coupling.tolerance",
-            format!("coupling.tolerance = {}: must be > 0", num(c.tolerance)),
+            format!("coupling.tolerance = {}: must be > 0", num(tol)),
         ));
     }
     if c.min_iterations < 1 {
@@ -307,16 +307,13 @@ pub fn coupling_problem(c: &Coupling) -> Option<(&'static str, String)> {
             format!("coupling.filter = {}: must be >= 0", num(c.filter)),
         ));
     }
-    if c.extrapolation > 2 {
+    if let Some(e) = c.extrapolation.filter(|&e| e > 2) {
         return Some((
             "coupling.extrapolation",
-            format!(
-                "coupling.extrapolation = {}: must be 0, 1 or 2",
-                c.extrapolation
-            ),
+            format!("coupling.extrapolation = {e}: must be 0, 1 or 2"),
         ));
     }
-    if c.extrapolation == 2 && c.scheme != crate::Scheme::SerialImplicit {
+    if c.extrapolation == Some(2) && c.scheme != crate::Scheme::SerialImplicit {
         return Some((
             "coupling.extrapolation",
             "coupling.extrapolation = 2 (the quadratic first guess) is for serial_implicit only: the explicit schemes' lagged inputs are at most linear, and the parallel scheme's pressure history keeps two values".to_string(),

@@ -265,13 +265,33 @@ fn defaults_are_applied() {
     assert_eq!(s.numerics.quadrature_tol, 1e-10);
     assert_eq!((s.time.t_end, s.time.max_steps), (3.0, 100_000));
     let c = &s.coupling;
-    assert_eq!(c.scheme, scene::Scheme::SerialExplicit);
-    assert_eq!(c.acceleration_in_effect(), scene::Acceleration::None);
+    // accurate by default: Newton's iterations at 1e-4 from the quadratic guess
+    assert_eq!(c.scheme, scene::Scheme::SerialImplicit);
+    assert_eq!(c.acceleration_in_effect(), scene::Acceleration::IqnJacobian);
     assert_eq!(c.relaxation, 0.5);
-    assert_eq!(c.tolerance, 1e-6);
+    assert_eq!(c.tolerance_in_effect(), 1e-4);
     assert_eq!(c.measure, scene::Measure::Relative);
     assert_eq!((c.min_iterations, c.max_iterations), (1, 50));
-    assert_eq!((c.reuse, c.filter, c.extrapolation), (8, 1e-3, 0));
+    assert_eq!((c.reuse, c.filter, c.extrapolation_order()), (8, 1e-3, 2));
+    assert_eq!(c.interpolation_order(), 0);
+    // the report's scheme one key away, with its own defaults
+    let report = scene::Coupling {
+        scheme: scene::Scheme::SerialExplicit,
+        ..Default::default()
+    };
+    assert_eq!(report.acceleration_in_effect(), scene::Acceleration::None);
+    assert_eq!(
+        (report.extrapolation_order(), report.interpolation_order()),
+        (0, 1)
+    );
+    let ils = scene::Coupling {
+        acceleration: Some(scene::Acceleration::IqnIls),
+        ..Default::default()
+    };
+    assert_eq!(
+        (ils.tolerance_in_effect(), ils.extrapolation_order()),
+        (1e-6, 0)
+    );
     assert_eq!(s.output, scene::Output::default());
     assert!(s.output.plots);
     assert_eq!(s.output.every, 1);
@@ -421,8 +441,7 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
         "kind = \"rigid_sphere\"\nsphere_radius = -4.0",
     );
     let shell = load("compliant_sphere").to_toml_string();
-    let cases: Vec<(&str, String, &str, &str)> =
-        vec![
+    let cases: Vec<(&str, String, &str, &str)> = vec![
         (
             "unknown key",
             m("r0 = 0.4", "r0 = 0.4\nradius = 3"),
@@ -661,7 +680,9 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
         ),
         (
             "acceleration with an explicit scheme",
-            format!("{MINIMAL}\n[coupling]\nacceleration = \"aitken\"\n"),
+            format!(
+                "{MINIMAL}\n[coupling]\nscheme = \"serial_explicit\"\nacceleration = \"aitken\"\n"
+            ),
             "coupling.acceleration",
             "implicit scheme",
         ),
@@ -673,7 +694,7 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
         ),
         (
             "quadratic first guess with an explicit scheme",
-            format!("{MINIMAL}\n[coupling]\nextrapolation = 2\n"),
+            format!("{MINIMAL}\n[coupling]\nscheme = \"serial_explicit\"\nextrapolation = 2\n"),
             "coupling.extrapolation",
             "serial_implicit only",
         ),
@@ -744,7 +765,10 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
         ),
         (
             "too many patch panels",
-            p("patch_radius = 2.5", "patch_radius = 2.5\npatch_panels = 2001"),
+            p(
+                "patch_radius = 2.5",
+                "patch_radius = 2.5\npatch_panels = 2001",
+            ),
             "boundary.patch_panels",
             "<= 2000",
         ),
@@ -785,7 +809,10 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
             "no layers",
             {
                 let head = PATCH.split("[[structure.fe.layers]]").next().unwrap();
-                let tail = PATCH.split("[structure.materials.membrane]").nth(1).unwrap();
+                let tail = PATCH
+                    .split("[structure.materials.membrane]")
+                    .nth(1)
+                    .unwrap();
                 format!("{head}layers = []\n[structure.materials.membrane]{tail}")
             },
             "structure.fe.layers",
@@ -811,7 +838,10 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
         ),
         (
             "negative membrane tension",
-            p("stiffness_per_area = 2.0", "stiffness_per_area = 2.0\ntension = -1.0"),
+            p(
+                "stiffness_per_area = 2.0",
+                "stiffness_per_area = 2.0\ntension = -1.0",
+            ),
             "structure.membrane.tension",
             "must be >= 0",
         ),
@@ -823,7 +853,10 @@ fn bad_scenes_are_rejected_with_key_path_value_and_remedy() {
         ),
         (
             "zero paneled-wall radius under the image model (checked as before)",
-            m("kind = \"rigid_wall\"", "kind = \"rigid_wall\"\nwall_radius = 0.0"),
+            m(
+                "kind = \"rigid_wall\"",
+                "kind = \"rigid_wall\"\nwall_radius = 0.0",
+            ),
             "boundary.wall_radius",
             "must be > 0",
         ),
@@ -952,7 +985,14 @@ fn summary_names_participants_and_sizes() {
         s.contains("21 fluid nodes, 21 structure nodes (matching)"),
         "{s}"
     );
-    assert!(s.contains("coupling: serial_explicit"), "{s}");
+    assert!(
+        s.contains("coupling: serial_implicit, acceleration iqn_jacobian, relaxation 0.5, tolerance 0.0001"),
+        "{s}"
+    );
+    assert!(
+        s.contains("extrapolation order 2, interpolation order 0"),
+        "{s}"
+    );
     let s = load("rigid_wall").summary();
     assert!(s.contains("image source"), "{s}");
     assert!(s.contains("structure: none"), "{s}");

@@ -37,7 +37,7 @@ pub fn order_cases() -> Vec<Case> {
     let implicit = |s, interpolation| scene::Coupling {
         scheme: s,
         acceleration: Some(scene::Acceleration::IqnIls),
-        tolerance: 1e-13,
+        tolerance: Some(1e-13),
         field: Some(scene::ConvergenceField::Both),
         max_iterations: 100,
         reuse: 0,
@@ -52,7 +52,7 @@ pub fn order_cases() -> Vec<Case> {
         Case {
             label: "serial_explicit, extrapolation 1",
             coupling: scene::Coupling {
-                extrapolation: 1,
+                extrapolation: Some(1),
                 ..coupling(SerialExplicit)
             },
         },
@@ -63,7 +63,7 @@ pub fn order_cases() -> Vec<Case> {
         Case {
             label: "serial_explicit_fluid_first, extrapolation 1",
             coupling: scene::Coupling {
-                extrapolation: 1,
+                extrapolation: Some(1),
                 ..coupling(SerialExplicitFluidFirst)
             },
         },
@@ -74,7 +74,7 @@ pub fn order_cases() -> Vec<Case> {
         Case {
             label: "parallel_explicit, extrapolation 1",
             coupling: scene::Coupling {
-                extrapolation: 1,
+                extrapolation: Some(1),
                 ..coupling(ParallelExplicit)
             },
         },
@@ -277,7 +277,9 @@ pub fn tube_coupling(acc: scene::Acceleration, reuse: u32, filter: f64) -> scene
         scheme: scene::Scheme::SerialImplicit,
         acceleration: Some(acc),
         relaxation: 0.01,
-        tolerance: 1e-5,
+        tolerance: Some(1e-5),
+        // the held first guess of the tutorial (the bubble default of iqn_jacobian is 2)
+        extrapolation: Some(0),
         field: Some(scene::ConvergenceField::Both),
         max_iterations: 100,
         reuse,

@@ -23,7 +23,7 @@ fn every_scheme_converges_at_its_order_on_the_two_mass_oscillator() {
         let expected = if c.scheme.is_implicit() {
             c.interpolation_order() as f64 + 1.0
         } else {
-            c.extrapolation as f64 + 1.0
+            c.extrapolation_order() as f64 + 1.0
         };
         for oi in &o {
             assert!(

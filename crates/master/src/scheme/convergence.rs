@@ -153,7 +153,7 @@ mod tests {
             scheme: scene::Scheme::SerialImplicit,
             measure,
             field: Some(field),
-            tolerance: 0.1,
+            tolerance: Some(0.1),
             min_iterations: 2,
             max_iterations: 4,
             ..Default::default()

@@ -71,12 +71,13 @@ impl Form for Serial {
         fields(norm(r), ry, io)
     }
 
-    /// H = B(A(x)): dH/dx = (dx/dy) (dy/dx), both of the steps just taken. A participant that
+    /// H = B(A(x)): dH/dx = (dx/dy) (dy/dx), both of the steps just taken, B's factor applied
+    /// to the columns of A's (`Coupled::jacobian_b_times`). A participant that
     /// cannot linearise this step (the fluid's collapse step) leaves the window without one.
     fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<bool, Halt> {
         let got =
             w.c.jacobian_a(&mut self.ja)
-                .and_then(|a| Ok(a && w.c.jacobian_b(&mut self.jb)?));
+                .and_then(|a| Ok(a && w.c.jacobian_b_times(&self.ja, j, &mut self.jb)?));
         match got {
             Ok(true) => {}
             Ok(false) => return Ok(false),
@@ -86,19 +87,6 @@ impl Form for Serial {
                     w.t
                 );
                 return Ok(false);
-            }
-        }
-        let nx = j.len().isqrt();
-        let ny = self.y_iter_old.len();
-        for c in 0..nx {
-            let a = &self.ja[c * ny..(c + 1) * ny];
-            let out = &mut j[c * nx..(c + 1) * nx];
-            out.fill(0.0);
-            for (k, &ak) in a.iter().enumerate() {
-                let b = &self.jb[k * nx..(k + 1) * nx];
-                for (o, &bk) in out.iter_mut().zip(b) {
-                    *o += bk * ak;
-                }
             }
         }
         Ok(true)

@@ -78,6 +78,32 @@ pub trait Coupled {
     fn jacobian_b(&mut self, _j: &mut [f64]) -> Result<bool, ParticipantError> {
         Ok(false)
     }
+    /// dx/dy of B's last step applied to the k columns of `dy` (ny x k, column-major) into `dx`
+    /// (nx x k): what Newton's matrix (dx/dy)(dy/dx) needs of B. A pair whose B has many more
+    /// inputs than the interface unknowns (a fine structure mesh under a coarse fluid one)
+    /// answers with k directional derivatives instead of ny. The default multiplies B's whole
+    /// Jacobian, computed into `jb` (nx x ny); false when B provides none.
+    fn jacobian_b_times(
+        &mut self,
+        dy: &[f64],
+        dx: &mut [f64],
+        jb: &mut [f64],
+    ) -> Result<bool, ParticipantError> {
+        if !self.jacobian_b(jb)? {
+            return Ok(false);
+        }
+        let (nx, ny) = (self.nx(), self.ny());
+        for (a, out) in dy.chunks_exact(ny).zip(dx.chunks_exact_mut(nx)) {
+            out.fill(0.0);
+            for (k, &ak) in a.iter().enumerate() {
+                let b = &jb[k * nx..(k + 1) * nx];
+                for (o, &bk) in out.iter_mut().zip(b) {
+                    *o += bk * ak;
+                }
+            }
+        }
+        Ok(true)
+    }
 }
 
 /// The full Jacobian `d unknowns / d knowns` of a participant's last step, column-major
@@ -464,7 +490,7 @@ mod tests {
     pub(super) fn scheme(kind: Kind, acc: scene::Acceleration) -> Scheme {
         let mut c = scene::Coupling {
             acceleration: Some(acc),
-            tolerance: 1e-12,
+            tolerance: Some(1e-12),
             max_iterations: 400,
             ..Default::default()
         };

@@ -58,7 +58,7 @@ impl Scheme {
             implicit: Implicit {
                 acceleration: c.acceleration_in_effect(),
                 relaxation: c.relaxation,
-                tolerance: c.tolerance,
+                tolerance: c.tolerance_in_effect(),
                 measure: c.measure,
                 field: c.convergence_field(),
                 min_iterations: c.min_iterations,
@@ -66,7 +66,7 @@ impl Scheme {
                 reuse: c.reuse,
                 filter: c.filter,
             },
-            extrapolation: c.extrapolation,
+            extrapolation: c.extrapolation_order(),
             interpolation: c.interpolation_order(),
             energy_check: c.energy_check,
         }

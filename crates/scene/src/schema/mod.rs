@@ -275,9 +275,6 @@ fn d_max_steps() -> u64 {
 fn d_half() -> f64 {
     0.5
 }
-fn d_tol() -> f64 {
-    1e-6
-}
 fn d_max_it() -> u32 {
     50
 }

@@ -252,14 +252,18 @@ impl Default for Time {
 #[serde(rename_all = "snake_case")]
 pub enum Scheme {
     /// Staggered Gauss-Seidel, structure first with the pressure lagged one step: the report's
-    /// scheme (docs/ARCHITECTURE.md, "One coupled step, hop by hop"), the default.
-    #[default]
+    /// scheme (docs/ARCHITECTURE.md, "One coupled step, hop by hop"). First order in the step
+    /// and unstable past an added-mass ratio of about 1 (docs/COUPLING.md), so not the default.
     SerialExplicit,
     /// Staggered Gauss-Seidel, fluid first with the structure velocity of the last step.
     SerialExplicitFluidFirst,
     /// Jacobi: both participants step from the same old interface data.
     ParallelExplicit,
-    /// Iterated Gauss-Seidel with rollback.
+    /// Iterated Gauss-Seidel with rollback: the default, with Newton's iterations on the
+    /// participants' Jacobians (`iqn_jacobian`), tolerance 1e-4 and the quadratic first guess,
+    /// whose coupling error is below every preset's discretisation error (docs/COUPLING.md,
+    /// "The default coupling").
+    #[default]
     SerialImplicit,
     /// Iterated Jacobi with rollback.
     ParallelImplicit,
@@ -308,21 +312,23 @@ pub enum Measure {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Coupling {
-    /// Default `"serial_explicit"`.
+    /// Default `"serial_implicit"`.
     #[serde(default)]
     pub scheme: Scheme,
-    /// Default `"none"` for the explicit schemes (anything else needs an implicit scheme) and
-    /// `"iqn_ils"` for the implicit ones (plain iteration diverges on the strongly coupled
-    /// cases, measured).
+    /// Default `"none"` for the explicit schemes (anything else needs an implicit scheme),
+    /// `"iqn_jacobian"` for serial_implicit and `"iqn_ils"` for parallel_implicit (plain
+    /// iteration diverges on the strongly coupled cases, measured).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub acceleration: Option<Acceleration>,
     /// Relaxation factor (constant) or first factor (Aitken, IQN-ILS first iteration), in (0, 1]
     /// (default 0.5).
     #[serde(default = "d_half")]
     pub relaxation: f64,
-    /// Convergence tolerance (default 1e-6, > 0).
-    #[serde(default = "d_tol")]
-    pub tolerance: f64,
+    /// Convergence tolerance (> 0). Default 1e-4 for iqn_jacobian, whose Newton iterations
+    /// leave an error far below the residual's (measured: z_c within 3e-7 of the 1e-8 run),
+    /// 1e-6 for the other accelerations.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
     /// Default `"relative"`.
     #[serde(default)]
     pub measure: Measure,
@@ -344,9 +350,11 @@ pub struct Coupling {
     /// explicit schemes, the first guess of the implicit ones): 0 = the value at t_i, 1 = linear
     /// extrapolation from t_{i-1} and t_i, 2 (serial_implicit only) = the quadratic through
     /// t_{i-2}, t_{i-1}, t_i where it predicted the last step better than the linear one, else the
-    /// linear (default 0).
-    #[serde(default)]
-    pub extrapolation: u8,
+    /// linear. Default 2 for serial_implicit with iqn_jacobian (Newton's estimate of each
+    /// window's fixed point makes the quadratic guess good: 1.23 iterations per step against
+    /// 2.00 held), 0 otherwise (the report's lagged input).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub extrapolation: Option<u8>,
     /// Order of the interpolation over the step of an input computed for it (the second
     /// participant of a serial scheme, the iterates of the implicit ones): 0 = the new value held,
     /// 1 = linear from the value at t_i to the new value. A participant with input derivatives
@@ -387,11 +395,29 @@ pub enum ConvergenceField {
 impl Coupling {
     /// The acceleration in effect (the scheme's default unless set).
     pub fn acceleration_in_effect(&self) -> Acceleration {
-        self.acceleration.unwrap_or(if self.scheme.is_implicit() {
-            Acceleration::IqnIls
-        } else {
-            Acceleration::None
+        self.acceleration.unwrap_or(match self.scheme {
+            Scheme::SerialImplicit => Acceleration::IqnJacobian,
+            Scheme::ParallelImplicit => Acceleration::IqnIls,
+            _ => Acceleration::None,
         })
+    }
+
+    /// The convergence tolerance in effect (the acceleration's default unless set).
+    pub fn tolerance_in_effect(&self) -> f64 {
+        self.tolerance
+            .unwrap_or(match self.acceleration_in_effect() {
+                Acceleration::IqnJacobian => 1e-4,
+                _ => 1e-6,
+            })
+    }
+
+    /// The extrapolation order in effect (the scheme's default unless set).
+    pub fn extrapolation_order(&self) -> u8 {
+        self.extrapolation
+            .unwrap_or(match (self.scheme, self.acceleration_in_effect()) {
+                (Scheme::SerialImplicit, Acceleration::IqnJacobian) => 2,
+                _ => 0,
+            })
     }
 
     /// The convergence field in effect (the scheme's default unless set).
@@ -417,13 +443,13 @@ impl Default for Coupling {
             scheme: Scheme::default(),
             acceleration: None,
             relaxation: d_half(),
-            tolerance: d_tol(),
+            tolerance: None,
             measure: Measure::default(),
             min_iterations: 1,
             max_iterations: d_max_it(),
             reuse: d_reuse(),
             filter: d_filter(),
-            extrapolation: 0,
+            extrapolation: None,
             interpolation: None,
             field: None,
             energy_check: true,

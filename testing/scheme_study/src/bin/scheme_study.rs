@@ -145,7 +145,7 @@ fn jacobian_table(runs: usize) {
     for round in 0..runs {
         for (k, &(acc, reuse, extrapolation)) in cases.iter().enumerate() {
             let mut c = tube_coupling(acc, reuse, 1e-3);
-            c.extrapolation = extrapolation;
+            c.extrapolation = Some(extrapolation);
             let t0 = std::time::Instant::now();
             let r = tube(&c);
             times[k].push(t0.elapsed().as_secs_f64());

@@ -191,6 +191,7 @@ mod tests {
     fn settings(reuse: u32, filter: f64) -> Implicit {
         let c = scene::Coupling {
             scheme: scene::Scheme::SerialImplicit,
+            acceleration: Some(scene::Acceleration::IqnIls),
             relaxation: 0.5,
             max_iterations: 30,
             reuse,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_membrane (membrane_dz)" guid="{ab8030b0-4708-1b52-6505-f0fc8115f51c}" description="Duncan &amp; Zhang spring-backed membrane (finite differences, Newmark): m w&apos;&apos; + K w - T (1/r)(r w&apos;)&apos; = -(p - p_inf); scene membrane_dz" generationTool="bubble-cosim 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_membrane (membrane_dz)" guid="{2be88b5e-117a-77f7-fee6-27774ce54b7d}" description="Duncan &amp; Zhang spring-backed membrane (finite differences, Newmark): m w&apos;&apos; + K w - T (1/r)(r w&apos;)&apos; = -(p - p_inf); scene membrane_dz" generationTool="bubble-cosim 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_membrane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>
