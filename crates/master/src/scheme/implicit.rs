@@ -19,13 +19,23 @@ trait Form {
     fn image(&mut self, io: &Interface, z: &mut [f64], zt: &mut [f64], acc: &mut dyn Acceleration);
     /// The norms of x and y at this iteration, r = zt - z.
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field);
-    /// dH/dz of the evaluation just made, column-major into `j` (n x n); false when the
-    /// participants provide no Jacobians.
-    fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<bool, Halt>;
+    /// dH/dz of the evaluation just made, column-major into `j` (n x n), or why there is none.
+    fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<Linearised, Halt>;
     /// Whether z is x itself (unscaled), so an estimate of the fixed point in z is one of x.
     fn z_is_x(&self) -> bool {
         false
     }
+}
+
+/// Whether the evaluation just made came with its Jacobian.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Linearised {
+    Yes,
+    /// A participant (or the form) provides no Jacobians at all.
+    NotProvided,
+    /// The participants could not linearise this step (the fluid's collapse step, whose end
+    /// state is not a step of the model): an expected event, not the user's to fix.
+    NotThisStep,
 }
 
 /// Gauss-Seidel: z = x; y is A's answer, its change tracked for the pressure measure.
@@ -74,22 +84,21 @@ impl Form for Serial {
     /// H = B(A(x)): dH/dx = (dx/dy) (dy/dx), both of the steps just taken, B's factor applied
     /// to the columns of A's (`Coupled::jacobian_b_times`). A participant that
     /// cannot linearise this step (the fluid's collapse step) leaves the window without one.
-    fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<bool, Halt> {
+    fn jacobian(&mut self, w: &mut Window<'_>, j: &mut [f64]) -> Result<Linearised, Halt> {
         let got =
             w.c.jacobian_a(&mut self.ja)
                 .and_then(|a| Ok(a && w.c.jacobian_b_times(&self.ja, j, &mut self.jb)?));
-        match got {
-            Ok(true) => {}
-            Ok(false) => return Ok(false),
+        Ok(match got {
+            Ok(true) => Linearised::Yes,
+            Ok(false) => Linearised::NotProvided,
             Err(e) => {
-                log::warn!(
+                log::info!(
                     "implicit coupling: no interface Jacobian at t = {} ({e}); the step iterates on secants",
                     w.t
                 );
-                return Ok(false);
+                Linearised::NotThisStep
             }
-        }
-        Ok(true)
+        })
     }
 }
 
@@ -140,8 +149,8 @@ impl Form for Parallel {
     }
 
     /// Not provided for the stacked unknown (the scene rules keep iqn_jacobian serial).
-    fn jacobian(&mut self, _: &mut Window<'_>, _: &mut [f64]) -> Result<bool, Halt> {
-        Ok(false)
+    fn jacobian(&mut self, _: &mut Window<'_>, _: &mut [f64]) -> Result<Linearised, Halt> {
+        Ok(Linearised::NotProvided)
     }
 
     fn norms(&mut self, io: &Interface, r: &[f64]) -> (Field, Field) {
@@ -256,10 +265,11 @@ impl Iterations {
                 // The Jacobian of every evaluation that does not end the window: Newton's own
                 // (a window's first only is a chord method, linear where the pair is nonlinear).
                 if self.acc.wants_jacobian() {
-                    let got = self.form.jacobian(w, &mut self.jac)?;
-                    if !got && k == 1 && !self.warned {
+                    let lin = self.form.jacobian(w, &mut self.jac)?;
+                    let got = lin == Linearised::Yes;
+                    if lin == Linearised::NotProvided && k == 1 && !self.warned {
                         self.warned = true;
-                        log::warn!("implicit coupling: no interface Jacobian at t = {} (a participant provides no directional derivatives or could not linearise its step); iqn_jacobian iterates on secants from relaxation", w.t);
+                        log::warn!("implicit coupling: no interface Jacobian at t = {} (a participant provides no directional derivatives); iqn_jacobian iterates on secants from relaxation", w.t);
                     }
                     if got || k == 1 {
                         self.acc.set_jacobian(got.then_some(self.jac.as_slice()));
