@@ -57,9 +57,11 @@ whole() { # label, then the run arguments
 }
 
 echo "== whole runs through the FMUs (bubble-cosim run, wall clock of the command)"
-whole "compliant_sphere (explicit, the shipped scene)" scenes/compliant_sphere.toml
+whole "compliant_sphere (the default coupling: serial implicit iqn_jacobian)" scenes/compliant_sphere.toml
+whole "compliant_sphere (the report's explicit scheme)" scenes/compliant_sphere.toml \
+  --set coupling.scheme=serial_explicit
 whole "compliant_sphere M* = 56, serial implicit IQN-ILS" scenes/compliant_sphere.toml \
-  --set structure.fe.mass_ratio=56 --set coupling.scheme=serial_implicit
+  --set structure.fe.mass_ratio=56 --set coupling.scheme=serial_implicit --set coupling.acceleration=iqn_ils
 whole "rigid_wall (image, 30 panels)" scenes/rigid_wall.toml
 
 echo "== FMI overhead (FMUs against in-process, alternated)"
