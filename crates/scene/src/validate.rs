@@ -212,6 +212,14 @@ fn structure(s: &Scene, ctx: &Ctx<'_>) -> R {
                     .into(),
             ))
         }
+        StructureModel::Membrane if st.preload == crate::Preload::Sudden => {
+            return Err(ctx.invalid(
+                "structure.preload",
+                "structure.preload = \"sudden\": the membrane model is written about its preloaded \
+                 state (w = 0 under p_inf), so it starts preloaded; use \"static\" or structure.model = \"fe\""
+                    .into(),
+            ))
+        }
         _ => {}
     }
     let nm = &st.newmark;

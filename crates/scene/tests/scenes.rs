@@ -1259,3 +1259,28 @@ fn the_surface_key_and_the_tangential_that_follows_it_round_trip() {
         .to_string();
     assert!(e.contains("numerics.surface"), "{e}");
 }
+
+/// `structure.preload`: static by default and then absent from the effective text (the scenes and
+/// FMU GUIDs of static runs stay as they were); sudden is written, reads back, and is refused for
+/// the membrane model, which is written about its preloaded state.
+#[test]
+fn the_preload_key_round_trips_and_the_membrane_refuses_a_sudden_one() {
+    let dir = format!("{}/../../scenes", env!("CARGO_MANIFEST_DIR"));
+    let sphere = format!("{dir}/compliant_sphere.toml");
+    let plain = scene::load(&sphere).unwrap();
+    let st = plain.structure.as_ref().unwrap();
+    assert_eq!(st.preload, scene::Preload::Static);
+    assert!(!plain.to_toml_string().contains("preload ="));
+    let sets = ["structure.preload=\"sudden\"".to_owned()];
+    let sudden = scene::load_with_overrides(&sphere, &sets).unwrap();
+    let text = sudden.to_toml_string();
+    assert!(text.contains("preload = \"sudden\""), "{text}");
+    assert_eq!(scene::from_str(&text, "effective").unwrap(), sudden);
+    let membrane = [
+        "structure.model=\"membrane\"".to_owned(),
+        "structure.preload=\"sudden\"".to_owned(),
+    ];
+    let e = scene::load_with_overrides(format!("{dir}/membrane_dz.toml"), &membrane).unwrap_err();
+    assert_eq!(e.key(), Some("structure.preload"));
+    assert!(e.to_string().contains("preloaded state"), "{e}");
+}

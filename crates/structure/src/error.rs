@@ -47,6 +47,9 @@ pub enum StructureError {
     /// Non-finite input (NaN or infinite pressure or step).
     #[error("non-finite input in `{0}`")]
     NonFinite(&'static str),
+    /// The model has no such option.
+    #[error("{0}")]
+    Unsupported(&'static str),
 }
 
 /// Helper to build [`StructureError::InvalidParameter`].

@@ -362,6 +362,25 @@ impl StructureSolver for FeModel {
         })
     }
 
+    fn suddenly_loaded_state(&mut self, p_inf: f64) -> Result<StructureState, StructureError> {
+        if !p_inf.is_finite() {
+            return Err(invalid("p_inf", p_inf, "finite"));
+        }
+        let p = vec![p_inf; self.wet_r.len()];
+        let mut a = vec![0.0; self.n_eq];
+        self.load_vector(&p, &mut a);
+        // consistent mass: positive definite, factored once for this start only
+        let mut m = self.integ.m().clone();
+        m.factor_ldlt(true, "mass (sudden preload)")?;
+        m.solve_in_place(&mut a);
+        Ok(StructureState {
+            t: 0.0,
+            u: vec![0.0; self.n_eq],
+            v: vec![0.0; self.n_eq],
+            a,
+        })
+    }
+
     fn step(
         &mut self,
         state: &mut StructureState,

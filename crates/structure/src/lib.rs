@@ -78,6 +78,16 @@ pub trait StructureSolver {
     fn interface_mass_per_area(&self) -> Vec<f64>;
     /// Static preload under the uniform ambient pressure `p_inf`; the returned state is at rest.
     fn initial_state(&mut self, p_inf: f64) -> Result<StructureState, StructureError>;
+    /// The ambient pressure applied suddenly at t = 0: undeformed and at rest, with the
+    /// acceleration the load gives the mass (M a = R(p_inf)), so that the structure oscillates
+    /// about its static preload (`structure.preload = "sudden"`, one reading of the report's start).
+    /// A model written about its preloaded state (the membrane) has no such start.
+    fn suddenly_loaded_state(&mut self, p_inf: f64) -> Result<StructureState, StructureError> {
+        let _ = p_inf;
+        Err(StructureError::Unsupported(
+            "structure.preload = \"sudden\": this model is written about its preloaded state; use \"static\"",
+        ))
+    }
     /// Advance by `dt` with the absolute pressure at the wetted nodes at the start (`p_start`) and end
     /// (`p_end`) of the step. Newmark uses the load at the end of the step; generalised-alpha also
     /// uses the start. Pass the lagged pressure as `p_end` for a staggered scheme.

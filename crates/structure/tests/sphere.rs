@@ -149,3 +149,46 @@ fn breathing_frequency_free_vibration() {
     );
     assert!((f_corr / f_out - 1.0).abs() < 0.01);
 }
+
+/// `structure.preload = "sudden"`: the ambient pressure applied at t = 0 to the undeformed sphere
+/// in vacuum. A load stepped on an undamped linear oscillator swings it between rest and twice its
+/// static deflection about the static one, with the start's acceleration M^-1 R(p) (average
+/// acceleration conserves the energy, so the swing does not decay).
+#[test]
+fn a_sudden_preload_swings_between_rest_and_twice_the_static_deflection() {
+    let mut m = sphere_model(RHO, E, NU, RO, T, 60, 1, Integration::Full);
+    let n = m.n_interface();
+    let mut un = vec![0.0; n];
+    let st0 = m.initial_state(1.0).unwrap();
+    m.normal_displacement(&st0, &mut un);
+    let u_static = un[30];
+    let mut st = m.suddenly_loaded_state(1.0).unwrap();
+    m.normal_displacement(&st, &mut un);
+    assert_eq!((un[30], st.v.iter().map(|v| v.abs()).sum::<f64>()), (0.0, 0.0));
+    let (f_out, _) = breathing_targets();
+    let nper = 400.0;
+    let dt = 1.0 / (f_out * nper);
+    let p = vec![1.0; n];
+    let (mut lo, mut hi, mut sum) = (f64::INFINITY, f64::NEG_INFINITY, 0.0);
+    let steps = (3.0 * nper) as usize;
+    for _ in 0..steps {
+        m.step(&mut st, dt, &p, &p).unwrap();
+        m.normal_displacement(&st, &mut un);
+        lo = lo.min(un[30] / u_static);
+        hi = hi.max(un[30] / u_static);
+        sum += un[30] / u_static;
+    }
+    let mean = sum / steps as f64;
+    println!("FIG sudden preload: equator swing {lo:.5} .. {hi:.5} of the static deflection, mean {mean:.5}");
+    assert!((hi - 2.0).abs() < 0.01, "peak {hi} of the static deflection");
+    assert!(lo.abs() < 0.01, "trough {lo}");
+    assert!((mean - 1.0).abs() < 0.01, "mean {mean}");
+}
+
+/// The membrane model is written about its preloaded state: it has no sudden start, and says so.
+#[test]
+fn the_membrane_has_no_sudden_preload() {
+    let mut m = MembraneModel::new(MembraneParams::default()).unwrap();
+    let e = m.suddenly_loaded_state(1.0).unwrap_err().to_string();
+    assert!(e.contains("structure.preload") && e.contains("static"), "{e}");
+}

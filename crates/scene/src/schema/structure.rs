@@ -31,6 +31,31 @@ pub struct Structure {
     /// `[structure.newmark]`: time integration of the FE model (defaulted).
     #[serde(default)]
     pub newmark: Newmark,
+    /// How the ambient pressure reaches the structure at t = 0: `"static"` (default: the static
+    /// preload, at rest) or `"sudden"` (undeformed at t = 0, the load applied at once, so the
+    /// structure swings about its preload; finite elements only). Written into the effective
+    /// scene only when sudden, so that the scenes of static runs are those from before the key.
+    #[serde(default, skip_serializing_if = "Preload::is_static")]
+    pub preload: Preload,
+}
+
+/// `structure.preload`: the structure's start under the ambient pressure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Preload {
+    /// Statically preloaded and at rest (default).
+    #[default]
+    Static,
+    /// Undeformed and at rest at t = 0 with the full ambient load: the report's start read as a
+    /// suddenly applied pressure.
+    Sudden,
+}
+
+impl Preload {
+    /// The default (not written into the effective scene).
+    pub fn is_static(&self) -> bool {
+        *self == Preload::Static
+    }
 }
 
 /// Element integration rule (docs/PHYSICS.md, "The structure": full 2x2 Gauss locks for nu -> 0.5).

@@ -339,18 +339,21 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         }
         check_ambient(self.tun.p_inf)?;
         self.initialised = true;
-        let mut st = self
-            .solver
-            .get_mut()
-            .initial_state(self.tun.p_inf)
-            .map_err(err)?;
+        let solver = self.solver.get_mut();
+        let mut st = solver.initial_state(self.tun.p_inf).map_err(err)?;
+        // the static preload's deflection is an output whichever start the scene asks for
+        let mut un = vec![0.0; self.cfg.n_if];
+        solver.normal_displacement(&st, &mut un);
+        self.preload_north = un[0];
+        if self.cfg.preload == scene::Preload::Sudden {
+            st = solver.suddenly_loaded_state(self.tun.p_inf).map_err(err)?;
+        }
         self.dofs = Some(st.u.len());
         st.t = self.st.t;
         self.st.s = Some(st);
         self.st.p_prev.clone_from(&self.st.p_in);
         self.last_step = None;
         self.refresh_outputs();
-        self.preload_north = self.un[0];
         Ok(())
     }
 

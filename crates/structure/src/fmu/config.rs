@@ -62,6 +62,8 @@ pub struct StructureConfig<K> {
     /// The finite-element mesh (`None` for the membrane), generated once by [`StructureConfig::new`].
     pub(super) mesh: Option<crate::Mesh>,
     pub(super) start: Tunables,
+    /// `structure.preload`: the start under the ambient pressure (static or sudden).
+    pub(super) preload: scene::Preload,
     pub(super) n_if: usize,
     /// Mesh nodes and elements (0 for the membrane).
     pub(super) n_nodes: usize,
@@ -211,6 +213,7 @@ impl<K: StructureKind> StructureConfig<K> {
             geometry,
             mesh,
             start,
+            preload: st.preload,
             n_if,
             n_nodes,
             n_elem,
