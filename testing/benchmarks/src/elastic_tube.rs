@@ -748,21 +748,7 @@ fn model_description(
     description: &str,
     variables: Vec<Variable>,
 ) -> Result<ModelDescription, ModelError> {
-    let d = ModelDescription {
-        model_name: id.into(),
-        model_identifier: id.into(),
-        description: description.into(),
-        generation_tool: "bubble-cosim fmi2_slave".into(),
-        version: env!("CARGO_PKG_VERSION").into(),
-        can_interpolate_inputs: false,
-        provides_directional_derivative: true,
-        log_categories: vec![("logStep".into(), "Per-step messages".into())],
-        default_experiment: experiment(),
-        variables,
-        resources_identity: String::new(),
-    };
-    d.check()?;
-    Ok(d)
+    crate::description(id, description, false, true, experiment(), variables)
 }
 
 /// The time-varying part of the fluid.

@@ -42,13 +42,15 @@
 //! amplitude, and the stiff coupling spring (kc = 10 k) makes the coupling strong enough that
 //! explicit schemes lose stability at moderate steps.
 
-use crate::{finite, non_negative, positive};
-use fmi2_slave::bytes::{Reader, Writer};
+use crate::{finite, non_negative, positive, scalar_input};
+use fmi2_slave::bytes::{Decode, Encode, Reader, Writer};
 use fmi2_slave::{
-    DefaultExperiment, InstantiateContext, Log, LogLevel, Model, ModelDescription, ModelError,
-    StepOutcome, Value, ValueRef, VarType, Variability, Variable,
+    Adapter, AdapterState, Config, DefaultExperiment, Fmu, Log, LogLevel, ModelDescription,
+    ModelError, StepOutcome, Table, ValueRef, VarType,
 };
+use std::marker::PhantomData;
 use std::path::Path;
+use std::sync::Arc;
 
 /// Value references of participant A (mass 1 and the coupling spring/damper).
 pub mod vr_a {
@@ -117,21 +119,135 @@ impl Default for Params {
     }
 }
 
+/// The parameters of [`Params`], each declared once: its field ([`Param::field`]) and its FMI
+/// name, rule, description and unit ([`Param::row`]), from which the participants' variable
+/// tables, the checks of `fmi2SetReal` and [`Params::validate`] derive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    M1,
+    M2,
+    K1,
+    K2,
+    Kc,
+    C1,
+    C2,
+    Cc,
+    U1Start,
+    V1Start,
+    U2Start,
+    V2Start,
+}
+
+/// A parameter's declaration.
+pub struct Row {
+    /// The FMI name.
+    pub name: &'static str,
+    /// The rule a value must satisfy (finite and > 0, >= 0, or finite).
+    rule: fn(&str, f64) -> Result<f64, ModelError>,
+    pub description: &'static str,
+    pub unit: &'static str,
+}
+
+impl Param {
+    /// Every parameter, in the order [`Params::validate`] checks them.
+    pub const ALL: &'static [Param] = &[
+        Param::M1,
+        Param::M2,
+        Param::K1,
+        Param::K2,
+        Param::Kc,
+        Param::C1,
+        Param::C2,
+        Param::Cc,
+        Param::U1Start,
+        Param::V1Start,
+        Param::U2Start,
+        Param::V2Start,
+    ];
+
+    /// Its field of [`Params`].
+    pub fn field(self, p: &mut Params) -> &mut f64 {
+        use Param::*;
+        match self {
+            M1 => &mut p.m1,
+            M2 => &mut p.m2,
+            K1 => &mut p.k1,
+            K2 => &mut p.k2,
+            Kc => &mut p.kc,
+            C1 => &mut p.c1,
+            C2 => &mut p.c2,
+            Cc => &mut p.cc,
+            U1Start => &mut p.u1_0,
+            V1Start => &mut p.v1_0,
+            U2Start => &mut p.u2_0,
+            V2Start => &mut p.v2_0,
+        }
+    }
+
+    /// Its value in `p`.
+    pub fn get(self, p: &Params) -> f64 {
+        *self.field(&mut { *p })
+    }
+
+    /// `x` if it satisfies the parameter's rule, else the error naming the parameter.
+    pub fn check(self, x: f64) -> Result<f64, ModelError> {
+        let r = self.row();
+        (r.rule)(r.name, x)
+    }
+
+    /// Its declaration.
+    pub fn row(self) -> Row {
+        use Param::*;
+        type Rule = fn(&str, f64) -> Result<f64, ModelError>;
+        let (name, rule, description, unit): (_, Rule, _, _) = match self {
+            M1 => ("m1", positive, "mass 1", "kg"),
+            M2 => ("m2", positive, "mass 2", "kg"),
+            K1 => (
+                "k1",
+                non_negative,
+                "stiffness of the spring from mass 1 to the left wall",
+                "N/m",
+            ),
+            K2 => (
+                "k2",
+                non_negative,
+                "stiffness of the spring from mass 2 to the right wall",
+                "N/m",
+            ),
+            Kc => ("kc", non_negative, "coupling spring stiffness", "N/m"),
+            C1 => (
+                "c1",
+                non_negative,
+                "damping of the damper from mass 1 to the left wall",
+                "N.s/m",
+            ),
+            C2 => (
+                "c2",
+                non_negative,
+                "damping of the damper from mass 2 to the right wall",
+                "N.s/m",
+            ),
+            Cc => ("cc", non_negative, "coupling damper", "N.s/m"),
+            U1Start => ("u1_0", finite, "initial displacement of mass 1", "m"),
+            V1Start => ("v1_0", finite, "initial velocity of mass 1", "m/s"),
+            U2Start => ("u2_0", finite, "initial displacement of mass 2", "m"),
+            V2Start => ("v2_0", finite, "initial velocity of mass 2", "m/s"),
+        };
+        Row {
+            name,
+            rule,
+            description,
+            unit,
+        }
+    }
+}
+
 impl Params {
     /// Masses > 0, stiffnesses and dampings >= 0, finite initial values.
     pub fn validate(&self) -> Result<(), ModelError> {
-        positive("m1", self.m1)?;
-        positive("m2", self.m2)?;
-        non_negative("k1", self.k1)?;
-        non_negative("k2", self.k2)?;
-        non_negative("kc", self.kc)?;
-        non_negative("c1", self.c1)?;
-        non_negative("c2", self.c2)?;
-        non_negative("cc", self.cc)?;
-        finite("u1_0", self.u1_0)?;
-        finite("v1_0", self.v1_0)?;
-        finite("u2_0", self.u2_0)?;
-        finite("v2_0", self.v2_0)?;
+        for &q in Param::ALL {
+            q.check(q.get(self))?;
+        }
         Ok(())
     }
 
@@ -390,17 +506,6 @@ impl LinearInput {
     }
 }
 
-fn write_input(w: &mut Writer, i: &LinearInput) {
-    w.f64(i.value).f64(i.slope);
-}
-
-fn read_input(r: &mut Reader<'_>) -> Result<LinearInput, String> {
-    Ok(LinearInput {
-        value: r.f64()?,
-        slope: r.f64()?,
-    })
-}
-
 fn experiment() -> DefaultExperiment {
     DefaultExperiment {
         start_time: 0.0,
@@ -410,477 +515,366 @@ fn experiment() -> DefaultExperiment {
     }
 }
 
-fn par(name: &str, r: ValueRef, x: f64, d: &str, unit: &str) -> Variable {
-    Variable::parameter(name, r, Value::Real(x), Variability::Fixed)
-        .with_description(d)
-        .with_unit(unit)
+/// Keys of a participant's variable table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Key {
+    /// A parameter.
+    Param(Param),
+    /// Input `k` (0-based) of the participant's input array (A's `x[k + 1]`, B's `y[k + 1]`).
+    In(usize),
+    /// A's `y[1]`: the coupling force on mass 2.
+    Force,
+    /// The displacement of the participant's own mass (A's `u1`, B's `x[1]`).
+    U,
+    /// Its velocity (A's `v1`, B's `x[2]`).
+    V,
 }
 
-fn log_step(log: &dyn Log, msg: impl FnOnce() -> String) {
-    if log.enabled("logStep") {
-        log.log(LogLevel::Info, "logStep", &msg());
-    }
-}
-
-/// The time-varying part of participant A.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StateA {
-    pub t: f64,
-    pub u1: f64,
-    pub v1: f64,
-    /// `x[1]` = u2 and `x[2]` = v2.
-    pub x: [LinearInput; 2],
+/// What tells the two participants apart; [`Mass`] is the rest, the same for both: one mass
+/// integrated by [`trapezoidal_step`] under a load that is linear in its inputs.
+pub trait Side: Send + Sync + 'static {
+    /// The model identifier.
+    const ID: &'static str;
+    /// The modelDescription's description.
+    const DESCRIPTION: &'static str;
+    /// Its parameters, with the value references 1, 2, ... in this order.
+    const PARAMS: &'static [Param];
+    /// The parameters of its mass's initial displacement and velocity.
+    const INITIAL: [Param; 2];
+    /// Its inputs: the base name, the first value reference and the count.
+    const INPUTS: (&'static str, ValueRef, usize);
+    /// The names of its displacement and velocity (in the step log).
+    const DOF: [&'static str; 2];
+    /// The error text of an input derivative it does not use.
+    const DERIVATIVES: &'static str;
+    /// The start values of its inputs.
+    fn input_start(p: &Params) -> Vec<f64>;
+    /// Declare its inputs and outputs (after the parameters).
+    fn declare_io(t: &mut Table<Key>, p: &Params);
+    /// Mass, damping and stiffness on its own dof.
+    fn dof(p: &Params) -> (f64, f64, f64);
+    /// The load on its dof `dt` into the step, from its inputs.
+    fn load(p: &Params, x: &[LinearInput], dt: f64) -> f64;
 }
 
 /// Participant A: mass 1 with its wall spring/damper and the coupling spring/damper.
-pub struct TwoMassA {
-    params: Params,
-    state: StateA,
+pub struct SideA;
+
+impl Side for SideA {
+    const ID: &'static str = "two_mass_a";
+    const DESCRIPTION: &'static str = "Two-mass benchmark, participant A: mass 1 and the coupling spring/damper (trapezoidal rule; test model)";
+    const PARAMS: &'static [Param] = &[
+        Param::M1,
+        Param::K1,
+        Param::C1,
+        Param::Kc,
+        Param::Cc,
+        Param::U1Start,
+        Param::V1Start,
+    ];
+    const INITIAL: [Param; 2] = [Param::U1Start, Param::V1Start];
+    const INPUTS: (&'static str, ValueRef, usize) = ("x", vr_a::X, 2);
+    const DOF: [&'static str; 2] = ["u1", "v1"];
+    const DERIVATIVES: &'static str = "only first derivatives of x[1], x[2] are used";
+
+    fn input_start(p: &Params) -> Vec<f64> {
+        vec![p.u2_0, p.v2_0]
+    }
+
+    fn declare_io(t: &mut Table<Key>, p: &Params) {
+        use vr_a::*;
+        let x = Self::input_start(p);
+        let u2 = "u2, displacement of mass 2 (linear over the step with its derivative)";
+        scalar_input(t, Key::In(0), "x[1]", X, x[0], u2).unit("m");
+        let v2 = "v2, velocity of mass 2 (linear over the step with its derivative)";
+        scalar_input(t, Key::In(1), "x[2]", X + 1, x[1], v2).unit("m/s");
+        let force = "coupling force on mass 2, kc (u1 - u2) + cc (v1 - v2), from the current state and inputs";
+        t.output(Key::Force, "y[1]", Y, VarType::Real, force)
+            .unit("N")
+            .var
+            .dependencies = Some(vec![X, X + 1]);
+        let u1 = t.output(Key::U, "u1", U1, VarType::Real, "displacement of mass 1");
+        u1.unit("m");
+        let v1 = t.output(Key::V, "v1", V1, VarType::Real, "velocity of mass 1");
+        v1.unit("m/s");
+    }
+
+    fn dof(p: &Params) -> (f64, f64, f64) {
+        (p.m1, p.c1 + p.cc, p.k1 + p.kc)
+    }
+
+    /// Mass 1 sees k1 + kc and c1 + cc on its own dof and kc u2(t) + cc v2(t) as the load.
+    fn load(p: &Params, x: &[LinearInput], dt: f64) -> f64 {
+        p.kc * x[0].at(dt) + p.cc * x[1].at(dt)
+    }
 }
 
-impl TwoMassA {
-    /// A fresh instance (parameters at their defaults, state at t = 0).
-    pub fn new() -> Self {
-        let p = Params::default();
-        TwoMassA {
-            params: p,
-            state: StateA {
-                t: 0.0,
-                u1: p.u1_0,
-                v1: p.v1_0,
-                x: [
-                    LinearInput {
-                        value: p.u2_0,
-                        slope: 0.0,
-                    },
-                    LinearInput {
-                        value: p.v2_0,
-                        slope: 0.0,
-                    },
-                ],
-            },
+/// Participant B: mass 2 with its wall spring/damper, loaded by the coupling force.
+pub struct SideB;
+
+impl Side for SideB {
+    const ID: &'static str = "two_mass_b";
+    const DESCRIPTION: &'static str =
+        "Two-mass benchmark, participant B: mass 2 (trapezoidal rule; test model)";
+    const PARAMS: &'static [Param] = &[
+        Param::M2,
+        Param::K2,
+        Param::C2,
+        Param::U2Start,
+        Param::V2Start,
+    ];
+    const INITIAL: [Param; 2] = [Param::U2Start, Param::V2Start];
+    const INPUTS: (&'static str, ValueRef, usize) = ("y", vr_b::Y, 1);
+    const DOF: [&'static str; 2] = ["u2", "v2"];
+    const DERIVATIVES: &'static str = "only the first derivative of y[1] is used";
+
+    fn input_start(_: &Params) -> Vec<f64> {
+        vec![0.0]
+    }
+
+    fn declare_io(t: &mut Table<Key>, _: &Params) {
+        use vr_b::*;
+        let force = "coupling force on mass 2 (linear over the step with its derivative)";
+        scalar_input(t, Key::In(0), "y[1]", Y, 0.0, force).unit("N");
+        let u2 = "u2, displacement of mass 2";
+        t.output(Key::U, "x[1]", X, VarType::Real, u2).unit("m");
+        let v2 = "v2, velocity of mass 2";
+        t.output(Key::V, "x[2]", X + 1, VarType::Real, v2)
+            .unit("m/s");
+    }
+
+    fn dof(p: &Params) -> (f64, f64, f64) {
+        (p.m2, p.c2, p.k2)
+    }
+
+    fn load(_: &Params, x: &[LinearInput], dt: f64) -> f64 {
+        x[0].at(dt)
+    }
+}
+
+/// The variable table and modelDescription of a participant (no resources: built in
+/// [`Adapter::configure`]).
+pub struct MassConfig {
+    table: Table<Key>,
+    description: ModelDescription,
+}
+
+impl Config for MassConfig {
+    type Key = Key;
+    fn declared(&self) -> (&Table<Key>, &ModelDescription) {
+        (&self.table, &self.description)
+    }
+}
+
+/// The time-varying part of a participant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MassState {
+    pub t: f64,
+    /// Displacement and velocity of the participant's mass (A: u1, v1; B: u2, v2).
+    pub u: f64,
+    pub v: f64,
+    /// The inputs (A: `x[1]` = u2 and `x[2]` = v2; B: `y[1]`, the force on mass 2).
+    pub x: Vec<LinearInput>,
+}
+
+impl AdapterState for MassState {
+    fn time(&self) -> f64 {
+        self.t
+    }
+}
+
+impl Encode for MassState {
+    fn encode(&self, w: &mut Writer) {
+        let x: Vec<f64> = self.x.iter().flat_map(|i| [i.value, i.slope]).collect();
+        w.f64(self.t).f64(self.u).f64(self.v).f64s(&x);
+    }
+}
+
+impl Decode for MassState {
+    fn decode(r: &mut Reader<'_>) -> Result<Self, String> {
+        let (t, u, v, x) = (r.f64()?, r.f64()?, r.f64()?, r.f64s()?);
+        if x.len() % 2 != 0 {
+            return Err(format!("{} input numbers, not value-slope pairs", x.len()));
         }
-    }
-
-    pub fn params(&self) -> &Params {
-        &self.params
-    }
-
-    /// `y[1]` from the current state and input values.
-    pub fn force(&self) -> f64 {
-        let s = &self.state;
-        self.params
-            .coupling_force(s.u1, s.v1, s.x[0].value, s.x[1].value)
+        let x = x
+            .chunks_exact(2)
+            .map(|c| LinearInput {
+                value: c[0],
+                slope: c[1],
+            })
+            .collect();
+        Ok(MassState { t, u, v, x })
     }
 }
 
-impl Default for TwoMassA {
-    fn default() -> Self {
-        Self::new()
+/// One participant of the split, on the export layer's [`Adapter`]: [`Fmu`] does the value
+/// lookups, reset and state serialisation.
+pub struct Mass<S> {
+    params: Params,
+    state: MassState,
+    cfg: Arc<MassConfig>,
+    side: PhantomData<fn() -> S>,
+}
+
+/// Participant A (mass 1 and the coupling spring/damper), model identifier `two_mass_a`.
+pub type TwoMassA = Fmu<Mass<SideA>>;
+/// Participant B (mass 2), model identifier `two_mass_b`.
+pub type TwoMassB = Fmu<Mass<SideB>>;
+
+impl<S: Side> Mass<S> {
+    /// The value reference of `key` at array position `i` (for messages).
+    fn vr(&self, key: Key, i: usize) -> ValueRef {
+        let decls = self.cfg.table.decls();
+        decls
+            .iter()
+            .find(|d| d.key == key)
+            .map_or(0, |d| d.var.vr + i as ValueRef)
     }
 }
 
-impl Model for TwoMassA {
-    type State = StateA;
-    const STATE_FORMAT_VERSION: u32 = 1;
+impl<S: Side> Adapter for Mass<S> {
+    type Config = MassConfig;
+    type State = MassState;
+    const IDENTIFIER: &'static str = S::ID;
+    // 2: inside the export layer's WithParameters, sealed (1: the state's fields alone).
+    const STATE_FORMAT_VERSION: u32 = 2;
 
-    fn describe(_resources: Option<&Path>) -> Result<ModelDescription, ModelError> {
-        use vr_a::*;
+    fn configure(_resources: Option<&Path>) -> Result<MassConfig, ModelError> {
         let p = Params::default();
-        let variables = vec![
-            par("m1", M1, p.m1, "mass 1", "kg"),
-            par("k1", K1, p.k1, "stiffness of the spring from mass 1 to the left wall", "N/m"),
-            par("c1", C1, p.c1, "damping of the damper from mass 1 to the left wall", "N.s/m"),
-            par("kc", KC, p.kc, "coupling spring stiffness", "N/m"),
-            par("cc", CC, p.cc, "coupling damper", "N.s/m"),
-            par("u1_0", U1_0, p.u1_0, "initial displacement of mass 1", "m"),
-            par("v1_0", V1_0, p.v1_0, "initial velocity of mass 1", "m/s"),
-            Variable::input("x[1]", X, Value::Real(p.u2_0))
-                .with_description("u2, displacement of mass 2 (linear over the step with its derivative)")
-                .with_unit("m"),
-            Variable::input("x[2]", X + 1, Value::Real(p.v2_0))
-                .with_description("v2, velocity of mass 2 (linear over the step with its derivative)")
-                .with_unit("m/s"),
-            Variable::output("y[1]", Y, VarType::Real)
-                .with_description("coupling force on mass 2, kc (u1 - u2) + cc (v1 - v2), from the current state and inputs")
-                .with_unit("N")
-                .with_dependencies(Some(vec![X, X + 1])),
-            Variable::output("u1", U1, VarType::Real)
-                .with_description("displacement of mass 1")
-                .with_unit("m"),
-            Variable::output("v1", V1, VarType::Real)
-                .with_description("velocity of mass 1")
-                .with_unit("m/s"),
-        ];
-        let d = ModelDescription {
-            model_name: "two_mass_a".into(),
-            model_identifier: "two_mass_a".into(),
-            description: "Two-mass benchmark, participant A: mass 1 and the coupling spring/damper (trapezoidal rule; test model)".into(),
-            generation_tool: "bubble-cosim fmi2_slave".into(),
-            version: env!("CARGO_PKG_VERSION").into(),
-            can_interpolate_inputs: true,
-            provides_directional_derivative: false,
-            log_categories: vec![("logStep".into(), "Per-step messages".into())],
-            default_experiment: experiment(),
-            variables,
-            resources_identity: String::new(),
-        };
-        d.check()?;
-        Ok(d)
+        let mut table = Table::new(None);
+        for (k, &q) in S::PARAMS.iter().enumerate() {
+            let r = q.row();
+            let vr = k as ValueRef + 1;
+            table
+                .parameter(Key::Param(q), r.name, vr, q.get(&p), r.description)
+                .unit(r.unit);
+        }
+        S::declare_io(&mut table, &p);
+        let variables = table.variables();
+        let description =
+            crate::description(S::ID, S::DESCRIPTION, true, false, experiment(), variables)?;
+        Ok(MassConfig { table, description })
     }
 
-    fn instantiate(_ctx: InstantiateContext<'_>) -> Result<Self, ModelError> {
-        Ok(TwoMassA::new())
-    }
-
-    fn get_real(&self, r: ValueRef) -> Result<f64, ModelError> {
-        use vr_a::*;
-        let p = &self.params;
-        let s = &self.state;
-        Ok(match r {
-            M1 => p.m1,
-            K1 => p.k1,
-            C1 => p.c1,
-            KC => p.kc,
-            CC => p.cc,
-            U1_0 => p.u1_0,
-            V1_0 => p.v1_0,
-            X => s.x[0].value,
-            r if r == X + 1 => s.x[1].value,
-            Y => self.force(),
-            U1 => s.u1,
-            V1 => s.v1,
-            _ => return Err(ModelError::new(format!("no Real {r}"))),
+    /// The parameters at their defaults, the state at t = 0.
+    fn new(cfg: &Arc<MassConfig>) -> Result<Self, ModelError> {
+        let p = Params::default();
+        let [u, v] = S::INITIAL.map(|q| q.get(&p));
+        let x = S::input_start(&p)
+            .into_iter()
+            .map(|value| LinearInput { value, slope: 0.0 })
+            .collect();
+        Ok(Mass {
+            params: p,
+            state: MassState { t: 0.0, u, v, x },
+            cfg: cfg.clone(),
+            side: PhantomData,
         })
     }
 
-    fn set_real(&mut self, r: ValueRef, x: f64) -> Result<(), ModelError> {
-        use vr_a::*;
-        let p = &mut self.params;
-        match r {
-            M1 => p.m1 = positive("m1", x)?,
-            K1 => p.k1 = non_negative("k1", x)?,
-            C1 => p.c1 = non_negative("c1", x)?,
-            KC => p.kc = non_negative("kc", x)?,
-            CC => p.cc = non_negative("cc", x)?,
-            U1_0 => p.u1_0 = finite("u1_0", x)?,
-            V1_0 => p.v1_0 = finite("v1_0", x)?,
-            r if r == X || r == X + 1 => {
-                let name = if r == X { "x[1]" } else { "x[2]" };
-                self.state.x[(r - X) as usize] = LinearInput {
-                    value: finite(name, x)?,
+    /// A's `y[1]` is evaluated from the current state and input values.
+    fn real(&self, key: Key, _: usize) -> Option<f64> {
+        let s = &self.state;
+        Some(match key {
+            Key::Param(q) => q.get(&self.params),
+            Key::In(k) => s.x.get(k)?.value,
+            Key::Force => {
+                let (u2, v2) = (s.x.first()?.value, s.x.get(1)?.value);
+                self.params.coupling_force(s.u, s.v, u2, v2)
+            }
+            Key::U => s.u,
+            Key::V => s.v,
+        })
+    }
+
+    /// Setting an input clears its derivative.
+    fn set_real(&mut self, key: Key, _: usize, x: f64) -> Result<bool, ModelError> {
+        match key {
+            Key::Param(q) => *q.field(&mut self.params) = q.check(x)?,
+            Key::In(k) => {
+                let name = format!("{}[{}]", S::INPUTS.0, k + 1);
+                self.state.x[k] = LinearInput {
+                    value: finite(&name, x)?,
                     slope: 0.0,
                 };
             }
-            _ => return Err(ModelError::new(format!("no settable Real {r}"))),
+            Key::Force | Key::U | Key::V => return Ok(false),
         }
-        Ok(())
+        Ok(true)
     }
 
-    fn set_real_input_derivative(
+    fn set_input_derivative(
         &mut self,
-        r: ValueRef,
+        key: Key,
+        i: usize,
         order: i32,
         x: f64,
     ) -> Result<(), ModelError> {
-        use vr_a::X;
-        match (r, order) {
-            (r, 1) if r == X || r == X + 1 => {
-                self.state.x[(r - X) as usize].slope = finite("input derivative", x)?;
+        match (key, order) {
+            (Key::In(k), 1) => {
+                self.state.x[k].slope = finite("input derivative", x)?;
                 Ok(())
             }
             _ => Err(ModelError::new(format!(
-                "only first derivatives of x[1], x[2] are used (vr {r}, order {order})"
+                "{} (vr {}, order {order})",
+                S::DERIVATIVES,
+                self.vr(key, i)
             ))),
         }
     }
 
-    fn setup_experiment(&mut self, start: f64, _stop: Option<f64>, _tol: Option<f64>) {
-        self.state.t = start;
+    fn start_at(&mut self, t: f64) {
+        self.state.t = t;
     }
 
-    fn exit_initialization_mode(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
+    fn initialise(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
         self.params.validate()?;
-        self.state.u1 = self.params.u1_0;
-        self.state.v1 = self.params.v1_0;
+        [self.state.u, self.state.v] = S::INITIAL.map(|q| q.get(&self.params));
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
+    fn step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
         let p = self.params;
         let s = &mut self.state;
-        // Mass 1 sees k1 + kc and c1 + cc on its own dof and kc u2(t) + cc v2(t) as the load.
-        let load = |dt: f64| p.kc * s.x[0].at(dt) + p.cc * s.x[1].at(dt);
-        let (f0, f1) = (load(0.0), load(h));
-        let (u1, v1) = trapezoidal_step(p.m1, p.c1 + p.cc, p.k1 + p.kc, s.u1, s.v1, f0, f1, h);
-        s.u1 = u1;
-        s.v1 = v1;
+        let (m, c, k) = S::dof(&p);
+        let (f0, f1) = (S::load(&p, &s.x, 0.0), S::load(&p, &s.x, h));
+        let (u, v) = trapezoidal_step(m, c, k, s.u, s.v, f0, f1, h);
+        s.u = u;
+        s.v = v;
         for x in s.x.iter_mut() {
             x.advance(h);
         }
         s.t = t + h;
-        log_step(log, || format!("t = {}: u1 = {u1}, v1 = {v1}", t + h));
+        if log.enabled("logStep") {
+            let [nu, nv] = S::DOF;
+            let msg = format!("t = {}: {nu} = {u}, {nv} = {v}", t + h);
+            log.log(LogLevel::Info, "logStep", &msg);
+        }
         Ok(StepOutcome::Complete)
     }
 
-    fn reset(&mut self) -> Result<(), ModelError> {
-        *self = TwoMassA::new();
-        Ok(())
+    fn state(&self) -> &MassState {
+        &self.state
     }
 
-    fn time(&self) -> f64 {
-        self.state.t
+    fn check_state(&self, s: &MassState) -> Result<(), String> {
+        let n = S::INPUTS.2;
+        if s.x.len() == n {
+            Ok(())
+        } else {
+            Err(format!("{} inputs, this participant has {n}", s.x.len()))
+        }
     }
 
-    fn get_state(&self) -> StateA {
-        self.state.clone()
-    }
-
-    fn set_state(&mut self, s: &StateA) {
+    fn restore(&mut self, s: &MassState) -> Result<(), ModelError> {
         self.state = s.clone();
-    }
-
-    fn serialize_state(s: &StateA) -> Vec<u8> {
-        let mut w = Writer::new();
-        w.f64(s.t).f64(s.u1).f64(s.v1);
-        for x in &s.x {
-            write_input(&mut w, x);
-        }
-        w.finish()
-    }
-
-    fn deserialize_state(b: &[u8]) -> Result<StateA, ModelError> {
-        let mut r = Reader::new(b);
-        (|| -> Result<StateA, String> {
-            let s = StateA {
-                t: r.f64()?,
-                u1: r.f64()?,
-                v1: r.f64()?,
-                x: [read_input(&mut r)?, read_input(&mut r)?],
-            };
-            r.finish()?;
-            Ok(s)
-        })()
-        .map_err(ModelError::new)
-    }
-}
-
-/// The time-varying part of participant B.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StateB {
-    pub t: f64,
-    pub u2: f64,
-    pub v2: f64,
-    /// `y[1]`, the force on mass 2.
-    pub y: LinearInput,
-}
-
-/// Participant B: mass 2 with its wall spring/damper, loaded by the coupling force.
-pub struct TwoMassB {
-    params: Params,
-    state: StateB,
-}
-
-impl TwoMassB {
-    /// A fresh instance (parameters at their defaults, state at t = 0).
-    pub fn new() -> Self {
-        let p = Params::default();
-        TwoMassB {
-            params: p,
-            state: StateB {
-                t: 0.0,
-                u2: p.u2_0,
-                v2: p.v2_0,
-                y: LinearInput::default(),
-            },
-        }
-    }
-
-    pub fn params(&self) -> &Params {
-        &self.params
-    }
-}
-
-impl Default for TwoMassB {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl Model for TwoMassB {
-    type State = StateB;
-    const STATE_FORMAT_VERSION: u32 = 1;
-
-    fn describe(_resources: Option<&Path>) -> Result<ModelDescription, ModelError> {
-        use vr_b::*;
-        let p = Params::default();
-        let variables = vec![
-            par("m2", M2, p.m2, "mass 2", "kg"),
-            par(
-                "k2",
-                K2,
-                p.k2,
-                "stiffness of the spring from mass 2 to the right wall",
-                "N/m",
-            ),
-            par(
-                "c2",
-                C2,
-                p.c2,
-                "damping of the damper from mass 2 to the right wall",
-                "N.s/m",
-            ),
-            par("u2_0", U2_0, p.u2_0, "initial displacement of mass 2", "m"),
-            par("v2_0", V2_0, p.v2_0, "initial velocity of mass 2", "m/s"),
-            Variable::input("y[1]", Y, Value::Real(0.0))
-                .with_description(
-                    "coupling force on mass 2 (linear over the step with its derivative)",
-                )
-                .with_unit("N"),
-            Variable::output("x[1]", X, VarType::Real)
-                .with_description("u2, displacement of mass 2")
-                .with_unit("m"),
-            Variable::output("x[2]", X + 1, VarType::Real)
-                .with_description("v2, velocity of mass 2")
-                .with_unit("m/s"),
-        ];
-        let d = ModelDescription {
-            model_name: "two_mass_b".into(),
-            model_identifier: "two_mass_b".into(),
-            description: "Two-mass benchmark, participant B: mass 2 (trapezoidal rule; test model)"
-                .into(),
-            generation_tool: "bubble-cosim fmi2_slave".into(),
-            version: env!("CARGO_PKG_VERSION").into(),
-            can_interpolate_inputs: true,
-            provides_directional_derivative: false,
-            log_categories: vec![("logStep".into(), "Per-step messages".into())],
-            default_experiment: experiment(),
-            variables,
-            resources_identity: String::new(),
-        };
-        d.check()?;
-        Ok(d)
-    }
-
-    fn instantiate(_ctx: InstantiateContext<'_>) -> Result<Self, ModelError> {
-        Ok(TwoMassB::new())
-    }
-
-    fn get_real(&self, r: ValueRef) -> Result<f64, ModelError> {
-        use vr_b::*;
-        let p = &self.params;
-        let s = &self.state;
-        Ok(match r {
-            M2 => p.m2,
-            K2 => p.k2,
-            C2 => p.c2,
-            U2_0 => p.u2_0,
-            V2_0 => p.v2_0,
-            Y => s.y.value,
-            X => s.u2,
-            r if r == X + 1 => s.v2,
-            _ => return Err(ModelError::new(format!("no Real {r}"))),
-        })
-    }
-
-    fn set_real(&mut self, r: ValueRef, x: f64) -> Result<(), ModelError> {
-        use vr_b::*;
-        let p = &mut self.params;
-        match r {
-            M2 => p.m2 = positive("m2", x)?,
-            K2 => p.k2 = non_negative("k2", x)?,
-            C2 => p.c2 = non_negative("c2", x)?,
-            U2_0 => p.u2_0 = finite("u2_0", x)?,
-            V2_0 => p.v2_0 = finite("v2_0", x)?,
-            Y => {
-                self.state.y = LinearInput {
-                    value: finite("y[1]", x)?,
-                    slope: 0.0,
-                }
-            }
-            _ => return Err(ModelError::new(format!("no settable Real {r}"))),
-        }
         Ok(())
     }
 
-    fn set_real_input_derivative(
-        &mut self,
-        r: ValueRef,
-        order: i32,
-        x: f64,
-    ) -> Result<(), ModelError> {
-        match (r, order) {
-            (vr_b::Y, 1) => {
-                self.state.y.slope = finite("input derivative", x)?;
-                Ok(())
-            }
-            _ => Err(ModelError::new(format!(
-                "only the first derivative of y[1] is used (vr {r}, order {order})"
-            ))),
-        }
-    }
-
-    fn setup_experiment(&mut self, start: f64, _stop: Option<f64>, _tol: Option<f64>) {
-        self.state.t = start;
-    }
-
-    fn exit_initialization_mode(&mut self, _log: &dyn Log) -> Result<(), ModelError> {
-        self.params.validate()?;
-        self.state.u2 = self.params.u2_0;
-        self.state.v2 = self.params.v2_0;
-        Ok(())
-    }
-
-    fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> Result<StepOutcome, ModelError> {
-        let p = self.params;
-        let s = &mut self.state;
-        let (f0, f1) = (s.y.at(0.0), s.y.at(h));
-        let (u2, v2) = trapezoidal_step(p.m2, p.c2, p.k2, s.u2, s.v2, f0, f1, h);
-        s.u2 = u2;
-        s.v2 = v2;
-        s.y.advance(h);
-        s.t = t + h;
-        log_step(log, || format!("t = {}: u2 = {u2}, v2 = {v2}", t + h));
-        Ok(StepOutcome::Complete)
-    }
-
-    fn reset(&mut self) -> Result<(), ModelError> {
-        *self = TwoMassB::new();
-        Ok(())
-    }
-
-    fn time(&self) -> f64 {
-        self.state.t
-    }
-
-    fn get_state(&self) -> StateB {
-        self.state.clone()
-    }
-
-    fn set_state(&mut self, s: &StateB) {
-        self.state = s.clone();
-    }
-
-    fn serialize_state(s: &StateB) -> Vec<u8> {
-        let mut w = Writer::new();
-        w.f64(s.t).f64(s.u2).f64(s.v2);
-        write_input(&mut w, &s.y);
-        w.finish()
-    }
-
-    fn deserialize_state(b: &[u8]) -> Result<StateB, ModelError> {
-        let mut r = Reader::new(b);
-        (|| -> Result<StateB, String> {
-            let s = StateB {
-                t: r.f64()?,
-                u2: r.f64()?,
-                v2: r.f64()?,
-                y: read_input(&mut r)?,
-            };
-            r.finish()?;
-            Ok(s)
-        })()
-        .map_err(ModelError::new)
+    /// None: the displacement and velocity are outputs, which the runtime checks itself, and
+    /// the inputs are checked as they are set.
+    fn non_finite(&self) -> Option<String> {
+        None
     }
 }
 

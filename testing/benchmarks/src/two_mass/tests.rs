@@ -1,5 +1,5 @@
 use super::*;
-use fmi2_slave::NullLog;
+use fmi2_slave::{InstantiateContext, Model, NullLog};
 
 fn instance<M: Model>() -> M {
     let d = M::describe(None).unwrap();
@@ -325,7 +325,8 @@ fn a_repeated_step_after_state_restore_is_bit_identical() {
     // And through the serialised form.
     let sa2 = TwoMassA::deserialize_state(&TwoMassA::serialize_state(&sa)).unwrap();
     let sb2 = TwoMassB::deserialize_state(&TwoMassB::serialize_state(&sb)).unwrap();
-    assert_eq!((&sa2, &sb2), (&sa, &sb));
+    assert_eq!((&sa2.params, &sa2.model), (&sa.params, &sa.model));
+    assert_eq!((&sb2.params, &sb2.model), (&sb.params, &sb.model));
     a.set_state(&sa2);
     b.set_state(&sb2);
     assert_eq!(run(&mut a, &mut b), first);
