@@ -741,6 +741,27 @@ fn array_vars(
         .collect()
 }
 
+/// The positions in the array `name` (value references `base ..`, `n1` entries) of the knowns
+/// of a directional derivative: each tube participant's derivative is with respect to its input
+/// array only.
+fn columns(
+    knowns: &[ValueRef],
+    base: ValueRef,
+    n1: usize,
+    name: &str,
+) -> Result<Vec<usize>, ModelError> {
+    knowns
+        .iter()
+        .map(|&k| {
+            array_index(k, base, n1).ok_or_else(|| {
+                ModelError::new(format!(
+                    "only derivatives with respect to {name}[..] are provided, not to vr {k}"
+                ))
+            })
+        })
+        .collect()
+}
+
 /// Both tube FMUs provide directional derivatives (the fluid's of its last window, the solid's
 /// of its tube law).
 fn model_description(
@@ -1020,16 +1041,7 @@ impl Model for TubeFluid {
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
         let n1 = self.params.nodes();
-        let cols: Vec<usize> = knowns
-            .iter()
-            .map(|&k| {
-                array_index(k, vr::X, n1).ok_or_else(|| {
-                    ModelError::new(format!(
-                        "only derivatives with respect to x[..] are provided, not to vr {k}"
-                    ))
-                })
-            })
-            .collect::<Result<_, _>>()?;
+        let cols = columns(knowns, vr::X, n1, "x")?;
         let Some(w) = &self.last else {
             return Err(ModelError::new(
                 "no completed step since initialisation or the last fmi2SetFMUstate: nothing to linearise",
@@ -1268,16 +1280,7 @@ impl Model for TubeSolid {
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
         let n1 = self.params.nodes();
-        let cols: Vec<usize> = knowns
-            .iter()
-            .map(|&k| {
-                array_index(k, vr::Y, n1).ok_or_else(|| {
-                    ModelError::new(format!(
-                        "only derivatives with respect to y[..] are provided, not to vr {k}"
-                    ))
-                })
-            })
-            .collect::<Result<_, _>>()?;
+        let cols = columns(knowns, vr::Y, n1, "y")?;
         for (z, &u) in dz.iter_mut().zip(unknowns) {
             let Some(i) = array_index(u, vr::X, n1) else {
                 return Err(ModelError::new(format!(

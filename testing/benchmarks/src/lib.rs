@@ -107,3 +107,29 @@ pub(crate) fn finite(name: &str, x: f64) -> Result<f64, ModelError> {
         Err(ModelError::new(format!("{name} = {x}: must be finite")))
     }
 }
+
+/// What the tests of both benchmarks share.
+#[cfg(test)]
+pub(crate) mod test_util {
+    use fmi2_slave::{Causality, InstantiateContext, Model, ModelDescription, ValueRef};
+
+    /// An in-process instance of `M`, without resources.
+    pub fn instance<M: Model>() -> M {
+        let d = M::describe(None).unwrap();
+        M::instantiate(InstantiateContext {
+            instance_name: "t",
+            resources: None,
+            description: &d,
+        })
+        .unwrap()
+    }
+
+    /// The value reference and causality of the variable `name` of `d`.
+    pub fn find(d: &ModelDescription, name: &str) -> (ValueRef, Causality) {
+        d.variables
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| (v.vr, v.causality))
+            .unwrap()
+    }
+}

@@ -50,6 +50,17 @@ pub fn log_contains(needle: &str) -> bool {
     LOG.lock().unwrap().iter().any(|l| l.contains(needle))
 }
 
+/// The output folder of the packing binaries: their first argument (default `out/test_fmus`),
+/// created if missing.
+pub fn out_dir_from_args() -> PathBuf {
+    let dir = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "out/test_fmus".into());
+    let dir = PathBuf::from(dir);
+    std::fs::create_dir_all(&dir).expect("create the output folder");
+    dir
+}
+
 /// Pack the oscillator test FMU into `dir` and return the unpacked folder of the FMU (the .fmu
 /// is written too, for fmpy).
 pub fn pack_oscillator(dir: &Path) -> PathBuf {

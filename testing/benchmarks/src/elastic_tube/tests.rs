@@ -1,15 +1,6 @@
 use super::*;
+use crate::test_util::{find, instance};
 use fmi2_slave::NullLog;
-
-fn instance<M: Model>() -> M {
-    let d = M::describe(None).unwrap();
-    M::instantiate(InstantiateContext {
-        instance_name: "t",
-        resources: None,
-        description: &d,
-    })
-    .unwrap()
-}
 
 fn steady_params() -> TubeParams {
     TubeParams {
@@ -427,13 +418,6 @@ fn descriptions_follow_the_naming_contract() {
     use fmi2_slave::Causality::{Input, Output};
     let df = TubeFluid::describe(None).unwrap();
     let ds = TubeSolid::describe(None).unwrap();
-    let find = |d: &ModelDescription, n: &str| {
-        d.variables
-            .iter()
-            .find(|v| v.name == n)
-            .map(|v| (v.vr, v.causality))
-            .unwrap()
-    };
     for i in 1..=101u32 {
         assert_eq!(find(&df, &format!("x[{i}]")), (vr::X + i - 1, Input));
         assert_eq!(find(&df, &format!("y[{i}]")), (vr::Y + i - 1, Output));

@@ -1,15 +1,6 @@
 use super::*;
-use fmi2_slave::{InstantiateContext, Model, NullLog};
-
-fn instance<M: Model>() -> M {
-    let d = M::describe(None).unwrap();
-    M::instantiate(InstantiateContext {
-        instance_name: "t",
-        resources: None,
-        description: &d,
-    })
-    .unwrap()
-}
+use crate::test_util::{find, instance};
+use fmi2_slave::{Model, NullLog};
 
 fn damped() -> Params {
     Params {
@@ -368,13 +359,6 @@ fn bad_parameters_are_model_errors() {
 fn descriptions_follow_the_naming_contract() {
     let da = TwoMassA::describe(None).unwrap();
     let db = TwoMassB::describe(None).unwrap();
-    let find = |d: &ModelDescription, n: &str| {
-        d.variables
-            .iter()
-            .find(|v| v.name == n)
-            .map(|v| (v.vr, v.causality))
-            .unwrap()
-    };
     use fmi2_slave::Causality::{Input, Output};
     assert_eq!(find(&da, "x[1]"), (vr_a::X, Input));
     assert_eq!(find(&da, "x[2]"), (vr_a::X + 1, Input));
@@ -383,4 +367,36 @@ fn descriptions_follow_the_naming_contract() {
     assert_eq!(find(&db, "x[1]"), (vr_b::X, Output));
     assert_eq!(find(&db, "x[2]"), (vr_b::X + 1, Output));
     assert!(da.can_interpolate_inputs && db.can_interpolate_inputs);
+}
+
+/// The parameters' value references follow from their order in `Side::PARAMS`: they are the
+/// published constants of `vr_a` and `vr_b`, and each participant has only its own.
+#[test]
+fn parameter_value_references_are_the_published_constants() {
+    use fmi2_slave::Causality::Parameter;
+    let da = TwoMassA::describe(None).unwrap();
+    let db = TwoMassB::describe(None).unwrap();
+    let a = [
+        ("m1", vr_a::M1),
+        ("k1", vr_a::K1),
+        ("c1", vr_a::C1),
+        ("kc", vr_a::KC),
+        ("cc", vr_a::CC),
+        ("u1_0", vr_a::U1_0),
+        ("v1_0", vr_a::V1_0),
+    ];
+    let b = [
+        ("m2", vr_b::M2),
+        ("k2", vr_b::K2),
+        ("c2", vr_b::C2),
+        ("u2_0", vr_b::U2_0),
+        ("v2_0", vr_b::V2_0),
+    ];
+    for (d, expected) in [(&da, &a[..]), (&db, &b[..])] {
+        for &(name, vr) in expected {
+            assert_eq!(find(d, name), (vr, Parameter), "{name}");
+        }
+        let n = d.variables.iter().filter(|v| v.causality == Parameter);
+        assert_eq!(n.count(), expected.len());
+    }
 }
