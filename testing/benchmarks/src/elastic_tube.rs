@@ -741,6 +741,27 @@ fn array_vars(
         .collect()
 }
 
+/// The positions in the array `name` (value references `base ..`, `n1` entries) of the knowns
+/// of a directional derivative: each tube participant's derivative is with respect to its input
+/// array only.
+fn columns(
+    knowns: &[ValueRef],
+    base: ValueRef,
+    n1: usize,
+    name: &str,
+) -> Result<Vec<usize>, ModelError> {
+    knowns
+        .iter()
+        .map(|&k| {
+            array_index(k, base, n1).ok_or_else(|| {
+                ModelError::new(format!(
+                    "only derivatives with respect to {name}[..] are provided, not to vr {k}"
+                ))
+            })
+        })
+        .collect()
+}
+
 /// Both tube FMUs provide directional derivatives (the fluid's of its last window, the solid's
 /// of its tube law).
 fn model_description(
@@ -748,21 +769,7 @@ fn model_description(
     description: &str,
     variables: Vec<Variable>,
 ) -> Result<ModelDescription, ModelError> {
-    let d = ModelDescription {
-        model_name: id.into(),
-        model_identifier: id.into(),
-        description: description.into(),
-        generation_tool: "bubble-cosim fmi2_slave".into(),
-        version: env!("CARGO_PKG_VERSION").into(),
-        can_interpolate_inputs: false,
-        provides_directional_derivative: true,
-        log_categories: vec![("logStep".into(), "Per-step messages".into())],
-        default_experiment: experiment(),
-        variables,
-        resources_identity: String::new(),
-    };
-    d.check()?;
-    Ok(d)
+    crate::description(id, description, false, true, experiment(), variables)
 }
 
 /// The time-varying part of the fluid.
@@ -1034,16 +1041,7 @@ impl Model for TubeFluid {
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
         let n1 = self.params.nodes();
-        let cols: Vec<usize> = knowns
-            .iter()
-            .map(|&k| {
-                array_index(k, vr::X, n1).ok_or_else(|| {
-                    ModelError::new(format!(
-                        "only derivatives with respect to x[..] are provided, not to vr {k}"
-                    ))
-                })
-            })
-            .collect::<Result<_, _>>()?;
+        let cols = columns(knowns, vr::X, n1, "x")?;
         let Some(w) = &self.last else {
             return Err(ModelError::new(
                 "no completed step since initialisation or the last fmi2SetFMUstate: nothing to linearise",
@@ -1282,16 +1280,7 @@ impl Model for TubeSolid {
         dz: &mut [f64],
     ) -> Result<(), ModelError> {
         let n1 = self.params.nodes();
-        let cols: Vec<usize> = knowns
-            .iter()
-            .map(|&k| {
-                array_index(k, vr::Y, n1).ok_or_else(|| {
-                    ModelError::new(format!(
-                        "only derivatives with respect to y[..] are provided, not to vr {k}"
-                    ))
-                })
-            })
-            .collect::<Result<_, _>>()?;
+        let cols = columns(knowns, vr::Y, n1, "y")?;
         for (z, &u) in dz.iter_mut().zip(unknowns) {
             let Some(i) = array_index(u, vr::X, n1) else {
                 return Err(ModelError::new(format!(
