@@ -382,8 +382,7 @@ pub fn run_observed(
     obs: &mut dyn PairObserver,
 ) -> Result<PairResult, ParticipantError> {
     let t_end = cfg.time.t_end;
-    let step_jacobians =
-        cfg.coupling.acceleration_in_effect() == scene::Acceleration::IqnJacobian;
+    let step_jacobians = cfg.coupling.acceleration_in_effect() == scene::Acceleration::IqnJacobian;
     for (m, side) in [(&mut pair.a, &cfg.a), (&mut pair.b, &cfg.b)] {
         // An FMU of this project's export layer answers the derivative of its step only when
         // asked before Initialization Mode (`step_jacobian`); a foreign FMU answers by its own

@@ -164,7 +164,10 @@ fn a_sudden_preload_swings_between_rest_and_twice_the_static_deflection() {
     let u_static = un[30];
     let mut st = m.suddenly_loaded_state(1.0).unwrap();
     m.normal_displacement(&st, &mut un);
-    assert_eq!((un[30], st.v.iter().map(|v| v.abs()).sum::<f64>()), (0.0, 0.0));
+    assert_eq!(
+        (un[30], st.v.iter().map(|v| v.abs()).sum::<f64>()),
+        (0.0, 0.0)
+    );
     let (f_out, _) = breathing_targets();
     let nper = 400.0;
     let dt = 1.0 / (f_out * nper);
@@ -180,7 +183,10 @@ fn a_sudden_preload_swings_between_rest_and_twice_the_static_deflection() {
     }
     let mean = sum / steps as f64;
     println!("FIG sudden preload: equator swing {lo:.5} .. {hi:.5} of the static deflection, mean {mean:.5}");
-    assert!((hi - 2.0).abs() < 0.01, "peak {hi} of the static deflection");
+    assert!(
+        (hi - 2.0).abs() < 0.01,
+        "peak {hi} of the static deflection"
+    );
     assert!(lo.abs() < 0.01, "trough {lo}");
     assert!((mean - 1.0).abs() < 0.01, "mean {mean}");
 }
@@ -190,5 +196,8 @@ fn a_sudden_preload_swings_between_rest_and_twice_the_static_deflection() {
 fn the_membrane_has_no_sudden_preload() {
     let mut m = MembraneModel::new(MembraneParams::default()).unwrap();
     let e = m.suddenly_loaded_state(1.0).unwrap_err().to_string();
-    assert!(e.contains("structure.preload") && e.contains("static"), "{e}");
+    assert!(
+        e.contains("structure.preload") && e.contains("static"),
+        "{e}"
+    );
 }
