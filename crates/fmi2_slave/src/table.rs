@@ -31,6 +31,21 @@ impl<K> Decl<K> {
 pub struct Table<K> {
     decls: Vec<Decl<K>>,
     real_unit: Option<String>,
+    /// `(type, first value reference, declaration)` of every declaration, sorted: [`Table::find`]
+    /// by binary search (it answers every fmi2Get/Set value and the runtime's check of the
+    /// outputs after each step). The ranges of one type do not overlap: a description with a
+    /// value reference twice for one type is refused ([`crate::ModelDescription::check`]).
+    by_vr: Vec<(u8, ValueRef, usize)>,
+}
+
+/// The order of the types in [`Table::by_vr`].
+fn type_code(ty: VarType) -> u8 {
+    match ty {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    }
 }
 
 impl<K: Copy> Table<K> {
@@ -39,6 +54,7 @@ impl<K: Copy> Table<K> {
         Table {
             decls: Vec::new(),
             real_unit: real_unit.map(str::to_owned),
+            by_vr: Vec::new(),
         }
     }
 
@@ -47,6 +63,11 @@ impl<K: Copy> Table<K> {
         if var.ty == VarType::Real {
             var.unit.clone_from(&self.real_unit);
         }
+        let entry = (type_code(var.ty), var.vr, self.decls.len());
+        let at = self
+            .by_vr
+            .partition_point(|e| (e.0, e.1) < (entry.0, entry.1));
+        self.by_vr.insert(at, entry);
         self.decls.push(Decl { key, len, var });
         self.decls.last_mut().expect("just pushed")
     }
@@ -159,13 +180,16 @@ impl<K: Copy> Table<K> {
 
     /// The key and array position of the variable of type `ty` with value reference `vr`.
     pub fn find(&self, vr: ValueRef, ty: VarType) -> Option<(K, usize)> {
-        self.decls.iter().find_map(|d| {
-            if d.var.ty != ty || vr < d.var.vr {
-                return None;
-            }
-            let i = (vr - d.var.vr) as usize;
-            (i < d.len.unwrap_or(1)).then_some((d.key, i))
-        })
+        let code = type_code(ty);
+        // the last declaration of this type that starts at or before vr
+        let at = self.by_vr.partition_point(|e| (e.0, e.1) <= (code, vr));
+        let &(c, _, k) = self.by_vr.get(at.checked_sub(1)?)?;
+        if c != code {
+            return None;
+        }
+        let d = &self.decls[k];
+        let i = (vr - d.var.vr) as usize;
+        (i < d.len.unwrap_or(1)).then_some((d.key, i))
     }
 }
 
@@ -268,6 +292,44 @@ mod tests {
         assert_eq!(t.find(103, VarType::Real), None);
         assert_eq!(t.find(7, VarType::Boolean), Some((K::C, 0)));
         assert_eq!(t.find(7, VarType::Real), None);
+    }
+
+    /// The binary search answers what the definition does (the first declaration of the type
+    /// whose range holds the value reference) for every reference around every range, with the
+    /// declarations out of value-reference order and several types sharing references.
+    #[test]
+    fn lookup_by_search_agrees_with_the_definition() {
+        let mut t = Table::new(None);
+        t.output_array(0usize, "x", 500, 4, "");
+        t.parameter(1, "a", 3, 0.0, "");
+        t.output(2, "f", 3, VarType::Boolean, "");
+        t.input_array(3, "v", 100, 2, 0.0, "");
+        t.output(4, "g", 501, VarType::Boolean, "");
+        t.parameter_array(5, "m", 102, 1, 0.0, "");
+        t.output(6, "n", 0, VarType::Integer, "");
+        let linear = |vr: ValueRef, ty: VarType| {
+            t.decls().iter().find_map(|d| {
+                if d.var.ty != ty || vr < d.var.vr {
+                    return None;
+                }
+                let i = (vr - d.var.vr) as usize;
+                (i < d.len.unwrap_or(1)).then_some((d.key, i))
+            })
+        };
+        let mut found = 0;
+        for ty in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
+            for vr in (0..10).chain(95..110).chain(495..510) {
+                assert_eq!(t.find(vr, ty), linear(vr, ty), "vr {vr} {ty:?}");
+                found += usize::from(t.find(vr, ty).is_some());
+            }
+        }
+        // 4 + 1 + 2 + 1 Reals, 2 Booleans, 1 Integer
+        assert_eq!(found, 11);
     }
 
     #[test]

@@ -13,10 +13,16 @@ use fmi_sys::fmi2::*;
 use std::collections::{BTreeMap, HashMap};
 use std::ffi::CString;
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
 /// The last message (status other than fmi2OK) each FMU instance logged, by instance name.
 static LAST_MESSAGE: Mutex<BTreeMap<String, String>> = Mutex::new(BTreeMap::new());
+
+/// Whether [`LAST_MESSAGE`] may hold a message: false while it is empty, so that the call
+/// before every fmi2DoStep ([`take_message`]) does not lock the map in a run that logs nothing.
+/// Set under the lock after an insert, cleared under the lock when the map is left empty.
+static ANY_MESSAGE: AtomicBool = AtomicBool::new(false);
 
 /// fmi-sys marks the records of its C logger with this module path.
 const FMU_LOG_MODULE: &str = "logger";
@@ -35,6 +41,7 @@ impl<L: log::Log> log::Log for CapturingLogger<L> {
         if r.module_path() == Some(FMU_LOG_MODULE) && r.level() != log::Level::Info {
             if let Ok(mut m) = LAST_MESSAGE.lock() {
                 m.insert(r.target().to_owned(), r.args().to_string());
+                ANY_MESSAGE.store(true, Ordering::Release);
             }
         }
         if self.inner.enabled(r.metadata()) {
@@ -48,7 +55,15 @@ impl<L: log::Log> log::Log for CapturingLogger<L> {
 
 /// Take (and forget) the last non-OK message of instance `name`.
 fn take_message(name: &str) -> Option<String> {
-    LAST_MESSAGE.lock().ok()?.remove(name)
+    if !ANY_MESSAGE.load(Ordering::Acquire) {
+        return None;
+    }
+    let mut m = LAST_MESSAGE.lock().ok()?;
+    let taken = m.remove(name);
+    if m.is_empty() {
+        ANY_MESSAGE.store(false, Ordering::Release);
+    }
+    taken
 }
 
 /// The standard FMI 2.0 log categories of the non-OK statuses: a participant switches on those

@@ -1,9 +1,10 @@
 //! [`FluidAdapter`]: the model behind the FMU interface, its FMU state ([`FmuState`]) and the
 //! stepping (sub-steps, collapse, discards).
 
-use super::bubble::{check_state_values, Bubble, BubbleState};
+use super::bubble::{check_state_values, Bubble, BubbleState, NodeFields};
 use super::*;
 use fmi2_slave::adapter::{check_array, first_non_finite};
+use std::cell::OnceCell;
 
 /// The fluid model behind the FMU interface (the model-specific part of [`FluidFmu`]).
 pub struct FluidAdapter {
@@ -18,6 +19,10 @@ pub struct FluidAdapter {
     rb: Vec<f64>,
     zb: Vec<f64>,
     vn_now: Vec<f64>,
+    /// The node fields of the state, computed at the first read after the state changed
+    /// ([`FluidAdapter::refresh`] empties it): once per step for a host that reads them all,
+    /// as the runtime's check of the outputs does, and not at all for one that reads none.
+    fields: OnceCell<NodeFields>,
     /// Fluid steps of the last communication step (0 after a restore or initialisation: no step
     /// to linearise).
     substeps_last: usize,
@@ -88,6 +93,7 @@ impl Decode for FmuState {
 
 impl FluidAdapter {
     fn refresh(&mut self) {
+        self.fields.take();
         if let (Some(m), Some(s)) = (&self.model, &self.st.state) {
             self.diag = m.diagnostics(s);
             if let Some((r, z)) = m.bubble_profile(s) {
@@ -121,7 +127,9 @@ impl FluidAdapter {
         let (Some(m), Some(s)) = (&self.model, &self.st.state) else {
             return 0.0;
         };
-        m.field(s, key, i)
+        self.fields
+            .get_or_init(|| m.fields(s, self.cfg.n_b, self.cfg.n_if))
+            .get(key, i)
     }
 
     fn collapsed(&self) -> bool {
@@ -157,6 +165,7 @@ impl Adapter for FluidAdapter {
             rb: vec![0.0; n_b],
             zb: vec![0.0; n_b],
             vn_now: vec![0.0; n_if],
+            fields: OnceCell::new(),
             substeps_last: 0,
             jacobian: None,
             cfg: cfg.clone(),
@@ -193,7 +202,7 @@ impl Adapter for FluidAdapter {
                 None => return Ok(false),
             },
             Var::Vn => {
-                self.tun.check_vn(&format!("vn[{}]", i + 1), x)?;
+                self.tun.check_vn(i, x)?;
                 self.st.vn_in[i] = x;
                 self.st.vn_slope[i] = 0.0;
                 self.st.t_set = self.st.t;
@@ -335,7 +344,7 @@ impl Adapter for FluidAdapter {
         for i in 0..self.st.vn_in.len() {
             for at in [t, t_end] {
                 let v = self.st.vn_in[i] + self.st.vn_slope[i] * (at - self.st.t_set);
-                if let Err(e) = self.tun.check_vn(&format!("vn[{}]", i + 1), v) {
+                if let Err(e) = self.tun.check_vn(i, v) {
                     return Ok(StepOutcome::Discard {
                         last_time: self.st.t,
                         reason: format!(
@@ -429,9 +438,7 @@ impl Adapter for FluidAdapter {
         check_array("the derivatives of vn", &s.vn_slope, n_if)?;
         for (i, &v) in s.vn_in.iter().enumerate() {
             let bound = |e: ModelError| e.message;
-            self.tun
-                .check_vn(&format!("vn[{}]", i + 1), v)
-                .map_err(bound)?;
+            self.tun.check_vn(i, v).map_err(bound)?;
         }
         let Some(f) = &s.state else { return Ok(()) };
         match &self.model {

@@ -176,30 +176,39 @@ impl Bubble {
         }
     }
 
-    /// A node field of the state (`phi_b`, `vn_b`, `speed_b`, `phi_if`, `speed_if`).
-    pub(super) fn field(&self, s: &BubbleState, key: Var, i: usize) -> f64 {
+    /// Every node field of the state at once (`phi_b`, `vn_b`, `speed_b` of `n_b` bubble nodes,
+    /// `phi_if`, `speed_if` of `n_if` interface nodes): the spherical model's motion is solved
+    /// once for all of them, not once per value.
+    pub(super) fn fields(&self, s: &BubbleState, n_b: usize, n_if: usize) -> NodeFields {
+        let mut f = NodeFields::zeros(n_b, n_if);
         match (self, s) {
-            (Bubble::Boundary(m), BubbleState::Boundary(s)) => match key {
-                Var::PhiB => s.phi[i],
-                Var::VnB => -s.dphidn[i],
-                Var::SpeedB => m.bubble_speed(s, i),
-                Var::PhiIf => m.interface_phi(s)[i],
-                Var::SpeedIf => m.interface_speed(s, i),
-                _ => 0.0,
-            },
-            (Bubble::Spherical(m), BubbleState::Spherical(s)) => {
-                let node = |k: usize| m.node_fields(s, &m.motion_of(s), k);
-                match key {
-                    Var::PhiB => node(i).0,
-                    Var::VnB => node(i).1,
-                    Var::SpeedB => node(i).2,
-                    Var::PhiIf if i < m.n_interface() => s.phi_struct[i],
-                    Var::SpeedIf => m.interface_speed(s, i),
-                    _ => 0.0,
+            (Bubble::Boundary(m), BubbleState::Boundary(s)) => {
+                for k in 0..n_b {
+                    f.phi_b[k] = s.phi[k];
+                    f.vn_b[k] = -s.dphidn[k];
+                    f.speed_b[k] = m.bubble_speed(s, k);
+                }
+                let phi_if = m.interface_phi(s);
+                for i in 0..n_if {
+                    f.phi_if[i] = phi_if.get(i).copied().unwrap_or(0.0);
+                    f.speed_if[i] = m.interface_speed(s, i);
                 }
             }
-            _ => 0.0,
+            (Bubble::Spherical(m), BubbleState::Spherical(s)) => {
+                let motion = m.motion_of(s);
+                for k in 0..n_b {
+                    (f.phi_b[k], f.vn_b[k], f.speed_b[k]) = m.node_fields(s, &motion, k);
+                }
+                for i in 0..n_if {
+                    if i < m.n_interface() {
+                        f.phi_if[i] = s.phi_struct[i];
+                    }
+                    f.speed_if[i] = m.interface_speed(s, i);
+                }
+            }
+            _ => {}
         }
+        f
     }
 
     /// The state's sizes and values against this model (a restored state).
@@ -215,6 +224,41 @@ impl Bubble {
         match (self, s) {
             (Bubble::Boundary(m), BubbleState::Boundary(f)) => m.check_physical(f),
             _ => Ok(()),
+        }
+    }
+}
+
+/// The node fields of one state (the outputs `phi_b`, `vn_b`, `speed_b`, `phi_if`, `speed_if`).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct NodeFields {
+    phi_b: Vec<f64>,
+    vn_b: Vec<f64>,
+    speed_b: Vec<f64>,
+    phi_if: Vec<f64>,
+    speed_if: Vec<f64>,
+}
+
+impl NodeFields {
+    /// All zero (the fields before initialisation).
+    pub(super) fn zeros(n_b: usize, n_if: usize) -> Self {
+        NodeFields {
+            phi_b: vec![0.0; n_b],
+            vn_b: vec![0.0; n_b],
+            speed_b: vec![0.0; n_b],
+            phi_if: vec![0.0; n_if],
+            speed_if: vec![0.0; n_if],
+        }
+    }
+
+    /// The value of field `key` at node `i` (0 for a key that is no node field).
+    pub(super) fn get(&self, key: Var, i: usize) -> f64 {
+        match key {
+            Var::PhiB => self.phi_b[i],
+            Var::VnB => self.vn_b[i],
+            Var::SpeedB => self.speed_b[i],
+            Var::PhiIf => self.phi_if[i],
+            Var::SpeedIf => self.speed_if[i],
+            _ => 0.0,
         }
     }
 }

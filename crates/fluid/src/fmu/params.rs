@@ -202,13 +202,15 @@ impl Tunables {
         VN_LIMIT * self.scales().0
     }
 
-    /// Refuse `vn[i] = x` (`what` names it: the input or its value at a time within a step)
-    /// outside `[-limit, limit]`, with the range and its scale in the message.
-    pub(super) fn check_vn(&self, what: &str, x: f64) -> Result<(), ModelError> {
+    /// Refuse `vn[i + 1] = x` (the input, or its value at a time within a step) outside
+    /// `[-limit, limit]`, with the range and its scale in the message (the name is formatted
+    /// only for an error: the check runs for every value a host sets).
+    pub(super) fn check_vn(&self, i: usize, x: f64) -> Result<(), ModelError> {
         let (limit, unit) = (self.vn_limit(), "VN_LIMIT sqrt(p_inf / rho)");
         if x.abs() <= limit {
             return Ok(());
         }
+        let what = format!("vn[{}]", i + 1);
         Err(ModelError::new(format!(
             "{what} = {x:e} is outside the physical range [-{limit:e}, {limit:e}] \
              (|x| <= {unit}, VN_LIMIT = {VN_LIMIT:e}: a velocity of the structure far beyond the \

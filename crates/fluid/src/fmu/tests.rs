@@ -583,3 +583,53 @@ fn a_resealed_unphysical_state_is_refused() {
     m.restore_state(&good).unwrap();
     m.do_step(1e-3, 1e-3, &NullLog).unwrap();
 }
+
+/// The outputs are computed once per state, not once per value: reading every Real output
+/// after a step (as the export layer's check after each fmi2DoStep does) computes no panel
+/// integrals of the spherical model, twice gives the same bits, the values are those a fresh
+/// instance restored to the same state computes, and the next step's are new (none kept stale).
+#[test]
+fn outputs_are_computed_once_per_step_and_follow_the_state() {
+    let sc = spherical_scene("compliant_sphere");
+    let (desc, mut a) = from_scene(&sc).unwrap();
+    let outputs: Vec<u32> = desc
+        .variables
+        .iter()
+        .filter(|v| v.ty == VarType::Real && v.causality == fmi2_slave::Causality::Output)
+        .map(|v| v.vr)
+        .collect();
+    let dt_next = desc
+        .variables
+        .iter()
+        .find(|v| v.name == "dt_next")
+        .unwrap()
+        .vr;
+    let read = |m: &FluidFmu| -> Vec<u64> {
+        outputs
+            .iter()
+            .map(|&vr| m.get_real(vr).unwrap().to_bits())
+            .collect()
+    };
+    a.exit_initialization_mode(&NullLog).unwrap();
+    let mut last = read(&a);
+    let mut t = 0.0;
+    for _ in 0..3 {
+        let h = a.get_real(dt_next).unwrap();
+        a.do_step(t, h, &NullLog).unwrap();
+        t += h;
+        let before = crate::spherical::geometry_evaluations();
+        let first = read(&a);
+        assert_eq!(read(&a), first);
+        assert_eq!(
+            crate::spherical::geometry_evaluations(),
+            before,
+            "reading the outputs computed panel integrals"
+        );
+        let (_, mut b) = from_scene(&sc).unwrap();
+        b.restore_state(&a.get_state()).unwrap();
+        assert_eq!(read(&b), first);
+        let changed = first.iter().zip(&last).filter(|(x, y)| x != y).count();
+        assert!(changed > outputs.len() / 2, "{changed} outputs changed");
+        last = first;
+    }
+}

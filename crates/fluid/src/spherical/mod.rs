@@ -35,7 +35,9 @@ use crate::model::{
     structure_nodes, Boundary, BubbleEnd, Collapse, Diagnostics, FluidParams, JetDirection,
     RunHistory, StartCondition, Status, DT_GROWTH,
 };
+use std::cell::RefCell;
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 mod outputs;
 mod step;
@@ -85,12 +87,57 @@ pub struct Motion {
 }
 
 /// The external field at the centre per unit source, unit dipole and the given `vn`, and the
-/// panels' Neumann data of the unit source and dipole.
+/// height's [`Geometry`].
 struct Response {
     k: [f64; 3],
     u: [f64; 3],
+    geo: Arc<Geometry>,
+}
+
+/// What the external field at a centre height `z` needs that does not depend on `vn`: the
+/// weights `w(z)` ([`SphericalModel::weights`]) and their derivative in `z`, the panels'
+/// Neumann data of the unit source and dipole, and the field per unit source and dipole
+/// (`k[0..2]`, `u[0..2]` of [`Response`]).
+#[derive(Debug)]
+struct Geometry {
+    z: f64,
+    k: [f64; 2],
+    u: [f64; 2],
+    w0: Vec<f64>,
+    wd: Vec<f64>,
     sigma_q: Vec<f64>,
     sigma_d: Vec<f64>,
+}
+
+/// Heights whose [`Geometry`] is kept: a step asks for the same height several times (its start
+/// for the rates and the event check, its end for the rates, the node potential, the pressure's
+/// difference quotient and the outputs), the last step's end and difference heights among them.
+const GEOMETRY_CACHE: usize = 4;
+
+thread_local! {
+    static GEOMETRIES: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// Debug counter: how many centre-height geometries (three rows of panel integrals each) the
+/// spherical models of this thread have computed (a test bounds them per step).
+pub fn geometry_evaluations() -> usize {
+    GEOMETRIES.with(std::cell::Cell::get)
+}
+
+/// The last [`GEOMETRY_CACHE`] geometries, most recent first. A geometry is a function of the
+/// height alone (to the bit), so a reused one gives the results of a recomputed one exactly.
+#[derive(Debug, Default)]
+struct GeometryCache(RefCell<Vec<Arc<Geometry>>>);
+
+impl Clone for GeometryCache {
+    fn clone(&self) -> Self {
+        GeometryCache(RefCell::new(self.0.borrow().clone()))
+    }
+}
+
+/// `a . b`, summed in order.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>()
 }
 
 /// The spherical bubble model: immutable setup and the structure block.
@@ -109,6 +156,8 @@ pub struct SphericalModel {
     b: Vec<f64>,
     /// Node normals out of the fluid.
     normals: Vec<(f64, f64)>,
+    /// The geometries of the last heights asked for.
+    cache: GeometryCache,
 }
 
 impl SphericalModel {
@@ -170,6 +219,7 @@ impl SphericalModel {
             quad,
             b,
             normals,
+            cache: GeometryCache::default(),
         })
     }
 
@@ -202,10 +252,12 @@ impl SphericalModel {
     }
 
     /// `w(x)` with `phi_S(x) = w . sigma` at the axis point `(0, z)`: the representation
-    /// formula `4 pi phi(x) = sum G_j sigma_j - sum H_j phi_j` with `phi = B sigma`.
-    fn weights(&self, z: f64, w: &mut [f64]) {
+    /// formula `4 pi phi(x) = sum G_j sigma_j - sum H_j phi_j` with `phi = B sigma` (`gx`, `hx`:
+    /// room for the row of `G` and `H`).
+    fn weights(&self, z: f64, w: &mut [f64], gx: &mut [f64], hx: &mut [f64]) {
         let ns = self.rs.len();
-        let (mut gx, mut hx) = (vec![0.0; ns], vec![0.0; ns]);
+        gx.fill(0.0);
+        hx.fill(0.0);
         for (k, pan) in self.panels.iter().enumerate() {
             let c = self.quad.panel_on(pan, 0.0, z, self.image);
             gx[k] += c[0];
@@ -213,17 +265,42 @@ impl SphericalModel {
             hx[k] += c[2];
             hx[k + 1] += c[3];
         }
-        for j in 0..ns {
-            let bh: f64 = (0..ns).map(|i| hx[i] * self.b[i * ns + j]).sum();
-            w[j] = (gx[j] - bh) / (4.0 * PI);
+        // (B^T hx)_j row by row of B: the terms of each j in the order of i, from -0.0 as a
+        // sum over i would (the same bits), along rows of B (contiguous, vectorised)
+        w.fill(-0.0);
+        for (i, &h) in hx.iter().enumerate() {
+            for (wj, bij) in w.iter_mut().zip(&self.b[i * ns..(i + 1) * ns]) {
+                *wj += h * bij;
+            }
+        }
+        for (wj, g) in w.iter_mut().zip(gx.iter()) {
+            *wj = (g - *wj) / (4.0 * PI);
         }
     }
 
-    /// The external field at the centre height `z` per unit source, unit dipole and for `vn`.
-    fn response(&self, z: f64, vn: &[f64]) -> Response {
+    /// The geometry of the centre height `z`, from the cache when `z` was asked for lately.
+    fn geometry(&self, z: f64) -> Arc<Geometry> {
+        if let Some(g) = self
+            .cache
+            .0
+            .borrow()
+            .iter()
+            .find(|g| g.z.to_bits() == z.to_bits())
+        {
+            return g.clone();
+        }
+        let g = Arc::new(self.compute_geometry(z));
+        let mut c = self.cache.0.borrow_mut();
+        c.insert(0, g.clone());
+        c.truncate(GEOMETRY_CACHE);
+        g
+    }
+
+    fn compute_geometry(&self, z: f64) -> Geometry {
+        GEOMETRIES.with(|c| c.set(c.get() + 1));
         let ns = self.rs.len();
-        let mut k = [0.0; 3];
-        let mut u = [0.0; 3];
+        let mut k = [0.0; 2];
+        let mut u = [0.0; 2];
         if self.image {
             // mirror source -q at -z and dipole -D there (the wall z = 0)
             let h = z;
@@ -233,6 +310,7 @@ impl SphericalModel {
             u[1] += 1.0 / (4.0 * h * h * h);
         }
         let (mut sigma_q, mut sigma_d) = (vec![0.0; ns], vec![0.0; ns]);
+        let (mut w0, mut wd) = (vec![0.0; ns], vec![0.0; ns]);
         if ns > 0 {
             if !self.image {
                 for j in 0..ns {
@@ -249,31 +327,41 @@ impl SphericalModel {
                 }
             }
             let delta = 1e-4 * z.abs().max(1e-3 * self.params.r_max);
-            let (mut w0, mut wp, mut wm) = (vec![0.0; ns], vec![0.0; ns], vec![0.0; ns]);
-            self.weights(z, &mut w0);
-            self.weights(z + delta, &mut wp);
-            self.weights(z - delta, &mut wm);
-            let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
-            let wd: Vec<f64> = wp
-                .iter()
-                .zip(&wm)
-                .map(|(a, b)| (a - b) / (2.0 * delta))
-                .collect();
+            let (mut wp, mut wm) = (vec![0.0; ns], vec![0.0; ns]);
+            let (mut gx, mut hx) = (vec![0.0; ns], vec![0.0; ns]);
+            self.weights(z, &mut w0, &mut gx, &mut hx);
+            self.weights(z + delta, &mut wp, &mut gx, &mut hx);
+            self.weights(z - delta, &mut wm, &mut gx, &mut hx);
+            for ((d, a), b) in wd.iter_mut().zip(&wp).zip(&wm) {
+                *d = (a - b) / (2.0 * delta);
+            }
             k[0] += dot(&w0, &sigma_q);
             k[1] += dot(&w0, &sigma_d);
             u[0] += dot(&wd, &sigma_q);
             u[1] += dot(&wd, &sigma_d);
-            if self.interface {
-                k[2] -= dot(&w0, vn);
-                u[2] -= dot(&wd, vn);
-            }
         }
-        Response {
+        Geometry {
+            z,
             k,
             u,
+            w0,
+            wd,
             sigma_q,
             sigma_d,
         }
+    }
+
+    /// The external field at the centre height `z` per unit source, unit dipole and for `vn`.
+    fn response(&self, z: f64, vn: &[f64]) -> Response {
+        let geo = self.geometry(z);
+        let k = [geo.k[0], geo.k[1], 0.0];
+        let u = [geo.u[0], geo.u[1], 0.0];
+        let mut resp = Response { k, u, geo };
+        if self.interface && !self.rs.is_empty() {
+            resp.k[2] -= dot(&resp.geo.w0, vn);
+            resp.u[2] -= dot(&resp.geo.wd, vn);
+        }
+        resp
     }
 
     fn motion_with(&self, y: &[f64; 4], resp: &Response) -> Motion {
@@ -330,7 +418,7 @@ impl SphericalModel {
         let ns = self.rs.len();
         let mut sigma = vec![0.0; ns];
         for j in 0..ns {
-            sigma[j] = resp.sigma_q[j] * m.q + resp.sigma_d[j] * m.d;
+            sigma[j] = resp.geo.sigma_q[j] * m.q + resp.geo.sigma_d[j] * m.d;
             if self.interface {
                 sigma[j] -= vn[j];
             }

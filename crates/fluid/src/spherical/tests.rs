@@ -308,3 +308,30 @@ fn a_minimum_passed_in_a_held_inputs_jump_is_caught() {
         &s.p_if[..3]
     );
 }
+
+/// A step computes the panel rows of each centre height once: the six stages, the step's end
+/// and the pressure's two difference heights; its start and the reads of the motion at its end
+/// reuse them. A reused geometry gives the results of a recomputed one to the bit: a model
+/// whose cache holds only other heights takes the same steps.
+#[test]
+fn a_step_computes_each_height_once_and_reuse_is_exact() {
+    let m = sphere_model(30, true);
+    let cold = sphere_model(30, true);
+    let mut s = m.initial_state(None).unwrap();
+    let slope = vec![1e-2; 31];
+    for k in 0..6 {
+        let mut other = s.clone();
+        let (dt, vn) = (m.dt_next(&s), s.vn.clone());
+        let before = geometry_evaluations();
+        m.step(&mut s, dt, &vn, &slope).unwrap();
+        let _ = (m.motion_of(&s), m.diagnostics(&s));
+        let used = geometry_evaluations() - before;
+        // the first step also computes its start
+        assert!(used <= if k == 0 { 10 } else { 9 }, "step {k}: {used}");
+        for j in 0..GEOMETRY_CACHE {
+            let _ = cold.motion(&[0.4, 0.0, 2.0 + 0.01 * j as f64, 0.0], &vn);
+        }
+        cold.step(&mut other, dt, &vn, &slope).unwrap();
+        assert_eq!(other, s, "step {k}");
+    }
+}

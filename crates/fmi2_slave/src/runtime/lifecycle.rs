@@ -75,12 +75,14 @@ pub unsafe fn instantiate<M: Model>(
                 .enumerate()
                 .map(|(i, v)| ((v.vr, v.ty), i))
                 .collect();
+            let checked = Instance::<M>::checked_variables(&desc);
             Ok(Box::new(Instance {
                 magic: INSTANCE_MAGIC,
                 model,
                 guid: expected,
                 desc,
                 index,
+                checked,
                 state: MachineState::Instantiated,
                 logger,
                 strings: Vec::new(),

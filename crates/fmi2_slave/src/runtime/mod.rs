@@ -16,6 +16,7 @@ use crate::uri::resource_path_from_uri;
 use fmi_sys::fmi2::*;
 use std::collections::HashMap;
 use std::ffi::{c_char, c_void, CStr, CString};
+use std::hash::{BuildHasherDefault, Hasher};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const INSTANCE_MAGIC: u64 = 0x4243_4f53_494d_4632; // "BCOSIMF2"
@@ -125,13 +126,44 @@ fn to_cstring(s: &str) -> CString {
     CString::new(s.replace('\0', " ")).expect("NULs were replaced")
 }
 
+/// The hasher of [`Instance::index`]: every fmi2Get/Set value and the check of the outputs after
+/// each step looks a value reference up (about 1,500 a step on compliant_sphere), and the
+/// standard SipHash was the larger part of that lookup. Keys are the host's value references,
+/// not data an attacker chooses to collide, so a multiplicative hash suffices.
+#[derive(Default)]
+struct VrHasher(u64);
+
+impl Hasher for VrHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u32(&mut self, x: u32) {
+        self.write_u64(u64::from(x));
+    }
+    fn write_u64(&mut self, x: u64) {
+        // FxHash's step: rotate, mix in, multiply by a large odd constant
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
 /// One FMU instance: the model plus everything the runtime tracks around it.
 pub struct Instance<M: Model> {
     magic: u64,
     model: M,
     desc: ModelDescription,
     guid: String,
-    index: HashMap<(ValueRef, VarType), usize>,
+    index: HashMap<(ValueRef, VarType), usize, BuildHasherDefault<VrHasher>>,
+    /// The variables [`Instance::first_non_finite`] reads after each step: the Real outputs
+    /// and calculated parameters of the description (their indices), found once.
+    checked: Vec<usize>,
     state: MachineState,
     logger: HostLogger,
     strings: Vec<CString>,
@@ -159,23 +191,31 @@ impl<M: Model> Instance<M> {
     /// ([`Model::non_finite`]: its state), then every Real output and calculated parameter of the
     /// description (what a model's list might miss, e.g. a frequency of extreme parameters).
     fn first_non_finite(&self) -> Option<String> {
-        use crate::model::{Causality, VarType};
         self.model.non_finite().or_else(|| {
-            self.desc
-                .variables
-                .iter()
-                .filter(|v| {
-                    v.ty == VarType::Real
-                        && matches!(
-                            v.causality,
-                            Causality::Output | Causality::CalculatedParameter
-                        )
-                })
-                .find_map(|v| match self.model.get_real(v.vr) {
+            self.checked.iter().find_map(|&k| {
+                let v = &self.desc.variables[k];
+                match self.model.get_real(v.vr) {
                     Ok(x) if !x.is_finite() => Some(format!("{} = {x}", v.name)),
                     _ => None,
-                })
+                }
+            })
         })
+    }
+
+    /// The indices of the variables [`Instance::first_non_finite`] reads.
+    fn checked_variables(desc: &ModelDescription) -> Vec<usize> {
+        desc.variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                v.ty == VarType::Real
+                    && matches!(
+                        v.causality,
+                        Causality::Output | Causality::CalculatedParameter
+                    )
+            })
+            .map(|(k, _)| k)
+            .collect()
     }
 
     fn error(&self, function: &str, message: &str) -> fmi2Status {

@@ -2,6 +2,7 @@
 
 use super::*;
 use fmi2_slave::adapter::{check_array, first_non_finite};
+use std::cell::OnceCell;
 
 /// The structure model of kind `K` behind the FMU interface (the model-specific part of
 /// [`FeStructureFmu`] and [`MembraneFmu`]).
@@ -25,6 +26,10 @@ pub struct StructureAdapter<K> {
     vm: Vec<f64>,
     ur: Vec<f64>,
     uz: Vec<f64>,
+    /// The strain and kinetic energy of the state (each times 2 pi), computed at the first read
+    /// after the state changed ([`StructureAdapter::refresh_outputs`] empties it): a host that
+    /// reads both outputs, and the runtime's check of every output, cost one evaluation a step.
+    energies: OnceCell<(f64, f64)>,
     /// The size of the last communication step, for its derivative (the response to the load
     /// does not depend on the start). `None` after a restore or initialisation.
     last_step: Option<f64>,
@@ -94,6 +99,7 @@ impl<K: StructureKind> StructureAdapter<K> {
     }
 
     fn refresh_outputs(&mut self) {
+        self.energies.take();
         if let Some(st) = &self.st.s {
             self.solver.get().normal_velocity(st, &mut self.vn);
             self.solver.get().normal_displacement(st, &mut self.un);
@@ -114,15 +120,17 @@ impl<K: StructureKind> StructureAdapter<K> {
 
     fn scalar_output(&self, o: StructureOutput) -> f64 {
         let n = self.cfg.n_if;
-        let energies = || match &self.st.s {
-            Some(st) => {
-                let (e, k) = self.solver.get().energies(st);
-                (
-                    2.0 * std::f64::consts::PI * e,
-                    2.0 * std::f64::consts::PI * k,
-                )
-            }
-            None => (0.0, 0.0),
+        let energies = || {
+            *self.energies.get_or_init(|| match &self.st.s {
+                Some(st) => {
+                    let (e, k) = self.solver.get().energies(st);
+                    (
+                        2.0 * std::f64::consts::PI * e,
+                        2.0 * std::f64::consts::PI * k,
+                    )
+                }
+                None => (0.0, 0.0),
+            })
         };
         match o {
             StructureOutput::VnNorth => self.vn[0],
@@ -259,6 +267,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             vm: vec![0.0; cfg.n_elem],
             ur: vec![0.0; cfg.n_nodes],
             uz: vec![0.0; cfg.n_nodes],
+            energies: OnceCell::new(),
             last_step: None,
             cfg: cfg.clone(),
         };
@@ -359,6 +368,8 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             return Err(ModelError::new("not initialised"));
         };
         self.last_step = None;
+        // the state changes below, also when the step fails
+        self.energies.take();
         self.solver
             .get_mut()
             .step(st, h, &self.st.p_prev, &self.st.p_in)
