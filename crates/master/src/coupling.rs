@@ -428,24 +428,6 @@ impl Coupled for BubblePair<'_> {
         }
         Ok(true)
     }
-    /// dx/dy = M_sf (dvn/dp): the structure's Jacobian mapped to the fluid's nodes.
-    fn jacobian_b(&mut self, j: &mut [f64]) -> Result<bool, ParticipantError> {
-        let Some(s) = self.sys.structure.as_mut() else {
-            return Ok(false);
-        };
-        if !s.participant.provides_directional_derivative() {
-            return Ok(false);
-        }
-        let ns = s.n;
-        let mut js = vec![0.0; ns * ns];
-        crate::scheme::jacobian_of(s.participant.as_mut(), &s.vn_vr, &s.p_vr, &mut js)?;
-        let nf = self.sys.n_fluid_if;
-        for c in 0..ns {
-            s.structure_to_fluid
-                .apply(&js[c * ns..(c + 1) * ns], &mut j[c * nf..(c + 1) * nf]);
-        }
-        Ok(true)
-    }
     fn restore(&mut self) -> Result<(), ParticipantError> {
         if let Some(st) = self.fluid_state {
             self.sys.fluid.restore_state(st)?;

@@ -384,13 +384,9 @@ pub fn run_observed(
     let t_end = cfg.time.t_end;
     let step_jacobians = cfg.coupling.acceleration_in_effect() == scene::Acceleration::IqnJacobian;
     for (m, side) in [(&mut pair.a, &cfg.a), (&mut pair.b, &cfg.b)] {
-        // An FMU of this project's export layer answers the derivative of its step only when
-        // asked before Initialization Mode (`step_jacobian`); a foreign FMU answers by its own
-        // declaration (or not at all: iqn_jacobian then iterates on secants).
+        // a foreign FMU answers by its own declaration (or not at all: secants)
         if step_jacobians {
-            if let Some(vr) = m.p.bool_vr(fmi2_slave::STEP_JACOBIAN) {
-                m.p.set_boolean(vr, true)?;
-            }
+            crate::system::use_step_jacobian(m.p.as_mut())?;
         }
         m.p.enter_initialization(0.0, t_end)?;
         for (name, v) in &side.parameters {

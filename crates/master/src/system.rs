@@ -171,9 +171,17 @@ pub fn use_step_jacobians(sys: &mut System) -> Result<(), ParticipantError> {
         parts.push(&mut s.participant);
     }
     for p in parts {
-        if let Some(vr) = p.bool_vr(fmi2_slave::STEP_JACOBIAN) {
-            p.set_boolean(vr, true)?;
-        }
+        use_step_jacobian(p.as_mut())?;
+    }
+    Ok(())
+}
+
+/// [`use_step_jacobians`] for one participant: an FMU of this project's export layer answers
+/// the derivative of its step only when asked so before Initialization Mode; one without the
+/// parameter (a foreign FMU) is left as it is.
+pub fn use_step_jacobian(p: &mut dyn Participant) -> Result<(), ParticipantError> {
+    if let Some(vr) = p.bool_vr(fmi2_slave::STEP_JACOBIAN) {
+        p.set_boolean(vr, true)?;
     }
     Ok(())
 }
