@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Install what a fresh machine lacks (idempotent): the Debian package for the fmi-sys bindings, and
 # the Python virtual environment crosscheck/.venv with the pinned fmpy for the cross-checks and the
-# build tools of the shipped artefacts (zig, cargo-zigbuild, maturin). The plots need no system
+# build tools of the shipped artefacts (zig, cargo-zigbuild, hatchling). The plots need no system
 # fonts (the CLI carries its typeface).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -31,15 +31,19 @@ section "cargo clippy (-D warnings)"
 cargo clippy --workspace --all-targets -- -D warnings
 section "cargo doc (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
-section "release builds of the FMU libraries"
+# One build profile for the product and the tests: the test binaries are built with the release
+# profile, so they share every dependency and library artefact with the FMU libraries and the CLI
+# (a separate test profile was a second full compilation of the workspace and its dependencies)
+section "release build: the FMU libraries, the CLI and the test binaries (one profile)"
 cargo build --release --quiet --workspace
+cargo test --release --quiet --workspace --no-run
 section "portable builds of the shipped binaries (glibc <= 2.17, scripts/portable.sh)"
 portable=$(scripts/portable.sh)
 scripts/check_fmu_exports.sh "$portable"
 section "the FMU libraries export only fmi2* functions, stripped"
 scripts/check_fmu_exports.sh
 section "cargo nextest"
-cargo nextest run --workspace --profile ci
+cargo nextest run --workspace --profile ci --cargo-profile release
 section "packing every scene's FMUs (bubble-cosim pack, from the portable libraries)"
 export BUBBLE_COSIM_LIB_DIR="$portable"
 mkdir -p out/test_fmus out/fmus
