@@ -335,13 +335,16 @@ impl Coupled for BubblePair<'_> {
         if sys.structure.is_none() {
             return sys.fluid.do_step(t, h);
         }
-        let seen = deliver(
+        let seen = match deliver(
             sys.fluid.as_mut(),
             &sys.fluid_vn_vr,
             x,
-            h,
+            (t, h),
             &mut self.slope_f,
-        )?;
+        )? {
+            Ok(seen) => seen,
+            Err(refused) => return Ok(refused),
+        };
         let r = sys.fluid.do_step(t, h)?;
         if r == StepOutcome::Complete {
             sys.fluid.get_real(&sys.fluid_p_vr, &mut self.p_f)?;
@@ -359,7 +362,16 @@ impl Coupled for BubblePair<'_> {
             return Ok(StepOutcome::Complete);
         };
         s.participant.get_real(&s.vn_vr, &mut self.vn_s_start)?;
-        let seen = deliver(s.participant.as_mut(), &s.p_vr, y, h, &mut self.slope_s)?;
+        let seen = match deliver(
+            s.participant.as_mut(),
+            &s.p_vr,
+            y,
+            (t, h),
+            &mut self.slope_s,
+        )? {
+            Ok(seen) => seen,
+            Err(refused) => return Ok(refused),
+        };
         let r = s.participant.do_step(t, h)?;
         if r == StepOutcome::Complete {
             s.participant.get_real(&s.vn_vr, &mut self.vn_s)?;

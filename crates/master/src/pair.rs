@@ -240,7 +240,9 @@ impl Pair {
 }
 
 fn step(m: &mut Member, t: f64, h: f64, u: Input<'_>) -> Result<StepOutcome, ParticipantError> {
-    deliver(m.p.as_mut(), &m.in_vr, u, h, &mut m.slope)?;
+    if let Err(refused) = deliver(m.p.as_mut(), &m.in_vr, u, (t, h), &mut m.slope)? {
+        return Ok(refused);
+    }
     m.p.do_step(t, h)
 }
 

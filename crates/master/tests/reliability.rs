@@ -404,3 +404,42 @@ fn a_step_limit_that_decides_most_steps_is_a_warning() {
     let (sm, _) = run("0.01", &root.join("default"));
     assert!(sm["warnings"].as_array().unwrap().is_empty(), "{sm}");
 }
+
+/// An input a participant refuses (the fluid bounds `vn` at 1e3 sqrt(p_inf / rho)) is a step it
+/// could not take, not an internal error: IQN-ILS with the QR filter 1e-8 keeps nearly dependent
+/// reused columns, its guess at t = 0.014 sets vn[1] = -3.6e4, and the window restarts from its
+/// saved state without the columns and converges (before: exit 1 on the fluid's fmi2Error).
+/// Through the FMUs, so the restore after fmi2Error is the standard's fmi2SetFMUstate.
+#[test]
+fn a_refused_input_restarts_the_window_without_reused_columns() {
+    let out = tmp("refused-input");
+    let o = cosim(&[
+        "run",
+        "scenes/compliant_sphere.toml",
+        "--out",
+        s(&out),
+        "--set",
+        "time.t_end=0.05",
+        "--set",
+        "coupling.acceleration=iqn_ils",
+        "--set",
+        "coupling.filter=1e-8",
+        "--set",
+        "coupling.tolerance=1e-6",
+        "--set",
+        "coupling.extrapolation=0",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(
+        err.contains("fluid refused its input")
+            && err.contains("restarting the step without reused IQN columns"),
+        "{err}"
+    );
+    let sum = common::summary(&out);
+    let t_end = sum["t_end"].as_f64().expect("t_end");
+    assert!(
+        (t_end - 0.05).abs() < 1e-9,
+        "the run stopped at {t_end}: {sum}"
+    );
+}

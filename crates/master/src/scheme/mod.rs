@@ -143,8 +143,34 @@ impl Input<'_> {
 /// Hand an input polynomial to a participant: a linear input as the value at t_i and its slope
 /// when the participant accepts input derivatives, otherwise (and for a held input) one value
 /// held over the step, the step-end value of a linear input. `slope` is scratch of the input's
-/// length. Returns the input as the participant will see it.
+/// length. Returns the input as the participant will see it, or, when the participant refused it
+/// (fmi2Error from setting it: the fluid bounds `vn`), the step as one it could not take from
+/// `t`. A refusal is the iterate's fault, not the participant's: an implicit scheme's guess can
+/// be wild (reused IQN-ILS columns), and FMI 2.0 lets an instance go on after fmi2Error from a
+/// restored state, so the schemes treat it as a discarded step (an implicit window restarts
+/// from its saved state without the columns; otherwise the run ends with the reason, exit 3).
 pub fn deliver<'a>(
+    p: &mut dyn Participant,
+    vrs: &[u32],
+    input: Input<'a>,
+    (t, h): (f64, f64),
+    slope: &mut [f64],
+) -> Result<Result<Input<'a>, StepOutcome>, ParticipantError> {
+    match set_input(p, vrs, input, h, slope) {
+        Ok(seen) => Ok(Ok(seen)),
+        Err(ParticipantError::Call {
+            participant,
+            call,
+            message,
+        }) => Ok(Err(StepOutcome::Discard {
+            last_time: t,
+            reason: format!("{participant} refused its input ({call} {message})"),
+        })),
+        Err(e) => Err(e),
+    }
+}
+
+fn set_input<'a>(
     p: &mut dyn Participant,
     vrs: &[u32],
     input: Input<'a>,
