@@ -98,10 +98,38 @@ pub fn ring_parts_batch(
     }
 }
 
+/// On the axis (`r_p = 0`: `m = 0`, `K = E = pi / 2`) the ring integrals are elementary,
+/// `I1 = 2 pi / rho` and `I3 = 2 pi / rho^3` with `rho = |p - q|` the same for the whole ring,
+/// and `C = 0`: a square root and a division per lane instead of a logarithm and four
+/// polynomials. Agrees with [`ring_parts_batch`] at `rp = 0` to rounding (its fits give
+/// `K(0)` and `E(0)` within 2e-16; test `the_axis_kernel_agrees_with_the_general_one`).
+#[inline(always)]
+pub fn axis_parts_batch(dr: &[f64; LANES], dz: &[f64; LANES], out: &mut [[f64; LANES]; 3]) {
+    use std::f64::consts::TAU;
+    for i in 0..LANES {
+        let b = dr[i] * dr[i] + dz[i] * dz[i];
+        let i1 = TAU / b.sqrt();
+        out[0][i] = i1;
+        out[1][i] = i1 / b;
+        out[2][i] = 0.0;
+    }
+}
+
+/// Which ring kernel a batch evaluates.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub(super) enum RingKernel {
+    /// [`ring_parts_batch`]: any field point.
+    #[default]
+    General,
+    /// [`axis_parts_batch`]: a field point on the axis (`r_p = 0`).
+    Axis,
+}
+
 /// Regular-rule points of one field point gathered across panels, flushed through the batched
 /// kernel when full (so no lane is wasted on a 3-point rule).
 #[derive(Debug, Default)]
 pub(super) struct Lanes {
+    pub(super) kernel: RingKernel,
     pub(super) n: usize,
     pub(super) t: [f64; LANES],
     pub(super) rq: [f64; LANES],
@@ -128,7 +156,10 @@ impl Lanes {
             self.dz[i] = self.dz[0];
         }
         let mut out = [[0.0; LANES]; 3];
-        ring_parts_batch(rp, &self.rq, &self.dr, &self.dz, &mut out);
+        match self.kernel {
+            RingKernel::General => ring_parts_batch(rp, &self.rq, &self.dr, &self.dz, &mut out),
+            RingKernel::Axis => axis_parts_batch(&self.dr, &self.dz, &mut out),
+        }
         for i in 0..n {
             let wt = self.w[i] * self.rq[i];
             let g = wt * out[0][i];

@@ -39,8 +39,8 @@ mod tests;
 
 use crate::elliptic::{ellip_ked_m1, KeSplit};
 use crate::quadrature::{GaussLegendre, GaussLog};
-use batch::Lanes;
-pub use batch::{ln_lanes, ring_parts_batch, LANES};
+pub use batch::{axis_parts_batch, ln_lanes, ring_parts_batch, LANES};
+use batch::{Lanes, RingKernel};
 pub use spline::{CurvePoint, Segment, SplineFit};
 
 /// Ring integrals of `G` and of `grad_q G` at one source ring.
@@ -282,11 +282,17 @@ impl PanelQuadrature {
 
     fn panel_single(&self, pan: &Panel, rp: f64, zp: f64) -> PanelCoefficients {
         let mut acc = [0.0; 4];
+        let kernel = RingKernel::General;
         match self.zone(pan, rp, zp) {
-            Zone::Far(tier) => {
-                self.accumulate(&self.far[tier].rule, 0.0, 1.0, rp, zp, pan, &mut acc)
-            }
-            Zone::Close { ts, d2 } => self.close(pan, rp, zp, ts, d2, &mut acc),
+            Zone::Far(tier) => self.accumulate_with(
+                &self.far[tier].rule,
+                (0.0, 1.0),
+                (rp, zp),
+                pan,
+                kernel,
+                &mut acc,
+            ),
+            Zone::Close { ts, d2 } => self.close(pan, rp, zp, (ts, d2), kernel, &mut acc),
         }
         acc
     }
@@ -323,7 +329,45 @@ impl PanelQuadrature {
         grow: &mut [f64],
         hrow: &mut [f64],
     ) {
-        let mut lanes = Lanes::default();
+        self.chain_with(
+            panels,
+            (rp, zp),
+            image,
+            col0,
+            RingKernel::General,
+            grow,
+            hrow,
+        );
+    }
+
+    /// [`Self::add_chain`] for a field point on the axis, `(0, zp)`, with the elementary ring
+    /// kernel of the axis ([`axis_parts_batch`]): the same rules and sums, equal to rounding.
+    /// The spherical model's external field is read at axis points only.
+    pub fn add_chain_on_axis(
+        &self,
+        panels: &[Panel],
+        zp: f64,
+        image: bool,
+        (grow, hrow): (&mut [f64], &mut [f64]),
+    ) {
+        self.chain_with(panels, (0.0, zp), image, 0, RingKernel::Axis, grow, hrow);
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn chain_with(
+        &self,
+        panels: &[Panel],
+        (rp, zp): (f64, f64),
+        image: bool,
+        col0: usize,
+        kernel: RingKernel,
+        grow: &mut [f64],
+        hrow: &mut [f64],
+    ) {
+        let mut lanes = Lanes {
+            kernel,
+            ..Lanes::default()
+        };
         let fields: &[f64] = if image { &[1.0, -1.0] } else { &[1.0] };
         for (k, pan) in panels.iter().enumerate() {
             let col = col0 + k;
@@ -342,7 +386,7 @@ impl PanelQuadrature {
                     ),
                     Zone::Close { ts, d2 } => {
                         let mut acc = [0.0; 4];
-                        self.close(pan, rp, zf, ts, d2, &mut acc);
+                        self.close(pan, rp, zf, (ts, d2), kernel, &mut acc);
                         grow[col] += acc[0];
                         grow[col + 1] += acc[1];
                         hrow[col] += acc[2];
@@ -357,11 +401,18 @@ impl PanelQuadrature {
     /// A near-singular or singular panel (closest point `ts`, squared distance `d2`). The graded
     /// pieces double from at least `h_min` to at most the whole panel, so [`MAX_PIECES`] bounds
     /// their number also for a NaN geometry (which the assembly's callers refuse before).
-    #[allow(clippy::too_many_arguments)]
-    fn close(&self, pan: &Panel, rp: f64, zp: f64, ts: f64, d2: f64, acc: &mut [f64; 4]) {
+    fn close(
+        &self,
+        pan: &Panel,
+        rp: f64,
+        zp: f64,
+        (ts, d2): (f64, f64),
+        kernel: RingKernel,
+        acc: &mut [f64; 4],
+    ) {
         let d = d2.sqrt();
         if d <= self.h_min * pan.len {
-            self.singular(pan, rp, zp, ts, acc);
+            self.singular(pan, rp, zp, ts, kernel, acc);
             return;
         }
         // near-singular: geometric grading toward ts on both sides, widths h0, h0, 2 h0, ...
@@ -378,7 +429,7 @@ impl PanelQuadrature {
                 } else {
                     (ts - u1, ts - u0)
                 };
-                self.accumulate(&self.near, t0, t1, rp, zp, pan, acc);
+                self.accumulate_with(&self.near, (t0, t1), (rp, zp), pan, kernel, acc);
                 if u1 >= ell {
                     break;
                 }
@@ -392,9 +443,17 @@ impl PanelQuadrature {
     /// split (module docs). A pole (`rp = 0`, or within rounding of the axis: a pole node's `r`
     /// is `R sin(pi)` ~ 1e-16 on a generated sphere) is not singular: `m = 0`, and `r_q /
     /// sqrt(a)` is constant along a panel from it.
-    fn singular(&self, pan: &Panel, rp: f64, zp: f64, ts: f64, acc: &mut [f64; 4]) {
+    fn singular(
+        &self,
+        pan: &Panel,
+        rp: f64,
+        zp: f64,
+        ts: f64,
+        kernel: RingKernel,
+        acc: &mut [f64; 4],
+    ) {
         if rp <= self.h_min * pan.len {
-            self.accumulate(&self.near, 0.0, 1.0, rp, zp, pan, acc);
+            self.accumulate_with(&self.near, (0.0, 1.0), (rp, zp), pan, kernel, acc);
             return;
         }
         let u_split = 0.5 * rp / pan.len;
@@ -456,10 +515,27 @@ impl PanelQuadrature {
         pan: &Panel,
         acc: &mut [f64; 4],
     ) {
-        let mut lanes = Lanes::default();
+        self.accumulate_with(rule, (t0, t1), (rp, zp), pan, RingKernel::General, acc);
+    }
+
+    /// [`Self::accumulate`] with the ring kernel chosen.
+    #[inline]
+    fn accumulate_with(
+        &self,
+        rule: &GaussLegendre,
+        span: (f64, f64),
+        p: (f64, f64),
+        pan: &Panel,
+        kernel: RingKernel,
+        acc: &mut [f64; 4],
+    ) {
+        let mut lanes = Lanes {
+            kernel,
+            ..Lanes::default()
+        };
         let (g, h) = acc.split_at_mut(2);
-        self.push_rule(&mut lanes, rule, (t0, t1), (rp, zp), pan, 0, g, h);
-        lanes.flush(rp, g, h);
+        self.push_rule(&mut lanes, rule, span, p, pan, 0, g, h);
+        lanes.flush(p.0, g, h);
     }
 
     /// Put the points of `rule` on `[t0, t1]` of `pan` into the batch for field point `p` (the

@@ -537,3 +537,55 @@ fn spline_segment_integrals_match_brute_force() {
         );
     }
 }
+
+/// The axis kernel (`add_chain_on_axis`) gives the general kernel's rows at `r_p = 0` to
+/// rounding, for far, near and touching panels (a sphere's chain from pole to pole, field points
+/// on the axis above, near and at its pole), with and without the image; and the ring values
+/// themselves are the elementary `2 pi / rho`, `2 pi / rho^3`.
+#[test]
+fn the_axis_kernel_agrees_with_the_general_one() {
+    let q = PanelQuadrature::default();
+    let n = 30;
+    let pts: Vec<(f64, f64)> = (0..=n)
+        .map(|k| {
+            let th = PI * k as f64 / n as f64;
+            (4.0 * th.sin(), -4.0 + 4.0 * th.cos())
+        })
+        .collect();
+    let panels: Vec<Panel> = (0..n).map(|k| Panel::new(pts[k], pts[k + 1])).collect();
+    let mut worst = 0.0f64;
+    for image in [false, true] {
+        for zp in [1.5, 0.3, 1e-3, 0.0, -2.0, -8.0 - 1e-3] {
+            let (mut g, mut h) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+            q.add_chain_on_axis(&panels, zp, image, (&mut g, &mut h));
+            let (mut g2, mut h2) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+            q.add_chain(&panels, 0.0, zp, image, 0, &mut g2, &mut h2);
+            let scale = g2.iter().chain(&h2).fold(0.0f64, |m, v| m.max(v.abs()));
+            for j in 0..=n {
+                for (a, b) in [(g[j], g2[j]), (h[j], h2[j])] {
+                    let rel = (a - b).abs() / scale;
+                    worst = worst.max(rel);
+                    assert!(
+                        rel <= 4e-15,
+                        "zp {zp} image {image} col {j}: {a} against {b}"
+                    );
+                }
+            }
+        }
+    }
+    println!("largest relative difference {worst:e}");
+    let (dr, dz) = ([-0.5; LANES], [1.5; LANES]);
+    let mut out = [[0.0; LANES]; 3];
+    axis_parts_batch(&dr, &dz, &mut out);
+    let rho: f64 = 2.5f64.sqrt();
+    assert!((out[0][0] - 2.0 * PI / rho).abs() < 1e-15);
+    assert!((out[1][0] - 2.0 * PI / rho.powi(3)).abs() < 1e-15);
+    let v = ring(0.0, 1.5, 0.5, 0.0);
+    // the fit's K(0) within 1.94e-16, then the rounding of 4 / sqrt(a) and of 2 pi / rho
+    assert!(
+        (v.g - out[0][0]).abs() <= 4e-16 * v.g,
+        "{} {}",
+        v.g,
+        out[0][0]
+    );
+}

@@ -258,13 +258,9 @@ impl SphericalModel {
         let ns = self.rs.len();
         gx.fill(0.0);
         hx.fill(0.0);
-        for (k, pan) in self.panels.iter().enumerate() {
-            let c = self.quad.panel_on(pan, 0.0, z, self.image);
-            gx[k] += c[0];
-            gx[k + 1] += c[1];
-            hx[k] += c[2];
-            hx[k + 1] += c[3];
-        }
+        // the elementary kernel of the axis, the regular points batched across panels
+        self.quad
+            .add_chain_on_axis(&self.panels, z, self.image, (gx, hx));
         // (B^T hx)_j row by row of B: the terms of each j in the order of i, from -0.0 as a
         // sum over i would (the same bits), along rows of B (contiguous, vectorised)
         w.fill(-0.0);
