@@ -5,9 +5,11 @@
 //! its functions and a full stderr are refusals, not panics or hangs.
 
 mod common;
-use common::{cosim, exits_with, fresh_dir, root, send_signal, summary};
+use common::{
+    cli, cosim, exited_saying, exits_with, fresh_dir, root, run, send_signal, stderr, summary, Cli,
+};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
 
 fn tmp(name: &str) -> PathBuf {
@@ -32,6 +34,58 @@ fn cosim_in_4_gib(args: &[&str]) -> std::process::Output {
         .expect("run bubble-cosim under ulimit")
 }
 
+/// Run `args` inside 4 GiB ([`cosim_in_4_gib`]) and assert that it exits with `code`; its stderr.
+fn in_4_gib_exits(args: &[&str], code: i32) -> String {
+    let o = cosim_in_4_gib(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
+    err
+}
+
+/// Wait for `child` to end, failing (and killing it) if it runs longer than `limit`: its exit
+/// status, the time it took to end, and its stderr.
+fn end_within(child: &mut Child, limit: Duration, what: &str) -> (ExitStatus, Duration, String) {
+    let start = Instant::now();
+    let status = loop {
+        if let Some(st) = child.try_wait().unwrap() {
+            break st;
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            panic!("{what}: still running after {limit:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let took = start.elapsed();
+    let mut err = String::new();
+    use std::io::Read;
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    (status, took, err)
+}
+
+/// `pack {scene} --out {dir}`, which must succeed.
+fn pack(scene: &str, dir: &Path) {
+    cli("pack").arg(scene).out(dir).expect_exit(0);
+}
+
+/// `scene`'s FMUs packed into `work/packed`: its fluid FMU.
+fn packed_fluid(scene: &str, work: &Path) -> PathBuf {
+    let packed = work.join("packed");
+    pack(scene, &packed);
+    packed.join("bubble_fluid.fmu")
+}
+
+/// `couple {pair} --out {out}` exits 2 saying every one of `needles`; its stderr.
+fn couple_refused(pair: &Path, out: &Path, needles: &[&str]) -> String {
+    let o = cli("couple").arg(s(pair)).out(out).output();
+    exited_saying(&o, 2, needles, &format!("couple {}", pair.display()))
+}
+
 /// The sizes that exhausted memory (OOM kill, or an abort in an allocation) are refused by
 /// `check` and `run` with exit 2 naming the key, the value and the bound, inside 4 GiB, and a
 /// refused run writes nothing.
@@ -39,73 +93,61 @@ fn cosim_in_4_gib(args: &[&str]) -> std::process::Output {
 fn sizes_past_their_bounds_exit_2_before_anything_is_allocated() {
     // IQN-ILS keeps (reuse + 1) x max_iterations columns (the default iqn_jacobian keeps none)
     let implicit = [
-        "--set",
         "coupling.scheme=serial_implicit",
-        "--set",
         "coupling.acceleration=iqn_ils",
     ];
     let cases: &[(&str, &[&str], &str, &str)] = &[
         (
             "scenes/compliant_sphere.toml",
-            &["--set", "structure.fe.meridional_elements=1000000"],
+            &["structure.fe.meridional_elements=1000000"],
             "structure.fe.meridional_elements = 1000000",
             "10000",
         ),
         (
             "scenes/shima_composite.toml",
-            &["--set", "structure.fe.radial_elements=100000"],
+            &["structure.fe.radial_elements=100000"],
             "structure.fe.radial_elements = 100000",
             "10000",
         ),
         (
             "scenes/compliant_sphere.toml",
-            &["--set", "structure.fe.thickness_elements=100000"],
+            &["structure.fe.thickness_elements=100000"],
             "structure.fe.thickness_elements",
             "1000",
         ),
         (
             "scenes/compliant_sphere.toml",
-            &["--set", "coupling.max_iterations=10000000"],
+            &["coupling.max_iterations=10000000"],
             "coupling.max_iterations = 10000000",
             "1000",
         ),
         (
             "scenes/compliant_sphere.toml",
-            &["--set", "coupling.max_iterations=1000000000"],
+            &["coupling.max_iterations=1000000000"],
             "coupling.max_iterations = 1000000000",
             "1000",
         ),
         (
             "scenes/compliant_sphere.toml",
-            &["--set", "coupling.reuse=1000000000"],
+            &["coupling.reuse=1000000000"],
             "coupling.reuse = 1000000000",
             "100",
         ),
         (
             "scenes/compliant_sphere.toml",
-            &[
-                "--set",
-                "coupling.max_iterations=1000",
-                "--set",
-                "coupling.reuse=50",
-            ],
+            &["coupling.max_iterations=1000", "coupling.reuse=50"],
             "coupling.reuse = 50 with coupling.max_iterations = 1000",
             "10000",
         ),
         (
             "scenes/rigid_wall.toml",
-            &["--set", "time.max_steps=1000000000000"],
+            &["time.max_steps=1000000000000"],
             "time.max_steps = 1000000000000",
             "10000000",
         ),
         (
             "scenes/compliant_sphere.toml",
-            &[
-                "--set",
-                "time.max_steps=9000000",
-                "--set",
-                "boundary.sphere_panels=2000",
-            ],
+            &["time.max_steps=9000000", "boundary.sphere_panels=2000"],
             "time.max_steps = 9000000",
             "2048 MiB",
         ),
@@ -117,7 +159,7 @@ fn sizes_past_their_bounds_exit_2_before_anything_is_allocated() {
             .collect::<Vec<_>>()
             .join(",")
     );
-    let times: &[&str] = &["--set", &many_times];
+    let times: &[&str] = &[&many_times];
     let mut all: Vec<(&str, Vec<&str>, &str, &str)> = cases
         .iter()
         .map(|(scene, set, key, bound)| {
@@ -136,14 +178,11 @@ fn sizes_past_their_bounds_exit_2_before_anything_is_allocated() {
         for cmd in ["check", "run"] {
             let out = tmp("sizes");
             let dir = out.join("o");
-            let mut args = vec![cmd, *scene];
+            let mut c = cli(cmd).arg(scene);
             if cmd == "run" {
-                args.extend(["--in-process", "--no-plots", "--out", s(&dir)]);
+                c = c.in_process().no_plots().out(&dir);
             }
-            args.extend(set.iter().copied());
-            let o = cosim_in_4_gib(&args);
-            let err = String::from_utf8_lossy(&o.stderr);
-            assert_eq!(o.status.code(), Some(2), "{cmd} {set:?}: {err}");
+            let err = in_4_gib_exits(&c.sets(set).words(), 2);
             assert!(err.contains(key), "{cmd} {set:?}: no {key:?} in {err}");
             assert!(
                 err.contains(bound),
@@ -159,22 +198,16 @@ fn sizes_past_their_bounds_exit_2_before_anything_is_allocated() {
 #[test]
 fn the_largest_accepted_shell_runs_inside_4_gib() {
     let out = tmp("largest").join("o");
-    let o = cosim_in_4_gib(&[
-        "run",
-        "scenes/compliant_sphere.toml",
-        "--in-process",
-        "--no-plots",
-        "--out",
-        s(&out),
-        "--set",
-        "time.max_steps=1",
-        "--set",
-        "structure.fe.meridional_elements=10000",
-        "--set",
-        "structure.fe.thickness_elements=10",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(0), "{err}");
+    let c = run("scenes/compliant_sphere.toml")
+        .in_process()
+        .no_plots()
+        .out(&out)
+        .sets(&[
+            "time.max_steps=1",
+            "structure.fe.meridional_elements=10000",
+            "structure.fe.thickness_elements=10",
+        ]);
+    in_4_gib_exits(&c.words(), 0);
     assert_eq!(summary(&out)["steps"], 1);
 }
 
@@ -202,9 +235,7 @@ fn sweep_sizes_and_timeouts_past_their_bounds_exit_2() {
     for (i, (text, needle)) in cases.iter().enumerate() {
         let file = dir.join(format!("s{i}.toml"));
         std::fs::write(&file, text).unwrap();
-        let o = cosim_in_4_gib(&["sweep", s(&file), "--plan"]);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{needle}: {err}");
+        let err = in_4_gib_exits(&["sweep", s(&file), "--plan"], 2);
         assert!(err.contains(needle), "{needle}: {err}");
     }
 }
@@ -216,30 +247,22 @@ fn sweep_sizes_and_timeouts_past_their_bounds_exit_2() {
 fn sigint_stops_inside_a_coupling_window() {
     let out = tmp("sigint-window").join("o");
     common::fmu_libs();
+    let c = run("scenes/compliant_sphere.toml")
+        .in_process()
+        .no_plots()
+        .out(&out)
+        .sets(&[
+            "bubble.panels=300",
+            "boundary.sphere_panels=300",
+            "structure.fe.meridional_elements=300",
+            "coupling.scheme=serial_implicit",
+            "coupling.acceleration=constant",
+            "coupling.min_iterations=1000",
+            "coupling.max_iterations=1000",
+        ]);
     let mut child = common::cosim_command()
         .current_dir(root())
-        .args([
-            "run",
-            "scenes/compliant_sphere.toml",
-            "--in-process",
-            "--no-plots",
-            "--out",
-            s(&out),
-            "--set",
-            "bubble.panels=300",
-            "--set",
-            "boundary.sphere_panels=300",
-            "--set",
-            "structure.fe.meridional_elements=300",
-            "--set",
-            "coupling.scheme=serial_implicit",
-            "--set",
-            "coupling.acceleration=constant",
-            "--set",
-            "coupling.min_iterations=1000",
-            "--set",
-            "coupling.max_iterations=1000",
-        ])
+        .args(c.words())
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
@@ -251,26 +274,7 @@ fn sigint_stops_inside_a_coupling_window() {
         "ended before the signal"
     );
     send_signal(child.id(), "INT");
-    let sent = Instant::now();
-    let status = loop {
-        if let Some(st) = child.try_wait().unwrap() {
-            break st;
-        }
-        assert!(
-            sent.elapsed() < Duration::from_secs(30),
-            "still running 30 s after SIGINT"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let took = sent.elapsed();
-    let mut err = String::new();
-    use std::io::Read;
-    child
-        .stderr
-        .take()
-        .unwrap()
-        .read_to_string(&mut err)
-        .unwrap();
+    let (status, took, err) = end_within(&mut child, Duration::from_secs(30), "after SIGINT");
     assert_eq!(status.code(), Some(130), "{err}");
     assert!(
         took < Duration::from_secs(1),
@@ -287,23 +291,22 @@ fn sigint_stops_inside_a_coupling_window() {
 /// warning with their count in stderr and summary.json.
 #[test]
 fn a_coupling_that_does_not_converge_is_exit_3_or_a_counted_warning() {
+    // serial-implicit with constant relaxation
+    let constant = |out: &Path| {
+        run("scenes/compliant_sphere.toml")
+            .in_process()
+            .no_plots()
+            .out(out)
+            .sets(&[
+                "coupling.scheme=serial_implicit",
+                "coupling.acceleration=constant",
+            ])
+    };
     let out = tmp("noconv").join("o");
-    let o = cosim(&[
-        "run",
-        "scenes/compliant_sphere.toml",
-        "--in-process",
-        "--no-plots",
-        "--out",
-        s(&out),
-        "--set",
-        "coupling.scheme=serial_implicit",
-        "--set",
-        "coupling.acceleration=constant",
-        "--set",
-        "coupling.relaxation=1e-300",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(3), "{err}");
+    let o = constant(&out)
+        .set("coupling.relaxation=1e-300")
+        .expect_exit(3);
+    let err = stderr(&o);
     assert!(
         err.contains("implicit coupling diverged at t = 0 after 50 iterations"),
         "{err}"
@@ -312,26 +315,14 @@ fn a_coupling_that_does_not_converge_is_exit_3_or_a_counted_warning() {
     assert_eq!(summary(&out)["steps"], 0);
 
     let out = tmp("noconv-warn").join("o");
-    let o = cosim(&[
-        "run",
-        "scenes/compliant_sphere.toml",
-        "--in-process",
-        "--no-plots",
-        "--out",
-        s(&out),
-        "--set",
-        "time.max_steps=4",
-        "--set",
-        "coupling.scheme=serial_implicit",
-        "--set",
-        "coupling.acceleration=constant",
-        "--set",
-        "coupling.relaxation=0.5",
-        "--set",
-        "coupling.max_iterations=2",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(0), "{err}");
+    let o = constant(&out)
+        .sets(&[
+            "time.max_steps=4",
+            "coupling.relaxation=0.5",
+            "coupling.max_iterations=2",
+        ])
+        .expect_exit(0);
+    let err = stderr(&o);
     let w = summary(&out)["warnings"].clone();
     let w = w.as_array().unwrap();
     let text = w
@@ -359,25 +350,7 @@ fn a_non_finite_frame_is_refused_and_the_old_gif_stays() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let start = Instant::now();
-    let status = loop {
-        if let Some(st) = child.try_wait().unwrap() {
-            break st;
-        }
-        if start.elapsed() > Duration::from_secs(30) {
-            let _ = child.kill();
-            panic!("animate still running after 30 s");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let mut err = String::new();
-    use std::io::Read;
-    child
-        .stderr
-        .take()
-        .unwrap()
-        .read_to_string(&mut err)
-        .unwrap();
+    let (status, _, err) = end_within(&mut child, Duration::from_secs(30), "animate");
     assert_eq!(status.code(), Some(2), "{err}");
     assert!(
         err.contains("frames.csv:3") && err.contains("finite"),
@@ -396,16 +369,11 @@ fn a_non_finite_frame_is_refused_and_the_old_gif_stays() {
 #[test]
 fn a_pair_with_too_many_windows_exits_2() {
     let out = tmp("windows").join("o");
-    let o = cosim_in_4_gib(&[
-        "couple",
-        "scenes/pairs/two_mass.toml",
-        "--out",
-        s(&out),
-        "--set",
-        "time.dt=5e-324",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    let c = cli("couple")
+        .arg("scenes/pairs/two_mass.toml")
+        .out(&out)
+        .set("time.dt=5e-324");
+    let err = in_4_gib_exits(&c.words(), 2);
     assert!(
         err.contains("time.dt = 5e-324") && err.contains("1000000"),
         "{err}"
@@ -462,8 +430,7 @@ fn fmu_without_symbols(fmu: &Path, dest: &Path, work: &Path) {
 /// through `edit(packed, copy)` and the other files as they are: a folder for `--fmus`.
 fn packed_rigid_wall_with(work: &Path, edit: impl Fn(&Path, &Path)) -> PathBuf {
     let packed = work.join("packed");
-    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&packed)]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    pack("scenes/rigid_wall.toml", &packed);
     let fmus = work.join("fmus");
     std::fs::create_dir_all(&fmus).unwrap();
     for e in std::fs::read_dir(&packed).unwrap() {
@@ -481,19 +448,11 @@ fn packed_rigid_wall_with(work: &Path, edit: impl Fn(&Path, &Path)) -> PathBuf {
 /// `run scenes/rigid_wall.toml --fmus fmus` refused with exit 2 saying `says`, writing nothing.
 fn rigid_wall_with_fmus_is_refused(fmus: &Path, work: &Path, says: &str) {
     let out = work.join("o");
-    exits_with(
-        2,
-        &[
-            "run",
-            "scenes/rigid_wall.toml",
-            "--fmus",
-            s(fmus),
-            "--no-plots",
-            "--out",
-            s(&out),
-        ],
-        &[says],
-    );
+    let c = run("scenes/rigid_wall.toml")
+        .args(&["--fmus", s(fmus)])
+        .no_plots()
+        .out(&out);
+    exits_with(2, &c.words(), &[says]);
     assert!(!out.exists());
 }
 
@@ -513,10 +472,7 @@ fn pair_file(path: &Path, fmu: &Path, inputs: &str) {
 #[test]
 fn files_that_are_not_fmi2_fmus_and_unknown_names_exit_2() {
     let work = tmp("notfmu");
-    let packed = work.join("packed");
-    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&packed)]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let good = packed.join("bubble_fluid.fmu");
+    let good = packed_fluid("scenes/rigid_wall.toml", &work);
     let text = work.join("text.fmu");
     std::fs::write(&text, "not a zip").unwrap();
     let empty = work.join("empty.fmu");
@@ -544,11 +500,7 @@ fn files_that_are_not_fmi2_fmus_and_unknown_names_exit_2() {
     for (i, (fmu, inputs, needle)) in cases.iter().enumerate() {
         let pair = work.join(format!("pair{i}.toml"));
         pair_file(&pair, fmu, inputs);
-        let out = work.join(format!("c{i}"));
-        let o = cosim(&["couple", s(&pair), "--out", s(&out)]);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{needle}: {err}");
-        assert!(err.contains(needle), "{needle}: {err}");
+        couple_refused(&pair, &work.join(format!("c{i}")), &[needle]);
     }
 }
 
@@ -566,10 +518,7 @@ fn an_fmu_without_its_functions_exits_2_naming_them() {
 
     let pair = work.join("pair.toml");
     pair_file(&pair, &fmus.join("bubble_fluid.fmu"), "x");
-    let o = cosim(&["couple", s(&pair), "--out", s(&work.join("c"))]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("fmi2DoStep"), "{err}");
+    couple_refused(&pair, &work.join("c"), &["fmi2DoStep"]);
 }
 
 /// stderr on a full device is no panic: a refused scene still exits 2, a run still exits 0.
@@ -583,37 +532,27 @@ fn a_full_stderr_is_no_panic() {
                 .expect("/dev/full"),
         )
     };
-    let st = common::cosim_command()
-        .current_dir(root())
-        .args([
-            "check",
-            "scenes/rigid_wall.toml",
-            "--set",
-            "bubble.panels=1",
-        ])
-        .stdout(Stdio::null())
-        .stderr(full())
-        .status()
-        .unwrap();
-    assert_eq!(st.code(), Some(2));
+    let code_with_full_stderr = |c: Cli| {
+        common::cosim_command()
+            .current_dir(root())
+            .args(c.words())
+            .stdout(Stdio::null())
+            .stderr(full())
+            .status()
+            .unwrap()
+            .code()
+    };
+    let refused = cli("check")
+        .arg("scenes/rigid_wall.toml")
+        .set("bubble.panels=1");
+    assert_eq!(code_with_full_stderr(refused), Some(2));
     let out = tmp("devfull").join("o");
-    let st = common::cosim_command()
-        .current_dir(root())
-        .args([
-            "run",
-            "scenes/rigid_wall.toml",
-            "--in-process",
-            "--no-plots",
-            "--out",
-            s(&out),
-            "--set",
-            "time.max_steps=3",
-        ])
-        .stdout(Stdio::null())
-        .stderr(full())
-        .status()
-        .unwrap();
-    assert_eq!(st.code(), Some(0));
+    let ran = run("scenes/rigid_wall.toml")
+        .in_process()
+        .no_plots()
+        .out(&out)
+        .set("time.max_steps=3");
+    assert_eq!(code_with_full_stderr(ran), Some(0));
     assert_eq!(summary(&out)["steps"], 3);
 }
 
@@ -626,14 +565,10 @@ fn endless_files_are_refused_at_the_read_bound() {
         &["sweep", "/dev/zero", "--plan"],
         &["couple", "/dev/zero"],
     ] {
-        let o = cosim_in_4_gib(args);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        let err = in_4_gib_exits(args, 2);
         assert!(err.contains("longer than 16 MiB"), "{args:?}: {err}");
     }
-    let o = cosim_in_4_gib(&["check", "/dev/urandom"]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    let err = in_4_gib_exits(&["check", "/dev/urandom"], 2);
     assert!(
         err.contains("longer than 16 MiB") || err.contains("invalid UTF-8"),
         "{err}"
@@ -659,10 +594,7 @@ fn pair_of(path: &Path, fmu: &Path, a: &str, b: &str) {
 #[test]
 fn pair_file_mistakes_exit_2_naming_the_key() {
     let work = tmp("pairkeys");
-    let packed = work.join("packed");
-    let o = cosim(&["pack", "scenes/compliant_sphere.toml", "--out", s(&packed)]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let fluid = packed.join("bubble_fluid.fmu");
+    let fluid = packed_fluid("scenes/compliant_sphere.toml", &work);
     let none = "inputs = []\noutputs = []";
     let cases: [(&str, &str, &str); 4] = [
         (
@@ -690,10 +622,7 @@ fn pair_file_mistakes_exit_2_naming_the_key() {
         let pair = work.join(format!("pair{i}.toml"));
         pair_of(&pair, &fluid, a, b);
         let out = work.join(format!("c{i}"));
-        let o = cosim(&["couple", s(&pair), "--out", s(&out)]);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{needle}: {err}");
-        assert!(err.contains(needle), "{needle}: {err}");
+        couple_refused(&pair, &out, &[needle]);
         assert!(!out.exists(), "{needle}: wrote {}", out.display());
     }
 }
@@ -705,10 +634,7 @@ fn pair_file_mistakes_exit_2_naming_the_key() {
 #[test]
 fn fmus_that_are_not_whole_say_what_they_lack() {
     let work = tmp("notwhole");
-    let packed = work.join("packed");
-    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&packed)]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let good = packed.join("bubble_fluid.fmu");
+    let good = packed_fluid("scenes/rigid_wall.toml", &work);
     let no_md = work.join("no_md.fmu");
     {
         use std::io::Write;
@@ -780,12 +706,7 @@ fn fmus_that_are_not_whole_say_what_they_lack() {
             "inputs = []\noutputs = []",
             "inputs = []\noutputs = []",
         );
-        let o = cosim(&["couple", s(&pair), "--out", s(&work.join(format!("c{i}")))]);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{needles:?}: {err}");
-        for n in *needles {
-            assert!(err.contains(n), "{n}: {err}");
-        }
+        let err = couple_refused(&pair, &work.join(format!("c{i}")), needles);
         assert!(!err.contains("different builds"), "{err}");
     }
 }
@@ -806,17 +727,8 @@ fn a_file_for_a_folder_and_an_fmu_without_its_scene_exit_2_naming_them() {
     assert_eq!(std::fs::read(&file).unwrap(), b"x");
     // `--out` that cannot be created (under a file), `sweep --out FILE`: exit 2 as well
     let under = file.join("sub");
-    exits_with(
-        2,
-        &[
-            "run",
-            "scenes/rigid_wall.toml",
-            "--in-process",
-            "--out",
-            s(&under),
-        ],
-        &["a_file"],
-    );
+    let c = run("scenes/rigid_wall.toml").in_process().out(&under);
+    exits_with(2, &c.words(), &["a_file"]);
     exits_with(
         2,
         &[
@@ -851,7 +763,7 @@ fn a_file_for_a_folder_and_an_fmu_without_its_scene_exit_2_naming_them() {
     )
     .unwrap();
     let o = cosim(&["animate", s(&anim)]);
-    let err = String::from_utf8_lossy(&o.stderr);
+    let err = stderr(&o);
     assert_ne!(o.status.code(), Some(0), "{err}");
     assert!(err.contains(".animation.gif.partial"), "{err}");
 }
@@ -862,19 +774,15 @@ fn a_file_for_a_folder_and_an_fmu_without_its_scene_exit_2_naming_them() {
 fn two_profile_times_in_one_step_write_one_block() {
     let dir = tmp("profiles");
     let out = dir.join("o");
-    let o = cosim(&[
-        "run",
-        "scenes/rigid_wall.toml",
-        "--in-process",
-        "--no-plots",
-        "--set",
-        "time.max_steps=4",
-        "--set",
-        "output.profile_times=[1e-12, 2e-12, 1e3]",
-        "--out",
-        s(&out),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    run("scenes/rigid_wall.toml")
+        .in_process()
+        .no_plots()
+        .sets(&[
+            "time.max_steps=4",
+            "output.profile_times=[1e-12, 2e-12, 1e3]",
+        ])
+        .out(&out)
+        .expect_exit(0);
     let text = std::fs::read_to_string(out.join("profiles.csv")).unwrap();
     let mut times: Vec<&str> = text
         .lines()
@@ -902,23 +810,19 @@ fn two_profile_times_in_one_step_write_one_block() {
 /// boundary-element model reads it and gets no warning.
 #[test]
 fn a_surface_key_the_spherical_model_ignores_is_a_warning() {
-    let o = cosim(&[
-        "check",
-        "scenes/rigid_wall.toml",
-        "--set",
-        "fluid.model=\"spherical\"",
-        "--set",
-        "numerics.surface=\"spline\"",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "{err}");
+    let o = cli("check")
+        .arg("scenes/rigid_wall.toml")
+        .sets(&["fluid.model=\"spherical\"", "numerics.surface=\"spline\""])
+        .expect_exit(0);
+    let err = stderr(&o);
     assert!(
         err.contains("warning: scenes/rigid_wall.toml: numerics.surface = \"spline\" does not apply to fluid.model = \"spherical\""),
         "{err}"
     );
-    let o = cosim(&["check", "scenes/rigid_wall.toml", "--preset", "fine"]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "{err}");
+    let o = cli("check")
+        .args(&["scenes/rigid_wall.toml", "--preset", "fine"])
+        .expect_exit(0);
+    let err = stderr(&o);
     assert!(!err.contains("does not apply"), "{err}");
 }
 
@@ -946,49 +850,32 @@ fn fmus_of_the_same_effective_scene_are_accepted_however_it_was_given() {
         })
         .collect();
     assert!(draft.len() >= 3, "{draft:?}");
-    let pack = |dir: &Path, extra: &[&str]| {
-        let mut args = vec!["pack", "scenes/rigid_wall.toml", "--out", s(dir)];
-        args.extend_from_slice(extra);
-        let o = cosim(&args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let pack_with = |dir: &Path, extra: &[&str]| {
+        cli("pack")
+            .args(&["scenes/rigid_wall.toml", "--out", s(dir)])
+            .args(extra)
+            .expect_exit(0);
     };
-    let run = |fmus: &Path, sets: &[String], out: &str| {
-        let out = work.join(out);
-        let mut args = vec![
-            "run".to_string(),
-            "scenes/rigid_wall.toml".into(),
-            "--fmus".into(),
-            s(fmus).into(),
-            "--no-plots".into(),
-            "--set".into(),
-            "time.max_steps=2".into(),
-            "--out".into(),
-            s(&out).into(),
-        ];
-        for x in sets {
-            args.extend(["--set".to_string(), x.clone()]);
-        }
-        let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        cosim(&args)
+    let run_on = |fmus: &Path, sets: &[String], out: &str| {
+        let sets: Vec<&str> = sets.iter().map(String::as_str).collect();
+        run("scenes/rigid_wall.toml")
+            .args(&["--fmus", s(fmus)])
+            .no_plots()
+            .set("time.max_steps=2")
+            .out(&work.join(out))
+            .sets(&sets)
     };
     let drafted = work.join("draft");
-    pack(&drafted, &["--preset", "draft"]);
-    let o = run(&drafted, &draft, "o1");
-    assert!(
-        o.status.success(),
-        "{draft:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    pack_with(&drafted, &["--preset", "draft"]);
+    run_on(&drafted, &draft, "o1").expect_exit(0);
     let threads = work.join("threads");
-    pack(&threads, &["--set", "numerics.threads=3"]);
-    let o = run(&threads, &[], "o2");
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    pack_with(&threads, &["--set", "numerics.threads=3"]);
+    run_on(&threads, &[], "o2").expect_exit(0);
     // another effective value is still another scene
     let mut other = draft.clone();
     other.push("bubble.panels=18".into());
-    let o = run(&drafted, &other, "o3");
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    let o = run_on(&drafted, &other, "o3").expect_exit(2);
+    let err = stderr(&o);
     assert!(err.contains("bubble.panels"), "{err}");
 }
 

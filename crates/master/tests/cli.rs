@@ -3,7 +3,7 @@
 //! golden modelDescription files match what the code generates.
 
 mod common;
-use common::{cosim, root, summary};
+use common::{cli, cosim, root, run, stderr, summary, Cli, History};
 use std::path::{Path, PathBuf};
 
 fn tmp(name: &str) -> PathBuf {
@@ -15,37 +15,27 @@ fn tmp(name: &str) -> PathBuf {
 #[test]
 fn bad_scenes_exit_2_and_write_nothing() {
     let cases: &[(&[&str], &str)] = &[
-        (&["--set", "bubble.r0=1.5"], "bubble.r0"),
-        (&["--set", "bubble.z0=0.2"], "bubble"),
-        (&["--set", "fluid.rho=-1"], "fluid.rho"),
-        (&["--set", "fluid.p_inf=0"], "fluid.p_inf"),
-        (&["--set", "bubble.panels=0"], "bubble.panels"),
-        (&["--set", "numerics.dt_max=-0.01"], "numerics.dt_max"),
-        (&["--set", "bubble.colour=3"], "colour"),
-        (&["--set", "bubble.r0=true"], "bubble.r0"),
-        (&["--set", "gas.gamma=0"], "gas.gamma"),
-        (&["--set", "coupling.scheme=magic"], "coupling.scheme"),
+        (&["bubble.r0=1.5"], "bubble.r0"),
+        (&["bubble.z0=0.2"], "bubble"),
+        (&["fluid.rho=-1"], "fluid.rho"),
+        (&["fluid.p_inf=0"], "fluid.p_inf"),
+        (&["bubble.panels=0"], "bubble.panels"),
+        (&["numerics.dt_max=-0.01"], "numerics.dt_max"),
+        (&["bubble.colour=3"], "colour"),
+        (&["bubble.r0=true"], "bubble.r0"),
+        (&["gas.gamma=0"], "gas.gamma"),
+        (&["coupling.scheme=magic"], "coupling.scheme"),
+        (&["coupling.interpolation=2"], "coupling.interpolation"),
         (
-            &["--set", "coupling.interpolation=2"],
-            "coupling.interpolation",
-        ),
-        (
-            &[
-                "--set",
-                "boundary.wall_panels=0",
-                "--set",
-                "boundary.wall_model=panels",
-            ],
+            &["boundary.wall_panels=0", "boundary.wall_model=panels"],
             "boundary.wall_panels",
         ),
-        (&["--set", "time.t_end=-1"], "time.t_end"),
-        (&["--set", "fluid.model=magic"], "fluid.model"),
-        (&["--set", "numerics.ode_tol=1"], "numerics.ode_tol"),
+        (&["time.t_end=-1"], "time.t_end"),
+        (&["fluid.model=magic"], "fluid.model"),
+        (&["numerics.ode_tol=1"], "numerics.ode_tol"),
         (
             &[
-                "--set",
                 "coupling.scheme=parallel_implicit",
-                "--set",
                 "coupling.acceleration=iqn_jacobian",
             ],
             "coupling.acceleration",
@@ -53,16 +43,12 @@ fn bad_scenes_exit_2_and_write_nothing() {
     ];
     for (extra, key) in cases {
         let out = tmp("bad");
-        let mut args = vec![
-            "run",
-            "scenes/rigid_wall.toml",
-            "--in-process",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        args.extend_from_slice(extra);
-        let o = cosim(&args);
-        let err = String::from_utf8_lossy(&o.stderr);
+        let o = run("scenes/rigid_wall.toml")
+            .in_process()
+            .out(&out)
+            .sets(extra)
+            .output();
+        let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
         assert!(
             err.contains(key),
@@ -73,18 +59,10 @@ fn bad_scenes_exit_2_and_write_nothing() {
     // A scene file that does not exist, and one with a structure for a rigid boundary.
     let o = cosim(&["check", "scenes/no_such_scene.toml"]);
     assert_eq!(o.status.code(), Some(2));
-    let o = cosim(&[
-        "check",
-        "scenes/membrane_dz.toml",
-        "--set",
-        "boundary.kind=rigid_wall",
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    cli("check")
+        .arg("scenes/membrane_dz.toml")
+        .set("boundary.kind=rigid_wall")
+        .expect_exit(2);
 }
 
 #[test]
@@ -141,24 +119,13 @@ fn fmu_and_in_process_paths_agree_bit_for_bit() {
     ] {
         let a = tmp("fmu");
         let b = tmp("local");
-        let mut args_a = vec!["run", scene, "--out", a.to_str().unwrap()];
-        args_a.extend_from_slice(COARSE);
-        args_a.extend_from_slice(extra);
-        let mut args_b = vec!["run", scene, "--in-process", "--out", b.to_str().unwrap()];
-        args_b.extend_from_slice(COARSE);
-        args_b.extend_from_slice(extra);
-        let oa = cosim(&args_a);
-        assert!(
-            oa.status.success(),
-            "{}",
-            String::from_utf8_lossy(&oa.stderr)
-        );
-        let ob = cosim(&args_b);
-        assert!(
-            ob.status.success(),
-            "{}",
-            String::from_utf8_lossy(&ob.stderr)
-        );
+        run(scene).out(&a).args(COARSE).args(extra).expect_exit(0);
+        run(scene)
+            .in_process()
+            .out(&b)
+            .args(COARSE)
+            .args(extra)
+            .expect_exit(0);
         let ha = std::fs::read_to_string(a.join("history.csv")).unwrap();
         let hb = std::fs::read_to_string(b.join("history.csv")).unwrap();
         assert!(
@@ -349,52 +316,27 @@ fn serial_implicit_converges_and_agrees_with_explicit_at_high_mass() {
     // the step error of the explicit one.
     let a = tmp("impl");
     let b = tmp("expl");
-    let mut args = vec![
-        "run",
-        "scenes/membrane_dz.toml",
-        "--in-process",
-        "--out",
-        a.to_str().unwrap(),
-    ];
-    args.extend_from_slice(COARSE);
-    args.extend_from_slice(&[
-        "--set",
-        "coupling.scheme=serial_implicit",
-        "--set",
-        "coupling.acceleration=aitken",
-        "--set",
-        "coupling.tolerance=1e-8",
-    ]);
-    let o = cosim(&args);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let mut args = vec![
-        "run",
-        "scenes/membrane_dz.toml",
-        "--in-process",
-        "--out",
-        b.to_str().unwrap(),
-    ];
-    args.extend_from_slice(COARSE);
-    assert!(cosim(&args).status.success());
-    let read = |p: &Path| -> Vec<Vec<f64>> {
-        std::fs::read_to_string(p.join("history.csv"))
-            .unwrap()
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-            .collect()
+    let coarse = |out: &Path| {
+        run("scenes/membrane_dz.toml")
+            .in_process()
+            .out(out)
+            .args(COARSE)
     };
-    let (hi, he) = (read(&a), read(&b));
-    let header: Vec<String> = std::fs::read_to_string(a.join("history.csv"))
-        .unwrap()
-        .lines()
-        .next()
-        .unwrap()
-        .split(',')
-        .map(String::from)
-        .collect();
-    let col = |n: &str| header.iter().position(|h| h == n).unwrap();
-    let (it, res, zn) = (col("iterations"), col("residual"), col("z_north"));
+    coarse(&a)
+        .sets(&[
+            "coupling.scheme=serial_implicit",
+            "coupling.acceleration=aitken",
+            "coupling.tolerance=1e-8",
+        ])
+        .expect_exit(0);
+    coarse(&b).expect_exit(0);
+    let (implicit, explicit) = (History::of(&a), History::of(&b));
+    let hi = &implicit.rows;
+    let (it, res, zn) = (
+        implicit.col("iterations"),
+        implicit.col("residual"),
+        implicit.col("z_north"),
+    );
     for row in &hi[1..] {
         assert!(row[res] <= 1e-8, "residual {} at t = {}", row[res], row[0]);
         assert!(row[it] >= 1.0);
@@ -403,7 +345,7 @@ fn serial_implicit_converges_and_agrees_with_explicit_at_high_mass() {
         hi[1..].iter().any(|r| r[it] > 1.0),
         "the interface really iterates"
     );
-    let (li, le) = (hi.last().unwrap(), he.last().unwrap());
+    let (li, le) = (implicit.last(), explicit.last());
     assert!(
         (li[0] - le[0]).abs() < 1e-12,
         "same steps: {} vs {}",
@@ -470,26 +412,19 @@ fn rollback_is_exact_on_both_fmus() {
 fn non_matching_interface_meshes_are_mapped() {
     // 60 fluid panels on the sphere against 40 meridional elements: the maps interpolate in arc
     // length; the run must stay as close to the matching-mesh run as the mesh difference allows.
-    let run = |extra: &[&str]| -> Vec<f64> {
+    let last_row = |extra: &[&str]| -> Vec<f64> {
         let out = tmp("nonmatch");
-        let mut args = vec![
-            "run",
-            "scenes/compliant_sphere.toml",
-            "--in-process",
-            "--no-plots",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        args.extend_from_slice(&["--set", "bubble.panels=12", "--set", "time.t_end=0.1"]);
-        args.extend_from_slice(extra);
-        let o = cosim(&args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let h = std::fs::read_to_string(out.join("history.csv")).unwrap();
-        let last = h.lines().last().unwrap();
-        last.split(',').map(|x| x.parse().unwrap()).collect()
+        run("scenes/compliant_sphere.toml")
+            .in_process()
+            .no_plots()
+            .out(&out)
+            .sets(&["bubble.panels=12", "time.t_end=0.1"])
+            .args(extra)
+            .expect_exit(0);
+        History::of(&out).last().to_vec()
     };
-    let matching = run(&[]);
-    let coarse = run(&["--set", "structure.fe.meridional_elements=40"]);
+    let matching = last_row(&[]);
+    let coarse = last_row(&["--set", "structure.fe.meridional_elements=40"]);
     // columns 2, 3: z_north, z_south
     for k in [2, 3] {
         assert!(
@@ -508,22 +443,23 @@ fn an_unstable_explicit_run_stops_with_the_instability_message() {
     // run blows up within two steps into a spurious "poles met" unless the check comes first.
     for m in ["92", "5"] {
         let out = tmp(&format!("unstable-{m}"));
-        let o = cosim(&[
-            "run",
-            "scenes/compliant_sphere.toml",
-            "--in-process",
-            "--no-plots",
-            "--out",
-            out.to_str().unwrap(),
-            "--set",
-            &format!("structure.fe.mass_ratio={m}"),
-            "--set",
-            "bubble.panels=20",
-            "--set",
-            "coupling.scheme=serial_explicit",
-        ]);
+        let o = serial_explicit_at(m, &out).output();
         check_unstable(&o, &out);
     }
+}
+
+/// compliant_sphere, 20 panels, coupled serial-explicit at `structure.fe.mass_ratio` = `mass_ratio`,
+/// in-process, into `out`.
+fn serial_explicit_at(mass_ratio: &str, out: &Path) -> Cli {
+    run("scenes/compliant_sphere.toml")
+        .in_process()
+        .no_plots()
+        .out(out)
+        .sets(&[
+            &format!("structure.fe.mass_ratio={mass_ratio}"),
+            "bubble.panels=20",
+            "coupling.scheme=serial_explicit",
+        ])
 }
 
 /// The energy check is on by default: the unstable run above stops (exit 3). Switched off
@@ -532,29 +468,14 @@ fn an_unstable_explicit_run_stops_with_the_instability_message() {
 #[test]
 fn the_energy_check_is_on_by_default_and_switching_it_off_is_reported() {
     assert!(scene::Coupling::default().energy_check);
-    let run = |name: &str, extra: &[&str]| {
+    let explicit = |name: &str, extra: &[&str]| {
         let out = tmp(name);
-        let mut args = vec![
-            "run",
-            "scenes/compliant_sphere.toml",
-            "--in-process",
-            "--no-plots",
-            "--out",
-            out.to_str().unwrap(),
-            "--set",
-            "structure.fe.mass_ratio=92",
-            "--set",
-            "bubble.panels=20",
-            "--set",
-            "coupling.scheme=serial_explicit",
-        ];
-        args.extend_from_slice(extra);
-        let o = cosim(&args);
+        let o = serial_explicit_at("92", &out).args(extra).output();
         (o, summary(&out))
     };
-    let (checked, on) = run("energy-check-on", &[]);
+    let (checked, on) = explicit("energy-check-on", &[]);
     assert_eq!(checked.status.code(), Some(3));
-    let (unchecked, off) = run(
+    let (unchecked, off) = explicit(
         "energy-check-off",
         &["--set", "coupling.energy_check=false"],
     );
@@ -597,25 +518,18 @@ fn check_unstable(o: &std::process::Output, out: &Path) {
 fn iqn_ils_converges_in_fewer_iterations_than_aitken() {
     let mean_iterations = |acc: &str| -> f64 {
         let out = tmp(&format!("acc-{acc}"));
-        let o = cosim(&[
-            "run",
-            "scenes/compliant_sphere.toml",
-            "--in-process",
-            "--no-plots",
-            "--out",
-            out.to_str().unwrap(),
-            "--set",
-            "bubble.panels=12",
-            "--set",
-            "time.t_end=0.2",
-            "--set",
-            "coupling.scheme=serial_implicit",
-            "--set",
-            &format!("coupling.acceleration={acc}"),
-            "--set",
-            "coupling.tolerance=1e-7",
-        ]);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        run("scenes/compliant_sphere.toml")
+            .in_process()
+            .no_plots()
+            .out(&out)
+            .sets(&[
+                "bubble.panels=12",
+                "time.t_end=0.2",
+                "coupling.scheme=serial_implicit",
+                &format!("coupling.acceleration={acc}"),
+                "coupling.tolerance=1e-7",
+            ])
+            .expect_exit(0);
         summary(&out)["mean_iterations_per_step"].as_f64().unwrap()
     };
     let (aitken, iqn) = (mean_iterations("aitken"), mean_iterations("iqn_ils"));
@@ -631,31 +545,26 @@ fn iqn_ils_converges_in_fewer_iterations_than_aitken() {
 #[test]
 fn bad_pair_files_exit_2() {
     let cases: &[(&[&str], &str)] = &[
-        (&["--set", "coupling.colour=3"], "colour"),
-        (&["--set", "time.dt=-1"], "time.dt"),
-        (&["--set", "coupling.interpolation=3"], "interpolation"),
+        (&["coupling.colour=3"], "colour"),
+        (&["time.dt=-1"], "time.dt"),
+        (&["coupling.interpolation=3"], "interpolation"),
         (
             &[
-                "--set",
                 "coupling.acceleration=aitken",
-                "--set",
                 "coupling.scheme=parallel_explicit",
             ],
             "acceleration",
         ),
-        (&["--set", "a.inputs"], "KEY=VALUE"),
+        (&["a.inputs"], "KEY=VALUE"),
     ];
     for (extra, needle) in cases {
         let out = tmp("badpair");
-        let mut args = vec![
-            "couple",
-            "scenes/pairs/two_mass.toml",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        args.extend_from_slice(extra);
-        let o = cosim(&args);
-        let err = String::from_utf8_lossy(&o.stderr);
+        let o = cli("couple")
+            .arg("scenes/pairs/two_mass.toml")
+            .out(&out)
+            .sets(extra)
+            .output();
+        let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
         assert!(err.contains(needle), "{extra:?}: {err}");
         assert!(err.contains("two_mass.toml"), "{extra:?}: {err}");
@@ -694,12 +603,7 @@ fn every_preset_validates_on_every_scene() {
     for scene in &scenes {
         for preset in ["draft", "standard", "fine"] {
             let s = scene.to_str().unwrap();
-            let r = common::cosim(&["check", s, "--preset", preset]);
-            assert!(
-                r.status.success(),
-                "{s} --preset {preset}: {}",
-                String::from_utf8_lossy(&r.stderr)
-            );
+            cli("check").args(&[s, "--preset", preset]).expect_exit(0);
         }
     }
     let r = common::cosim(&["check", "scenes/rigid_wall.toml", "--preset", "rough"]);
@@ -761,16 +665,11 @@ fn output_dependencies(xml: &str) -> Vec<(String, Vec<String>)> {
 #[test]
 fn pack_of_different_interface_grids_writes_the_fmus_and_says_why_no_ssp() {
     let out = tmp("pack-draft");
-    let o = cosim(&[
-        "pack",
-        "scenes/compliant_sphere.toml",
-        "--preset",
-        "draft",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "{err}");
+    let o = cli("pack")
+        .args(&["scenes/compliant_sphere.toml", "--preset", "draft"])
+        .out(&out)
+        .expect_exit(0);
+    let err = stderr(&o);
     assert!(out.join("bubble_fluid.fmu").is_file());
     assert!(out.join("bubble_structure.fmu").is_file());
     assert!(!out.join("compliant_sphere.ssp").exists());
@@ -802,13 +701,10 @@ fn packed_model_descriptions_declare_no_feedthrough() {
             "pack-{}",
             path.file_stem().unwrap().to_string_lossy()
         ));
-        let o = cosim(&[
-            "pack",
-            path.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        cli("pack")
+            .arg(path.to_str().unwrap())
+            .out(&out)
+            .expect_exit(0);
         let mut fmus = 0;
         for e in std::fs::read_dir(&out).unwrap() {
             let fmu = e.unwrap().path();
@@ -851,33 +747,28 @@ fn iqn_jacobian_is_unchanged_by_the_step_jacobian_switch() {
     let cases: [Case<'_>; 4] = [
         (
             "scenes/membrane_dz.toml",
-            &["--set", "time.t_end=0.2"],
+            &["time.t_end=0.2"],
             false,
             95,
             [2.480057870002e0, 5.201980366880e-1, 3.872062274756e0],
         ),
         (
             "scenes/membrane_dz.toml",
-            &["--set", "time.t_end=0.2"],
+            &["time.t_end=0.2"],
             true,
             95,
             [2.480057870002e0, 5.201980366880e-1, 3.872062274756e0],
         ),
         (
             "scenes/membrane_dz.toml",
-            &[
-                "--set",
-                "time.t_end=0.2",
-                "--set",
-                "structure.model=membrane",
-            ],
+            &["time.t_end=0.2", "structure.model=membrane"],
             true,
             89,
             [2.480078825684e0, 5.201196179835e-1, 3.872612803840e0],
         ),
         (
             "scenes/compliant_sphere.toml",
-            &["--set", "time.t_end=0.3"],
+            &["time.t_end=0.3"],
             true,
             233,
             [2.305250113228e0, 7.262320387865e-1, 2.089763664421e0],
@@ -885,38 +776,26 @@ fn iqn_jacobian_is_unchanged_by_the_step_jacobian_switch() {
     ];
     for (k, (scene, extra, in_process, iterations, last)) in cases.into_iter().enumerate() {
         let out = tmp(&format!("iqnj{k}"));
-        let mut args = vec!["run", scene, "--out", out.to_str().unwrap(), "--no-plots"];
-        if in_process {
-            args.push("--in-process");
-        }
-        args.extend_from_slice(&[
-            "--set",
-            "bubble.panels=12",
-            "--set",
-            "coupling.scheme=serial_implicit",
-            "--set",
-            "coupling.acceleration=iqn_jacobian",
-            // the settings the counts were recorded at (the default is 1e-4 from the quadratic guess)
-            "--set",
-            "coupling.tolerance=1e-6",
-            "--set",
-            "coupling.extrapolation=0",
-        ]);
-        args.extend_from_slice(extra);
-        let o = cosim(&args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let text = std::fs::read_to_string(out.join("history.csv")).unwrap();
-        let mut lines = text.lines();
-        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-        let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
-        let rows: Vec<Vec<f64>> = lines
-            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-            .collect();
-        let total: f64 = rows.iter().map(|r| r[col("iterations")]).sum();
+        run(scene)
+            .out(&out)
+            .no_plots()
+            .in_process_if(in_process)
+            .sets(&[
+                "bubble.panels=12",
+                "coupling.scheme=serial_implicit",
+                "coupling.acceleration=iqn_jacobian",
+                // the settings the counts were recorded at (the default is 1e-4 from the quadratic guess)
+                "coupling.tolerance=1e-6",
+                "coupling.extrapolation=0",
+            ])
+            .sets(extra)
+            .expect_exit(0);
+        let h = History::of(&out);
+        let total: f64 = h.rows.iter().map(|r| r[h.col("iterations")]).sum();
         assert_eq!(total as u32, iterations, "{scene} {extra:?}: iterations");
-        let end = rows.last().unwrap();
+        let end = h.last();
         for (name, want) in ["z_north", "z_south", "volume"].into_iter().zip(last) {
-            let got = end[col(name)];
+            let got = end[h.col(name)];
             assert!(
                 (got - want).abs() <= 1e-10 * want.abs(),
                 "{scene} {extra:?}: {name} {got} against {want}"

@@ -6,7 +6,9 @@
 //! `--out` paths (a dangling link, a link to a folder, a 250-character name).
 
 mod common;
-use common::{cosim, cosim_command, fresh_dir, root, send_signal, spawn_cosim};
+use common::{
+    cli, cosim_command, exited_saying, fresh_dir, root, run, send_signal, spawn_cosim, Cli,
+};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Output};
 use std::time::{Duration, Instant};
@@ -40,43 +42,25 @@ fn json(path: &Path) -> serde_json::Value {
 }
 
 /// A short in-process rigid-wall run into `out` (`z0`, `steps` steps).
-fn short_run(out: &Path, z0: f64, steps: u32) -> Vec<String> {
-    [
-        "run",
-        "scenes/rigid_wall.toml",
-        "--in-process",
-        "--no-plots",
-        "--set",
-        "bubble.panels=16",
-        "--set",
-        &format!("bubble.z0={z0}"),
-        "--set",
-        &format!("time.max_steps={steps}"),
-        "--out",
-        s(out),
-    ]
-    .iter()
-    .map(|x| x.to_string())
-    .collect()
+fn short_run(out: &Path, z0: f64, steps: u32) -> Cli {
+    run("scenes/rigid_wall.toml")
+        .in_process()
+        .no_plots()
+        .sets(&[
+            "bubble.panels=16",
+            &format!("bubble.z0={z0}"),
+            &format!("time.max_steps={steps}"),
+        ])
+        .out(out)
 }
 
 /// A long run into `out`: rigid wall with small steps (in-process or through the FMUs).
-fn long_run(out: &Path, in_process: bool) -> Vec<String> {
-    let mut v = vec![
-        "run".to_string(),
-        "scenes/rigid_wall.toml".into(),
-        "--no-plots".into(),
-        "--set".into(),
-        "bubble.panels=16".into(),
-        "--set".into(),
-        "numerics.dt_max=1e-4".into(),
-        "--out".into(),
-        s(out).into(),
-    ];
-    if in_process {
-        v.push("--in-process".into());
-    }
-    v
+fn long_run(out: &Path, in_process: bool) -> Cli {
+    run("scenes/rigid_wall.toml")
+        .no_plots()
+        .sets(&["bubble.panels=16", "numerics.dt_max=1e-4"])
+        .out(out)
+        .in_process_if(in_process)
 }
 
 /// Wait until `path` exists (the run started writing), at most 120 s.
@@ -148,9 +132,7 @@ fn only(dir: &Path, keep: &[&str]) {
 }
 
 fn refused_as_busy(o: &Output) {
-    let err = text(o);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("is in use by process "), "{err}");
+    exited_saying(o, 2, &["is in use by process "], "refused as busy");
 }
 
 #[test]
@@ -159,7 +141,7 @@ fn four_runs_into_one_folder_end_with_one_result_or_refusals() {
     let out = root.join("case");
     let z0 = [1.5, 1.6, 1.7, 1.8];
     let children: Vec<Child> = (0..4)
-        .map(|k| spawn_cosim(&short_run(&out, z0[k], 200 + k as u32), &root))
+        .map(|k| spawn_cosim(&short_run(&out, z0[k], 200 + k as u32).words(), &root))
         .collect();
     let outs: Vec<Output> = children
         .into_iter()
@@ -219,18 +201,14 @@ fn sweep_file(dir: &Path, n: usize, steps: u32, backend: &str, timeout: Option<f
     p
 }
 
-fn sweep_args(file: &Path, out: &Path, jobs: usize) -> Vec<String> {
-    [
-        "sweep",
-        s(file),
-        "--out",
-        s(out),
-        "--jobs",
-        &jobs.to_string(),
-    ]
-    .iter()
-    .map(|x| x.to_string())
-    .collect()
+/// `sweep {file} --out {out}`.
+fn sweep_into(file: &Path, out: &Path) -> Cli {
+    cli("sweep").arg(s(file)).out(out)
+}
+
+/// `sweep {file} --out {out} --jobs {jobs}`.
+fn sweep_args(file: &Path, out: &Path, jobs: usize) -> Cli {
+    sweep_into(file, out).args(&["--jobs", &jobs.to_string()])
 }
 
 /// The exit codes of sweep.csv, case by case.
@@ -262,8 +240,8 @@ fn two_sweeps_into_one_folder_end_with_one_table_or_a_refusal() {
     let root = tmp("sweeps");
     let f = sweep_file(&root, 4, 150, "in-process", None);
     let out = root.join("out");
-    let a = spawn_cosim(&sweep_args(&f, &out, 2), &root);
-    let b = spawn_cosim(&sweep_args(&f, &out, 2), &root);
+    let a = spawn_cosim(&sweep_args(&f, &out, 2).words(), &root);
+    let b = spawn_cosim(&sweep_args(&f, &out, 2).words(), &root);
     let (oa, ob) = (a.wait_with_output().unwrap(), b.wait_with_output().unwrap());
     let codes = [oa.status.code(), ob.status.code()];
     assert!(codes.contains(&Some(0)), "{}\n{}", text(&oa), text(&ob));
@@ -305,7 +283,7 @@ fn a_killed_sweep_leaves_no_live_case_and_its_resume_records_no_failure() {
     let f = sweep_file(&root, 2, 100_000, "in-process", None);
     let out = root.join("out");
     let cases = out.join("cases");
-    let mut sweep = spawn_cosim(&sweep_args(&f, &out, 2), &root);
+    let mut sweep = spawn_cosim(&sweep_args(&f, &out, 2).words(), &root);
     // both cases are writing
     let t0 = Instant::now();
     while names(&cases)
@@ -325,7 +303,7 @@ fn a_killed_sweep_leaves_no_live_case_and_its_resume_records_no_failure() {
     // resumed at once, the same cases (a time bound is not part of a case's id): its cases
     // meet the folders of the dying ones
     let f = sweep_file(&root, 2, 100_000, "in-process", Some(3.0));
-    let resume = spawn_cosim(&sweep_args(&f, &out, 2), &root);
+    let resume = spawn_cosim(&sweep_args(&f, &out, 2).words(), &root);
     let t0 = Instant::now();
     let alive = || {
         orphans
@@ -363,7 +341,7 @@ fn killed_cases_and_second_signals_leave_nothing_behind() {
     let o = cosim_command()
         .current_dir(root.clone())
         .env("TMPDIR", &sweep_tmp)
-        .args(sweep_args(&f, &out, 1))
+        .args(sweep_args(&f, &out, 1).words())
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
@@ -378,7 +356,7 @@ fn killed_cases_and_second_signals_leave_nothing_behind() {
         let private = dir.join("tmp");
         std::fs::create_dir_all(&private).unwrap();
         let out = dir.join("case");
-        let mut child = spawn_cosim(&long_run(&out, false), &private);
+        let mut child = spawn_cosim(&long_run(&out, false).words(), &private);
         wait_for(&dir.join("case.partial/history.csv"), &mut child);
         for (i, sig) in signals.iter().enumerate() {
             if i > 0 {
@@ -410,7 +388,7 @@ fn killed_cases_and_second_signals_leave_nothing_behind() {
     std::fs::create_dir_all(&private).unwrap();
     let f = sweep_file(&dir, 2, 100_000, "fmu", None);
     let out = dir.join("out");
-    let sweep = spawn_cosim(&sweep_args(&f, &out, 2), &private);
+    let sweep = spawn_cosim(&sweep_args(&f, &out, 2).words(), &private);
     let t0 = Instant::now();
     while names(&out.join("cases"))
         .iter()
@@ -436,15 +414,7 @@ fn killed_cases_and_second_signals_leave_nothing_behind() {
 fn user_files_are_never_replaced() {
     let root = tmp("user");
     let out = root.join("case");
-    let run = |extra: &[&str]| {
-        let mut a = short_run(&out, 1.5, 3);
-        a.extend(extra.iter().map(|x| x.to_string()));
-        cosim_command()
-            .current_dir(common::root())
-            .args(a)
-            .output()
-            .unwrap()
-    };
+    let run = |extra: &[&str]| short_run(&out, 1.5, 3).args(extra).output();
     assert_eq!(run(&["--vtk"]).status.code(), Some(0));
     assert!(out.join("vtk").is_dir());
     for user in [
@@ -478,11 +448,7 @@ fn user_files_are_never_replaced() {
     )
     .unwrap();
     std::fs::write(staging.join("thesis.tex"), "mine").unwrap();
-    let o = cosim_command()
-        .current_dir(common::root())
-        .args(short_run(&other, 1.5, 3))
-        .output()
-        .unwrap();
+    let o = short_run(&other, 1.5, 3).output();
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(text(&o).contains("thesis.tex"), "{}", text(&o));
     assert!(staging.join("thesis.tex").exists());
@@ -492,12 +458,7 @@ fn user_files_are_never_replaced() {
     std::fs::create_dir_all(&sw).unwrap();
     std::fs::write(sw.join("sweep.csv"), "mine").unwrap();
     let f = sweep_file(&root, 1, 3, "in-process", None);
-    let o = cosim(
-        &sweep_args(&f, &sw, 1)
-            .iter()
-            .map(String::as_str)
-            .collect::<Vec<_>>(),
-    );
+    let o = sweep_args(&f, &sw, 1).output();
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(text(&o).contains("sweep.csv"), "{}", text(&o));
     assert_eq!(
@@ -507,20 +468,12 @@ fn user_files_are_never_replaced() {
     // a folder holding only records (the Dask runner writes them, then calls --gather)
     let dask = root.join("dask");
     std::fs::create_dir_all(dask.join("cases")).unwrap();
-    let mut args = sweep_args(&f, &dask, 1);
-    args.truncate(4);
-    args.push("--gather".into());
-    let o = cosim(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let o = sweep_into(&f, &dask).arg("--gather").output();
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     // ... and a sweep's own table is replaced by its rerun
     let sw2 = root.join("sweep2");
     for _ in 0..2 {
-        let o = cosim(
-            &sweep_args(&f, &sw2, 1)
-                .iter()
-                .map(String::as_str)
-                .collect::<Vec<_>>(),
-        );
+        let o = sweep_args(&f, &sw2, 1).output();
         assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     }
 
@@ -528,7 +481,7 @@ fn user_files_are_never_replaced() {
     let pk = root.join("pack");
     std::fs::create_dir_all(&pk).unwrap();
     std::fs::write(pk.join("bubble_fluid.fmu"), "mine").unwrap();
-    let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&pk)]);
+    let o = cli("pack").arg("scenes/rigid_wall.toml").out(&pk).output();
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(text(&o).contains("bubble_fluid.fmu"), "{}", text(&o));
     assert_eq!(
@@ -538,7 +491,7 @@ fn user_files_are_never_replaced() {
     only(&pk, &["bubble_fluid.fmu"]);
     let pk2 = root.join("pack2");
     for _ in 0..2 {
-        let o = cosim(&["pack", "scenes/rigid_wall.toml", "--out", s(&pk2)]);
+        let o = cli("pack").arg("scenes/rigid_wall.toml").out(&pk2).output();
         assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     }
     only(&pk2, &[".bubble-cosim-pack", "bubble_fluid.fmu"]);
@@ -550,11 +503,7 @@ fn odd_out_paths_are_refused_or_followed() {
     // a dangling link: refused before the run, nothing created
     let dangling = root.join("dangling");
     std::os::unix::fs::symlink(root.join("nowhere"), &dangling).unwrap();
-    let o = cosim_command()
-        .current_dir(common::root())
-        .args(short_run(&dangling, 1.5, 3))
-        .output()
-        .unwrap();
+    let o = short_run(&dangling, 1.5, 3).output();
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(text(&o).contains("does not exist"), "{}", text(&o));
     only(&root, &["dangling"]);
@@ -563,11 +512,7 @@ fn odd_out_paths_are_refused_or_followed() {
     std::fs::create_dir_all(&target).unwrap();
     let link = root.join("link");
     std::os::unix::fs::symlink(&target, &link).unwrap();
-    let o = cosim_command()
-        .current_dir(common::root())
-        .args(short_run(&link, 1.5, 3))
-        .output()
-        .unwrap();
+    let o = short_run(&link, 1.5, 3).output();
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert!(std::fs::symlink_metadata(&link)
         .unwrap()
@@ -576,11 +521,7 @@ fn odd_out_paths_are_refused_or_followed() {
     assert!(target.join("summary.json").exists());
     // a legal 250-character folder name
     let long = root.join("x".repeat(250));
-    let o = cosim_command()
-        .current_dir(common::root())
-        .args(short_run(&long, 1.5, 3))
-        .output()
-        .unwrap();
+    let o = short_run(&long, 1.5, 3).output();
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     assert!(long.join("summary.json").exists());
     only(&root, &["dangling", "link", "target", &"x".repeat(250)]);
@@ -597,22 +538,11 @@ fn couple_stops_at_a_window_and_writes_everything() {
         let private = dir.join("tmp");
         std::fs::create_dir_all(&private).unwrap();
         let out = dir.join("pair");
-        let args: Vec<String> = [
-            "couple",
-            "scenes/pairs/two_mass.toml",
-            "--fmus",
-            s(&fmus),
-            "--set",
-            "time.dt=1e-3",
-            "--set",
-            "time.t_end=1e3",
-            "--out",
-            s(&out),
-        ]
-        .iter()
-        .map(|x| x.to_string())
-        .collect();
-        let mut child = spawn_cosim(&args, &private);
+        let pair = cli("couple")
+            .args(&["scenes/pairs/two_mass.toml", "--fmus", s(&fmus)])
+            .sets(&["time.dt=1e-3", "time.t_end=1e3"])
+            .out(&out);
+        let mut child = spawn_cosim(&pair.words(), &private);
         // history.csv streams while the pair runs
         let staged = dir.join("pair.partial/history.csv");
         let t0 = Instant::now();

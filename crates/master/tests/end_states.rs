@@ -21,6 +21,17 @@ fn run(name: &str, scene: &str, extra: &[&str]) -> (i32, serde_json::Value) {
     (code, summary(&out))
 }
 
+/// The compliant sphere coarse enough for a test: 16 bubble panels, 24 sphere panels and shell
+/// elements.
+const COARSE_SPHERE: [&str; 6] = [
+    "--set",
+    "bubble.panels=16",
+    "--set",
+    "boundary.sphere_panels=24",
+    "--set",
+    "structure.fe.meridional_elements=24",
+];
+
 fn num(s: &serde_json::Value, key: &str) -> f64 {
     s[key]
         .as_f64()
@@ -91,16 +102,7 @@ fn a_bubble_that_reaches_the_wall_or_the_structure_stops_at_the_contact() {
     let (code, s) = run(
         "contact_structure",
         "scenes/compliant_sphere.toml",
-        &[
-            "--set",
-            "bubble.z0=0.45",
-            "--set",
-            "bubble.panels=16",
-            "--set",
-            "boundary.sphere_panels=24",
-            "--set",
-            "structure.fe.meridional_elements=24",
-        ],
+        &[&["--set", "bubble.z0=0.45"][..], &COARSE_SPHERE].concat(),
     );
     assert_eq!(code, 0, "{s}");
     assert_eq!(s["end_reason"], "contact: the bubble reached the structure");
@@ -165,14 +167,7 @@ fn history_is_finite(dir: &Path) -> bool {
 /// 0 for a named end or t_end and 3 for a stop, finite outputs and no panic.
 #[test]
 fn representative_rows_of_the_stability_matrix() {
-    let coarse_sphere = [
-        "--set",
-        "bubble.panels=16",
-        "--set",
-        "boundary.sphere_panels=24",
-        "--set",
-        "structure.fe.meridional_elements=24",
-    ];
+    let coarse_sphere = COARSE_SPHERE;
     let rows: [(&str, &str, Vec<&str>, i32, &str); 6] = [
         (
             "light_shell_explicit",

@@ -2,32 +2,21 @@
 //! holds the true error of figures with independent references, and is not wildly larger.
 
 mod common;
-use common::{cosim, fresh_dir};
+use common::{fresh_dir, run, stderr, summary, Cli};
+
+/// `run {scene} --in-process --estimate-error`.
+fn estimating(scene: &str) -> Cli {
+    run(scene).in_process().arg("--estimate-error")
+}
 
 /// Run `scene` in-process with the estimate; summary.json.
 fn estimated(name: &str, scene: &str, extra: &[&str]) -> serde_json::Value {
     let out = fresh_dir("error_estimate", name);
-    let o = out.to_str().unwrap();
-    let args = [
-        &[
-            "run",
-            scene,
-            "--in-process",
-            "--no-plots",
-            "--estimate-error",
-            "--out",
-            o,
-        ],
-        extra,
-    ]
-    .concat();
-    let r = cosim(&args);
-    assert!(
-        r.status.success(),
-        "{name}: exit {:?}\n{}",
-        r.status.code(),
-        String::from_utf8_lossy(&r.stderr)
-    );
+    estimating(scene)
+        .no_plots()
+        .out(&out)
+        .args(extra)
+        .expect_exit(0);
     for level in ["level1", "level2"] {
         assert!(out
             .join("error_estimate")
@@ -35,8 +24,7 @@ fn estimated(name: &str, scene: &str, extra: &[&str]) -> serde_json::Value {
             .join("summary.json")
             .exists());
     }
-    let text = std::fs::read_to_string(out.join("summary.json")).unwrap();
-    serde_json::from_str(&text).unwrap()
+    summary(&out)
 }
 
 /// The true error of `value` against `reference` lies within the estimate, and the estimate is
@@ -120,18 +108,11 @@ fn the_estimate_holds_the_explosion_period() {
 fn too_few_panels_for_three_levels_are_refused_before_the_run() {
     let out = fresh_dir("error_estimate", "floor");
     let _ = std::fs::remove_dir_all(&out);
-    let r = cosim(&[
-        "run",
-        "scenes/rigid_wall.toml",
-        "--in-process",
-        "--estimate-error",
-        "--set",
-        "bubble.panels=12",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let err = String::from_utf8_lossy(&r.stderr);
-    assert_eq!(r.status.code(), Some(2), "{err}");
+    let r = estimating("scenes/rigid_wall.toml")
+        .set("bubble.panels=12")
+        .out(&out)
+        .expect_exit(2);
+    let err = stderr(&r);
     assert!(
         err.contains("bubble.panels = 12") && err.contains("8 and 8") && err.contains(">= 16"),
         "{err}"
@@ -145,25 +126,16 @@ fn too_few_panels_for_three_levels_are_refused_before_the_run() {
 #[test]
 fn a_failed_run_runs_no_levels_and_says_why() {
     let out = fresh_dir("error_estimate", "failed");
-    let r = cosim(&[
-        "run",
-        "scenes/compliant_sphere.toml",
-        "--in-process",
-        "--no-plots",
-        "--estimate-error",
-        "--set",
-        "structure.fe.mass_ratio=5",
-        "--set",
-        "bubble.panels=20",
-        "--set",
-        "coupling.scheme=serial_explicit",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let err = String::from_utf8_lossy(&r.stderr);
-    assert_eq!(r.status.code(), Some(3), "{err}");
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    estimating("scenes/compliant_sphere.toml")
+        .no_plots()
+        .sets(&[
+            "structure.fe.mass_ratio=5",
+            "bubble.panels=20",
+            "coupling.scheme=serial_explicit",
+        ])
+        .out(&out)
+        .expect_exit(3);
+    let s = summary(&out);
     let warnings = s["warnings"].to_string();
     assert!(
         warnings.contains("no error estimate") && warnings.contains("exit status 3"),
@@ -183,19 +155,13 @@ fn an_interrupted_estimate_exits_130_and_keeps_the_run() {
     use std::os::unix::process::CommandExt;
     for to_group in [true, false] {
         let out = fresh_dir("error_estimate", &format!("sigint-{to_group}"));
+        let c = estimating("scenes/rigid_wall.toml")
+            .no_plots()
+            .set("bubble.panels=40")
+            .out(&out);
         let mut child = common::cosim_command()
             .current_dir(common::root())
-            .args([
-                "run",
-                "scenes/rigid_wall.toml",
-                "--in-process",
-                "--no-plots",
-                "--estimate-error",
-                "--set",
-                "bubble.panels=40",
-                "--out",
-                out.to_str().unwrap(),
-            ])
+            .args(c.words())
             .stdout(std::process::Stdio::null())
             .stderr(std::process::Stdio::piped())
             .process_group(0)
@@ -227,9 +193,7 @@ fn an_interrupted_estimate_exits_130_and_keeps_the_run() {
         let status = child.wait().unwrap();
         let err = format!("{}\n{}", seen.join("\n"), rest.join("\n"));
         assert_eq!(status.code(), Some(130), "group {to_group}: {err}");
-        let s: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
-                .unwrap();
+        let s = summary(&out);
         assert!(
             s["warnings"]
                 .to_string()
@@ -254,24 +218,16 @@ fn an_estimated_run_can_be_rerun_into_its_folder() {
     let out = fresh_dir("error_estimate", "rerun");
     let _ = std::fs::remove_dir_all(&out);
     for attempt in 0..2 {
-        let r = cosim(&[
-            "run",
-            "scenes/rigid_wall.toml",
-            "--in-process",
-            "--no-plots",
-            "--estimate-error",
-            "--set",
-            "bubble.panels=16",
-            "--set",
-            "time.t_end=0.3",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let r = estimating("scenes/rigid_wall.toml")
+            .no_plots()
+            .sets(&["bubble.panels=16", "time.t_end=0.3"])
+            .out(&out)
+            .output();
         assert!(
             r.status.success(),
             "run {attempt}: exit {:?}\n{}",
             r.status.code(),
-            String::from_utf8_lossy(&r.stderr)
+            stderr(&r)
         );
         assert!(out.join("error_estimate/level2/summary.json").is_file());
     }

@@ -3,7 +3,7 @@
 //! provide (exit 2, naming the file, the folders searched and how to build it).
 
 mod common;
-use common::{fmu_libs, root};
+use common::{cli, fmu_libs, root, stderr};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -23,12 +23,12 @@ fn copied_binary(dir: &Path) -> PathBuf {
     exe
 }
 
-/// The copied binary run in the workspace root with no search variable and a PATH on which
-/// no cargo can be found: if it tried to build, it could not.
-fn run_copied(exe: &Path, args: &[&str]) -> std::process::Output {
+/// `pack {scene} --out {out}` by the copied binary, run in the workspace root with no search
+/// variable and a PATH on which no cargo can be found: if it tried to build, it could not.
+fn pack_with_copied(exe: &Path, scene: &str, out: &Path) -> std::process::Output {
     Command::new(exe)
         .current_dir(root())
-        .args(args)
+        .args(cli("pack").arg(scene).out(out).words())
         .env_remove(master::pack::LIB_DIR_VAR)
         .env_remove("CARGO")
         .env("PATH", "/nonexistent")
@@ -41,16 +41,8 @@ fn a_binary_without_its_libraries_exits_2_naming_the_file_and_the_build() {
     let d = tmp("missing");
     let exe = copied_binary(&d);
     let out = d.join("fmus");
-    let o = run_copied(
-        &exe,
-        &[
-            "pack",
-            "scenes/rigid_wall.toml",
-            "--out",
-            out.to_str().unwrap(),
-        ],
-    );
-    let err = String::from_utf8_lossy(&o.stderr);
+    let o = pack_with_copied(&exe, "scenes/rigid_wall.toml", &out);
+    let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "stderr: {err}");
     assert!(err.contains("libfluid_fmu.so"), "{err}");
     assert!(err.contains("cargo build --release -p fluid_fmu"), "{err}");
@@ -72,7 +64,7 @@ fn a_binary_without_its_libraries_exits_2_naming_the_file_and_the_build() {
         .env("PATH", "/nonexistent")
         .output()
         .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
+    let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "stderr: {err}");
     assert!(
         err.contains(&format!("looked in {}", empty.display())),
@@ -91,20 +83,8 @@ fn an_installed_layout_finds_the_libraries_in_prefix_lib() {
         std::fs::copy(fmu_libs().join(&f), lib.join(&f)).unwrap();
     }
     let out = d.join("fmus");
-    let o = run_copied(
-        &exe,
-        &[
-            "pack",
-            "scenes/membrane_dz.toml",
-            "--out",
-            out.to_str().unwrap(),
-        ],
-    );
-    assert!(
-        o.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let o = pack_with_copied(&exe, "scenes/membrane_dz.toml", &out);
+    assert!(o.status.success(), "stderr: {}", stderr(&o));
     for f in [
         "bubble_fluid.fmu",
         "bubble_structure.fmu",

@@ -4,7 +4,7 @@
 //! packed for another scene, and a discard through the FMUs carries the FMU's reason.
 
 mod common;
-use common::{cosim, fresh_dir, root, send_signal, spawn_cosim};
+use common::{cli, cosim, fresh_dir, root, run, send_signal, spawn_cosim, stderr, summary, Cli};
 use std::path::{Path, PathBuf};
 use std::process::Child;
 use std::time::{Duration, Instant};
@@ -29,11 +29,6 @@ fn tmp(name: &str) -> PathBuf {
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
-}
-
-fn summary(dir: &Path) -> serde_json::Value {
-    let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
-    serde_json::from_str(&text).unwrap()
 }
 
 /// Rows of a history.csv after its header, each checked to be complete (as many fields as the
@@ -71,25 +66,21 @@ fn wait_for_rows(history: &Path, rows: usize, child: &mut Child) {
 }
 
 /// A long enough run: the compliant sphere with small steps (in-process or through the FMUs).
-fn long_run(out: &Path, in_process: bool) -> Vec<String> {
-    let mut v: Vec<String> = [
-        "run",
-        "scenes/compliant_sphere.toml",
-        "--no-plots",
-        "--set",
-        "numerics.dphi_max=0.001",
-        "--set",
-        "numerics.dt_max=0.001",
-        "--out",
-        s(out),
-    ]
-    .iter()
-    .map(|x| x.to_string())
-    .collect();
-    if in_process {
-        v.push("--in-process".into());
-    }
-    v
+fn long_run(out: &Path, in_process: bool) -> Cli {
+    run("scenes/compliant_sphere.toml")
+        .no_plots()
+        .sets(&["numerics.dphi_max=0.001", "numerics.dt_max=0.001"])
+        .out(out)
+        .in_process_if(in_process)
+}
+
+/// rigid_wall in-process for `steps` steps into `out`, without plots.
+fn short_run(steps: u32, out: &Path) -> Cli {
+    run("scenes/rigid_wall.toml")
+        .in_process()
+        .no_plots()
+        .set(&format!("time.max_steps={steps}"))
+        .out(out)
 }
 
 fn signal(child: &Child, sig: &str) {
@@ -107,11 +98,7 @@ fn sigint_and_sigterm_stop_at_a_step_and_write_everything() {
         let out = root.join("case");
         let tmpdir = root.join("tmp");
         std::fs::create_dir_all(&tmpdir).unwrap();
-        let args = long_run(&out, in_process);
-        let mut child = spawn_cosim(
-            &args.iter().map(String::as_str).collect::<Vec<_>>(),
-            &tmpdir,
-        );
+        let mut child = spawn_cosim(&long_run(&out, in_process).words(), &tmpdir);
         wait_for_rows(&root.join("case.partial/history.csv"), 5, &mut child);
         signal(&child, sig);
         let o = child.wait_with_output().unwrap();
@@ -138,25 +125,9 @@ fn a_killed_run_keeps_its_rows_and_leaves_the_previous_results() {
     let root = tmp("kill");
     let out = root.join("case");
     // a previous complete run
-    let o = cosim(&[
-        "run",
-        "scenes/rigid_wall.toml",
-        "--in-process",
-        "--no-plots",
-        "--set",
-        "time.max_steps=20",
-        "--out",
-        s(&out),
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    short_run(20, &out).expect_exit(0);
     let before = std::fs::read(out.join("history.csv")).unwrap();
-    let args = long_run(&out, true);
-    let mut child = spawn_cosim(&args, &root);
+    let mut child = spawn_cosim(&long_run(&out, true).words(), &root);
     let staged = root.join("case.partial/history.csv");
     wait_for_rows(&staged, 5, &mut child);
     child.kill().unwrap(); // SIGKILL: no handler runs
@@ -165,17 +136,7 @@ fn a_killed_run_keeps_its_rows_and_leaves_the_previous_results() {
     assert_eq!(std::fs::read(out.join("history.csv")).unwrap(), before);
     assert!(out.join("summary.json").exists());
     // the next run clears the stale staging folder and replaces the old results whole
-    let o = cosim(&[
-        "run",
-        "scenes/rigid_wall.toml",
-        "--in-process",
-        "--no-plots",
-        "--set",
-        "time.max_steps=10",
-        "--out",
-        s(&out),
-    ]);
-    assert_eq!(o.status.code(), Some(0));
+    short_run(10, &out).expect_exit(0);
     assert_eq!(complete_rows(&out.join("history.csv")), 11);
     assert!(!root.join("case.partial").exists());
 }
@@ -184,36 +145,28 @@ fn a_killed_run_keeps_its_rows_and_leaves_the_previous_results() {
 fn a_rerun_replaces_the_folder_whole_and_a_refused_run_touches_nothing() {
     let root = tmp("rerun");
     let out = root.join("case");
-    let base = [
-        "run",
-        "scenes/rigid_wall.toml",
-        "--in-process",
-        "--set",
-        "time.max_steps=10",
-        "--out",
-        s(&out),
-    ];
-    assert_eq!(cosim(&base).status.code(), Some(0));
+    let base = run("scenes/rigid_wall.toml")
+        .in_process()
+        .set("time.max_steps=10")
+        .out(&out);
+    assert_eq!(base.output().status.code(), Some(0));
     assert!(out.join("poles.png").exists());
-    let mut no_plots = base.to_vec();
-    no_plots.push("--no-plots");
-    assert_eq!(cosim(&no_plots).status.code(), Some(0));
+    assert_eq!(base.clone().no_plots().output().status.code(), Some(0));
     assert!(
         !out.join("poles.png").exists(),
         "old plots must not survive a rerun"
     );
     // a refused scene writes nothing and leaves the previous results
     let before = std::fs::read(out.join("history.csv")).unwrap();
-    let mut bad = base.to_vec();
-    bad.extend(["--set", "bubble.r0=5"]);
-    assert_eq!(cosim(&bad).status.code(), Some(2));
+    let bad = base.clone().set("bubble.r0=5");
+    assert_eq!(bad.output().status.code(), Some(2));
     assert_eq!(std::fs::read(out.join("history.csv")).unwrap(), before);
     assert!(!root.join("case.partial").exists());
     // a folder with a user's file is refused (exit 2), the file untouched
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
-    let o = cosim(&base);
+    let o = base.output();
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("notes.txt"));
+    assert!(stderr(&o).contains("notes.txt"));
     assert_eq!(
         std::fs::read_to_string(out.join("notes.txt")).unwrap(),
         "mine"
@@ -229,27 +182,19 @@ fn outputs_never_leave_the_chosen_folder() {
         // default output folder out/<case.name>
         let o = cosim(&["check", "scenes/rigid_wall.toml", "--set", &set]);
         assert_eq!(o.status.code(), Some(2), "check {name}");
-        let o = cosim(&[
-            "run",
-            "scenes/rigid_wall.toml",
-            "--in-process",
-            "--set",
-            &set,
-            "--set",
-            "time.max_steps=2",
-        ]);
+        let o = run("scenes/rigid_wall.toml")
+            .in_process()
+            .sets(&[&set, "time.max_steps=2"])
+            .output();
         assert_eq!(o.status.code(), Some(2), "run {name}");
-        assert!(String::from_utf8_lossy(&o.stderr).contains("case.name"));
+        assert!(stderr(&o).contains("case.name"));
         // the SSP file of `pack` is named after the case
         let pack = root.join("pack");
-        let o = cosim(&[
-            "pack",
-            "scenes/compliant_sphere.toml",
-            "--set",
-            &set,
-            "--out",
-            s(&pack),
-        ]);
+        let o = cli("pack")
+            .arg("scenes/compliant_sphere.toml")
+            .set(&set)
+            .out(&pack)
+            .output();
         assert_eq!(o.status.code(), Some(2), "pack {name}");
     }
     assert!(!root.parent().unwrap().join("escaped.ssp").exists());
@@ -270,14 +215,13 @@ fn fmus_of_another_scene_are_refused_naming_the_key() {
         );
     }
     // `run SCENE --fmus DIR --out OUT EXTRA...`: its status and stderr
-    let run = |scene: &str, dir: &Path, extra: &[&str]| {
-        let mut args = vec!["run", scene, "--fmus", s(dir), "--out", s(&out)];
-        args.extend_from_slice(extra);
-        let o = cosim(&args);
-        (
-            o.status.code(),
-            String::from_utf8_lossy(&o.stderr).into_owned(),
-        )
+    let run_on = |scene: &str, dir: &Path, extra: &[&str]| {
+        let o = run(scene)
+            .args(&["--fmus", s(dir)])
+            .out(&out)
+            .args(extra)
+            .output();
+        (o.status.code(), stderr(&o))
     };
     let cases: [(&str, &Path, &[&str], &str); 4] = [
         (
@@ -303,13 +247,13 @@ fn fmus_of_another_scene_are_refused_naming_the_key() {
         ),
     ];
     for (scene, dir, extra, key) in cases {
-        let (code, err) = run(scene, dir, extra);
+        let (code, err) = run_on(scene, dir, extra);
         assert_eq!(code, Some(2), "{extra:?}: {err}");
         assert!(err.contains(key), "{extra:?}: {err}");
         assert!(!out.exists(), "nothing may be written");
     }
     // master-only keys may differ: the same FMUs run a shorter run
-    let (code, err) = run(
+    let (code, err) = run_on(
         "scenes/rigid_wall.toml",
         &fmus,
         &["--no-plots", "--set", "time.max_steps=3"],
@@ -333,30 +277,18 @@ fn a_discard_through_the_fmus_names_the_fmus_reason() {
         "--set",
         "numerics.sphere_smoothing=0",
     ];
-    let (fa, fb) = (s(&a), s(&b));
-    let args_a = [
-        &["run", "scenes/rayleigh.toml", "--no-plots", "--out", fa],
-        &report[..],
-    ]
-    .concat();
-    let oa = cosim_tmp(&args_a, &tmpdir);
+    let rayleigh = |out: &Path| {
+        run("scenes/rayleigh.toml")
+            .no_plots()
+            .out(out)
+            .args(&report)
+    };
+    let oa = cosim_tmp(&rayleigh(&a).words(), &tmpdir);
     assert!(
         empty(&tmpdir),
         "unpacked FMU folders left behind after exit 3"
     );
-    let args_b = [
-        &[
-            "run",
-            "scenes/rayleigh.toml",
-            "--no-plots",
-            "--in-process",
-            "--out",
-            fb,
-        ],
-        &report[..],
-    ]
-    .concat();
-    let ob = cosim(&args_b);
+    let ob = rayleigh(&b).in_process().output();
     assert_eq!(ob.status.code(), Some(3), "the case must discard");
     assert_eq!(oa.status.code(), Some(3));
     let (ra, rb) = (
@@ -370,37 +302,23 @@ fn a_discard_through_the_fmus_names_the_fmus_reason() {
     // its last steps sit at dt_min, longer than the step rule asks for: a warning says so
     let w = summary(&b)["warnings"].to_string();
     assert!(w.contains("numerics.dt_min"), "{w}");
-    assert!(String::from_utf8_lossy(&oa.stderr).contains(model_reason));
+    assert!(stderr(&oa).contains(model_reason));
 }
 
 #[test]
 fn a_step_limit_that_decides_most_steps_is_a_warning() {
     let root = tmp("dtmax");
-    let run = |dt_max: &str, out: &Path| {
-        let set = format!("numerics.dt_max={dt_max}");
-        let o = cosim(&[
-            "run",
-            "scenes/rigid_wall.toml",
-            "--in-process",
-            "--no-plots",
-            "--set",
-            &set,
-            "--set",
-            "time.max_steps=300",
-            "--out",
-            s(out),
-        ]);
-        assert_eq!(o.status.code(), Some(0));
-        (
-            summary(out),
-            String::from_utf8_lossy(&o.stderr).into_owned(),
-        )
+    let run_at = |dt_max: &str, out: &Path| {
+        let o = short_run(300, out)
+            .set(&format!("numerics.dt_max={dt_max}"))
+            .expect_exit(0);
+        (summary(out), stderr(&o))
     };
-    let (sm, err) = run("1e-5", &root.join("small"));
+    let (sm, err) = run_at("1e-5", &root.join("small"));
     let w = sm["warnings"].as_array().unwrap();
     assert_eq!(w.len(), 1, "{sm}");
     assert!(w[0].as_str().unwrap().contains("numerics.dt_max"));
     assert!(err.contains("warning: numerics.dt_max"));
-    let (sm, _) = run("0.01", &root.join("default"));
+    let (sm, _) = run_at("0.01", &root.join("default"));
     assert!(sm["warnings"].as_array().unwrap().is_empty(), "{sm}");
 }

@@ -2,7 +2,7 @@
 //! finished cases, an extended grid runs only its new cases, a bad case refuses the whole sweep.
 
 mod common;
-use common::{cosim, exits_with, fresh_dir, root, send_signal};
+use common::{cli, exits_with, fresh_dir, root, send_signal, stderr, Cli};
 use std::path::{Path, PathBuf};
 use std::process::Stdio;
 use std::time::{Duration, Instant};
@@ -24,6 +24,11 @@ fn sweep_file(dir: &Path, z0: &[&str], r0: &[&str], steps: u32) -> PathBuf {
     let p = dir.join("sweep.toml");
     std::fs::write(&p, text).unwrap();
     p
+}
+
+/// `sweep {file} --out {out}`.
+fn sweep(file: &Path, out: &Path) -> Cli {
+    cli("sweep").arg(file.to_str().unwrap()).out(out)
 }
 
 fn rows(out: &Path) -> Vec<Vec<String>> {
@@ -52,20 +57,7 @@ fn a_four_case_sweep_writes_its_table_and_plots() {
     let d = tmp("four");
     let f = sweep_file(&d, &["1.5", "2.0"], &["0.3", "0.4"], 40);
     let out = d.join("out");
-    let o = cosim(&[
-        "sweep",
-        f.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--jobs",
-        "2",
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    sweep(&f, &out).args(&["--jobs", "2"]).expect_exit(0);
     let t = rows(&out);
     assert_eq!(t.len(), 5);
     assert_eq!(
@@ -111,14 +103,7 @@ fn an_interrupted_sweep_resumes_and_an_extended_grid_runs_only_new_cases() {
     let out = d.join("out");
     let mut child = common::cosim_command()
         .current_dir(root())
-        .args([
-            "sweep",
-            f.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--jobs",
-            "1",
-        ])
+        .args(sweep(&f, &out).args(&["--jobs", "1"]).words())
         .stderr(Stdio::piped())
         .stdout(Stdio::null())
         .spawn()
@@ -131,12 +116,7 @@ fn an_interrupted_sweep_resumes_and_an_extended_grid_runs_only_new_cases() {
     }
     send_signal(child.id(), "TERM");
     let o = child.wait_with_output().unwrap();
-    assert_eq!(
-        o.status.code(),
-        Some(143),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    assert_eq!(o.status.code(), Some(143), "{}", stderr(&o));
     let done = records(&out);
     assert!((1..6).contains(&done), "{done} cases recorded");
     let t = rows(&out);
@@ -149,9 +129,7 @@ fn an_interrupted_sweep_resumes_and_an_extended_grid_runs_only_new_cases() {
         .filter(|p| p.extension().is_some_and(|x| x == "json"))
         .map(|p| (p.clone(), std::fs::read(&p).unwrap()))
         .collect();
-    let o = cosim(&["sweep", f.to_str().unwrap(), "--out", out.to_str().unwrap()]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(0), "{err}");
+    let err = stderr(&sweep(&f, &out).expect_exit(0));
     assert!(
         err.contains(&format!("{done} already run, {} to run", 6 - done)),
         "{err}"
@@ -167,8 +145,7 @@ fn an_interrupted_sweep_resumes_and_an_extended_grid_runs_only_new_cases() {
     assert_eq!(records(&out), 6);
     // extended grid: one more z0 value, two new cases
     let f = sweep_file(&d, &["1.5", "1.75", "2.0", "2.5"], &["0.3", "0.4"], 400);
-    let o = cosim(&["sweep", f.to_str().unwrap(), "--out", out.to_str().unwrap()]);
-    let err = String::from_utf8_lossy(&o.stderr);
+    let err = stderr(&sweep(&f, &out).output());
     assert!(err.contains("6 already run, 2 to run"), "{err}");
     assert_eq!(rows(&out).len(), 9);
 }
@@ -178,11 +155,7 @@ fn one_bad_case_refuses_the_sweep_and_runs_nothing() {
     let d = tmp("bad");
     let f = sweep_file(&d, &["1.5", "0.2"], &["0.3"], 10);
     let out = d.join("out");
-    let err = exits_with(
-        2,
-        &["sweep", f.to_str().unwrap(), "--out", out.to_str().unwrap()],
-        &[],
-    );
+    let err = exits_with(2, &sweep(&f, &out).words(), &[]);
     assert!(err.contains("case 2") && err.contains("bubble"), "{err}");
     assert!(!out.exists());
 }
