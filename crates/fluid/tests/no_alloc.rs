@@ -1,6 +1,4 @@
-// a counting global allocator (GlobalAlloc is an unsafe trait)
-#![allow(unsafe_code)]
-//! The step loop does not touch the heap: a counting global allocator (test-only; the library
+//! The step loop does not touch the heap: a counting global allocator (`testing/alloc_count`; the library
 //! itself forbids unsafe code) counts allocations made by this thread while stepping.
 //!
 //! With one assembly thread the count is exactly zero. With a parallel assembly the numerics
@@ -9,49 +7,9 @@
 //! allocation per 63 assemblies, bounded and amortised (docs/PERFORMANCE.md).
 
 use fluid::*;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-fn note() {
-    if COUNTING.with(|c| c.get()) {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
-    }
-}
-
-// SAFETY: every call is forwarded unchanged to the system allocator; the wrapper only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        note();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        note();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        note();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: alloc_count::Counting = alloc_count::Counting;
 
 /// Allocations and assemblies of `steps` steps after a warm-up step.
 fn count_steps(params: FluidParams, steps: usize) -> (usize, u64) {
@@ -64,23 +22,21 @@ fn count_steps(params: FluidParams, steps: usize) -> (usize, u64) {
     let dt = model.dt_next(&st);
     model.step(&mut st, dt, &vn, &slope).unwrap();
     let a0 = model.bem_stats().assemblies;
-    ALLOCS.store(0, Ordering::Relaxed);
-    COUNTING.with(|c| c.set(true));
     let bs = model.params().integrator == Integrator::BogackiShampine;
-    for k in 0..steps {
-        if bs && k % 3 == 0 {
-            // an optimistic proposal: the step rejects it and retries shorter
-            st.dt_proposal *= 50.0;
+    let (allocs, ()) = alloc_count::allocations_during(|| {
+        for k in 0..steps {
+            if bs && k % 3 == 0 {
+                // an optimistic proposal: the step rejects it and retries shorter
+                st.dt_proposal *= 50.0;
+            }
+            let dt = model.dt_next(&st);
+            // a changing input forces the extra start-of-step solve as well
+            let v = if k % 2 == 0 { &vn } else { &slope };
+            model.step(&mut st, dt, v, &slope).unwrap();
+            let d = model.diagnostics(&st);
+            std::hint::black_box(d);
         }
-        let dt = model.dt_next(&st);
-        // a changing input forces the extra start-of-step solve as well
-        let v = if k % 2 == 0 { &vn } else { &slope };
-        model.step(&mut st, dt, v, &slope).unwrap();
-        let d = model.diagnostics(&st);
-        std::hint::black_box(d);
-    }
-    COUNTING.with(|c| c.set(false));
-    let allocs = ALLOCS.load(Ordering::Relaxed);
+    });
     (allocs, model.bem_stats().assemblies - a0)
 }
 

@@ -1,52 +1,10 @@
-// a counting global allocator (GlobalAlloc is an unsafe trait)
-#![allow(unsafe_code)]
-//! The step loop does not touch the heap: a counting global allocator (test-only; the library
+//! The step loop does not touch the heap: a counting global allocator (`testing/alloc_count`; the library
 //! itself forbids unsafe code) counts allocations made by this thread while stepping.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use structure::*;
 
-struct Counting;
-
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-fn note() {
-    if COUNTING.with(|c| c.get()) {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
-    }
-}
-
-// SAFETY: every call is forwarded unchanged to the system allocator; the wrapper only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        note();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        note();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        note();
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: alloc_count::Counting = alloc_count::Counting;
 
 /// Allocations made by this thread during `steps` steps with a fixed step (after one warm-up step,
 /// which factorises the effective matrix) and with alternating steps inside the factor cache.
@@ -59,17 +17,16 @@ fn count_steps(solver: &mut dyn StructureSolver, steps: usize) -> usize {
     for dt in [1e-3, 5e-4] {
         solver.step(&mut st, dt, &p0, &p1).unwrap(); // warm-up: factorisations for both steps
     }
-    ALLOCS.store(0, Ordering::Relaxed);
-    COUNTING.with(|c| c.set(true));
-    for k in 0..steps {
-        let dt = if k % 2 == 0 { 1e-3 } else { 5e-4 };
-        solver.step(&mut st, dt, &p0, &p1).unwrap();
-        solver.normal_velocity(&st, &mut out);
-        solver.normal_displacement(&st, &mut out);
-        let _ = solver.energies(&st);
-    }
-    COUNTING.with(|c| c.set(false));
-    ALLOCS.load(Ordering::Relaxed)
+    alloc_count::allocations_during(|| {
+        for k in 0..steps {
+            let dt = if k % 2 == 0 { 1e-3 } else { 5e-4 };
+            solver.step(&mut st, dt, &p0, &p1).unwrap();
+            solver.normal_velocity(&st, &mut out);
+            solver.normal_displacement(&st, &mut out);
+            let _ = solver.energies(&st);
+        }
+    })
+    .0
 }
 
 #[test]
