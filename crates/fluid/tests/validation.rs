@@ -9,6 +9,61 @@ fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
 
+/// `got` within the relative tolerance `tol` of `want` (the message names `what` and `got`).
+fn assert_rel(what: &str, got: f64, want: f64, tol: f64) {
+    assert!(rel(got, want) < tol, "{what} = {got}");
+}
+
+/// The first maximum of the radius at `t_max` with R = 1, each within 0.5 % (`t_what` and `r_what`
+/// name them in the messages).
+fn assert_first_max(res: &RunResult, t_max: f64, t_what: &str, r_what: &str) {
+    assert_rel(t_what, res.first_max.0, t_max, 5e-3);
+    assert_rel(r_what, res.first_max.1, 1.0, 5e-3);
+}
+
+/// The Rayleigh-Plesset solution with the default case's data (the free-field gas bubble, from
+/// R = 0.4 at the energy-consistent speed), to t = 3.
+fn free_field_rayleigh_plesset() -> rayleigh_plesset::RpResult {
+    let g = FluidParams::default().gas;
+    rayleigh_plesset::integrate(
+        g,
+        1.0,
+        1.0,
+        0.4,
+        g.energy_start_speed(1.0, 1.0, 0.4, 1.0),
+        3.0,
+    )
+}
+
+/// The collapse of a run that must end in one.
+fn collapse_of(res: &RunResult) -> Collapse {
+    res.collapse
+        .unwrap_or_else(|| panic!("no collapse: end {}", res.end))
+}
+
+/// The default case (the free-field gas bubble) at `n` bubble panels.
+fn panels(n: usize) -> FluidParams {
+    FluidParams {
+        bubble_panels: n,
+        ..FluidParams::default()
+    }
+}
+
+/// `run_uncoupled` to `t_end`, at most 100 000 steps.
+fn run_to(p: FluidParams, t_end: f64) -> RunResult {
+    run_uncoupled(p, t_end, 100_000).unwrap()
+}
+
+/// The default case above a rigid wall (the image model) at `n` bubble panels.
+fn image_wall(n: usize) -> FluidParams {
+    FluidParams {
+        boundary: Boundary::RigidWall {
+            model: WallModel::Image,
+        },
+        ..panels(n)
+    }
+}
+
 fn rayleigh_params(n: usize) -> FluidParams {
     FluidParams {
         gas: GasModel::Vapour { p_v: 0.0 },
@@ -21,11 +76,9 @@ fn rayleigh_params(n: usize) -> FluidParams {
 
 #[test]
 fn rayleigh_collapse_time() {
-    let res = run_uncoupled(rayleigh_params(24), 3.0, 100_000).unwrap();
-    let c = res
-        .collapse
-        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
-    assert!(rel(c.t_c, 0.914681) < 5e-3, "t_c = {}", c.t_c);
+    let res = run_to(rayleigh_params(24), 3.0);
+    let c = collapse_of(&res);
+    assert_rel("t_c", c.t_c, 0.914681, 5e-3);
     assert!((c.z_c - 1.5).abs() < 1e-6);
 }
 
@@ -34,54 +87,24 @@ fn vapour_growth_time_to_rmax() {
     let p = FluidParams {
         gas: GasModel::Vapour { p_v: 0.0 },
         r0: 0.1,
-        bubble_panels: 24,
-        ..FluidParams::default()
+        ..panels(24)
     };
-    let res = run_uncoupled(p, 1.2, 100_000).unwrap();
-    assert!(
-        rel(res.first_max.0, 0.91313) < 5e-3,
-        "t_max = {}",
-        res.first_max.0
-    );
-    assert!(
-        rel(res.first_max.1, 1.0) < 5e-3,
-        "r_max = {}",
-        res.first_max.1
-    );
+    let res = run_to(p, 1.2);
+    assert_first_max(&res, 0.91313, "t_max", "r_max");
 }
 
 #[test]
 fn free_field_gas_against_rayleigh_plesset() {
-    let p = FluidParams {
-        bubble_panels: 24,
-        ..FluidParams::default()
-    };
+    let p = panels(24);
     // the reference from our own Rayleigh-Plesset integration with the same data
-    let g = p.gas;
-    let rp = rayleigh_plesset::integrate(
-        g,
-        1.0,
-        1.0,
-        0.4,
-        g.energy_start_speed(1.0, 1.0, 0.4, 1.0),
-        3.0,
-    );
+    let rp = free_field_rayleigh_plesset();
     assert!(
         rel(rp.t_max, 0.8978) < 2e-4
             && rel(rp.t_min, 1.8591) < 2e-4
             && rel(rp.r_min, 0.0883) < 2e-3
     );
-    let res = run_uncoupled(p, 1.87, 100_000).unwrap();
-    assert!(
-        rel(res.first_max.0, 0.8978) < 5e-3,
-        "t(R = max) = {}",
-        res.first_max.0
-    );
-    assert!(
-        rel(res.first_max.1, 1.0) < 5e-3,
-        "R max = {}",
-        res.first_max.1
-    );
+    let res = run_to(p, 1.87);
+    assert_first_max(&res, 0.8978, "t(R = max)", "R max");
     let (tm, rm) = res.first_min_after_max;
     assert!(rel(tm, 1.8591) < 5e-3, "t_min = {tm}");
     assert!(rel(rm, 0.0883) < 5e-3, "R min = {rm}");
@@ -96,49 +119,28 @@ fn explosion_period() {
         },
         r0: 0.148509,
         start: StartCondition::AtRest,
-        bubble_panels: 24,
-        ..FluidParams::default()
+        ..panels(24)
     };
-    let res = run_uncoupled(p, 2.0, 100_000).unwrap();
-    assert!(
-        rel(res.first_min_after_max.0, 1.98865) < 5e-3,
-        "period = {}",
-        res.first_min_after_max.0
-    );
-    assert!(
-        rel(res.first_max.1, 1.0) < 5e-3,
-        "R max = {}",
-        res.first_max.1
-    );
+    let res = run_to(p, 2.0);
+    assert_rel("period", res.first_min_after_max.0, 1.98865, 5e-3);
+    assert_rel("R max", res.first_max.1, 1.0, 5e-3);
 }
 
 #[test]
 fn energy_conserved_until_the_minimum() {
-    let p = FluidParams {
-        bubble_panels: 24,
-        ..FluidParams::default()
-    };
-    let res = run_uncoupled(p, 1.85, 100_000).unwrap();
+    let res = run_to(panels(24), 1.85);
     assert!(res.energy_drift < 5e-3, "drift {}", res.energy_drift);
 }
 
 #[test]
 fn rigid_wall_image_collapse() {
-    let p = FluidParams {
-        bubble_panels: 24,
-        boundary: Boundary::RigidWall {
-            model: WallModel::Image,
-        },
-        ..FluidParams::default()
-    };
-    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res
-        .collapse
-        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let p = image_wall(24);
+    let res = run_to(p, 3.0);
+    let c = collapse_of(&res);
     assert_eq!(c.jet, JetDirection::Down);
     // report: z_c = 0.85, t_c = 2.024 (a priori tolerance 2% on z_c, 1% on t_c)
-    assert!(rel(c.z_c, 0.85) < 0.02, "z_c = {}", c.z_c);
-    assert!(rel(c.t_c, 2.024) < 0.01, "t_c = {}", c.t_c);
+    assert_rel("z_c", c.z_c, 0.85, 0.02);
+    assert_rel("t_c", c.t_c, 2.024, 0.01);
 }
 
 /// The pole meeting of a step whose predictor already carried the poles past each other is taken
@@ -151,18 +153,12 @@ fn rigid_wall_image_collapse() {
 fn a_pole_meeting_in_the_predictor_is_recorded_from_it() {
     let run = |dphi: f64| {
         let p = FluidParams {
-            bubble_panels: 32,
-            boundary: Boundary::RigidWall {
-                model: WallModel::Image,
-            },
             dphi_max: dphi,
             dt_max: dphi,
-            ..FluidParams::default()
+            ..image_wall(32)
         };
-        let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-        let c = res
-            .collapse
-            .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+        let res = run_to(p, 3.0);
+        let c = collapse_of(&res);
         assert!(!c.projected);
         (c.z_c, c.t_c)
     };
@@ -200,9 +196,8 @@ fn rigid_sphere_collapse() {
             boundary,
             ..FluidParams::default()
         };
-        let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-        res.collapse
-            .unwrap_or_else(|| panic!("no collapse: end {}", res.end))
+        let res = run_to(p, 3.0);
+        collapse_of(&res)
     };
     let g = FluidParams::default().gas;
     let v0 = g.energy_start_speed(1.0, 1.0, 0.4, 1.0);
@@ -239,7 +234,7 @@ fn rigid_sphere_collapse() {
     );
     assert!((f_sphere - f_wall).abs() < 0.1, "f {f_sphere} vs {f_wall}");
     // the report's collapse height (a priori 2 %)
-    assert!(rel(s.z_c, 0.966) < 0.02, "z_c = {}", s.z_c);
+    assert_rel("z_c", s.z_c, 0.966, 0.02);
 }
 
 fn vapour_wall(standoff: f64, n: usize) -> (f64, f64) {
@@ -250,14 +245,12 @@ fn vapour_wall(standoff: f64, n: usize) -> (f64, f64) {
         },
         ..rayleigh_params(n)
     };
-    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+    let res = run_to(p, 3.0);
     // a named end: the jet reaches the far side (the poles meet within 1e-3 of the elapsed time
     // after the last valid surface, where the rim's nodes cross first)
     assert_eq!(res.end, "collapse", "standoff {standoff}");
     assert_eq!(res.state.status, Status::Collapsed);
-    let c = res
-        .collapse
-        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    let c = collapse_of(&res);
     let extrapolated = res.diagnostics.collapse_extrapolated;
     assert!(
         extrapolated <= 1e-3 * c.t_c,
@@ -281,7 +274,7 @@ fn vapour_near_wall_standoff_3_and_5() {
 /// bubble runs through its rebound into the second cycle (docs/STABILITY.md, "How a run ends").
 #[test]
 fn collapses_end_in_named_states() {
-    let res = run_uncoupled(rayleigh_params(24), 3.0, 100_000).unwrap();
+    let res = run_to(rayleigh_params(24), 3.0);
     assert_eq!(res.end, "minimum volume");
     assert_eq!(res.state.status, Status::MinimumVolume);
     let c = res.collapse.unwrap();
@@ -291,7 +284,7 @@ fn collapses_end_in_named_states() {
         "{c:?}"
     );
     // the gas bubble: through the minimum and the second cycle, energy kept
-    let res = run_uncoupled(FluidParams::default(), 4.0, 100_000).unwrap();
+    let res = run_to(FluidParams::default(), 4.0);
     assert_eq!(res.end, "t_end");
     assert_eq!(res.state.status, Status::Running);
     assert!(res.state.history.smoothings > 0);
@@ -313,7 +306,7 @@ fn collapses_end_in_named_states() {
         sphere_smoothing: None,
         ..FluidParams::default()
     };
-    let res = run_uncoupled(p, 4.0, 100_000).unwrap();
+    let res = run_to(p, 4.0);
     assert!(matches!(res.state.status, Status::Failed(_)), "{}", res.end);
     assert!(res.state.t < 1.9, "failed at {}", res.state.t);
 }
@@ -330,7 +323,7 @@ fn a_bubble_growing_into_the_wall_ends_in_contact() {
         ..FluidParams::default()
     };
     let model = FluidModel::new(p.clone()).unwrap();
-    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+    let res = run_to(p, 3.0);
     assert_eq!(res.end, "contact");
     assert_eq!(res.state.status, Status::Contact);
     assert_eq!(
@@ -340,16 +333,18 @@ fn a_bubble_growing_into_the_wall_ends_in_contact() {
     assert!(res.state.z.iter().all(|&z| z > 0.0));
 }
 
-#[test]
-fn gravity_lifts_the_bubble_and_jets_up() {
-    let p = FluidParams {
+/// The Rayleigh bubble (24 panels) with gravity g = 0.2.
+fn rayleigh_in_gravity() -> FluidParams {
+    FluidParams {
         gravity: Some(0.2),
         ..rayleigh_params(24)
-    };
-    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res
-        .collapse
-        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
+    }
+}
+
+#[test]
+fn gravity_lifts_the_bubble_and_jets_up() {
+    let res = run_to(rayleigh_in_gravity(), 3.0);
+    let c = collapse_of(&res);
     assert_eq!(c.jet, JetDirection::Up);
     let first = res.history.first().unwrap().centroid_z;
     let last = res.history.last().unwrap().centroid_z;
@@ -358,10 +353,7 @@ fn gravity_lifts_the_bubble_and_jets_up() {
 
 #[test]
 fn compliant_patch_at_rest_matches_rigid_wall() {
-    let base = FluidParams {
-        bubble_panels: 16,
-        ..FluidParams::default()
-    };
+    let base = panels(16);
     let mut rigid = FluidModel::new(FluidParams {
         boundary: Boundary::RigidWall {
             model: WallModel::Image,
@@ -381,19 +373,30 @@ fn compliant_patch_at_rest_matches_rigid_wall() {
     let (r_if, z_if) = patch.interface_nodes();
     assert_eq!(r_if[0], 0.0);
     assert!(z_if.iter().all(|&z| z == 0.0));
+    let b = at_rest_matches_rigid(&mut rigid, &mut patch, 40);
+    let p = patch.interface_pressure(&b);
+    assert!(p.iter().all(|v| v.is_finite()));
+}
+
+/// `steps` steps of `rigid` and of `compliant` with its interface held at rest (zero velocity), at
+/// the rigid model's step: the two surfaces agree to 1e-10 after them. The compliant state.
+fn at_rest_matches_rigid(
+    rigid: &mut FluidModel,
+    compliant: &mut FluidModel,
+    steps: usize,
+) -> FluidState {
     let mut a = rigid.initial_state(None).unwrap();
-    let mut b = patch.initial_state(None).unwrap();
-    let zeros = vec![0.0; 17];
-    for _ in 0..40 {
+    let mut b = compliant.initial_state(None).unwrap();
+    let zeros = vec![0.0; compliant.n_interface()];
+    for _ in 0..steps {
         let dt = rigid.dt_next(&a);
         rigid.step(&mut a, dt, &[], &[]).unwrap();
-        patch.step(&mut b, dt, &zeros, &zeros).unwrap();
+        compliant.step(&mut b, dt, &zeros, &zeros).unwrap();
     }
     for i in 0..a.r.len() {
         assert!((a.r[i] - b.r[i]).abs() < 1e-10 && (a.z[i] - b.z[i]).abs() < 1e-10);
     }
-    let p = patch.interface_pressure(&b);
-    assert!(p.iter().all(|v| v.is_finite()));
+    b
 }
 
 #[test]
@@ -459,11 +462,7 @@ fn dphidt_solve_agrees_with_finite_difference() {
 
 #[test]
 fn state_round_trip_and_errors() {
-    let mut m = FluidModel::new(FluidParams {
-        bubble_panels: 12,
-        ..FluidParams::default()
-    })
-    .unwrap();
+    let mut m = FluidModel::new(panels(12)).unwrap();
     let mut s = m.initial_state(None).unwrap();
     let dt = m.dt_next(&s);
     m.step(&mut s, dt, &[], &[]).unwrap();
@@ -472,12 +471,7 @@ fn state_round_trip_and_errors() {
     assert_eq!(s, s2);
     assert!(fluid::fmu::state_from_bytes(&b[..b.len() - 3]).is_err());
     assert!(fluid::fmu::state_from_bytes(b"nope").is_err());
-    let e = FluidParams {
-        bubble_panels: 2,
-        ..FluidParams::default()
-    }
-    .validate()
-    .unwrap_err();
+    let e = panels(2).validate().unwrap_err();
     let msg = e.to_string();
     assert!(
         msg.contains("bubble_panels") && msg.contains('2') && msg.contains(">= 4 and <= 2000"),
@@ -493,19 +487,14 @@ fn spline_tangential_derivative_runs() {
         tangential: TangentialDerivative::Spline,
         ..rayleigh_params(24)
     };
-    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
-    let c = res
-        .collapse
-        .unwrap_or_else(|| panic!("no collapse: end {}", res.end));
-    assert!(rel(c.t_c, 0.914681) < 5e-3, "t_c = {}", c.t_c);
+    let res = run_to(p, 3.0);
+    let c = collapse_of(&res);
+    assert_rel("t_c", c.t_c, 0.914681, 5e-3);
 }
 
 #[test]
 fn compliant_sphere_at_rest_matches_rigid_sphere() {
-    let base = FluidParams {
-        bubble_panels: 16,
-        ..FluidParams::default()
-    };
+    let base = panels(16);
     let mut rigid = FluidModel::new(FluidParams {
         boundary: Boundary::RigidSphere {
             radius: 4.0,
@@ -526,17 +515,7 @@ fn compliant_sphere_at_rest_matches_rigid_sphere() {
     assert_eq!(comp.n_interface(), 31);
     let (r_if, z_if) = comp.interface_nodes();
     assert_eq!((r_if[0], z_if[0]), (0.0, 0.0)); // north pole first
-    let mut a = rigid.initial_state(None).unwrap();
-    let mut b = comp.initial_state(None).unwrap();
-    let zeros = vec![0.0; 31];
-    for _ in 0..30 {
-        let dt = rigid.dt_next(&a);
-        rigid.step(&mut a, dt, &[], &[]).unwrap();
-        comp.step(&mut b, dt, &zeros, &zeros).unwrap();
-    }
-    for i in 0..a.r.len() {
-        assert!((a.r[i] - b.r[i]).abs() < 1e-10 && (a.z[i] - b.z[i]).abs() < 1e-10);
-    }
+    at_rest_matches_rigid(&mut rigid, &mut comp, 30);
 }
 
 #[test]
@@ -576,7 +555,7 @@ fn smoothing_carries_the_gas_bubble_through_the_rebound() {
         smoothing_interval: Some(5),
         ..FluidParams::default()
     };
-    let res = run_uncoupled(p, 2.3, 100_000).unwrap();
+    let res = run_to(p, 2.3);
     assert_eq!(res.end, "t_end");
     assert!(res.energy_drift < 1e-2, "drift {}", res.energy_drift);
     assert!(rel(res.first_min_after_max.1, 0.0883) < 5e-3);
@@ -588,22 +567,10 @@ fn smoothing_carries_the_gas_bubble_through_the_rebound() {
 /// every refinement.
 #[test]
 fn refinement_free_field() {
-    let g = FluidParams::default().gas;
-    let rp = rayleigh_plesset::integrate(
-        g,
-        1.0,
-        1.0,
-        0.4,
-        g.energy_start_speed(1.0, 1.0, 0.4, 1.0),
-        3.0,
-    );
+    let rp = free_field_rayleigh_plesset();
     let mut prev: Option<(usize, f64)> = None;
     for n in [16usize, 24, 32, 48] {
-        let p = FluidParams {
-            bubble_panels: n,
-            ..FluidParams::default()
-        };
-        let res = run_uncoupled(p, 1.87, 200_000).unwrap();
+        let res = run_uncoupled(panels(n), 1.87, 200_000).unwrap();
         let e = rel(res.first_min_after_max.1, rp.r_min);
         let order = prev.map(|(m, em)| (em / e).ln() / (n as f64 / m as f64).ln());
         println!(
@@ -646,17 +613,13 @@ fn image_vs_paneled_wall() {
 #[test]
 fn energy_with_gravity_is_conserved() {
     // vapour bubble at rest with g = 0.2: KE + dP V - rho g V (z_c - z0) stays constant
-    let p = FluidParams {
-        gravity: Some(0.2),
-        ..rayleigh_params(24)
-    };
-    let res = run_uncoupled(p, 0.85, 100_000).unwrap();
+    let res = run_to(rayleigh_in_gravity(), 0.85);
     println!(
         "energy drift with gravity (t = 0.85): {:.2e}",
         res.energy_drift
     );
     assert!(res.energy_drift < 1e-2, "drift {}", res.energy_drift);
-    let free = run_uncoupled(rayleigh_params(24), 0.85, 100_000).unwrap();
+    let free = run_to(rayleigh_params(24), 0.85);
     println!(
         "energy drift without gravity (t = 0.85): {:.2e}",
         free.energy_drift
@@ -679,7 +642,7 @@ fn rayleigh_error(n: usize, surface: Surface, smoothing: bool) -> f64 {
         },
         ..rayleigh_params(n)
     };
-    let res = run_uncoupled(p, 3.0, 100_000).unwrap();
+    let res = run_to(p, 3.0);
     let c = res.collapse.expect("collapse");
     assert!(!c.projected, "N = {n} {surface:?}: {}", res.end);
     (c.t_c - 0.914681) / 0.914681
