@@ -30,6 +30,43 @@ fn accel_for(model: &FeModel, u: &[f64]) -> Vec<f64> {
     a
 }
 
+/// An FE model of `mesh` with the time scheme `scheme` (a cache of 4 factors), full integration.
+fn fe_with(mesh: Mesh, mats: Vec<Material>, scheme: TimeScheme) -> FeModel {
+    FeModel::new(
+        mesh,
+        mats,
+        FeParams {
+            integrator: IntegratorParams {
+                scheme,
+                cache_size: 4,
+            },
+            ..Default::default()
+        },
+    )
+    .unwrap()
+}
+
+/// The state at t = 0 displaced by `u0`, at rest, with its consistent acceleration (zero load).
+fn released_from(model: &FeModel, u0: Vec<f64>) -> StructureState {
+    let a0 = accel_for(model, &u0);
+    let n = u0.len();
+    StructureState {
+        t: 0.0,
+        u: u0,
+        v: vec![0.0; n],
+        a: a0,
+    }
+}
+
+/// The observed orders between successive errors of a halving step, and the errors and the
+/// orders as text for the FIG lines.
+fn observed_orders(errs: &[f64]) -> (Vec<f64>, String, String) {
+    let orders: Vec<f64> = errs.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    let es: Vec<String> = errs.iter().map(|e| format!("{e:.3e}")).collect();
+    let os: Vec<String> = orders.iter().map(|o| format!("{o:.3}")).collect();
+    (orders, es.join(", "), os.join(", "))
+}
+
 #[test]
 fn average_acceleration_conserves_energy_with_variable_step() {
     let mut model = shima(IntegratorParams::default());
@@ -37,14 +74,7 @@ fn average_acceleration_conserves_energy_with_variable_step() {
     let (r, _) = model.interface_nodes();
     let p: Vec<f64> = r.iter().map(|r| (-r * r).exp()).collect();
     let u0 = model.static_response(&p).unwrap();
-    let a0 = accel_for(&model, &u0);
-    let n = u0.len();
-    let mut st = StructureState {
-        t: 0.0,
-        u: u0,
-        v: vec![0.0; n],
-        a: a0,
-    };
+    let mut st = released_from(&model, u0);
     let zero = vec![0.0; nw];
     let e0 = total_energy(&model, &st);
     let mut worst_step: f64 = 0.0;
@@ -72,18 +102,7 @@ fn dz_response(scheme: TimeScheme, dt: f64) -> f64 {
 /// Same with an explicit step sequence.
 fn dz_response_steps(scheme: TimeScheme, dts: &[f64]) -> f64 {
     let (mesh, mats) = DzWallParams::default().mesh().unwrap();
-    let mut m = FeModel::new(
-        mesh,
-        mats,
-        FeParams {
-            integrator: IntegratorParams {
-                scheme,
-                cache_size: 4,
-            },
-            ..Default::default()
-        },
-    )
-    .unwrap();
+    let mut m = fe_with(mesh, mats, scheme);
     let nw = m.n_interface();
     let (r, _) = m.interface_nodes();
     let shape: Vec<f64> = r.iter().map(|r| (-r * r).exp()).collect();
@@ -121,13 +140,9 @@ fn second_order_convergence_in_time() {
             .iter()
             .map(|&dt| (dz_response(scheme, dt) - reference).abs())
             .collect();
-        let orders: Vec<f64> = errs.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
-        let es: Vec<String> = errs.iter().map(|e| format!("{e:.3e}")).collect();
-        let os: Vec<String> = orders.iter().map(|o| format!("{o:.3}")).collect();
+        let (orders, es, os) = observed_orders(&errs);
         println!(
-            "FIG convergence {name}: w(0, t=2) errors for dt = {dts:?}: [{}]; observed orders [{}]",
-            es.join(", "),
-            os.join(", ")
+            "FIG convergence {name}: w(0, t=2) errors for dt = {dts:?}: [{es}]; observed orders [{os}]"
         );
         for o in &orders {
             assert!((o - 2.0).abs() < 0.2, "{name}: {o}");
@@ -175,10 +190,8 @@ fn second_order_convergence_with_variable_steps() {
         let dts: Vec<f64> = (0..3 * n).map(|k| h * [1.0, 0.5, 1.5][k % 3]).collect();
         errs.push((dz_response_steps(scheme, &dts) - reference).abs());
     }
-    let orders: Vec<f64> = errs.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
-    let es: Vec<String> = errs.iter().map(|e| format!("{e:.3e}")).collect();
-    let os: Vec<String> = orders.iter().map(|o| format!("{o:.3}")).collect();
-    println!("FIG convergence Newmark avg, variable steps h (1, 0.5, 1.5), h = 2/(3n), n = 10, 20, 40, 80: errors [{}]; orders [{}]", es.join(", "), os.join(", "));
+    let (orders, es, os) = observed_orders(&errs);
+    println!("FIG convergence Newmark avg, variable steps h (1, 0.5, 1.5), h = 2/(3n), n = 10, 20, 40, 80: errors [{es}]; orders [{os}]");
     for o in &orders {
         assert!((o - 2.0).abs() < 0.2, "{o}");
     }
@@ -188,29 +201,16 @@ fn second_order_convergence_with_variable_steps() {
 fn generalized_alpha_spectral_radius_on_oscillators() {
     // membrane with T = 0: independent oscillators with omega = sqrt(K/m) = 1
     println!("FIG spectral radius | scheme | omega dt = 0.1 | omega dt = 1 | omega dt = 100 | omega dt = 1e4 |");
-    for (name, scheme, rho) in [
-        ("Newmark avg", TimeScheme::default(), 1.0),
+    // (name, scheme, the spectral radius it must reach at infinite frequency)
+    let gen_alpha = [1.0, 0.8, 0.5, 0.0].map(|rho_inf| {
         (
-            "gen-alpha rho_inf 1",
-            TimeScheme::GeneralizedAlpha { rho_inf: 1.0 },
-            1.0,
-        ),
-        (
-            "gen-alpha rho_inf 0.8",
-            TimeScheme::GeneralizedAlpha { rho_inf: 0.8 },
-            0.8,
-        ),
-        (
-            "gen-alpha rho_inf 0.5",
-            TimeScheme::GeneralizedAlpha { rho_inf: 0.5 },
-            0.5,
-        ),
-        (
-            "gen-alpha rho_inf 0",
-            TimeScheme::GeneralizedAlpha { rho_inf: 0.0 },
-            0.0,
-        ),
-    ] {
+            format!("gen-alpha rho_inf {rho_inf}"),
+            TimeScheme::GeneralizedAlpha { rho_inf },
+            rho_inf,
+        )
+    });
+    let newmark = ("Newmark avg".to_string(), TimeScheme::default(), 1.0);
+    for (name, scheme, rho) in std::iter::once(newmark).chain(gen_alpha) {
         let mut radii = Vec::new();
         for wdt in [0.1, 1.0, 100.0, 1e4] {
             // amplification matrix of one step on (u, v, a): the T = 0 membrane's nodes are
@@ -262,18 +262,7 @@ fn generalized_alpha_damps_high_modes_of_the_sphere() {
         for zigzag in [true, false] {
             let mesh = spherical_shell(4.0, 0.075, 60, 1).unwrap();
             let mats = vec![Material::new(7.8, 1e4, 0.3).unwrap()];
-            let mut m = FeModel::new(
-                mesh,
-                mats,
-                FeParams {
-                    integrator: IntegratorParams {
-                        scheme,
-                        cache_size: 4,
-                    },
-                    ..Default::default()
-                },
-            )
-            .unwrap();
+            let mut m = fe_with(mesh, mats, scheme);
             let u0 = if zigzag {
                 let mut u = vec![0.0; m.n_eq()];
                 for v in 0..m.mesh().n_nodes() {
@@ -285,14 +274,7 @@ fn generalized_alpha_damps_high_modes_of_the_sphere() {
             } else {
                 m.initial_state(1.0).unwrap().u
             };
-            let a0 = accel_for(&m, &u0);
-            let n = u0.len();
-            let mut st = StructureState {
-                t: 0.0,
-                u: u0,
-                v: vec![0.0; n],
-                a: a0,
-            };
+            let mut st = released_from(&m, u0);
             let p = vec![0.0; m.n_interface()];
             let e0 = total_energy(&m, &st);
             for _ in 0..50 {
