@@ -55,6 +55,28 @@ def inputs(fmu, k):
     return vr, [1.0 + 0.05 * (k + 1) * (1 - i / len(vr)) for i in range(len(vr))]
 
 
+def packed(scene, ident):
+    """The packed FMU `ident` of `scene` (the test fails if scripts/test.sh has not packed it)."""
+    path = PACKED / scene / f"{ident}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} missing: scripts/test.sh packs every scene into {PACKED}")
+    return path
+
+
+def saved_after(fmu, name, steps):
+    """A new instance `name` of `fmu`, initialised and run `steps` steps, and its state
+    serialised there."""
+    s = fmu.instance(name)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    run(fmu, s, 0, steps)
+    state = s.getFMUstate()
+    data = s.serializeFMUstate(state)
+    s.freeFMUstate(state)
+    return s, data
+
+
 def run(fmu, s, first, last):
     out = []
     for k in range(first, last):
@@ -68,19 +90,9 @@ def run(fmu, s, first, last):
 
 @pytest.mark.parametrize("scene,ident", CASES, ids=lambda x: x)
 def test_a_state_continues_bit_for_bit_in_a_fresh_instance(scene, ident):
-    path = PACKED / scene / f"{ident}.fmu"
-    if not path.exists():
-        pytest.fail(f"{path} missing: scripts/test.sh packs every scene into {PACKED}")
-    fmu = Fmu(path)
+    fmu = Fmu(packed(scene, ident))
     try:
-        a = fmu.instance("uninterrupted")
-        a.setupExperiment(startTime=0.0)
-        a.enterInitializationMode()
-        a.exitInitializationMode()
-        run(fmu, a, 0, 3)
-        state = a.getFMUstate()
-        data = a.serializeFMUstate(state)
-        a.freeFMUstate(state)
+        a, data = saved_after(fmu, "uninterrupted", 3)
         reference = run(fmu, a, 3, 6)
 
         b = fmu.instance("restored")
@@ -138,23 +150,12 @@ OTHER_SCENE = [
 
 @pytest.mark.parametrize("saved,into,ident", OTHER_SCENE, ids=lambda x: x)
 def test_a_state_of_another_scene_is_refused_naming_both(saved, into, ident):
-    paths = [PACKED / s / f"{ident}.fmu" for s in (saved, into)]
-    for p in paths:
-        if not p.exists():
-            pytest.fail(f"{p} missing: scripts/test.sh packs every scene into {PACKED}")
-    a, b = Fmu(paths[0]), Fmu(paths[1])
+    a, b = Fmu(packed(saved, ident)), Fmu(packed(into, ident))
     assert a.md.guid != b.md.guid
     messages = []
     cb = logging_callbacks(messages)
     try:
-        s = a.instance("saved")
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        s.exitInitializationMode()
-        run(a, s, 0, 2)
-        state = s.getFMUstate()
-        data = s.serializeFMUstate(state)
-        s.freeFMUstate(state)
+        s, data = saved_after(a, "saved", 2)
 
         t = FMU2Slave(guid=b.md.guid, unzipDirectory=b.dir, modelIdentifier=ident, instanceName="other")
         t.instantiate(callbacks=cb)

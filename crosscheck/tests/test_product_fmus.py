@@ -60,17 +60,23 @@ def read_history(path):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
-def test_fluid_fmu_alone_in_fmpy_matches_the_library_run(tmp_path):
-    """rigid_wall, coarse: fmpy's fixed communication step (larger than dt_next, so the FMU
-    sub-steps) against the master's in-process run that follows dt_next exactly."""
-    sets = ["--set", "bubble.panels=16", "--set", "time.t_end=0.6"]
+def pack_and_run_rigid_wall(sets, tmp_path):
+    """rigid_wall with `sets` packed into tmp_path/fmu and run in-process into tmp_path/lib: the
+    packed fluid FMU and the in-process history."""
     exe = os.environ.get("BCOSIM_EXE", str(ROOT / "target" / "release" / "bubble-cosim"))
     subprocess.run([exe, "pack", "scenes/rigid_wall.toml", *sets, "--out", str(tmp_path / "fmu")],
                    cwd=ROOT, check=True, capture_output=True)
     subprocess.run([exe, "run", "scenes/rigid_wall.toml", *sets, "--in-process", "--no-plots",
                     "--out", str(tmp_path / "lib")], cwd=ROOT, check=True, capture_output=True)
-    ref = read_history(tmp_path / "lib" / "history.csv")
-    res = simulate_fmu(str(tmp_path / "fmu" / "bubble_fluid.fmu"), stop_time=0.6,
+    return str(tmp_path / "fmu" / "bubble_fluid.fmu"), read_history(tmp_path / "lib" / "history.csv")
+
+
+def test_fluid_fmu_alone_in_fmpy_matches_the_library_run(tmp_path):
+    """rigid_wall, coarse: fmpy's fixed communication step (larger than dt_next, so the FMU
+    sub-steps) against the master's in-process run that follows dt_next exactly."""
+    sets = ["--set", "bubble.panels=16", "--set", "time.t_end=0.6"]
+    fmu, ref = pack_and_run_rigid_wall(sets, tmp_path)
+    res = simulate_fmu(fmu, stop_time=0.6,
                        output_interval=0.02, output=["z_north", "z_south", "volume"])
     assert len(res) >= 30
     # Same model, different step sequence: agreement to the step error of the Heun scheme plus the
@@ -120,14 +126,9 @@ def test_fluid_fmu_in_fmpy_with_the_same_steps_equals_the_library_run(tmp_path):
     round-off."""
     sets = ["--set", "bubble.panels=16", "--set", "time.t_end=0.3", "--set", "numerics.step_rule=report",
             "--set", "numerics.dphi_max=1.0", "--set", "numerics.dt_max=0.002"]
-    exe = os.environ.get("BCOSIM_EXE", str(ROOT / "target" / "release" / "bubble-cosim"))
-    subprocess.run([exe, "pack", "scenes/rigid_wall.toml", *sets, "--out", str(tmp_path / "fmu")],
-                   cwd=ROOT, check=True, capture_output=True)
-    subprocess.run([exe, "run", "scenes/rigid_wall.toml", *sets, "--in-process", "--no-plots",
-                    "--out", str(tmp_path / "lib")], cwd=ROOT, check=True, capture_output=True)
-    ref = read_history(tmp_path / "lib" / "history.csv")
+    fmu, ref = pack_and_run_rigid_wall(sets, tmp_path)
     assert np.allclose(ref["dt"][1:], 0.002, rtol=1e-9, atol=0), "the library run took constant steps"
-    res = simulate_fmu(str(tmp_path / "fmu" / "bubble_fluid.fmu"), stop_time=0.3,
+    res = simulate_fmu(fmu, stop_time=0.3,
                        output_interval=0.002, output=["z_north", "z_south", "volume"])
     assert len(res) == len(ref["t"])
     for name in ["z_north", "z_south", "volume"]:
