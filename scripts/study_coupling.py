@@ -368,39 +368,37 @@ def bbar_table(z0=1.43):
               f"{fmt(sf.get('structure_peak_un_north'), '{:.4f}')} / {fmt(sb.get('structure_peak_un_north'), '{:.4f}')} |")
 
 
+def sphere_runs(variants):
+    """The runs of each of `variants` that have a meta, by variant, largest M* first:
+    (key, label, M*, meta, summary)."""
+    for key, label, _, _ in variants:
+        ms_all = sorted({float(n.split("_M")[1]) for n in names() if n.startswith(f"sphere_{key}_M")},
+                        reverse=True)
+        for ms in ms_all:
+            m = load(f"sphere_{key}_M{ms:g}")
+            if m:
+                yield key, label, ms, m, m.get("summary", {})
+
+
 def tables():
     explicit_matrix()
     print("## B explicit\n")
     print("| scheme | M* | outcome | steps | z_c | t_c | wall s |")
     print("|---|---|---|---|---|---|---|")
-    for key, label, _, _ in explicit_variants():
-        ms_all = sorted({float(n.split("_M")[1]) for n in names() if n.startswith(f"sphere_{key}_M")},
-                        reverse=True)
-        for ms in ms_all:
-            m = load(f"sphere_{key}_M{ms:g}")
-            if not m:
-                continue
-            s = m.get("summary", {})
-            print(f"| {label} | {ms:g} | {outcome(m)} | {s.get('steps', '-')} | "
-                  f"{fmt(s.get('collapse_height')) if m['rc'] == 0 else '-'} | "
-                  f"{fmt(s.get('collapse_time')) if m['rc'] == 0 else '-'} | {m['wall']:.1f} |")
+    for _, label, ms, m, s in sphere_runs(explicit_variants()):
+        print(f"| {label} | {ms:g} | {outcome(m)} | {s.get('steps', '-')} | "
+              f"{fmt(s.get('collapse_height')) if m['rc'] == 0 else '-'} | "
+              f"{fmt(s.get('collapse_time')) if m['rc'] == 0 else '-'} | {m['wall']:.1f} |")
     print("\n## C implicit\n")
     print("| scheme | M* | outcome | it/step mean / max | unconverged steps | z_c | last pole gap | t_c | peak vn / un north | wall s |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for key, label, _, _ in implicit_variants():
-        ms_all = sorted({float(n.split("_M")[1]) for n in names() if n.startswith(f"sphere_{key}_M")},
-                        reverse=True)
-        for ms in ms_all:
-            m = load(f"sphere_{key}_M{ms:g}")
-            if not m:
-                continue
-            s = m.get("summary", {})
-            print(f"| {label} | {ms:g} | {outcome(m)} | {fmt(s.get('mean_iterations_per_step'), '{:.2f}')} / "
-                  f"{s.get('max_iterations_per_step', '-')} | {m.get('unconverged_steps', '-')} | "
-                  f"{fmt(s.get('collapse_height'))}{' (proj.)' if s.get('collapse_projected') else ''} | "
-                  f"{fmt(pole_gap(f'sphere_{key}_M{ms:g}'), '{:.3f}') if s.get('collapse_projected') else '-'} | "
-                  f"{fmt(s.get('collapse_time'))} | {fmt(s.get('structure_peak_vn_north'), '{:.4f}')} / "
-                  f"{fmt(s.get('structure_peak_un_north'), '{:.4f}')} | {m['wall']:.1f} |")
+    for key, label, ms, m, s in sphere_runs(implicit_variants()):
+        print(f"| {label} | {ms:g} | {outcome(m)} | {fmt(s.get('mean_iterations_per_step'), '{:.2f}')} / "
+              f"{s.get('max_iterations_per_step', '-')} | {m.get('unconverged_steps', '-')} | "
+              f"{fmt(s.get('collapse_height'))}{' (proj.)' if s.get('collapse_projected') else ''} | "
+              f"{fmt(pole_gap(f'sphere_{key}_M{ms:g}'), '{:.3f}') if s.get('collapse_projected') else '-'} | "
+              f"{fmt(s.get('collapse_time'))} | {fmt(s.get('structure_peak_vn_north'), '{:.4f}')} / "
+              f"{fmt(s.get('structure_peak_un_north'), '{:.4f}')} | {m['wall']:.1f} |")
     print("\n## D shima\n")
     print("| integration | Z0 | t_r | M* | outcome | z_c | last pole gap | t_c | it/step mean / max | unconv. | peak vn / un axis | wall s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
