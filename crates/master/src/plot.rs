@@ -219,6 +219,36 @@ fn series(rows: &[&Row], name: &str, f: impl Fn(&Row) -> f64) -> Series {
     (name.to_string(), rows.iter().map(|r| (r.t, f(r))).collect())
 }
 
+/// The plots of one run into `dir`: the files written and the problems met, in order.
+struct Plots<'a> {
+    dir: &'a Path,
+    case: &'a str,
+    written: Vec<PathBuf>,
+    problems: Vec<String>,
+}
+
+impl Plots<'_> {
+    /// Record the outcome of drawing `file`.
+    fn emit(&mut self, file: &str, r: Result<(), String>) {
+        match r {
+            Ok(()) => self.written.push(self.dir.join(file)),
+            Err(e) => self.problems.push(format!("{file}: {e}")),
+        }
+    }
+
+    /// `file`: `series` against t, titled "{case}: {title}", with the y axis `y`.
+    fn over_t(&mut self, file: &str, title: &str, y: &str, series: &[Series]) {
+        let r = line_plot(
+            &self.dir.join(file),
+            &format!("{}: {title}", self.case),
+            "t",
+            y,
+            series,
+        );
+        self.emit(file, r);
+    }
+}
+
 /// Write every plot that applies to the run; returns the files written. A plot that cannot be
 /// drawn (e.g. no font on the machine) is reported, not fatal: the CSV files hold the data.
 pub fn write_all(
@@ -228,62 +258,46 @@ pub fn write_all(
     outline: &(Vec<f64>, Vec<f64>),
 ) -> (Vec<PathBuf>, Vec<String>) {
     let rows: Vec<&Row> = std::iter::once(&res.initial).chain(&res.rows).collect();
-    let mut written = Vec::new();
-    let mut problems = Vec::new();
-    let mut emit = |file: &str, r: Result<(), String>| match r {
-        Ok(()) => written.push(dir.join(file)),
-        Err(e) => problems.push(format!("{file}: {e}")),
+    let mut plots = Plots {
+        dir,
+        case,
+        written: Vec::new(),
+        problems: Vec::new(),
     };
     let (zn, zs) = (FluidOutput::ZNorth.index(), FluidOutput::ZSouth.index());
-    emit(
+    plots.over_t(
         "poles.png",
-        line_plot(
-            &dir.join("poles.png"),
-            &format!("{case}: heights of the bubble poles"),
-            "t",
-            "z",
-            &[
-                series(&rows, "north pole", |r| r.fluid[zn]),
-                series(&rows, "south pole", |r| r.fluid[zs]),
-            ],
-        ),
+        "heights of the bubble poles",
+        "z",
+        &[
+            series(&rows, "north pole", |r| r.fluid[zn]),
+            series(&rows, "south pole", |r| r.fluid[zs]),
+        ],
     );
     let (ki, js) = (
         FluidOutput::KelvinImpulseZ.index(),
         FluidOutput::JetSpeed.index(),
     );
-    emit(
+    plots.over_t(
         "kelvin_impulse.png",
-        line_plot(
-            &dir.join("kelvin_impulse.png"),
-            &format!("{case}: Kelvin impulse of the bubble (positive up)"),
-            "t",
-            "I_z = rho int phi n_z dS",
-            &[series(&rows, "Kelvin impulse I_z", |r| r.fluid[ki])],
-        ),
+        "Kelvin impulse of the bubble (positive up)",
+        "I_z = rho int phi n_z dS",
+        &[series(&rows, "Kelvin impulse I_z", |r| r.fluid[ki])],
     );
-    emit(
+    plots.over_t(
         "jet_speed.png",
-        line_plot(
-            &dir.join("jet_speed.png"),
-            &format!("{case}: speed of the pole leading the collapse"),
-            "t",
-            "max(-w_north, w_south, 0)",
-            &[series(&rows, "jet speed", |r| r.fluid[js])],
-        ),
+        "speed of the pole leading the collapse",
+        "max(-w_north, w_south, 0)",
+        &[series(&rows, "jet speed", |r| r.fluid[js])],
     );
     let re = FluidOutput::REq.index();
-    emit(
+    plots.over_t(
         "radius.png",
-        line_plot(
-            &dir.join("radius.png"),
-            &format!("{case}: equivalent radius"),
-            "t",
-            "R_eq",
-            &[series(&rows, "R_eq = (3V/4pi)^(1/3)", |r| r.fluid[re])],
-        ),
+        "equivalent radius",
+        "R_eq",
+        &[series(&rows, "R_eq = (3V/4pi)^(1/3)", |r| r.fluid[re])],
     );
-    emit(
+    plots.emit(
         "profiles.png",
         profile_plot(
             &dir.join("profiles.png"),
@@ -300,35 +314,27 @@ pub fn write_all(
             StructureOutput::UnSouth.index(),
         );
         let (u0, u1) = (res.initial.structure[un], res.initial.structure[us]);
-        emit(
+        plots.over_t(
             "structure_velocity.png",
-            line_plot(
-                &dir.join("structure_velocity.png"),
-                &format!("{case}: structure normal velocity (positive into the fluid)"),
-                "t",
-                "vn",
-                &[
-                    series(&rows, "first interface node (north pole / axis)", |r| {
-                        r.structure[vn]
-                    }),
-                    series(&rows, "last interface node (south pole / edge)", |r| {
-                        r.structure[vs]
-                    }),
-                ],
-            ),
+            "structure normal velocity (positive into the fluid)",
+            "vn",
+            &[
+                series(&rows, "first interface node (north pole / axis)", |r| {
+                    r.structure[vn]
+                }),
+                series(&rows, "last interface node (south pole / edge)", |r| {
+                    r.structure[vs]
+                }),
+            ],
         );
-        emit(
+        plots.over_t(
             "structure_displacement.png",
-            line_plot(
-                &dir.join("structure_displacement.png"),
-                &format!("{case}: structure normal displacement beyond the preload"),
-                "t",
-                "un - un(0)",
-                &[
-                    series(&rows, "first interface node", |r| r.structure[un] - u0),
-                    series(&rows, "last interface node", |r| r.structure[us] - u1),
-                ],
-            ),
+            "structure normal displacement beyond the preload",
+            "un - un(0)",
+            &[
+                series(&rows, "first interface node", |r| r.structure[un] - u0),
+                series(&rows, "last interface node", |r| r.structure[us] - u1),
+            ],
         );
     }
     if let Some((p0, _)) = res.initial.p_first_last {
@@ -341,7 +347,7 @@ pub fn write_all(
                     .map(|(p, _)| ((r.fluid[zn] - r.fluid[zs]) / sep0, p))
             })
             .collect();
-        emit(
+        plots.emit(
             "interface_pressure.png",
             line_plot(
                 &dir.join("interface_pressure.png"),
@@ -352,7 +358,7 @@ pub fn write_all(
             ),
         );
     }
-    (written, problems)
+    (plots.written, plots.problems)
 }
 
 /// `interface_loads.png`: the peak (and lowest) pressure and the pressure impulse of each

@@ -394,11 +394,7 @@ fn readme(e: &Entry, scene: &scene::Scene, rows: usize, has_input: bool) -> Stri
         s,
         "Scene: `{}` of the bubble-cosim repository with {} (the effective scene is `resources/scene.toml` inside the FMU). All quantities are dimensionless (lengths by R_max, pressures by P_inf, time by R_max sqrt(rho/P_inf)).\n",
         e.scene_file,
-        e.overrides
-            .iter()
-            .map(|o| format!("`--set {o}`"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        joined(e.overrides.iter(), ", ", |o| format!("`--set {o}`"))
     );
     let _ = writeln!(s, "## Files\n");
     let _ = writeln!(s, "- `{m}.fmu`: the FMU (modelIdentifier `{m}`); its DefaultExperiment is the one of `{m}_ref.opt`.");
@@ -415,23 +411,13 @@ fn readme(e: &Entry, scene: &scene::Scene, rows: usize, has_input: bool) -> Stri
             "- `{m}_in.csv`: the absolute pressure `p[i]` on every wetted node, p_inf + {} shape(i) a(t) with shape {} and a(t) piecewise linear through {}; linear interpolation between rows, the first and last rows held outside them.",
             num(pulse.dp),
             pulse.shape_text,
-            pulse
-                .times
-                .iter()
-                .zip(&pulse.amps)
-                .map(|(t, a)| format!("({}, {})", num(*t), num(*a)))
-                .collect::<Vec<_>>()
-                .join(", ")
+            joined(pulse.times.iter().zip(&pulse.amps), ", ", |(t, a)| format!("({}, {})", num(*t), num(*a)))
         );
     }
     let _ = writeln!(
         s,
         "- `{m}_ref.csv`: {rows} rows of {}.\n",
-        e.outputs
-            .iter()
-            .map(|n| format!("`{n}`"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        joined(e.outputs.iter(), ", ", |n| format!("`{n}`"))
     );
     let _ = writeln!(s, "## How the reference was computed\n");
     let _ = writeln!(
@@ -449,11 +435,7 @@ fn readme(e: &Entry, scene: &scene::Scene, rows: usize, has_input: bool) -> Stri
         "fmpy simulate {m}.fmu{input_arg} --output-interval {} --stop-time {} --output-variables {} --output-file {m}_out.csv",
         num(e.step_size),
         num(e.stop_time),
-        e.outputs
-            .iter()
-            .map(|n| format!("'{n}'"))
-            .collect::<Vec<_>>()
-            .join(" ")
+        joined(e.outputs.iter(), " ", |n| format!("'{n}'"))
     );
     let _ = writeln!(s, "```\n");
     let _ = writeln!(
@@ -461,6 +443,11 @@ fn readme(e: &Entry, scene: &scene::Scene, rows: usize, has_input: bool) -> Stri
         "FMPy's result equals the reference to round-off (the check is `crosscheck/tests/test_xcheck.py` in the bubble-cosim repository)."
     );
     s
+}
+
+/// `items`, each written by `item`, joined with `sep`.
+fn joined<T>(items: impl IntoIterator<Item = T>, sep: &str, item: impl Fn(T) -> String) -> String {
+    items.into_iter().map(item).collect::<Vec<_>>().join(sep)
 }
 
 /// Write the layout into `out`; returns the model folders written. The version folder is
