@@ -178,6 +178,11 @@ fn a_state_of_another_shape_is_refused_not_a_panic() {
     a.do_step(1e-3, 1e-3, &NullLog).unwrap();
 }
 
+/// The value reference of the variable `name`.
+fn vr_named(desc: &fmi2_slave::ModelDescription, name: &str) -> u32 {
+    desc.variables.iter().find(|v| v.name == name).unwrap().vr
+}
+
 /// The value references of the interface array `base` (`vn`, `p`: `base[1]`, `base[2]`, ...).
 fn interface_vrs(desc: &fmi2_slave::ModelDescription, base: &str) -> Vec<u32> {
     desc.variables
@@ -187,65 +192,122 @@ fn interface_vrs(desc: &fmi2_slave::ModelDescription, base: &str) -> Vec<u32> {
         .collect()
 }
 
+/// A fluid FMU of a scene with `step_jacobian` set, out of Initialization Mode at t = 0, with
+/// the value references of its interface and the derivative tests' seed and inputs.
+struct JacobianProbe {
+    desc: fmi2_slave::ModelDescription,
+    m: FluidFmu,
+    vn: Vec<u32>,
+    p: Vec<u32>,
+    dt_next: u32,
+    /// The direction of the derivatives.
+    seed: Vec<f64>,
+    /// The inputs of every step: `vn[i] = 0.01 i / n`.
+    v0: Vec<f64>,
+}
+
+impl JacobianProbe {
+    fn new(sc: &scene::Scene) -> JacobianProbe {
+        let (desc, mut m) = from_scene(sc).unwrap();
+        m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
+        let (vn, p) = (interface_vrs(&desc, "vn"), interface_vrs(&desc, "p"));
+        let n = vn.len();
+        let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
+        m.setup_experiment(0.0, None, None);
+        m.exit_initialization_mode(&NullLog).unwrap();
+        let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
+        let v0: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 / n as f64)).collect();
+        JacobianProbe {
+            desc,
+            m,
+            vn,
+            p,
+            dt_next,
+            seed,
+            v0,
+        }
+    }
+
+    /// Set the inputs `v0 + extra`.
+    fn set(&mut self, extra: &[f64]) {
+        for (i, &r) in self.vn.iter().enumerate() {
+            self.m.set_real(r, self.v0[i] + extra[i]).unwrap();
+        }
+    }
+
+    /// One communication step of dt_next from `t` with the inputs `v0`: its length.
+    fn step(&mut self, t: f64) -> f64 {
+        let h = self.m.get_real(self.dt_next).unwrap();
+        self.set(&vec![0.0; self.vn.len()]);
+        self.m.do_step(t, h, &NullLog).unwrap();
+        h
+    }
+
+    /// From `t`: one step of dt_next, dp/dvn along the seed into `dz`, and central differences of
+    /// the same step (`eps` along the seed) from the state before it: that state, the step, the
+    /// worst difference and the largest entry of `dz`. The model is left after the last
+    /// difference step.
+    fn against_differences(
+        &mut self,
+        t: f64,
+        eps: f64,
+        dz: &mut [f64],
+    ) -> (<FluidFmu as Model>::State, f64, f64, f64) {
+        let n = self.vn.len();
+        let start = self.m.get_state();
+        let h = self.step(t);
+        self.m
+            .directional_derivative(&self.p, &self.vn, &self.seed, dz)
+            .unwrap();
+        let mut ends = [vec![0.0; n], vec![0.0; n]];
+        for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+            self.m.restore_state(&start).unwrap();
+            let extra: Vec<f64> = self.seed.iter().map(|s| sign * eps * s).collect();
+            self.set(&extra);
+            self.m.do_step(t, h, &NullLog).unwrap();
+            for (i, &r) in self.p.iter().enumerate() {
+                ends[k][i] = self.m.get_real(r).unwrap();
+            }
+        }
+        let largest = dz.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let worst = (0..n)
+            .map(|i| ((ends[0][i] - ends[1][i]) / (2.0 * eps) - dz[i]).abs())
+            .fold(0.0f64, f64::max);
+        (start, h, worst, largest)
+    }
+}
+
 /// dp/dvn through the model interface (fmi2GetDirectionalDerivative's body) against central
 /// differences of the same communication step from the saved start state (compliant sphere, 16
 /// bubble panels), and the refusals: before a step, after a restore, of a step of several fluid
 /// steps, of another variable.
 #[test]
 fn the_directional_derivative_of_p_matches_differences_of_a_step() {
-    let (desc, mut m) = from_scene(&scene("compliant_sphere")).unwrap();
-    assert!(desc.provides_directional_derivative);
-    m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
-    let (vn, p) = (interface_vrs(&desc, "vn"), interface_vrs(&desc, "p"));
-    let n = vn.len();
-    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
-    m.setup_experiment(0.0, None, None);
-    m.exit_initialization_mode(&NullLog).unwrap();
-    let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
+    let mut pr = JacobianProbe::new(&scene("compliant_sphere"));
+    assert!(pr.desc.provides_directional_derivative);
+    let n = pr.vn.len();
     let mut dz = vec![0.0; n];
-    assert!(m.directional_derivative(&p, &vn, &seed, &mut dz).is_err());
-    let v0: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 / n as f64)).collect();
-    let set = |m: &mut FluidFmu, extra: &[f64]| {
-        for (i, &r) in vn.iter().enumerate() {
-            m.set_real(r, v0[i] + extra[i]).unwrap();
-        }
-    };
+    let (p, vn, seed) = (pr.p.clone(), pr.vn.clone(), pr.seed.clone());
+    assert!(pr
+        .m
+        .directional_derivative(&p, &vn, &seed, &mut dz)
+        .is_err());
     let mut t = 0.0;
     for _ in 0..3 {
-        let h = m.get_real(dt_next).unwrap();
-        set(&mut m, &vec![0.0; n]);
-        m.do_step(t, h, &NullLog).unwrap();
-        t += h;
+        t += pr.step(t);
     }
-    let start = m.get_state();
-    let h = m.get_real(dt_next).unwrap();
-    set(&mut m, &vec![0.0; n]);
-    m.do_step(t, h, &NullLog).unwrap();
-    m.directional_derivative(&p, &vn, &seed, &mut dz).unwrap();
-    let eps = 1e-6;
-    let mut ends = [vec![0.0; n], vec![0.0; n]];
-    for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
-        m.restore_state(&start).unwrap();
-        let extra: Vec<f64> = seed.iter().map(|s| sign * eps * s).collect();
-        set(&mut m, &extra);
-        m.do_step(t, h, &NullLog).unwrap();
-        for (i, &r) in p.iter().enumerate() {
-            ends[k][i] = m.get_real(r).unwrap();
-        }
-    }
-    let largest = dz.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    let worst = (0..n)
-        .map(|i| ((ends[0][i] - ends[1][i]) / (2.0 * eps) - dz[i]).abs())
-        .fold(0.0f64, f64::max);
+    let (start, h, worst, largest) = pr.against_differences(t, 1e-6, &mut dz);
     // the linearisation leaves out the bubble's own O(dt) response (fluid::model::linearise)
     assert!(
         largest > 1.0 && worst < 1e-5 * largest,
         "{worst:e} of {largest:e}"
     );
+    let m = &mut pr.m;
     m.restore_state(&start).unwrap();
     assert!(m.directional_derivative(&p, &vn, &seed, &mut dz).is_err());
     // one communication step of several fluid steps is not linearised
-    set(&mut m, &vec![0.0; n]);
+    pr.set(&vec![0.0; n]);
+    let m = &mut pr.m;
     m.do_step(t, 4.0 * h, &NullLog).unwrap();
     let e = m
         .directional_derivative(&p, &vn, &seed, &mut dz)
@@ -304,18 +366,7 @@ fn an_error_controlled_run_continues_bit_for_bit_from_its_fmu_state() {
     ];
     let sc = scene::load_with_overrides(path, &sets).unwrap();
     let (desc, mut m) = from_scene(&sc).unwrap();
-    let vn: Vec<u32> = desc
-        .variables
-        .iter()
-        .filter(|v| v.name.starts_with("vn["))
-        .map(|v| v.vr)
-        .collect();
-    let p: Vec<u32> = desc
-        .variables
-        .iter()
-        .filter(|v| v.name.starts_with("p["))
-        .map(|v| v.vr)
-        .collect();
+    let (vn, p) = (interface_vrs(&desc, "vn"), interface_vrs(&desc, "p"));
     let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
     m.setup_experiment(0.0, None, None);
     m.exit_initialization_mode(&NullLog).unwrap();
@@ -406,47 +457,13 @@ fn the_spherical_model_behind_the_same_interface() {
 /// (following dt_next from t = 0 with the inputs `0.01 i / n`), and the largest entry of the
 /// derivative along the test's seed.
 fn derivative_error_at(sc: &scene::Scene, t_dev: f64, eps: f64) -> (f64, f64, f64) {
-    let (desc, mut m) = from_scene(sc).unwrap();
-    m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
-    let (vn, p) = (interface_vrs(&desc, "vn"), interface_vrs(&desc, "p"));
-    let n = vn.len();
-    let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
-    m.setup_experiment(0.0, None, None);
-    m.exit_initialization_mode(&NullLog).unwrap();
-    let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
-    let v0: Vec<f64> = (0..n).map(|i| 0.01 * (i as f64 / n as f64)).collect();
-    let set = |m: &mut FluidFmu, extra: &[f64]| {
-        for (i, &r) in vn.iter().enumerate() {
-            m.set_real(r, v0[i] + extra[i]).unwrap();
-        }
-    };
+    let mut pr = JacobianProbe::new(sc);
     let mut t = 0.0;
     while t < t_dev {
-        let h = m.get_real(dt_next).unwrap();
-        set(&mut m, &vec![0.0; n]);
-        m.do_step(t, h, &NullLog).unwrap();
-        t += h;
+        t += pr.step(t);
     }
-    let start = m.get_state();
-    let h = m.get_real(dt_next).unwrap();
-    set(&mut m, &vec![0.0; n]);
-    m.do_step(t, h, &NullLog).unwrap();
-    let mut dz = vec![0.0; n];
-    m.directional_derivative(&p, &vn, &seed, &mut dz).unwrap();
-    let mut ends = [vec![0.0; n], vec![0.0; n]];
-    for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
-        m.restore_state(&start).unwrap();
-        let extra: Vec<f64> = seed.iter().map(|s| sign * eps * s).collect();
-        set(&mut m, &extra);
-        m.do_step(t, h, &NullLog).unwrap();
-        for (i, &r) in p.iter().enumerate() {
-            ends[k][i] = m.get_real(r).unwrap();
-        }
-    }
-    let largest = dz.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    let worst = (0..n)
-        .map(|i| ((ends[0][i] - ends[1][i]) / (2.0 * eps) - dz[i]).abs())
-        .fold(0.0f64, f64::max);
+    let mut dz = vec![0.0; pr.vn.len()];
+    let (_, _, worst, largest) = pr.against_differences(t, eps, &mut dz);
     (worst, largest, t)
 }
 
@@ -485,12 +502,7 @@ const DEVELOPED_BOUND: f64 = 5e-5;
 fn inputs_outside_the_physical_range_are_refused() {
     let sc = scene("compliant_sphere");
     let (desc, mut m) = from_scene(&sc).unwrap();
-    let vn1 = desc
-        .variables
-        .iter()
-        .find(|v| v.name == "vn[1]")
-        .unwrap()
-        .vr;
+    let vn1 = vr_named(&desc, "vn[1]");
     let dt_next = 1000 + FluidOutput::DtNext.index() as u32;
     m.setup_experiment(0.0, None, None);
     m.exit_initialization_mode(&NullLog).unwrap();
@@ -598,12 +610,7 @@ fn outputs_are_computed_once_per_step_and_follow_the_state() {
         .filter(|v| v.ty == VarType::Real && v.causality == fmi2_slave::Causality::Output)
         .map(|v| v.vr)
         .collect();
-    let dt_next = desc
-        .variables
-        .iter()
-        .find(|v| v.name == "dt_next")
-        .unwrap()
-        .vr;
+    let dt_next = vr_named(&desc, "dt_next");
     let read = |m: &FluidFmu| -> Vec<u64> {
         outputs
             .iter()
