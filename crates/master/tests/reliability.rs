@@ -331,33 +331,22 @@ fn a_step_limit_that_decides_most_steps_is_a_warning() {
 #[test]
 fn a_refused_input_restarts_the_window_without_reused_columns() {
     let out = tmp("refused-input");
-    let o = cosim(&[
-        "run",
-        "scenes/compliant_sphere.toml",
-        "--out",
-        s(&out),
-        "--set",
-        "time.t_end=0.05",
-        "--set",
-        "coupling.acceleration=iqn_ils",
-        "--set",
-        "coupling.filter=1e-8",
-        "--set",
-        "coupling.tolerance=1e-6",
-        "--set",
-        "coupling.extrapolation=0",
-    ]);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(0), "{err}");
+    let o = run("scenes/compliant_sphere.toml")
+        .out(&out)
+        .sets(&[
+            "time.t_end=0.05",
+            "coupling.acceleration=iqn_ils",
+            "coupling.filter=1e-8",
+            "coupling.tolerance=1e-6",
+            "coupling.extrapolation=0",
+        ])
+        .expect_exit(0);
+    let err = stderr(&o);
     assert!(
         err.contains("fluid refused its input")
             && err.contains("restarting the step without reused IQN columns"),
         "{err}"
     );
-    let sum = common::summary(&out);
-    let t_end = sum["t_end"].as_f64().expect("t_end");
-    assert!(
-        (t_end - 0.05).abs() < 1e-9,
-        "the run stopped at {t_end}: {sum}"
-    );
+    let t_end = summary(&out)["t_end"].as_f64().expect("t_end");
+    assert!((t_end - 0.05).abs() < 1e-9, "the run stopped at {t_end}");
 }
