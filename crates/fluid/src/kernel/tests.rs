@@ -304,18 +304,25 @@ fn singular_panel_next_to_the_pole() {
     assert!((c[1] - 0.442_710_178_760_490_7).abs() < 1e-14, "{}", c[1]);
 }
 
+/// `n` straight panels from pole to pole of the ellipse `r = a sin(th)`, `z = zc + c cos(th)`
+/// (`(a, c)` its semi-axes), and their nodes.
+fn meridian_chain(n: usize, (a, c): (f64, f64), zc: f64) -> (Vec<(f64, f64)>, Vec<Panel>) {
+    let pts: Vec<(f64, f64)> = (0..=n)
+        .map(|k| {
+            let th = PI * k as f64 / n as f64;
+            (a * th.sin(), zc + c * th.cos())
+        })
+        .collect();
+    let panels = (0..n).map(|k| Panel::new(pts[k], pts[k + 1])).collect();
+    (pts, panels)
+}
+
 #[test]
 fn chain_equals_panel_by_panel() {
     // the gathered batches give the per-panel integrals up to the order of the sums
     let q = PanelQuadrature::default();
     let n = 24;
-    let pts: Vec<(f64, f64)> = (0..=n)
-        .map(|k| {
-            let th = std::f64::consts::PI * k as f64 / n as f64;
-            (0.7 * th.sin(), 1.2 + 0.9 * th.cos())
-        })
-        .collect();
-    let panels: Vec<Panel> = (0..n).map(|k| Panel::new(pts[k], pts[k + 1])).collect();
+    let (pts, panels) = meridian_chain(n, (0.7, 0.9), 1.2);
     for image in [false, true] {
         for &(rp, zp) in &[pts[0], pts[5], pts[12], (0.3, 0.4), (2.0, 3.0)] {
             let (mut g, mut h) = (vec![0.0; n + 3], vec![0.0; n + 3]);
@@ -546,13 +553,7 @@ fn spline_segment_integrals_match_brute_force() {
 fn the_axis_kernel_agrees_with_the_general_one() {
     let q = PanelQuadrature::default();
     let n = 30;
-    let pts: Vec<(f64, f64)> = (0..=n)
-        .map(|k| {
-            let th = PI * k as f64 / n as f64;
-            (4.0 * th.sin(), -4.0 + 4.0 * th.cos())
-        })
-        .collect();
-    let panels: Vec<Panel> = (0..n).map(|k| Panel::new(pts[k], pts[k + 1])).collect();
+    let (_, panels) = meridian_chain(n, (4.0, 4.0), -4.0);
     let mut worst = 0.0f64;
     for image in [false, true] {
         for zp in [1.5, 0.3, 1e-3, 0.0, -2.0, -8.0 - 1e-3] {
