@@ -1,38 +1,13 @@
-// a counting global allocator (GlobalAlloc is an unsafe trait)
-#![allow(unsafe_code)]
 //! The coupling schemes allocate nothing once constructed: every work vector, the IQN-ILS columns
-//! and its QR work space included, is sized by `Engine::new`. Counted by a global allocator (its
-//! own test binary, so the count sees only this thread's steps).
+//! and its QR work space included, is sized by `Engine::new`. Counted by the shared counting
+//! allocator (`testing/alloc_count`: `alloc`, `alloc_zeroed` and `realloc`; its own test binary,
+//! so the count sees only this thread's steps).
 
 use master::participant::{ParticipantError, StepOutcome};
 use master::scheme::{Coupled, Engine, Input, Outcome, Scheme};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(Cell::get) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        }
-        System.alloc(layout)
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout)
-    }
-}
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: alloc_count::Counting = alloc_count::Counting;
 
 /// A: y = A x; B: x = B y + (1 + t) f. Stateless, so save and restore are no-ops.
 struct Linear {
@@ -125,17 +100,18 @@ fn steps_allocate_nothing() {
             };
             let mut e = Engine::new(Scheme::from_coupling(&c), 3, 3);
             e.start(&mut pair).unwrap();
-            let mut iterations = 0;
-            COUNTING.with(|c| c.set(true));
-            for i in 0..30 {
-                let Outcome::Complete(st) = e.advance(&mut pair, 0.01 * i as f64, 0.01).unwrap()
-                else {
-                    panic!("{scheme:?} {acceleration:?}: not complete")
-                };
-                iterations += st.iterations;
-            }
-            COUNTING.with(|c| c.set(false));
-            let n = ALLOCATIONS.swap(0, Ordering::Relaxed);
+            let (n, iterations) = alloc_count::allocations_during(|| {
+                let mut iterations = 0;
+                for i in 0..30 {
+                    let Outcome::Complete(st) =
+                        e.advance(&mut pair, 0.01 * i as f64, 0.01).unwrap()
+                    else {
+                        panic!("{scheme:?} {acceleration:?}: not complete")
+                    };
+                    iterations += st.iterations;
+                }
+                iterations
+            });
             assert_eq!(n, 0, "{scheme:?} {acceleration:?}: {n} allocations");
             assert!(
                 iterations > 30 || !scheme.is_implicit(),
