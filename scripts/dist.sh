@@ -6,6 +6,7 @@
 #   fmus/<scene>/*.fmu (+ <case>.ssp)      prebuilt FMUs of every shipped scene, packed by bin/
 #   scenes/ (with pairs/) studies/ docs/ README.md CHANGELOG.md LICENSE-MIT LICENSE-APACHE
 #   scripts/quickstart.sh                  the README's first command (runs the bundle's binary)
+#   scripts/report_studies.sh              every study sweep of the docs, resumable (the bundle's binary)
 # The binaries are the portable ones (scripts/portable.sh: glibc 2.17 symbol versions).
 #   scripts/dist.sh              prints the path of the tarball
 set -euo pipefail
@@ -25,6 +26,7 @@ cp -r scenes studies docs "$stage/"
 cp README.md CHANGELOG.md LICENSE-MIT LICENSE-APACHE "$stage/"
 mkdir -p "$stage/scripts"
 cp scripts/quickstart.sh "$stage/scripts/"   # the README's first command, bundle branch
+cp scripts/report_studies.sh "$stage/scripts/"   # every study sweep, bundle branch
 # the FMUs are packed by the staged binary from the staged libraries: the layout is tested here too
 for s in scenes/*.toml; do
   scene=$(basename "$s" .toml)
