@@ -76,7 +76,7 @@ fn run(case: &str, n: usize, dt_max: f64, smooth: bool, integ: Integrator, contr
     p.integrator = integ;
     match integ {
         Integrator::Heun => p.dphi_max = control,
-        Integrator::BogackiShampine => p.tolerance = control,
+        Integrator::BogackiShampine | Integrator::DormandPrince => p.tolerance = control,
     }
     let t_end = reference(case).1;
     let t0 = Instant::now();
@@ -126,9 +126,10 @@ fn main() {
         println!("\n{case}, N = {n}, dt_max = {dt_max}, sphere smoothing {} (reference {refv:.6}; fine in time {fine:.7}):", if smooth { "on" } else { "off" });
         println!("| integrator | control | steps | rejected | solves | wall (s) | value | error vs reference | error vs fine in time | end |");
         println!("|---|---|---|---|---|---|---|---|---|---|");
-        let controls: [(Integrator, &[f64]); 2] = [
+        let controls: [(Integrator, &[f64]); 3] = [
             (Integrator::Heun, &[0.04, 0.02, 0.01, 0.005, 0.0025, 0.001]),
             (Integrator::BogackiShampine, &[1e-2, 1e-3, 1e-4, 1e-5, 1e-6]),
+            (Integrator::DormandPrince, &[1e-4, 1e-5, 1e-6, 1e-7, 1e-8]),
         ];
         for (integ, list) in controls {
             for &c in list {
@@ -136,6 +137,7 @@ fn main() {
                 let name = match integ {
                     Integrator::Heun => "heun dphi_max",
                     Integrator::BogackiShampine => "bs tolerance",
+                    Integrator::DormandPrince => "dp tolerance",
                 };
                 println!(
                     "| {name} | {c:e} | {} | {} | {} | {:.2} | {:.6} | {:+.2e} | {:+.2e} | {} |",

@@ -66,7 +66,7 @@ fn count_steps(params: FluidParams, steps: usize) -> (usize, u64) {
     let a0 = model.bem_stats().assemblies;
     ALLOCS.store(0, Ordering::Relaxed);
     COUNTING.with(|c| c.set(true));
-    let bs = model.params().integrator == Integrator::BogackiShampine;
+    let bs = model.params().integrator.tableau().is_some();
     for k in 0..steps {
         if bs && k % 3 == 0 {
             // an optimistic proposal: the step rejects it and retries shorter
@@ -158,12 +158,14 @@ fn cases() -> Vec<FluidParams> {
         },
     ];
     // each case under the error-controlled integrator too
-    let bs: Vec<FluidParams> = heun
-        .iter()
-        .map(|p| FluidParams {
-            integrator: Integrator::BogackiShampine,
-            ..p.clone()
+    let pairs: Vec<FluidParams> = [Integrator::BogackiShampine, Integrator::DormandPrince]
+        .into_iter()
+        .flat_map(|integrator| {
+            heun.iter().map(move |p| FluidParams {
+                integrator,
+                ..p.clone()
+            })
         })
         .collect();
-    heun.into_iter().chain(bs).collect()
+    heun.into_iter().chain(pairs).collect()
 }

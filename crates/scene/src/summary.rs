@@ -223,6 +223,9 @@ pub(crate) fn summary(s: &Scene) -> String {
         Integrator::BogackiShampine => {
             format!("bogacki_shampine, tolerance = {}", num(n.tolerance))
         }
+        Integrator::DormandPrince => {
+            format!("dormand_prince, tolerance = {}", num(n.tolerance))
+        }
     };
     let _ = writeln!(
         w,

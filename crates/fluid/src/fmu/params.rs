@@ -165,7 +165,7 @@ params! {
             slot: |t| Some(&mut t.params.dt_min_ratio),
         },
         Tolerance {
-            fmi: "tolerance", doc: "local error tolerance (integrator bogacki_shampine)",
+            fmi: "tolerance", doc: "local error tolerance (integrators bogacki_shampine, dormand_prince)",
             unit: "1", field: "tolerance", key: "numerics.tolerance",
             slot: |t| Some(&mut t.params.tolerance),
         },
@@ -315,6 +315,7 @@ pub(super) fn start_values(sc: &scene::Scene) -> Tunables {
         integrator: match sc.numerics.integrator {
             scene::Integrator::Heun => Integrator::Heun,
             scene::Integrator::BogackiShampine => Integrator::BogackiShampine,
+            scene::Integrator::DormandPrince => Integrator::DormandPrince,
         },
         tolerance: sc.numerics.tolerance,
         dt_min_ratio: sc.numerics.dt_min_ratio,

@@ -26,7 +26,7 @@ pub use params::{
     MIN_FROUDE, ODE_TOL, ODE_TOL_RANGE, R_EQ_END, SPHERE_SMOOTHING, SPHERE_SMOOTHING_EVERY, STEP,
     TOLERANCE, TOLERANCE_RANGE,
 };
-pub use rk::{FAC_MAX, FAC_MIN, SAFETY};
+pub use rk::{Tableau, BOGACKI_SHAMPINE, DORMAND_PRINCE, FAC_MAX, FAC_MIN, SAFETY};
 pub use state::{FluidState, RunHistory, Status};
 pub use stepper::{StepReport, DT_GROWTH};
 
@@ -184,7 +184,7 @@ impl FluidModel {
             &mut st.phi_struct,
         )
         .map_err(|reason| FluidError::InvalidSurface { reason, t: 0.0 })?;
-        if p.integrator == Integrator::BogackiShampine {
+        if p.integrator.tableau().is_some() {
             st.dt_proposal = self.first_step(&st);
         }
         if nif > 0 {

@@ -97,6 +97,9 @@ pub enum Integrator {
     /// Bogacki-Shampine 3(2), first same as last, with the local error held below
     /// [`FluidParams::tolerance`] (model/rk.rs).
     BogackiShampine,
+    /// Dormand-Prince 5(4), first same as last (seven stages, six solves per accepted step),
+    /// with the local error held below [`FluidParams::tolerance`] (model/rk.rs).
+    DormandPrince,
 }
 
 /// Parameters of the fluid model (consistent units; see the crate docs for conventions).
@@ -128,7 +131,7 @@ pub struct FluidParams {
     pub dt_max: f64,
     /// Time integrator (default [`Integrator::Heun`]).
     pub integrator: Integrator,
-    /// Local error tolerance of [`Integrator::BogackiShampine`] (default [`TOLERANCE`], within
+    /// Local error tolerance of the error-controlled integrators (default [`TOLERANCE`], within
     /// [`TOLERANCE_RANGE`]): node positions relative to the bubble's equivalent radius, the
     /// potential relative to its largest magnitude on the bubble (model/rk.rs).
     pub tolerance: f64,

@@ -1,12 +1,14 @@
-//! The error-controlled time step: Bogacki-Shampine 3(2) (Bogacki & Shampine 1989, the pair of
-//! MATLAB's ode23), first same as last, beside the report's Heun step (stepper.rs).
+//! The error-controlled time step: an explicit embedded Runge-Kutta pair, first same as last,
+//! beside the report's Heun step (stepper.rs). Two pairs ([`Tableau`]): Bogacki-Shampine 3(2)
+//! (Bogacki & Shampine 1989, the pair of MATLAB's ode23; four stages) and Dormand-Prince 5(4)
+//! (Dormand & Prince 1980, the pair of MATLAB's ode45; seven stages).
 //!
-//! Each step advances with the third-order solution and estimates its local error from the
-//! embedded second-order one. The last stage is the rate at the new surface, which needs the
+//! Each step advances with the higher-order solution and estimates its local error from the
+//! embedded lower-order one. The last stage is the rate at the new surface, which needs the
 //! solve at that surface; the state keeps its `dphi/dn` for the next step's first stage (that is
-//! the "first same as last"), so an accepted step costs three integral-equation solves (Heun: two)
-//! and a rejected one three as well. Smoothing or a remesh changes the surface after the
-//! estimate, which then costs a fourth solve.
+//! the "first same as last"), so an accepted step costs one solve per stage after the first
+//! (Bogacki-Shampine three, Dormand-Prince six; Heun two) and a rejected one as many. Smoothing or
+//! a remesh changes the surface after the estimate, which then costs one more solve.
 //!
 //! The error norm is the largest over the nodes of
 //! `|e_r|, |e_z|` over `tolerance * R_eq` and `|e_phi|` over `tolerance * Phi`, with `R_eq` the
@@ -18,14 +20,16 @@
 //! floor `R_eq U` for a bubble at rest. The maximum over the nodes, not a mean, so a jet's few
 //! nodes are held as tightly as the rest.
 //!
-//! The controller: `h_new = h min(FAC_MAX, max(FAC_MIN, SAFETY err^(-1/3)))` (the exponent of the
-//! embedded order 2), no growth in the step after a rejection, within `[dt_min, dt_max]`. A
+//! The controller: `h_new = h min(FAC_MAX, max(FAC_MIN, SAFETY err^(-1/(q+1))))` with `q` the
+//! embedded order (Bogacki-Shampine 1/3, Dormand-Prince 1/5), no growth in the step after a
+//! rejection, within `[dt_min, dt_max]`. A
 //! step whose error exceeds the tolerance, or one of whose stage surfaces is invalid, is restored
 //! and retried shorter within the same call, so the call still ends at `t + dt`; at `dt_min` it
 //! is accepted (as Heun's clamped step is). The poles meeting or contact in the new surface end
 //! the run as after a Heun step; a step that carries the poles far past each other (their
 //! meeting in its first half) is first retried shorter, so that the meeting interpolated in the
-//! step is that of a step ending just past it.
+//! step is that of a step ending just past it. The interface velocity over a step is linear,
+//! `vn_start + vn_slope c h` at a stage of time `c`.
 
 use super::collapse::check_surface;
 use super::state::FluidState;
@@ -44,11 +48,110 @@ pub const FAC_MIN: f64 = 0.2;
 /// Smallest shrink of a step retried to end just past the poles' meeting.
 const MEETING_SHRINK: f64 = 0.05;
 
-/// Stage times (c2, c3) and the weights of the third-order solution (b1, b2, b3; b4 = 0).
-const C: [f64; 2] = [0.5, 0.75];
-const B: [f64; 3] = [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0];
-/// Third- minus second-order weights (b - b*), b* = (7/24, 1/4, 1/3, 1/8).
-const E: [f64; 4] = [-5.0 / 72.0, 1.0 / 12.0, 1.0 / 9.0, -1.0 / 8.0];
+/// An explicit embedded Runge-Kutta pair with the first stage same as the last: stage 1 is the
+/// rate at the step's start, stages `2 ..= s-1` at `c_i` with the nodes
+/// `x + sum_j a_ij h k_j`, and stage `s` (at `c = 1`) the rate at the new solution
+/// `x + h sum_j b_j k_j` (so `a_sj = b_j`, `b_s = 0`), which is the next step's first stage.
+#[derive(Debug)]
+pub struct Tableau {
+    /// `c_2 ..= c_{s-1}`: the times of the intermediate stages (`c_1 = 0`, `c_s = 1`).
+    pub c: &'static [f64],
+    /// `a_ij` of the intermediate stages: row `i - 2` holds `a_i1 ..= a_i,i-1`.
+    pub a: &'static [&'static [f64]],
+    /// The weights `b_1 ..= b_{s-1}` of the solution carried (`b_s = 0`).
+    pub b: &'static [f64],
+    /// The error weights `e = b - b*` (`b*` the embedded solution's), `e_1 ..= e_s`.
+    pub e: &'static [f64],
+    /// The order `q` of the embedded solution: the controller's exponent is `1 / (q + 1)`.
+    pub embedded_order: u32,
+}
+
+impl Tableau {
+    /// The number of stages `s` (the first and last included).
+    pub fn stages(&self) -> usize {
+        self.e.len()
+    }
+}
+
+/// Bogacki-Shampine 3(2): `b* = (7/24, 1/4, 1/3, 1/8)`.
+pub const BOGACKI_SHAMPINE: Tableau = Tableau {
+    c: &[0.5, 0.75],
+    a: &[&[0.5], &[0.0, 0.75]],
+    b: &[2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0],
+    e: &[-5.0 / 72.0, 1.0 / 12.0, 1.0 / 9.0, -1.0 / 8.0],
+    embedded_order: 2,
+};
+
+/// Dormand-Prince 5(4) (Dormand & Prince 1980, Table 2; Hairer, Norsett & Wanner I, Table 5.2):
+/// `b* = (5179/57600, 0, 7571/16695, 393/640, -92097/339200, 187/2100, 1/40)`.
+pub const DORMAND_PRINCE: Tableau = Tableau {
+    c: &[0.2, 0.3, 0.8, 8.0 / 9.0, 1.0],
+    a: &[
+        &[0.2],
+        &[3.0 / 40.0, 9.0 / 40.0],
+        &[44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0],
+        &[
+            19372.0 / 6561.0,
+            -25360.0 / 2187.0,
+            64448.0 / 6561.0,
+            -212.0 / 729.0,
+        ],
+        &[
+            9017.0 / 3168.0,
+            -355.0 / 33.0,
+            46732.0 / 5247.0,
+            49.0 / 176.0,
+            -5103.0 / 18656.0,
+        ],
+    ],
+    b: &[
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+    e: &[
+        71.0 / 57600.0,
+        0.0,
+        -71.0 / 16695.0,
+        71.0 / 1920.0,
+        -17253.0 / 339200.0,
+        22.0 / 525.0,
+        -1.0 / 40.0,
+    ],
+    embedded_order: 4,
+};
+
+/// The most stages of a pair ([`DORMAND_PRINCE`]'s seven): the workspace holds the rates of all
+/// but the last.
+pub(super) const MAX_STAGES: usize = 7;
+
+impl super::Integrator {
+    /// The embedded pair of an error-controlled integrator (`None` for Heun).
+    pub fn tableau(self) -> Option<&'static Tableau> {
+        match self {
+            super::Integrator::Heun => None,
+            super::Integrator::BogackiShampine => Some(&BOGACKI_SHAMPINE),
+            super::Integrator::DormandPrince => Some(&DORMAND_PRINCE),
+        }
+    }
+}
+
+/// `sum_j w_j k(j)` over the nonzero weights, left to right (the first term not added to a zero,
+/// so that the sums are those of the pairs written out term by term).
+#[inline]
+fn weighted(w: &[f64], k: impl Fn(usize) -> f64) -> f64 {
+    let mut acc: Option<f64> = None;
+    for (j, &wj) in w.iter().enumerate() {
+        if wj != 0.0 {
+            let t = wj * k(j);
+            acc = Some(acc.map_or(t, |a| a + t));
+        }
+    }
+    acc.unwrap_or(0.0)
+}
 
 /// What one attempt of a step did.
 enum Attempt {
@@ -60,12 +163,13 @@ enum Attempt {
     Ended(StepReport),
 }
 
-/// The factor of the next step after an error `err`, growth capped at `grow`.
-fn factor(err: f64, grow: f64) -> f64 {
+/// The factor of the next step after an error `err` of a pair with embedded order `q`, growth
+/// capped at `grow`.
+fn factor(err: f64, q: u32, grow: f64) -> f64 {
     if err <= 0.0 {
         return grow;
     }
-    (SAFETY * err.powf(-1.0 / 3.0)).clamp(FAC_MIN, grow)
+    (SAFETY * err.powf(-1.0 / f64::from(q + 1))).clamp(FAC_MIN, grow)
 }
 
 impl FluidModel {
@@ -90,10 +194,11 @@ impl FluidModel {
         h.clamp(p.dt_min(), p.dt_max)
     }
 
-    /// [`FluidModel::step`] for [`super::Integrator::BogackiShampine`] (the arguments checked
-    /// there): error-controlled sub-steps from `state.t` to `state.t + dt`.
-    pub(super) fn step_bs(
+    /// [`FluidModel::step`] for an error-controlled integrator (the arguments checked there):
+    /// sub-steps of the pair `tab` from `state.t` to `state.t + dt`.
+    pub(super) fn step_embedded(
         &mut self,
+        tab: &'static Tableau,
         state: &mut FluidState,
         dt: f64,
         vn_value: &[f64],
@@ -125,7 +230,7 @@ impl FluidModel {
         let mut h = next(dt, self.dt_next(state));
         let (mut rejected, mut after_rejection, mut accepted) = (0u32, false, 0u32);
         loop {
-            match self.attempt(state, h, vn_slope, &mut solves)? {
+            match self.attempt(tab, state, h, vn_slope, &mut solves)? {
                 Attempt::Ended(mut rep) => {
                     rep.rejected = rejected;
                     rep.substeps = accepted + 1;
@@ -142,7 +247,8 @@ impl FluidModel {
                     solves = rep.solves;
                     accepted += 1;
                     let grow = if after_rejection { 1.0 } else { FAC_MAX };
-                    state.dt_proposal = (h * factor(err, grow)).clamp(dt_min, dt_max);
+                    state.dt_proposal =
+                        (h * factor(err, tab.embedded_order, grow)).clamp(dt_min, dt_max);
                     after_rejection = false;
                     let remaining = t_end - state.t;
                     if rep.collapsed || remaining <= 1e-12 * t_end.abs().max(1.0) {
@@ -161,10 +267,11 @@ impl FluidModel {
         }
     }
 
-    /// One attempt of a step `h` from `state` (interface velocity `state.vn` at its start,
-    /// `vn_slope` over it); `solves` counts the integral-equation solves.
+    /// One attempt of a step `h` of the pair `tab` from `state` (interface velocity `state.vn`
+    /// at its start, `vn_slope` over it); `solves` counts the integral-equation solves.
     fn attempt(
         &mut self,
+        tab: &Tableau,
         state: &mut FluidState,
         h: f64,
         vn_slope: &[f64],
@@ -185,21 +292,21 @@ impl FluidModel {
         let phi_scale = state.phi.iter().fold(ell * u, |a, &v| a.max(v.abs()));
         // k1 from the state's dphi/dn (the last stage of the step before)
         w.rates.eval_state(&self.params, state);
-        std::mem::swap(&mut w.k1, &mut w.rates.k);
-        // stages 2 and 3 into work.y
-        for stage in 0..2 {
-            let (c, w) = (C[stage], &mut self.work);
-            for f in 0..3 {
-                let (k, x) = match (stage, f) {
-                    (0, 0) => (&w.k1[0], &state.r),
-                    (0, 1) => (&w.k1[1], &state.z),
-                    (0, _) => (&w.k1[2], &state.phi),
-                    (_, 0) => (&w.k2[0], &state.r),
-                    (_, 1) => (&w.k2[1], &state.z),
-                    (_, _) => (&w.k2[2], &state.phi),
-                };
-                for i in 0..nb {
-                    w.y[f][i] = x[i] + c * h * k[i];
+        std::mem::swap(&mut w.ks[0], &mut w.rates.k);
+        // the intermediate stages, their nodes into work.y
+        for (stage, (&c, row)) in tab.c.iter().zip(tab.a).enumerate() {
+            let w = &mut self.work;
+            for (f, x) in [&state.r, &state.z, &state.phi].into_iter().enumerate() {
+                let y = &mut w.y[f];
+                y.copy_from_slice(x);
+                for (j, &a) in row.iter().enumerate() {
+                    if a == 0.0 {
+                        continue;
+                    }
+                    let (ah, k) = (a * h, &w.ks[j][f]);
+                    for i in 0..nb {
+                        y[i] += ah * k[i];
+                    }
                 }
             }
             if let Some(reason) = check_surface(&self.params.boundary, &w.y[0], &w.y[1], &w.y[2]) {
@@ -243,20 +350,16 @@ impl FluidModel {
             }
             w.rates
                 .eval(&self.params, &w.y[0], &w.y[1], &w.y[2], &w.q_pred, state.v0);
-            if stage == 0 {
-                std::mem::swap(&mut w.k2, &mut w.rates.k);
-            } else {
-                std::mem::swap(&mut w.k3, &mut w.rates.k);
-            }
+            std::mem::swap(&mut w.ks[stage + 1], &mut w.rates.k);
         }
-        // the third-order solution into the state
+        // the solution carried into the state
         let w = &mut self.work;
         for (f, x) in [&mut state.r, &mut state.z, &mut state.phi]
             .into_iter()
             .enumerate()
         {
             for i in 0..nb {
-                x[i] += h * (B[0] * w.k1[f][i] + B[1] * w.k2[f][i] + B[2] * w.k3[f][i]);
+                x[i] += h * weighted(tab.b, |j| w.ks[j][f][i]);
             }
         }
         state.r[0] = 0.0;
@@ -292,18 +395,16 @@ impl FluidModel {
         if let Err(reason) = res {
             return self.defect(state, h, reason, can_retry, false);
         }
-        // k4 at the new surface, and the error of the embedded pair
+        // the last stage at the new surface, and the error of the embedded pair
         let w = &mut self.work;
         w.rates.eval_state(&self.params, state);
+        let last = tab.stages() - 1;
         let mut err = 0.0f64;
         for f in 0..3 {
             let scale = tol * if f == 2 { phi_scale } else { ell };
+            let (ks, kl) = (&w.ks, &w.rates.k[f]);
             for i in 0..nb {
-                let e = h
-                    * (E[0] * w.k1[f][i]
-                        + E[1] * w.k2[f][i]
-                        + E[2] * w.k3[f][i]
-                        + E[3] * w.rates.k[f][i]);
+                let e = h * weighted(tab.e, |j| if j < last { ks[j][f][i] } else { kl[i] });
                 err = err.max(e.abs() / scale);
             }
         }
@@ -312,7 +413,7 @@ impl FluidModel {
         }
         if err > 1.0 && can_retry {
             self.restore(state);
-            return Ok(Attempt::Rejected(factor(err, 1.0)));
+            return Ok(Attempt::Rejected(factor(err, tab.embedded_order, 1.0)));
         }
         // accepted: smoothing and remesh as after a Heun step, then the solve at that surface
         if self.smooth_and_remesh(state) {
@@ -377,10 +478,10 @@ mod tests {
     use crate::model::{Boundary, FluidModel, FluidParams, Integrator, Status};
     use crate::rayleigh_plesset::{integrate, radius_at};
 
-    fn bs(n: usize, tol: f64) -> FluidModel {
+    fn pair(integrator: Integrator, n: usize, tol: f64) -> FluidModel {
         FluidModel::new(FluidParams {
             bubble_panels: n,
-            integrator: Integrator::BogackiShampine,
+            integrator,
             tolerance: tol,
             dt_max: 0.1,
             ..FluidParams::default()
@@ -388,10 +489,14 @@ mod tests {
         .unwrap()
     }
 
+    fn bs(n: usize, tol: f64) -> FluidModel {
+        pair(Integrator::BogackiShampine, n, tol)
+    }
+
     /// R_eq at `t_end` of the free-field bubble (the default parameters, `n` panels) under
-    /// Bogacki-Shampine at `tol`, and the steps taken.
-    fn free_field_radius(n: usize, tol: f64, t_end: f64) -> (f64, u64) {
-        let mut m = bs(n, tol);
+    /// `integrator` at `tol`, and the steps taken.
+    fn free_field_radius(integrator: Integrator, n: usize, tol: f64, t_end: f64) -> (f64, u64) {
+        let mut m = pair(integrator, n, tol);
         let mut st = m.initial_state(None).unwrap();
         while st.t < t_end {
             let dt = m.dt_next(&st).min(t_end - st.t);
@@ -412,7 +517,7 @@ mod tests {
         let t_end = 0.6;
         let rp = radius_at(&integrate(p.gas, p.rho, p.p_inf, p.r0, rdot0, t_end), t_end);
         let err = |n, tol| {
-            let (r, steps) = free_field_radius(n, tol, t_end);
+            let (r, steps) = free_field_radius(Integrator::BogackiShampine, n, tol, t_end);
             ((r - rp) / rp, steps as f64)
         };
         let (space24, _) = err(24, 1e-8);
@@ -432,6 +537,139 @@ mod tests {
         assert!(time[0] < 0.05 * space24.abs(), "{time:?}");
     }
 
+    /// Dormand-Prince 5(4) error-controlled on the same free-field growth: the panels' error is
+    /// separated as in Bogacki-Shampine's test (order 2 in N at tolerance 1e-8), the time
+    /// stepping's, `err(tol) - err(1e-8)`, is below 1e-3 of it from tolerance 1e-3 on, and it
+    /// takes a fifth of Bogacki-Shampine's steps at 1e-6. (Here `dt_max` = 0.1 decides most
+    /// steps; the order in steps is the fixed-step test's below.)
+    #[test]
+    fn the_dormand_prince_pair_shows_its_order_on_the_free_field_bubble() {
+        let p = FluidParams::default();
+        let rdot0 = p.gas.energy_start_speed(p.rho, p.p_inf, p.r0, p.r_max);
+        let t_end = 0.6;
+        let rp = radius_at(&integrate(p.gas, p.rho, p.p_inf, p.r0, rdot0, t_end), t_end);
+        let err = |n, tol| {
+            let (r, steps) = free_field_radius(Integrator::DormandPrince, n, tol, t_end);
+            ((r - rp) / rp, steps as f64)
+        };
+        let (space24, _) = err(24, 1e-8);
+        let (space48, _) = err(48, 1e-8);
+        // measured: -1.1818e-3 and -2.9548e-4 (Bogacki-Shampine's to four digits)
+        let space_order = (space24 / space48).log2();
+        assert!((1.8..2.2).contains(&space_order), "{space24:e} {space48:e}");
+        let tols = [1e-3, 1e-4, 1e-5, 1e-6];
+        let runs: Vec<(f64, f64)> = tols.iter().map(|&t| err(24, t)).collect();
+        let time: Vec<f64> = runs.iter().map(|r| (r.0 - space24).abs()).collect();
+        // measured: 5.5e-7, 5.4e-7, 4.2e-7, 7.5e-8 in 9, 9, 10, 11 steps
+        assert!(time.iter().all(|&e| e < 1e-3 * space24.abs()), "{time:?}");
+        assert!(time[3] < time[0], "{time:?}");
+        // measured: 11 against 58
+        let (_, bs_steps) = free_field_radius(Integrator::BogackiShampine, 24, 1e-6, t_end);
+        assert!(
+            runs[3].1 < 0.25 * bs_steps as f64,
+            "{} {bs_steps}",
+            runs[3].1
+        );
+    }
+
+    /// R_eq at `t_end` of the free-field bubble (24 panels) in `n` equal steps of `integrator`:
+    /// each call's proposal is set to the step and the tolerance is loose enough (0.1) that no
+    /// step is rejected, so the pair runs as a fixed-step method.
+    fn fixed_steps(integrator: Integrator, n: u32, t_end: f64) -> f64 {
+        let mut m = pair(integrator, 24, 0.1);
+        let mut st = m.initial_state(None).unwrap();
+        let h = t_end / f64::from(n);
+        for k in 0..n {
+            st.dt_proposal = h;
+            let dt = if k + 1 == n { t_end - st.t } else { h };
+            let rep = m.step(&mut st, dt, &[], &[]).unwrap();
+            assert_eq!((rep.rejected, rep.substeps), (0, 1), "{rep:?}");
+        }
+        equivalent_radius(volume(&st.r, &st.z))
+    }
+
+    /// The orders of the pairs in fixed steps on the free-field bubble (t = 1.2: the growth from
+    /// R = 0.4 to 1 and the start of the collapse), against the same surface in 192 steps (which
+    /// leaves the panels' error out): from 24 to 48 steps Dormand-Prince's error falls as
+    /// steps^-6.3 (measured 6.73e-6 to 8.28e-8; 5.8 from 12 to 24), at least the order 5 of the
+    /// solution it carries, and Bogacki-Shampine's as steps^-3.1 (1.12e-4 to 1.31e-5).
+    #[test]
+    fn the_pairs_show_their_orders_in_fixed_steps() {
+        let t_end = 1.2;
+        for (integ, lo, hi) in [
+            (Integrator::DormandPrince, 4.0, 7.0),
+            (Integrator::BogackiShampine, 2.7, 3.4),
+        ] {
+            let fine = fixed_steps(integ, 192, t_end);
+            let e: Vec<f64> = [12, 24, 48]
+                .iter()
+                .map(|&n| (fixed_steps(integ, n, t_end) - fine).abs())
+                .collect();
+            let order = (e[1] / e[2]).log2();
+            assert!((lo..hi).contains(&order), "{integ:?}: {e:?}, order {order}");
+        }
+    }
+
+    /// The pairs' tables are consistent: every intermediate row sums to its `c`, the solution
+    /// weights and the embedded ones to one (the error weights to zero), and the solution's
+    /// weights meet the quadrature conditions `sum b c^k = 1/(k+1)` below its order (k <= 3).
+    #[test]
+    fn the_tables_are_consistent() {
+        for tab in [&super::BOGACKI_SHAMPINE, &super::DORMAND_PRINCE] {
+            assert_eq!(tab.c.len(), tab.a.len());
+            assert_eq!(tab.b.len() + 1, tab.stages());
+            for (c, row) in tab.c.iter().zip(tab.a) {
+                assert!((row.iter().sum::<f64>() - c).abs() < 1e-14, "{c} {row:?}");
+            }
+            assert!((tab.b.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+            assert!(tab.e.iter().sum::<f64>().abs() < 1e-14);
+            let cs: Vec<f64> = std::iter::once(0.0).chain(tab.c.iter().copied()).collect();
+            let moment = |k: i32| {
+                tab.b
+                    .iter()
+                    .zip(&cs)
+                    .map(|(b, c)| b * c.powi(k))
+                    .sum::<f64>()
+            };
+            let order = tab.embedded_order + 1;
+            for k in 1..order.min(4) as i32 {
+                assert!(
+                    (moment(k) - 1.0 / f64::from(k + 1)).abs() < 1e-14,
+                    "b c^{k}"
+                );
+            }
+        }
+    }
+
+    /// Dormand-Prince's rejected attempt restores the state bit for bit, as Bogacki-Shampine's.
+    #[test]
+    fn a_rejected_dormand_prince_step_restores_the_state() {
+        let mut m = pair(Integrator::DormandPrince, 16, 1e-6);
+        let mut st = m.initial_state(None).unwrap();
+        for _ in 0..3 {
+            let dt = m.dt_next(&st);
+            m.step(&mut st, dt, &[], &[]).unwrap();
+        }
+        let before = st.clone();
+        let mut solves = 0;
+        let h = 200.0 * m.dt_next(&st);
+        match m
+            .attempt(&super::DORMAND_PRINCE, &mut st, h, &[], &mut solves)
+            .unwrap()
+        {
+            Attempt::Rejected(shrink) => assert!(shrink < 1.0),
+            _ => panic!("a step of 200 proposals was accepted"),
+        }
+        assert_eq!(st, before);
+        // 200 of its long steps run past the collapse: a call of 0.2 from a proposal that long
+        let h = h.min(0.2);
+        st.dt_proposal = h;
+        let rep = m.step(&mut st, h, &[], &[]).unwrap();
+        assert!(rep.rejected >= 1 && rep.substeps > 1, "{rep:?}");
+        assert_eq!((st.status, st.t), (Status::Running, before.t + h));
+        assert_eq!(st.history.rejected, rep.rejected as u64);
+    }
+
     /// A rejected attempt leaves the state as it was, bit for bit, and a step that starts with
     /// a rejection retries shorter and still ends where it was asked to.
     #[test]
@@ -446,7 +684,10 @@ mod tests {
         let mut solves = 0;
         // far beyond the proposal: the error is too large, or a stage surface invalid
         let h = 200.0 * m.dt_next(&st);
-        match m.attempt(&mut st, h, &[], &mut solves).unwrap() {
+        match m
+            .attempt(&super::BOGACKI_SHAMPINE, &mut st, h, &[], &mut solves)
+            .unwrap()
+        {
             Attempt::Rejected(shrink) => assert!(shrink < 1.0),
             _ => panic!("a step of 200 proposals was accepted"),
         }
@@ -475,7 +716,10 @@ mod tests {
         let before = st.clone();
         let mut solves = 0;
         // the start's speed (about 2) carries the poles through each other in 0.5
-        match m.attempt(&mut st, 0.5, &[], &mut solves).unwrap() {
+        match m
+            .attempt(&super::BOGACKI_SHAMPINE, &mut st, 0.5, &[], &mut solves)
+            .unwrap()
+        {
             Attempt::Rejected(shrink) => assert_eq!(shrink, super::FAC_MIN),
             Attempt::Accepted(e) => panic!("accepted with {e}"),
             Attempt::Ended(r) => panic!("ended: {r:?}"),

@@ -2,9 +2,8 @@
 
 use super::collapse::check_surface;
 use super::collapse::{Collapse, JetDirection};
-use super::params::{
-    FluidParams, Integrator, PressureMethod, TangentialDerivative, SPHERE_SMOOTHING_EVERY,
-};
+use super::params::{FluidParams, PressureMethod, TangentialDerivative, SPHERE_SMOOTHING_EVERY};
+use super::rk::MAX_STAGES;
 use super::state::{FluidState, Status};
 use super::{BubbleEnd, FluidModel};
 use crate::bem::Bem;
@@ -158,9 +157,8 @@ pub(super) struct Workspace {
     pub(super) backup: [Vec<f64>; 4],
     /// Structure potential at the start of the step.
     pub(super) backup_struct: Vec<f64>,
-    /// Rates of the second and third Bogacki-Shampine stages.
-    pub(super) k2: [Vec<f64>; 3],
-    pub(super) k3: [Vec<f64>; 3],
+    /// Rates of the stages of an embedded pair but its last (model/rk.rs; the last is `rates`).
+    pub(super) ks: [[Vec<f64>; 3]; MAX_STAGES - 1],
     /// Interface velocity at the start of the (sub-)step being finished.
     pub(super) vn_start: Vec<f64>,
     tmp: Vec<f64>,
@@ -180,8 +178,7 @@ impl Workspace {
             q_s: v(ns),
             backup: [v(nb), v(nb), v(nb), v(nb)],
             backup_struct: v(ns),
-            k2: [v(nb), v(nb), v(nb)],
-            k3: [v(nb), v(nb), v(nb)],
+            ks: std::array::from_fn(|_| [v(nb), v(nb), v(nb)]),
             vn_start: v(ns),
             tmp: v(nb.max(ns)),
             tmp2: v(nb),
@@ -264,11 +261,11 @@ impl FluidModel {
     /// takes steps that destroy the surface. Where `P_g <= P_inf` the report's rule is the binding
     /// one.
     ///
-    /// Under [`Integrator::BogackiShampine`] the error controller's proposal instead, clamped
-    /// to the same bounds.
+    /// Under an error-controlled integrator ([`super::Integrator::tableau`]) the controller's
+    /// proposal instead, clamped to the same bounds.
     pub fn dt_next(&self, state: &FluidState) -> f64 {
         let p = &self.params;
-        if p.integrator == Integrator::BogackiShampine {
+        if p.integrator.tableau().is_some() {
             return state.dt_proposal.clamp(p.dt_min(), p.dt_max);
         }
         let (qmax, rate) = self.speed_and_rate_max(state);
@@ -282,7 +279,7 @@ impl FluidModel {
         dt.clamp(p.dt_min(), p.dt_max)
     }
 
-    /// Advance by `dt` (Heun, Eqs. 14-15, or Bogacki-Shampine in error-controlled sub-steps
+    /// Advance by `dt` (Heun, Eqs. 14-15, or an embedded pair in error-controlled sub-steps
     /// that end at `t + dt`: [`FluidParams::integrator`]). `vn(t) = vn_value + vn_slope
     /// (t - state.t)` on the interface (positive into the fluid, so dphi/dn = -vn). On an invalid
     /// surface returns `Err(InvalidSurface)` with `state` left at the last valid state (status
@@ -325,8 +322,8 @@ impl FluidModel {
                 "state does not belong to this model".into(),
             ));
         }
-        if self.params.integrator == Integrator::BogackiShampine {
-            return self.step_bs(state, dt, vn_value, vn_slope);
+        if let Some(tab) = self.params.integrator.tableau() {
+            return self.step_embedded(tab, state, dt, vn_value, vn_slope);
         }
         let mut solves = 0u32;
         // backup of the last valid state (no allocation: copies into the workspace)

@@ -51,6 +51,8 @@ pub enum Integrator {
     Heun,
     /// Bogacki-Shampine 3(2) with the local error below `tolerance`.
     BogackiShampine,
+    /// Dormand-Prince 5(4) with the local error below `tolerance`.
+    DormandPrince,
 }
 
 impl Integrator {
@@ -74,12 +76,13 @@ pub struct Numerics {
     /// Largest step (default 0.01, > 0).
     #[serde(default = "d_001")]
     pub dt_max: f64,
-    /// Default `"heun"` (with `dphi_max`); `"bogacki_shampine"` (with `tolerance`). Written
+    /// Default `"heun"` (with `dphi_max`); `"bogacki_shampine"` or `"dormand_prince"` (with
+    /// `tolerance`). Written
     /// into the effective scene only when not the default, so that the scenes (and sweep case
     /// ids) of Heun runs are those from before the key existed.
     #[serde(default, skip_serializing_if = "Integrator::is_heun")]
     pub integrator: Integrator,
-    /// Local error tolerance of `"bogacki_shampine"`, relative to the bubble's equivalent radius
+    /// Local error tolerance of `"bogacki_shampine"` and `"dormand_prince"`, relative to the bubble's equivalent radius
     /// and its largest potential (default 1e-4, within [1e-8, 0.1]; written out when not the
     /// default).
     #[serde(default = "d_tolerance", skip_serializing_if = "is_default_tolerance")]
