@@ -5,7 +5,8 @@
 //! values themselves, so the FMUs never need to know presets.
 //!
 //! A preset sets only the fluid's resolution and step control (bubble panels, the panels of a
-//! paneled sphere or patch, `dphi_max`, `dt_max`): the structure's mesh is the scene's own.
+//! paneled sphere or patch, the integrator and its step control): the structure's mesh is the
+//! scene's own.
 
 use serde::{Deserialize, Serialize};
 
@@ -42,6 +43,14 @@ const PATCHES: &[&str] = &["compliant_patch"];
 /// The boundaries without a structure participant (no coupling).
 const RIGID: &[&str] = &["free_field", "rigid_wall", "rigid_sphere"];
 const COMPLIANT: &[&str] = &["compliant_sphere", "compliant_patch"];
+/// Where `fine` runs Dormand-Prince 5(4) (measured cheaper at its accuracy), and where Heun.
+const DP_FINE: &[&str] = &["rigid_wall"];
+const HEUN_FINE: &[&str] = &[
+    "free_field",
+    "rigid_sphere",
+    "compliant_sphere",
+    "compliant_patch",
+];
 
 impl Preset {
     /// Every preset's name, for messages and documentation.
@@ -92,14 +101,20 @@ impl Preset {
             s("numerics", "dt_max", &[], Float(0.01)),
         ];
         // Fine: the fourth-order spline surface (at N = 48 its spatial error is below the step's
-        // on the reference cases) and a quarter of the standard step.
+        // on the reference cases) and a quarter of the standard step; on rigid_wall instead the
+        // error-controlled Dormand-Prince 5(4) at tolerance 1e-6 (8.2e-7 from the reference at
+        // about a tenth of the Heun steps' cost, measured: docs/ACCURACY.md, "Fourth order in
+        // time"). The other cases keep Heun until measured.
         const FINE: &[Setting] = &[
             s("numerics", "surface", &[], Str("spline")),
             s("bubble", "panels", &[], Int(48)),
             s("boundary", "sphere_panels", SPHERES, Int(120)),
             s("boundary", "patch_panels", PATCHES, Int(40)),
-            s("numerics", "dphi_max", &[], Float(0.0025)),
-            s("numerics", "dt_max", &[], Float(0.0025)),
+            s("numerics", "integrator", DP_FINE, Str("dormand_prince")),
+            s("numerics", "tolerance", DP_FINE, Float(1e-6)),
+            s("numerics", "dt_max", DP_FINE, Float(0.05)),
+            s("numerics", "dphi_max", HEUN_FINE, Float(0.0025)),
+            s("numerics", "dt_max", HEUN_FINE, Float(0.0025)),
         ];
         match self {
             Preset::Draft => DRAFT,
@@ -207,10 +222,13 @@ kind = "rigid_wall"
         assert_eq!(d.bubble.panels, 16);
         assert_eq!(d.numerics.integrator, crate::Integrator::BogackiShampine);
         assert_eq!((d.numerics.tolerance, d.numerics.dt_max), (1e-3, 0.05));
-        // a key in the file wins
-        let d = with("[numerics]\npreset = \"fine\"\ndphi_max = 0.007\n", &[]);
-        assert_eq!((d.bubble.panels, d.numerics.dphi_max), (48, 0.007));
-        assert_eq!(d.numerics.dt_max, 0.0025);
+        // a key in the file wins (fine on a rigid wall: Dormand-Prince at 1e-6, dt_max 0.05)
+        let d = with("[numerics]\npreset = \"fine\"\ntolerance = 1e-7\n", &[]);
+        assert_eq!((d.bubble.panels, d.numerics.tolerance), (48, 1e-7));
+        assert_eq!(d.numerics.integrator, crate::Integrator::DormandPrince);
+        assert_eq!(d.numerics.dt_max, 0.05);
+        let d = with("", &["numerics.preset=fine", "numerics.integrator=heun"]);
+        assert_eq!(d.numerics.integrator, crate::Integrator::Heun);
         // and so does --set
         let d = with("", &["numerics.preset=fine", "bubble.panels=40"]);
         assert_eq!(d.bubble.panels, 40);
@@ -238,6 +256,24 @@ kind = "rigid_wall"
             .values("compliant_sphere")
             .iter()
             .any(|(k, v)| k == "boundary.sphere_panels" && v == "120"));
+        // fine runs Dormand-Prince on the rigid wall only, Heun at dphi_max 0.0025 elsewhere
+        for kind in [
+            "free_field",
+            "rigid_sphere",
+            "compliant_sphere",
+            "compliant_patch",
+        ] {
+            let v = Preset::Fine.values(kind);
+            assert!(v.iter().all(|(k, _)| k != "numerics.integrator"), "{kind}");
+            assert!(v
+                .iter()
+                .any(|(k, x)| k == "numerics.dt_max" && x == "0.0025"));
+        }
+        let wall = Preset::Fine.values("rigid_wall");
+        assert!(wall
+            .iter()
+            .any(|(k, v)| k == "numerics.integrator" && v == "dormand_prince"));
+        assert!(wall.iter().all(|(k, _)| k != "numerics.dphi_max"));
         // a coupled draft keeps Heun (the explicit coupling needs its shorter steps)
         let draft = Preset::Draft.values("compliant_sphere");
         assert!(draft.iter().all(|(k, _)| k != "numerics.integrator"));

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (membrane_dz)" guid="{41e336bf-b8d1-90f7-d066-c31cb6db4fbb}" description="Axisymmetric boundary-element bubble model; scene membrane_dz" generationTool="bubble-cosim 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (membrane_dz)" guid="{dede7a20-8efb-6208-d006-808e3ee03efb}" description="Axisymmetric boundary-element bubble model; scene membrane_dz" generationTool="bubble-cosim 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -51,7 +51,7 @@
       <Real unit="1" start="200.0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="tolerance" valueReference="10" description="local error tolerance (integrator bogacki_shampine)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tolerance" valueReference="10" description="local error tolerance (integrators bogacki_shampine, dormand_prince)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.0001"/>
     </ScalarVariable>
     <!-- index 11 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (rigid_wall)" guid="{a58ba8ce-b7f7-21e2-8b03-389ce274f161}" description="Axisymmetric boundary-element bubble model; scene rigid_wall" generationTool="bubble-cosim 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (rigid_wall)" guid="{b96de2b4-501a-1edd-974c-938b376a4c21}" description="Axisymmetric boundary-element bubble model; scene rigid_wall" generationTool="bubble-cosim 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -55,7 +55,7 @@
       <Real unit="1" start="100000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="tolerance" valueReference="11" description="local error tolerance (integrator bogacki_shampine)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tolerance" valueReference="11" description="local error tolerance (integrators bogacki_shampine, dormand_prince)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.0001"/>
     </ScalarVariable>
     <!-- index 12 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (shima_composite)" guid="{5643e4a1-2c47-bcd4-0951-afb52db83a50}" description="Axisymmetric boundary-element bubble model; scene shima_composite" generationTool="bubble-cosim 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bubble_fluid (shima_composite)" guid="{bb7b42a3-bf44-9c3e-f060-36d49dcde1ee}" description="Axisymmetric boundary-element bubble model; scene shima_composite" generationTool="bubble-cosim 0.2.0" version="0.2.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bubble_fluid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -51,7 +51,7 @@
       <Real unit="1" start="100000.0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="tolerance" valueReference="10" description="local error tolerance (integrator bogacki_shampine)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tolerance" valueReference="10" description="local error tolerance (integrators bogacki_shampine, dormand_prince)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.0001"/>
     </ScalarVariable>
     <!-- index 11 -->
