@@ -216,7 +216,7 @@ def label_of(row):
 
 
 # What a sweep file sets for all its cases (not an axis column of its sweep.csv).
-FILE_VARIANT = {".spline.": "surface=spline", ".bs.": "integrator=bogacki_shampine", ".spherical.": "the spherical model"}
+FILE_VARIANT = {".spline.": "surface=spline", ".bs.": "integrator=bogacki_shampine", ".dp.": "surface=spline integrator=dormand_prince", ".spherical.": "the spherical model"}
 
 
 def variant_of(row, file=""):
@@ -469,7 +469,7 @@ def write_doc(cases):
         w("|---|---|---|---|---|")
         selfc = name.startswith("vapour_wall")
         for f in files:
-            if ".options." in f or ".bs." in f or ".spherical." in f:
+            if ".options." in f or ".bs." in f or ".dp." in f or ".spherical." in f:
                 continue
             surf = "spline" if ".spline." in f else "linear"
             ps, pt, sp_txt, t_txt = orders(name, f, n_time=24 if surf == "spline" else 48, self_convergence=selfc)
@@ -501,6 +501,12 @@ def write_doc(cases):
         ratio = f"{std[1] / wall:.0f}x" if wall and std[1] else "-"
         w(f"| {name} | {fmt(e, '.2e')}, {fmt(wall, '.4f')} | {fmt(std[0], '.2e')}, {fmt(std[1], '.3f')} | {ratio} |")
     w("")
+    # "Fourth order in time" is measured by hand (one case at a time on one core): kept as written
+    kept = DOC.read_text() if DOC.exists() else ""
+    if "## Fourth order in time\n" in kept:
+        kept = kept[kept.index("## Fourth order in time\n"):]
+        lines.extend(kept[:kept.index("## Presets\n")].rstrip("\n").split("\n"))
+        w("")
     w("## Presets")
     w("")
     w("`numerics.preset` (or `--preset`; `crates/scene/src/presets.rs`) fills in the fluid's resolution and step keys a")
