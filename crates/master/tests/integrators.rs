@@ -7,7 +7,7 @@ mod common;
 use common::{cosim, fresh_dir, summary};
 
 /// compliant_sphere to t = 1.2 (the growth and the start of the collapse; the collapse itself
-/// under Dormand-Prince's error control is slow through the implicit coupling, docs/ACCURACY.md,
+/// under Dormand-Prince's error control stalls near the sphere, coupled or not, docs/ACCURACY.md,
 /// "Fourth order in time") in-process, once with Heun and once with Dormand-Prince at the default
 /// tolerance on each surface: every run reaches t_end under the serial implicit coupling, and the
 /// largest equivalent radius of Dormand-Prince on the Heun run's panels is Heun's within 1e-4
