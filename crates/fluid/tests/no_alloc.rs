@@ -22,7 +22,7 @@ fn count_steps(params: FluidParams, steps: usize) -> (usize, u64) {
     let dt = model.dt_next(&st);
     model.step(&mut st, dt, &vn, &slope).unwrap();
     let a0 = model.bem_stats().assemblies;
-    let bs = model.params().integrator == Integrator::BogackiShampine;
+    let bs = model.params().integrator.tableau().is_some();
     let (allocs, ()) = alloc_count::allocations_during(|| {
         for k in 0..steps {
             if bs && k % 3 == 0 {
@@ -114,12 +114,14 @@ fn cases() -> Vec<FluidParams> {
         },
     ];
     // each case under the error-controlled integrator too
-    let bs: Vec<FluidParams> = heun
-        .iter()
-        .map(|p| FluidParams {
-            integrator: Integrator::BogackiShampine,
-            ..p.clone()
+    let pairs: Vec<FluidParams> = [Integrator::BogackiShampine, Integrator::DormandPrince]
+        .into_iter()
+        .flat_map(|integrator| {
+            heun.iter().map(move |p| FluidParams {
+                integrator,
+                ..p.clone()
+            })
         })
         .collect();
-    heun.into_iter().chain(bs).collect()
+    heun.into_iter().chain(pairs).collect()
 }
