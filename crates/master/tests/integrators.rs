@@ -1,18 +1,19 @@
 //! The error-controlled integrators of the bubble surface (`numerics.integrator`,
 //! crates/fluid/src/model/rk.rs) coupled to a structure through the master: Dormand-Prince 5(4)
-//! under the default implicit coupling on compliant_sphere, with linear panels and with the spline
-//! surface, against the report's Heun step on the same scene.
+//! under the default implicit coupling on membrane_dz (a finite-element wall under a patch), with
+//! linear panels and with the spline surface, against the report's Heun step on the same scene.
+//! On the sphere boundaries the scene refuses it (its steps stall near the collapse there:
+//! docs/ACCURACY.md, "Fourth order in time").
 
 mod common;
-use common::{cosim, fresh_dir, summary};
+use common::{cosim, fresh_dir, History};
 
-/// compliant_sphere to t = 1.2 (the growth and the start of the collapse; the collapse itself
-/// under Dormand-Prince's error control stalls near the sphere, coupled or not, docs/ACCURACY.md,
-/// "Fourth order in time") in-process, once with Heun and once with Dormand-Prince at the default
-/// tolerance on each surface: every run reaches t_end under the serial implicit coupling, and the
-/// largest equivalent radius of Dormand-Prince on the Heun run's panels is Heun's within 1e-4
-/// (measured 2.1e-5, Heun's own time error), on the spline surface within 1.5e-3 (measured 8.2e-4:
-/// the linear panels' spatial error at N = 30).
+/// membrane_dz to t = 0.8 (the collapse toward the wall, before the jet; at the collapse itself
+/// Dormand-Prince at the default tolerance ends with a node across the axis at t = 0.92652, Heun
+/// with the poles meeting at 0.92466: a known gap) in-process, once with Heun and once with
+/// Dormand-Prince on each surface: every run reaches t_end under the serial implicit coupling, and
+/// the equivalent radius at t_end of Dormand-Prince on Heun's panels is Heun's within 3e-3
+/// (measured 1.9e-3, 2026-12-24; the spline surface within 1e-2).
 #[test]
 fn dormand_prince_runs_coupled_under_the_implicit_coupling() {
     let dir = fresh_dir("integrators", "compliant");
@@ -20,11 +21,11 @@ fn dormand_prince_runs_coupled_under_the_implicit_coupling() {
         let out = dir.join(name);
         let mut args = vec![
             "run",
-            "scenes/compliant_sphere.toml",
+            "scenes/membrane_dz.toml",
             "--in-process",
             "--no-plots",
             "--set",
-            "time.t_end=1.2",
+            "time.t_end=0.8",
             "--out",
             out.to_str().unwrap(),
         ];
@@ -37,7 +38,7 @@ fn dormand_prince_runs_coupled_under_the_implicit_coupling() {
             "{name}: {}",
             String::from_utf8_lossy(&o.stderr)
         );
-        let s = summary(&out);
+        let s = common::summary(&out);
         assert_eq!(s["end_reason"], "reached time.t_end", "{name}: {s}");
         let coupling = s["coupling"].as_str().unwrap().to_owned();
         assert!(
@@ -48,7 +49,8 @@ fn dormand_prince_runs_coupled_under_the_implicit_coupling() {
             s["mean_iterations_per_step"].as_f64().unwrap() > 1.0,
             "{name}"
         );
-        s["r_eq_max"].as_f64().unwrap()
+        let h = History::of(&out);
+        h.last()[h.col("r_eq")]
     };
     let heun = run("heun", &[]);
     let dp = run("dp", &["numerics.integrator=dormand_prince"]);
@@ -59,8 +61,9 @@ fn dormand_prince_runs_coupled_under_the_implicit_coupling() {
             "numerics.surface=spline",
         ],
     );
-    assert!((dp - heun).abs() < 1e-4, "{dp} {heun}");
-    assert!((spline - heun).abs() < 1.5e-3, "{spline} {heun}");
+    println!("r_eq at t_end: heun {heun}, dormand_prince {dp}, with the spline surface {spline}");
+    assert!((dp - heun).abs() < 3e-3 * heun, "{dp} {heun}");
+    assert!((spline - heun).abs() < 1e-2 * heun, "{spline} {heun}");
     assert!(spline != dp, "the spline surface was not used");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -1284,3 +1284,22 @@ fn the_preload_key_round_trips_and_the_membrane_refuses_a_sudden_one() {
     assert_eq!(e.key(), Some("structure.preload"));
     assert!(e.to_string().contains("preloaded state"), "{e}");
 }
+
+/// Dormand-Prince on a sphere boundary is refused at its key (it stalls near the collapse there,
+/// measured: docs/ACCURACY.md, "Fourth order in time"), and accepted on a wall.
+#[test]
+fn dormand_prince_is_refused_where_it_stalls() {
+    for kind in ["rigid_sphere", "compliant_sphere"] {
+        let text = load(kind).to_toml_string();
+        let e = err(&text, &["numerics.integrator=dormand_prince"]).to_string();
+        assert!(
+            e.contains("numerics.integrator")
+                && e.contains(&format!("boundary.kind = \"{kind}\""))
+                && e.contains("stalls"),
+            "{e}"
+        );
+    }
+    let wall = load("rigid_wall").to_toml_string();
+    let o = vec!["numerics.integrator=dormand_prince".to_string()];
+    scene::from_str_checked(&wall, "test.toml", &o, &rules).unwrap();
+}
