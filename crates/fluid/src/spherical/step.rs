@@ -4,48 +4,28 @@
 
 use super::*;
 
-/// Dormand-Prince 5(4) tableau.
-const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
-const A: [[f64; 6]; 7] = [
-    [0.0; 6],
-    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [
-        19372.0 / 6561.0,
-        -25360.0 / 2187.0,
-        64448.0 / 6561.0,
-        -212.0 / 729.0,
-        0.0,
-        0.0,
-    ],
-    [
-        9017.0 / 3168.0,
-        -355.0 / 33.0,
-        46732.0 / 5247.0,
-        49.0 / 176.0,
-        -5103.0 / 18656.0,
-        0.0,
-    ],
-    [
-        35.0 / 384.0,
-        0.0,
-        500.0 / 1113.0,
-        125.0 / 192.0,
-        -2187.0 / 6784.0,
-        11.0 / 84.0,
-    ],
-];
-/// Fifth-order minus embedded fourth-order weights.
-const E: [f64; 7] = [
-    71.0 / 57600.0,
-    0.0,
-    -71.0 / 16695.0,
-    71.0 / 1920.0,
-    -17253.0 / 339200.0,
-    22.0 / 525.0,
-    -1.0 / 40.0,
-];
+// Dormand-Prince 5(4): the boundary elements' tableau (crates/fluid/src/model/rk.rs)
+use crate::model::DORMAND_PRINCE as DP;
+
+/// The time of stage `st` (from 0) within the step: 0 for the first, 1 for the last (the first
+/// of the next step).
+fn stage_time(st: usize) -> f64 {
+    match st {
+        0 => 0.0,
+        s if s <= DP.c.len() => DP.c[s - 1],
+        _ => 1.0,
+    }
+}
+
+/// The coefficient of stage `j`'s rate in stage `st` (`j < st`): the tableau's row, and for the
+/// last stage the weights of the solution.
+fn stage_weight(st: usize, j: usize) -> f64 {
+    if st <= DP.a.len() {
+        DP.a[st - 1][j]
+    } else {
+        DP.b[j]
+    }
+}
 
 /// Most integrator attempts of one call of [`SphericalModel::step`].
 const MAX_ATTEMPTS: usize = 1_000_000;
@@ -170,14 +150,14 @@ impl SphericalModel {
                 let mut ys = y;
                 for (j, kj) in k.iter().enumerate().take(st) {
                     for c in 0..4 {
-                        ys[c] += hh * A[st][j] * kj[c];
+                        ys[c] += hh * stage_weight(st, j) * kj[c];
                     }
                 }
                 if ys[0] <= 0.0 || ys.iter().any(|v| !v.is_finite()) {
                     ok = false;
                     break;
                 }
-                k[st] = self.rates(&ys, s.v0, &vn_at(t + C[st] * hh)).0;
+                k[st] = self.rates(&ys, s.v0, &vn_at(t + stage_time(st) * hh)).0;
             }
             let mut y1 = y;
             let mut err2 = 0.0;
@@ -186,9 +166,9 @@ impl SphericalModel {
                     let mut inc = 0.0;
                     let mut e = 0.0;
                     for st in 0..7 {
-                        let b = if st < 6 { A[6][st] } else { 0.0 };
+                        let b = DP.b.get(st).copied().unwrap_or(0.0);
                         inc += b * k[st][c];
-                        e += E[st] * k[st][c];
+                        e += DP.e[st] * k[st][c];
                     }
                     y1[c] += hh * inc;
                     let scale = tol * (sc[c] + y[c].abs().max(y1[c].abs()));
