@@ -489,10 +489,6 @@ mod tests {
         .unwrap()
     }
 
-    fn bs(n: usize, tol: f64) -> FluidModel {
-        pair(Integrator::BogackiShampine, n, tol)
-    }
-
     /// R_eq at `t_end` of the free-field bubble (the default parameters, `n` panels) under
     /// `integrator` at `tol`, and the steps taken.
     fn free_field_radius(integrator: Integrator, n: usize, tol: f64, t_end: f64) -> (f64, u64) {
@@ -641,40 +637,12 @@ mod tests {
         }
     }
 
-    /// Dormand-Prince's rejected attempt restores the state bit for bit, as Bogacki-Shampine's.
-    #[test]
-    fn a_rejected_dormand_prince_step_restores_the_state() {
-        let mut m = pair(Integrator::DormandPrince, 16, 1e-6);
-        let mut st = m.initial_state(None).unwrap();
-        for _ in 0..3 {
-            let dt = m.dt_next(&st);
-            m.step(&mut st, dt, &[], &[]).unwrap();
-        }
-        let before = st.clone();
-        let mut solves = 0;
-        let h = 200.0 * m.dt_next(&st);
-        match m
-            .attempt(&super::DORMAND_PRINCE, &mut st, h, &[], &mut solves)
-            .unwrap()
-        {
-            Attempt::Rejected(shrink) => assert!(shrink < 1.0),
-            _ => panic!("a step of 200 proposals was accepted"),
-        }
-        assert_eq!(st, before);
-        // 200 of its long steps run past the collapse: a call of 0.2 from a proposal that long
-        let h = h.min(0.2);
-        st.dt_proposal = h;
-        let rep = m.step(&mut st, h, &[], &[]).unwrap();
-        assert!(rep.rejected >= 1 && rep.substeps > 1, "{rep:?}");
-        assert_eq!((st.status, st.t), (Status::Running, before.t + h));
-        assert_eq!(st.history.rejected, rep.rejected as u64);
-    }
-
-    /// A rejected attempt leaves the state as it was, bit for bit, and a step that starts with
-    /// a rejection retries shorter and still ends where it was asked to.
-    #[test]
-    fn a_rejected_step_restores_the_state() {
-        let mut m = bs(16, 1e-6);
+    /// A rejected attempt of `integrator` leaves the state as it was, bit for bit, and a step
+    /// of at most `cap` that starts with a rejection retries shorter and still ends where it was
+    /// asked to.
+    fn a_rejected_attempt_restores_the_state(integrator: Integrator, cap: f64) {
+        let tableau = integrator.tableau().expect("an embedded pair");
+        let mut m = pair(integrator, 16, 1e-6);
         let mut st = m.initial_state(None).unwrap();
         for _ in 0..3 {
             let dt = m.dt_next(&st);
@@ -684,21 +652,35 @@ mod tests {
         let mut solves = 0;
         // far beyond the proposal: the error is too large, or a stage surface invalid
         let h = 200.0 * m.dt_next(&st);
-        match m
-            .attempt(&super::BOGACKI_SHAMPINE, &mut st, h, &[], &mut solves)
-            .unwrap()
-        {
+        match m.attempt(tableau, &mut st, h, &[], &mut solves).unwrap() {
             Attempt::Rejected(shrink) => assert!(shrink < 1.0),
-            _ => panic!("a step of 200 proposals was accepted"),
+            _ => panic!("{integrator:?}: a step of 200 proposals was accepted"),
         }
         assert_eq!(st, before);
         // a proposal that optimistic: the step tries it, rejects and retries within the call
+        let h = h.min(cap);
         st.dt_proposal = h;
         let rep = m.step(&mut st, h, &[], &[]).unwrap();
-        assert!(rep.rejected >= 1 && rep.substeps > 1, "{rep:?}");
+        assert!(
+            rep.rejected >= 1 && rep.substeps > 1,
+            "{integrator:?}: {rep:?}"
+        );
         assert_eq!((st.status, st.t), (Status::Running, before.t + h));
         assert_eq!(st.history.rejected, rep.rejected as u64);
         assert_eq!(st.steps, before.steps + rep.substeps as u64);
+    }
+
+    /// Dormand-Prince's rejected attempt restores the state bit for bit, as Bogacki-Shampine's;
+    /// 200 of its long steps run past the collapse, so its retried call is of at most 0.2.
+    #[test]
+    fn a_rejected_dormand_prince_step_restores_the_state() {
+        a_rejected_attempt_restores_the_state(Integrator::DormandPrince, 0.2);
+    }
+
+    /// Bogacki-Shampine's (the whole optimistic proposal retried within one call).
+    #[test]
+    fn a_rejected_step_restores_the_state() {
+        a_rejected_attempt_restores_the_state(Integrator::BogackiShampine, f64::INFINITY);
     }
 
     /// A stage whose surface is invalid (a step long enough to turn the bubble inside out) is a
