@@ -22,6 +22,44 @@ fn value_text(v: &Value) -> String {
     }
 }
 
+/// The FMI version an FMU is packed for: one shared library serves both, the
+/// modelDescription.xml and the binaries folder differ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FmiVersion {
+    /// FMI 2.0 Co-Simulation (scalar variables `name[i]`).
+    #[default]
+    V2,
+    /// FMI 3.0 Co-Simulation (array variables, [`crate::fmi3`]).
+    V3,
+}
+
+impl FmiVersion {
+    /// The modelDescription.xml of `d` in this version.
+    pub fn model_description(self, d: &ModelDescription) -> Result<String, crate::ModelError> {
+        match self {
+            FmiVersion::V2 => Ok(to_xml(d)),
+            FmiVersion::V3 => crate::fmi3::xml::to_xml(d),
+        }
+    }
+
+    /// The folder under `binaries/` of a 64-bit Linux library (FMI 2.0: `linux64`, FMI 3.0 the
+    /// platform tuple `x86_64-linux`).
+    pub fn linux_binaries(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "linux64",
+            FmiVersion::V3 => "x86_64-linux",
+        }
+    }
+
+    /// The `fmiVersion` attribute.
+    pub fn attribute(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "2.0",
+            FmiVersion::V3 => "3.0",
+        }
+    }
+}
+
 /// Write the modelDescription.xml text. `generation_date` is left out on purpose so that the golden
 /// files in `crates/master/tests/golden/modelDescription/` are reproducible byte for byte.
 pub fn to_xml(d: &ModelDescription) -> String {

@@ -22,6 +22,7 @@
 pub mod adapter;
 pub mod bytes;
 pub mod description;
+pub mod fmi3;
 pub mod model;
 pub mod runtime;
 pub mod state_machine;
@@ -30,9 +31,9 @@ pub mod uri;
 
 pub use adapter::{check_derivative_pair, Adapter, AdapterState, Config, Fmu};
 pub use model::{
-    array_index, Causality, DefaultExperiment, Initial, InstantiateContext, Log, LogLevel, Model,
-    ModelDescription, ModelError, NullLog, StepOutcome, Value, ValueRef, VarType, Variability,
-    Variable, STEP_JACOBIAN, STEP_JACOBIAN_VR,
+    array_index, ArraySize, Causality, DefaultExperiment, Initial, InstantiateContext, Log,
+    LogLevel, Model, ModelDescription, ModelError, NullLog, StepOutcome, Value, ValueRef, VarType,
+    Variability, Variable, STEP_JACOBIAN, STEP_JACOBIAN_VR,
 };
 pub use table::{Decl, Table};
 
@@ -529,5 +530,6 @@ macro_rules! export_fmu {
                 fmi2GetNominalsOfContinuousStatesTYPE
             );
         }
+        $crate::export_fmi3!($model);
     };
 }

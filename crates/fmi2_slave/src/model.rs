@@ -321,6 +321,23 @@ pub struct ModelDescription {
     /// form), empty if none: not written into modelDescription.xml, but part of the GUID, so that
     /// FMUs with equal variables but other resources (another scene) have other GUIDs.
     pub resources_identity: String,
+    /// The named sizes of the model's arrays ([`Self::declare_size`]): FMI 3.0 declares each as a
+    /// structural parameter and the arrays it sizes as array variables with a `<Dimension>` that
+    /// refers to it; FMI 2.0 does not see them (its arrays are scalars `name[i]`).
+    pub sizes: Vec<ArraySize>,
+}
+
+/// A named size of arrays (FMI 3.0: a structural parameter of type UInt64).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArraySize {
+    /// Name of the structural parameter, e.g. `n_interface`.
+    pub name: String,
+    /// Description text.
+    pub description: String,
+    /// Its value: the number of elements of every array it sizes.
+    pub len: usize,
+    /// The base names of the arrays it sizes (variables `base[1]..base[len]`).
+    pub arrays: Vec<String>,
 }
 
 impl ModelDescription {
@@ -360,6 +377,19 @@ impl ModelDescription {
             .with_description(&description),
         );
         self.provides_directional_derivative = true;
+    }
+
+    /// Name the size `len` of the arrays `arrays` (base names of variables `base[1]..base[len]`)
+    /// `name`: in FMI 3.0 a structural parameter (fixed by the embedded scene: a host may set it
+    /// to its value only) that the arrays' `<Dimension>` refers to. Arrays not named here are
+    /// written with a fixed dimension.
+    pub fn declare_size(&mut self, name: &str, description: &str, len: usize, arrays: &[&str]) {
+        self.sizes.push(ArraySize {
+            name: name.to_owned(),
+            description: description.to_owned(),
+            len,
+            arrays: arrays.iter().map(|a| (*a).to_owned()).collect(),
+        });
     }
 
     /// All declared log categories: standard ones first, then the model's.
@@ -716,6 +746,7 @@ mod tests {
             },
             variables: Vec::new(),
             resources_identity: "[case]\nname = \"a\"\n".into(),
+            sizes: Vec::new(),
         }
     }
 

@@ -19,6 +19,9 @@ pub enum MachineState {
     Error,
     /// After a panic or another unrecoverable fault: only fmi2FreeInstance is legal.
     Fatal,
+    /// FMI 3.0's Configuration Mode (fmi3EnterConfigurationMode from Instantiated): only
+    /// structural parameters may be set. FMI 2.0 instances never enter it.
+    ConfigurationMode,
 }
 
 impl MachineState {
@@ -31,6 +34,7 @@ impl MachineState {
             MachineState::Terminated => 1 << 4,
             MachineState::Error => 1 << 5,
             MachineState::Fatal => 1 << 6,
+            MachineState::ConfigurationMode => 1 << 7,
         }
     }
 
@@ -44,6 +48,7 @@ impl MachineState {
             MachineState::Terminated => "Terminated",
             MachineState::Error => "Error",
             MachineState::Fatal => "Fatal",
+            MachineState::ConfigurationMode => "ConfigurationMode",
         }
     }
 }
@@ -95,6 +100,17 @@ pub enum Call {
     CancelStep,
     /// The call(s) fmi2GetStatus.
     GetStatus,
+    /// fmi3EnterConfigurationMode.
+    EnterConfigurationMode,
+    /// fmi3ExitConfigurationMode.
+    ExitConfigurationMode,
+    /// Setting an FMI 3.0 structural parameter (fmi3SetUInt64 of a size).
+    SetStructuralParameter,
+    /// Getting an FMI 3.0 structural parameter or the independent variable.
+    GetStructural,
+    /// A function of the standard this FMU does not provide (answered with an error in any
+    /// state but Fatal).
+    NotProvided,
 }
 
 const I: u8 = MachineState::Instantiated.bit();
@@ -103,17 +119,18 @@ const C: u8 = MachineState::StepComplete.bit();
 const F: u8 = MachineState::StepFailed.bit();
 const T: u8 = MachineState::Terminated.bit();
 const E: u8 = MachineState::Error.bit();
+const G: u8 = MachineState::ConfigurationMode.bit();
 
 /// The table: which states allow each call.
 const fn mask(call: Call) -> u8 {
     match call {
-        Call::SetDebugLogging => I | N | C | F | T | E,
-        Call::FreeInstance => I | N | C | F | T | E | MachineState::Fatal.bit(),
+        Call::SetDebugLogging => I | N | C | F | T | E | G,
+        Call::FreeInstance => I | N | C | F | T | E | G | MachineState::Fatal.bit(),
         Call::SetupExperiment => I,
         Call::EnterInitializationMode => I,
         Call::ExitInitializationMode => N,
         Call::Terminate => C | F | E,
-        Call::Reset => I | N | C | F | T | E,
+        Call::Reset => I | N | C | F | T | E | G,
         Call::GetValue => N | C | F | T | E,
         Call::SetValue => I | N | C,
         Call::SetFixedParameter => I | N,
@@ -130,6 +147,11 @@ const fn mask(call: Call) -> u8 {
         // Steps are synchronous: there is never a step in progress to cancel.
         Call::CancelStep => 0,
         Call::GetStatus => C | F | T,
+        Call::EnterConfigurationMode => I,
+        Call::ExitConfigurationMode => G,
+        Call::SetStructuralParameter => I | G,
+        Call::GetStructural => I | N | C | F | T | E | G,
+        Call::NotProvided => I | N | C | F | T | E | G,
     }
 }
 

@@ -1,4 +1,5 @@
-//! Packing of FMUs: lay out `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so`,
+//! Packing of FMUs: lay out `modelDescription.xml`, `binaries/<platform>/<modelIdentifier>.so`
+//! (`linux64` for FMI 2.0, `x86_64-linux` for FMI 3.0),
 //! `resources/` and `documentation/` in a zip around an already built shared library
 //! (docs/ARCHITECTURE.md, "The FMU contract"). Used by `bubble-cosim pack` and by the tests that
 //! load FMUs. It never builds anything: an installed `bubble-cosim` has no source tree to build
@@ -36,6 +37,8 @@ pub struct FmuSpec<'a> {
     /// The built shared library (renamed to `<modelIdentifier>.so` inside the FMU).
     pub library: &'a Path,
     pub model_description_xml: &'a str,
+    /// The folder under `binaries/` (`linux64` for FMI 2.0, `x86_64-linux` for FMI 3.0).
+    pub platform: &'a str,
     /// Files under `resources/`: (relative path, contents).
     pub resources: Vec<(String, Vec<u8>)>,
     /// `documentation/index.html`.
@@ -66,7 +69,7 @@ pub fn write_fmu(spec: &FmuSpec<'_>, out: &Path) -> Result<(), PackError> {
             spec.model_description_xml.as_bytes(),
         ),
         (
-            format!("binaries/linux64/{}.so", spec.model_identifier),
+            format!("binaries/{}/{}.so", spec.platform, spec.model_identifier),
             lib.as_slice(),
         ),
         (

@@ -140,11 +140,21 @@ const REQUIRED_SYMBOLS: [&str; 18] = [
 /// Every one of [`REQUIRED_SYMBOLS`] in the FMU's library, or a message naming the library and
 /// the missing functions.
 fn check_symbols(library: &Path) -> Result<(), String> {
+    check_symbols_of(library, &REQUIRED_SYMBOLS, "2.0")
+}
+
+/// Every one of `names` (functions of FMI `version`) in the library, or a message naming the
+/// library and the missing functions.
+pub(crate) fn check_symbols_of(
+    library: &Path,
+    names: &[&str],
+    version: &str,
+) -> Result<(), String> {
     // SAFETY: loading runs the library's initialisers, as the binding made next does anyway;
     // the symbols are only looked up, never called, and the library outlives the lookups.
     let lib = unsafe { libloading::Library::new(library) }
         .map_err(|e| format!("cannot load {}: {e}", library.display()))?;
-    let missing: Vec<&str> = REQUIRED_SYMBOLS
+    let missing: Vec<&str> = names
         .iter()
         .copied()
         // SAFETY: a lookup of a symbol's address; the pointer is not used.
@@ -154,11 +164,46 @@ fn check_symbols(library: &Path) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "{} does not export the FMI 2.0 function{} {} (an FMU for Co-Simulation exports them all)",
+            "{} does not export the FMI {version} function{} {} (an FMU for Co-Simulation exports them all)",
             library.display(),
             if missing.len() == 1 { "" } else { "s" },
             missing.join(", ")
         ))
+    }
+}
+
+/// The `fmiVersion` attribute of the FMU's modelDescription.xml (`None`: no FMU archive, or
+/// none readable; the FMI 2.0 import then says what is wrong).
+pub fn fmi_version_of(fmu: &Path) -> Option<String> {
+    use std::io::Read;
+    let file = std::fs::File::open(fmu).ok()?;
+    let mut zip = zip::ZipArchive::new(file).ok()?;
+    let mut xml = String::new();
+    zip.by_name("modelDescription.xml")
+        .ok()?
+        .read_to_string(&mut xml)
+        .ok()?;
+    let root = xml.find("<fmiModelDescription")?;
+    let rest = &xml[root..];
+    let at = rest.find("fmiVersion=")? + "fmiVersion=".len();
+    let quote = rest[at..].chars().next()?;
+    let value = &rest[at + 1..];
+    Some(value[..value.find(quote)?].to_owned())
+}
+
+/// Import `fmu` as participant `name` in the FMI version its modelDescription.xml declares: an
+/// FMI 3.0 FMU through [`crate::fmu3::Fmu3Participant`], any other through [`FmuParticipant`]
+/// (which refuses what is no FMI 2.0 FMU), so either side of a coupling can be either version.
+pub fn load(
+    name: &str,
+    fmu: &Path,
+    logging: bool,
+) -> Result<Box<dyn Participant>, ParticipantError> {
+    match fmi_version_of(fmu) {
+        Some(v) if v.starts_with("3.") => Ok(Box::new(crate::fmu3::Fmu3Participant::load(
+            name, fmu, logging,
+        )?)),
+        _ => Ok(Box::new(FmuParticipant::load(name, fmu, logging)?)),
     }
 }
 
@@ -200,7 +245,7 @@ impl FmuParticipant {
         let md = import.model_description();
         if !md.fmi_version.starts_with("2.") {
             return Err(refuse(format!(
-                "fmiVersion = \"{}\": only FMI 2.0 FMUs are supported",
+                "fmiVersion = \"{}\": FMI 2.0 and 3.0 FMUs are supported",
                 md.fmi_version
             )));
         }

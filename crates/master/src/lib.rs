@@ -13,6 +13,8 @@ pub mod error_estimate;
 // FMU loading calls the FMI C functions of a loaded library: the master's only unsafe code.
 #[allow(unsafe_code)]
 pub mod fmu;
+#[allow(unsafe_code)]
+pub mod fmu3;
 pub mod init_values;
 pub mod loads;
 pub mod mapping;

@@ -21,7 +21,7 @@ use std::process::ExitCode;
 #[command(
     name = "bubble-cosim",
     version,
-    about = "Coupled BEM bubble / FE structure co-simulation with FMI 2.0 FMUs"
+    about = "Coupled BEM bubble / FE structure co-simulation with FMI 2.0 and 3.0 FMUs"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -60,6 +60,11 @@ enum Cmd {
         /// time and height and of R_max and R_min into summary.json.
         #[arg(long)]
         estimate_error: bool,
+        /// The FMI version of the FMUs the run packs: 2 (default) or 3 (FMI 3.0 Co-Simulation,
+        /// array interface variables; docs/FMI_HOSTS.md). FMUs given by --fmus are loaded in the
+        /// version each declares.
+        #[arg(long = "fmi-version", value_name = "2|3", default_value = "2", value_parser = cli::parse_fmi_version)]
+        fmi_version: fmi2_slave::description::FmiVersion,
     },
     /// Write the scene's FMUs (and an SSP file of the coupled system) into a folder.
     Pack {
@@ -72,6 +77,10 @@ enum Cmd {
         preset: Option<String>,
         #[arg(long)]
         out: PathBuf,
+        /// 2 (default): FMI 2.0 FMUs and an SSP of a coupled scene; 3: FMI 3.0 FMUs (array
+        /// interface variables, no SSP: docs/FMI_HOSTS.md).
+        #[arg(long = "fmi-version", value_name = "2|3", default_value = "2", value_parser = cli::parse_fmi_version)]
+        fmi_version: fmi2_slave::description::FmiVersion,
     },
     /// Couple any two FMUs by a pair file (coupling-scheme experiments): write history.csv and
     /// summary.json.
@@ -158,6 +167,7 @@ fn main() -> ExitCode {
             no_plots,
             vtk,
             estimate_error,
+            fmi_version,
         } => {
             let set = cli::with_preset(&mut set, preset);
             cli::run::run(
@@ -170,6 +180,7 @@ fn main() -> ExitCode {
                     no_plots,
                     vtk,
                     estimate_error,
+                    fmi_version,
                 },
             )
         }
@@ -188,7 +199,13 @@ fn main() -> ExitCode {
             mut set,
             preset,
             out,
-        } => cli::pack(&scene, cli::with_preset(&mut set, preset), &out),
+            fmi_version,
+        } => cli::pack(
+            &scene,
+            cli::with_preset(&mut set, preset),
+            &out,
+            fmi_version,
+        ),
         Cmd::Couple {
             pair,
             set,

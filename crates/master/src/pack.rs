@@ -5,6 +5,7 @@
 //! parameter set of the component, and its DefaultExperiment is the run's (0 to `time.t_end`).
 
 use crate::plan::Plan;
+use fmi2_slave::description::FmiVersion;
 use fmi2_slave::ModelDescription;
 use std::path::{Path, PathBuf};
 
@@ -68,18 +69,28 @@ pub struct Packed {
 /// two interfaces have the same nodes (an SSP connection joins one variable to one: it cannot
 /// express the arc-length mapping the master applies between node sets that differ; the FMUs
 /// then run coupled by `bubble-cosim run --fmus` or `couple`, which map).
-pub fn pack(p: &Plan, out: &Path) -> anyhow::Result<Packed> {
+///
+/// FMI 3.0 FMUs (`version`) get no SSP: an SSP 1.0 connector is a scalar of an FMI 2.0 type, so
+/// it has no means for the array variables that FMI 3.0 FMUs exchange (docs/FMI_HOSTS.md).
+pub fn pack(p: &Plan, out: &Path, version: FmiVersion) -> anyhow::Result<Packed> {
     let scene = &p.scene;
     let plans = plan(p);
     let scene_text = scene.to_toml_string();
     let mut written = Vec::new();
     for f in &plans {
         let path = out.join(format!("{}.fmu", f.model_identifier));
-        write_one(f, &scene_text, &path)?;
+        write_one(f, &scene_text, &path, version)?;
         written.push(path);
     }
     let mut no_ssp = None;
-    if plans.len() > 1 {
+    if plans.len() > 1 && version == FmiVersion::V3 {
+        no_ssp = Some(
+            "no SSP written for FMI 3.0 FMUs: an SSP 1.0 connector is a scalar of an FMI 2.0 \
+             type and cannot connect their array variables (p, vn); `bubble-cosim run --fmus \
+             DIR` and `couple` connect them, or pack with --fmi-version 2 for an SSP"
+                .into(),
+        );
+    } else if plans.len() > 1 {
         let file = format!("{}.ssp", scene.case.name);
         crate::run_dir::plain_name(&file).map_err(|e| anyhow::anyhow!("case.name: {e}"))?;
         match ssp_mismatch(&plans) {
@@ -125,7 +136,12 @@ fn ssp_mismatch(plans: &[FmuPlan]) -> Option<String> {
 
 /// Build and write the one FMU of the plan whose modelIdentifier is `model_identifier` to
 /// `path` (the same file [`pack`] writes for it).
-pub fn pack_one(p: &Plan, model_identifier: &str, path: &Path) -> anyhow::Result<()> {
+pub fn pack_one(
+    p: &Plan,
+    model_identifier: &str,
+    path: &Path,
+    version: FmiVersion,
+) -> anyhow::Result<()> {
     let plans = plan(p);
     let f = plans
         .iter()
@@ -133,7 +149,7 @@ pub fn pack_one(p: &Plan, model_identifier: &str, path: &Path) -> anyhow::Result
         .ok_or_else(|| {
             anyhow::anyhow!("scene {} has no FMU {model_identifier}", p.scene.case.name)
         })?;
-    write_one(f, &p.scene.to_toml_string(), path)
+    write_one(f, &p.scene.to_toml_string(), path, version)
 }
 
 /// The tables of a scene that only the master reads: FMUs packed for a scene run another scene
@@ -254,14 +270,22 @@ fn first_difference<'v>(
     }
 }
 
-fn write_one(p: &FmuPlan, scene_text: &str, path: &Path) -> anyhow::Result<()> {
+fn write_one(
+    p: &FmuPlan,
+    scene_text: &str,
+    path: &Path,
+    version: FmiVersion,
+) -> anyhow::Result<()> {
     let lib = locate_library(p.krate)?;
-    let xml = fmi2_slave::description::to_xml(&p.description);
+    let xml = version
+        .model_description(&p.description)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", p.model_identifier))?;
     fmu_pack::write_fmu(
         &fmu_pack::FmuSpec {
             model_identifier: &p.model_identifier,
             library: &lib,
             model_description_xml: &xml,
+            platform: version.linux_binaries(),
             resources: vec![("scene.toml".into(), scene_text.as_bytes().to_vec())],
             documentation_html: fmu_pack::documentation_page(&p.model_identifier, &p.documentation),
         },

@@ -495,11 +495,9 @@ pub fn run_file_observed(
     cfg: &PairConfig,
     obs: &mut dyn PairObserver,
 ) -> Result<PairResult, ParticipantError> {
-    let a = crate::fmu::FmuParticipant::load("a", &cfg.a.fmu, false)?;
-    let b = crate::fmu::FmuParticipant::load("b", &cfg.b.fmu, false)?;
-    let pair = Pair::new(
-        Member::new(Box::new(a), &cfg.a)?,
-        Member::new(Box::new(b), &cfg.b)?,
-    )?;
+    // either FMU in the version it declares (FMI 2.0 or 3.0, mixed)
+    let a = crate::fmu::load("a", &cfg.a.fmu, false)?;
+    let b = crate::fmu::load("b", &cfg.b.fmu, false)?;
+    let pair = Pair::new(Member::new(a, &cfg.a)?, Member::new(b, &cfg.b)?)?;
     run_observed(pair, cfg, obs)
 }

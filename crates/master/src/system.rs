@@ -2,7 +2,6 @@
 //! for a rigid boundary or free field), connected by variable name, with arc-length maps between
 //! the interface node sets.
 
-use crate::fmu::FmuParticipant;
 use crate::mapping::ArcLengthMap;
 use crate::participant::{real_vrs, Local, Participant, ParticipantError};
 use crate::plan::{Plan, StructurePlan};
@@ -131,23 +130,20 @@ pub fn build(plan: &Plan, backend: &Backend) -> Result<System, ParticipantError>
             (f, s)
         }
         Backend::Fmu(dir) => {
-            let f: Box<dyn Participant> = Box::new(FmuParticipant::load(
-                "fluid",
-                &dir.join("bubble_fluid.fmu"),
-                false,
-            )?);
+            // each FMU in the version it declares (an FMI 3.0 fluid with an FMI 2.0 structure)
+            let f = crate::fmu::load("fluid", &dir.join("bubble_fluid.fmu"), false)?;
             let s: Option<Box<dyn Participant>> = match &plan.structure {
                 None => None,
-                Some(StructurePlan::Fe(_)) => Some(Box::new(FmuParticipant::load(
+                Some(StructurePlan::Fe(_)) => Some(crate::fmu::load(
                     "structure",
                     &dir.join("bubble_structure.fmu"),
                     false,
-                )?)),
-                Some(StructurePlan::Membrane(_)) => Some(Box::new(FmuParticipant::load(
+                )?),
+                Some(StructurePlan::Membrane(_)) => Some(crate::fmu::load(
                     "membrane",
                     &dir.join("bubble_membrane.fmu"),
                     false,
-                )?)),
+                )?),
             };
             (f, s)
         }

@@ -22,6 +22,7 @@
 use crate::participant::{Local, Participant, ParticipantError, StepOutcome};
 use crate::system::count_indexed;
 use anyhow::{bail, Context};
+use fmi2_slave::description::FmiVersion;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -488,7 +489,7 @@ pub fn write_layout(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
             }
             let dir = base.join(m);
             std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-            crate::pack::pack_one(&run, m, &dir.join(format!("{m}.fmu")))?;
+            crate::pack::pack_one(&run, m, &dir.join(format!("{m}.fmu")), FmiVersion::V2)?;
             let (reference, input) = reference(&e, &scene, &work.join(m))
                 .with_context(|| format!("reference run of {m}"))?;
             std::fs::write(dir.join(format!("{m}_ref.csv")), reference.to_csv()?)?;

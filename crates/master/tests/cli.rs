@@ -270,7 +270,7 @@ fn the_ssp_binds_the_values_the_master_sets_through_the_fmus() {
     let dir = tmp("ssp_bindings");
     std::fs::create_dir_all(&dir).unwrap();
     common::fmu_libs();
-    master::pack::pack(&plan, &dir).unwrap();
+    master::pack::pack(&plan, &dir, Default::default()).unwrap();
     let ssp = std::fs::File::open(dir.join("membrane_dz.ssp")).unwrap();
     let mut z = zip::ZipArchive::new(ssp).unwrap();
     let mut ssd = String::new();
@@ -369,7 +369,7 @@ fn rollback_is_exact_on_both_fmus() {
     )
     .unwrap();
     common::fmu_libs();
-    master::pack::pack(&plan, &dir).unwrap();
+    master::pack::pack(&plan, &dir, Default::default()).unwrap();
     let mut sys = master::system::build(&plan, &master::system::Backend::Fmu(dir.clone())).unwrap();
     master::coupling::initialise(&mut sys, 1.0).unwrap();
     let h = 1e-3;

@@ -54,6 +54,7 @@ pub(crate) fn description(
         default_experiment,
         variables,
         resources_identity: String::new(),
+        sizes: Vec::new(),
     };
     d.check()?;
     Ok(d)

@@ -73,6 +73,7 @@ pub fn pack_oscillator(dir: &Path) -> PathBuf {
             model_identifier: "oscillator",
             library: &lib,
             model_description_xml: &xml,
+            platform: "linux64",
             resources: vec![("readme.txt".into(), b"test model".to_vec())],
             documentation_html: fmu_pack::documentation_page(
                 "oscillator",
@@ -102,6 +103,7 @@ fn pack_benchmark<M: fmi2_slave::Model>(dir: &Path, id: &str, doc: &str) -> Path
             model_identifier: id,
             library: &lib,
             model_description_xml: &xml,
+            platform: "linux64",
             resources: vec![("readme.txt".into(), doc.as_bytes().to_vec())],
             documentation_html: fmu_pack::documentation_page(id, doc),
         },
@@ -235,6 +237,7 @@ pub fn pack_scene(dir: &Path, label: &str, scene_name: &str, sets: &[&str]) -> V
                     model_identifier: &id,
                     library: &lib,
                     model_description_xml: &fmi2_slave::description::to_xml(&desc),
+                    platform: "linux64",
                     resources: vec![(scene::RESOURCE_FILE.into(), text.as_bytes().to_vec())],
                     documentation_html: fmu_pack::documentation_page(&id, doc),
                 },

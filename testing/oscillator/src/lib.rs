@@ -190,6 +190,7 @@ impl Model for Oscillator {
             },
             variables,
             resources_identity: String::new(),
+            sizes: Vec::new(),
         };
         d.check()?;
         Ok(d)

@@ -185,11 +185,25 @@ impl FluidConfig {
             },
             variables: t.variables(),
             resources_identity: sc.to_toml_string(),
+            sizes: Vec::new(),
         };
         if n_if > 0 && start.params.model == BubbleModel::BoundaryElement {
             // The linearised step (fluid::model::linearise, adapter.rs): d p / d vn.
             description.provide_derivatives("p", "vn");
         }
+        // FMI 3.0 array variables (fmi2_slave::fmi3): the interface and the bubble surface
+        description.declare_size(
+            "n_interface",
+            "number of interface nodes (fixed by the embedded scene)",
+            n_if,
+            &["m_if", "vn", "p", "r_if", "z_if", "phi_if", "speed_if"],
+        );
+        description.declare_size(
+            "n_bubble",
+            "number of bubble surface nodes (fixed by the embedded scene)",
+            n_b,
+            &["r_b", "z_b", "phi_b", "vn_b", "speed_b"],
+        );
         description.check().map_err(internal)?;
         Ok(FluidConfig {
             start,

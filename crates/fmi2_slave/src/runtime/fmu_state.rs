@@ -130,6 +130,7 @@ fn machine_to_u8(m: MachineState) -> u8 {
         MachineState::Terminated => 4,
         MachineState::Error => 5,
         MachineState::Fatal => 6,
+        MachineState::ConfigurationMode => 7,
     }
 }
 
@@ -141,6 +142,7 @@ fn machine_from_u8(b: u8) -> Option<MachineState> {
         3 => MachineState::StepFailed,
         4 => MachineState::Terminated,
         5 => MachineState::Error,
+        7 => MachineState::ConfigurationMode,
         _ => return None,
     })
 }

@@ -20,14 +20,46 @@ pub unsafe fn instantiate<M: Model>(
     }
     // SAFETY: checked non-null; the host owns it for the duration of this call, we copy it.
     let cbs = unsafe { *functions };
+    let sink = Sink::Fmi2(cbs.logger, cbs.componentEnvironment);
     // SAFETY: FMI strings are NUL-terminated or null.
-    let name = unsafe { c_str(instance_name) }.unwrap_or("");
+    let (name, token) = unsafe { (c_str(instance_name).unwrap_or(""), c_str(guid)) };
+    let resources = match unsafe { c_str(resource_location) } {
+        None | Some("") => Ok(None),
+        Some(uri) => resource_path_from_uri(uri).map(Some),
+    };
+    let refused = (fmu_type != fmi2Type_fmi2CoSimulation).then(|| {
+        format!("fmuType {fmu_type} is not supported: this FMU implements Co-Simulation only")
+    });
+    new_instance::<M>(
+        "fmi2Instantiate",
+        name,
+        token,
+        resources,
+        refused,
+        sink,
+        logging_on != 0,
+        |_| Ok(Api::Fmi2),
+    )
+}
+
+/// The instantiation both standards share: read the resources once (the description and the
+/// model), check the GUID (FMI 3.0: the instantiation token, the same text), make the instance.
+/// `refused` is a reason to refuse found before (reported through the host's logger),
+/// `api` what the calling standard adds to the instance.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn new_instance<M: Model>(
+    function: &str,
+    name: &str,
+    token: Option<&str>,
+    resources: Result<Option<std::path::PathBuf>, String>,
+    refused: Option<String>,
+    sink: Sink,
+    logging_on: bool,
+    api: impl FnOnce(&ModelDescription) -> Result<Api, String>,
+) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(
         || -> Result<Box<Instance<M>>, (String, String)> {
-            let resources = match unsafe { c_str(resource_location) } {
-                None | Some("") => None,
-                Some(uri) => Some(resource_path_from_uri(uri).map_err(|e| (name.to_owned(), e))?),
-            };
+            let resources = resources.map_err(|e| (name.to_owned(), e))?;
             // One read of the resources gives both the description and the model (ARCHITECTURE.md:
             // the scene is parsed once per instance).
             let (desc, model) = M::load(resources.as_deref(), name)
@@ -37,29 +69,20 @@ pub unsafe fn instantiate<M: Model>(
                 .into_iter()
                 .map(|(n, _)| n)
                 .collect();
-            let logger = HostLogger::new(
-                cbs.logger,
-                cbs.componentEnvironment,
-                name,
-                categories,
-                logging_on != 0,
-            );
+            let logger = HostLogger::new(sink, name, categories, logging_on);
             let fail = |msg: String| {
                 logger.send(
                     fmi2Status_fmi2Error,
                     "logStatusError",
-                    &format!("fmi2Instantiate: {msg}"),
+                    &format!("{function}: {msg}"),
                 );
                 (String::new(), msg)
             };
-            if fmu_type != fmi2Type_fmi2CoSimulation {
-                return Err(fail(format!(
-                    "fmuType {fmu_type} is not supported: this FMU implements Co-Simulation only"
-                )));
+            if let Some(why) = refused {
+                return Err(fail(why));
             }
             let expected = desc.guid();
-            // SAFETY: as above.
-            match unsafe { c_str(guid) } {
+            match token {
                 Some(g) if g == expected => {}
                 Some(g) => {
                     return Err(fail(format!(
@@ -69,6 +92,7 @@ pub unsafe fn instantiate<M: Model>(
                 }
                 None => return Err(fail("the GUID is null".to_owned())),
             }
+            let api = api(&desc).map_err(fail)?;
             let index = desc
                 .variables
                 .iter()
@@ -89,6 +113,7 @@ pub unsafe fn instantiate<M: Model>(
                 last_successful_time: 0.0,
                 terminated: false,
                 last_step_status: fmi2Status_fmi2OK,
+                api,
             }))
         },
     ));
@@ -97,24 +122,21 @@ pub unsafe fn instantiate<M: Model>(
         Ok(Err((n, msg))) => {
             if !n.is_empty() {
                 // The logger did not exist yet: report through a temporary one.
-                let l = HostLogger::new(cbs.logger, cbs.componentEnvironment, &n, vec![], true);
+                let l = HostLogger::new(sink, &n, vec![], true);
                 l.send(
                     fmi2Status_fmi2Error,
                     "logStatusError",
-                    &format!("fmi2Instantiate: {msg}"),
+                    &format!("{function}: {msg}"),
                 );
             }
             std::ptr::null_mut()
         }
         Err(p) => {
-            let l = HostLogger::new(cbs.logger, cbs.componentEnvironment, name, vec![], true);
+            let l = HostLogger::new(sink, name, vec![], true);
             l.send(
                 fmi2Status_fmi2Fatal,
                 "logStatusFatal",
-                &format!(
-                    "fmi2Instantiate: internal error (panic: {})",
-                    panic_message(&*p)
-                ),
+                &format!("{function}: internal error (panic: {})", panic_message(&*p)),
             );
             std::ptr::null_mut()
         }

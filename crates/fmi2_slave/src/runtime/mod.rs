@@ -19,16 +19,27 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::hash::{BuildHasherDefault, Hasher};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-const INSTANCE_MAGIC: u64 = 0x4243_4f53_494d_4632; // "BCOSIMF2"
+pub(crate) const INSTANCE_MAGIC: u64 = 0x4243_4f53_494d_4632; // "BCOSIMF2"
 const SNAPSHOT_MAGIC: u64 = 0x4243_534e_4150_5332;
 /// Version of the runtime's part of a serialised FMU state (2: sealed with the GUID as identity
 /// and a checksum over every byte).
 const SERIAL_RUNTIME_VERSION: u32 = 2;
 
+/// Where log messages go: the host's callback of the standard the instance was made by.
+#[derive(Clone, Copy)]
+pub enum Sink {
+    /// fmi2CallbackFunctions.logger with the component environment (printf-style).
+    Fmi2(fmi2CallbackLogger, fmi2ComponentEnvironment),
+    /// fmi3LogMessageCallback with the instance environment (the message as text).
+    Fmi3(
+        fmi_sys::fmi3::fmi3LogMessageCallback,
+        fmi_sys::fmi3::fmi3InstanceEnvironment,
+    ),
+}
+
 /// The host's logger plus the categories it enabled.
 pub struct HostLogger {
-    callback: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
+    sink: Sink,
     instance_name: CString,
     categories: Vec<String>,
     enabled: Vec<bool>,
@@ -39,17 +50,10 @@ pub struct HostLogger {
 unsafe impl Send for HostLogger {}
 
 impl HostLogger {
-    fn new(
-        callback: fmi2CallbackLogger,
-        env: fmi2ComponentEnvironment,
-        name: &str,
-        categories: Vec<String>,
-        logging_on: bool,
-    ) -> Self {
+    pub(crate) fn new(sink: Sink, name: &str, categories: Vec<String>, logging_on: bool) -> Self {
         let n = categories.len();
         HostLogger {
-            callback,
-            env,
+            sink,
             instance_name: to_cstring(name),
             categories,
             enabled: vec![logging_on; n],
@@ -57,26 +61,31 @@ impl HostLogger {
     }
 
     /// Send one message; errors and fatal errors are always sent, the rest only when enabled.
+    /// The status numbers of FMI 2.0 and 3.0 agree (OK 0 .. Fatal 4).
     pub fn send(&self, status: fmi2Status, category: &str, message: &str) {
         let always = status == fmi2Status_fmi2Error || status == fmi2Status_fmi2Fatal;
         if !always && !self.enabled(category) {
             return;
         }
-        if let Some(cb) = self.callback {
-            let cat = to_cstring(category);
-            let msg = to_cstring(message);
+        let cat = to_cstring(category);
+        let msg = to_cstring(message);
+        match self.sink {
             // SAFETY: the callback comes from the host's fmi2CallbackFunctions; FMI requires it
             // to be a printf-style function, which we call with the format "%s" and one C string.
-            unsafe {
+            Sink::Fmi2(Some(cb), env) => unsafe {
                 cb(
-                    self.env,
+                    env,
                     self.instance_name.as_ptr(),
                     status,
                     cat.as_ptr(),
                     c"%s".as_ptr(),
                     msg.as_ptr(),
                 )
-            };
+            },
+            // SAFETY: the host's fmi3LogMessageCallback, called with NUL-terminated strings that
+            // live for the call.
+            Sink::Fmi3(Some(cb), env) => unsafe { cb(env, status, cat.as_ptr(), msg.as_ptr()) },
+            Sink::Fmi2(None, _) | Sink::Fmi3(None, _) => {}
         }
     }
 
@@ -156,20 +165,30 @@ impl Hasher for VrHasher {
 
 /// One FMU instance: the model plus everything the runtime tracks around it.
 pub struct Instance<M: Model> {
-    magic: u64,
-    model: M,
-    desc: ModelDescription,
-    guid: String,
+    pub(crate) magic: u64,
+    pub(crate) model: M,
+    pub(crate) desc: ModelDescription,
+    pub(crate) guid: String,
     index: HashMap<(ValueRef, VarType), usize, BuildHasherDefault<VrHasher>>,
     /// The variables [`Instance::first_non_finite`] reads after each step: the Real outputs
     /// and calculated parameters of the description (their indices), found once.
-    checked: Vec<usize>,
-    state: MachineState,
-    logger: HostLogger,
-    strings: Vec<CString>,
-    last_successful_time: f64,
-    terminated: bool,
-    last_step_status: fmi2Status,
+    pub(crate) checked: Vec<usize>,
+    pub(crate) state: MachineState,
+    pub(crate) logger: HostLogger,
+    pub(crate) strings: Vec<CString>,
+    pub(crate) last_successful_time: f64,
+    pub(crate) terminated: bool,
+    pub(crate) last_step_status: fmi2Status,
+    /// The standard whose entry points made the instance (and what FMI 3.0 adds).
+    pub(crate) api: Api,
+}
+
+/// Which standard's entry points made an instance.
+pub(crate) enum Api {
+    /// fmi2Instantiate.
+    Fmi2,
+    /// fmi3InstantiateCoSimulation: the FMI 3.0 variables and the instance's options.
+    Fmi3(Box<crate::fmi3::Fmi3Part>),
 }
 
 /// The FMU state handed to the host by fmi2GetFMUstate. `repr(C)` with the magic and the owner
@@ -190,7 +209,7 @@ impl<M: Model> Instance<M> {
     /// The first non-finite value a host could read, named: the model's own check
     /// ([`Model::non_finite`]: its state), then every Real output and calculated parameter of the
     /// description (what a model's list might miss, e.g. a frequency of extreme parameters).
-    fn first_non_finite(&self) -> Option<String> {
+    pub(crate) fn first_non_finite(&self) -> Option<String> {
         self.model.non_finite().or_else(|| {
             self.checked.iter().find_map(|&k| {
                 let v = &self.desc.variables[k];
@@ -218,20 +237,34 @@ impl<M: Model> Instance<M> {
             .collect()
     }
 
-    fn error(&self, function: &str, message: &str) -> fmi2Status {
+    pub(crate) fn error(&self, function: &str, message: &str) -> fmi2Status {
         self.logger.send(
             fmi2Status_fmi2Error,
             "logStatusError",
-            &format!("{function}: {message}"),
+            &format!("{}: {message}", self.shown(function)),
         );
         fmi2Status_fmi2Error
     }
 
-    fn variable_index(&self, vr: ValueRef, ty: VarType) -> Option<usize> {
+    /// The name of the entry point the host called: the shared code names the FMI 2.0 function
+    /// it implements, an FMI 3.0 instance reports the FMI 3.0 one.
+    pub(crate) fn shown<'a>(&self, function: &'a str) -> std::borrow::Cow<'a, str> {
+        match self.api {
+            Api::Fmi2 => function.into(),
+            Api::Fmi3(_) => crate::fmi3::name_of(function),
+        }
+    }
+
+    pub(crate) fn variable_index(&self, vr: ValueRef, ty: VarType) -> Option<usize> {
         self.index.get(&(vr, ty)).copied()
     }
 
-    fn set_check(&self, function: &str, vr: ValueRef, ty: VarType) -> Result<(), fmi2Status> {
+    pub(crate) fn set_check(
+        &self,
+        function: &str,
+        vr: ValueRef,
+        ty: VarType,
+    ) -> Result<(), fmi2Status> {
         let Some(i) = self.variable_index(vr, ty) else {
             return Err(self.error(
                 function,
@@ -271,7 +304,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn model_error(&mut self, function: &str, e: ModelError) -> fmi2Status {
+    pub(crate) fn model_error(&mut self, function: &str, e: ModelError) -> fmi2Status {
         self.state = MachineState::Error;
         self.error(function, &e.message)
     }
@@ -298,7 +331,7 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
 /// # Safety
 /// `c` must be null or a pointer returned by [`instantiate`] for the same model type and not yet
 /// freed.
-unsafe fn with_instance<M: Model>(
+pub(crate) unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     function: &str,
     call: Call,
@@ -316,7 +349,10 @@ unsafe fn with_instance<M: Model>(
         inst.logger.send(
             fmi2Status_fmi2Fatal,
             "logStatusFatal",
-            &format!("{function}: the instance had a fatal error and is unusable"),
+            &format!(
+                "{}: the instance had a fatal error and is unusable",
+                inst.shown(function)
+            ),
         );
         return fmi2Status_fmi2Fatal;
     }
@@ -324,13 +360,15 @@ unsafe fn with_instance<M: Model>(
         return inst.error(
             function,
             &format!(
-                "illegal call sequence: {function} is not allowed in state {}",
+                "illegal call sequence: {} is not allowed in state {}",
+                inst.shown(function),
                 inst.state.name()
             ),
         );
     }
     if inst.logger.enabled("logAll") {
-        inst.logger.send(fmi2Status_fmi2OK, "logAll", function);
+        inst.logger
+            .send(fmi2Status_fmi2OK, "logAll", &inst.shown(function));
     }
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(s) => s,
@@ -340,7 +378,8 @@ unsafe fn with_instance<M: Model>(
                 fmi2Status_fmi2Fatal,
                 "logStatusFatal",
                 &format!(
-                    "{function}: internal error (panic: {}); the instance is unusable",
+                    "{}: internal error (panic: {}); the instance is unusable",
+                    inst.shown(function),
                     panic_message(&*p)
                 ),
             );
@@ -363,7 +402,7 @@ pub fn get_version() -> *const c_char {
 ///
 /// # Safety
 /// `s` must be null or point to a NUL-terminated string.
-unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
+pub(crate) unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
     if s.is_null() {
         None
     } else {

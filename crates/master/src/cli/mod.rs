@@ -85,14 +85,25 @@ pub(crate) fn check(scene: &std::path::Path, set: &[String]) -> Result<(), Failu
     Ok(())
 }
 
+/// `--fmi-version`: 2 or 3.
+pub(crate) fn parse_fmi_version(s: &str) -> Result<fmi2_slave::description::FmiVersion, String> {
+    use fmi2_slave::description::FmiVersion;
+    match s {
+        "2" | "2.0" => Ok(FmiVersion::V2),
+        "3" | "3.0" => Ok(FmiVersion::V3),
+        _ => Err(format!("{s}: the FMI version is 2 or 3")),
+    }
+}
+
 /// `bubble-cosim pack`: the scene's FMUs (and SSP file) into `out`, one path a line.
 pub(crate) fn pack(
     scene: &std::path::Path,
     set: &[String],
     out: &std::path::Path,
+    version: fmi2_slave::description::FmiVersion,
 ) -> Result<(), Failure> {
     let plan = load(scene, set)?;
-    let packed = pack::pack(&plan, out)?;
+    let packed = pack::pack(&plan, out, version)?;
     for f in &packed.files {
         say!("{}", f.display());
     }

@@ -33,7 +33,11 @@ fn remove_stale(staging: &Path) -> Result<(), Failure> {
 /// moved into `out`. A file of the same name that no earlier pack listed in `out`'s manifest
 /// ([`PACK_MANIFEST`]; a folder packed by an earlier version has none) is refused with exit 2
 /// before any file moves, so a user's FMU is never overwritten.
-pub(crate) fn pack(plan: &master::plan::Plan, out: &Path) -> Result<master::pack::Packed, Failure> {
+pub(crate) fn pack(
+    plan: &master::plan::Plan,
+    out: &Path,
+    version: fmi2_slave::description::FmiVersion,
+) -> Result<master::pack::Packed, Failure> {
     let out = run_dir::resolve_out(out)?;
     let _lock = OutLock::acquire(&out, "bubble-cosim pack", Duration::ZERO)?;
     std::fs::create_dir_all(&out)
@@ -46,7 +50,7 @@ pub(crate) fn pack(plan: &master::plan::Plan, out: &Path) -> Result<master::pack
     remove_stale(&staging)?;
     let removed = master::cleanup::register(staging.clone());
     let result = (|| {
-        let staged = master::pack::pack(plan, &staging)?;
+        let staged = master::pack::pack(plan, &staging, version)?;
         let mut moves = Vec::new();
         for f in &staged.files {
             let name = f

@@ -105,6 +105,7 @@ fn backend_for(
     in_process: bool,
     fmus: Option<PathBuf>,
     dir: &RunDir,
+    fmi_version: fmi2_slave::description::FmiVersion,
 ) -> Result<(Backend, &'static str), Failure> {
     let into = dir.path().join("fmus");
     match fmus {
@@ -131,7 +132,7 @@ fn backend_for(
                 plan.scene.case.name,
                 dir.out().join("fmus").display()
             );
-            if let Some(why) = master::pack::pack(plan, &into)?.no_ssp {
+            if let Some(why) = master::pack::pack(plan, &into, fmi_version)?.no_ssp {
                 eprintln!("note: {why}");
             }
             Ok((Backend::Fmu(into), "fmu"))
@@ -147,6 +148,8 @@ pub(crate) struct RunOptions {
     pub no_plots: bool,
     pub vtk: bool,
     pub estimate_error: bool,
+    /// The FMI version of the FMUs the run packs.
+    pub fmi_version: fmi2_slave::description::FmiVersion,
 }
 
 pub(crate) fn run(
@@ -161,6 +164,7 @@ pub(crate) fn run(
         no_plots,
         vtk,
         estimate_error,
+        fmi_version,
     } = opts;
     let plan = load(scene_path, set)?;
     let scene = &plan.scene;
@@ -179,7 +183,7 @@ pub(crate) fn run(
         Interrupt::install(Second::Exit).context("installing the SIGINT / SIGTERM handlers")?;
     let dir = RunDir::create(&out, "bubble-cosim run", signals::out_wait())?;
     let order = plan.scheme;
-    let (backend, label) = backend_for(&plan, in_process, fmus, &dir)?;
+    let (backend, label) = backend_for(&plan, in_process, fmus, &dir, fmi_version)?;
     let mut sys = system::build(&plan, &backend).map_err(super::participant_failure)?;
     let t_end = scene.time.t_end;
     let start = Instant::now();

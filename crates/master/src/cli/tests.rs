@@ -36,6 +36,7 @@ fn options(out: PathBuf, in_process: bool) -> RunOptions {
         no_plots: true,
         vtk: true,
         estimate_error: false,
+        fmi_version: Default::default(),
     }
 }
 
@@ -66,7 +67,7 @@ fn run_check_and_pack_parse_convert_and_mesh_their_scene_once() {
         let fmus = tmp.join(format!("{name}_fmus"));
         std::fs::create_dir_all(&fmus).unwrap();
         // pack: the SSP's start values come from an in-process instance of the plan's configs
-        let packed = made_by("pack", || pack(&path, &sets, &fmus));
+        let packed = made_by("pack", || pack(&path, &sets, &fmus, Default::default()));
         assert_eq!(packed[..4], once[..4], "{name}: pack");
         let out = tmp.join(format!("{name}_fmu"));
         let through_fmus = made_by("run", || run(&path, &sets, options(out, false)));

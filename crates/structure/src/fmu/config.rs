@@ -236,6 +236,7 @@ impl<K: StructureKind> StructureConfig<K> {
                 },
                 variables: Vec::new(),
                 resources_identity: sc.to_toml_string(),
+                sizes: Vec::new(),
             },
         };
         cfg.declare(sc);
@@ -380,6 +381,13 @@ impl<K: StructureKind> StructureConfig<K> {
         self.description.variables = t.variables();
         // The step is linear in the end-of-step load: d vn / d p exact (adapter.rs).
         self.description.provide_derivatives("vn", "p");
+        // FMI 3.0 array variables (fmi2_slave::fmi3): the interface
+        self.description.declare_size(
+            "n_interface",
+            "number of interface nodes (fixed by the embedded scene)",
+            self.n_if,
+            &["p", "vn", "un", "r_if", "z_if", "m_if"],
+        );
     }
 
     /// The scene's rules ([`super::rules::check`]: the numerics' validate functions and the ranges of

@@ -1,0 +1,902 @@
+//! The generic runtime behind every exported fmi3* function: a translation into the shared
+//! FMI 2.0 code of [`crate::runtime`] where the standards agree (module documentation of
+//! [`crate::fmi3`]), the rest here. Every function checks the instance pointer, the call
+//! sequence and the pointers it reads, and contains panics (through
+//! [`crate::runtime::with_instance`]).
+
+use super::view::{Kind, Var};
+use super::Fmi3Part;
+use crate::model::{Model, ValueRef, VarType};
+use crate::runtime::{self as rt, c_str, with_instance, Api, Instance, Sink, INSTANCE_MAGIC};
+use crate::state_machine::{Call, MachineState};
+use fmi_sys::fmi2::{
+    fmi2Boolean, fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2Error, fmi2Status_fmi2OK,
+};
+use fmi_sys::fmi3::*;
+use std::ffi::c_char;
+use std::path::PathBuf;
+
+const OK: fmi3Status = fmi2Status_fmi2OK;
+const ERROR: fmi3Status = fmi2Status_fmi2Error;
+
+/// `fmi3GetVersion`.
+pub fn get_version() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// The FMI 3.0 part of the instance behind `c`, read without a call-sequence check (for the
+/// translation before the shared code checks); `None` for a pointer that is no live FMI 3.0
+/// instance of this model.
+///
+/// # Safety
+/// `c` null or from [`instantiate_co_simulation`] of the same model type, not yet freed.
+unsafe fn part<'a, M: Model>(c: fmi3Instance) -> Option<&'a Fmi3Part> {
+    if c.is_null() {
+        return None;
+    }
+    // SAFETY: per the contract, a non-null `c` points to a live `Instance<M>`.
+    let inst = unsafe { &*(c as *const Instance<M>) };
+    (inst.magic == INSTANCE_MAGIC)
+        .then(|| inst.fmi3())
+        .flatten()
+}
+
+/// `fmi3InstantiateCoSimulation`. Event Mode is not provided (`hasEventMode = false`), so an
+/// instance asked for it is refused; intermediate update is not provided, so the callback and the
+/// required intermediate variables are not used.
+///
+/// # Safety
+/// Strings NUL-terminated or null, callbacks null or valid for the instance's life.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate_co_simulation<M: Model>(
+    instance_name: fmi3String,
+    token: fmi3String,
+    resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    event_mode_used: fmi3Boolean,
+    early_return_allowed: fmi3Boolean,
+    env: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let sink = Sink::Fmi3(log_message, env);
+    // SAFETY: FMI strings are NUL-terminated or null.
+    let (name, token, path) = unsafe {
+        (
+            c_str(instance_name).unwrap_or(""),
+            c_str(token),
+            c_str(resource_path),
+        )
+    };
+    // FMI 3.0: the absolute path of resources/ with a trailing separator, or null
+    let resources = Ok(path.filter(|p| !p.is_empty()).map(PathBuf::from));
+    let refused = event_mode_used.then(|| {
+        "eventModeUsed = true: this FMU has no Event Mode (hasEventMode = false in its \
+         modelDescription.xml)"
+            .to_owned()
+    });
+    rt::new_instance::<M>(
+        "fmi3InstantiateCoSimulation",
+        name,
+        token,
+        resources,
+        refused,
+        sink,
+        logging_on,
+        |desc| {
+            let view = super::view::View::new(desc).map_err(|e| e.message)?;
+            Ok(Api::Fmi3(Box::new(Fmi3Part {
+                view,
+                early_return_allowed,
+            })))
+        },
+    )
+}
+
+/// `fmi3InstantiateModelExchange` and `fmi3InstantiateScheduledExecution`: not provided (null,
+/// with the reason through the host's logger).
+///
+/// # Safety
+/// `instance_name` NUL-terminated or null; `log_message` null or valid.
+pub unsafe fn instantiate_other(
+    function: &str,
+    instance_name: fmi3String,
+    env: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    // SAFETY: FMI strings are NUL-terminated or null.
+    let name = unsafe { c_str(instance_name) }.unwrap_or("");
+    let l = rt::HostLogger::new(Sink::Fmi3(log_message, env), name, vec![], true);
+    l.send(
+        ERROR,
+        "logStatusError",
+        &format!("{function}: this FMU implements Co-Simulation only"),
+    );
+    std::ptr::null_mut()
+}
+
+/// `fmi3EnterInitializationMode`: fmi2SetupExperiment and fmi2EnterInitializationMode.
+///
+/// # Safety
+/// `c` as for [`part`].
+pub unsafe fn enter_initialization_mode<M: Model>(
+    c: fmi3Instance,
+    tolerance_defined: fmi3Boolean,
+    tolerance: f64,
+    start: f64,
+    stop_defined: fmi3Boolean,
+    stop: f64,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        if part::<M>(c).is_none() {
+            return ERROR;
+        }
+        let s = rt::setup_experiment::<M>(
+            c,
+            tolerance_defined as fmi2Boolean,
+            tolerance,
+            start,
+            stop_defined as fmi2Boolean,
+            stop,
+        );
+        if s != OK {
+            return s;
+        }
+        rt::enter_initialization_mode::<M>(c)
+    }
+}
+
+/// `fmi3EnterConfigurationMode` (from Instantiated; there is no Reconfiguration Mode: no size is
+/// tunable).
+///
+/// # Safety
+/// `c` as for [`part`].
+pub unsafe fn enter_configuration_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(
+            c,
+            "fmi3EnterConfigurationMode",
+            Call::EnterConfigurationMode,
+            |inst| {
+                inst.state = MachineState::ConfigurationMode;
+                OK
+            },
+        )
+    }
+}
+
+/// `fmi3ExitConfigurationMode`.
+///
+/// # Safety
+/// `c` as for [`part`].
+pub unsafe fn exit_configuration_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(
+            c,
+            "fmi3ExitConfigurationMode",
+            Call::ExitConfigurationMode,
+            |inst| {
+                inst.state = MachineState::Instantiated;
+                OK
+            },
+        )
+    }
+}
+
+/// The base types of fmi3Get*/fmi3Set*, as far as the variables have them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ty {
+    /// Float64: Real variables and `time`.
+    Float64,
+    /// Int32: Integer variables.
+    Int32,
+    /// UInt64: the sizes.
+    UInt64,
+    /// Boolean variables.
+    Boolean,
+    /// String variables.
+    String,
+    /// A type no variable has (Float32, Int8, .., Binary, Clock), by its name.
+    None(&'static str),
+}
+
+impl Ty {
+    fn name(self) -> &'static str {
+        match self {
+            Ty::Float64 => "Float64",
+            Ty::Int32 => "Int32",
+            Ty::UInt64 => "UInt64",
+            Ty::Boolean => "Boolean",
+            Ty::String => "String",
+            Ty::None(n) => n,
+        }
+    }
+
+    fn matches(self, inst_var: &Var, ty: Option<VarType>) -> bool {
+        match (self, inst_var.kind) {
+            (Ty::Float64, Kind::Time) => true,
+            (Ty::UInt64, Kind::Size { .. }) => true,
+            (Ty::Float64, _) => ty == Some(VarType::Real),
+            (Ty::Int32, _) => ty == Some(VarType::Integer),
+            (Ty::Boolean, _) => ty == Some(VarType::Boolean),
+            (Ty::String, _) => ty == Some(VarType::String),
+            _ => false,
+        }
+    }
+}
+
+/// One variable of a value call: what it is and where its values start in the host's array.
+#[derive(Debug, Clone, Copy)]
+struct Part {
+    kind: Kind,
+    vr: ValueRef,
+    len: usize,
+    offset: usize,
+}
+
+/// The variables of a value call, checked: known value references of type `ty` whose values
+/// add up to `n_values` (an array moves all its elements).
+///
+/// # Safety
+/// `c` as for [`part`]; `vrs` null or an array of `nvr` value references.
+unsafe fn resolve<M: Model>(
+    c: fmi3Instance,
+    function: &str,
+    ty: Ty,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    has_values: bool,
+    n_values: usize,
+) -> Result<Vec<Part>, fmi3Status> {
+    let mut parts = Vec::with_capacity(nvr);
+    // SAFETY: forwarded contract.
+    let status = unsafe {
+        with_instance::<M>(c, function, Call::GetStructural, |inst| {
+            let Some(p) = inst.fmi3() else {
+                return ERROR;
+            };
+            if nvr > 0 && (vrs.is_null() || !has_values) {
+                return inst.error(function, "valueReferences or values is a null pointer");
+            }
+            let mut offset = 0;
+            for i in 0..nvr {
+                let r = *vrs.add(i);
+                let var = match p.view.find(r) {
+                    Some(v) if ty.matches(v, p.view.var_type(&inst.desc, v)) => v,
+                    _ => {
+                        return inst.error(
+                            function,
+                            &format!(
+                                "unknown value reference {r} (no {} variable has it)",
+                                ty.name()
+                            ),
+                        )
+                    }
+                };
+                parts.push(Part {
+                    kind: var.kind,
+                    vr: var.vr,
+                    len: var.len(),
+                    offset,
+                });
+                offset += var.len();
+            }
+            if offset != n_values {
+                return inst.error(
+                    function,
+                    &format!(
+                        "nValues is {n_values}, but the {nvr} variables hold {offset} values \
+                         (an array moves all its elements)"
+                    ),
+                );
+            }
+            OK
+        })
+    };
+    if status == OK {
+        Ok(parts)
+    } else {
+        Err(status)
+    }
+}
+
+/// The FMI 2.0 scalars of an array or scalar variable.
+fn scalars(p: &Part) -> Vec<ValueRef> {
+    (0..p.len as ValueRef).map(|k| p.vr + k).collect()
+}
+
+/// Shared body of fmi3Get* of the types with FMI 2.0 scalars: the shared getter `get` of type
+/// `T` per variable, converted to the host's `U`.
+///
+/// # Safety
+/// `c` as for [`part`]; `vrs` and `values` arrays of `nvr` and `n_values` elements or null.
+#[allow(clippy::too_many_arguments)]
+unsafe fn get_values<M: Model, T: Copy + Default, U>(
+    c: fmi3Instance,
+    function: &str,
+    ty: Ty,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut U,
+    n_values: usize,
+    get: unsafe fn(fmi3Instance, *const ValueRef, usize, *mut T) -> fmi2Status,
+    convert: fn(T) -> U,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        let parts = match resolve::<M>(c, function, ty, vrs, nvr, !values.is_null(), n_values) {
+            Ok(p) => p,
+            Err(s) => return s,
+        };
+        for p in &parts {
+            let out = values.add(p.offset);
+            match p.kind {
+                Kind::Time => {
+                    let s = with_instance::<M>(c, function, Call::GetValue, |inst| {
+                        *(out as *mut f64) = inst.model.time();
+                        OK
+                    });
+                    if s != OK {
+                        return s;
+                    }
+                }
+                Kind::Size { len, .. } => *(out as *mut u64) = len as u64,
+                Kind::Scalar | Kind::Array { .. } => {
+                    let vr = scalars(p);
+                    let mut buf = vec![T::default(); p.len];
+                    let s = get(c, vr.as_ptr(), vr.len(), buf.as_mut_ptr());
+                    if s != OK {
+                        return s;
+                    }
+                    for (k, x) in buf.into_iter().enumerate() {
+                        out.add(k).write(convert(x));
+                    }
+                }
+            }
+        }
+        OK
+    }
+}
+
+/// Shared body of fmi3Set* of the types with FMI 2.0 scalars.
+///
+/// # Safety
+/// As for [`get_values`].
+#[allow(clippy::too_many_arguments)]
+unsafe fn set_values<M: Model, T: Copy, U: Copy>(
+    c: fmi3Instance,
+    function: &str,
+    ty: Ty,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const U,
+    n_values: usize,
+    set: unsafe fn(fmi3Instance, *const ValueRef, usize, *const T) -> fmi2Status,
+    convert: fn(U) -> T,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        let parts = match resolve::<M>(c, function, ty, vrs, nvr, !values.is_null(), n_values) {
+            Ok(p) => p,
+            Err(s) => return s,
+        };
+        for p in &parts {
+            let input = values.add(p.offset);
+            let s = match p.kind {
+                Kind::Time => with_instance::<M>(c, function, Call::SetValue, |inst| {
+                    inst.error(
+                        function,
+                        "time is the independent variable: it cannot be set",
+                    )
+                }),
+                Kind::Size { len, .. } => {
+                    let x = *(input as *const u64);
+                    with_instance::<M>(c, function, Call::SetStructuralParameter, |inst| {
+                        if x == len as u64 {
+                            OK
+                        } else {
+                            inst.error(
+                                function,
+                                &format!(
+                                    "structural parameter {} (vr {}) is {len}, fixed by the \
+                                     embedded scene (resources/scene.toml): it cannot be {x}; \
+                                     pack an FMU of a scene with that mesh",
+                                    inst.fmi3()
+                                        .and_then(|f| f.view.find(p.vr))
+                                        .map(|v| v.name.as_str())
+                                        .unwrap_or("?"),
+                                    p.vr
+                                ),
+                            )
+                        }
+                    })
+                }
+                Kind::Scalar | Kind::Array { .. } => {
+                    let vr = scalars(p);
+                    let buf: Vec<T> = (0..p.len).map(|k| convert(*input.add(k))).collect();
+                    set(c, vr.as_ptr(), vr.len(), buf.as_ptr())
+                }
+            };
+            if s != OK {
+                return s;
+            }
+        }
+        OK
+    }
+}
+
+/// `fmi3GetFloat64`.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn get_float64<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut f64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_values::<M, f64, f64>(
+            c,
+            "fmi3GetFloat64",
+            Ty::Float64,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |c, v, n, x| rt::get_real::<M>(c, v, n, x),
+            |x| x,
+        )
+    }
+}
+
+/// `fmi3SetFloat64`.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn set_float64<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const f64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        set_values::<M, f64, f64>(
+            c,
+            "fmi3SetFloat64",
+            Ty::Float64,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |c, v, n, x| rt::set_real::<M>(c, v, n, x),
+            |x| x,
+        )
+    }
+}
+
+/// `fmi3GetInt32`.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn get_int32<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut i32,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_values::<M, i32, i32>(
+            c,
+            "fmi3GetInt32",
+            Ty::Int32,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |c, v, n, x| rt::get_integer::<M>(c, v, n, x),
+            |x| x,
+        )
+    }
+}
+
+/// `fmi3SetInt32`.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn set_int32<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const i32,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        set_values::<M, i32, i32>(
+            c,
+            "fmi3SetInt32",
+            Ty::Int32,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |c, v, n, x| rt::set_integer::<M>(c, v, n, x),
+            |x| x,
+        )
+    }
+}
+
+/// `fmi3GetBoolean`.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut bool,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_values::<M, fmi2Boolean, bool>(
+            c,
+            "fmi3GetBoolean",
+            Ty::Boolean,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |c, v, n, x| rt::get_boolean::<M>(c, v, n, x),
+            |x| x != 0,
+        )
+    }
+}
+
+/// `fmi3SetBoolean`.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const bool,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        set_values::<M, fmi2Boolean, bool>(
+            c,
+            "fmi3SetBoolean",
+            Ty::Boolean,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |c, v, n, x| rt::set_boolean::<M>(c, v, n, x),
+            fmi2Boolean::from,
+        )
+    }
+}
+
+/// `fmi3GetString`.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn get_string<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        get_values::<M, fmi3String, fmi3String>(
+            c,
+            "fmi3GetString",
+            Ty::String,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |c, v, n, x| rt::get_string::<M>(c, v, n, x),
+            |x| x,
+        )
+    }
+}
+
+/// `fmi3SetString`.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn set_string<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        set_values::<M, fmi3String, fmi3String>(
+            c,
+            "fmi3SetString",
+            Ty::String,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |c, v, n, x| rt::set_string::<M>(c, v, n, x),
+            |x| x,
+        )
+    }
+}
+
+/// `fmi3GetUInt64`: the sizes (structural parameters).
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn get_uint64<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut u64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract; sizes never reach the shared getter.
+    unsafe {
+        get_values::<M, u64, u64>(
+            c,
+            "fmi3GetUInt64",
+            Ty::UInt64,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |_, _, _, _| ERROR,
+            |x| x,
+        )
+    }
+}
+
+/// `fmi3SetUInt64`: the sizes, to their own value only.
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+pub unsafe fn set_uint64<M: Model>(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const u64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract; sizes never reach the shared setter.
+    unsafe {
+        set_values::<M, u64, u64>(
+            c,
+            "fmi3SetUInt64",
+            Ty::UInt64,
+            vrs,
+            nvr,
+            values,
+            n_values,
+            |_, _, _, _| ERROR,
+            |x| x,
+        )
+    }
+}
+
+/// fmi3Get*/fmi3Set* of a type no variable has (Float32, Int8, .., UInt32, Int64, Binary,
+/// Clock): nothing to move, or an unknown value reference.
+///
+/// # Safety
+/// `c` as for [`part`]; `vrs` null or an array of `nvr` value references.
+pub unsafe fn no_such_type<M: Model>(
+    c: fmi3Instance,
+    function: &'static str,
+    type_name: &'static str,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        match resolve::<M>(c, function, Ty::None(type_name), vrs, nvr, true, 0) {
+            Ok(_) => OK,
+            Err(s) => s,
+        }
+    }
+}
+
+/// `fmi3GetDirectionalDerivative`: the shared FMI 2.0 code on the arrays' elements (the step
+/// Jacobian behind `step_jacobian`, as in FMI 2.0; docs/FMI_HOSTS.md).
+///
+/// # Safety
+/// FMI 3.0 pointer contract.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const f64,
+    n_seed: usize,
+    sensitivity: *mut f64,
+    n_sensitivity: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetDirectionalDerivative";
+    // SAFETY: forwarded contract.
+    unsafe {
+        let u = match resolve::<M>(
+            c,
+            F,
+            Ty::Float64,
+            unknowns,
+            n_unknowns,
+            !sensitivity.is_null(),
+            n_sensitivity,
+        ) {
+            Ok(p) => p,
+            Err(s) => return s,
+        };
+        let k = match resolve::<M>(c, F, Ty::Float64, knowns, n_knowns, !seed.is_null(), n_seed) {
+            Ok(p) => p,
+            Err(s) => return s,
+        };
+        let u: Vec<ValueRef> = u.iter().flat_map(scalars).collect();
+        let k: Vec<ValueRef> = k.iter().flat_map(scalars).collect();
+        rt::get_directional_derivative::<M>(
+            c,
+            u.as_ptr(),
+            u.len(),
+            k.as_ptr(),
+            k.len(),
+            seed,
+            sensitivity,
+        )
+    }
+}
+
+/// `fmi3GetNumberOfVariableDependencies`: an output depends on no input directly (an input acts
+/// through the next step), as `<ModelStructure>` declares; for other variables the dependencies
+/// are not declared.
+///
+/// # Safety
+/// `c` as for [`part`]; `n` null or valid.
+pub unsafe fn get_number_of_variable_dependencies<M: Model>(
+    c: fmi3Instance,
+    vr: fmi3ValueReference,
+    n: *mut usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetNumberOfVariableDependencies";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, F, Call::GetStructural, |inst| {
+            let Some(p) = inst.fmi3() else {
+                return ERROR;
+            };
+            if n.is_null() {
+                return inst.error(F, "nDependencies is a null pointer");
+            }
+            match p.view.find(vr) {
+                Some(v) if p.view.is_output(&inst.desc, v) => {
+                    *n = 0;
+                    OK
+                }
+                _ => inst.error(
+                    F,
+                    &format!("value reference {vr} is not an output: dependencies are declared for outputs only"),
+                ),
+            }
+        })
+    }
+}
+
+/// `fmi3GetVariableDependencies`: none (see [`get_number_of_variable_dependencies`]).
+///
+/// # Safety
+/// `c` as for [`part`].
+pub unsafe fn get_variable_dependencies<M: Model>(
+    c: fmi3Instance,
+    vr: fmi3ValueReference,
+    n: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetVariableDependencies";
+    let mut count = 0usize;
+    // SAFETY: forwarded contract.
+    let s = unsafe { get_number_of_variable_dependencies::<M>(c, vr, &mut count) };
+    if s != OK {
+        return s;
+    }
+    if n == count {
+        return OK;
+    }
+    // SAFETY: as above.
+    unsafe {
+        with_instance::<M>(c, F, Call::GetStructural, |inst| {
+            inst.error(
+                F,
+                &format!("nDependencies is {n}: value reference {vr} has {count}"),
+            )
+        })
+    }
+}
+
+/// `fmi3DoStep`: the shared step, with what FMI 3.0 reports beside the status. A step the model
+/// cannot complete (the collapse, a non-finite state) is an early return with
+/// `terminateSimulation` and fmi3OK where the host allows early return, otherwise fmi3Discard
+/// with `terminateSimulation`; `lastSuccessfulTime` is the model's time in both.
+///
+/// # Safety
+/// `c` as for [`part`]; the four output pointers valid.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<M: Model>(
+    c: fmi3Instance,
+    t: f64,
+    h: f64,
+    no_set_prior: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut f64,
+) -> fmi3Status {
+    const F: &str = "fmi3DoStep";
+    // SAFETY: forwarded contract.
+    unsafe {
+        let Some(early_allowed) = part::<M>(c).map(|p| p.early_return_allowed) else {
+            return ERROR;
+        };
+        if event_handling_needed.is_null()
+            || terminate_simulation.is_null()
+            || early_return.is_null()
+            || last_successful_time.is_null()
+        {
+            return with_instance::<M>(c, F, Call::DoStep, |inst| {
+                inst.error(
+                    F,
+                    "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime is a null pointer",
+                )
+            });
+        }
+        let s = rt::do_step::<M>(c, t, h, no_set_prior as fmi2Boolean);
+        let inst = &*(c as *const Instance<M>);
+        *event_handling_needed = false;
+        *terminate_simulation = inst.terminated;
+        *last_successful_time = inst.last_successful_time;
+        *early_return = false;
+        if s == fmi2Status_fmi2Discard && early_allowed {
+            *early_return = true;
+            return OK;
+        }
+        s
+    }
+}
+
+/// A function of FMI 3.0 this FMU does not provide: fmi3Error with the reason.
+///
+/// # Safety
+/// `c` as for [`part`].
+pub unsafe fn not_provided<M: Model>(
+    c: fmi3Instance,
+    function: &'static str,
+    why: &'static str,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_instance::<M>(c, function, Call::NotProvided, |inst| {
+            inst.error(function, why)
+        })
+    }
+}
