@@ -40,20 +40,22 @@ cargo test --release --quiet --workspace --no-run
 section "portable builds of the shipped binaries (glibc <= 2.17, scripts/portable.sh)"
 portable=$(scripts/portable.sh)
 scripts/check_fmu_exports.sh "$portable"
-section "the FMU libraries export only fmi2* functions, stripped"
+section "the FMU libraries export only fmi2* and fmi3* functions, stripped"
 scripts/check_fmu_exports.sh
 section "cargo nextest"
 cargo nextest run --workspace --profile ci --cargo-profile release
 section "packing every scene's FMUs (bubble-cosim pack, from the portable libraries)"
 export BUBBLE_COSIM_LIB_DIR="$portable"
-mkdir -p out/test_fmus out/fmus
+mkdir -p out/test_fmus out/fmus out/fmus3
 cargo run --release --quiet -p fmi_host --bin pack_oscillator -- out/test_fmus
 target_dir="${CARGO_TARGET_DIR:-target}"
 export BCOSIM_EXE="$target_dir/release/bubble-cosim"
 for s in scenes/*.toml; do
   name=$(basename "$s" .toml)
   "$BCOSIM_EXE" pack "$s" --out "out/fmus/$name" >/dev/null
+  "$BCOSIM_EXE" pack "$s" --fmi-version 3 --out "out/fmus3/$name" 2>/dev/null >/dev/null
 done
+"$BCOSIM_EXE" pack scenes/membrane_dz.toml --set structure.model=membrane --fmi-version 3 --out out/fmus3/membrane_dz 2>/dev/null >/dev/null
 "$BCOSIM_EXE" pack scenes/membrane_dz.toml --set structure.model=membrane --out out/fmus/membrane_dz >/dev/null
 "$BCOSIM_EXE" pack scenes/compliant_sphere.toml --set fluid.model=spherical --out out/fmus/compliant_sphere_spherical >/dev/null
 section "benchmark pairs through their FMUs (bubble-cosim couple)"
