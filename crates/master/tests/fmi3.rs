@@ -65,8 +65,16 @@ fn compliant_sphere_through_fmi3_fmus_equals_the_fmi2_run() {
         assert_eq!(version_of(&two.join(format!("fmus/{id}.fmu"))), "2.0");
     }
     let (d, col) = worst_difference(&two, &three);
-    assert!(d <= 1e-12, "column {col} differs by {d:.3e} of its largest value");
-    for key in ["collapse_time", "collapse_height", "steps", "mean_iterations_per_step"] {
+    assert!(
+        d <= 1e-12,
+        "column {col} differs by {d:.3e} of its largest value"
+    );
+    for key in [
+        "collapse_time",
+        "collapse_height",
+        "steps",
+        "mean_iterations_per_step",
+    ] {
         assert_eq!(summary(&two)[key], summary(&three)[key], "{key}");
     }
 }
@@ -93,8 +101,11 @@ fn a_mixed_fmi3_and_fmi2_pair_equals_the_fmi2_run() {
         ));
         std::fs::create_dir_all(&mixed).unwrap();
         for (from, id) in [(fluid, "bubble_fluid"), (structure, "bubble_structure")] {
-            std::fs::copy(from.join(format!("{id}.fmu")), mixed.join(format!("{id}.fmu")))
-                .unwrap();
+            std::fs::copy(
+                from.join(format!("{id}.fmu")),
+                mixed.join(format!("{id}.fmu")),
+            )
+            .unwrap();
         }
         let out = mixed.join("out");
         run(scene)
@@ -144,7 +155,14 @@ fn pack_fmi3_writes_fmi3_fmus_and_says_why_no_ssp() {
         .any(|n| n == "binaries/x86_64-linux/bubble_fluid.so"));
     exits_with(
         2,
-        &["pack", "scenes/rigid_wall.toml", "--fmi-version", "4", "--out", "x"],
+        &[
+            "pack",
+            "scenes/rigid_wall.toml",
+            "--fmi-version",
+            "4",
+            "--out",
+            "x",
+        ],
         &["the FMI version is 2 or 3"],
     );
 }

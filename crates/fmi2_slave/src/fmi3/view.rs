@@ -230,3 +230,116 @@ pub fn xml_type(ty: VarType) -> &'static str {
         VarType::String => "String",
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{DefaultExperiment, Value, Variable};
+
+    fn description(vars: Vec<Variable>) -> ModelDescription {
+        ModelDescription {
+            model_name: "m".into(),
+            model_identifier: "m".into(),
+            description: String::new(),
+            generation_tool: "test".into(),
+            version: "1".into(),
+            can_interpolate_inputs: false,
+            provides_directional_derivative: false,
+            log_categories: Vec::new(),
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                step_size: 0.1,
+                tolerance: None,
+            },
+            variables: vars,
+            resources_identity: String::new(),
+            sizes: Vec::new(),
+        }
+    }
+
+    fn array(base: &str, vr: ValueRef, n: usize) -> Vec<Variable> {
+        (0..n)
+            .map(|i| {
+                Variable::input(
+                    &format!("{base}[{}]", i + 1),
+                    vr + i as ValueRef,
+                    Value::Real(0.0),
+                )
+            })
+            .collect()
+    }
+
+    /// Consecutive `x[1]..x[n]` become one array with the first element's value reference, sized
+    /// by the declared size (declared once, before its first array) or, undeclared, fixed; time
+    /// comes first; scalars stay scalars.
+    #[test]
+    fn arrays_group_their_elements_and_refer_to_their_size() {
+        let mut vars = vec![Variable::parameter(
+            "rho",
+            1,
+            Value::Real(1.0),
+            crate::model::Variability::Fixed,
+        )];
+        vars.extend(array("vn", 100, 3));
+        vars.extend(array("p", 200, 3));
+        vars.extend(array("u", 300, 2));
+        let mut d = description(vars);
+        d.declare_size("n_interface", "nodes", 3, &["vn", "p"]);
+        let v = View::new(&d).unwrap();
+        let names: Vec<&str> = v.vars.iter().map(|x| x.name.as_str()).collect();
+        assert_eq!(names, ["time", "rho", "n_interface", "vn", "p", "u"]);
+        let size = v.find(SIZE_VR_BASE).unwrap();
+        assert_eq!(size.kind, Kind::Size { len: 3, k: 0 });
+        let p = v.find(200).unwrap();
+        assert_eq!(
+            p.kind,
+            Kind::Array {
+                len: 3,
+                dim: Dim::Size(SIZE_VR_BASE)
+            }
+        );
+        assert_eq!(
+            v.find(300).unwrap().kind,
+            Kind::Array {
+                len: 2,
+                dim: Dim::Fixed(2)
+            }
+        );
+        assert!(v.find(201).is_none(), "an element is no FMI 3.0 variable");
+        assert_eq!(v.find(TIME_VR).unwrap().kind, Kind::Time);
+        let xml = crate::fmi3::xml::to_xml(&d).unwrap();
+        assert!(
+            xml.contains(r#"<UInt64 name="n_interface" valueReference="3901""#),
+            "{xml}"
+        );
+        assert!(xml.contains(r#"<Dimension valueReference="3901"/>"#));
+        assert!(xml.contains(r#"<Dimension start="2"/>"#));
+        assert!(xml.contains(r#"start="0.0 0.0 0.0""#));
+        assert!(xml.contains(&format!(r#"instantiationToken="{}""#, d.guid())));
+    }
+
+    /// What FMI 3.0 cannot express is refused with the reason: a size that does not match its
+    /// array, a size naming no array, a value reference twice across types.
+    #[test]
+    fn a_description_fmi3_cannot_express_is_refused() {
+        let mut d = description(array("p", 200, 3));
+        d.declare_size("n", "", 4, &["p"]);
+        assert!(View::new(&d).unwrap_err().message.contains("array p has 3"));
+        let mut d = description(array("p", 200, 3));
+        d.declare_size("n", "", 3, &["q"]);
+        assert!(View::new(&d)
+            .unwrap_err()
+            .message
+            .contains("none was found"));
+        let mut vars = array("p", 200, 1);
+        vars.push(Variable::output("flag", 200, VarType::Boolean));
+        let e = View::new(&description(vars)).unwrap_err().message;
+        assert!(e.contains("unique across types"), "{e}");
+        let vars = vec![Variable::output("x", TIME_VR, VarType::Real)];
+        assert!(
+            View::new(&description(vars)).is_err(),
+            "time's value reference taken"
+        );
+    }
+}

@@ -87,7 +87,12 @@ pub(crate) fn new_instance<M: Model>(
                 Some(g) => {
                     return Err(fail(format!(
                         "GUID {g} does not match this FMU's GUID {expected}: {}",
-                        guid_mismatch_reason(&desc, g, resources.as_deref())
+                        guid_mismatch_reason(
+                            &desc,
+                            g,
+                            resources.as_deref(),
+                            function.starts_with("fmi3")
+                        )
                     )))
                 }
                 None => return Err(fail("the GUID is null".to_owned())),
@@ -320,6 +325,7 @@ fn guid_mismatch_reason(
     desc: &crate::model::ModelDescription,
     guid: &str,
     resources: Option<&std::path::Path>,
+    fmi3: bool,
 ) -> String {
     let theirs = resources
         .and_then(|r| r.parent())
@@ -330,7 +336,15 @@ fn guid_mismatch_reason(
                 another scene)"
             .to_owned();
     };
-    let ours = crate::description::to_xml_with_guid(desc, guid);
+    // the description in the host's standard, with the host's GUID (instantiation token)
+    let ours = if fmi3 {
+        match crate::fmi3::xml::to_xml(desc) {
+            Ok(x) => x.replace(&desc.guid(), guid),
+            Err(e) => return format!("the description has no FMI 3.0 form: {e}"),
+        }
+    } else {
+        crate::description::to_xml_with_guid(desc, guid)
+    };
     let mut variable = None;
     let mut diff = None;
     for (a, b) in ours.lines().zip(theirs.lines()) {
