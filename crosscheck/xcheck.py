@@ -1,4 +1,6 @@
-"""The FMI Cross-Check layout written by `bubble-cosim crosscheck-layout OUTDIR`, checked by fmpy:
+"""The FMI Cross-Check layout written by `bubble-cosim crosscheck-layout OUTDIR` (FMI 2.0 under
+`fmus/2.0/`, FMI 3.0 under `fmus/3.0/`, whose array variables fill one CSV column each with their
+values separated by spaces), checked by fmpy:
 
 (a) fmpy's own validator of a vendor repository (`fmpy.cross_check.validate_vendor_repo`: the
     modelDescription, the FMI version and type of the folder, the `_ref.opt` elements, the CSV
@@ -28,9 +30,17 @@ TOOL = "bubble-cosim"
 REL = 1e-6
 
 
-def model_dirs(repo):
-    base = pathlib.Path(repo) / "fmus" / "2.0" / "cs" / "linux64" / TOOL
-    return sorted(p for p in base.glob("*/*") if p.is_dir())
+VERSIONS = ("2.0", "3.0")
+
+
+def model_dirs(repo, version=None):
+    """The model folders of one FMI version, or of both (2.0 first)."""
+    versions = VERSIONS if version is None else (version,)
+    out = []
+    for v in versions:
+        base = pathlib.Path(repo) / "fmus" / v / "cs" / "linux64" / TOOL
+        out += sorted(p for p in base.glob("*/*") if p.is_dir())
+    return out
 
 
 def validator_output(repo):
@@ -54,6 +64,9 @@ def validate(repo):
             problems.append(f"{d}: no {m}.fmu")
             continue
         md = read_model_description(str(fmu))
+        version = d.parents[4].name
+        if md.fmiVersion != version:
+            problems.append(f"{d}: an FMI {md.fmiVersion} FMU in the {version} folder")
         if md.coSimulation.modelIdentifier != m:
             problems.append(f"{d}: folder {m} but modelIdentifier {md.coSimulation.modelIdentifier}")
         inputs = [v.name for v in md.modelVariables if v.causality == "input"]
@@ -115,16 +128,21 @@ def compare(res, ref, rel=REL):
         return {}, f"time: row {i}: fmpy {float(t[i])!r} reference {float(t_ref[i])!r}"
     devs, first = {}, None
     for name in ref.dtype.names[1:]:
-        y, y_ref = res[name], ref[name]
+        # an array variable (FMI 3.0) is a column of rows of values: compared element by element
+        y = np.asarray(res[name], dtype=float).reshape(len(res), -1)
+        y_ref = np.asarray(ref[name], dtype=float).reshape(len(ref), -1)
+        if y.shape != y_ref.shape:
+            return {}, f"{name}: fmpy gives {y.shape[1]} values a row, the reference {y_ref.shape[1]}"
         scale = max(np.max(np.abs(y_ref)), 1e-300)
         d = np.abs(y - y_ref) / scale
         devs[name] = float(np.max(d))
-        over = np.flatnonzero(~(d <= rel))
+        over = np.argwhere(~(d <= rel))
         if over.size and first is None:
-            i = over[0]
-            first = (f"{name}: first differs at t = {float(t_ref[i])!r}: fmpy {float(y[i])!r} "
-                     f"reference {float(y_ref[i])!r} "
-                     f"(relative to the peak {scale:.6g}: {d[i]:.3e} > {rel:g})")
+            i, k = over[0]
+            at = f"[{k + 1}]" if y.shape[1] > 1 else ""
+            first = (f"{name}{at}: first differs at t = {float(t_ref[i])!r}: fmpy {float(y[i, k])!r} "
+                     f"reference {float(y_ref[i, k])!r} "
+                     f"(relative to the peak {scale:.6g}: {d[i, k]:.3e} > {rel:g})")
     return devs, first
 
 
@@ -141,7 +159,7 @@ def main(repo):
             devs, first = compare(res, ref)
             how = "cross-check runner (step from DefaultExperiment)" if style else "output_interval = StepSize"
             worst = max(devs.values()) if devs else float("nan")
-            print(f"{d.name}: {len(res)} rows, fmpy {how}: max relative deviation {worst:.3e}")
+            print(f"{d.parents[4].name}/{d.name}: {len(res)} rows, fmpy {how}: max relative deviation {worst:.3e}")
             if first:
                 print("  MISMATCH", first)
                 failed = True

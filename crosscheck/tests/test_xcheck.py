@@ -28,8 +28,9 @@ def layout(tmp_path_factory):
     return out
 
 
-def test_the_layout_has_the_three_models(layout):
-    assert [d.name for d in xcheck.model_dirs(layout)] == MODELS
+@pytest.mark.parametrize("version", xcheck.VERSIONS)
+def test_the_layout_has_the_three_models(layout, version):
+    assert [d.name for d in xcheck.model_dirs(layout, version)] == MODELS
     # the layout's version folder is the workspace version (one number for CLI and FMUs)
     version = re.search(r'^version = "([^"]+)"', (ROOT / "Cargo.toml").read_text(), re.M).group(1)
     assert all(d.parent.name == version for d in xcheck.model_dirs(layout))
@@ -37,17 +38,21 @@ def test_the_layout_has_the_three_models(layout):
 
 def test_fmpy_vendor_repo_validator_reports_no_problem(layout):
     status, out = xcheck.validator_output(layout)
-    assert status == 0 and "0 problems found" in out and "Validated 3 FMUs" in out, out
+    assert status == 0 and "0 problems found" in out and "Validated 6 FMUs" in out, out
     assert xcheck.validate(layout) == []
 
 
+@pytest.mark.parametrize("version", xcheck.VERSIONS)
 @pytest.mark.parametrize("model", MODELS)
 @pytest.mark.parametrize("runner_style", [True, False], ids=["runner", "output_interval"])
-def test_fmpy_reproduces_the_reference(layout, model, runner_style):
-    d = next(d for d in xcheck.model_dirs(layout) if d.name == model)
+def test_fmpy_reproduces_the_reference(layout, model, runner_style, version):
+    d = next(d for d in xcheck.model_dirs(layout, version) if d.name == model)
     res, ref = xcheck.simulate(d, runner_style)
     devs, first = xcheck.compare(res, ref)
     assert first is None, first
     assert len(res) > 50 and devs
     # the reference moves (not a constant signal compared with itself)
     assert max(float(ref[n].max() - ref[n].min()) for n in ref.dtype.names[1:]) > 0
+    if version == "3.0" and model != "bubble_fluid":
+        # the interface arrays are compared whole: un has all the wetted nodes
+        assert ref["un"].ndim == 2 and ref["un"].shape[1] > 10

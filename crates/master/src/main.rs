@@ -231,7 +231,7 @@ fn main() -> ExitCode {
         // a file where the layout's folder is asked for is the user's to fix (exit 2)
         Cmd::CrosscheckLayout { out } if out.exists() && !out.is_dir() => {
             Err(Failure::Scene(format!(
-            "{}: is a file, not a folder: crosscheck-layout writes OUT/fmus/2.0/cs/linux64/... \
+            "{}: is a file, not a folder: crosscheck-layout writes OUT/fmus/2.0/cs/linux64/... (and fmus/3.0/...) \
              (give a folder, new or existing)",
             out.display()
         )))

@@ -1,5 +1,6 @@
 //! `bubble-cosim crosscheck-layout OUTDIR`: the FMI Cross-Check repository layout of our FMUs,
-//! `OUTDIR/fmus/2.0/cs/linux64/bubble-cosim/<version>/<Model>/` with `<Model>.fmu`,
+//! `OUTDIR/fmus/2.0/cs/linux64/bubble-cosim/<version>/<Model>/` (and the FMI 3.0 FMUs under
+//! `fmus/3.0/`, array variables in one CSV column each) with `<Model>.fmu`,
 //! `<Model>_ref.csv`, `<Model>_ref.opt`, `<Model>_in.csv` (models with inputs) and `ReadMe.md`
 //! (rules: modelica/fmi-cross-check, FMI-CROSS-CHECK-RULES.md 9.1.4-9.1.5; checked by
 //! `python -m fmpy.cross_check.validate_vendor_repo OUTDIR`).
@@ -220,19 +221,48 @@ pub struct Table {
 }
 
 impl Table {
-    fn to_csv(&self) -> anyhow::Result<String> {
+    /// The CSV text; with `arrays` (FMI 3.0) the columns `base[1]..base[n]` of one array are one
+    /// column `base` whose cells hold the n values separated by spaces (the cross-check format of
+    /// an array variable, as fmpy's `read_csv` reads it).
+    fn to_csv(&self, arrays: bool) -> anyhow::Result<String> {
+        let groups = column_groups(&self.names, arrays);
         let mut s = String::new();
-        let head: Vec<String> = self.names.iter().map(|n| format!("\"{n}\"")).collect();
+        let head: Vec<String> = groups.iter().map(|(n, _)| format!("\"{n}\"")).collect();
         let _ = writeln!(s, "{}", head.join(","));
         for r in &self.rows {
             if let Some(bad) = r.iter().find(|v| !v.is_finite()) {
                 bail!("non-finite value {bad} in a CSV row at t = {}", r[0]);
             }
-            let cells: Vec<String> = r.iter().map(|&v| num(v)).collect();
+            let cells: Vec<String> = groups
+                .iter()
+                .map(|(_, cols)| joined(cols.clone().map(|c| r[c]), " ", num))
+                .collect();
             let _ = writeln!(s, "{}", cells.join(","));
         }
         Ok(s)
     }
+}
+
+/// The CSV columns of `names`: each name alone, or (`arrays`) the runs `base[1]..base[n]`
+/// joined into one column `base`; (column name, the indices it holds).
+fn column_groups(names: &[String], arrays: bool) -> Vec<(String, std::ops::Range<usize>)> {
+    let element = |n: &str| -> Option<(String, usize)> {
+        let (base, rest) = n.split_once('[')?;
+        Some((base.to_owned(), rest.strip_suffix(']')?.parse().ok()?))
+    };
+    let mut out: Vec<(String, std::ops::Range<usize>)> = Vec::new();
+    for (i, n) in names.iter().enumerate() {
+        match (arrays, element(n), out.last_mut()) {
+            (true, Some((base, k)), Some((last, range)))
+                if *last == base && k == range.len() + 1 && range.end == i =>
+            {
+                range.end = i + 1;
+            }
+            (true, Some((base, 1)), _) => out.push((base, i..i + 1)),
+            _ => out.push((n.clone(), i..i + 1)),
+        }
+    }
+    out
 }
 
 /// The input table of a pulse on `n` nodes.
@@ -305,6 +335,7 @@ pub fn reference(
     e: &Entry,
     scene: &scene::Scene,
     work: &Path,
+    version: FmiVersion,
 ) -> anyhow::Result<(Table, Option<Table>)> {
     let res = work.join("resources");
     std::fs::create_dir_all(&res)?;
@@ -326,8 +357,8 @@ pub fn reference(
     let in_vr: Vec<u32> = (1..=n_in)
         .map(|i| p.real_vr(&format!("p[{i}]")).expect("counted"))
         .collect();
-    let out_vr = e
-        .outputs
+    let outputs = outputs_of(e, p.as_ref(), version);
+    let out_vr = outputs
         .iter()
         .map(|n| {
             p.real_vr(n)
@@ -378,18 +409,69 @@ pub fn reference(
     }
     p.terminate()?;
     let mut names = vec!["time".to_string()];
-    names.extend(e.outputs.iter().map(|s| s.to_string()));
+    names.extend(outputs);
     Ok((Table { names, rows }, input))
 }
 
-fn readme(e: &Entry, scene: &scene::Scene, rows: usize, has_input: bool) -> String {
+/// The scalar names of an entry's outputs in `version`: FMI 2.0 reads the elements it names
+/// (`un[6]`); FMI 3.0 has no variable for one element, so an element stands for its whole array
+/// (`un[1]..un[n]`, one column `un` of `_ref.csv`), once.
+fn outputs_of(e: &Entry, p: &dyn Participant, version: FmiVersion) -> Vec<String> {
+    if version == FmiVersion::V2 {
+        return e.outputs.iter().map(|s| s.to_string()).collect();
+    }
+    let mut bases: Vec<&str> = Vec::new();
+    for o in &e.outputs {
+        let base = o.split_once('[').map_or(*o, |(b, _)| b);
+        if !bases.contains(&base) {
+            bases.push(base);
+        }
+    }
+    bases
+        .into_iter()
+        .flat_map(|b| match count_indexed(p, b) {
+            0 => vec![b.to_owned()],
+            n => (1..=n).map(|i| format!("{b}[{i}]")).collect(),
+        })
+        .collect()
+}
+
+/// The `_ref.csv` variables of an entry in `version` (FMI 3.0: arrays whole).
+pub fn ref_variables(e: &Entry, version: FmiVersion) -> Vec<String> {
+    let names: Vec<String> = e.outputs.iter().map(|s| s.to_string()).collect();
+    let mut out: Vec<String> = Vec::new();
+    for n in names {
+        let v = match version {
+            FmiVersion::V2 => n,
+            FmiVersion::V3 => n.split_once('[').map_or(n.clone(), |(b, _)| b.to_owned()),
+        };
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    out
+}
+
+fn readme(
+    e: &Entry,
+    scene: &scene::Scene,
+    rows: usize,
+    has_input: bool,
+    version: FmiVersion,
+) -> String {
     let m = e.model();
+    let v = version.attribute();
+    let variables = ref_variables(e, version);
     let mut s = String::new();
     let _ = writeln!(s, "# {m} ({})\n", scene.case.name);
     let _ = writeln!(s, "{}\n", e.about);
     let _ = writeln!(
         s,
-        "Exported by bubble-cosim {VERSION} (FMI 2.0 Co-Simulation, linux64) with\n\n```\nbubble-cosim crosscheck-layout OUTDIR\n```\n"
+        "Exported by bubble-cosim {VERSION} (FMI {v} Co-Simulation, linux64{}) with\n\n```\nbubble-cosim crosscheck-layout OUTDIR\n```\n",
+        match version {
+            FmiVersion::V2 => "",
+            FmiVersion::V3 => "; the binary is in binaries/x86_64-linux/, and the interface is array variables: a CSV column of an array holds all its values, separated by spaces",
+        }
     );
     let _ = writeln!(
         s,
@@ -409,7 +491,7 @@ fn readme(e: &Entry, scene: &scene::Scene, rows: usize, has_input: bool) -> Stri
     if let (true, Some(pulse)) = (has_input, &e.input) {
         let _ = writeln!(
             s,
-            "- `{m}_in.csv`: the absolute pressure `p[i]` on every wetted node, p_inf + {} shape(i) a(t) with shape {} and a(t) piecewise linear through {}; linear interpolation between rows, the first and last rows held outside them.",
+            "- `{m}_in.csv`: the absolute pressure `p[i]` on every wetted node (FMI 3.0: the array `p`), p_inf + {} shape(i) a(t) with shape {} and a(t) piecewise linear through {}; linear interpolation between rows, the first and last rows held outside them.",
             num(pulse.dp),
             pulse.shape_text,
             joined(pulse.times.iter().zip(&pulse.amps), ", ", |(t, a)| format!("({}, {})", num(*t), num(*a)))
@@ -418,12 +500,12 @@ fn readme(e: &Entry, scene: &scene::Scene, rows: usize, has_input: bool) -> Stri
     let _ = writeln!(
         s,
         "- `{m}_ref.csv`: {rows} rows of {}.\n",
-        joined(e.outputs.iter(), ", ", |n| format!("`{n}`"))
+        joined(variables.iter(), ", ", |n| format!("`{n}`"))
     );
     let _ = writeln!(s, "## How the reference was computed\n");
     let _ = writeln!(
         s,
-        "By the exporting tool: the model code the FMU's binary is built from, run in-process by bubble-cosim as a fixed-step FMI 2.0 CS host would run the FMU: fmi2SetupExperiment(start 0, stop StopTime), Initialization Mode with the inputs at t = 0, a sample at t = 0, then for n = 0, 1, ...: the inputs at t_n (interpolated in the `_in.csv`), fmi2DoStep(t_n, t_(n+1) - t_n) with t_n = n StepSize, a sample at t_(n+1), up to StopTime. The structure models apply the pressure set at the start of a step as the load at its end (the report's lagged pressure)."
+        "By the exporting tool: the model code the FMU's binary is built from, run in-process by bubble-cosim as a fixed-step FMI {v} CS host would run the FMU: Initialization Mode (start 0, stop StopTime) with the inputs at t = 0, a sample at t = 0, then for n = 0, 1, ...: the inputs at t_n (interpolated in the `_in.csv`), a step DoStep(t_n, t_(n+1) - t_n) with t_n = n StepSize, a sample at t_(n+1), up to StopTime. The structure models apply the pressure set at the start of a step as the load at its end (the report's lagged pressure)."
     );
     let _ = writeln!(s, "\nTo reproduce with FMPy:\n\n```");
     let input_arg = if has_input {
@@ -436,7 +518,7 @@ fn readme(e: &Entry, scene: &scene::Scene, rows: usize, has_input: bool) -> Stri
         "fmpy simulate {m}.fmu{input_arg} --output-interval {} --stop-time {} --output-variables {} --output-file {m}_out.csv",
         num(e.step_size),
         num(e.stop_time),
-        joined(e.outputs.iter(), " ", |n| format!("'{n}'"))
+        joined(variables.iter(), " ", |n| format!("'{n}'"))
     );
     let _ = writeln!(s, "```\n");
     let _ = writeln!(
@@ -454,9 +536,16 @@ fn joined<T>(items: impl IntoIterator<Item = T>, sep: &str, item: impl Fn(T) -> 
 /// Write the layout into `out`; returns the model folders written. The version folder is
 /// replaced as a whole (no stale files).
 pub fn write_layout(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let mut dirs = write_version(out, FmiVersion::V2)?;
+    dirs.extend(write_version(out, FmiVersion::V3)?);
+    Ok(dirs)
+}
+
+/// The layout of one FMI version: `OUT/fmus/<2.0|3.0>/cs/linux64/bubble-cosim/<version>/`.
+fn write_version(out: &Path, version: FmiVersion) -> anyhow::Result<Vec<PathBuf>> {
     let base = out
         .join("fmus")
-        .join("2.0")
+        .join(version.attribute())
         .join("cs")
         .join("linux64")
         .join(TOOL)
@@ -464,7 +553,12 @@ pub fn write_layout(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     if base.exists() {
         std::fs::remove_dir_all(&base).with_context(|| format!("removing {}", base.display()))?;
     }
-    let work = std::env::temp_dir().join(format!("bubble-cosim-xcheck-{}", std::process::id()));
+    let work = std::env::temp_dir().join(format!(
+        "bubble-cosim-xcheck-{}-{}",
+        std::process::id(),
+        version.attribute()
+    ));
+    let arrays = version == FmiVersion::V3;
     let mut dirs = Vec::new();
     let result = (|| -> anyhow::Result<()> {
         for e in entries() {
@@ -489,12 +583,12 @@ pub fn write_layout(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
             }
             let dir = base.join(m);
             std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-            crate::pack::pack_one(&run, m, &dir.join(format!("{m}.fmu")), FmiVersion::V2)?;
-            let (reference, input) = reference(&e, &scene, &work.join(m))
+            crate::pack::pack_one(&run, m, &dir.join(format!("{m}.fmu")), version)?;
+            let (reference, input) = reference(&e, &scene, &work.join(m), version)
                 .with_context(|| format!("reference run of {m}"))?;
-            std::fs::write(dir.join(format!("{m}_ref.csv")), reference.to_csv()?)?;
+            std::fs::write(dir.join(format!("{m}_ref.csv")), reference.to_csv(arrays)?)?;
             if let Some(inp) = &input {
-                std::fs::write(dir.join(format!("{m}_in.csv")), inp.to_csv()?)?;
+                std::fs::write(dir.join(format!("{m}_in.csv")), inp.to_csv(arrays)?)?;
             }
             std::fs::write(
                 dir.join(format!("{m}_ref.opt")),
@@ -507,7 +601,7 @@ pub fn write_layout(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
             )?;
             std::fs::write(
                 dir.join("ReadMe.md"),
-                readme(&e, &scene, reference.rows.len(), input.is_some()),
+                readme(&e, &scene, reference.rows.len(), input.is_some(), version),
             )?;
             dirs.push(dir);
         }
@@ -536,6 +630,30 @@ mod tests {
         ] {
             assert_eq!(num(x).parse::<f64>().unwrap(), x, "{}", num(x));
         }
+    }
+
+    /// FMI 3.0's CSV joins an array's columns into one column of space-separated values;
+    /// scalars, and FMI 2.0, keep one column a name.
+    #[test]
+    fn an_arrays_columns_become_one_column_in_fmi3() {
+        let names: Vec<String> = ["time", "u_n", "p[1]", "p[2]", "p[3]", "e"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let t = Table {
+            names: names.clone(),
+            rows: vec![vec![0.0, 1.5, 1.0, 2.0, 3.0, 0.25]],
+        };
+        assert_eq!(
+            t.to_csv(true).unwrap(),
+            "\"time\",\"u_n\",\"p\",\"e\"\n0.0,1.5,1.0 2.0 3.0,0.25\n"
+        );
+        assert_eq!(
+            t.to_csv(false).unwrap(),
+            "\"time\",\"u_n\",\"p[1]\",\"p[2]\",\"p[3]\",\"e\"\n0.0,1.5,1.0,2.0,3.0,0.25\n"
+        );
+        let g = column_groups(&names, true);
+        assert_eq!(g[2], ("p".to_string(), 2..5));
     }
 
     #[test]
