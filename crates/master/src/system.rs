@@ -157,6 +157,22 @@ pub fn build(plan: &Plan, backend: &Backend) -> Result<System, ParticipantError>
     Ok(sys)
 }
 
+/// The warning of a coupled run whose scheme interpolates the fluid's input over a step
+/// (`coupling.interpolation` 1: the slope of vn through input derivatives) while the fluid takes
+/// no input derivatives (an FMI 3.0 FMU: FMI 3.0 has none; an FMI 2.0 FMU without
+/// canInterpolateInputs): its vn is then held at the step's end value, as with interpolation 0.
+pub fn interpolation_warning(scene: &scene::Scene, sys: &System) -> Option<String> {
+    (sys.structure.is_some()
+        && scene.coupling.interpolation_order() >= 1
+        && !sys.fluid.can_interpolate_inputs())
+    .then(|| {
+        "coupling.interpolation = 1, but the fluid takes no input derivatives (an FMI 3.0 FMU: \
+         FMI 3.0 has none): its vn is held at the step's end value over each step, as with \
+         coupling.interpolation = 0"
+            .to_owned()
+    })
+}
+
 /// Ask every participant that offers it for the derivative of its step (the Boolean parameter
 /// `step_jacobian`, set before Initialization Mode): the Jacobian iqn_jacobian couples with.
 /// Without it an FMU answers fmi2GetDirectionalDerivative by the FMI 2.0 meaning, the derivative

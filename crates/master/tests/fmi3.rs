@@ -166,3 +166,41 @@ fn pack_fmi3_writes_fmi3_fmus_and_says_why_no_ssp() {
         &["the FMI version is 2 or 3"],
     );
 }
+
+/// Every coupling scheme drives FMI 3.0 FMUs as FMI 2.0 ones. FMI 3.0 has no input derivatives,
+/// so a scheme that interpolates the fluid's input (serial_explicit: interpolation 1 by default)
+/// holds it at the step's end value: the FMI 3.0 run equals the FMI 2.0 run with
+/// `coupling.interpolation=0`, and says so in a warning.
+#[test]
+fn every_coupling_scheme_drives_fmi3_fmus_as_fmi2_ones() {
+    let tmp = tempfile::tempdir().unwrap();
+    for scheme in [
+        "serial_explicit",
+        "serial_explicit_fluid_first",
+        "serial_implicit",
+        "parallel_implicit",
+    ] {
+        let base = run("scenes/compliant_sphere.toml")
+            .sets(&[&format!("coupling.scheme={scheme}"), "time.max_steps=150"])
+            .no_plots();
+        let (two, three) = (
+            tmp.path().join(format!("{scheme}2")),
+            tmp.path().join(format!("{scheme}3")),
+        );
+        base.clone()
+            .set("coupling.interpolation=0")
+            .out(&two)
+            .expect_exit(0);
+        base.args(&["--fmi-version", "3"])
+            .out(&three)
+            .expect_exit(0);
+        let (d, col) = worst_difference(&two, &three);
+        assert!(d <= 1e-12, "{scheme}: column {col} differs by {d:.3e}");
+        let warned = summary(&three)["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w.as_str().unwrap().contains("takes no input derivatives"));
+        assert_eq!(warned, scheme.starts_with("serial_explicit"), "{scheme}");
+    }
+}

@@ -185,6 +185,7 @@ pub(crate) fn run(
     let order = plan.scheme;
     let (backend, label) = backend_for(&plan, in_process, fmus, &dir, fmi_version)?;
     let mut sys = system::build(&plan, &backend).map_err(super::participant_failure)?;
+    let interpolation_warning = system::interpolation_warning(scene, &sys);
     let t_end = scene.time.t_end;
     let start = Instant::now();
     coupling::initialise(&mut sys, t_end).map_err(|e| Failure::Run(e.into()))?;
@@ -278,6 +279,7 @@ pub(crate) fn run(
     summary
         .warnings
         .extend(master::output::energy_check_warnings(scene, &res));
+    summary.warnings.extend(interpolation_warning);
     for w in &summary.warnings {
         eprintln!("warning: {w}");
     }
