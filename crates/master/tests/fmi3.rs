@@ -204,3 +204,55 @@ fn every_coupling_scheme_drives_fmi3_fmus_as_fmi2_ones() {
         assert_eq!(warned, scheme.starts_with("serial_explicit"), "{scheme}");
     }
 }
+
+/// `couple` (any two FMUs by a pair file) with one side swapped for its FMI 3.0 build: the
+/// two-mass benchmark with an FMI 3.0 `two_mass_a` and an FMI 2.0 `two_mass_b` equals the pair of
+/// FMI 2.0 FMUs, under the explicit and an implicit scheme.
+#[test]
+fn couple_mixes_an_fmi3_and_an_fmi2_fmu() {
+    use fmi2_slave::Model;
+    let tmp = tempfile::tempdir().unwrap();
+    let (v2, mixed) = (tmp.path().join("v2"), tmp.path().join("mixed"));
+    fmi_host::pack_benchmarks(&v2);
+    std::fs::create_dir_all(&mixed).unwrap();
+    let lib = fmi_host::build_cdylib("two_mass_a_fmu").unwrap();
+    let desc = benchmarks::two_mass::TwoMassA::describe(None).unwrap();
+    let v3 = fmi2_slave::description::FmiVersion::V3;
+    fmu_pack::write_fmu(
+        &fmu_pack::FmuSpec {
+            model_identifier: "two_mass_a",
+            library: &lib,
+            model_description_xml: &v3.model_description(&desc).unwrap(),
+            platform: v3.linux_binaries(),
+            resources: Vec::new(),
+            documentation_html: fmu_pack::documentation_page("two_mass_a", "test"),
+        },
+        &mixed.join("two_mass_a.fmu"),
+    )
+    .unwrap();
+    std::fs::copy(v2.join("two_mass_b.fmu"), mixed.join("two_mass_b.fmu")).unwrap();
+    assert_eq!(version_of(&mixed.join("two_mass_a.fmu")), "3.0");
+    for sets in [
+        &["coupling.interpolation=0"][..],
+        &[
+            "coupling.scheme=serial_implicit",
+            "coupling.acceleration=iqn_ils",
+        ][..],
+    ] {
+        let outs: Vec<_> = [&v2, &mixed]
+            .iter()
+            .map(|dir| {
+                let out = dir.join(format!("out{}", sets.len()));
+                cli("couple")
+                    .arg("scenes/pairs/two_mass.toml")
+                    .args(&["--fmus", dir.to_str().unwrap()])
+                    .sets(sets)
+                    .out(&out)
+                    .expect_exit(0);
+                out
+            })
+            .collect();
+        let (d, col) = worst_difference(&outs[0], &outs[1]);
+        assert!(d <= 1e-12, "{sets:?}: column {col} differs by {d:.3e}");
+    }
+}
