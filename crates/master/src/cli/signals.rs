@@ -43,19 +43,62 @@ pub(super) enum Second {
 pub(super) struct Interrupt {
     signal: Arc<AtomicUsize>,
     hard: Arc<AtomicBool>,
+    /// Set when the command saw the first signal at a step boundary ([`Interrupt::received`]):
+    /// from then on it ends by itself, and the watchdog of [`watch_the_first_signal`] stands down.
+    seen: Arc<AtomicBool>,
+}
+
+/// The environment variable that sets the watchdog's grace, in seconds (default
+/// [`DEFAULT_GRACE_S`]).
+pub(super) const GRACE_VAR: &str = "BUBBLE_COSIM_SIGNAL_GRACE";
+
+/// How long after the first signal a command may take to reach its next step boundary before
+/// it is ended at once: a fluid step takes milliseconds to a few seconds, but a step can stall
+/// (an integrator whose steps shrink without end), and then a signal that only asks for the
+/// next boundary would never be honoured.
+pub(super) const DEFAULT_GRACE_S: f64 = 10.0;
+
+fn grace() -> std::time::Duration {
+    let s = std::env::var(GRACE_VAR)
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+        .filter(|s| s.is_finite() && *s >= 0.0)
+        .unwrap_or(DEFAULT_GRACE_S);
+    std::time::Duration::from_secs_f64(s)
+}
+
+/// After the first signal: if the command has not seen it at a step boundary within the grace,
+/// end it at once (as a second signal does), saying why.
+fn watch_the_first_signal(sig: i32, seen: &Arc<AtomicBool>) {
+    let seen = Arc::clone(seen);
+    let grace = grace();
+    std::thread::spawn(move || {
+        std::thread::sleep(grace);
+        if !seen.load(Ordering::SeqCst) {
+            eprintln!(
+                "bubble-cosim: {}: the step in progress did not end within {:.0} s of the signal \
+                 (a stalled step?): ended at once, without writing its results",
+                signal_name(sig),
+                grace.as_secs_f64()
+            );
+            end_now(128 + sig);
+        }
+    });
 }
 
 impl Interrupt {
     pub(super) fn install(second: Second) -> std::io::Result<Interrupt> {
         let signal = Arc::new(AtomicUsize::new(0));
         let hard = Arc::new(AtomicBool::new(false));
+        let seen = Arc::new(AtomicBool::new(false));
         let mut signals = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP])?;
-        let (s, h) = (Arc::clone(&signal), Arc::clone(&hard));
+        let (s, h, w) = (Arc::clone(&signal), Arc::clone(&hard), Arc::clone(&seen));
         std::thread::spawn(move || {
             for sig in signals.forever() {
                 if s.compare_exchange(0, sig as usize, Ordering::SeqCst, Ordering::SeqCst)
                     .is_ok()
                 {
+                    watch_the_first_signal(sig, &w);
                     continue;
                 }
                 h.store(true, Ordering::SeqCst);
@@ -64,7 +107,7 @@ impl Interrupt {
                 }
             }
         });
-        let it = Interrupt { signal, hard };
+        let it = Interrupt { signal, hard, seen };
         if is_sweep_case() {
             // the sweep's private temporary folder of this case (its FMUs are unpacked there),
             // recognised by its name (a TMPDIR of the user's is never removed)
@@ -80,6 +123,7 @@ impl Interrupt {
     /// A sweep's case: read the control pipe on stdin ([`SWEEP_CASE_VAR`]).
     fn watch_sweep(&self) {
         let s = Arc::clone(&self.signal);
+        let seen = Arc::clone(&self.seen);
         std::thread::spawn(move || {
             use std::io::Read;
             let mut stdin = std::io::stdin();
@@ -87,12 +131,16 @@ impl Interrupt {
             loop {
                 match stdin.read(&mut b) {
                     Ok(1) if b[0] == b'T' => {
-                        let _ = s.compare_exchange(
+                        if s.compare_exchange(
                             0,
                             SIGTERM as usize,
                             Ordering::SeqCst,
                             Ordering::SeqCst,
-                        );
+                        )
+                        .is_ok()
+                        {
+                            watch_the_first_signal(SIGTERM, &seen);
+                        }
                     }
                     Ok(1) => {}
                     Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
@@ -103,11 +151,15 @@ impl Interrupt {
         });
     }
 
-    /// The signal received, if any.
+    /// The signal received, if any. Asked at a step boundary: once it answers a signal, the
+    /// command is ending by itself and the watchdog stands down.
     pub(super) fn received(&self) -> Option<i32> {
         match self.signal.load(Ordering::SeqCst) {
             0 => None,
-            s => Some(s as i32),
+            s => {
+                self.seen.store(true, Ordering::SeqCst);
+                Some(s as i32)
+            }
         }
     }
 
