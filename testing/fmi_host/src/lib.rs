@@ -3,7 +3,9 @@
 //! A deliberately thin FMI 2.0 host over the raw fmi-sys bindings, so tests can make every call a
 //! real host could make, including wrong ones (null pointers, wrong order, unknown value
 //! references), and see the status and the log line. Log messages of all instances are captured
-//! through the `log` crate (fmi-sys's C logger forwards to it).
+//! through the `log` crate (fmi-sys's C logger forwards to it). The FMI 3.0 host is [`fmi3`]; the
+//! pack helpers write either standard (`pack_*_as` with an [`FmiVersion`]), and [`fuzz`] holds
+//! what the property tests of both standards share.
 
 use fmi_sys::fmi2::*;
 use std::ffi::{CStr, CString};
@@ -11,7 +13,10 @@ use std::path::{Path, PathBuf};
 use std::sync::{Mutex, Once};
 
 mod build;
+pub mod fmi3;
+pub mod fuzz;
 pub use build::{build_cdylib, build_cdylibs, target_dir, workspace_root};
+pub use fmi2_slave::description::FmiVersion;
 
 pub use fmi_sys::fmi2;
 
@@ -64,28 +69,59 @@ pub fn out_dir_from_args() -> PathBuf {
 /// Pack the oscillator test FMU into `dir` and return the unpacked folder of the FMU (the .fmu
 /// is written too, for fmpy).
 pub fn pack_oscillator(dir: &Path) -> PathBuf {
+    pack_oscillator_as(dir, FmiVersion::V2)
+}
+
+/// [`pack_oscillator`] in FMI version `version`: `oscillator.fmu` (FMI 2.0) or
+/// `oscillator_fmi3.fmu` (FMI 3.0), unpacked beside it under the same name.
+pub fn pack_oscillator_as(dir: &Path, version: FmiVersion) -> PathBuf {
     let lib = build_cdylib("oscillator_fmu").expect("build oscillator_fmu");
     let desc = <oscillator::Oscillator as fmi2_slave::Model>::describe(None).unwrap();
-    let xml = fmi2_slave::description::to_xml(&desc);
-    let fmu = dir.join("oscillator.fmu");
-    fmu_pack::write_fmu(
-        &fmu_pack::FmuSpec {
-            model_identifier: "oscillator",
-            library: &lib,
-            model_description_xml: &xml,
-            platform: "linux64",
-            resources: vec![("readme.txt".into(), b"test model".to_vec())],
-            documentation_html: fmu_pack::documentation_page(
-                "oscillator",
-                "m x'' + c x' + k x = F",
-            ),
-        },
+    let name = match version {
+        FmiVersion::V2 => "oscillator",
+        FmiVersion::V3 => "oscillator_fmi3",
+    };
+    let fmu = dir.join(format!("{name}.fmu"));
+    write_fmu(
+        version,
+        &lib,
+        &desc,
+        vec![("readme.txt".into(), b"test model".to_vec())],
+        fmu_pack::documentation_page("oscillator", "m x'' + c x' + k x = F"),
         &fmu,
-    )
-    .expect("pack");
-    let unpacked = dir.join("oscillator");
+    );
+    let unpacked = dir.join(name);
     unzip(&fmu, &unpacked);
     unpacked
+}
+
+/// Write the FMU of `desc` (its model identifier) in FMI version `version` with the library
+/// `lib` to `fmu`: the one place where the versions differ in packing (the modelDescription.xml
+/// and the folder under `binaries/`).
+fn write_fmu(
+    version: FmiVersion,
+    lib: &Path,
+    desc: &fmi2_slave::ModelDescription,
+    resources: Vec<(String, Vec<u8>)>,
+    documentation_html: String,
+    fmu: &Path,
+) {
+    let id = &desc.model_identifier;
+    let xml = version
+        .model_description(desc)
+        .unwrap_or_else(|e| panic!("{id}: FMI {} description: {e}", version.attribute()));
+    fmu_pack::write_fmu(
+        &fmu_pack::FmuSpec {
+            model_identifier: id,
+            library: lib,
+            model_description_xml: &xml,
+            platform: version.linux_binaries(),
+            resources,
+            documentation_html,
+        },
+        fmu,
+    )
+    .unwrap_or_else(|e| panic!("pack {id}: {e}"));
 }
 
 /// Build and pack one benchmark participant `M` (cdylib crate `<id>_fmu`) as `dir/<id>.fmu`.
@@ -96,20 +132,15 @@ fn pack_benchmark<M: fmi2_slave::Model>(dir: &Path, id: &str, doc: &str) -> Path
         desc.model_identifier, id,
         "crate and model identifier disagree"
     );
-    let xml = fmi2_slave::description::to_xml(&desc);
     let fmu = dir.join(format!("{id}.fmu"));
-    fmu_pack::write_fmu(
-        &fmu_pack::FmuSpec {
-            model_identifier: id,
-            library: &lib,
-            model_description_xml: &xml,
-            platform: "linux64",
-            resources: vec![("readme.txt".into(), doc.as_bytes().to_vec())],
-            documentation_html: fmu_pack::documentation_page(id, doc),
-        },
+    write_fmu(
+        FmiVersion::V2,
+        &lib,
+        &desc,
+        vec![("readme.txt".into(), doc.as_bytes().to_vec())],
+        fmu_pack::documentation_page(id, doc),
         &fmu,
-    )
-    .unwrap_or_else(|e| panic!("pack {id}: {e}"));
+    );
     fmu
 }
 
@@ -148,12 +179,21 @@ pub struct ProductFmu {
     pub id: String,
     pub unpacked: PathBuf,
     pub desc: fmi2_slave::ModelDescription,
+    /// The FMI version it was packed in.
+    pub version: FmiVersion,
 }
 
 impl ProductFmu {
-    /// Load the unpacked FMU's library.
+    /// Load the unpacked FMU's library (FMI 2.0).
     pub fn load(&self) -> Library {
+        assert_eq!(self.version, FmiVersion::V2, "{}: an FMI 3.0 FMU", self.id);
         Library::load(&self.unpacked, &self.id)
+    }
+
+    /// Load the unpacked FMU's library (FMI 3.0).
+    pub fn load3(&self) -> fmi3::Library3 {
+        assert_eq!(self.version, FmiVersion::V3, "{}: an FMI 2.0 FMU", self.id);
+        fmi3::Library3::load(&self.unpacked, &self.id)
     }
 
     /// Value references of the Real variables of `causality`.
@@ -192,6 +232,17 @@ impl ProductFmu {
 /// `dir/<label>/` (as `bubble-cosim pack` does: the effective scene in `resources/scene.toml`) and
 /// unpack them: the fluid first, then the structure or membrane if the scene has one.
 pub fn pack_scene(dir: &Path, label: &str, scene_name: &str, sets: &[&str]) -> Vec<ProductFmu> {
+    pack_scene_as(dir, label, scene_name, sets, FmiVersion::V2)
+}
+
+/// [`pack_scene`] in FMI version `version` (load an FMI 3.0 one with [`ProductFmu::load3`]).
+pub fn pack_scene_as(
+    dir: &Path,
+    label: &str,
+    scene_name: &str,
+    sets: &[&str],
+    version: FmiVersion,
+) -> Vec<ProductFmu> {
     let path = workspace_root()
         .join("scenes")
         .join(format!("{scene_name}.toml"));
@@ -232,21 +283,22 @@ pub fn pack_scene(dir: &Path, label: &str, scene_name: &str, sets: &[&str]) -> V
             let lib = build_cdylib(krate).unwrap_or_else(|e| panic!("build {krate}: {e}"));
             let id = desc.model_identifier.clone();
             let fmu = out.join(format!("{id}.fmu"));
-            fmu_pack::write_fmu(
-                &fmu_pack::FmuSpec {
-                    model_identifier: &id,
-                    library: &lib,
-                    model_description_xml: &fmi2_slave::description::to_xml(&desc),
-                    platform: "linux64",
-                    resources: vec![(scene::RESOURCE_FILE.into(), text.as_bytes().to_vec())],
-                    documentation_html: fmu_pack::documentation_page(&id, doc),
-                },
+            write_fmu(
+                version,
+                &lib,
+                &desc,
+                vec![(scene::RESOURCE_FILE.into(), text.as_bytes().to_vec())],
+                fmu_pack::documentation_page(&id, doc),
                 &fmu,
-            )
-            .unwrap_or_else(|e| panic!("pack {id}: {e}"));
+            );
             let unpacked = out.join(&id);
             unzip(&fmu, &unpacked);
-            ProductFmu { id, unpacked, desc }
+            ProductFmu {
+                id,
+                unpacked,
+                desc,
+                version,
+            }
         })
         .collect()
 }

@@ -14,157 +14,11 @@
 //! Bounded: a fixed number of cases per FMU (a few seconds each in the optimised test profile),
 //! no persisted failure files.
 
-use fmi2_slave::Causality;
 use fmi_host::fmi2::*;
-use fmi_host::{pack_oscillator, pack_scene, take_log, FmuState, Instance, Library, ProductFmu};
-use proptest::prelude::*;
-use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError, TestRunner};
+use fmi_host::fuzz::{check, expect, refs, run, sequences, Op, St, Target};
+use fmi_host::{pack_oscillator, pack_scene, take_log, FmiVersion, FmuState, Instance, Library};
+use proptest::test_runner::TestCaseError;
 use std::path::PathBuf;
-
-/// The machine states of the FMI 2.0 Co-Simulation table as a host sees them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum St {
-    Instantiated,
-    Init,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-}
-
-/// One host call.
-#[derive(Debug, Clone)]
-enum Op {
-    Setup(f64),
-    EnterInit,
-    ExitInit,
-    /// A step from the FMU's time (or a wrong time, `skew != 0`) by `h`.
-    DoStep {
-        h: f64,
-        skew: f64,
-    },
-    /// Set an input (index into the FMU's inputs) to a value.
-    SetInput(usize, f64),
-    /// Set every input to one value.
-    SetAllInputs(f64),
-    /// Set a parameter (index into the FMU's Real parameters) to a value, or (product FMUs) to
-    /// its start value times a factor.
-    SetParam(usize, f64, f64),
-    GetOutputs,
-    GetState,
-    /// Restore saved state k (modulo the number saved).
-    SetState(usize),
-    /// Serialise saved state k, flip one byte (or none), deserialise, restore.
-    RoundTrip {
-        k: usize,
-        at: usize,
-        flip: u8,
-    },
-    Terminate,
-    Reset,
-    CancelStep,
-    Status,
-}
-
-fn value() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        3 => -2.0..2.0f64,
-        1 => Just(0.0),
-        1 => Just(1.0),
-        1 => Just(f64::NAN),
-        1 => Just(f64::INFINITY),
-        1 => Just(f64::NEG_INFINITY),
-        1 => Just(1e300),
-        1 => Just(-1e300),
-        1 => Just(1e-300),
-        1 => Just(-1.0),
-    ]
-}
-
-/// Factors of a product FMU's parameter start values: the extremes of a value (1e-300 for a
-/// radius) are the scene validation's business (docs/RELIABILITY.md section 5), not the FMI
-/// layer's.
-fn factor() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        Just(0.5),
-        Just(2.0),
-        Just(1.0),
-        Just(-1.0),
-        Just(0.0),
-        Just(f64::NAN),
-        Just(f64::INFINITY),
-    ]
-}
-
-fn op() -> impl Strategy<Value = Op> {
-    prop_oneof![
-        1 => prop_oneof![Just(0.0), Just(0.25), Just(f64::NAN)].prop_map(Op::Setup),
-        2 => Just(Op::EnterInit),
-        2 => Just(Op::ExitInit),
-        8 => (
-            prop_oneof![4 => Just(1e-3), 2 => Just(2.5e-4), 1 => Just(0.0), 1 => Just(-1e-3),
-                        1 => Just(f64::NAN), 1 => Just(f64::INFINITY)],
-            prop_oneof![6 => Just(0.0), 1 => Just(0.5), 1 => Just(-1e-3)],
-        )
-            .prop_map(|(h, skew)| Op::DoStep { h, skew }),
-        3 => (0..64usize, value()).prop_map(|(i, x)| Op::SetInput(i, x)),
-        2 => value().prop_map(Op::SetAllInputs),
-        2 => (0..64usize, value(), factor()).prop_map(|(i, x, f)| Op::SetParam(i, x, f)),
-        2 => Just(Op::GetOutputs),
-        2 => Just(Op::GetState),
-        2 => (0..8usize).prop_map(Op::SetState),
-        2 => (0..8usize, any::<usize>(), prop_oneof![Just(0u8), Just(1u8), Just(0x80u8)])
-            .prop_map(|(k, at, flip)| Op::RoundTrip { k, at, flip }),
-        1 => Just(Op::Terminate),
-        1 => Just(Op::Reset),
-        1 => Just(Op::CancelStep),
-        1 => Just(Op::Status),
-    ]
-}
-
-/// What the fuzzer knows of one FMU.
-struct Target {
-    label: &'static str,
-    unpacked: PathBuf,
-    id: String,
-    inputs: Vec<u32>,
-    /// (value reference, fixed?) of the Real parameters the fuzzer may set.
-    params: Vec<(u32, bool)>,
-    /// Their start values, for product FMUs (set as start times a factor).
-    starts: Option<Vec<f64>>,
-    outputs: Vec<u32>,
-}
-
-impl Target {
-    fn product(label: &'static str, f: &ProductFmu) -> Target {
-        let params: Vec<&fmi2_slave::Variable> = f
-            .desc
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::Parameter && v.ty == fmi2_slave::VarType::Real)
-            .collect();
-        Target {
-            label,
-            unpacked: f.unpacked.clone(),
-            id: f.id.clone(),
-            inputs: f.reals(Causality::Input),
-            params: params
-                .iter()
-                .map(|v| (v.vr, v.variability == fmi2_slave::Variability::Fixed))
-                .collect(),
-            starts: Some(
-                params
-                    .iter()
-                    .map(|v| match v.start {
-                        Some(fmi2_slave::Value::Real(x)) => x,
-                        _ => 1.0,
-                    })
-                    .collect(),
-            ),
-            outputs: f.reals(Causality::Output),
-        }
-    }
-}
 
 /// A saved FMU state with the machine state, time and experiment start it was taken in (a state
 /// restored in Initialization Mode exits it at its own start time).
@@ -184,39 +38,6 @@ struct Host<'l> {
     saved: Vec<Saved>,
     /// Steps answered fmi2OK, fmi2Discard, fmi2Error.
     stats: [usize; 3],
-}
-
-fn check(ok: bool, what: impl FnOnce() -> String) -> Result<(), TestCaseError> {
-    if ok {
-        Ok(())
-    } else {
-        Err(TestCaseError::fail(format!(
-            "{} (log: {:?})",
-            what(),
-            take_log()
-        )))
-    }
-}
-
-/// The status of a call the table forbids (error) or allows (`allowed`: the statuses it may give).
-fn expect(
-    op: &Op,
-    status: fmi2Status,
-    legal: bool,
-    allowed: &[fmi2Status],
-) -> Result<(), TestCaseError> {
-    check(status != fmi2Status_fmi2Fatal, || {
-        format!("{op:?}: fmi2Fatal")
-    })?;
-    if legal {
-        check(allowed.contains(&status), || {
-            format!("{op:?}: status {status}, expected one of {allowed:?}")
-        })
-    } else {
-        check(status == fmi2Status_fmi2Error, || {
-            format!("{op:?}: illegal in this state but answered {status}")
-        })
-    }
 }
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -292,26 +113,11 @@ impl Host<'_> {
                     }
                 }
             }
-            Op::SetInput(i, x) | Op::SetParam(i, x, _) => {
-                let is_input = matches!(op, Op::SetInput(..));
-                let x = match (op, &tg.starts) {
-                    (Op::SetParam(_, _, f), Some(starts)) if !starts.is_empty() => {
-                        starts[i % starts.len()] * f
-                    }
-                    _ => x,
+            Op::SetInput(..) | Op::SetParam(..) => {
+                let Some((var, fixed, x)) = tg.target_of(op) else {
+                    return Ok(());
                 };
-                let (vr, fixed) = if is_input {
-                    if tg.inputs.is_empty() {
-                        return Ok(());
-                    }
-                    (tg.inputs[i % tg.inputs.len()], false)
-                } else {
-                    if tg.params.is_empty() {
-                        return Ok(());
-                    }
-                    tg.params[i % tg.params.len()]
-                };
-                let status = inst.set_real(&[vr], &[x]);
+                let status = inst.set_real(&[var.vr], &[x]);
                 let legal = if fixed {
                     matches!(s, Instantiated | Init)
                 } else {
@@ -326,7 +132,8 @@ impl Host<'_> {
                 if tg.inputs.is_empty() {
                     return Ok(());
                 }
-                let status = inst.set_real(&tg.inputs, &vec![x; tg.inputs.len()]);
+                let (vr, n) = refs(&tg.inputs);
+                let status = inst.set_real(&vr, &vec![x; n]);
                 let legal = matches!(s, Instantiated | Init | StepComplete);
                 expect(op, status, legal, &[OK, ERR])?;
                 check(status != OK || x.is_finite(), || {
@@ -334,7 +141,7 @@ impl Host<'_> {
                 })?;
             }
             Op::GetOutputs => {
-                let r = inst.get_real(&tg.outputs);
+                let r = inst.get_real(&refs(&tg.outputs).0);
                 let legal = !matches!(s, Instantiated);
                 let status = r.as_ref().err().copied().unwrap_or(OK);
                 expect(op, status, legal, &[OK, ERR])?;
@@ -419,6 +226,14 @@ impl Host<'_> {
                 let status = r.err().unwrap_or(OK);
                 expect(op, status, legal, &[OK])?;
             }
+            Op::EnterInitAt(_)
+            | Op::EnterConfig
+            | Op::ExitConfig
+            | Op::GetOutputsShort
+            | Op::SetSize(..)
+            | Op::GetTime
+            | Op::SetTime(_)
+            | Op::NotProvided => unreachable!("{op:?}: an FMI 3.0 call"),
         }
         let _ = tg.label;
         take_log();
@@ -426,7 +241,7 @@ impl Host<'_> {
     }
 
     fn outputs_finite(&self, tg: &Target, op: &Op) -> Result<(), TestCaseError> {
-        let r = self.inst.get_real(&tg.outputs);
+        let r = self.inst.get_real(&refs(&tg.outputs).0);
         check(
             r.as_ref().is_ok_and(|v| v.iter().all(|x| x.is_finite())),
             || format!("{op:?} answered fmi2OK but the outputs are {r:?}"),
@@ -436,36 +251,7 @@ impl Host<'_> {
 
 fn fuzz(tg: &Target, cases: u32, max_ops: usize) {
     let lib = Library::load(&tg.unpacked, &tg.id);
-    let mut runner = TestRunner::new(Config {
-        cases,
-        failure_persistence: Some(Box::new(FileFailurePersistence::Off)),
-        max_shrink_iters: 64,
-        // a fixed seed in CI (the same cases every run); PROPTEST_RNG_SEED=N explores others
-        rng_seed: proptest::test_runner::RngSeed::Fixed(
-            std::env::var("PROPTEST_RNG_SEED")
-                .ok()
-                .and_then(|s| s.parse().ok())
-                .unwrap_or(0x00f0_5eed),
-        ),
-        ..Config::default()
-    });
-    let t0 = std::time::Instant::now();
-    let calls = std::cell::Cell::new(0usize);
-    let stats = std::cell::Cell::new([0usize; 3]);
-    // Most sequences start the way a host does (setup, enter, exit), so that steps are reached.
-    let init = [Op::Setup(0.0), Op::EnterInit, Op::ExitInit];
-    let sequences = (
-        proptest::bool::weighted(0.8),
-        proptest::collection::vec(op(), 1..max_ops),
-    )
-        .prop_map(move |(prefix, ops)| {
-            if prefix {
-                init.iter().cloned().chain(ops).collect()
-            } else {
-                ops
-            }
-        });
-    let result = runner.run(&sequences, |ops: Vec<Op>| {
+    run(tg.label, cases, sequences(FmiVersion::V2, max_ops), |ops| {
         let mut h = Host {
             inst: lib.instance(tg.label),
             st: St::Instantiated,
@@ -477,25 +263,11 @@ fn fuzz(tg: &Target, cases: u32, max_ops: usize) {
         for op in &ops {
             h.apply(tg, op)?;
         }
-        calls.set(calls.get() + ops.len());
-        let mut s = stats.get();
-        (0..3).for_each(|k| s[k] += h.stats[k]);
-        stats.set(s);
         for sv in h.saved.drain(..) {
             h.inst.free_state(sv.s);
         }
-        Ok(())
+        Ok((ops.len(), h.stats))
     });
-    if let Err(e) = result {
-        panic!("{}: {e}", tg.label);
-    }
-    let [ok, discard, error] = stats.get();
-    eprintln!(
-        "{}: {cases} sequences, {} calls, steps: {ok} fmi2OK, {discard} fmi2Discard, {error} fmi2Error; {:.1} s",
-        tg.label,
-        calls.get(),
-        t0.elapsed().as_secs_f64()
-    );
 }
 
 fn dir() -> PathBuf {
@@ -506,37 +278,7 @@ fn dir() -> PathBuf {
 
 #[test]
 fn oscillator_keeps_the_status_contract_under_random_calls() {
-    let unpacked = pack_oscillator(&dir());
-    use oscillator::vr;
-    let tg = Target {
-        label: "oscillator",
-        unpacked,
-        id: "oscillator".into(),
-        inputs: vec![vr::FORCE],
-        // Not dt_internal: its sub-step count is h / dt_internal (a test model's choice).
-        params: vec![
-            (vr::MASS, false),
-            (vr::STIFFNESS, false),
-            (vr::DAMPING, false),
-            (vr::X0, false),
-            (vr::V0, false),
-        ],
-        outputs: vec![vr::X, vr::V, vr::ENERGY, vr::NATURAL_FREQUENCY],
-        starts: None,
-    };
-    // The oscillator's parameters are tunable or fixed as its modelDescription says.
-    let desc = <oscillator::Oscillator as fmi2_slave::Model>::describe(None).unwrap();
-    let tg = Target {
-        params: tg
-            .params
-            .iter()
-            .map(|&(vr, _)| {
-                let v = desc.variables.iter().find(|v| v.vr == vr).unwrap();
-                (vr, v.variability == fmi2_slave::Variability::Fixed)
-            })
-            .collect(),
-        ..tg
-    };
+    let tg = Target::oscillator("oscillator", pack_oscillator(&dir()));
     fuzz(&tg, 1000, 40);
 }
 
