@@ -884,3 +884,112 @@ fn fmi3_a_non_finite_end_of_step_returns_before_the_end_of_the_step() {
         );
     }
 }
+
+/// The FMI 3.0 face is the FMI 2.0 one on array variables: the same FMUs (compliant_sphere fluid
+/// and FE structure) stepped with the same inputs give the same outputs and the same directional
+/// derivatives (fmi3GetDirectionalDerivative of the arrays, fmi2GetDirectionalDerivative of their
+/// elements) to the bit; a broken derivative call answers fmi3Error and the instance steps on.
+#[test]
+fn fmi3_steps_and_derivatives_equal_the_fmi2_face_bit_for_bit() {
+    let v2 = fmi_host::pack_scene(&dir(), "cs2", "compliant_sphere", &["bubble.panels=16"]);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for (f3, f2) in compliant_sphere().iter().zip(&v2) {
+        assert_eq!(f3.desc.guid(), f2.desc.guid(), "{}", f3.id);
+        let (lib3, lib2) = (f3.load3(), f2.load());
+        let (a3, a2) = (lib3.instance("fmi3"), lib2.instance("fmi2"));
+        let sj = fmi2_slave::STEP_JACOBIAN_VR;
+        assert_eq!(a3.set_boolean(&[sj], &[true]), OK, "{:?}", take_log());
+        assert_eq!(a2.set_boolean(&[sj], &[true]), 0);
+        a3.initialise();
+        a2.initialise();
+        let outputs = Target::product("", f3).outputs;
+        let (outs, n) = refs(&outputs);
+        let scalars: Vec<u32> = outputs
+            .iter()
+            .flat_map(|v| v.vr..v.vr + v.len as u32)
+            .collect();
+        let (unknown, known) = if f3.id == "bubble_fluid" {
+            ("p", "vn")
+        } else {
+            ("vn", "p")
+        };
+        let (u, k) = (f3.array(unknown), f3.array(known));
+        let seed: Vec<f64> = (0..k.len())
+            .map(|i| 1.0 + i as f64 / k.len() as f64)
+            .collect();
+        // (the fluid's derivative is that of one fluid step: h = dt_next)
+        let mut t = 0.0;
+        let mut h = H;
+        for step in 0..3 {
+            if f3.id == "bubble_fluid" {
+                let dt = [f3.vr("dt_next")];
+                h = a3.get_float64(&dt).unwrap()[0];
+                assert_eq!(a2.get_real(&dt).unwrap()[0].to_bits(), h.to_bits());
+            }
+            let (vr, v) = inputs(f3, step);
+            assert_eq!(a3.set_float64(&[vr], &v), OK);
+            assert_eq!(a2.set_real(&k, &v), 0);
+            assert_eq!(a3.do_step(t, h).status, OK, "{:?}", take_log());
+            assert_eq!(a2.do_step(t, h), 0, "{:?}", take_log());
+            t += h;
+            let y3 = a3.get_float64_n(&outs, n).unwrap();
+            assert!(
+                bits(&y3) == bits(&a2.get_real(&scalars).unwrap()),
+                "{} step {step}",
+                f3.id
+            );
+            let d3 = a3
+                .directional_derivative(&[u[0]], &[k[0]], &seed, u.len())
+                .unwrap_or_else(|s| panic!("{}: {s} {:?}", f3.id, take_log()));
+            let d2 = a2.directional_derivative(&u, &k, &seed, false).unwrap();
+            assert!(bits(&d3) == bits(&d2), "{} step {step}: derivatives", f3.id);
+            assert!(d3.iter().all(|x| x.is_finite()) && d3.iter().any(|&x| x != 0.0));
+        }
+        let nu = u.len();
+        let refused = |says: &str, r: Result<Vec<f64>, u32>| {
+            assert_eq!(r.err(), Some(ERR), "{}: {says}", f3.id);
+            assert!(
+                fmi_host::log_contains(says),
+                "{}: {says}: {:?}",
+                f3.id,
+                take_log()
+            );
+            take_log();
+        };
+        take_log();
+        refused(
+            &format!(
+                "nValues is {}, but the 1 variables hold {nu} values",
+                nu - 1
+            ),
+            a3.directional_derivative(&[u[0]], &[k[0]], &seed, nu - 1),
+        );
+        refused(
+            &format!(
+                "nValues is {}, but the 1 variables hold {} values",
+                k.len() - 1,
+                k.len()
+            ),
+            a3.directional_derivative(&[u[0]], &[k[0]], &seed[1..], nu),
+        );
+        refused(
+            "is not a Real output",
+            a3.directional_derivative(&[k[0]], &[k[0]], &seed, k.len()),
+        );
+        refused(
+            "is not a Real input",
+            a3.directional_derivative(&[u[0]], &[u[0]], &vec![1.0; nu], nu),
+        );
+        refused(
+            "must be finite",
+            a3.directional_derivative(&[u[0]], &[k[0]], &vec![f64::NAN; k.len()], nu),
+        );
+        let r = a3.do_step(t, h);
+        assert!(
+            r.status == OK && !r.terminate,
+            "{}: {r:?} {:?}",
+            f3.id,
+            take_log()
+        );
+    }
+}
