@@ -1,7 +1,7 @@
 // raw C calls into the FMUs under test
 #![allow(unsafe_code)]
 //! The FMI 3.0 face of the export layer through the raw fmi3 binding (docs/RELIABILITY.md
-//! sections 6 and 7, docs/FMI_HOSTS.md "FMI 3.0"):
+//! sections 6 and 7; the design: `crates/fmi2_slave/src/fmi3/mod.rs`):
 //!
 //! - the status contract under random call sequences, as `tests/fuzz.rs` checks it for FMI 2.0
 //!   (the same generators, `fmi_host::fuzz`), against an independent copy of the FMI 3.0
