@@ -660,6 +660,11 @@ fn fmi3_what_the_fmu_does_not_provide_is_refused() {
         Options::default(),
     );
     assert!(c.is_null());
+    assert!(
+        fmi_host::log_contains("{00000000-0000-0000-0000-000000000000} does not match"),
+        "{:?}",
+        take_log()
+    );
     take_log();
     // Model Exchange
     assert!(lib.instantiate_model_exchange_raw("me").is_null());
@@ -992,4 +997,20 @@ fn fmi3_steps_and_derivatives_equal_the_fmi2_face_bit_for_bit() {
             take_log()
         );
     }
+}
+
+/// FMI 3.0 (fmi3Variable.xsd): the start value of a String variable is a `<Start value=".."/>`
+/// child element, not an attribute; fmpy's validation refuses the attribute ("Element 'String',
+/// attribute 'start': The attribute 'start' is not allowed").
+#[test]
+#[ignore = "known gap: the FMI 3.0 modelDescription writes a String's start as an attribute (the oscillator's label); the schema wants <Start value=\"...\"/>"]
+fn fmi3_a_string_start_value_is_a_start_element() {
+    let desc = <oscillator::Oscillator as fmi2_slave::Model>::describe(None).unwrap();
+    let xml = FmiVersion::V3.model_description(&desc).unwrap();
+    let line = xml
+        .lines()
+        .find(|l| l.contains("<String "))
+        .expect("the oscillator's String variable");
+    assert!(!line.contains(" start="), "{line}");
+    assert!(xml.contains("<Start value=\"oscillator\"/>"), "{xml}");
 }
