@@ -55,7 +55,8 @@ unsafe extern "C" fn log_message(
     .iter()
     .find(|(k, _)| *k == status)
     .map_or(log::Level::Error, |(_, l)| *l);
-    if status != fmi3Status_fmi3OK {
+    // a status other than OK, or the reason of an early return (fmi3OK in logStatusDiscard)
+    if status != fmi3Status_fmi3OK || text(category) == "logStatusDiscard" {
         if let Ok(mut m) = LAST_MESSAGE.lock() {
             m.insert(name.clone(), msg.clone());
         }

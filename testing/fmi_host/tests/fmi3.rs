@@ -26,6 +26,8 @@ use std::sync::OnceLock;
 
 /// Early returns seen by the fuzzer (both ends of a step must be exercised).
 static EARLY_RETURNS: AtomicUsize = AtomicUsize::new(0);
+/// Steps that ended with fmi3Discard where early return was allowed (a state gone non-finite).
+static NON_FINITE_ENDS: AtomicUsize = AtomicUsize::new(0);
 
 fn dir() -> PathBuf {
     let d = std::env::temp_dir().join(format!("bcosim-fmi3-{}", std::process::id()));
@@ -139,7 +141,7 @@ impl Host<'_> {
                             })?;
                             // (< t + h at the end of the bubble, see
                             // `the_collapse_is_an_early_return_or_a_discard`; a state that
-                            // went non-finite at t + h reports t + h, see
+                            // went non-finite is a discard at t, see
                             // `a_non_finite_end_of_step_returns_before_the_end_of_the_step`)
                             check(r.last_time >= t && r.last_time <= t + h, || {
                                 format!(
@@ -159,12 +161,21 @@ impl Host<'_> {
                             self.outputs_finite(tg, op)?;
                         }
                         DISCARD => {
-                            check(!self.early, || {
-                                format!("{op:?}: fmi3Discard where early return is allowed")
+                            // where early return is allowed, only a state gone non-finite is a
+                            // discard (there is no valid state to return early to), and it
+                            // reports the step's start
+                            check(!self.early || r.last_time == t, || {
+                                format!(
+                                    "{op:?}: fmi3Discard at {} where early return is allowed",
+                                    r.last_time
+                                )
                             })?;
                             check(r.terminate && !r.early_return, || {
                                 format!("{op:?}: fmi3Discard with {r:?}")
                             })?;
+                            if self.early {
+                                NON_FINITE_ENDS.fetch_add(1, Ordering::Relaxed);
+                            }
                             check(r.last_time >= t && r.last_time <= t + h, || {
                                 format!("{op:?}: discarded at {} of [{t}, {}]", r.last_time, t + h)
                             })?;
@@ -380,9 +391,18 @@ fn fmi3_oscillator_keeps_the_status_contract_under_random_calls() {
         pack_oscillator_as(&dir(), FmiVersion::V3),
     );
     fuzz(&tg, 1000, 40);
-    let early = EARLY_RETURNS.load(Ordering::Relaxed);
-    eprintln!("{} early returns", early);
-    assert!(early > 0, "no case reached an early return");
+    // The random cases end by a state gone non-finite (huge forces), which is a discard even
+    // where early return is allowed; the model's own end as an early return is
+    // `fmi3_an_ended_step_is_an_early_return_or_a_discard`.
+    let (early, ends) = (
+        EARLY_RETURNS.load(Ordering::Relaxed),
+        NON_FINITE_ENDS.load(Ordering::Relaxed),
+    );
+    eprintln!("{early} early returns, {ends} non-finite ends where early return was allowed");
+    assert!(
+        ends > 0,
+        "no case reached a non-finite end where early return was allowed"
+    );
 }
 
 #[test]
@@ -841,7 +861,6 @@ fn ended_oscillator(lib: &Library3, early: bool) -> (Instance3<'_>, f64, fmi_hos
 
 /// The message of a discarded step names the function the FMI 3.0 host called.
 #[test]
-#[ignore = "known gap: the discard message of the shared step (fmi2_slave runtime/step.rs) names fmi2DoStep to an FMI 3.0 host"]
 fn fmi3_a_discard_message_names_the_fmi3_function() {
     let lib = Library3::load(&pack_oscillator_as(&dir(), FmiVersion::V3), "oscillator");
     for early in [false, true] {
@@ -861,10 +880,10 @@ fn fmi3_a_discard_message_names_the_fmi3_function() {
 }
 
 /// A step whose end state is not finite (the oscillator driven by a force of 1e300) ends the
-/// simulation before the end of the step: an early return (or a discard) reports a
-/// lastSuccessfulTime before t + h, since the state at t + h is not a successful one.
+/// simulation with fmi3Discard and a lastSuccessfulTime before t + h (the step's start: the state
+/// at t + h is not a successful one), whether or not early return is allowed: an early return
+/// would hand the host a valid state at lastSuccessfulTime, and there is none inside the step.
 #[test]
-#[ignore = "known gap: a step whose end state is non-finite reports lastSuccessfulTime = t + h (the model's time), so an early return at t + h is not early"]
 fn fmi3_a_non_finite_end_of_step_returns_before_the_end_of_the_step() {
     use oscillator::vr;
     let lib = Library3::load(&pack_oscillator_as(&dir(), FmiVersion::V3), "oscillator");
@@ -880,8 +899,8 @@ fn fmi3_a_non_finite_end_of_step_returns_before_the_end_of_the_step() {
         assert_eq!(a.set_float64(&[vr::FORCE], &[1e300]), OK);
         let h = 1e-3;
         let r = a.do_step(0.0, h);
-        assert_eq!(r.status, if early { OK } else { DISCARD }, "{r:?}");
-        assert!(r.terminate && r.early_return == early, "{r:?}");
+        assert_eq!(r.status, DISCARD, "early return allowed: {early}: {r:?}");
+        assert!(r.terminate && !r.early_return, "{r:?}");
         assert!(
             r.last_time < h,
             "early return allowed: {early}: lastSuccessfulTime {} of a step to {h}",
@@ -1003,7 +1022,6 @@ fn fmi3_steps_and_derivatives_equal_the_fmi2_face_bit_for_bit() {
 /// child element, not an attribute; fmpy's validation refuses the attribute ("Element 'String',
 /// attribute 'start': The attribute 'start' is not allowed").
 #[test]
-#[ignore = "known gap: the FMI 3.0 modelDescription writes a String's start as an attribute (the oscillator's label); the schema wants <Start value=\"...\"/>"]
 fn fmi3_a_string_start_value_is_a_start_element() {
     let desc = <oscillator::Oscillator as fmi2_slave::Model>::describe(None).unwrap();
     let xml = FmiVersion::V3.model_description(&desc).unwrap();

@@ -876,7 +876,13 @@ pub unsafe fn do_step<M: Model>(
         *terminate_simulation = inst.terminated;
         *last_successful_time = inst.last_successful_time;
         *early_return = false;
-        if s == fmi2Status_fmi2Discard && early_allowed {
+        // an early return hands the host a valid state at lastSuccessfulTime, inside the step:
+        // the model's end (the collapse) is one, a state gone non-finite is not (fmi3Discard)
+        if s == fmi2Status_fmi2Discard
+            && early_allowed
+            && !inst.last_step_non_finite
+            && inst.last_successful_time >= t
+        {
             *early_return = true;
             return OK;
         }

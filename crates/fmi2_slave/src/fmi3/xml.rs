@@ -150,12 +150,21 @@ pub fn to_xml(d: &ModelDescription) -> Result<String, ModelError> {
                     .iter()
                     .filter_map(|e| e.start.as_ref().map(value_text))
                     .collect();
-                if !starts.is_empty() {
+                // a String's start values are <Start value=".."/> children (fmi3Variable.xsd),
+                // the other types' one attribute listing every element
+                let string = v.ty == crate::model::VarType::String;
+                if !starts.is_empty() && !string {
                     el.push_attribute(("start", starts.join(" ").as_str()));
                 }
-                match var.kind {
-                    Kind::Array { dim, .. } => {
-                        io(w.write_event(Event::Start(el)));
+                let dim = match var.kind {
+                    Kind::Array { dim, .. } => Some(dim),
+                    _ => None,
+                };
+                if dim.is_none() && (!string || starts.is_empty()) {
+                    io(w.write_event(Event::Empty(el)));
+                } else {
+                    io(w.write_event(Event::Start(el)));
+                    if let Some(dim) = dim {
                         let mut dm = BytesStart::new("Dimension");
                         let text = match dim {
                             Dim::Size(r) => ("valueReference", r.to_string()),
@@ -163,9 +172,15 @@ pub fn to_xml(d: &ModelDescription) -> Result<String, ModelError> {
                         };
                         dm.push_attribute((text.0, text.1.as_str()));
                         io(w.write_event(Event::Empty(dm)));
-                        io(w.write_event(Event::End(BytesEnd::new(ty))));
                     }
-                    _ => io(w.write_event(Event::Empty(el))),
+                    if string {
+                        for x in &starts {
+                            let mut st = BytesStart::new("Start");
+                            st.push_attribute(("value", x.as_str()));
+                            io(w.write_event(Event::Empty(st)));
+                        }
+                    }
+                    io(w.write_event(Event::End(BytesEnd::new(ty))));
                 }
             }
         }

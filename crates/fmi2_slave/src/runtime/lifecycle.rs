@@ -118,6 +118,7 @@ pub(crate) fn new_instance<M: Model>(
                 last_successful_time: 0.0,
                 terminated: false,
                 last_step_status: fmi2Status_fmi2OK,
+                last_step_non_finite: false,
                 api,
             }))
         },

@@ -179,6 +179,9 @@ pub struct Instance<M: Model> {
     pub(crate) last_successful_time: f64,
     pub(crate) terminated: bool,
     pub(crate) last_step_status: fmi2Status,
+    /// The last step was discarded because its end state was non-finite (no state to return
+    /// early to).
+    pub(crate) last_step_non_finite: bool,
     /// The standard whose entry points made the instance (and what FMI 3.0 adds).
     pub(crate) api: Api,
 }

@@ -173,16 +173,23 @@ pub unsafe fn do_step<M: Model>(
                     &format!("currentCommunicationPoint {t} does not match the FMU time {now} (tolerance {tol:.3e})"),
                 );
             }
+            // A state that went non-finite is no successful state at any time: the last one was
+            // the step's start (`non_finite` tells FMI 3.0 that this is no early return).
+            let mut non_finite = false;
             let outcome = inst.model.do_step(t, h, &inst.logger).map(|o| match o {
                 StepOutcome::Complete => match inst.first_non_finite() {
-                    Some(bad) => StepOutcome::Discard {
-                        last_time: inst.model.time(),
-                        reason: format!("{bad}: the state became non-finite"),
-                    },
+                    Some(bad) => {
+                        non_finite = true;
+                        StepOutcome::Discard {
+                            last_time: t,
+                            reason: format!("{bad}: the state became non-finite"),
+                        }
+                    }
                     None => StepOutcome::Complete,
                 },
                 discard => discard,
             });
+            inst.last_step_non_finite = non_finite;
             let status = match outcome {
                 Ok(StepOutcome::Complete) => {
                     inst.last_successful_time = t + h;
@@ -192,11 +199,21 @@ pub unsafe fn do_step<M: Model>(
                     inst.state = MachineState::StepFailed;
                     inst.terminated = true;
                     inst.last_successful_time = last_time;
+                    // FMI 3.0's early return (fmi3::runtime::do_step) answers fmi3OK: its
+                    // message is not a discard's status either
+                    let early = !non_finite
+                        && last_time >= t
+                        && inst.fmi3().is_some_and(|p| p.early_return_allowed);
                     inst.logger.send(
-                        fmi2Status_fmi2Discard,
+                        if early {
+                            fmi2Status_fmi2OK
+                        } else {
+                            fmi2Status_fmi2Discard
+                        },
                         "logStatusDiscard",
                         &format!(
-                            "{F}: step from {t} by {h} discarded at t = {last_time}: {reason}"
+                            "{}: step from {t} by {h} discarded at t = {last_time}: {reason}",
+                            inst.shown(F)
                         ),
                     );
                     fmi2Status_fmi2Discard
