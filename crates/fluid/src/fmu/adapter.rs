@@ -144,8 +144,8 @@ impl Adapter for FluidAdapter {
     // 3: the fluid state's fields directly in the one format (2 held its own FLST blob);
     // 4: inside the export layer's WithParameters (the parameters before the state); 6: the error
     // controller's proposal and rejection count; 7: the model's state tagged (1 boundary-element,
-    // 2 spherical)
-    const STATE_FORMAT_VERSION: u32 = 7;
+    // 2 spherical); 8: the spherical state's last step length (its step Jacobian)
+    const STATE_FORMAT_VERSION: u32 = 8;
 
     fn new(cfg: &Arc<FluidConfig>) -> Result<Self, ModelError> {
         let (n_if, n_b) = (cfg.n_if, cfg.n_b);
@@ -250,7 +250,9 @@ impl Adapter for FluidAdapter {
     }
 
     /// `dp / dvn` of the last communication step (`FluidModel::pressure_jacobian`, the
-    /// linearised step; exact up to the bubble's own response), the input held over the step.
+    /// linearised step, exact up to the bubble's own response; or
+    /// `SphericalModel::pressure_jacobian`, exact up to the end state's response), the input
+    /// held over the step.
     /// Provided after a communication step of one fluid step (a host that follows `dt_next`, as
     /// bubble-cosim does); a step split into sub-steps, or none since a restore, is refused.
     fn directional_derivative(

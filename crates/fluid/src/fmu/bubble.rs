@@ -160,8 +160,8 @@ impl Bubble {
         }
     }
 
-    /// `dp/dvn` of the last step: the boundary-element model's linearised step; the spherical
-    /// model declares no derivatives (its modelDescription does not provide them).
+    /// `dp/dvn` of the last step: the boundary-element model's linearised step
+    /// (`fluid::model::linearise`) or the spherical model's (`fluid::spherical::jacobian`).
     pub(super) fn pressure_jacobian(
         &mut self,
         s: &BubbleState,
@@ -169,9 +169,7 @@ impl Bubble {
     ) -> Result<(), FluidError> {
         match (self, s) {
             (Bubble::Boundary(m), BubbleState::Boundary(s)) => m.pressure_jacobian(s, jac),
-            (Bubble::Spherical(_), _) => Err(FluidError::InvalidInput(
-                "the spherical fluid model provides no directional derivatives".into(),
-            )),
+            (Bubble::Spherical(m), BubbleState::Spherical(s)) => m.pressure_jacobian(s, jac),
             _ => Err(mismatch()),
         }
     }
@@ -310,6 +308,8 @@ pub(super) fn check_state_values(
                 f.y[3],
                 f.v0,
                 f.dt_next,
+                f.dt_last,
+                f.h_last,
                 h.r_eq_max.0,
                 h.r_eq_max.1,
                 h.r_eq_min.0,

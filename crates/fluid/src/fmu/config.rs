@@ -186,8 +186,9 @@ impl FluidConfig {
             variables: t.variables(),
             resources_identity: sc.to_toml_string(),
         };
-        if n_if > 0 && start.params.model == BubbleModel::BoundaryElement {
-            // The linearised step (fluid::model::linearise, adapter.rs): d p / d vn.
+        if n_if > 0 {
+            // The linearised step (fluid::model::linearise or fluid::spherical::jacobian,
+            // adapter.rs): d p / d vn.
             description.provide_derivatives("p", "vn");
         }
         description.check().map_err(internal)?;

@@ -171,7 +171,11 @@ impl Encode for SphericalState {
         for x in self.y {
             w.f64(x);
         }
-        w.f64(self.v0).u64(self.steps).f64(self.dt_next);
+        w.f64(self.v0)
+            .u64(self.steps)
+            .f64(self.dt_next)
+            .f64(self.dt_last)
+            .f64(self.h_last);
         put_status(w, self.status);
         put_history(w, &self.history);
         for a in [&self.phi_struct, &self.p_if, &self.vn] {
@@ -185,6 +189,7 @@ impl Decode for SphericalState {
         let t = r.f64()?;
         let y = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
         let (v0, steps, dt_next) = (r.f64()?, r.u64()?, r.f64()?);
+        let (dt_last, h_last) = (r.f64()?, r.f64()?);
         let status = get_status(r)?;
         let history = get_history(r)?;
         let (phi_struct, p_if, vn) = (r.f64s()?, r.f64s()?, r.f64s()?);
@@ -197,6 +202,8 @@ impl Decode for SphericalState {
             v0,
             steps,
             dt_next,
+            dt_last,
+            h_last,
             status,
             history,
             phi_struct,

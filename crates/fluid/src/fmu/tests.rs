@@ -406,7 +406,7 @@ fn spherical_scene(name: &str) -> scene::Scene {
 }
 
 /// `fluid.model = "spherical"` behind the same interface: the same interface nodes and
-/// variables, no directional derivatives, poles at z_b +- R, a state restored into a fresh
+/// variables, the same directional derivatives (dp/dvn behind `step_jacobian`), poles at z_b +- R, a state restored into a fresh
 /// instance continues bit for bit, and a state of the other model is refused.
 #[test]
 fn the_spherical_model_behind_the_same_interface() {
@@ -420,11 +420,10 @@ fn the_spherical_model_behind_the_same_interface() {
             .map(|v| v.name.clone())
             .collect()
     };
-    // the same variables, but for the switch of the derivatives the spherical model does not have
-    let mut bem_names = names(&bem);
-    assert_eq!(bem_names.pop().as_deref(), Some(fmi2_slave::STEP_JACOBIAN));
-    assert_eq!(bem_names, names(&sph));
-    assert!(!sph.description.provides_directional_derivative);
+    // the same variables, the switch of the derivatives among them
+    assert_eq!(names(&bem), names(&sph));
+    assert!(names(&sph).iter().any(|n| n == fmi2_slave::STEP_JACOBIAN));
+    assert!(sph.description.provides_directional_derivative);
     let (desc, mut a) = from_scene(&spherical_scene("compliant_sphere")).unwrap();
     let vr = |name: &str| desc.variables.iter().find(|v| v.name == name).unwrap().vr;
     a.exit_initialization_mode(&NullLog).unwrap();
@@ -488,6 +487,65 @@ fn the_directional_derivative_of_p_at_a_developed_state() {
         );
     }
 }
+
+/// The spherical model's dp/dvn through the model interface against central differences of
+/// the same communication step from the saved start state (compliant sphere at its own
+/// resolution, 61 interface nodes): after three steps and at developed states (growing, near the
+/// maximum, collapsing); and the refusals the boundary elements' have (after a restore, of a step
+/// of several fluid steps). The differences along the seed with `eps` = 1e-4 (the step is affine
+/// in vn far below the bound; smaller ones meet the error controller's decisions). What the
+/// Jacobian leaves out is second order in the step
+/// (spherical::tests::the_step_jacobian_matches_differences_of_whole_steps). Measured: 9.9e-7 of
+/// the largest entry at t = 4.7e-4, 9.0e-5 at 0.063, 2.2e-5 at 0.30, 1.4e-5 at 0.90, 1.9e-5 at
+/// 1.50.
+#[test]
+fn the_spherical_directional_derivative_of_p_matches_differences_of_a_step() {
+    let sc = spherical_scene("compliant_sphere");
+    let mut pr = JacobianProbe::new(&sc);
+    assert!(pr.desc.provides_directional_derivative);
+    let n = pr.vn.len();
+    let mut dz = vec![0.0; n];
+    let (p, vn, seed) = (pr.p.clone(), pr.vn.clone(), pr.seed.clone());
+    assert!(pr
+        .m
+        .directional_derivative(&p, &vn, &seed, &mut dz)
+        .is_err());
+    let mut t = 0.0;
+    for _ in 0..3 {
+        t += pr.step(t);
+    }
+    let (start, h, worst, largest) = pr.against_differences(t, 1e-4, &mut dz);
+    assert!(
+        largest > 1.0 && worst < SPHERICAL_BOUND * largest,
+        "{worst:e} of {largest:e}"
+    );
+    let m = &mut pr.m;
+    m.restore_state(&start).unwrap();
+    assert!(m.directional_derivative(&p, &vn, &seed, &mut dz).is_err());
+    pr.set(&vec![0.0; n]);
+    let m = &mut pr.m;
+    m.do_step(t, 4.0 * h, &NullLog).unwrap();
+    let e = m
+        .directional_derivative(&p, &vn, &seed, &mut dz)
+        .unwrap_err();
+    assert!(e.message.contains("fluid steps"), "{e}");
+    for t_dev in [0.057, 0.3, 0.9, 1.5] {
+        let mut pr = JacobianProbe::new(&sc);
+        let mut t = 0.0;
+        while t < t_dev {
+            t += pr.step(t);
+        }
+        let (_, _, worst, largest) = pr.against_differences(t, 1e-4, &mut dz);
+        assert!(
+            largest > 1.0 && worst < SPHERICAL_BOUND * largest,
+            "t = {t}: {worst:e} of {largest:e}"
+        );
+    }
+}
+
+/// The bound of [`the_spherical_directional_derivative_of_p_matches_differences_of_a_step`]: the
+/// measured 9.0e-5 (the growth at dt_max, the gas still stiff) with a margin of 2.2.
+const SPHERICAL_BOUND: f64 = 2e-4;
 
 /// The bound of [`the_directional_derivative_of_p_at_a_developed_state`] (docs/COUPLING.md): the
 /// measured 1.3e-5 here and up to 3.0e-5 reported with other inputs, with a margin.

@@ -39,6 +39,7 @@ use std::cell::RefCell;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
+mod jacobian;
 mod outputs;
 mod step;
 #[cfg(test)]
@@ -57,6 +58,11 @@ pub struct SphericalState {
     pub steps: u64,
     /// The integrator's proposal for the next step.
     pub dt_next: f64,
+    /// The length of the last call of [`SphericalModel::step`] (the interval over which the
+    /// pressure spreads the input's change; 0 before the first step).
+    pub dt_last: f64,
+    /// The integrator's last step within it (it sets the pressure's difference step).
+    pub h_last: f64,
     /// Status.
     pub status: Status,
     /// Extrema of R and the collapse record (the first volume minimum).
@@ -506,6 +512,8 @@ impl SphericalModel {
             v0,
             steps: 0,
             dt_next: p.dt_min(),
+            dt_last: 0.0,
+            h_last: 0.0,
             status: Status::Running,
             history: RunHistory::new(p.r0, 0.0),
             phi_struct: vec![0.0; ns],

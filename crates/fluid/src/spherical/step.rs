@@ -48,7 +48,7 @@ impl SphericalModel {
         s.dt_next.clamp(self.params.dt_min(), self.params.dt_max)
     }
 
-    fn scales(&self) -> [f64; 4] {
+    pub(super) fn scales(&self) -> [f64; 4] {
         let p = &self.params;
         let c = (p.pressure_scale() / p.rho).sqrt();
         let l = p.r_max;
@@ -102,6 +102,7 @@ impl SphericalModel {
         }
         let p = &self.params;
         let (t0, t_end) = (s.t, s.t + dt);
+        s.dt_last = dt;
         // the structure's acceleration over the step for the pressure: from the velocity the
         // state last saw, so that a held input's jump at t0 acts as in the BEM's Eq. 18
         // (over the whole step asked for, also when an event ends it early: an event right after
@@ -281,6 +282,7 @@ impl SphericalModel {
     /// acceleration).
     fn finish(&self, s: &mut SphericalState, vn: &[f64], an: &[f64], dt: f64) {
         s.vn.copy_from_slice(vn);
+        s.h_last = dt;
         self.phi_nodes(&s.y, vn, &mut s.phi_struct);
         let nif = self.n_interface();
         if nif > 0 {

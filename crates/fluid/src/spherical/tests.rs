@@ -335,3 +335,97 @@ fn a_step_computes_each_height_once_and_reuse_is_exact() {
         assert_eq!(other, s, "step {k}");
     }
 }
+
+/// The worst difference between the step Jacobian and central differences of whole steps
+/// (held inputs `vn +- eps e_j`, `eps` = 1e-3: the step is affine in `vn` to far below the
+/// bound, and smaller differences meet the error controller's decisions, 1e-4 of the largest
+/// entry at `eps` = 1e-6) relative to the largest entry, for the step of `dt_scale dt_next` from
+/// the first state at or after `t_dev` (a held input, 1.1 times the one before: a jump).
+fn jacobian_error(m: &SphericalModel, t_dev: f64, dt_scale: f64) -> (f64, f64) {
+    let n = m.n_interface();
+    let mut s = m.initial_state(Some(&vec![2.0; n])).unwrap();
+    let vn: Vec<f64> = (0..n).map(|i| 0.02 * (1.0 - i as f64 / n as f64)).collect();
+    let zero = vec![0.0; n];
+    while s.t < t_dev || s.steps < 3 {
+        let dt = m.dt_next(&s);
+        m.step(&mut s, dt, &vn, &zero).unwrap();
+    }
+    let start = s.clone();
+    let dt = m.dt_next(&s) * dt_scale;
+    let vn2: Vec<f64> = vn.iter().map(|v| 1.1 * v).collect();
+    m.step(&mut s, dt, &vn2, &zero).unwrap();
+    let mut jac = vec![0.0; n * n];
+    let before = geometry_evaluations();
+    m.pressure_jacobian(&s, &mut jac).unwrap();
+    assert_eq!(
+        geometry_evaluations(),
+        before,
+        "the Jacobian computed panel integrals"
+    );
+    let eps = 1e-3;
+    let (mut worst, mut largest) = (0.0f64, 0.0f64);
+    for j in 0..n {
+        let mut ends = [vec![], vec![]];
+        for (k, sign) in [1.0, -1.0].into_iter().enumerate() {
+            let mut st = start.clone();
+            let mut v = vn2.clone();
+            v[j] += sign * eps;
+            m.step(&mut st, dt, &v, &zero).unwrap();
+            ends[k] = st.p_if.clone();
+        }
+        for i in 0..n {
+            let fd = (ends[0][i] - ends[1][i]) / (2.0 * eps);
+            worst = worst.max((fd - jac[j * n + i]).abs());
+            largest = largest.max(fd.abs());
+        }
+    }
+    (worst / largest, dt)
+}
+
+/// The step Jacobian (jacobian.rs) against central differences of whole steps on the compliant
+/// sphere: every pressure's response to every velocity, near the start, growing, at the maximum
+/// and collapsing. What it leaves out (the end state's response) is second order in the step:
+/// halving the step quarters the relative difference (the direct term `L / dt` alone leaves a
+/// first-order part: 5.6e-3 at the first developed state). Measured at dt_next (dt_max = 1e-2 after the start)
+/// from t = 5e-4, 0.063 (the gas still stiff), 0.50, 1.50: 1.6e-6, 4.2e-4, 8.2e-5, 1.2e-4; from
+/// 0.063 at dt / 2 and dt / 4: 1.2e-4, 3.4e-5. The bound is the worst with a margin of 2.4.
+#[test]
+fn the_step_jacobian_matches_differences_of_whole_steps() {
+    let m = sphere_model(30, true);
+    for t_dev in [0.0, 0.06, 0.5, 1.5] {
+        let (e, dt) = jacobian_error(&m, t_dev, 1.0);
+        assert!(
+            e < 1e-3,
+            "t = {t_dev}, dt = {dt:e}: {e:e} of the largest entry"
+        );
+    }
+    let errs: Vec<f64> = [1.0, 0.5, 0.25]
+        .iter()
+        .map(|&f| jacobian_error(&m, 0.06, f).0)
+        .collect();
+    assert!(
+        errs[1] < errs[0] / 3.0 && errs[2] < errs[1] / 3.0,
+        "not second order in the step: {errs:?}"
+    );
+}
+
+/// The Jacobian is refused before a step, after a step that ended the run, and for the wrong
+/// size; a rigid boundary has an empty one.
+#[test]
+fn the_step_jacobian_needs_a_step() {
+    let m = sphere_model(12, true);
+    let mut s = m.initial_state(None).unwrap();
+    let mut jac = vec![0.0; 13 * 13];
+    assert!(m.pressure_jacobian(&s, &mut jac).is_err());
+    let z = [0.0; 13];
+    m.step(&mut s, 1e-4, &z, &z).unwrap();
+    m.pressure_jacobian(&s, &mut jac).unwrap();
+    assert!(jac.iter().all(|x| x.is_finite()) && jac[0] != 0.0);
+    assert!(m.pressure_jacobian(&s, &mut jac[..3]).is_err());
+    s.status = Status::MinimumVolume;
+    assert!(m.pressure_jacobian(&s, &mut jac).is_err());
+    let rigid = sphere_model(12, false);
+    let mut s = rigid.initial_state(None).unwrap();
+    rigid.step(&mut s, 1e-4, &[], &[]).unwrap();
+    rigid.pressure_jacobian(&s, &mut []).unwrap();
+}
