@@ -29,6 +29,9 @@
 //!   differences of the 2 x 2 solve at the end height, its `z_b` column from the same two
 //!   difference heights `z_b +- eps U` (no new panel integrals).
 //!
+//! `B` cancels in `dL/ds`, so the whole is `(rho / dt) B` and ten rank-one updates (`alpha`, `beta`
+//! at three heights, the four columns of `J_y`), `11 n^2` multiplications for `n` nodes.
+//!
 //! Left out is the end state's own response, `d phi' / dy . dy/dvn_j` with
 //! `dy/dvn_j = O(dt g_j)` from the integration over the step: of order `(dt / tau)^2` of the
 //! bubble's part of the response relative to the direct term (`tau` the bubble's time scale),
@@ -52,6 +55,20 @@ fn unit_potentials(m: &SphericalModel, geo: &Geometry) -> (Vec<f64>, Vec<f64>) {
         beta[i] = c * dz / (d * d * d) + dot(row, &geo.sigma_d);
     }
     (alpha, beta)
+}
+
+/// `L + B` at one state: `alpha dq^T + beta dD^T`, and the state's field.
+struct LinearPart {
+    resp: Response,
+    dq: Vec<f64>,
+    dd: Vec<f64>,
+    alpha: Vec<f64>,
+    beta: Vec<f64>,
+}
+
+/// `w v`.
+fn scaled(v: &[f64], w: f64) -> Vec<f64> {
+    v.iter().map(|x| w * x).collect()
 }
 
 /// The 2 x 2 system of the source and dipole at `y` (`motion_with`): `(a11, a12, a21, a22)`.
@@ -84,18 +101,18 @@ impl SphericalModel {
         (dq, dd)
     }
 
-    /// `L = d phi_n / d vn` at the state `y` (column-major, `ns x ns`): `-B` and the bubble's
-    /// source and dipole response.
-    fn potential_jacobian(&self, y: &[f64; 4], vn: &[f64], out: &mut [f64]) {
-        let ns = self.rs.len();
+    /// The part of `L = d phi_n / d vn = -B + alpha dq^T + beta dD^T` at the state `y` that is
+    /// not `-B`.
+    fn linear_part(&self, y: &[f64; 4], vn: &[f64]) -> LinearPart {
         let resp = self.response(y[2], vn);
         let (dq, dd) = self.source_response(y, &resp);
         let (alpha, beta) = unit_potentials(self, &resp.geo);
-        for j in 0..ns {
-            let col = &mut out[j * ns..(j + 1) * ns];
-            for i in 0..ns {
-                col[i] = alpha[i] * dq[j] + beta[i] * dd[j] - self.b[i * ns + j];
-            }
+        LinearPart {
+            resp,
+            dq,
+            dd,
+            alpha,
+            beta,
         }
     }
 
@@ -126,11 +143,6 @@ impl SphericalModel {
         }
         let (y, vn, dt) = (&s.y, s.vn.as_slice(), s.dt_last);
         let rho = self.params.rho;
-        // the direct term at the end state
-        self.potential_jacobian(y, vn, jac);
-        for x in jac.iter_mut() {
-            *x *= -rho / dt;
-        }
         // the shifts of the pressure's difference (step.rs, `finish`): the same states, the
         // same geometries
         let (f, m) = self.rates(y, s.v0, vn);
@@ -143,34 +155,44 @@ impl SphericalModel {
             ys
         };
         let (yp, ym) = (shifted(1.0), shifted(-1.0));
-        // dL/ds
-        let (mut lp, mut lm) = (vec![0.0; n * n], vec![0.0; n * n]);
-        self.potential_jacobian(&yp, vn, &mut lp);
-        self.potential_jacobian(&ym, vn, &mut lm);
-        for ((x, a), b) in jac.iter_mut().zip(&lp).zip(&lm) {
-            *x -= rho * (a - b) / (2.0 * eps);
-        }
-        // J_y g_j: the rate's response g_j at the end state
-        let resp = self.response(y[2], vn);
-        let (dq, dd) = self.source_response(y, &resp);
+        let (end, plus, minus) = (
+            self.linear_part(y, vn),
+            self.linear_part(&yp, vn),
+            self.linear_part(&ym, vn),
+        );
+        // J_y g_j: the rate's response g_j at the end state ...
+        let (dq, dd) = (&end.dq, &end.dd);
         let r = y[0];
         let du: Vec<f64> = (0..n)
-            .map(|j| resp.u[0] * dq[j] + resp.u[1] * dd[j] - resp.geo.wd[j])
+            .map(|j| end.resp.u[0] * dq[j] + end.resp.u[1] * dd[j] - end.resp.geo.wd[j])
             .collect();
-        // the columns of J_y: R, Phi, J by central differences of the solve at the end height,
-        // z_b over the two difference heights
+        let g: [Vec<f64>; 4] = [
+            dq.iter().map(|x| x / (r * r)).collect(),
+            (0..n)
+                .map(|j| m.rdot * dq[j] / (r * r) + 3.0 * m.u_e * du[j])
+                .collect(),
+            du.iter().map(|x| 3.0 * x).collect(),
+            (0..n)
+                .map(|j| -4.0 * PI * (m.u_e * dq[j] + m.q * du[j]))
+                .collect(),
+        ];
+        // ... and the columns of J_y (phi_n = alpha q + beta D - B vn): R, Phi, J by central
+        // differences of the 2 x 2 solve at the end height, z_b over the two difference heights
+        // (B vn cancels; left out when U = 0, the heights the same)
         let mut cols = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         let sc = self.scales();
         for k in [0, 1, 3] {
             let h = 1e-6 * (sc[k] + y[k].abs());
-            let (mut a, mut b) = (y.to_owned(), y.to_owned());
+            let (mut a, mut b) = (*y, *y);
             a[k] += h;
             b[k] -= h;
-            let (mut pa, mut pb) = (vec![0.0; n], vec![0.0; n]);
-            self.phi_nodes(&a, vn, &mut pa);
-            self.phi_nodes(&b, vn, &mut pb);
+            let (ma, mb) = (
+                self.motion_with(&a, &end.resp),
+                self.motion_with(&b, &end.resp),
+            );
+            let (cq, cd) = ((ma.q - mb.q) / (2.0 * h), (ma.d - mb.d) / (2.0 * h));
             for i in 0..n {
-                cols[k][i] = (pa[i] - pb[i]) / (2.0 * h);
+                cols[k][i] = end.alpha[i] * cq + end.beta[i] * cd;
             }
         }
         let dz = yp[2] - ym[2];
@@ -178,25 +200,40 @@ impl SphericalModel {
             let (mut a, mut b) = (*y, *y);
             a[2] = yp[2];
             b[2] = ym[2];
-            let (mut pa, mut pb) = (vec![0.0; n], vec![0.0; n]);
-            self.phi_nodes(&a, vn, &mut pa);
-            self.phi_nodes(&b, vn, &mut pb);
+            let (ma, mb) = (
+                self.motion_with(&a, &plus.resp),
+                self.motion_with(&b, &minus.resp),
+            );
             for i in 0..n {
-                cols[2][i] = (pa[i] - pb[i]) / dz;
+                cols[2][i] = (plus.alpha[i] * ma.q + plus.beta[i] * ma.d
+                    - minus.alpha[i] * mb.q
+                    - minus.beta[i] * mb.d)
+                    / dz;
             }
         }
+        // dp/dvn = (rho / dt) B + the rank-one updates u v^T (u over i, v over j)
+        let (wd, ws) = (-rho / dt, rho / (2.0 * eps));
+        let mut terms: Vec<(Vec<f64>, &[f64])> = vec![
+            (scaled(&end.alpha, wd), &end.dq),
+            (scaled(&end.beta, wd), &end.dd),
+            (scaled(&plus.alpha, -ws), &plus.dq),
+            (scaled(&plus.beta, -ws), &plus.dd),
+            (scaled(&minus.alpha, ws), &minus.dq),
+            (scaled(&minus.beta, ws), &minus.dd),
+        ];
+        for (c, gk) in cols.iter().zip(&g) {
+            terms.push((scaled(c, -rho), gk));
+        }
+        let b_scale = rho / dt;
         for j in 0..n {
-            let drdot = dq[j] / (r * r);
-            let g = [
-                drdot,
-                m.rdot * drdot + 3.0 * m.u_e * du[j],
-                3.0 * du[j],
-                -4.0 * PI * (m.u_e * dq[j] + m.q * du[j]),
-            ];
             let col = &mut jac[j * n..(j + 1) * n];
-            for (k, c) in cols.iter().enumerate() {
-                for i in 0..n {
-                    col[i] -= rho * c[i] * g[k];
+            for (i, x) in col.iter_mut().enumerate() {
+                *x = b_scale * self.b[i * n + j];
+            }
+            for (u, v) in &terms {
+                let vj = v[j];
+                for (x, ui) in col.iter_mut().zip(u) {
+                    *x += ui * vj;
                 }
             }
         }
