@@ -264,6 +264,16 @@ impl Adapter for FluidAdapter {
     ) -> Result<(), ModelError> {
         fmi2_slave::check_derivative_pair(unknowns, knowns, (Var::P, "p"), (Var::Vn, "vn"))?;
         if self.jacobian.is_none() {
+            // a step that ended the run stopped at the event, not at its end: not linearised
+            // (named as such, not as "no step", which the counter below would say)
+            if let (Some(m), Some(s)) = (&self.model, &self.st.state) {
+                if let Some(end) = m.end_of(s.status()) {
+                    return Err(ModelError::new(format!(
+                        "the run has ended ({}): there is no step to linearise",
+                        end.text()
+                    )));
+                }
+            }
             match self.substeps_last {
                 1 => {}
                 0 => {

@@ -60,7 +60,8 @@ The FMU sub-steps any communication step larger than dt_next.
 With fluid.model = \"spherical\" in the scene the same interface runs a spherical bubble of radius R and
 centre z_b (Rayleigh-Plesset with translation; the wall by its image, a structure by its panels
 alone; Dormand-Prince 5(4), numerics.ode_tol): z_north/z_south = z_b +- R, the run ends at the first
-volume minimum; no directional derivatives (docs/SPHERICAL.md).
+volume minimum; the step Jacobian dp/dvn behind step_jacobian as the boundary elements'
+(docs/SPHERICAL.md).
 ";
 
 /// Mass per area meaning "rigid" (the start value of `m_if[i]`).

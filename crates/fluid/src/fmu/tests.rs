@@ -529,6 +529,17 @@ fn the_spherical_directional_derivative_of_p_matches_differences_of_a_step() {
         .directional_derivative(&p, &vn, &seed, &mut dz)
         .unwrap_err();
     assert!(e.message.contains("fluid steps"), "{e}");
+    // the step that ends the run (the volume minimum) is refused, naming the end
+    let mut pr = JacobianProbe::new(&sc);
+    let collapsed = vr_named(&pr.desc, "collapsed");
+    let mut t = 0.0;
+    while !pr.m.get_boolean(collapsed).unwrap() {
+        t += pr.step(t);
+    }
+    let e =
+        pr.m.directional_derivative(&p, &vn, &seed, &mut dz)
+            .unwrap_err();
+    assert!(e.message.contains("the run has ended"), "{e}");
     for t_dev in [0.057, 0.3, 0.9, 1.5] {
         let mut pr = JacobianProbe::new(&sc);
         let mut t = 0.0;
