@@ -1,8 +1,9 @@
 """The spherical fluid model (fluid.model = "spherical", docs/SPHERICAL.md) in fmpy: the packed
 fluid FMU of the free field run alone by fmpy's simulate_fmu (a communication step larger than the
 model's own, so the FMU sub-steps) against the Rayleigh-Plesset figures of docs/PHYSICS.md,
-"Validation cases"; its modelDescription (the same variables as the boundary-element FMU's, no
-directional derivatives)."""
+"Validation cases"; its modelDescription (the same variables as the boundary-element FMU's, the
+step Jacobian behind step_jacobian among them), and that Jacobian against central differences of
+a step."""
 import os
 import pathlib
 import subprocess
@@ -52,10 +53,34 @@ def test_spherical_fmu_has_the_boundary_element_fmus_variables(tmp_path):
                    cwd=ROOT, check=True, capture_output=True)
     sph = read_model_description(str(tmp_path / "sph" / "bubble_fluid.fmu"))
     bem = read_model_description(str(tmp_path / "bem" / "bubble_fluid.fmu"))
-    # the same variables, but for the switch of the derivatives (step_jacobian) it does not have
+    # the same variables, the switch of the derivatives (step_jacobian) among them
     assert [(v.name, v.valueReference, v.causality) for v in sph.modelVariables] == \
-        [(v.name, v.valueReference, v.causality) for v in bem.modelVariables
-         if v.name != "step_jacobian"]
+        [(v.name, v.valueReference, v.causality) for v in bem.modelVariables]
+    assert "step_jacobian" in [v.name for v in sph.modelVariables]
     assert bem.coSimulation.providesDirectionalDerivative
-    assert not sph.coSimulation.providesDirectionalDerivative
+    assert sph.coSimulation.providesDirectionalDerivative
     assert validate_fmu(str(tmp_path / "sph" / "bubble_fluid.fmu")) == []
+
+
+def test_spherical_step_jacobian_matches_finite_differences(tmp_path):
+    """dp/dvn of the spherical model's step (crates/fluid/src/spherical/jacobian.rs) through fmpy
+    after three steps, against central differences of the same step (eps 1e-4 along the seed: the
+    step is affine in vn far below the tolerance; smaller ones meet the error controller's
+    decisions). Measured 9.9e-7 of the largest entry by the Rust test of the same step."""
+    from derivatives import array, check_step_derivative, initialised
+    pack("compliant_sphere", tmp_path)
+    path = tmp_path / "bubble_fluid.fmu"
+    md = read_model_description(str(path))
+    with initialised(path, md) as s:
+        unknowns, knowns = array(md, "p"), array(md, "vn")
+        n = len(knowns)
+        dt_next = [v.valueReference for v in md.modelVariables if v.name == "dt_next"]
+        base = [0.01 * i / n for i in range(n)]
+        t = 0.0
+        for _ in range(3):
+            h = s.getReal(dt_next)[0]
+            s.setReal(knowns, base)
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+        h = s.getReal(dt_next)[0]
+        check_step_derivative(s, t, h, unknowns, knowns, base, 1e-4, 1e-5)
