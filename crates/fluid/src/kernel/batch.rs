@@ -141,10 +141,33 @@ pub(super) struct Lanes {
     pub(super) delta: [f64; LANES],
     pub(super) nr: [f64; LANES],
     pub(super) col: [usize; LANES],
+    /// With the axial derivative ([`Lanes::flush_with`]): the panel's axial normal component
+    /// and the sign of the field point's height in `zp` (-1 for the image).
+    pub(super) nz: [f64; LANES],
+    pub(super) sgn: [f64; LANES],
+}
+
+/// The rows of `dG/dz_p`, `dH/dz_p` of an axis point `(0, z_p)`, beside its rows of `G`, `H`.
+pub(super) struct AxialRows<'a> {
+    pub(super) g: &'a mut [f64],
+    pub(super) h: &'a mut [f64],
 }
 
 impl Lanes {
     pub(super) fn flush(&mut self, rp: f64, grow: &mut [f64], hrow: &mut [f64]) {
+        self.flush_with(rp, grow, hrow, None);
+    }
+
+    /// [`Self::flush`], and with `d` (the axis kernel only) the points' axial derivatives from
+    /// the same square roots: `d I1 / dz_p = -I3 dz`, `d I3 / dz_p = -3 I3 dz / rho^2`, `d delta
+    /// / dz_p = n_z` (`C = 0` on the axis, and so is its derivative).
+    pub(super) fn flush_with(
+        &mut self,
+        rp: f64,
+        grow: &mut [f64],
+        hrow: &mut [f64],
+        d: Option<&mut AxialRows<'_>>,
+    ) {
         let n = self.n;
         if n == 0 {
             return;
@@ -169,6 +192,21 @@ impl Lanes {
             grow[c + 1] += t * g;
             hrow[c] += (1.0 - t) * h;
             hrow[c + 1] += t * h;
+        }
+        if let Some(d) = d {
+            debug_assert!(self.kernel == RingKernel::Axis);
+            for i in 0..n {
+                let wt = self.sgn[i] * self.w[i] * self.rq[i];
+                let (dz, i3) = (self.dz[i], out[1][i]);
+                let b = self.dr[i] * self.dr[i] + dz * dz;
+                let dg = -wt * i3 * dz;
+                let dh = wt * i3 * (self.nz[i] - 3.0 * self.delta[i] * dz / b);
+                let (t, c) = (self.t[i], self.col[i]);
+                d.g[c] += (1.0 - t) * dg;
+                d.g[c + 1] += t * dg;
+                d.h[c] += (1.0 - t) * dh;
+                d.h[c + 1] += t * dh;
+            }
         }
         self.n = 0;
     }

@@ -40,7 +40,7 @@ mod tests;
 use crate::elliptic::{ellip_ked_m1, KeSplit};
 use crate::quadrature::{GaussLegendre, GaussLog};
 pub use batch::{axis_parts_batch, ln_lanes, ring_parts_batch, LANES};
-use batch::{Lanes, RingKernel};
+use batch::{AxialRows, Lanes, RingKernel};
 pub use spline::{CurvePoint, Segment, SplineFit};
 
 /// Ring integrals of `G` and of `grad_q G` at one source ring.
@@ -300,6 +300,20 @@ impl PanelQuadrature {
     /// Which rule the field point `(rp, zp)` takes on `pan`.
     #[inline]
     fn zone(&self, pan: &Panel, rp: f64, zp: f64) -> Zone {
+        let Zone::Close { ts, d2 } = self.close_zone(pan, rp, zp) else {
+            unreachable!("close_zone is close")
+        };
+        let l2 = pan.len * pan.len;
+        match self.far.iter().position(|tier| d2 > tier.ratio2 * l2) {
+            Some(tier) => Zone::Far(tier),
+            None => Zone::Close { ts, d2 },
+        }
+    }
+
+    /// The closest point `ts` of `pan` to `(rp, zp)` and its squared distance `d2`, as the
+    /// near-singular rule takes them.
+    #[inline]
+    fn close_zone(&self, pan: &Panel, rp: f64, zp: f64) -> Zone {
         let r0 = rp - pan.a.0;
         let z0 = zp - pan.a.1;
         // closest point on the segment
@@ -307,11 +321,7 @@ impl PanelQuadrature {
         let cr = ts * pan.dr - r0;
         let cz = ts * pan.dz - z0;
         let d2 = cr * cr + cz * cz;
-        let l2 = pan.len * pan.len;
-        match self.far.iter().position(|tier| d2 > tier.ratio2 * l2) {
-            Some(tier) => Zone::Far(tier),
-            None => Zone::Close { ts, d2 },
-        }
+        Zone::Close { ts, d2 }
     }
 
     /// Add the coefficients of a chain of panels (panel `k` joins columns `col0 + k` and
@@ -337,6 +347,7 @@ impl PanelQuadrature {
             RingKernel::General,
             grow,
             hrow,
+            None,
         );
     }
 
@@ -350,7 +361,43 @@ impl PanelQuadrature {
         image: bool,
         (grow, hrow): (&mut [f64], &mut [f64]),
     ) {
-        self.chain_with(panels, (0.0, zp), image, 0, RingKernel::Axis, grow, hrow);
+        self.chain_with(
+            panels,
+            (0.0, zp),
+            image,
+            0,
+            RingKernel::Axis,
+            grow,
+            hrow,
+            None,
+        );
+    }
+
+    /// [`Self::add_chain_on_axis`] and the rows' derivatives in `zp` (`dgrow`, `dhrow`) in the
+    /// same pass: at the regular panels' points analytically from the same square roots; on near
+    /// panels (their pieces move with `zp`) by the central difference of their integrals over
+    /// `zp +- delta`. The rows are those of [`Self::add_chain_on_axis`] to the bit.
+    pub fn add_chain_on_axis_with_derivative(
+        &self,
+        panels: &[Panel],
+        zp: f64,
+        image: bool,
+        delta: f64,
+        (grow, hrow): (&mut [f64], &mut [f64]),
+        (dgrow, dhrow): (&mut [f64], &mut [f64]),
+    ) {
+        let mut d = AxialRows { g: dgrow, h: dhrow };
+        let near = Some((delta, &mut d));
+        self.chain_with(
+            panels,
+            (0.0, zp),
+            image,
+            0,
+            RingKernel::Axis,
+            grow,
+            hrow,
+            near,
+        );
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -363,6 +410,7 @@ impl PanelQuadrature {
         kernel: RingKernel,
         grow: &mut [f64],
         hrow: &mut [f64],
+        mut axial: Option<(f64, &mut AxialRows<'_>)>,
     ) {
         let mut lanes = Lanes {
             kernel,
@@ -383,6 +431,7 @@ impl PanelQuadrature {
                         col,
                         grow,
                         hrow,
+                        axial.as_mut().map(|(_, d)| (sign, &mut **d)),
                     ),
                     Zone::Close { ts, d2 } => {
                         let mut acc = [0.0; 4];
@@ -391,11 +440,27 @@ impl PanelQuadrature {
                         grow[col + 1] += acc[1];
                         hrow[col] += acc[2];
                         hrow[col + 1] += acc[3];
+                        if let Some((delta, d)) = axial.as_mut() {
+                            // d/dzp of the integrals at zf = sign zp
+                            let mut ends = [[0.0; 4]; 2];
+                            for (e, s) in ends.iter_mut().zip([1.0, -1.0]) {
+                                let z = zf + s * sign * *delta;
+                                let Zone::Close { ts, d2 } = self.close_zone(pan, rp, z) else {
+                                    unreachable!()
+                                };
+                                self.close(pan, rp, z, (ts, d2), kernel, e);
+                            }
+                            let q = |k: usize| (ends[0][k] - ends[1][k]) / (2.0 * *delta);
+                            d.g[col] += q(0);
+                            d.g[col + 1] += q(1);
+                            d.h[col] += q(2);
+                            d.h[col + 1] += q(3);
+                        }
                     }
                 }
             }
         }
-        lanes.flush(rp, grow, hrow);
+        lanes.flush_with(rp, grow, hrow, axial.map(|(_, d)| d));
     }
 
     /// A near-singular or singular panel (closest point `ts`, squared distance `d2`). The graded
@@ -534,7 +599,7 @@ impl PanelQuadrature {
             ..Lanes::default()
         };
         let (g, h) = acc.split_at_mut(2);
-        self.push_rule(&mut lanes, rule, span, p, pan, 0, g, h);
+        self.push_rule(&mut lanes, rule, span, p, pan, 0, g, h, None);
         lanes.flush(p.0, g, h);
     }
 
@@ -552,7 +617,9 @@ impl PanelQuadrature {
         col: usize,
         grow: &mut [f64],
         hrow: &mut [f64],
+        mut axial: Option<(f64, &mut AxialRows<'_>)>,
     ) {
+        let sgn = axial.as_ref().map_or(1.0, |(s, _)| *s);
         // offsets from the panel start; the in-plane normal offset is constant along the panel
         let r0 = rp - pan.a.0;
         let z0 = zp - pan.a.1;
@@ -570,9 +637,11 @@ impl PanelQuadrature {
             lanes.delta[n] = delta;
             lanes.nr[n] = pan.nr;
             lanes.col[n] = col;
+            lanes.nz[n] = pan.nz;
+            lanes.sgn[n] = sgn;
             lanes.n += 1;
             if lanes.n == LANES {
-                lanes.flush(rp, grow, hrow);
+                lanes.flush_with(rp, grow, hrow, axial.as_mut().map(|(_, d)| &mut **d));
             }
         }
     }

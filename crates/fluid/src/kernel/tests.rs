@@ -590,3 +590,47 @@ fn the_axis_kernel_agrees_with_the_general_one() {
         out[0][0]
     );
 }
+
+/// The axis rows' derivative in `zp` (`add_chain_on_axis_with_derivative`, the spherical model's
+/// external velocity) against central differences of the rows over `zp +- 1e-6`: far and near
+/// panels, with and without the image, within 1e-7 of the largest entry (the differences'
+/// rounding is about 1e-10); the rows themselves are those of `add_chain_on_axis` to the bit.
+#[test]
+fn the_axis_rows_derivative_matches_differences_of_the_rows() {
+    let q = PanelQuadrature::default();
+    let n = 30;
+    let (_, panels) = meridian_chain(n, (4.0, 4.0), -4.0);
+    let rows = |zp: f64, image: bool| {
+        let (mut g, mut h) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+        q.add_chain_on_axis(&panels, zp, image, (&mut g, &mut h));
+        (g, h)
+    };
+    let eps = 1e-6;
+    for image in [false, true] {
+        // 1.5: every panel far; 0.3 and 0.05: the top panels near
+        for zp in [1.5, 0.3, 0.05, 3.7] {
+            let (mut g, mut h) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+            let (mut dg, mut dh) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+            q.add_chain_on_axis_with_derivative(
+                &panels,
+                zp,
+                image,
+                1e-5 * zp,
+                (&mut g, &mut h),
+                (&mut dg, &mut dh),
+            );
+            assert_eq!((&g, &h), (&rows(zp, image).0, &rows(zp, image).1));
+            let ((gp, hp), (gm, hm)) = (rows(zp + eps, image), rows(zp - eps, image));
+            let scale = dg.iter().chain(&dh).fold(0.0f64, |m, v| m.max(v.abs()));
+            for j in 0..=n {
+                let fd = [(gp[j] - gm[j]) / (2.0 * eps), (hp[j] - hm[j]) / (2.0 * eps)];
+                for (a, b) in [(dg[j], fd[0]), (dh[j], fd[1])] {
+                    assert!(
+                        (a - b).abs() <= 1e-7 * scale,
+                        "zp {zp} image {image} col {j}: {a} against {b} (scale {scale:e})"
+                    );
+                }
+            }
+        }
+    }
+}

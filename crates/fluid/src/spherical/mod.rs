@@ -259,7 +259,9 @@ impl SphericalModel {
 
     /// `w(x)` with `phi_S(x) = w . sigma` at the axis point `(0, z)`: the representation
     /// formula `4 pi phi(x) = sum G_j sigma_j - sum H_j phi_j` with `phi = B sigma` (`gx`, `hx`:
-    /// room for the row of `G` and `H`).
+    /// room for the row of `G` and `H`). The model takes them with their derivative,
+    /// [`Self::weights_and_derivative`]; this is their definition for the tests.
+    #[cfg(test)]
     fn weights(&self, z: f64, w: &mut [f64], gx: &mut [f64], hx: &mut [f64]) {
         let ns = self.rs.len();
         gx.fill(0.0);
@@ -277,6 +279,48 @@ impl SphericalModel {
         }
         for (wj, g) in w.iter_mut().zip(gx.iter()) {
             *wj = (g - *wj) / (4.0 * PI);
+        }
+    }
+
+    /// [`Self::weights`] and their derivative in `z`, `wd = dw/dz`, in one pass over the panels
+    /// (the kernel's axial derivative; near panels by the difference of their integrals over
+    /// `z +- delta`). `w` is that of [`Self::weights`] to the bit.
+    fn weights_and_derivative(
+        &self,
+        z: f64,
+        delta: f64,
+        (w, wd): (&mut [f64], &mut [f64]),
+        (gx, hx): (&mut [f64], &mut [f64]),
+        (dgx, dhx): (&mut [f64], &mut [f64]),
+    ) {
+        let ns = self.rs.len();
+        for row in [&mut *gx, &mut *hx, &mut *dgx, &mut *dhx] {
+            row.fill(0.0);
+        }
+        self.quad.add_chain_on_axis_with_derivative(
+            &self.panels,
+            z,
+            self.image,
+            delta,
+            (gx, hx),
+            (dgx, dhx),
+        );
+        // (B^T hx)_j and (B^T dhx)_j row by row of B, as in `weights`
+        w.fill(-0.0);
+        wd.fill(-0.0);
+        for i in 0..ns {
+            let (h, dh) = (hx[i], dhx[i]);
+            let row = &self.b[i * ns..(i + 1) * ns];
+            for ((wj, dj), bij) in w.iter_mut().zip(wd.iter_mut()).zip(row) {
+                *wj += h * bij;
+                *dj += dh * bij;
+            }
+        }
+        for (wj, g) in w.iter_mut().zip(gx.iter()) {
+            *wj = (g - *wj) / (4.0 * PI);
+        }
+        for (dj, g) in wd.iter_mut().zip(dgx.iter()) {
+            *dj = (g - *dj) / (4.0 * PI);
         }
     }
 
@@ -328,15 +372,17 @@ impl SphericalModel {
                     sigma_d[j] = -(nr * gd.0 + nz * gd.1);
                 }
             }
+            // the difference step of the near panels' derivative
             let delta = 1e-4 * z.abs().max(1e-3 * self.params.r_max);
-            let (mut wp, mut wm) = (vec![0.0; ns], vec![0.0; ns]);
             let (mut gx, mut hx) = (vec![0.0; ns], vec![0.0; ns]);
-            self.weights(z, &mut w0, &mut gx, &mut hx);
-            self.weights(z + delta, &mut wp, &mut gx, &mut hx);
-            self.weights(z - delta, &mut wm, &mut gx, &mut hx);
-            for ((d, a), b) in wd.iter_mut().zip(&wp).zip(&wm) {
-                *d = (a - b) / (2.0 * delta);
-            }
+            let (mut dgx, mut dhx) = (vec![0.0; ns], vec![0.0; ns]);
+            self.weights_and_derivative(
+                z,
+                delta,
+                (&mut w0, &mut wd),
+                (&mut gx, &mut hx),
+                (&mut dgx, &mut dhx),
+            );
             k[0] += dot(&w0, &sigma_q);
             k[1] += dot(&w0, &sigma_d);
             u[0] += dot(&wd, &sigma_q);

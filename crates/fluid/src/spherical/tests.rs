@@ -429,3 +429,51 @@ fn the_step_jacobian_needs_a_step() {
     rigid.step(&mut s, 1e-4, &[], &[]).unwrap();
     rigid.pressure_jacobian(&s, &mut []).unwrap();
 }
+
+/// The weights' derivative in the centre height, taken in the same pass as the weights, against
+/// central differences of the weights (the model's former way, over `z +- 1e-4 z`): within 1e-8
+/// of the largest entry at heights far from and near the compliant sphere, with a patch in a
+/// wall (the image) too; the weights are those of `weights` to the bit. Measured 5.2e-9, 3.4e-10,
+/// 3.1e-11 (sphere) and 5.0e-9, 4.4e-9, 1.2e-9 (patch): the difference quotient's truncation,
+/// `(delta / d)^2` for a distance `d` to the panels, largest far away where `delta` is largest.
+#[test]
+fn the_weights_derivative_matches_differences_of_the_weights() {
+    let patch = SphericalModel::new(FluidParams {
+        boundary: Boundary::CompliantPatch {
+            radius: 1.5,
+            panels: 12,
+        },
+        model: crate::BubbleModel::Spherical,
+        ..FluidParams::default()
+    })
+    .unwrap();
+    for (m, heights) in [
+        (sphere_model(30, true), [1.5, 0.4, 0.12]),
+        (patch, [1.5, 0.6, 0.2]),
+    ] {
+        let ns = m.rs.len();
+        let row = || vec![0.0; ns];
+        for z in heights {
+            let delta = 1e-4 * z;
+            let (mut w, mut wd, mut gx, mut hx, mut dgx, mut dhx) =
+                (row(), row(), row(), row(), row(), row());
+            m.weights_and_derivative(
+                z,
+                delta,
+                (&mut w, &mut wd),
+                (&mut gx, &mut hx),
+                (&mut dgx, &mut dhx),
+            );
+            let (mut w0, mut wp, mut wm) = (row(), row(), row());
+            m.weights(z, &mut w0, &mut gx, &mut hx);
+            assert_eq!(w, w0, "z = {z}");
+            m.weights(z + delta, &mut wp, &mut gx, &mut hx);
+            m.weights(z - delta, &mut wm, &mut gx, &mut hx);
+            let scale = wd.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let worst = (0..ns)
+                .map(|j| ((wp[j] - wm[j]) / (2.0 * delta) - wd[j]).abs())
+                .fold(0.0f64, f64::max);
+            assert!(worst <= 1e-8 * scale, "z = {z}: {worst:e} of {scale:e}");
+        }
+    }
+}
