@@ -187,8 +187,9 @@ impl FluidConfig {
             resources_identity: sc.to_toml_string(),
             sizes: Vec::new(),
         };
-        if n_if > 0 && start.params.model == BubbleModel::BoundaryElement {
-            // The linearised step (fluid::model::linearise, adapter.rs): d p / d vn.
+        if n_if > 0 {
+            // The linearised step (fluid::model::linearise or fluid::spherical::jacobian,
+            // adapter.rs): d p / d vn.
             description.provide_derivatives("p", "vn");
         }
         // FMI 3.0 array variables (fmi2_slave::fmi3): the interface and the bubble surface
