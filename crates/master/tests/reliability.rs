@@ -4,7 +4,9 @@
 //! packed for another scene, and a discard through the FMUs carries the FMU's reason.
 
 mod common;
-use common::{cli, cosim, fresh_dir, root, run, send_signal, spawn_cosim, stderr, summary, Cli};
+use common::{
+    cli, cosim, cosim_command, fresh_dir, root, run, send_signal, spawn_cosim, stderr, summary, Cli,
+};
 use std::path::{Path, PathBuf};
 use std::process::Child;
 use std::time::{Duration, Instant};
@@ -118,6 +120,44 @@ fn sigint_and_sigterm_stop_at_a_step_and_write_everything() {
         assert!(!root.join("case.partial").exists());
         assert!(empty(&tmpdir), "{name}: unpacked FMU folders left behind");
     }
+}
+
+/// A signal that arrives inside one long step (here the first step of a 2000-panel bubble,
+/// seconds long) is not left waiting for the next step boundary: after the grace
+/// (`BUBBLE_COSIM_SIGNAL_GRACE`, 0.5 s here) the run ends at once with 128 + signal, says why,
+/// and leaves no staging folder (a stalled step would otherwise ignore SIGTERM).
+#[test]
+fn a_signal_inside_a_long_step_ends_the_run_after_the_grace() {
+    let dir = tmp("grace");
+    let out = dir.join("case");
+    let run = run("scenes/rigid_wall.toml")
+        .sets(&["bubble.panels=2000", "time.max_steps=3"])
+        .in_process()
+        .no_plots()
+        .out(&out);
+    let mut child = cosim_command()
+        .current_dir(root())
+        .env("TMPDIR", &dir)
+        .env("BUBBLE_COSIM_SIGNAL_GRACE", "0.5")
+        .args(run.words())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // the initial state's row is written: the first step (seconds) has begun
+    wait_for_rows(&dir.join("case.partial/history.csv"), 1, &mut child);
+    std::thread::sleep(std::time::Duration::from_millis(100));
+    let sent = std::time::Instant::now();
+    signal(&child, "-TERM");
+    let o = child.wait_with_output().unwrap();
+    let after = sent.elapsed().as_secs_f64();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(143), "{err}");
+    assert!(err.contains("did not end within"), "{err}");
+    // the run's own end (3 steps of about 2.5 s each here) is far later than the grace
+    assert!(after < 3.0, "ended {after:.2} s after the signal");
+    assert!(!dir.join("case.partial").exists());
+    assert!(!out.exists());
 }
 
 #[test]
