@@ -112,41 +112,7 @@ pub fn to_xml_with_guid(d: &ModelDescription, guid: &str) -> String {
     ));
     io(w.write_event(Event::Empty(cs)));
 
-    let units = d.units();
-    if !units.is_empty() {
-        io(w.write_event(Event::Start(BytesStart::new("UnitDefinitions"))));
-        for u in &units {
-            let mut e = BytesStart::new("Unit");
-            e.push_attribute(("name", u.name.as_str()));
-            io(w.write_event(Event::Empty(e)));
-        }
-        io(w.write_event(Event::End(BytesEnd::new("UnitDefinitions"))));
-    }
-
-    io(w.write_event(Event::Start(BytesStart::new("LogCategories"))));
-    for (name, desc) in d.all_log_categories() {
-        let mut e = BytesStart::new("Category");
-        e.push_attribute(("name", name.as_str()));
-        e.push_attribute(("description", desc.as_str()));
-        io(w.write_event(Event::Empty(e)));
-    }
-    io(w.write_event(Event::End(BytesEnd::new("LogCategories"))));
-
-    let de = &d.default_experiment;
-    let mut e = BytesStart::new("DefaultExperiment");
-    let (a, b, c) = (
-        fmt_real(de.start_time),
-        fmt_real(de.stop_time),
-        fmt_real(de.step_size),
-    );
-    e.push_attribute(("startTime", a.as_str()));
-    e.push_attribute(("stopTime", b.as_str()));
-    if let Some(tol) = de.tolerance {
-        let t = fmt_real(tol);
-        e.push_attribute(("tolerance", t.as_str()));
-    }
-    e.push_attribute(("stepSize", c.as_str()));
-    io(w.write_event(Event::Empty(e)));
+    write_units_categories_experiment(&mut w, d);
 
     io(w.write_event(Event::Start(BytesStart::new("ModelVariables"))));
     for (i, v) in d.variables.iter().enumerate() {
@@ -248,4 +214,46 @@ pub fn to_xml_with_guid(d: &ModelDescription, guid: &str) -> String {
     let mut s = String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8");
     s.push('\n');
     s
+}
+
+/// UnitDefinitions, LogCategories and DefaultExperiment, which FMI 2.0 and 3.0 write alike (in
+/// this order, between the interface element and ModelVariables); also used by
+/// [`crate::fmi3::xml`].
+pub(crate) fn write_units_categories_experiment(w: &mut Writer<Vec<u8>>, d: &ModelDescription) {
+    let io = |r: std::io::Result<()>| r.expect("writing to a Vec cannot fail");
+    let units = d.units();
+    if !units.is_empty() {
+        io(w.write_event(Event::Start(BytesStart::new("UnitDefinitions"))));
+        for u in &units {
+            let mut e = BytesStart::new("Unit");
+            e.push_attribute(("name", u.name.as_str()));
+            io(w.write_event(Event::Empty(e)));
+        }
+        io(w.write_event(Event::End(BytesEnd::new("UnitDefinitions"))));
+    }
+
+    io(w.write_event(Event::Start(BytesStart::new("LogCategories"))));
+    for (name, desc) in d.all_log_categories() {
+        let mut e = BytesStart::new("Category");
+        e.push_attribute(("name", name.as_str()));
+        e.push_attribute(("description", desc.as_str()));
+        io(w.write_event(Event::Empty(e)));
+    }
+    io(w.write_event(Event::End(BytesEnd::new("LogCategories"))));
+
+    let de = &d.default_experiment;
+    let mut e = BytesStart::new("DefaultExperiment");
+    let (a, b, c) = (
+        fmt_real(de.start_time),
+        fmt_real(de.stop_time),
+        fmt_real(de.step_size),
+    );
+    e.push_attribute(("startTime", a.as_str()));
+    e.push_attribute(("stopTime", b.as_str()));
+    if let Some(tol) = de.tolerance {
+        let t = fmt_real(tol);
+        e.push_attribute(("tolerance", t.as_str()));
+    }
+    e.push_attribute(("stepSize", c.as_str()));
+    io(w.write_event(Event::Empty(e)));
 }

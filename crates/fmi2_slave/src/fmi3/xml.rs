@@ -68,41 +68,7 @@ pub fn to_xml(d: &ModelDescription) -> Result<String, ModelError> {
     cs.push_attribute(("providesEvaluateDiscreteStates", "false"));
     io(w.write_event(Event::Empty(cs)));
 
-    let units = d.units();
-    if !units.is_empty() {
-        io(w.write_event(Event::Start(BytesStart::new("UnitDefinitions"))));
-        for u in &units {
-            let mut e = BytesStart::new("Unit");
-            e.push_attribute(("name", u.name.as_str()));
-            io(w.write_event(Event::Empty(e)));
-        }
-        io(w.write_event(Event::End(BytesEnd::new("UnitDefinitions"))));
-    }
-
-    io(w.write_event(Event::Start(BytesStart::new("LogCategories"))));
-    for (name, desc) in d.all_log_categories() {
-        let mut e = BytesStart::new("Category");
-        e.push_attribute(("name", name.as_str()));
-        e.push_attribute(("description", desc.as_str()));
-        io(w.write_event(Event::Empty(e)));
-    }
-    io(w.write_event(Event::End(BytesEnd::new("LogCategories"))));
-
-    let de = &d.default_experiment;
-    let mut e = BytesStart::new("DefaultExperiment");
-    let (a, b, c) = (
-        fmt_real(de.start_time),
-        fmt_real(de.stop_time),
-        fmt_real(de.step_size),
-    );
-    e.push_attribute(("startTime", a.as_str()));
-    e.push_attribute(("stopTime", b.as_str()));
-    if let Some(tol) = de.tolerance {
-        let t = fmt_real(tol);
-        e.push_attribute(("tolerance", t.as_str()));
-    }
-    e.push_attribute(("stepSize", c.as_str()));
-    io(w.write_event(Event::Empty(e)));
+    crate::description::write_units_categories_experiment(&mut w, d);
 
     io(w.write_event(Event::Start(BytesStart::new("ModelVariables"))));
     for var in &view.vars {
