@@ -2,7 +2,7 @@
 //! FMI 2.0 code of [`crate::runtime`] where the standards agree (module documentation of
 //! [`crate::fmi3`]), the rest here. Every function checks the instance pointer, the call
 //! sequence and the pointers it reads, and contains panics (through
-//! [`crate::runtime::with_instance`]).
+//! `with_instance`).
 
 use super::view::{Kind, Var};
 use super::Fmi3Part;
@@ -118,7 +118,7 @@ pub unsafe fn instantiate_other(
 /// `fmi3EnterInitializationMode`: fmi2SetupExperiment and fmi2EnterInitializationMode.
 ///
 /// # Safety
-/// `c` as for [`part`].
+/// `c` as for `part`.
 pub unsafe fn enter_initialization_mode<M: Model>(
     c: fmi3Instance,
     tolerance_defined: fmi3Boolean,
@@ -151,7 +151,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 /// tunable).
 ///
 /// # Safety
-/// `c` as for [`part`].
+/// `c` as for `part`.
 pub unsafe fn enter_configuration_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -170,7 +170,7 @@ pub unsafe fn enter_configuration_mode<M: Model>(c: fmi3Instance) -> fmi3Status 
 /// `fmi3ExitConfigurationMode`.
 ///
 /// # Safety
-/// `c` as for [`part`].
+/// `c` as for `part`.
 pub unsafe fn exit_configuration_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -241,7 +241,7 @@ struct Part {
 /// add up to `n_values` (an array moves all its elements).
 ///
 /// # Safety
-/// `c` as for [`part`]; `vrs` null or an array of `nvr` value references.
+/// `c` as for `part`; `vrs` null or an array of `nvr` value references.
 unsafe fn resolve<M: Model>(
     c: fmi3Instance,
     function: &str,
@@ -312,7 +312,7 @@ fn scalars(p: &Part) -> Vec<ValueRef> {
 /// `T` per variable, converted to the host's `U`.
 ///
 /// # Safety
-/// `c` as for [`part`]; `vrs` and `values` arrays of `nvr` and `n_values` elements or null.
+/// `c` as for `part`; `vrs` and `values` arrays of `nvr` and `n_values` elements or null.
 #[allow(clippy::too_many_arguments)]
 unsafe fn get_values<M: Model, T: Copy + Default, U>(
     c: fmi3Instance,
@@ -702,7 +702,7 @@ pub unsafe fn set_uint64<M: Model>(
 /// Clock): nothing to move, or an unknown value reference.
 ///
 /// # Safety
-/// `c` as for [`part`]; `vrs` null or an array of `nvr` value references.
+/// `c` as for `part`; `vrs` null or an array of `nvr` value references.
 pub unsafe fn no_such_type<M: Model>(
     c: fmi3Instance,
     function: &'static str,
@@ -774,7 +774,7 @@ pub unsafe fn get_directional_derivative<M: Model>(
 /// are not declared.
 ///
 /// # Safety
-/// `c` as for [`part`]; `n` null or valid.
+/// `c` as for `part`; `n` null or valid.
 pub unsafe fn get_number_of_variable_dependencies<M: Model>(
     c: fmi3Instance,
     vr: fmi3ValueReference,
@@ -807,7 +807,7 @@ pub unsafe fn get_number_of_variable_dependencies<M: Model>(
 /// `fmi3GetVariableDependencies`: none (see [`get_number_of_variable_dependencies`]).
 ///
 /// # Safety
-/// `c` as for [`part`].
+/// `c` as for `part`.
 pub unsafe fn get_variable_dependencies<M: Model>(
     c: fmi3Instance,
     vr: fmi3ValueReference,
@@ -840,7 +840,7 @@ pub unsafe fn get_variable_dependencies<M: Model>(
 /// with `terminateSimulation`; `lastSuccessfulTime` is the model's time in both.
 ///
 /// # Safety
-/// `c` as for [`part`]; the four output pointers valid.
+/// `c` as for `part`; the four output pointers valid.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Model>(
     c: fmi3Instance,
@@ -893,7 +893,7 @@ pub unsafe fn do_step<M: Model>(
 /// A function of FMI 3.0 this FMU does not provide: fmi3Error with the reason.
 ///
 /// # Safety
-/// `c` as for [`part`].
+/// `c` as for `part`.
 pub unsafe fn not_provided<M: Model>(
     c: fmi3Instance,
     function: &'static str,
