@@ -33,21 +33,6 @@ pub struct StructureAdapter<K> {
     /// The size of the last communication step, for its derivative (the response to the load
     /// does not depend on the start). `None` after a restore or initialisation.
     last_step: Option<f64>,
-    /// The step's response `dvn / dp` for one step size, as a matrix ([`Response`]).
-    response: Response,
-}
-
-/// `dvn / dp` of a step is linear and depends on the step size only (the factored effective
-/// stiffness of that size), not on the state: a host that asks for it column by column at every
-/// step (bubble-cosim's Jacobian coupling asks for all n columns) gets it from a matrix made once
-/// per step size, n solves, instead of n solves at every step. Made at the second request at one
-/// size, so a host that asks once per step size pays one solve.
-#[derive(Debug, Default)]
-struct Response {
-    /// The step size of the last request (its bits).
-    asked: Option<u64>,
-    /// The matrix of that size, column-major (`n x n`, column j the response to `p[j] = 1`).
-    matrix: Option<(u64, Vec<f64>)>,
 }
 
 /// FMU state: the structural state plus the inputs as set.
@@ -223,7 +208,6 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             solver.get().normal_displacement(&st0, &mut un);
             if let Some(r) = rebuilt {
                 self.solver = r;
-                self.response = Response::default();
                 self.built_with = self.tun.clone();
                 self.take_interface();
             }
@@ -285,7 +269,6 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             uz: vec![0.0; cfg.n_nodes],
             energies: OnceCell::new(),
             last_step: None,
-            response: Response::default(),
             cfg: cfg.clone(),
         };
         fmu.take_interface();
@@ -335,47 +318,17 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             ));
         };
         let n = self.cfg.n_if;
-        let bits = h.to_bits();
-        let cached = matches!(&self.response.matrix, Some((b, _)) if *b == bits);
-        if !cached && self.response.asked == Some(bits) {
-            // the second request at this size: the matrix, once
-            let solver = self.solver.get_mut();
-            let mut m = vec![0.0; n * n];
-            let mut e = vec![0.0; n];
-            for j in 0..n {
-                e.fill(0.0);
-                e[j] = 1.0;
-                solver
-                    .velocity_response(h, &e, &mut m[j * n..(j + 1) * n])
-                    .map_err(err)?;
-            }
-            self.response.matrix = Some((bits, m));
+        let mut dp = vec![0.0; n];
+        for (&(_, j), &d) in knowns.iter().zip(dv) {
+            dp[j] += d;
         }
-        self.response.asked = Some(bits);
-        match &self.response.matrix {
-            Some((b, m)) if *b == bits => {
-                for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
-                    *z = knowns
-                        .iter()
-                        .zip(dv)
-                        .map(|(&(_, j), &d)| m[j * n + i] * d)
-                        .sum();
-                }
-            }
-            _ => {
-                let mut dp = vec![0.0; n];
-                for (&(_, j), &d) in knowns.iter().zip(dv) {
-                    dp[j] += d;
-                }
-                let mut dvn = vec![0.0; n];
-                self.solver
-                    .get_mut()
-                    .velocity_response(h, &dp, &mut dvn)
-                    .map_err(err)?;
-                for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
-                    *z = dvn[i];
-                }
-            }
+        let mut dvn = vec![0.0; n];
+        self.solver
+            .get_mut()
+            .velocity_response(h, &dp, &mut dvn)
+            .map_err(err)?;
+        for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
+            *z = dvn[i];
         }
         Ok(())
     }
@@ -390,7 +343,6 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         // Parameters set since instantiation: rebuild with their values (only then).
         if self.tun != self.built_with || self.initialised {
             self.solver = self.cfg.build(&self.tun)?;
-            self.response = Response::default();
             self.built_with = self.tun.clone();
             self.take_interface();
         }

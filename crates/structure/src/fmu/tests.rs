@@ -187,38 +187,6 @@ fn the_directional_derivative_of_vn_matches_differences_of_a_step() {
                 dz[i]
             );
         }
-        // asked again at the same step size (as a Jacobian coupling asks, column by column), the
-        // answer comes from the response matrix made once: the same as the solve to round-off;
-        // one known alone (a column) is the full seed's unit vector
-        let mut again = vec![0.0; n];
-        m.directional_derivative(&vn, &p, &seed, &mut again)
-            .unwrap();
-        for i in 0..n {
-            assert!(
-                (again[i] - dz[i]).abs() <= 1e-13 * largest,
-                "vn[{i}]: {:e} from the matrix, {:e} solved",
-                again[i],
-                dz[i]
-            );
-        }
-        let mut col = vec![0.0; n];
-        m.directional_derivative(&vn, &p[3..4], &[1.0], &mut col)
-            .unwrap();
-        let mut e = vec![0.0; n];
-        e[3] = 1.0;
-        m.restore_state(&start).unwrap();
-        load(&mut m, &vec![0.0; n]);
-        m.do_step(h, h, &NullLog).unwrap();
-        let mut solved = vec![0.0; n];
-        m.directional_derivative(&vn, &p, &e, &mut solved).unwrap();
-        let big = solved.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-        assert!(big > 0.0);
-        for i in 0..n {
-            assert!(
-                (col[i] - solved[i]).abs() <= 1e-13 * big,
-                "column 4, vn[{i}]"
-            );
-        }
         // after a restore there is no step to linearise; p has no derivative here
         m.restore_state(&start).unwrap();
         assert!(m.directional_derivative(&vn, &p, &seed, &mut dz).is_err());
