@@ -207,6 +207,13 @@ fn read_description(xml: &str) -> Result<Description, String> {
             }
             "Category" => d.categories.extend(attr("name")),
             "ModelVariables" => in_variables = !empty,
+            "ScalarVariable" => {
+                return Err(format!(
+                    "fmiVersion = \"{}\", but its variables are FMI 2.0 <ScalarVariable> \
+                     elements: an FMI 2.0 modelDescription with another version number",
+                    d.fmi_version
+                ))
+            }
             "Dimension" if in_variables => {
                 let v = d
                     .variables

@@ -466,9 +466,9 @@ fn pair_file(path: &Path, fmu: &Path, inputs: &str) {
     );
 }
 
-/// Files a pair file names that are not FMI 2.0 Co-Simulation FMUs (text, empty, a folder, an
-/// fmiVersion 3.0 description) and variable names an FMU does not have are the user's to fix:
-/// `couple` exits 2 naming the file or the name (it exited 1, or ran a 3.0 FMU as 2.0).
+/// Files a pair file names that are not Co-Simulation FMUs (text, empty, a folder, an FMI 2.0
+/// description that says fmiVersion 3.0) and variable names an FMU does not have are the user's
+/// to fix: `couple` exits 2 naming the file or the name (it exited 1, or ran a 3.0 FMU as 2.0).
 #[test]
 fn files_that_are_not_fmi2_fmus_and_unknown_names_exit_2() {
     let work = tmp("notfmu");
@@ -494,7 +494,11 @@ fn files_that_are_not_fmi2_fmus_and_unknown_names_exit_2() {
         (&text, "x", "text.fmu"),
         (&empty, "x", "empty.fmu"),
         (&folder, "x", "folder.fmu"),
-        (&v3, "x", "fmiVersion = \"3.0\""),
+        (
+            &v3,
+            "x",
+            "fmiVersion = \"3.0\", but its variables are FMI 2.0",
+        ),
         (&good, "no_such_input", "no_such_input"),
     ];
     for (i, (fmu, inputs, needle)) in cases.iter().enumerate() {
