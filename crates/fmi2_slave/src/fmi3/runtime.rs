@@ -757,13 +757,27 @@ pub unsafe fn get_directional_derivative<M: Model>(
         };
         let u: Vec<ValueRef> = u.iter().flat_map(scalars).collect();
         let k: Vec<ValueRef> = k.iter().flat_map(scalars).collect();
+        // A known of an array is all its elements, so a Jacobian's column (one element seeded)
+        // comes with n - 1 zero seeds: they add nothing to the linear answer, and the shared
+        // code gets only the seeded elements (as an FMI 2.0 host passes them).
+        let seeds = if n_seed == 0 {
+            &[][..]
+        } else {
+            std::slice::from_raw_parts(seed, n_seed)
+        };
+        let (k, seeds): (Vec<ValueRef>, Vec<f64>) = k
+            .iter()
+            .zip(seeds)
+            .filter(|(_, &x)| x != 0.0)
+            .map(|(&r, &x)| (r, x))
+            .unzip();
         rt::get_directional_derivative::<M>(
             c,
             u.as_ptr(),
             u.len(),
             k.as_ptr(),
             k.len(),
-            seed,
+            seeds.as_ptr(),
             sensitivity,
         )
     }
