@@ -25,6 +25,7 @@
 
 mod exports;
 pub mod runtime;
+mod values;
 pub mod view;
 pub mod xml;
 
