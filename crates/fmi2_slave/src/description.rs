@@ -131,14 +131,8 @@ pub fn to_xml_with_guid(d: &ModelDescription, guid: &str) -> String {
         }
         sv.push_attribute(("causality", v.causality.xml_name()));
         sv.push_attribute(("variability", v.variability.xml_name()));
-        if let Some(init) = v.initial {
-            // Inputs carry no initial attribute (docs/FMI_NOTES.md, "modelDescription.xml");
-            // parameters default to exact.
-            if v.causality != Causality::Input
-                && !(v.causality == Causality::Parameter && init == Initial::Exact)
-            {
-                sv.push_attribute(("initial", init.xml_name()));
-            }
+        if let Some(init) = v.written_initial() {
+            sv.push_attribute(("initial", init.xml_name()));
         }
         io(w.write_event(Event::Start(sv)));
         let mut ty = BytesStart::new(v.ty.xml_name());

@@ -266,6 +266,15 @@ impl Variable {
         self
     }
 
+    /// The `initial` attribute as modelDescription.xml writes it (FMI 2.0 and 3.0 alike): none
+    /// for inputs (exact, the only value allowed) and for exact parameters (the default).
+    pub fn written_initial(&self) -> Option<Initial> {
+        self.initial.filter(|&init| {
+            self.causality != Causality::Input
+                && !(self.causality == Causality::Parameter && init == Initial::Exact)
+        })
+    }
+
     /// May the host set this variable at all (FMI 2.0 standard 2.2.7)?
     pub fn is_settable(&self) -> bool {
         matches!(self.causality, Causality::Parameter | Causality::Input)

@@ -100,13 +100,8 @@ pub fn to_xml(d: &ModelDescription) -> Result<String, ModelError> {
                 }
                 el.push_attribute(("causality", v.causality.xml_name()));
                 el.push_attribute(("variability", v.variability.xml_name()));
-                if let Some(init) = v.initial {
-                    // inputs are exact (the only value FMI 3.0 allows them), parameters by default
-                    if v.causality != Causality::Input
-                        && !(v.causality == Causality::Parameter && init == Initial::Exact)
-                    {
-                        el.push_attribute(("initial", init.xml_name()));
-                    }
+                if let Some(init) = v.written_initial() {
+                    el.push_attribute(("initial", init.xml_name()));
                 }
                 if let Some(u) = &v.unit {
                     el.push_attribute(("unit", u.as_str()));
