@@ -22,6 +22,10 @@ report_times() {
 scripts/setup.sh
 # the test runner is needed by the tests only (not by the quickstart)
 command -v cargo-nextest >/dev/null 2>&1 || cargo install --locked cargo-nextest
+# every cargo command below builds for old Linux (zig as linker and C compiler, in
+# target/portable/): the tests run the binaries that are shipped, and the workspace is compiled
+# once, not once for the tests and again for the shipped binaries
+. scripts/portable_env.sh
 
 section "doc references resolve inside the repository (scripts/check_doc_links.py)"
 python3 scripts/check_doc_links.py
@@ -31,17 +35,17 @@ section "cargo clippy (-D warnings)"
 cargo clippy --workspace --all-targets -- -D warnings
 section "cargo doc (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
-# One build profile for the product and the tests: the test binaries are built with the release
-# profile, so they share every dependency and library artefact with the FMU libraries and the CLI
-# (a separate test profile was a second full compilation of the workspace and its dependencies)
-section "release build: the FMU libraries, the CLI and the test binaries (one profile)"
+# One build for the product and the tests: the test binaries are built with the release profile
+# and the portable linker, so they share every dependency and library artefact with the FMU
+# libraries and the CLI that are shipped (a separate test profile, or a separate portable build,
+# was another full compilation of the workspace)
+section "release build, portable: the FMU libraries, the CLI and the test binaries (one build)"
 cargo build --release --quiet --workspace
 cargo test --release --quiet --workspace --no-run
-section "portable builds of the shipped binaries (glibc <= 2.17, scripts/portable.sh)"
+section "the shipped binaries need glibc <= 2.17 (scripts/portable.sh, nothing left to build)"
 portable=$(scripts/portable.sh)
-scripts/check_fmu_exports.sh "$portable"
 section "the FMU libraries export only fmi2* and fmi3* functions, stripped"
-scripts/check_fmu_exports.sh
+scripts/check_fmu_exports.sh "$portable"
 section "cargo nextest"
 cargo nextest run --workspace --profile ci --cargo-profile release
 section "packing every scene's FMUs (bubble-cosim pack, from the portable libraries)"
@@ -67,11 +71,36 @@ section "FMI Cross-Check layout (bubble-cosim crosscheck-layout, fmpy's vendor-r
 "$BCOSIM_EXE" crosscheck-layout out/xcheck >/dev/null
 crosscheck/.venv/bin/python -m fmpy.cross_check.validate_vendor_repo out/xcheck
 export BCOSIM_XCHECK="$PWD/out/xcheck"
+# The bundle and the wheel run beside the fmpy cross-checks: each is mostly one process at a
+# time (pip, a run, a sweep), so together they fill the two cores; the wheel is staged outside the
+# checkout (scripts/wheel.sh), which the fmpy tests import from
+section "the release bundle and the Python wheel, beside the fmpy cross-checks (logs in out/ci_logs/)"
+mkdir -p out/ci_logs
+bundle() { local t; t=$(scripts/dist.sh) && scripts/test_dist.sh "$t"; }
+wheel() { local t; t=$(scripts/wheel.sh | tail -1) && scripts/test_wheel.sh "$t"; }
+beside=(bundle wheel)
+pids=()
+for job in "${beside[@]}"; do
+  ( start=$SECONDS; status=0; "$job" >"out/ci_logs/$job.log" 2>&1 || status=$?
+    printf '%5d s  %s (beside the fmpy cross-checks)\n' $((SECONDS - start)) "$job" >"out/ci_logs/$job.time"
+    exit $status ) &
+  pids+=($!)
+done
 section "fmpy cross-checks"
-PYTHONPATH="$PWD/python" crosscheck/.venv/bin/python -m pytest -q crosscheck/tests
-section "the release bundle, unpacked outside the checkout (scripts/dist.sh, scripts/test_dist.sh)"
-scripts/test_dist.sh "$(scripts/dist.sh)"
-section "the Python wheel in a fresh venv (scripts/wheel.sh, scripts/test_wheel.sh)"
-scripts/test_wheel.sh "$(scripts/wheel.sh | tail -1)"
+pytest_status=0
+PYTHONPATH="$PWD/python" crosscheck/.venv/bin/python -m pytest -q crosscheck/tests || pytest_status=$?
+section "waiting for the bundle and the wheel"
+failed=()
+for i in "${!beside[@]}"; do
+  job=${beside[$i]}
+  if wait "${pids[$i]}"; then result=passed; else result=FAILED; failed+=("$job"); fi
+  echo "== $job: $result"
+  cat "out/ci_logs/$job.log"
+  times+=("$(cat "out/ci_logs/$job.time")")
+done
 echo "== section times"
 report_times
+if [ "$pytest_status" -ne 0 ] || [ ${#failed[@]} -gt 0 ]; then
+  echo "test.sh: failed: ${failed[*]} $([ "$pytest_status" -ne 0 ] && echo "fmpy cross-checks")" >&2
+  exit 1
+fi
