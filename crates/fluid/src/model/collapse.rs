@@ -238,9 +238,21 @@ impl FluidModel {
         zn: f64,
         zs: f64,
     ) -> StepReport {
+        let meeting = pole_meeting(state.t, dt, zn_old, zs_old, zn, zs);
+        self.record_meeting(state, dt, meeting)
+    }
+
+    /// [`FluidModel::record_collapse`] with the meeting already found: back to the start
+    /// state, status `Collapsed`, `meeting` recorded.
+    pub(super) fn record_meeting(
+        &mut self,
+        state: &mut FluidState,
+        dt: f64,
+        meeting: Collapse,
+    ) -> StepReport {
         self.restore(state);
         state.status = Status::Collapsed;
-        state.history.collapse = Some(pole_meeting(state.t, dt, zn_old, zs_old, zn, zs));
+        state.history.collapse = Some(meeting);
         self.end_report(state, dt)
     }
 

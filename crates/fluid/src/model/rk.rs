@@ -28,10 +28,15 @@
 //! is accepted (as Heun's clamped step is). The poles meeting or contact in the new surface end
 //! the run as after a Heun step; a step that carries the poles far past each other (their
 //! meeting in its first half) is first retried shorter, so that the meeting interpolated in the
-//! step is that of a step ending just past it. The interface velocity over a step is linear,
+//! step is that of a step ending just past it. An intermediate stage that carries them past
+//! each other is retried to end just past the meeting when that lies in the step's first three
+//! quarters; later in the step (only Dormand-Prince's stages at c = 8/9 and 1 get there) the
+//! meeting interpolated to the stage is recorded once it agrees within the error scale with the
+//! one projected from the start's pole velocities, and the step is otherwise retried to end
+//! halfway to it (docs/ACCURACY.md, "Fourth order in time"). The interface velocity over a step is linear,
 //! `vn_start + vn_slope c h` at a stage of time `c`.
 
-use super::collapse::check_surface;
+use super::collapse::{check_surface, pole_meeting, Collapse};
 use super::state::FluidState;
 use super::stepper::{solve_into, StepReport};
 use super::FluidModel;
@@ -47,6 +52,12 @@ pub const FAC_MIN: f64 = 0.2;
 
 /// Smallest shrink of a step retried to end just past the poles' meeting.
 const MEETING_SHRINK: f64 = 0.05;
+
+/// The fraction of a step beyond which a pole meeting found at an intermediate stage is recorded
+/// rather than retried: a retry ends at 1.2 times the meeting, which from here on is no shorter
+/// than 0.9 of the step. Bogacki-Shampine's latest intermediate stage (c = 0.75) never gets
+/// there; Dormand-Prince's at c = 8/9 and c = 1 do.
+const MEETING_LATE: f64 = 0.75;
 
 /// An explicit embedded Runge-Kutta pair with the first stage same as the last: stage 1 is the
 /// rate at the step's start, stages `2 ..= s-1` at `c_i` with the nodes
@@ -315,22 +326,27 @@ impl FluidModel {
             let (yzn, yzs) = (w.y[1][0], w.y[1][nb - 1]);
             if yzn <= yzs {
                 // The stage carried the poles past each other: a solve at its inverted surface
-                // gives garbage rates (see the Heun predictor). Retry to end near the meeting,
-                // or record it from the stage's poles at the smallest step.
+                // gives garbage rates (see the Heun predictor). The meeting lies at `g` of the
+                // step (interpolated between the start and the stage).
                 let (zn_old, zs_old) = (state.z[0], state.z[nb - 1]);
-                if can_retry {
-                    let f = (zn_old - zs_old) / ((zn_old - zs_old) - (yzn - yzs));
+                let g = c * (zn_old - zs_old) / ((zn_old - zs_old) - (yzn - yzs));
+                if can_retry && g <= MEETING_LATE {
+                    // early in the step: retry to end just past it
                     self.restore(state);
-                    return Ok(Attempt::Rejected((1.2 * f * c).max(MEETING_SHRINK)));
+                    return Ok(Attempt::Rejected((1.2 * g).max(MEETING_SHRINK)));
                 }
-                return Ok(Attempt::Ended(self.record_collapse(
-                    state,
-                    c * h,
-                    zn_old,
-                    zs_old,
-                    yzn,
-                    yzs,
-                )));
+                // Late in it the step already ends just past it (a retry to `1.2 g` would be
+                // no shorter: Dormand-Prince's stages at c = 8/9 and 1 would retry the same
+                // step for ever). The meeting interpolated to the stage is recorded when it
+                // agrees with the start's projection (its poles moving on at their start
+                // velocities) within the step's error scale; else the step is retried to end
+                // halfway to the meeting, so that the last surface before it is closer.
+                let meeting = pole_meeting(state.t, c * h, zn_old, zs_old, yzn, yzs);
+                if can_retry && !self.meeting_agrees(state, &meeting, tol * ell) {
+                    self.restore(state);
+                    return Ok(Attempt::Rejected(0.5 * g));
+                }
+                return Ok(Attempt::Ended(self.record_meeting(state, c * h, meeting)));
             }
             for j in 0..nif {
                 w.q_s[j] = -(w.vn_start[j] + vn_slope[j] * c * h);
@@ -434,6 +450,22 @@ impl FluidModel {
             }
         }
         Ok(Attempt::Accepted(err))
+    }
+
+    /// Whether `meeting`, interpolated between `state` and a stage, is within `scale` in height
+    /// of the meeting projected from `state` with its poles' velocities (the first stage's
+    /// rates, `work.ks[0]`): the two differ by the poles' acceleration over the time to the
+    /// meeting, which near a jet's impact is large (rigid_sphere: the south pole from 2.5 to
+    /// 3.2 in its last 3e-4).
+    fn meeting_agrees(&self, state: &FluidState, meeting: &Collapse, scale: f64) -> bool {
+        let n = self.nb;
+        let (wn, ws) = (self.work.ks[0][1][0], self.work.ks[0][1][n - 1]);
+        let (gap, closing) = (state.z[0] - state.z[n - 1], ws - wn);
+        if !(closing > 0.0 && gap > 0.0) {
+            return false;
+        }
+        let z_projected = state.z[0] + wn * gap / closing;
+        (meeting.z_c - z_projected).abs() <= scale
     }
 
     /// The solve at `state` left finite values (its `dphi/dn`, the structure potential).
@@ -681,6 +713,62 @@ mod tests {
     #[test]
     fn a_rejected_step_restores_the_state() {
         a_rejected_attempt_restores_the_state(Integrator::BogackiShampine, f64::INFINITY);
+    }
+
+    /// The rigid_sphere case at 16 bubble panels and 30 on the sphere, uncoupled, to the poles'
+    /// meeting under `integrator` at `tol`: the meeting and the accepted and rejected steps.
+    fn sphere_collapse(integrator: Integrator, tol: f64) -> (crate::model::Collapse, u64, u64) {
+        let mut m = FluidModel::new(FluidParams {
+            bubble_panels: 16,
+            boundary: Boundary::RigidSphere {
+                radius: 4.0,
+                panels: 30,
+            },
+            integrator,
+            tolerance: tol,
+            ..FluidParams::default()
+        })
+        .unwrap();
+        let mut st = m.initial_state(None).unwrap();
+        // the collapse is at t = 1.9033; a stalled step would never return from `step`
+        while st.status == Status::Running && st.t < 2.5 && st.steps < 2000 {
+            let dt = m.dt_next(&st).min(2.5 - st.t);
+            m.step(&mut st, dt, &[], &[]).unwrap();
+        }
+        assert_eq!(
+            st.status,
+            Status::Collapsed,
+            "{integrator:?} {tol}: t = {}",
+            st.t
+        );
+        (st.history.collapse.unwrap(), st.steps, st.history.rejected)
+    }
+
+    /// Dormand-Prince reaches the collapse on a rigid sphere in as few steps as
+    /// Bogacki-Shampine, and its meeting converges in the tolerance to Bogacki-Shampine's.
+    /// Before, a stage at c = 8/9 that carried the poles past each other was retried to end at
+    /// 1.2 times the meeting, which there is the step itself (1.2 x 0.9375 x 8/9 = 1): the same
+    /// step for ever at t = 1.90322 (and on the 60-panel scene at 1.9035). Recording that
+    /// meeting straight from the stage ended the run, with z_c off by up to 5.3e-5 at tolerance
+    /// 1e-7 (from a surface 2.9e-4 before the meeting, whose south pole then still accelerates
+    /// from 2.6 to 3.2); held to agree with the start's projection it converges.
+    #[test]
+    fn dormand_prince_reaches_the_collapse_on_a_rigid_sphere() {
+        let (dp, dp_steps, dp_rejected) = sphere_collapse(Integrator::DormandPrince, 1e-4);
+        let (fine, fine_steps, _) = sphere_collapse(Integrator::DormandPrince, 1e-7);
+        let (bs, bs_steps, _) = sphere_collapse(Integrator::BogackiShampine, 1e-7);
+        // measured: 211 steps (11 rejected) at 1e-4, 249 at 1e-7; Bogacki-Shampine 765 at 1e-7
+        assert!(
+            dp_steps < 300 && dp_rejected < 40,
+            "{dp_steps} {dp_rejected}"
+        );
+        assert!(fine_steps < bs_steps / 2, "{fine_steps} {bs_steps}");
+        // measured: t_c 1.9032516, 1.90325017 and 1.90325019; z_c 0.9712805, 0.97128248 and
+        // 0.97128258 (3.6e-8 and 1.2e-7 from their values at 1e-8)
+        assert!((dp.t_c - fine.t_c).abs() < 5e-6, "{dp:?} {fine:?}");
+        assert!((dp.z_c - fine.z_c).abs() < 5e-6, "{dp:?} {fine:?}");
+        assert!((fine.t_c - bs.t_c).abs() < 2e-7, "{fine:?} {bs:?}");
+        assert!((fine.z_c - bs.z_c).abs() < 1e-6, "{fine:?} {bs:?}");
     }
 
     /// A stage whose surface is invalid (a step long enough to turn the bubble inside out) is a
