@@ -8,9 +8,7 @@
 //! types, and reach a scene through a [`Check`](crate::Check) (see `rules.rs`).
 
 use crate::error::num;
-use crate::{
-    Acceleration, Boundary, Coupling, Ctx, Fe, Integrator, Scene, SceneError, StructureModel,
-};
+use crate::{Acceleration, Boundary, Coupling, Ctx, Fe, Scene, SceneError, StructureModel};
 
 type R = Result<(), SceneError>;
 
@@ -245,25 +243,7 @@ fn structure(s: &Scene, ctx: &Ctx<'_>) -> R {
 /// The master's run length (the step limits are the fluid's, in its parameters).
 fn numerics(s: &Scene, ctx: &Ctx<'_>) -> R {
     positive(ctx, "time.t_end", s.time.t_end)?;
-    at_least(ctx, "time.max_steps", s.time.max_steps, 1)?;
-    let sphere = matches!(
-        s.boundary,
-        Boundary::RigidSphere { .. } | Boundary::CompliantSphere { .. }
-    );
-    if sphere && s.numerics.integrator == Integrator::DormandPrince {
-        // measured: near the collapse its steps shrink to a crawl (rigid_sphere did not pass
-        // t = 1.9035 in 12 minutes, compliant_sphere not 1.896 in 20), a run that never ends
-        return Err(ctx.invalid(
-            "numerics.integrator",
-            format!(
-                "numerics.integrator = \"dormand_prince\" is not available with boundary.kind = \
-                 \"{}\" yet: near the collapse its steps shrink until the run stalls \
-                 (docs/ACCURACY.md, \"Fourth order in time\"); use \"bogacki_shampine\" or \"heun\"",
-                s.boundary.kind()
-            ),
-        ));
-    }
-    Ok(())
+    at_least(ctx, "time.max_steps", s.time.max_steps, 1)
 }
 
 fn coupling(s: &Scene, ctx: &Ctx<'_>) -> R {

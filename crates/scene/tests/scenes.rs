@@ -1285,21 +1285,26 @@ fn the_preload_key_round_trips_and_the_membrane_refuses_a_sudden_one() {
     assert!(e.to_string().contains("preloaded state"), "{e}");
 }
 
-/// Dormand-Prince on a sphere boundary is refused at its key (it stalls near the collapse there,
-/// measured: docs/ACCURACY.md, "Fourth order in time"), and accepted on a wall.
+/// Dormand-Prince is accepted on every boundary: on the spheres it once stalled at the collapse
+/// and was refused (the stage-meeting retry that never shortened its step, docs/ACCURACY.md,
+/// "Fourth order in time"); the fluid's test that it reaches the collapse is
+/// `model::rk::tests::dormand_prince_reaches_the_collapse_on_a_rigid_sphere`.
 #[test]
-fn dormand_prince_is_refused_where_it_stalls() {
-    for kind in ["rigid_sphere", "compliant_sphere"] {
+fn dormand_prince_is_accepted_on_every_boundary() {
+    for kind in [
+        "rigid_sphere",
+        "compliant_sphere",
+        "rigid_wall",
+        "membrane_dz",
+    ] {
         let text = load(kind).to_toml_string();
-        let e = err(&text, &["numerics.integrator=dormand_prince"]).to_string();
-        assert!(
-            e.contains("numerics.integrator")
-                && e.contains(&format!("boundary.kind = \"{kind}\""))
-                && e.contains("stalls"),
-            "{e}"
+        let o = vec!["numerics.integrator=dormand_prince".to_string()];
+        let s = scene::from_str_checked(&text, "test.toml", &o, &rules)
+            .unwrap_or_else(|e| panic!("{kind}: {e}"));
+        assert_eq!(
+            s.numerics.integrator,
+            scene::Integrator::DormandPrince,
+            "{kind}"
         );
     }
-    let wall = load("rigid_wall").to_toml_string();
-    let o = vec!["numerics.integrator=dormand_prince".to_string()];
-    scene::from_str_checked(&wall, "test.toml", &o, &rules).unwrap();
 }
