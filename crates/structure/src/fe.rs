@@ -432,6 +432,30 @@ impl StructureSolver for FeModel {
         solved
     }
 
+    /// All unit pressures in one solve of `n` right-hand sides (`Integrator::velocity_responses`):
+    /// each column the bits of its own [`StructureSolver::velocity_response`] (a unit load's
+    /// vector is its coefficients, `c * 1.0`).
+    fn velocity_response_matrix(&mut self, dt: f64, out: &mut [f64]) -> Result<(), StructureError> {
+        let n = self.wet_r.len();
+        check_len("out", out.len(), n * n)?;
+        // rows padded to a multiple of 4 (zero loads, zero responses) for the solve's blocks
+        let k = n.div_ceil(4) * 4;
+        let mut f = vec![0.0; self.n_eq * k];
+        for &(e, w, c) in &self.load {
+            f[e * k + w] += c;
+        }
+        self.integ.velocity_responses(dt, &mut f, k)?;
+        for (j, &v) in self.mesh.wetted.iter().enumerate() {
+            let [e0, e1] = [self.eq[2 * v], self.eq[2 * v + 1]];
+            let [n0, n1] = self.normals[j];
+            for col in 0..n {
+                let g = |e: usize| if e == NONE { 0.0 } else { f[e * k + col] };
+                out[col * n + j] = n0 * g(e0) + n1 * g(e1);
+            }
+        }
+        Ok(())
+    }
+
     fn normal_velocity(&self, state: &StructureState, out: &mut [f64]) {
         self.project(&state.v, out);
     }

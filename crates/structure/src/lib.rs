@@ -107,6 +107,20 @@ pub trait StructureSolver {
         dp_end: &[f64],
         out: &mut [f64],
     ) -> Result<(), StructureError>;
+    /// [`StructureSolver::velocity_response`] of every unit pressure, column-major `n x n` into
+    /// `out` (`n = n_interface()`, column `j` the response to `dp_end[j] = 1`), the same bits as
+    /// `n` calls (which the default makes).
+    fn velocity_response_matrix(&mut self, dt: f64, out: &mut [f64]) -> Result<(), StructureError> {
+        let n = self.n_interface();
+        fe::check_len("out", out.len(), n * n)?;
+        let mut e = vec![0.0; n];
+        for (j, column) in out.chunks_exact_mut(n).enumerate() {
+            e[j] = 1.0;
+            self.velocity_response(dt, &e, column)?;
+            e[j] = 0.0;
+        }
+        Ok(())
+    }
     /// Normal velocity of the wetted nodes (positive into the fluid); `out.len() == n_interface()`.
     fn normal_velocity(&self, state: &StructureState, out: &mut [f64]);
     /// Total normal displacement of the wetted nodes, preload included (positive into the fluid).

@@ -217,6 +217,31 @@ impl Integrator {
         Ok(())
     }
 
+    /// [`Integrator::velocity_response`] of `k` loads at once, `df1` row-major `n x k` (row `i`
+    /// the `k` loads of equation `i`): each column the same bits as its own call
+    /// ([`Skyline::solve_many_in_place`]).
+    pub fn velocity_responses(
+        &mut self,
+        dt: f64,
+        df1: &mut [f64],
+        k: usize,
+    ) -> Result<(), StructureError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(invalid("dt", dt, "> 0 and finite"));
+        }
+        let slot = self.slot_for(dt)?;
+        self.slots[slot].last_used = self.clock;
+        let (af, gamma) = (self.af, self.gamma);
+        for x in df1.iter_mut() {
+            *x *= 1.0 - af;
+        }
+        self.slots[slot].lu.solve_many_in_place(df1, k);
+        for x in df1.iter_mut() {
+            *x *= gamma * dt;
+        }
+        Ok(())
+    }
+
     /// Advance (u, v, a) by dt with loads f0 (start) and f1 (end). No allocation.
     #[allow(clippy::too_many_arguments)]
     pub fn step(

@@ -219,30 +219,101 @@ impl Skyline {
         Ok(())
     }
 
-    /// Solve `A x = b` in place with a matrix factorised by [`Skyline::factor_ldlt`].
+    /// Solve `A x = b` in place with a matrix factorised by [`Skyline::factor_ldlt`]. Each
+    /// column's products over slices (no index check per entry): the columns are short (the
+    /// profile of a shell is a few entries a column), so the checks and the loop set-up were
+    /// most of a solve. The sums in the order of the row, the same bits as a loop over indices.
     pub fn solve_in_place(&self, b: &mut [f64]) {
+        let b = &mut b[..self.n];
         // L y = b
         for j in 0..self.n {
-            let f = self.first[j];
             let col = &self.val[self.colptr[j]..self.colptr[j + 1] - 1];
-            let mut s = 0.0;
-            for (k, &l) in col.iter().enumerate() {
-                s += l * b[f + k];
-            }
-            b[j] -= s;
+            let (above, rest) = b.split_at_mut(j);
+            let s = col
+                .iter()
+                .zip(&above[self.first[j]..])
+                .fold(0.0, |s, (&l, &x)| s + l * x);
+            rest[0] -= s;
         }
-        for j in 0..self.n {
-            b[j] /= self.val[self.colptr[j + 1] - 1];
+        for (x, &p) in b.iter_mut().zip(&self.colptr[1..]) {
+            *x /= self.val[p - 1];
         }
         // L^T x = y
         for j in (0..self.n).rev() {
-            let f = self.first[j];
             let col = &self.val[self.colptr[j]..self.colptr[j + 1] - 1];
-            let xj = b[j];
-            for (k, &l) in col.iter().enumerate() {
-                b[f + k] -= l * xj;
+            let (above, rest) = b.split_at_mut(j);
+            let xj = rest[0];
+            for (x, &l) in above[self.first[j]..].iter_mut().zip(col) {
+                *x -= l * xj;
             }
         }
+    }
+
+    /// [`Skyline::solve_in_place`] of `k` right-hand sides at once, `b` row-major `n x k` (row
+    /// `i` the `k` values of unknown `i`): each of the `k` columns ends as `solve_in_place` would
+    /// leave it, to the bit (the same operations in the same order, each across the `k` values
+    /// of a row, contiguous, four at a time), for the cost of the loops over the profile once
+    /// instead of `k` times.
+    pub fn solve_many_in_place(&self, b: &mut [f64], k: usize) {
+        let b = &mut b[..self.n * k];
+        let mut s = vec![0.0; k];
+        // L y = b
+        for j in 0..self.n {
+            let col = &self.val[self.colptr[j]..self.colptr[j + 1] - 1];
+            let f = self.first[j];
+            s.fill(0.0);
+            let (above, rest) = b.split_at_mut(j * k);
+            for (i, &l) in col.iter().enumerate() {
+                add_scaled(&mut s, l, &above[(f + i) * k..(f + i + 1) * k]);
+            }
+            for (x, &a) in rest[..k].iter_mut().zip(&s) {
+                *x -= a;
+            }
+        }
+        for (row, &p) in b.chunks_exact_mut(k).zip(&self.colptr[1..]) {
+            let d = self.val[p - 1];
+            for x in row {
+                *x /= d;
+            }
+        }
+        // L^T x = y
+        for j in (0..self.n).rev() {
+            let col = &self.val[self.colptr[j]..self.colptr[j + 1] - 1];
+            let f = self.first[j];
+            let (above, rest) = b.split_at_mut(j * k);
+            let xj = &rest[..k];
+            for (i, &l) in col.iter().enumerate() {
+                sub_scaled(&mut above[(f + i) * k..(f + i + 1) * k], l, xj);
+            }
+        }
+    }
+}
+
+/// `s[i] += l * x[i]`, four at a time (each element as its own loop would).
+fn add_scaled(s: &mut [f64], l: f64, x: &[f64]) {
+    let (mut sc, mut xc) = (s.chunks_exact_mut(4), x.chunks_exact(4));
+    for (a, y) in (&mut sc).zip(&mut xc) {
+        a[0] += l * y[0];
+        a[1] += l * y[1];
+        a[2] += l * y[2];
+        a[3] += l * y[3];
+    }
+    for (a, &y) in sc.into_remainder().iter_mut().zip(xc.remainder()) {
+        *a += l * y;
+    }
+}
+
+/// `s[i] -= l * x[i]`, four at a time.
+fn sub_scaled(s: &mut [f64], l: f64, x: &[f64]) {
+    let (mut sc, mut xc) = (s.chunks_exact_mut(4), x.chunks_exact(4));
+    for (a, y) in (&mut sc).zip(&mut xc) {
+        a[0] -= l * y[0];
+        a[1] -= l * y[1];
+        a[2] -= l * y[2];
+        a[3] -= l * y[3];
+    }
+    for (a, &y) in sc.into_remainder().iter_mut().zip(xc.remainder()) {
+        *a -= l * y;
     }
 }
 
