@@ -417,14 +417,17 @@ impl Coupled for BubblePair<'_> {
         }
         Ok(true)
     }
-    /// dx/dy applied to the columns of dy (the fluid's dp/dvn mapped to the structure's nodes):
-    /// one directional derivative of the structure per fluid node, each seeded with a whole
-    /// column, so a structure mesh finer than the fluid's costs nf solves, not ns.
+    /// dx/dy applied to the columns of dy (the fluid's dp/dvn mapped to the structure's nodes),
+    /// with min(ns, nf) directional derivatives of the structure. Structure nodes no more than
+    /// the fluid's: B's whole Jacobian, one unit seed per structure node (a structure that keeps
+    /// its response per step size answers each from its matrix, docs/PERFORMANCE.md), mapped to
+    /// the fluid's nodes into `jb` (nf x ns), then one dense product `jb dy`. A structure mesh
+    /// finer than the fluid's: one derivative per fluid node, each seeded with a whole column.
     fn jacobian_b_times(
         &mut self,
         dy: &[f64],
         dx: &mut [f64],
-        _: &mut [f64],
+        jb: &mut [f64],
     ) -> Result<bool, ParticipantError> {
         let Some(s) = self.sys.structure.as_mut() else {
             return Ok(false);
@@ -433,6 +436,24 @@ impl Coupled for BubblePair<'_> {
             return Ok(false);
         }
         let (ns, nf) = (s.n, self.sys.n_fluid_if);
+        if ns <= nf {
+            let jb = &mut jb[..nf * ns];
+            for (&k, column) in s.p_vr.iter().zip(jb.chunks_exact_mut(nf)) {
+                s.participant
+                    .directional_derivative(&s.vn_vr, &[k], &[1.0], &mut self.dvn_s)?;
+                s.structure_to_fluid.apply(&self.dvn_s, column);
+            }
+            let k = dy.len() / ns;
+            faer::linalg::matmul::matmul(
+                faer::MatMut::from_column_major_slice_mut(&mut dx[..nf * k], nf, k),
+                faer::Accum::Replace,
+                faer::MatRef::from_column_major_slice(jb, nf, ns),
+                faer::MatRef::from_column_major_slice(&dy[..ns * k], ns, k),
+                1.0,
+                faer::Par::Seq,
+            );
+            return Ok(true);
+        }
         for (seed, out) in dy.chunks_exact(ns).zip(dx.chunks_exact_mut(nf)) {
             s.participant
                 .directional_derivative(&s.vn_vr, &s.p_vr, seed, &mut self.dvn_s)?;

@@ -33,6 +33,88 @@ pub struct StructureAdapter<K> {
     /// The size of the last communication step, for its derivative (the response to the load
     /// does not depend on the start). `None` after a restore or initialisation.
     last_step: Option<f64>,
+    /// The step's response `dvn / dp` as matrices per step size ([`Responses`]).
+    responses: Responses,
+}
+
+/// `dvn / dp` of a step is linear and depends on the solver and the step size alone (the
+/// factored effective matrix of that size), not on the state or the start: a host that asks for
+/// it at many steps of one size (bubble-cosim's Jacobian coupling asks for all `n` columns at
+/// every step that iterates) is answered from the `n x n` matrix of that size, made once,
+/// instead of a solve per request.
+///
+/// The matrix of a size is made at the request after the first [`Responses::SOLVES`] at that
+/// size (`StructureSolver::velocity_response_matrix`: one solve of the `n` unit loads at once,
+/// each column the bits of its own solve): a host that asks no more than that at a size never
+/// pays for a matrix; one that asks all `n` columns at a size once pays `SOLVES` solves and the
+/// matrix (about 25 solves' worth for compliant_sphere's structure instead of 61), and one that
+/// asks `SOLVES + 1` at a size once pays the most over its solves (about 3.6x there). At most
+/// [`Responses::KEPT`] matrices are kept (the most recently used), and none for more than
+/// [`Responses::MAX_N`] interface nodes (memory `KEPT * MAX_N^2 * 8` bytes at most); the
+/// requests are counted for the last [`Responses::COUNTED`] sizes. Emptied whenever the solver
+/// is rebuilt (a parameter change, a restore of a state with other parameters, a re-initialisation;
+/// fmi2Reset makes a new adapter); a restore with the same solver keeps it, since the response
+/// does not depend on the state.
+#[derive(Debug, Default)]
+pub(super) struct Responses {
+    /// Requests answered by a solve per step size (its bits), the newest last.
+    asked: Vec<(u64, usize)>,
+    /// The matrices, column-major `n x n` (column `j` the response to `p[j] = 1`), by step size
+    /// (its bits), the most recently used last.
+    kept: Vec<(u64, Vec<f64>)>,
+}
+
+impl Responses {
+    const KEPT: usize = 4;
+    /// Single solves at one size before its matrix is made: the matrix of compliant_sphere's
+    /// structure (61 interface nodes, 240 equations) costs about 19 single solves (0.96e6
+    /// instructions against 0.05e6, callgrind, docs/PERFORMANCE.md); the Jacobian coupling asks
+    /// all 61 columns at a size, most sizes once.
+    pub(super) const SOLVES: usize = 6;
+    const COUNTED: usize = 8;
+    const MAX_N: usize = 1024;
+
+    /// The matrix of step size `bits`, made now (`make` fills it, column-major `n x n`) if the
+    /// requests at that size have reached [`Responses::SOLVES`]; `None`: answer this request by
+    /// a solve.
+    fn matrix(
+        &mut self,
+        bits: u64,
+        n: usize,
+        make: impl FnOnce(&mut [f64]) -> Result<(), ModelError>,
+    ) -> Result<Option<&[f64]>, ModelError> {
+        if let Some(k) = self.kept.iter().position(|(b, _)| *b == bits) {
+            let m = self.kept.remove(k);
+            self.kept.push(m);
+        } else {
+            let k = match self.asked.iter().position(|(b, _)| *b == bits) {
+                Some(k) => k,
+                None => {
+                    if self.asked.len() == Self::COUNTED {
+                        self.asked.remove(0);
+                    }
+                    self.asked.push((bits, 0));
+                    self.asked.len() - 1
+                }
+            };
+            if self.asked[k].1 < Self::SOLVES.min(n) || n > Self::MAX_N {
+                self.asked[k].1 += 1;
+                return Ok(None);
+            }
+            self.asked.remove(k);
+            let mut m = if self.kept.len() == Self::KEPT {
+                self.kept.remove(0).1
+            } else {
+                Vec::new()
+            };
+            m.resize(n * n, 0.0);
+            make(&mut m)?;
+            self.kept.push((bits, m));
+            super::RESPONSE_COUNTS.with(|c| c.set((c.get().0 + 1, c.get().1)));
+        }
+        super::RESPONSE_COUNTS.with(|c| c.set((c.get().0, c.get().1 + 1)));
+        Ok(self.kept.last().map(|(_, m)| m.as_slice()))
+    }
 }
 
 /// FMU state: the structural state plus the inputs as set.
@@ -208,6 +290,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             solver.get().normal_displacement(&st0, &mut un);
             if let Some(r) = rebuilt {
                 self.solver = r;
+                self.responses = Responses::default();
                 self.built_with = self.tun.clone();
                 self.take_interface();
             }
@@ -269,6 +352,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             uz: vec![0.0; cfg.n_nodes],
             energies: OnceCell::new(),
             last_step: None,
+            responses: Responses::default(),
             cfg: cfg.clone(),
         };
         fmu.take_interface();
@@ -303,7 +387,9 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
     /// `dvn / dp` of the last communication step: the step is linear in its end load (Newmark
     /// and generalised-alpha on a linear model), so the derivative is the response to the load
     /// of `dv` alone, one solve with the step's factors (`StructureSolver::velocity_response`):
-    /// exact.
+    /// exact. Repeated at one step size, from the response matrix of that size ([`Responses`]):
+    /// a unit seed (`dv = [1.0]`) is then the matrix's column, the same bits as its solve; a seed
+    /// of several knowns the sum of their columns, equal to the solve to round-off.
     fn directional_derivative(
         &mut self,
         unknowns: &[(Var, usize)],
@@ -318,17 +404,40 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
             ));
         };
         let n = self.cfg.n_if;
-        let mut dp = vec![0.0; n];
-        for (&(_, j), &d) in knowns.iter().zip(dv) {
-            dp[j] += d;
-        }
-        let mut dvn = vec![0.0; n];
-        self.solver
-            .get_mut()
-            .velocity_response(h, &dp, &mut dvn)
-            .map_err(err)?;
-        for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
-            *z = dvn[i];
+        let solver = self.solver.get_mut();
+        let matrix = self.responses.matrix(h.to_bits(), n, |m| {
+            solver.velocity_response_matrix(h, m).map_err(err)
+        })?;
+        match (matrix, knowns) {
+            (Some(m), &[(_, j)]) => {
+                let (column, d) = (&m[j * n..(j + 1) * n], dv[0]);
+                for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
+                    *z = column[i] * d;
+                }
+            }
+            (Some(m), _) => {
+                // the columns of the knowns added, each contiguous
+                let mut dvn = vec![0.0; n];
+                for (&(_, j), &d) in knowns.iter().zip(dv) {
+                    for (x, &c) in dvn.iter_mut().zip(&m[j * n..(j + 1) * n]) {
+                        *x += c * d;
+                    }
+                }
+                for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
+                    *z = dvn[i];
+                }
+            }
+            (None, _) => {
+                let mut dp = vec![0.0; n];
+                for (&(_, j), &d) in knowns.iter().zip(dv) {
+                    dp[j] += d;
+                }
+                let mut dvn = vec![0.0; n];
+                solver.velocity_response(h, &dp, &mut dvn).map_err(err)?;
+                for (z, &(_, i)) in dz.iter_mut().zip(unknowns) {
+                    *z = dvn[i];
+                }
+            }
         }
         Ok(())
     }
@@ -343,6 +452,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
         // Parameters set since instantiation: rebuild with their values (only then).
         if self.tun != self.built_with || self.initialised {
             self.solver = self.cfg.build(&self.tun)?;
+            self.responses = Responses::default();
             self.built_with = self.tun.clone();
             self.take_interface();
         }

@@ -132,6 +132,7 @@ thread_local! {
     static SOLVER_BUILDS: Cell<usize> = const { Cell::new(0) };
     static CONFIG_BUILDS: Cell<usize> = const { Cell::new(0) };
     static MESH_BUILDS: Cell<usize> = const { Cell::new(0) };
+    static RESPONSE_COUNTS: Cell<(usize, usize)> = const { Cell::new((0, 0)) };
 }
 
 /// Debug counter: how many solvers (assembled FE models or membranes) the adapter has built on
@@ -150,6 +151,13 @@ pub fn config_builds() -> usize {
 /// [`StructureConfig`], which keeps it; a test checks one per command).
 pub fn mesh_builds() -> usize {
     MESH_BUILDS.with(Cell::get)
+}
+
+/// Debug counter: `(matrices, answers)`: how many response matrices of a step size the
+/// adapters on this thread have made for fmi2GetDirectionalDerivative, and how many requests
+/// they answered from one instead of a solve (a test checks when they are made and reused).
+pub fn response_counts() -> (usize, usize) {
+    RESPONSE_COUNTS.with(Cell::get)
 }
 
 fn err(e: impl std::fmt::Display) -> ModelError {

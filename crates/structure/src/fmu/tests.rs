@@ -1,4 +1,6 @@
 use super::*;
+use crate::StructureSolver;
+use adapter::Responses;
 use fmi2_slave::{Model, NullLog};
 
 fn scene(name: &str) -> scene::Scene {
@@ -200,6 +202,139 @@ fn the_directional_derivative_of_vn_matches_differences_of_a_step() {
     check(&desc, fe);
     let (desc, mem) = from_scene::<MembraneKind>(&scene("membrane_dz")).unwrap();
     check(&desc, mem);
+}
+
+/// The response matrix of a step size (`Responses` in adapter.rs): made at the request after
+/// the first `Responses::SOLVES` at one size, each column the bits of its own solve, then answering every request at that size as its solve does (a unit
+/// seed to the bit, a seed of several knowns to round-off, any subset and order of unknowns);
+/// another size is solved; a rebuilt solver (a state with other parameters) drops the matrices.
+#[test]
+fn the_response_matrix_of_a_step_size_answers_as_its_solves() {
+    fn column<M: Model>(m: &mut M, vn: &[u32], p: &[u32], j: usize) -> Vec<f64> {
+        let mut dz = vec![0.0; vn.len()];
+        m.directional_derivative(vn, &p[j..j + 1], &[1.0], &mut dz)
+            .unwrap();
+        dz
+    }
+    let sc = scene("compliant_sphere");
+    let (desc, mut m) = from_scene::<FeKind>(&sc).unwrap();
+    let vrs = |base: &str| -> Vec<u32> {
+        desc.variables
+            .iter()
+            .filter(|v| v.name.starts_with(&format!("{base}[")))
+            .map(|v| v.vr)
+            .collect()
+    };
+    let (p, vn) = (vrs("p"), vrs("vn"));
+    let n = p.len();
+    let density = desc
+        .variables
+        .iter()
+        .find(|v| v.name.ends_with(".density"))
+        .unwrap()
+        .vr;
+    let (_, mut m2) = from_scene::<FeKind>(&sc).unwrap();
+    m2.set_real(density, 2.0 * m2.get_real(density).unwrap())
+        .unwrap();
+    let (_, mut fresh) = from_scene::<FeKind>(&sc).unwrap();
+    for m in [&mut m, &mut m2, &mut fresh] {
+        m.set_boolean(fmi2_slave::STEP_JACOBIAN_VR, true).unwrap();
+        m.exit_initialization_mode(&NullLog).unwrap();
+    }
+    let (h, h2) = (1e-2, 3.7e-3);
+    // the solver's matrix of all unit loads at once: each column the bits of its own solve
+    let cfg = StructureConfig::<FeKind>::new(&sc).unwrap();
+    let Solver::Fe(mut fe) = cfg.build(&cfg.start).unwrap() else {
+        panic!("a finite-element structure")
+    };
+    fe.initial_state(cfg.start.p_inf).unwrap();
+    let mut all = vec![0.0; n * n];
+    fe.velocity_response_matrix(h, &mut all).unwrap();
+    let mut solved = vec![vec![0.0; n]; n];
+    let mut e = vec![0.0; n];
+    for (j, s) in solved.iter_mut().enumerate() {
+        e[j] = 1.0;
+        fe.velocity_response(h, &e, s).unwrap();
+        e[j] = 0.0;
+        assert_eq!(s[..], all[j * n..(j + 1) * n], "column {j} of the matrix");
+    }
+    let start = m.get_state();
+    m.do_step(0.0, h, &NullLog).unwrap();
+    let c0 = response_counts();
+    for (j, s) in solved.iter().enumerate().take(Responses::SOLVES) {
+        assert_eq!(&column(&mut m, &vn, &p, j), s, "column {j} solved");
+    }
+    assert_eq!(
+        response_counts(),
+        c0,
+        "the first requests: solved, no matrix"
+    );
+    for (j, s) in solved.iter().enumerate() {
+        assert_eq!(&column(&mut m, &vn, &p, j), s, "column {j} from the matrix");
+    }
+    assert_eq!(
+        response_counts(),
+        (c0.0 + 1, c0.1 + n),
+        "one matrix, n answers"
+    );
+    // a seed of several knowns, a subset of the unknowns in another order: the sum of the
+    // columns, as the solve of the summed load (a fresh instance, which solves) to round-off
+    let seed: Vec<f64> = (0..n).map(|i| ((i * 7 % 5) as f64 - 2.0) * 0.1).collect();
+    let mut dz = vec![0.0; n];
+    m.directional_derivative(&vn, &p, &seed, &mut dz).unwrap();
+    let picked = [40, 3, 17, 3];
+    let unknowns: Vec<u32> = picked.iter().map(|&i| vn[i]).collect();
+    let mut dz_some = [0.0; 4];
+    m.directional_derivative(&unknowns, &p, &seed, &mut dz_some)
+        .unwrap();
+    assert_eq!(response_counts(), (c0.0 + 1, c0.1 + n + 2));
+    fresh.do_step(0.0, h, &NullLog).unwrap();
+    let mut once = vec![0.0; n];
+    fresh
+        .directional_derivative(&vn, &p, &seed, &mut once)
+        .unwrap();
+    let largest = once.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    assert!(largest > 0.0);
+    for i in 0..n {
+        assert!(
+            (dz[i] - once[i]).abs() <= 1e-13 * largest,
+            "vn[{i}]: {:e} from the matrix, {:e} solved",
+            dz[i],
+            once[i]
+        );
+    }
+    for (k, &i) in picked.iter().enumerate() {
+        assert_eq!(dz_some[k], dz[i], "unknown {k} (vn[{i}])");
+    }
+    // another step size is solved (n more requests at it would make its own matrix) ...
+    m.restore_state(&start).unwrap();
+    m.do_step(0.0, h2, &NullLog).unwrap();
+    let other = column(&mut m, &vn, &p, 5);
+    assert_eq!(response_counts(), (c0.0 + 1, c0.1 + n + 2));
+    assert_ne!(other, solved[5], "the response depends on the step size");
+    // ... and the first size's matrix is kept across the restore (the response does not
+    // depend on the state)
+    m.restore_state(&start).unwrap();
+    m.do_step(0.0, h, &NullLog).unwrap();
+    assert_eq!(column(&mut m, &vn, &p, 5), solved[5]);
+    assert_eq!(response_counts(), (c0.0 + 1, c0.1 + n + 3));
+    // a state with other parameters rebuilds the solver: its responses, not the old matrix
+    let doubled = m2.get_state();
+    m.restore_state(&doubled).unwrap();
+    m.do_step(0.0, h, &NullLog).unwrap();
+    m2.do_step(0.0, h, &NullLog).unwrap();
+    let rebuilt = column(&mut m, &vn, &p, 5);
+    assert_eq!(
+        response_counts(),
+        (c0.0 + 1, c0.1 + n + 3),
+        "solved, not from the matrix"
+    );
+    assert_eq!(
+        rebuilt,
+        column(&mut m2, &vn, &p, 5),
+        "the doubled density's response"
+    );
+    assert_ne!(rebuilt, solved[5]);
 }
 
 /// A host that is not our master skips the scene's checks: parameters set through fmi2SetReal
