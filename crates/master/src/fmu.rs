@@ -10,6 +10,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::schema::fmi2::ScalarVariableElement;
 use fmi::traits::FmiImport;
 use fmi_sys::fmi2::*;
+use std::cell::Cell;
 use std::collections::{BTreeMap, HashMap};
 use std::ffi::CString;
 use std::path::Path;
@@ -23,6 +24,28 @@ static LAST_MESSAGE: Mutex<BTreeMap<String, String>> = Mutex::new(BTreeMap::new(
 /// before every fmi2DoStep ([`take_message`]) does not lock the map in a run that logs nothing.
 /// Set under the lock after an insert, cleared under the lock when the map is left empty.
 static ANY_MESSAGE: AtomicBool = AtomicBool::new(false);
+
+thread_local! {
+    /// Set during an FMU call whose failure the caller handles ([`with_handled_failure`]).
+    static HANDLED: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Make one FMU call whose failure the caller handles, such as a directional derivative that an
+/// FMU may not provide for this step (the fluid's for a step of several fluid steps, or for the
+/// step that ended the run): the FMU's message is still kept as the reason the call returns, but
+/// logged at debug level, not printed as the FMU's error. FMUs log from inside the call, on the
+/// calling thread.
+pub(crate) fn with_handled_failure<T>(call: impl FnOnce() -> T) -> T {
+    let before = HANDLED.with(|h| h.replace(true));
+    let out = call();
+    HANDLED.with(|h| h.set(before));
+    out
+}
+
+/// Whether the FMU call in progress on this thread is one whose failure the caller handles.
+pub(crate) fn failure_is_handled() -> bool {
+    HANDLED.with(Cell::get)
+}
 
 /// fmi-sys marks the records of its C logger with this module path.
 const FMU_LOG_MODULE: &str = "logger";
@@ -38,11 +61,27 @@ impl<L: log::Log> log::Log for CapturingLogger<L> {
         true
     }
     fn log(&self, r: &log::Record) {
-        if r.module_path() == Some(FMU_LOG_MODULE) && r.level() != log::Level::Info {
+        let from_fmu = r.module_path() == Some(FMU_LOG_MODULE);
+        if from_fmu && r.level() != log::Level::Info {
             if let Ok(mut m) = LAST_MESSAGE.lock() {
                 m.insert(r.target().to_owned(), r.args().to_string());
                 ANY_MESSAGE.store(true, Ordering::Release);
             }
+        }
+        if from_fmu && r.level() < log::Level::Debug && failure_is_handled() {
+            // the reason of a failure the caller handles: kept above, printed at debug level
+            let quiet = log::Record::builder()
+                .args(*r.args())
+                .level(log::Level::Debug)
+                .target(r.target())
+                .module_path(r.module_path())
+                .file(r.file())
+                .line(r.line())
+                .build();
+            if self.inner.enabled(quiet.metadata()) {
+                self.inner.log(&quiet);
+            }
+            return;
         }
         if self.inner.enabled(r.metadata()) {
             self.inner.log(r);
@@ -513,8 +552,9 @@ impl Participant for FmuParticipant {
         dz: &mut [f64],
     ) -> Result<(), ParticipantError> {
         assert!(knowns.len() == dv.len() && unknowns.len() == dz.len());
-        // SAFETY: arrays of the lengths passed.
-        let s = unsafe {
+        // SAFETY: arrays of the lengths passed. Its failure is the caller's to handle (a step
+        // the FMU does not linearise iterates on secants): the reason goes with the error.
+        let s = with_handled_failure(|| unsafe {
             self.binding.fmi2GetDirectionalDerivative(
                 self.component,
                 unknowns.as_ptr(),
@@ -524,7 +564,7 @@ impl Participant for FmuParticipant {
                 dv.as_ptr(),
                 dz.as_mut_ptr(),
             )
-        };
+        });
         self.check("fmi2GetDirectionalDerivative", s)
     }
     fn terminate(&mut self) -> Result<(), ParticipantError> {

@@ -55,6 +55,13 @@ unsafe extern "C" fn log_message(
     .iter()
     .find(|(k, _)| *k == status)
     .map_or(log::Level::Error, |(_, l)| *l);
+    // the reason of a failure the caller handles (crate::fmu::with_handled_failure): kept, and
+    // printed at debug level only
+    let level = if crate::fmu::failure_is_handled() {
+        level.max(log::Level::Debug)
+    } else {
+        level
+    };
     // a status other than OK, or the reason of an early return (fmi3OK in logStatusDiscard)
     if status != fmi3Status_fmi3OK || text(category) == "logStatusDiscard" {
         if let Ok(mut m) = LAST_MESSAGE.lock() {
@@ -675,8 +682,9 @@ impl Participant for Fmu3Participant {
         let mut sens = vec![0.0; nu];
         let uvr: Vec<fmi3ValueReference> = u.iter().map(|&v| self.vars[v].vr).collect();
         let kvr: Vec<fmi3ValueReference> = k.iter().map(|&v| self.vars[v].vr).collect();
-        // SAFETY: arrays of the lengths passed.
-        let s = unsafe {
+        // SAFETY: arrays of the lengths passed. Its failure is the caller's to handle, as in
+        // the FMI 2.0 import.
+        let s = crate::fmu::with_handled_failure(|| unsafe {
             self.binding.fmi3GetDirectionalDerivative(
                 self.instance,
                 uvr.as_ptr(),
@@ -688,7 +696,7 @@ impl Participant for Fmu3Participant {
                 sens.as_mut_ptr(),
                 nu,
             )
-        };
+        });
         self.check("fmi3GetDirectionalDerivative", s)?;
         for (&id, z) in unknowns.iter().zip(dz.iter_mut()) {
             *z = sens[self.position(&u, id)];

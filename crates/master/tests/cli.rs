@@ -804,3 +804,28 @@ fn iqn_jacobian_is_unchanged_by_the_step_jacobian_switch() {
         let _ = std::fs::remove_dir_all(&out);
     }
 }
+
+/// A directional derivative that the fluid FMU does not provide for one step (a step of several
+/// fluid steps under an error-controlled pair, or the step that ended the run) is the implicit
+/// coupling's to handle: that step iterates on secants, and the FMU's reason is not printed as
+/// an error. Measured before, at the draft preset through the FMUs: 2 `ERROR [fluid]
+/// fmi2GetDirectionalDerivative` lines with Heun (the collapse step), 30 with Bogacki-Shampine.
+#[test]
+fn a_step_jacobian_the_fluid_fmu_refuses_prints_no_error() {
+    for extra in [
+        &[][..],
+        &["--set", "numerics.integrator=bogacki_shampine"][..],
+    ] {
+        let out = tmp("refused-jacobian");
+        let o = run("scenes/compliant_sphere.toml")
+            .args(&["--preset", "draft", "--no-plots"])
+            .args(extra)
+            .out(&out)
+            .expect_exit(0);
+        let err = stderr(&o);
+        assert!(!err.contains("ERROR"), "{extra:?}: {err}");
+        let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+        assert!(summary.contains("the poles met"), "{summary}");
+        let _ = std::fs::remove_dir_all(&out);
+    }
+}
