@@ -387,7 +387,7 @@ impl<K: StructureKind> Adapter for StructureAdapter<K> {
     /// `dvn / dp` of the last communication step: the step is linear in its end load (Newmark
     /// and generalised-alpha on a linear model), so the derivative is the response to the load
     /// of `dv` alone, one solve with the step's factors (`StructureSolver::velocity_response`):
-    /// exact. Repeated at one step size, from the response matrix of that size ([`Responses`]):
+    /// exact. Repeated at one step size, from the response matrix of that size (`Responses`):
     /// a unit seed (`dv = [1.0]`) is then the matrix's column, the same bits as its solve; a seed
     /// of several knowns the sum of their columns, equal to the solve to round-off.
     fn directional_derivative(
