@@ -10,7 +10,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 . scripts/portable_env.sh
 glibc=$(sed -n 's/^glibc=//p' scripts/zig-cc)
-cargo build --release --quiet -p fluid_fmu -p structure_fmu -p membrane_fmu -p master >&2
+# the whole workspace, as scripts/test.sh builds it: a build of some packages alone unifies the
+# dependencies' features differently and would rebuild them (and then the next workspace build again)
+cargo build --release --quiet --workspace >&2
 dir="$CARGO_TARGET_DIR/release"
 scripts/check_glibc.sh --max "$glibc" "$dir"/libfluid_fmu.so "$dir"/libstructure_fmu.so \
   "$dir"/libmembrane_fmu.so "$dir"/bubble-cosim >&2

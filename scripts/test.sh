@@ -51,8 +51,10 @@ cargo nextest run --workspace --profile ci --cargo-profile release
 section "packing every scene's FMUs (bubble-cosim pack, from the portable libraries)"
 export BUBBLE_COSIM_LIB_DIR="$portable"
 mkdir -p out/test_fmus out/fmus out/fmus3
-cargo run --release --quiet -p fmi_host --bin pack_oscillator -- out/test_fmus
 target_dir="${CARGO_TARGET_DIR:-target}"
+# the workspace build's own binaries (a `cargo run -p fmi_host` alone would unify the features
+# of the dependencies differently and rebuild them)
+"$target_dir/release/pack_oscillator" out/test_fmus
 export BCOSIM_EXE="$target_dir/release/bubble-cosim"
 for s in scenes/*.toml; do
   name=$(basename "$s" .toml)
@@ -63,7 +65,7 @@ done
 "$BCOSIM_EXE" pack scenes/membrane_dz.toml --set structure.model=membrane --out out/fmus/membrane_dz >/dev/null
 "$BCOSIM_EXE" pack scenes/compliant_sphere.toml --set fluid.model=spherical --out out/fmus/compliant_sphere_spherical >/dev/null
 section "benchmark pairs through their FMUs (bubble-cosim couple)"
-cargo run --release --quiet -p fmi_host --bin pack_benchmarks -- out/bench >/dev/null
+"$target_dir/release/pack_benchmarks" out/bench >/dev/null
 "$BCOSIM_EXE" couple scenes/pairs/elastic_tube.toml --fmus out/bench --out out/pairs/elastic_tube
 "$BCOSIM_EXE" couple scenes/pairs/two_mass.toml --fmus out/bench --out out/pairs/two_mass \
   --set coupling.scheme=serial_implicit --set coupling.acceleration=iqn_ils --set coupling.interpolation=1

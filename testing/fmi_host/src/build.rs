@@ -20,17 +20,17 @@ pub fn target_dir() -> PathBuf {
         .unwrap_or_else(|| workspace_root().join("target"))
 }
 
-/// Build the cdylib crates `krates` of the workspace in release mode (a no-op for cargo when
-/// nothing changed) and return the folder that holds their `lib<crate>.so`.
+/// Build the workspace in release mode (a no-op for cargo when nothing changed, as after
+/// scripts/test.sh's build) and return the folder that holds the `lib<crate>.so` of the cdylib
+/// crates `krates`. The whole workspace, not `-p` each crate: a build of some packages alone
+/// unifies the dependencies' features differently, so it would rebuild them, and the next
+/// workspace build would rebuild them again.
 pub fn build_cdylibs(krates: &[&str]) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
     cmd.current_dir(workspace_root())
-        .args(["build", "--release", "--quiet"])
+        .args(["build", "--release", "--quiet", "--workspace"])
         .env("CARGO_TARGET_DIR", target_dir());
-    for k in krates {
-        cmd.args(["-p", k]);
-    }
     let out = cmd
         .output()
         .map_err(|e| format!("running cargo for {krates:?}: {e}"))?;
