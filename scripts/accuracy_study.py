@@ -406,7 +406,7 @@ def presets_section(cases):
 RUN_NOTE = (
     "Every case was rerun on 2026-12-24 (release build of commit 9beb702's Rust code), one run at a time on one"
     " core and one thread (`taskset -c 1 python3 scripts/accuracy_study.py --jobs 1`, `BUBBLE_COSIM_THREADS=1`)"
-    " while the lead's test suite ran on the other core (load average LOAD over the study): wall times"
+    " while a test suite ran on the other core (load average LOAD over the study): wall times"
     " are comparable within this document only, not with other documents or sessions. The whole study"
     " (every sweep and reference below) took STUDY_MIN minutes."
 )
