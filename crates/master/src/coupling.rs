@@ -135,7 +135,7 @@ impl EndReason {
                 work_fluid,
                 work_structure,
             } => format!(
-                "coupling instability at t = {at}: interface work by the fluid {work_fluid:.4e}, on the structure {work_structure:.4e}; their difference exceeds the work exchanged (try coupling.scheme = \"serial_implicit\")"
+                "coupling instability at t = {at}: interface work by the fluid {work_fluid:.4e}, on the structure {work_structure:.4e}; their difference exceeds the work exchanged (under an explicit coupling.scheme try \"serial_implicit\"; under an implicit one a smaller numerics.dt_max or coupling.tolerance)"
             ),
         }
     }
