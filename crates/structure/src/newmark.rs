@@ -167,45 +167,45 @@ impl Integrator {
         (self.am, self.af, self.beta, self.gamma)
     }
 
-    /// The cache slot of the effective matrix for `dt`, factored on a miss (LRU).
+    /// The cache slot of the effective matrix for `dt` (> 0 and finite, else an error), factored
+    /// on a miss, marked as the most recently used (LRU).
     fn slot_for(&mut self, dt: f64) -> Result<usize, StructureError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(invalid("dt", dt, "> 0 and finite"));
+        }
         self.clock += 1;
         let bits = dt.to_bits();
-        Ok(
-            match self.slots.iter().position(|s| s.valid && s.dt_bits == bits) {
-                Some(s) => s,
-                None => {
-                    let s = self
-                        .slots
-                        .iter()
-                        .enumerate()
-                        .min_by_key(|(_, s)| if s.valid { s.last_used } else { 0 })
-                        .map(|(i, _)| i)
-                        .unwrap();
-                    let ck = (1.0 - self.af) * self.beta * dt * dt;
-                    let cm = 1.0 - self.am;
-                    let sl = &mut self.slots[s];
-                    sl.valid = false;
-                    sl.lu.set_lin_comb(cm, &self.m, ck, &self.k);
-                    sl.lu.factor_ldlt(true, "Newmark effective matrix")?;
-                    sl.valid = true;
-                    sl.dt_bits = bits;
-                    self.stats.factorisations += 1;
-                    s
-                }
-            },
-        )
+        let slot = match self.slots.iter().position(|s| s.valid && s.dt_bits == bits) {
+            Some(s) => s,
+            None => {
+                let s = self
+                    .slots
+                    .iter()
+                    .enumerate()
+                    .min_by_key(|(_, s)| if s.valid { s.last_used } else { 0 })
+                    .map(|(i, _)| i)
+                    .unwrap();
+                let ck = (1.0 - self.af) * self.beta * dt * dt;
+                let cm = 1.0 - self.am;
+                let sl = &mut self.slots[s];
+                sl.valid = false;
+                sl.lu.set_lin_comb(cm, &self.m, ck, &self.k);
+                sl.lu.factor_ldlt(true, "Newmark effective matrix")?;
+                sl.valid = true;
+                sl.dt_bits = bits;
+                self.stats.factorisations += 1;
+                s
+            }
+        };
+        self.slots[slot].last_used = self.clock;
+        Ok(slot)
     }
 
     /// The response of the last step's velocity to a change `df1` of its end load, the start
     /// held: `dv = gamma dt Keff^-1 (1 - af) df1` (the step is linear in its load: exact), one
     /// solve with the factors of `dt`. `df1` is overwritten with `dv`.
     pub fn velocity_response(&mut self, dt: f64, df1: &mut [f64]) -> Result<(), StructureError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(invalid("dt", dt, "> 0 and finite"));
-        }
         let slot = self.slot_for(dt)?;
-        self.slots[slot].last_used = self.clock;
         let (af, gamma) = (self.af, self.gamma);
         for x in df1.iter_mut() {
             *x *= 1.0 - af;
@@ -226,11 +226,7 @@ impl Integrator {
         df1: &mut [f64],
         k: usize,
     ) -> Result<(), StructureError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(invalid("dt", dt, "> 0 and finite"));
-        }
         let slot = self.slot_for(dt)?;
-        self.slots[slot].last_used = self.clock;
         let (af, gamma) = (self.af, self.gamma);
         for x in df1.iter_mut() {
             *x *= 1.0 - af;
@@ -253,11 +249,7 @@ impl Integrator {
         f1: &[f64],
         dt: f64,
     ) -> Result<(), StructureError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(invalid("dt", dt, "> 0 and finite"));
-        }
         let slot = self.slot_for(dt)?;
-        self.slots[slot].last_used = self.clock;
         let (am, af, beta, gamma) = (self.am, self.af, self.beta, self.gamma);
         let h = dt * dt * (0.5 - beta);
         for i in 0..u.len() {
